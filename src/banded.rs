@@ -1,0 +1,233 @@
+//! Symmetric banded matrices and their Cholesky factor: the linear solver
+//! of the FE track. A beam with two DOFs per node has half-bandwidth 3, so
+//! factorising costs O(n b²) and a solve O(n b), never a dense O(n³).
+
+use thiserror::Error;
+
+/// Errors of the banded solver.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum BandError {
+    /// The matrix is not positive definite (pivot at this row ≤ 0).
+    #[error("matrix is not positive definite (pivot {pivot} at row {row})")]
+    NotPositiveDefinite {
+        /// The row whose pivot failed.
+        row: usize,
+        /// The pivot value.
+        pivot: f64,
+    },
+}
+
+/// A symmetric matrix of size n with half-bandwidth b, lower band stored
+/// row by row: entry (i, j), i − b ≤ j ≤ i, sits at `i·(b+1) + j + b − i`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SymBand {
+    n: usize,
+    b: usize,
+    data: Vec<f64>,
+}
+
+impl SymBand {
+    /// The zero matrix.
+    pub fn zeros(n: usize, b: usize) -> Self {
+        Self {
+            n,
+            b,
+            data: vec![0.0; n * (b + 1)],
+        }
+    }
+
+    /// Size n.
+    pub fn size(&self) -> usize {
+        self.n
+    }
+
+    /// Half-bandwidth b.
+    pub fn bandwidth(&self) -> usize {
+        self.b
+    }
+
+    fn index(&self, i: usize, j: usize) -> usize {
+        let (i, j) = if i >= j { (i, j) } else { (j, i) };
+        assert!(i - j <= self.b, "entry ({i}, {j}) is outside the band");
+        i * (self.b + 1) + j + self.b - i
+    }
+
+    /// Entry (i, j); zero outside the band.
+    pub fn get(&self, i: usize, j: usize) -> f64 {
+        if i.abs_diff(j) > self.b {
+            0.0
+        } else {
+            self.data[self.index(i, j)]
+        }
+    }
+
+    /// Adds `v` to entries (i, j) and (j, i).
+    pub fn add(&mut self, i: usize, j: usize, v: f64) {
+        let k = self.index(i, j);
+        self.data[k] += v;
+    }
+
+    /// The linear combination Σ cᵢ Aᵢ of matrices of one shape.
+    pub fn combination(terms: &[(f64, &SymBand)]) -> Self {
+        let (_, first) = terms[0];
+        let mut out = Self::zeros(first.n, first.b);
+        for (c, m) in terms {
+            assert_eq!((m.n, m.b), (first.n, first.b), "matrices of one shape");
+            for (o, x) in out.data.iter_mut().zip(&m.data) {
+                *o += c * x;
+            }
+        }
+        out
+    }
+
+    /// y += A x.
+    pub fn mul_add(&self, x: &[f64], y: &mut [f64]) {
+        let (n, b) = (self.n, self.b);
+        for i in 0..n {
+            let row = &self.data[i * (b + 1)..(i + 1) * (b + 1)];
+            let j0 = i.saturating_sub(b);
+            let mut acc = 0.0;
+            for j in j0..i {
+                let aij = row[j + b - i];
+                acc += aij * x[j];
+                y[j] += aij * x[i];
+            }
+            y[i] += acc + row[b] * x[i];
+        }
+    }
+
+    /// The Cholesky factor L (A = L Lᵀ), with the same band.
+    pub fn cholesky(&self) -> Result<BandCholesky, BandError> {
+        let (n, b) = (self.n, self.b);
+        let w = b + 1;
+        let mut l = self.data.clone();
+        for i in 0..n {
+            let j0 = i.saturating_sub(b);
+            for j in j0..=i {
+                let mut sum = l[i * w + j + b - i];
+                for k in j0.max(j.saturating_sub(b))..j {
+                    sum -= l[i * w + k + b - i] * l[j * w + k + b - j];
+                }
+                if i == j {
+                    if !(sum > 0.0 && sum.is_finite()) {
+                        return Err(BandError::NotPositiveDefinite { row: i, pivot: sum });
+                    }
+                    l[i * w + b] = sum.sqrt();
+                } else {
+                    l[i * w + j + b - i] = sum / l[j * w + b];
+                }
+            }
+        }
+        Ok(BandCholesky { n, b, l })
+    }
+}
+
+/// The lower Cholesky factor of a [`SymBand`], in the same storage.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BandCholesky {
+    n: usize,
+    b: usize,
+    l: Vec<f64>,
+}
+
+impl BandCholesky {
+    /// Size n.
+    pub fn size(&self) -> usize {
+        self.n
+    }
+
+    /// Solves L y = x in place, with x[..start] known to be zero (a sparse
+    /// load vector starts late and its leading zeros stay zero).
+    pub fn forward_in_place(&self, x: &mut [f64], start: usize) {
+        let (b, w) = (self.b, self.b + 1);
+        for i in start..self.n {
+            let row = &self.l[i * w..(i + 1) * w];
+            let mut sum = x[i];
+            for k in i.saturating_sub(b).max(start)..i {
+                sum -= row[k + b - i] * x[k];
+            }
+            x[i] = sum / row[b];
+        }
+    }
+
+    /// Solves Lᵀ z = y in place.
+    pub fn backward_in_place(&self, y: &mut [f64]) {
+        let (b, w) = (self.b, self.b + 1);
+        for i in (0..self.n).rev() {
+            let zi = y[i] / self.l[i * w + b];
+            y[i] = zi;
+            // Column i of Lᵀ z: subtract from the rows above within the band.
+            let k0 = i.saturating_sub(b);
+            let row = &self.l[i * w + k0 + b - i..i * w + b];
+            for (yk, lik) in y[k0..i].iter_mut().zip(row) {
+                *yk -= lik * zi;
+            }
+        }
+    }
+
+    /// Solves A x = rhs in place.
+    pub fn solve_in_place(&self, x: &mut [f64]) {
+        self.forward_in_place(x, 0);
+        self.backward_in_place(x);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn example(n: usize, b: usize) -> SymBand {
+        let mut a = SymBand::zeros(n, b);
+        for i in 0..n {
+            a.add(i, i, 10.0 + i as f64);
+            for d in 1..=b.min(i) {
+                a.add(i, i - d, 1.0 / (1.0 + d as f64 + i as f64 * 0.1));
+            }
+        }
+        a
+    }
+
+    #[test]
+    fn solve_matches_dense() {
+        let (n, b) = (17, 3);
+        let a = example(n, b);
+        let dense = nalgebra::DMatrix::from_fn(n, n, |i, j| a.get(i, j));
+        let rhs = nalgebra::DVector::from_fn(n, |i, _| (i as f64 * 0.7).sin());
+        let expected = dense.clone().lu().solve(&rhs).unwrap();
+        let mut x: Vec<f64> = rhs.iter().copied().collect();
+        a.cholesky().unwrap().solve_in_place(&mut x);
+        for i in 0..n {
+            assert!((x[i] - expected[i]).abs() < 1e-13, "row {i}");
+        }
+        let mut y = vec![0.0; n];
+        a.mul_add(&x, &mut y);
+        for i in 0..n {
+            assert!((y[i] - rhs[i]).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn sparse_forward_start_gives_the_same_solution() {
+        let a = example(20, 3);
+        let ch = a.cholesky().unwrap();
+        let mut x = vec![0.0; 20];
+        x[9] = 1.0;
+        x[11] = -2.0;
+        let mut full = x.clone();
+        ch.forward_in_place(&mut full, 0);
+        ch.forward_in_place(&mut x, 9);
+        assert_eq!(x, full);
+    }
+
+    #[test]
+    fn indefinite_matrix_is_an_error() {
+        let mut a = SymBand::zeros(3, 1);
+        a.add(0, 0, 1.0);
+        a.add(1, 1, -1.0);
+        a.add(2, 2, 1.0);
+        assert!(matches!(
+            a.cholesky(),
+            Err(BandError::NotPositiveDefinite { row: 1, .. })
+        ));
+    }
+}

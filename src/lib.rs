@@ -1,0 +1,25 @@
+//! Drive-by infrastructure monitoring: the physics core.
+//!
+//! The pieces of the paper "Drive-by damage monitoring of transport
+//! infrastructure using direct calculation of the profile", kept apart in
+//! the OpenSees manner: the vehicle model ([`halfcar`]), the time
+//! integrator ([`newmark`], the only place that computes Newmark
+//! constants), the rail model ([`track`], with its banded solver in
+//! [`banded`]), the surface profile ([`road`]), the paper's direct inverse
+//! ([`inverse`]) and the monolithic vehicle–track reference ([`coupled`]).
+//!
+//! Conventions: SI units, displacements upward positive, forces of a wheel
+//! on the surface downward positive.
+#![warn(missing_docs)]
+
+pub mod banded;
+pub mod coupled;
+pub mod halfcar;
+pub mod inverse;
+pub mod newmark;
+pub mod road;
+pub mod track;
+
+pub use halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
+pub use inverse::{DirectInverse, Estimate, InverseError};
+pub use newmark::{Constants, Newmark, NewmarkError};
