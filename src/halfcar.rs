@@ -131,6 +131,25 @@ impl HalfCarParams {
         ]
     }
 
+    /// The parameters from values in the order of [`Self::named`].
+    pub fn from_array(v: [f64; 12]) -> Self {
+        let [m_s, i_s, m_u1, m_u2, k_s1, k_s2, c_s1, c_s2, k_t1, k_t2, d_1, d_2] = v;
+        Self {
+            m_s,
+            i_s,
+            m_u1,
+            m_u2,
+            k_s1,
+            k_s2,
+            c_s1,
+            c_s2,
+            k_t1,
+            k_t2,
+            d_1,
+            d_2,
+        }
+    }
+
     /// Masses, stiffnesses and lengths finite and > 0; dampings finite and ≥ 0.
     pub fn validate(&self) -> Result<(), HalfCarError> {
         for (name, value) in self.named() {

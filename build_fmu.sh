@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Builds the four FMUs in release mode and packs them into one folder:
+#   ./build_fmu.sh [OUTPUT_DIR]      (default: target/fmu)
+# Each .fmu holds modelDescription.xml (from modelDescription/),
+# binaries/x86_64-linux/<modelIdentifier>.so and documentation/index.html.
+set -euo pipefail
+top=$(cd "$(dirname "$0")" && pwd)
+out=${1:-$top/target/fmu}
+die() { echo "build_fmu.sh: $*" >&2; exit 1; }
+
+command -v cargo >/dev/null || die "cargo is not installed"
+command -v python3 >/dev/null || die "python3 is needed to zip the FMUs"
+[ "$(uname -sm)" = "Linux x86_64" ] || die "only x86_64-linux binaries are built here (this is $(uname -sm))"
+
+cd "$top"
+cargo build --release --quiet -p fmu-halfcar -p fmu-track -p fmu-road -p fmu-estimator \
+  || die "cargo build failed"
+
+mkdir -p "$out"
+for spec in HalfCar:halfcar_fmu Track:track_fmu Road:road_fmu ProfileEstimator:estimator_fmu; do
+  id=${spec%%:*}; lib=${spec##*:}
+  so=target/release/lib$lib.so
+  xml=modelDescription/$id.xml
+  [ -f "$so" ] || die "$so was not built"
+  [ -f "$xml" ] || die "$xml is missing"
+  stage=$(mktemp -d)
+  mkdir -p "$stage/binaries/x86_64-linux" "$stage/documentation"
+  cp "$so" "$stage/binaries/x86_64-linux/$id.so"
+  cp "$xml" "$stage/modelDescription.xml"
+  cat > "$stage/documentation/index.html" <<HTML
+<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>$id</title></head>
+<body><h1>$id</h1>
+<p>FMI 3.0 Co-Simulation unit of the drive-by infrastructure monitoring project.
+Interface, units and communication-point semantics: see the project's README.md
+(section "FMU interfaces"); variables and units: modelDescription.xml.</p>
+</body></html>
+HTML
+  python3 - "$stage" "$out/$id.fmu" <<'PY' || die "zipping $id failed"
+import os, sys, zipfile
+stage, target = sys.argv[1], sys.argv[2]
+with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as z:
+    for root, _, files in os.walk(stage):
+        for f in sorted(files):
+            p = os.path.join(root, f)
+            z.write(p, os.path.relpath(p, stage))
+PY
+  rm -rf "$stage"
+done
+echo "$out"

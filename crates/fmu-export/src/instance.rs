@@ -1,0 +1,627 @@
+//! The instance, its state machine and the generic bodies of the exported
+//! functions. Every body runs through [`enter`]: NULL and identity check,
+//! state check, `catch_unwind`, and an fmi3Error with one log line on any
+//! failure. The `export_fmu!` macro only forwards the C symbols here.
+
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+
+use crate::ffi::{self, InstanceEnvironment, LogMessageCallback, Status, ValueReference};
+use crate::variables::{Causality, Kind, Value, Values};
+use crate::{Model, LOG_CATEGORIES};
+
+// Marks a live instance: a freed or foreign pointer fails the check
+// instead of being used (as far as reading one word allows).
+const MAGIC: u64 = 0x4452_4956_4542_5933;
+
+/// The FMI 3 Co-Simulation states this layer implements.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// After fmi3InstantiateCoSimulation.
+    Instantiated,
+    /// Between Enter and ExitInitializationMode.
+    Initialization,
+    /// Step Mode.
+    Step,
+    /// After fmi3Terminate.
+    Terminated,
+}
+
+const ALL: &[Mode] = &[
+    Mode::Instantiated,
+    Mode::Initialization,
+    Mode::Step,
+    Mode::Terminated,
+];
+const GETTABLE: &[Mode] = &[Mode::Initialization, Mode::Step, Mode::Terminated];
+const SETTABLE: &[Mode] = &[Mode::Instantiated, Mode::Initialization, Mode::Step];
+
+/// One FMU instance.
+pub struct Instance<M: Model> {
+    magic: u64,
+    env: InstanceEnvironment,
+    logger: LogMessageCallback,
+    logging_on: bool,
+    resources: Option<PathBuf>,
+    mode: Mode,
+    values: Values,
+    model: Option<M>,
+    // Parameters changed since the model was built / inputs since the
+    // outputs were calculated.
+    rebuild: bool,
+    recalculate: bool,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    // Size of the step that ends at `time`; None before the first step.
+    pending_dt: Option<f64>,
+}
+
+impl<M: Model> Instance<M> {
+    fn new(env: InstanceEnvironment, logger: LogMessageCallback, logging_on: bool) -> Self {
+        Self {
+            magic: MAGIC,
+            env,
+            logger,
+            logging_on,
+            resources: None,
+            mode: Mode::Instantiated,
+            values: Values::from_table(M::VARIABLES),
+            model: None,
+            rebuild: true,
+            recalculate: true,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            pending_dt: None,
+        }
+    }
+
+    /// The state the instance is in.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    fn log(&self, status: Status, message: &str) {
+        let Some(cb) = self.logger else { return };
+        let category = if status == ffi::ERROR {
+            LOG_CATEGORIES[0].0
+        } else if self.logging_on {
+            LOG_CATEGORIES[1].0
+        } else {
+            return;
+        };
+        let (Ok(cat), Ok(msg)) = (
+            CString::new(category),
+            CString::new(message.replace('\0', " ")),
+        ) else {
+            return;
+        };
+        // SAFETY: the callback was given by the importer for this instance;
+        // both strings live until it returns.
+        unsafe { cb(self.env, status, cat.as_ptr(), msg.as_ptr()) };
+    }
+
+    // Builds the model if parameters changed and recalculates the outputs
+    // if inputs changed, so getters always see the current solution.
+    fn refresh(&mut self) -> Result<(), String> {
+        if self.rebuild {
+            let model = M::build(&self.values, self.resources.as_deref())?;
+            self.model = Some(model);
+            self.rebuild = false;
+            self.recalculate = true;
+        }
+        if self.recalculate {
+            let model = self.model.as_mut().ok_or("model not built")?;
+            let mut values = self.values.clone();
+            model.calculate(&mut values, self.pending_dt, self.time - self.start_time)?;
+            values.set_f64(0, self.time);
+            self.values = values;
+            self.recalculate = false;
+        }
+        Ok(())
+    }
+
+    fn variable(&self, vr: ValueReference, kind: Kind) -> Result<&'static crate::Variable, String> {
+        let v = M::VARIABLES
+            .get(vr as usize)
+            .ok_or_else(|| format!("unknown value reference {vr}"))?;
+        if v.kind != kind {
+            return Err(format!(
+                "value reference {vr} ({}) is {:?}, not {kind:?}",
+                v.name, v.kind
+            ));
+        }
+        Ok(v)
+    }
+
+    fn get(&mut self, vrs: &[ValueReference], kind: Kind) -> Result<Vec<Value>, String> {
+        for &vr in vrs {
+            self.variable(vr, kind)?;
+        }
+        if self.mode != Mode::Terminated {
+            self.refresh()?;
+        }
+        Ok(vrs
+            .iter()
+            .map(|&vr| self.values.as_slice()[vr as usize].clone())
+            .collect())
+    }
+
+    // Sets all or nothing: every value is checked, and the parameters
+    // validated, before the instance changes.
+    fn set(&mut self, vrs: &[ValueReference], new: Vec<Value>, kind: Kind) -> Result<(), String> {
+        let mut values = self.values.clone();
+        let (mut params, mut inputs) = (false, false);
+        for (&vr, value) in vrs.iter().zip(new) {
+            let v = self.variable(vr, kind)?;
+            match v.causality {
+                Causality::Independent => return Err(format!("{} cannot be set", v.name)),
+                Causality::Output => {
+                    return Err(format!("{} is an output and cannot be set", v.name))
+                }
+                Causality::Parameter if self.mode == Mode::Step => {
+                    return Err(format!(
+                        "{} is a fixed parameter: it cannot be set in Step Mode",
+                        v.name
+                    ))
+                }
+                Causality::Parameter => params = true,
+                Causality::Input => inputs = true,
+            }
+            if let Value::F64(x) = value {
+                if !x.is_finite() {
+                    return Err(format!("{} = {x} is not finite", v.name));
+                }
+            }
+            *values.get_mut(vr).expect("checked above") = value;
+        }
+        if params {
+            M::validate(&values)?;
+        }
+        self.values = values;
+        self.rebuild |= params;
+        self.recalculate |= params || inputs;
+        Ok(())
+    }
+}
+
+/// Runs `body` on the live instance behind `ptr` if its mode is allowed.
+/// Any error or panic becomes fmi3Error with one log line.
+pub fn enter<M: Model>(
+    ptr: *mut c_void,
+    function: &str,
+    allowed: &[Mode],
+    body: impl FnOnce(&mut Instance<M>) -> Result<Status, String>,
+) -> Status {
+    if ptr.is_null() {
+        return ffi::ERROR;
+    }
+    let inst = ptr as *mut Instance<M>;
+    // SAFETY: a non-NULL fmi3Instance is, by the FMI contract, a pointer
+    // returned by our fmi3Instantiate* and not yet freed; the magic word
+    // rejects freed instances and foreign pointers that still map memory.
+    let inst = unsafe { &mut *inst };
+    if inst.magic != MAGIC {
+        return ffi::ERROR;
+    }
+    if !allowed.contains(&inst.mode) {
+        inst.log(
+            ffi::ERROR,
+            &format!("{function}: not allowed in {:?} mode", inst.mode),
+        );
+        return ffi::ERROR;
+    }
+    let result = catch_unwind(AssertUnwindSafe(|| body(inst)));
+    match result {
+        Ok(Ok(status)) => status,
+        Ok(Err(message)) => {
+            inst.log(ffi::ERROR, &format!("{function}: {message}"));
+            ffi::ERROR
+        }
+        Err(_) => {
+            inst.log(ffi::ERROR, &format!("{function}: internal error (panic)"));
+            ffi::ERROR
+        }
+    }
+}
+
+/// Borrows a C array; NULL is allowed only for an empty one.
+///
+/// # Safety
+/// `ptr` must point to `n` valid elements, as the FMI contract requires.
+unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if ptr.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    // SAFETY: non-NULL and, by the caller's contract, n elements long.
+    Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+}
+
+/// Borrows a mutable C array; NULL is allowed only for an empty one.
+///
+/// # Safety
+/// `ptr` must point to `n` writable elements.
+unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if ptr.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    // SAFETY: non-NULL and, by the caller's contract, n writable elements.
+    Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+}
+
+fn counts(nvr: usize, nv: usize) -> Result<(), String> {
+    if nvr == nv {
+        Ok(())
+    } else {
+        Err(format!(
+            "nValues = {nv} does not match nValueReferences = {nvr} (all variables are scalars)"
+        ))
+    }
+}
+
+/// fmi3InstantiateCoSimulation.
+///
+/// # Safety
+/// String arguments must be NULL or NUL-terminated.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate<M: Model>(
+    name: *const c_char,
+    token: *const c_char,
+    resource_path: *const c_char,
+    logging_on: bool,
+    env: InstanceEnvironment,
+    logger: LogMessageCallback,
+) -> *mut c_void {
+    let made = catch_unwind(AssertUnwindSafe(|| {
+        let inst = Instance::<M>::new(env, logger, logging_on);
+        let fail = |msg: &str| {
+            inst.log(ffi::ERROR, &format!("fmi3InstantiateCoSimulation: {msg}"));
+            std::ptr::null_mut()
+        };
+        if name.is_null() {
+            return fail("instanceName is NULL");
+        }
+        if token.is_null() {
+            return fail("instantiationToken is NULL");
+        }
+        // SAFETY: non-NULL, NUL-terminated by the FMI contract.
+        let token = unsafe { CStr::from_ptr(token) };
+        if token.to_bytes() != M::INFO.token.as_bytes() {
+            return fail(&format!(
+                "instantiationToken {:?} is not this FMU's {:?}",
+                token.to_string_lossy(),
+                M::INFO.token
+            ));
+        }
+        let mut inst = inst;
+        if !resource_path.is_null() {
+            // SAFETY: non-NULL, NUL-terminated by the FMI contract.
+            let path = unsafe { CStr::from_ptr(resource_path) }.to_string_lossy();
+            let path = path.strip_prefix("file://").unwrap_or(&path).to_string();
+            inst.resources = Some(PathBuf::from(path));
+        }
+        Box::into_raw(Box::new(inst)) as *mut c_void
+    }));
+    made.unwrap_or(std::ptr::null_mut())
+}
+
+/// fmi3FreeInstance: NULL is a no-op.
+pub fn free_instance<M: Model>(ptr: *mut c_void) {
+    if ptr.is_null() {
+        return;
+    }
+    let inst = ptr as *mut Instance<M>;
+    // SAFETY: see `enter`; after the magic check the pointer is ours and
+    // came from Box::into_raw, so Box::from_raw takes it back once.
+    unsafe {
+        if (*inst).magic != MAGIC {
+            return;
+        }
+        (*inst).magic = 0;
+        drop(Box::from_raw(inst));
+    }
+}
+
+/// Logs and refuses a call this FMU does not support.
+pub fn unsupported<M: Model>(ptr: *mut c_void, function: &str, why: &str) -> Status {
+    enter::<M>(ptr, function, ALL, |_| Err(why.to_string()))
+}
+
+/// fmi3SetDebugLogging.
+///
+/// # Safety
+/// `categories` must hold `n` NUL-terminated strings.
+pub unsafe fn set_debug_logging<M: Model>(
+    ptr: *mut c_void,
+    on: bool,
+    n: usize,
+    categories: *const *const c_char,
+) -> Status {
+    enter::<M>(ptr, "fmi3SetDebugLogging", ALL, |inst| {
+        // SAFETY: n entries by the FMI contract.
+        let cats = unsafe { slice(categories, n, "categories")? };
+        for &c in cats {
+            if c.is_null() {
+                return Err("a category is NULL".into());
+            }
+            // SAFETY: non-NULL, NUL-terminated.
+            let c = unsafe { CStr::from_ptr(c) }.to_string_lossy();
+            if !LOG_CATEGORIES.iter().any(|(name, _)| *name == c) {
+                return Err(format!("unknown log category {c:?}"));
+            }
+        }
+        inst.logging_on = on;
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3EnterInitializationMode.
+pub fn enter_initialization_mode<M: Model>(
+    ptr: *mut c_void,
+    _tolerance_defined: bool,
+    _tolerance: f64,
+    start_time: f64,
+    stop_time_defined: bool,
+    stop_time: f64,
+) -> Status {
+    enter::<M>(
+        ptr,
+        "fmi3EnterInitializationMode",
+        &[Mode::Instantiated],
+        |inst| {
+            if !start_time.is_finite() {
+                return Err(format!("startTime = {start_time} is not finite"));
+            }
+            if stop_time_defined && !(stop_time.is_finite() && stop_time >= start_time) {
+                return Err(format!(
+                    "stopTime = {stop_time} is not finite and >= startTime"
+                ));
+            }
+            inst.time = start_time;
+            inst.start_time = start_time;
+            inst.stop_time = stop_time_defined.then_some(stop_time);
+            inst.pending_dt = None;
+            inst.mode = Mode::Initialization;
+            Ok(ffi::OK)
+        },
+    )
+}
+
+/// fmi3ExitInitializationMode: the static equilibrium becomes the committed state.
+pub fn exit_initialization_mode<M: Model>(ptr: *mut c_void) -> Status {
+    enter::<M>(
+        ptr,
+        "fmi3ExitInitializationMode",
+        &[Mode::Initialization],
+        |inst| {
+            inst.refresh()?;
+            inst.model.as_mut().ok_or("model not built")?.commit();
+            inst.mode = Mode::Step;
+            Ok(ffi::OK)
+        },
+    )
+}
+
+/// fmi3Terminate.
+pub fn terminate<M: Model>(ptr: *mut c_void) -> Status {
+    enter::<M>(
+        ptr,
+        "fmi3Terminate",
+        &[Mode::Initialization, Mode::Step],
+        |inst| {
+            inst.mode = Mode::Terminated;
+            Ok(ffi::OK)
+        },
+    )
+}
+
+/// fmi3Reset: back to Instantiated with every start value.
+pub fn reset<M: Model>(ptr: *mut c_void) -> Status {
+    enter::<M>(ptr, "fmi3Reset", ALL, |inst| {
+        let fresh = Instance::<M>::new(inst.env, inst.logger, inst.logging_on);
+        let resources = inst.resources.take();
+        *inst = fresh;
+        inst.resources = resources;
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3DoStep.
+///
+/// # Safety
+/// The four output pointers must be NULL or writable.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn do_step<M: Model>(
+    ptr: *mut c_void,
+    current: f64,
+    h: f64,
+    event_handling_needed: *mut bool,
+    terminate_simulation: *mut bool,
+    early_return: *mut bool,
+    last_successful_time: *mut f64,
+) -> Status {
+    enter::<M>(ptr, "fmi3DoStep", &[Mode::Step], |inst| {
+        for (p, what) in [
+            (event_handling_needed.is_null(), "eventHandlingNeeded"),
+            (terminate_simulation.is_null(), "terminateSimulation"),
+            (early_return.is_null(), "earlyReturn"),
+            (last_successful_time.is_null(), "lastSuccessfulTime"),
+        ] {
+            if p {
+                return Err(format!("{what} is NULL"));
+            }
+        }
+        let tol = 1e-9 * inst.time.abs().max(1.0);
+        if !(current.is_finite() && (current - inst.time).abs() <= tol) {
+            return Err(format!(
+                "currentCommunicationPoint = {current} is not the current time {}",
+                inst.time
+            ));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!(
+                "communicationStepSize = {h} must be finite and > 0"
+            ));
+        }
+        if let Some(stop) = inst.stop_time {
+            if current + h > stop + 1e-9 * stop.abs().max(1.0) {
+                return Err(format!(
+                    "step to {} passes the stop time {stop}",
+                    current + h
+                ));
+            }
+        }
+        inst.refresh()?;
+        inst.model.as_mut().ok_or("model not built")?.commit();
+        inst.time = current + h;
+        inst.pending_dt = Some(h);
+        inst.recalculate = true;
+        // SAFETY: all four checked non-NULL above; the importer owns them.
+        unsafe {
+            *event_handling_needed = false;
+            *terminate_simulation = false;
+            *early_return = false;
+            *last_successful_time = inst.time;
+        }
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3GetFloat64, fmi3GetInt32, fmi3GetUInt64 in one body.
+///
+/// # Safety
+/// `vrs` and `out` must hold `nvr` and `nv` elements.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn get_scalars<M: Model, T: Copy>(
+    ptr: *mut c_void,
+    function: &str,
+    kind: Kind,
+    vrs: *const ValueReference,
+    nvr: usize,
+    out: *mut T,
+    nv: usize,
+    extract: fn(&Value) -> Option<T>,
+) -> Status {
+    enter::<M>(ptr, function, GETTABLE, |inst| {
+        counts(nvr, nv)?;
+        // SAFETY: lengths by the FMI contract.
+        let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
+        // SAFETY: as above.
+        let out = unsafe { slice_mut(out, nv, "values")? };
+        let got = inst.get(vrs, kind)?;
+        for (o, v) in out.iter_mut().zip(&got) {
+            *o = extract(v).ok_or("stored value of another type")?;
+        }
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3SetFloat64, fmi3SetInt32, fmi3SetUInt64 in one body.
+///
+/// # Safety
+/// `vrs` and `values` must hold `nvr` and `nv` elements.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn set_scalars<M: Model, T: Copy>(
+    ptr: *mut c_void,
+    function: &str,
+    kind: Kind,
+    vrs: *const ValueReference,
+    nvr: usize,
+    values: *const T,
+    nv: usize,
+    wrap: fn(T) -> Value,
+) -> Status {
+    enter::<M>(ptr, function, SETTABLE, |inst| {
+        counts(nvr, nv)?;
+        // SAFETY: lengths by the FMI contract.
+        let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
+        // SAFETY: as above.
+        let values = unsafe { slice(values, nv, "values")? };
+        inst.set(vrs, values.iter().map(|v| wrap(*v)).collect(), kind)?;
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3GetString. The pointers stay valid until the next call on the instance.
+///
+/// # Safety
+/// `vrs` and `out` must hold `nvr` and `nv` elements.
+pub unsafe fn get_strings<M: Model>(
+    ptr: *mut c_void,
+    vrs: *const ValueReference,
+    nvr: usize,
+    out: *mut *const c_char,
+    nv: usize,
+) -> Status {
+    enter::<M>(ptr, "fmi3GetString", GETTABLE, |inst| {
+        counts(nvr, nv)?;
+        // SAFETY: lengths by the FMI contract.
+        let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
+        // SAFETY: as above.
+        let out = unsafe { slice_mut(out, nv, "values")? };
+        inst.get(vrs, Kind::String)?;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            match &inst.values.as_slice()[vr as usize] {
+                Value::Str(s) => *o = s.as_ptr(),
+                _ => return Err("stored value of another type".into()),
+            }
+        }
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3SetString.
+///
+/// # Safety
+/// `vrs` and `values` must hold `nvr` and `nv` elements, each string NUL-terminated.
+pub unsafe fn set_strings<M: Model>(
+    ptr: *mut c_void,
+    vrs: *const ValueReference,
+    nvr: usize,
+    values: *const *const c_char,
+    nv: usize,
+) -> Status {
+    enter::<M>(ptr, "fmi3SetString", SETTABLE, |inst| {
+        counts(nvr, nv)?;
+        // SAFETY: lengths by the FMI contract.
+        let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
+        // SAFETY: as above.
+        let values = unsafe { slice(values, nv, "values")? };
+        let mut new = Vec::with_capacity(nv);
+        for &s in values {
+            if s.is_null() {
+                return Err("a string value is NULL".into());
+            }
+            // SAFETY: non-NULL, NUL-terminated by the FMI contract.
+            new.push(Value::Str(unsafe { CStr::from_ptr(s) }.to_owned()));
+        }
+        inst.set(vrs, new, Kind::String)?;
+        Ok(ffi::OK)
+    })
+}
+
+/// Getters and setters of types this FMU has no variable of: an empty
+/// call succeeds, any value reference is refused.
+pub fn no_variables_of_type<M: Model>(
+    ptr: *mut c_void,
+    function: &str,
+    nvr: usize,
+    getter: bool,
+) -> Status {
+    let modes = if getter { GETTABLE } else { SETTABLE };
+    enter::<M>(ptr, function, modes, |_| {
+        if nvr == 0 {
+            Ok(ffi::OK)
+        } else {
+            Err("this FMU has no variable of this type".into())
+        }
+    })
+}

@@ -1,0 +1,399 @@
+//! The project's FMI 3.0 Co-Simulation export layer, in the role of the
+//! Reference FMUs' shared `fmi3Functions.c`: one state machine, one set of
+//! argument checks, one logger, one model-description writer. An FMU crate
+//! gives a [`Model`] (its variable table and the calls into the core) and
+//! invokes [`export_fmu!`], which emits all 75 `fmi3*` symbols.
+//!
+//! Communication-point semantics, the same for every FMU: the outputs read
+//! at t_k after the inputs at t_k were set are the solution of the step from
+//! the committed state at t_(k−1) with those inputs (direct feedthrough);
+//! setting inputs again at t_k solves that step again; `fmi3DoStep(t_k, h)`
+//! commits the state at t_k and moves to t_k + h. In Initialization Mode
+//! (and at the start time in Step Mode) the outputs are the static
+//! equilibrium for the current inputs.
+
+pub mod ffi;
+pub mod instance;
+pub mod variables;
+pub mod xml;
+
+pub use instance::Instance;
+pub use variables::{Causality, Kind, Start, Value, Values, Variability, Variable};
+
+/// What an FMU is, for its model description and the instantiation check.
+#[derive(Debug, Clone, Copy)]
+pub struct ModelInfo {
+    /// modelName.
+    pub name: &'static str,
+    /// modelIdentifier: the shared library's file stem.
+    pub identifier: &'static str,
+    /// instantiationToken; fmi3Instantiate* refuses any other.
+    pub token: &'static str,
+    /// description.
+    pub description: &'static str,
+}
+
+/// The log categories every FMU declares; the layer logs only these.
+pub const LOG_CATEGORIES: [(&str, &str); 2] = [
+    (
+        "logStatusError",
+        "Calls that return fmi3Error, with the reason",
+    ),
+    ("logStatusWarning", "Calls that return fmi3Warning"),
+];
+
+/// One FMU's model: its table and its equations, nothing of FMI.
+pub trait Model: Sized + Clone + Send + 'static {
+    /// Identity of the FMU.
+    const INFO: ModelInfo;
+    /// The variable table; entry i has value reference i (0 is `time`).
+    const VARIABLES: &'static [Variable];
+
+    /// Checks the parameter values without building anything, so a bad
+    /// setter call can be refused at once. The message names the variable.
+    fn validate(values: &Values) -> Result<(), String>;
+
+    /// Builds the model from the parameter values, at rest.
+    /// `resources` is the FMU's resources folder when the importer gave one.
+    fn build(values: &Values, resources: Option<&std::path::Path>) -> Result<Self, String>;
+
+    /// Solves for the outputs with the current inputs and writes them into
+    /// `values`: `dt = None` is the static equilibrium (initialisation),
+    /// `Some(h)` the step of size h from the committed state. `elapsed` is
+    /// the time since the start time that the outputs belong to. The
+    /// committed state does not change.
+    fn calculate(
+        &mut self,
+        values: &mut Values,
+        dt: Option<f64>,
+        elapsed: f64,
+    ) -> Result<(), String>;
+
+    /// Accepts the last calculation as the committed state.
+    fn commit(&mut self);
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __unsupported {
+    ($m:ty, $name:ident ( $($arg:ident : $ty:ty),* ) $why:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(instance: Instance, $($arg: $ty),*) -> Status {
+            $(let _ = $arg;)*
+            $crate::instance::unsupported::<$m>(instance, stringify!($name), $why)
+        }
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __untyped_get {
+    ($m:ty, $name:ident, $t:ty) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            instance: Instance,
+            _vrs: *const ValueReference,
+            nvr: usize,
+            _values: *mut $t,
+            _nv: usize,
+        ) -> Status {
+            $crate::instance::no_variables_of_type::<$m>(instance, stringify!($name), nvr, true)
+        }
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __untyped_set {
+    ($m:ty, $name:ident, $t:ty) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            instance: Instance,
+            _vrs: *const ValueReference,
+            nvr: usize,
+            _values: *const $t,
+            _nv: usize,
+        ) -> Status {
+            $crate::instance::no_variables_of_type::<$m>(instance, stringify!($name), nvr, false)
+        }
+    };
+}
+
+/// Emits the 75 `fmi3*` C symbols of FMI 3.0 for the model type `$m`,
+/// each forwarding to the generic bodies in [`instance`].
+#[macro_export]
+macro_rules! export_fmu {
+    ($m:ident) => {
+        mod fmi3_exports {
+            #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+            use std::ffi::{c_char, c_int, c_void};
+            use $crate::ffi::*;
+            use $crate::instance as api;
+            use $crate::{Kind, Value};
+            type M = super::$m;
+
+            const NO_EVENTS: &str = "event mode is not supported by this FMU";
+            const NO_ME: &str = "this FMU is Co-Simulation only";
+            const NO_STATE: &str = "FMU state is not supported (canGetAndSetFMUState = false)";
+            const NO_CLOCKS: &str = "this FMU has no clocks";
+
+            #[no_mangle]
+            pub extern "C" fn fmi3GetVersion() -> *const c_char {
+                c"3.0".as_ptr()
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetDebugLogging(
+                instance: Instance, on: bool, n: usize, categories: *const FmiString,
+            ) -> Status {
+                // SAFETY: the importer passes n category strings (FMI contract).
+                unsafe { api::set_debug_logging::<M>(instance, on, n, categories) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+                name: FmiString, token: FmiString, resource_path: FmiString, _visible: bool,
+                logging_on: bool, _event_mode_used: bool, _early_return_allowed: bool,
+                _required: *const ValueReference, _n_required: usize,
+                env: InstanceEnvironment, logger: LogMessageCallback,
+                _intermediate: IntermediateUpdateCallback,
+            ) -> Instance {
+                // SAFETY: strings are NULL or NUL-terminated (FMI contract).
+                unsafe { api::instantiate::<M>(name, token, resource_path, logging_on, env, logger) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+                _name: FmiString, _token: FmiString, _resource_path: FmiString, _visible: bool,
+                _logging_on: bool, env: InstanceEnvironment, logger: LogMessageCallback,
+            ) -> Instance {
+                if let Some(cb) = logger {
+                    // SAFETY: the importer's callback with static C strings.
+                    unsafe { cb(env, ERROR, c"logStatusError".as_ptr(), c"fmi3InstantiateModelExchange: this FMU is Co-Simulation only".as_ptr()) };
+                }
+                std::ptr::null_mut()
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+                _name: FmiString, _token: FmiString, _resource_path: FmiString, _visible: bool,
+                _logging_on: bool, env: InstanceEnvironment, logger: LogMessageCallback,
+                _clock_update: ClockUpdateCallback, _lock: PreemptionCallback,
+                _unlock: PreemptionCallback,
+            ) -> Instance {
+                if let Some(cb) = logger {
+                    // SAFETY: the importer's callback with static C strings.
+                    unsafe { cb(env, ERROR, c"logStatusError".as_ptr(), c"fmi3InstantiateScheduledExecution: this FMU is Co-Simulation only".as_ptr()) };
+                }
+                std::ptr::null_mut()
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3FreeInstance(instance: Instance) {
+                api::free_instance::<M>(instance)
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3EnterInitializationMode(
+                instance: Instance, tolerance_defined: bool, tolerance: f64, start_time: f64,
+                stop_time_defined: bool, stop_time: f64,
+            ) -> Status {
+                api::enter_initialization_mode::<M>(
+                    instance, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time,
+                )
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: Instance) -> Status {
+                api::exit_initialization_mode::<M>(instance)
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3Terminate(instance: Instance) -> Status {
+                api::terminate::<M>(instance)
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3Reset(instance: Instance) -> Status {
+                api::reset::<M>(instance)
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetFloat64(
+                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *mut f64, nv: usize,
+            ) -> Status {
+                // SAFETY: array lengths by the FMI contract.
+                unsafe {
+                    api::get_scalars::<M, f64>(instance, "fmi3GetFloat64", Kind::Float64, vrs, nvr, values, nv,
+                        |v| if let Value::F64(x) = v { Some(*x) } else { None })
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetFloat64(
+                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *const f64, nv: usize,
+            ) -> Status {
+                // SAFETY: array lengths by the FMI contract.
+                unsafe {
+                    api::set_scalars::<M, f64>(instance, "fmi3SetFloat64", Kind::Float64, vrs, nvr, values, nv, Value::F64)
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetInt32(
+                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *mut i32, nv: usize,
+            ) -> Status {
+                // SAFETY: array lengths by the FMI contract.
+                unsafe {
+                    api::get_scalars::<M, i32>(instance, "fmi3GetInt32", Kind::Int32, vrs, nvr, values, nv,
+                        |v| if let Value::I32(x) = v { Some(*x) } else { None })
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetInt32(
+                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *const i32, nv: usize,
+            ) -> Status {
+                // SAFETY: array lengths by the FMI contract.
+                unsafe {
+                    api::set_scalars::<M, i32>(instance, "fmi3SetInt32", Kind::Int32, vrs, nvr, values, nv, Value::I32)
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetUInt64(
+                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *mut u64, nv: usize,
+            ) -> Status {
+                // SAFETY: array lengths by the FMI contract.
+                unsafe {
+                    api::get_scalars::<M, u64>(instance, "fmi3GetUInt64", Kind::UInt64, vrs, nvr, values, nv,
+                        |v| if let Value::U64(x) = v { Some(*x) } else { None })
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetUInt64(
+                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *const u64, nv: usize,
+            ) -> Status {
+                // SAFETY: array lengths by the FMI contract.
+                unsafe {
+                    api::set_scalars::<M, u64>(instance, "fmi3SetUInt64", Kind::UInt64, vrs, nvr, values, nv, Value::U64)
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetString(
+                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *mut FmiString, nv: usize,
+            ) -> Status {
+                // SAFETY: array lengths by the FMI contract.
+                unsafe { api::get_strings::<M>(instance, vrs, nvr, values, nv) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetString(
+                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *const FmiString, nv: usize,
+            ) -> Status {
+                // SAFETY: array lengths by the FMI contract.
+                unsafe { api::set_strings::<M>(instance, vrs, nvr, values, nv) }
+            }
+
+            $crate::__untyped_get!(M, fmi3GetFloat32, f32);
+            $crate::__untyped_get!(M, fmi3GetInt8, i8);
+            $crate::__untyped_get!(M, fmi3GetUInt8, u8);
+            $crate::__untyped_get!(M, fmi3GetInt16, i16);
+            $crate::__untyped_get!(M, fmi3GetUInt16, u16);
+            $crate::__untyped_get!(M, fmi3GetUInt32, u32);
+            $crate::__untyped_get!(M, fmi3GetInt64, i64);
+            $crate::__untyped_get!(M, fmi3GetBoolean, bool);
+            $crate::__untyped_set!(M, fmi3SetFloat32, f32);
+            $crate::__untyped_set!(M, fmi3SetInt8, i8);
+            $crate::__untyped_set!(M, fmi3SetUInt8, u8);
+            $crate::__untyped_set!(M, fmi3SetInt16, i16);
+            $crate::__untyped_set!(M, fmi3SetUInt16, u16);
+            $crate::__untyped_set!(M, fmi3SetUInt32, u32);
+            $crate::__untyped_set!(M, fmi3SetInt64, i64);
+            $crate::__untyped_set!(M, fmi3SetBoolean, bool);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetBinary(
+                instance: Instance, _vrs: *const ValueReference, nvr: usize, _sizes: *mut usize,
+                _values: *mut Binary, _nv: usize,
+            ) -> Status {
+                api::no_variables_of_type::<M>(instance, "fmi3GetBinary", nvr, true)
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetBinary(
+                instance: Instance, _vrs: *const ValueReference, nvr: usize, _sizes: *const usize,
+                _values: *const Binary, _nv: usize,
+            ) -> Status {
+                api::no_variables_of_type::<M>(instance, "fmi3SetBinary", nvr, false)
+            }
+
+            $crate::__unsupported!(M, fmi3GetClock(vrs: *const ValueReference, nvr: usize, values: *mut bool) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3SetClock(vrs: *const ValueReference, nvr: usize, values: *const bool) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3GetNumberOfVariableDependencies(vr: ValueReference, n: *mut usize)
+                "variable dependencies are given in the model description's ModelStructure");
+            $crate::__unsupported!(M, fmi3GetVariableDependencies(dependent: ValueReference, ed: *mut usize,
+                independents: *mut ValueReference, ei: *mut usize, kinds: *mut DependencyKind, n: usize)
+                "variable dependencies are given in the model description's ModelStructure");
+            $crate::__unsupported!(M, fmi3GetFMUState(state: *mut FmuState) NO_STATE);
+            $crate::__unsupported!(M, fmi3SetFMUState(state: FmuState) NO_STATE);
+            $crate::__unsupported!(M, fmi3FreeFMUState(state: *mut FmuState) NO_STATE);
+            $crate::__unsupported!(M, fmi3SerializedFMUStateSize(state: FmuState, size: *mut usize) NO_STATE);
+            $crate::__unsupported!(M, fmi3SerializeFMUState(state: FmuState, bytes: *mut u8, size: usize) NO_STATE);
+            $crate::__unsupported!(M, fmi3DeserializeFMUState(bytes: *const u8, size: usize, state: *mut FmuState) NO_STATE);
+            $crate::__unsupported!(M, fmi3GetDirectionalDerivative(u: *const ValueReference, nu: usize,
+                k: *const ValueReference, nk: usize, seed: *const f64, ns: usize, sens: *mut f64, nsens: usize)
+                "directional derivatives are not provided");
+            $crate::__unsupported!(M, fmi3GetAdjointDerivative(u: *const ValueReference, nu: usize,
+                k: *const ValueReference, nk: usize, seed: *const f64, ns: usize, sens: *mut f64, nsens: usize)
+                "adjoint derivatives are not provided");
+            $crate::__unsupported!(M, fmi3EnterConfigurationMode() "this FMU has no structural parameters");
+            $crate::__unsupported!(M, fmi3ExitConfigurationMode() "this FMU has no structural parameters");
+            $crate::__unsupported!(M, fmi3GetIntervalDecimal(vrs: *const ValueReference, nvr: usize, i: *mut f64, q: *mut c_int) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3GetIntervalFraction(vrs: *const ValueReference, nvr: usize, c: *mut u64, r: *mut u64, q: *mut c_int) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3GetShiftDecimal(vrs: *const ValueReference, nvr: usize, s: *mut f64) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3GetShiftFraction(vrs: *const ValueReference, nvr: usize, c: *mut u64, r: *mut u64) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3SetIntervalDecimal(vrs: *const ValueReference, nvr: usize, i: *const f64) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3SetIntervalFraction(vrs: *const ValueReference, nvr: usize, c: *const u64, r: *const u64) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3SetShiftDecimal(vrs: *const ValueReference, nvr: usize, s: *const f64) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3SetShiftFraction(vrs: *const ValueReference, nvr: usize, c: *const u64, r: *const u64) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3EnterEventMode() NO_EVENTS);
+            $crate::__unsupported!(M, fmi3EvaluateDiscreteStates() NO_EVENTS);
+            $crate::__unsupported!(M, fmi3UpdateDiscreteStates(a: *mut bool, b: *mut bool, c: *mut bool, d: *mut bool,
+                e: *mut bool, t: *mut f64) NO_EVENTS);
+            $crate::__unsupported!(M, fmi3EnterStepMode() "Step Mode is entered by fmi3ExitInitializationMode (no event mode)");
+            $crate::__unsupported!(M, fmi3GetOutputDerivatives(vrs: *const ValueReference, nvr: usize, orders: *const i32,
+                values: *mut f64, nv: usize) "output derivatives are not provided (maxOutputDerivativeOrder = 0)");
+            $crate::__unsupported!(M, fmi3ActivateModelPartition(clock: ValueReference, t: f64) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3EnterContinuousTimeMode() NO_ME);
+            $crate::__unsupported!(M, fmi3CompletedIntegratorStep(no_set: bool, enter: *mut bool, term: *mut bool) NO_ME);
+            $crate::__unsupported!(M, fmi3SetTime(t: f64) NO_ME);
+            $crate::__unsupported!(M, fmi3SetContinuousStates(x: *const f64, n: usize) NO_ME);
+            $crate::__unsupported!(M, fmi3GetContinuousStateDerivatives(dx: *mut f64, n: usize) NO_ME);
+            $crate::__unsupported!(M, fmi3GetEventIndicators(z: *mut f64, n: usize) NO_ME);
+            $crate::__unsupported!(M, fmi3GetContinuousStates(x: *mut f64, n: usize) NO_ME);
+            $crate::__unsupported!(M, fmi3GetNominalsOfContinuousStates(x: *mut f64, n: usize) NO_ME);
+            $crate::__unsupported!(M, fmi3GetNumberOfEventIndicators(n: *mut usize) NO_ME);
+            $crate::__unsupported!(M, fmi3GetNumberOfContinuousStates(n: *mut usize) NO_ME);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3DoStep(
+                instance: Instance, current: f64, h: f64, _no_set_prior: bool,
+                event_handling_needed: *mut bool, terminate_simulation: *mut bool,
+                early_return: *mut bool, last_successful_time: *mut f64,
+            ) -> Status {
+                // SAFETY: the output pointers come from the importer (FMI contract).
+                unsafe {
+                    api::do_step::<M>(instance, current, h, event_handling_needed,
+                        terminate_simulation, early_return, last_successful_time)
+                }
+            }
+
+            // Keeps the unused-import lint quiet where a model has no such type.
+            #[allow(dead_code)]
+            fn _types(_: *mut c_void) {}
+        }
+    };
+}

@@ -1,0 +1,243 @@
+//! The variable table: the one source of truth from which the model
+//! description is written and against which every get and set is checked.
+
+use std::ffi::CString;
+
+/// The FMI type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// fmi3Float64.
+    Float64,
+    /// fmi3Int32.
+    Int32,
+    /// fmi3UInt64.
+    UInt64,
+    /// fmi3String.
+    String,
+}
+
+/// causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// The independent variable `time`.
+    Independent,
+    /// A fixed parameter.
+    Parameter,
+    /// An input.
+    Input,
+    /// An output.
+    Output,
+}
+
+/// variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Set before initialisation is left, then fixed.
+    Fixed,
+    /// Changes at any time.
+    Continuous,
+}
+
+/// The start value of a variable (outputs have none: they are calculated).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    /// No start value.
+    None,
+    /// A Float64 start.
+    F64(f64),
+    /// An Int32 start.
+    I32(i32),
+    /// A UInt64 start.
+    U64(u64),
+    /// A String start.
+    Str(&'static str),
+}
+
+/// One row of the variable table.
+#[derive(Debug, Clone, Copy)]
+pub struct Variable {
+    /// Name, exactly as in the interface contract.
+    pub name: &'static str,
+    /// Its type.
+    pub kind: Kind,
+    /// causality.
+    pub causality: Causality,
+    /// variability.
+    pub variability: Variability,
+    /// start.
+    pub start: Start,
+    /// Unit, declared in UnitDefinitions.
+    pub unit: Option<&'static str>,
+    /// description.
+    pub description: &'static str,
+    /// For outputs: the value references of the inputs it depends on.
+    pub depends_on: &'static [u32],
+}
+
+impl Variable {
+    /// The `time` row every table starts with (value reference 0).
+    pub const TIME: Variable = Variable {
+        name: "time",
+        kind: Kind::Float64,
+        causality: Causality::Independent,
+        variability: Variability::Continuous,
+        start: Start::None,
+        unit: Some("s"),
+        description: "Simulation time",
+        depends_on: &[],
+    };
+
+    /// A fixed Float64 parameter.
+    pub const fn parameter(
+        name: &'static str,
+        start: f64,
+        unit: Option<&'static str>,
+        description: &'static str,
+    ) -> Self {
+        Self {
+            name,
+            kind: Kind::Float64,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            start: Start::F64(start),
+            unit,
+            description,
+            depends_on: &[],
+        }
+    }
+
+    /// A continuous Float64 input.
+    pub const fn input(
+        name: &'static str,
+        start: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Self {
+            name,
+            kind: Kind::Float64,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            start: Start::F64(start),
+            unit: Some(unit),
+            description,
+            depends_on: &[],
+        }
+    }
+
+    /// A continuous Float64 output depending on the inputs `depends_on`.
+    pub const fn output(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        depends_on: &'static [u32],
+    ) -> Self {
+        Self {
+            name,
+            kind: Kind::Float64,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            start: Start::None,
+            unit: Some(unit),
+            description,
+            depends_on,
+        }
+    }
+
+    /// The same row with another type and start (UInt64, Int32, String parameters).
+    pub const fn with_start(self, kind: Kind, start: Start) -> Self {
+        Self {
+            kind,
+            start,
+            ..self
+        }
+    }
+}
+
+/// One stored value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    /// Float64.
+    F64(f64),
+    /// Int32.
+    I32(i32),
+    /// UInt64.
+    U64(u64),
+    /// String (kept as a C string so fmi3GetString can hand out a pointer).
+    Str(CString),
+}
+
+/// The current value of every variable, indexed by value reference.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Values(Vec<Value>);
+
+impl Values {
+    /// Every variable at its start value (outputs and time at 0).
+    pub fn from_table(table: &[Variable]) -> Self {
+        Self(
+            table
+                .iter()
+                .map(|v| match (v.kind, v.start) {
+                    (_, Start::F64(x)) => Value::F64(x),
+                    (_, Start::I32(x)) => Value::I32(x),
+                    (_, Start::U64(x)) => Value::U64(x),
+                    (_, Start::Str(s)) => Value::Str(CString::new(s).unwrap_or_default()),
+                    (Kind::Float64, Start::None) => Value::F64(0.0),
+                    (Kind::Int32, Start::None) => Value::I32(0),
+                    (Kind::UInt64, Start::None) => Value::U64(0),
+                    (Kind::String, Start::None) => Value::Str(CString::default()),
+                })
+                .collect(),
+        )
+    }
+
+    /// All values.
+    pub fn as_slice(&self) -> &[Value] {
+        &self.0
+    }
+
+    /// Mutable access by value reference.
+    pub fn get_mut(&mut self, vr: u32) -> Option<&mut Value> {
+        self.0.get_mut(vr as usize)
+    }
+
+    /// The Float64 at `vr` (0.0 if it is not a Float64: the table is static,
+    /// so a model asking for the wrong type is a bug its tests catch).
+    pub fn f64(&self, vr: u32) -> f64 {
+        match self.0.get(vr as usize) {
+            Some(Value::F64(x)) => *x,
+            _ => 0.0,
+        }
+    }
+
+    /// Sets the Float64 at `vr`.
+    pub fn set_f64(&mut self, vr: u32, x: f64) {
+        if let Some(Value::F64(v)) = self.0.get_mut(vr as usize) {
+            *v = x;
+        }
+    }
+
+    /// The UInt64 at `vr`.
+    pub fn u64(&self, vr: u32) -> u64 {
+        match self.0.get(vr as usize) {
+            Some(Value::U64(x)) => *x,
+            _ => 0,
+        }
+    }
+
+    /// The Int32 at `vr`.
+    pub fn i32(&self, vr: u32) -> i32 {
+        match self.0.get(vr as usize) {
+            Some(Value::I32(x)) => *x,
+            _ => 0,
+        }
+    }
+
+    /// The String at `vr` (lossy UTF-8).
+    pub fn string(&self, vr: u32) -> String {
+        match self.0.get(vr as usize) {
+            Some(Value::Str(s)) => s.to_string_lossy().into_owned(),
+            _ => String::new(),
+        }
+    }
+}

@@ -1,0 +1,412 @@
+//! modelDescription.xml written from the variable table (quick-xml + serde),
+//! so the table is the one source of truth for the interface.
+
+use serde::Serialize;
+
+use crate::variables::{Causality, Kind, Start, Variability};
+use crate::{Model, LOG_CATEGORIES};
+
+/// Units the FMUs use, with their SI base-unit exponents (kg, m, s, rad).
+const UNITS: &[(&str, [i32; 4])] = &[
+    ("s", [0, 0, 1, 0]),
+    ("m", [0, 1, 0, 0]),
+    ("rad", [0, 0, 0, 1]),
+    ("kg", [1, 0, 0, 0]),
+    ("N", [1, 1, -2, 0]),
+    ("m/s", [0, 1, -1, 0]),
+    ("m/s2", [0, 1, -2, 0]),
+    ("rad/s", [0, 0, -1, 1]),
+    ("N/m", [1, 0, -2, 0]),
+    ("N.s/m", [1, 0, -1, 0]),
+    ("kg.m2", [1, 2, 0, 0]),
+    ("kg/m", [1, -1, 0, 0]),
+    ("N.m2", [1, 3, -2, 0]),
+    ("m3", [0, 3, 0, 0]),
+    ("1/m", [0, -1, 0, 0]),
+];
+
+#[derive(Serialize)]
+#[serde(rename = "fmiModelDescription")]
+struct Description {
+    #[serde(rename = "@fmiVersion")]
+    fmi_version: &'static str,
+    #[serde(rename = "@modelName")]
+    model_name: &'static str,
+    #[serde(rename = "@instantiationToken")]
+    token: &'static str,
+    #[serde(rename = "@description")]
+    description: &'static str,
+    #[serde(rename = "@generationTool")]
+    tool: String,
+    #[serde(rename = "@variableNamingConvention")]
+    naming: &'static str,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: CoSimulation,
+    #[serde(rename = "UnitDefinitions")]
+    units: UnitDefinitions,
+    #[serde(rename = "LogCategories")]
+    log_categories: LogCategories,
+    #[serde(rename = "DefaultExperiment")]
+    experiment: Experiment,
+    #[serde(rename = "ModelVariables")]
+    variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    structure: ModelStructure,
+}
+
+#[derive(Serialize)]
+struct CoSimulation {
+    #[serde(rename = "@modelIdentifier")]
+    identifier: &'static str,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    variable_step: bool,
+    #[serde(rename = "@canGetAndSetFMUState")]
+    get_set_state: bool,
+    #[serde(rename = "@canSerializeFMUState")]
+    serialize_state: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    once_per_process: bool,
+    #[serde(rename = "@hasEventMode")]
+    event_mode: bool,
+    #[serde(rename = "@providesIntermediateUpdate")]
+    intermediate_update: bool,
+}
+
+#[derive(Serialize)]
+struct UnitDefinitions {
+    #[serde(rename = "Unit")]
+    units: Vec<Unit>,
+}
+
+#[derive(Serialize)]
+struct Unit {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "BaseUnit")]
+    base: BaseUnit,
+}
+
+#[derive(Serialize)]
+struct BaseUnit {
+    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
+    kg: i32,
+    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
+    m: i32,
+    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
+    s: i32,
+    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
+    rad: i32,
+}
+
+fn is_zero(x: &i32) -> bool {
+    *x == 0
+}
+
+#[derive(Serialize)]
+struct LogCategories {
+    #[serde(rename = "Category")]
+    categories: Vec<Category>,
+}
+
+#[derive(Serialize)]
+struct Category {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@description")]
+    description: &'static str,
+}
+
+#[derive(Serialize)]
+struct Experiment {
+    #[serde(rename = "@startTime")]
+    start: f64,
+    #[serde(rename = "@stepSize")]
+    step: f64,
+}
+
+#[derive(Serialize)]
+struct ModelVariables {
+    #[serde(rename = "$value")]
+    variables: Vec<ScalarVariable>,
+}
+
+#[derive(Serialize)]
+enum ScalarVariable {
+    Float64(Attributes),
+    Int32(Attributes),
+    UInt64(Attributes),
+    String(StringVariable),
+}
+
+#[derive(Serialize)]
+struct Attributes {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@valueReference")]
+    vr: u32,
+    #[serde(rename = "@description")]
+    description: &'static str,
+    #[serde(rename = "@causality")]
+    causality: &'static str,
+    #[serde(rename = "@variability")]
+    variability: &'static str,
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    unit: Option<&'static str>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<String>,
+}
+
+#[derive(Serialize)]
+struct StringVariable {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@valueReference")]
+    vr: u32,
+    #[serde(rename = "@description")]
+    description: &'static str,
+    #[serde(rename = "@causality")]
+    causality: &'static str,
+    #[serde(rename = "@variability")]
+    variability: &'static str,
+    #[serde(rename = "Start")]
+    start: StringStart,
+}
+
+#[derive(Serialize)]
+struct StringStart {
+    #[serde(rename = "@value")]
+    value: &'static str,
+}
+
+#[derive(Serialize)]
+struct ModelStructure {
+    #[serde(rename = "$value")]
+    entries: Vec<Unknown>,
+}
+
+#[derive(Serialize)]
+enum Unknown {
+    Output(Dependencies),
+    InitialUnknown(Dependencies),
+}
+
+#[derive(Serialize)]
+struct Dependencies {
+    #[serde(rename = "@valueReference")]
+    vr: u32,
+    #[serde(rename = "@dependencies")]
+    dependencies: String,
+    #[serde(rename = "@dependenciesKind")]
+    kinds: String,
+}
+
+/// Formats a start value so that it parses back to the same f64.
+fn number(x: f64) -> String {
+    format!("{x:?}")
+}
+
+/// The model description of `M`, as the XML text of modelDescription.xml.
+pub fn model_description<M: Model>() -> String {
+    let info = M::INFO;
+    let mut variables = Vec::new();
+    let mut entries = Vec::new();
+    let mut initial = Vec::new();
+    let mut used_units: Vec<&str> = Vec::new();
+    for (vr, v) in M::VARIABLES.iter().enumerate() {
+        let vr = vr as u32;
+        let causality = match v.causality {
+            Causality::Independent => "independent",
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        };
+        let variability = match v.variability {
+            Variability::Fixed => "fixed",
+            Variability::Continuous => "continuous",
+        };
+        let start = match v.start {
+            Start::None => None,
+            Start::F64(x) => Some(number(x)),
+            Start::I32(x) => Some(x.to_string()),
+            Start::U64(x) => Some(x.to_string()),
+            Start::Str(_) => None,
+        };
+        if let Some(u) = v.unit {
+            if !used_units.contains(&u) {
+                used_units.push(u);
+            }
+        }
+        let attributes = Attributes {
+            name: v.name,
+            vr,
+            description: v.description,
+            causality,
+            variability,
+            unit: v.unit,
+            start,
+        };
+        variables.push(match v.kind {
+            Kind::Float64 => ScalarVariable::Float64(attributes),
+            Kind::Int32 => ScalarVariable::Int32(Attributes {
+                unit: None,
+                ..attributes
+            }),
+            Kind::UInt64 => ScalarVariable::UInt64(Attributes {
+                unit: None,
+                ..attributes
+            }),
+            Kind::String => ScalarVariable::String(StringVariable {
+                name: v.name,
+                vr,
+                description: v.description,
+                causality,
+                variability,
+                start: StringStart {
+                    value: match v.start {
+                        Start::Str(s) => s,
+                        _ => "",
+                    },
+                },
+            }),
+        });
+        if v.causality == Causality::Output {
+            let deps = |list: &[u32]| {
+                (
+                    list.iter()
+                        .map(u32::to_string)
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                    vec!["dependent"; list.len()].join(" "),
+                )
+            };
+            let (dependencies, kinds) = deps(v.depends_on);
+            entries.push(Unknown::Output(Dependencies {
+                vr,
+                dependencies,
+                kinds,
+            }));
+            // At initialisation an output depends on the same inputs and on
+            // every parameter.
+            let mut known: Vec<u32> = v.depends_on.to_vec();
+            known.extend(
+                M::VARIABLES
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, p)| p.causality == Causality::Parameter)
+                    .map(|(i, _)| i as u32),
+            );
+            known.sort_unstable();
+            let (dependencies, kinds) = deps(&known);
+            initial.push(Unknown::InitialUnknown(Dependencies {
+                vr,
+                dependencies,
+                kinds,
+            }));
+        }
+    }
+    entries.extend(initial);
+    let units = UNITS
+        .iter()
+        .filter(|(name, _)| used_units.contains(name))
+        .map(|(name, [kg, m, s, rad])| Unit {
+            name,
+            base: BaseUnit {
+                kg: *kg,
+                m: *m,
+                s: *s,
+                rad: *rad,
+            },
+        })
+        .collect();
+    let description = Description {
+        fmi_version: "3.0",
+        model_name: info.name,
+        token: info.token,
+        description: info.description,
+        tool: format!("driveby fmu-export {}", env!("CARGO_PKG_VERSION")),
+        naming: "flat",
+        co_simulation: CoSimulation {
+            identifier: info.identifier,
+            variable_step: true,
+            get_set_state: false,
+            serialize_state: false,
+            once_per_process: false,
+            event_mode: false,
+            intermediate_update: false,
+        },
+        units: UnitDefinitions { units },
+        log_categories: LogCategories {
+            categories: LOG_CATEGORIES
+                .iter()
+                .map(|(name, description)| Category { name, description })
+                .collect(),
+        },
+        experiment: Experiment {
+            start: 0.0,
+            step: 1e-3,
+        },
+        variables: ModelVariables { variables },
+        structure: ModelStructure { entries },
+    };
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let mut ser = quick_xml::se::Serializer::new(&mut out);
+    ser.indent(' ', 2);
+    description
+        .serialize(ser)
+        .expect("the description serialises: it is plain strings and numbers");
+    out.push('\n');
+    out
+}
+
+/// Checks the table itself: unique names, a unit for every Float64 but
+/// `time`'s own, value references in order, start values where required.
+pub fn check_table<M: Model>() -> Result<(), String> {
+    let vars = M::VARIABLES;
+    if vars.first().map(|v| v.name) != Some("time") {
+        return Err("value reference 0 must be time".into());
+    }
+    for (i, v) in vars.iter().enumerate() {
+        if vars[..i].iter().any(|w| w.name == v.name) {
+            return Err(format!("{} is declared twice", v.name));
+        }
+        let needs_start = matches!(v.causality, Causality::Parameter | Causality::Input);
+        if needs_start == matches!(v.start, Start::None) {
+            return Err(format!("{}: start value given or missing wrongly", v.name));
+        }
+        if let Some(u) = v.unit {
+            if !UNITS.iter().any(|(n, _)| *n == u) {
+                return Err(format!("{}: unit {u} is not defined", v.name));
+            }
+        }
+        for &d in v.depends_on {
+            match vars.get(d as usize) {
+                Some(w) if w.causality == Causality::Input => {}
+                _ => return Err(format!("{}: dependency {d} is not an input", v.name)),
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Compares `modelDescription/<modelIdentifier>.xml` at the workspace top
+/// with what the table writes; with `UPDATE_MODEL_DESCRIPTION=1` in the
+/// environment it rewrites the file instead.
+pub fn check_committed<M: Model>() -> Result<(), String> {
+    check_table::<M>()?;
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../modelDescription")
+        .join(format!("{}.xml", M::INFO.identifier));
+    let xml = model_description::<M>();
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+        return std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()));
+    }
+    let committed =
+        std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    if committed != xml {
+        return Err(format!(
+            "{} differs from the variable table; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it",
+            path.display()
+        ));
+    }
+    Ok(())
+}

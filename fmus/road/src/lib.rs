@@ -1,0 +1,127 @@
+//! Road FMU: an ISO 8608 random profile (or a measured CSV profile) read
+//! under each axle. A rigid road has no dynamics: the outputs follow the
+//! inputs at once.
+
+use std::path::{Path, PathBuf};
+
+use driveby_core::road::{Profile, RoadSpec};
+use fmu_export::{export_fmu, Kind, Model, ModelInfo, Start, Values, Variable};
+
+const SEED: u32 = 6;
+const FILE: u32 = 9;
+const X_1: u32 = 10;
+const Y_1: u32 = 12;
+
+/// The Road FMU's model.
+#[derive(Clone)]
+pub struct RoadFmu {
+    profile: Profile,
+}
+
+fn spec(v: &Values) -> RoadSpec {
+    RoadSpec {
+        gd_n0: v.f64(1),
+        n_0: v.f64(2),
+        waviness: v.f64(3),
+        n_min: v.f64(4),
+        n_max: v.f64(5),
+        seed: v.u64(SEED),
+        smoothing_length: v.f64(7),
+        length: v.f64(8),
+        ..RoadSpec::default()
+    }
+}
+
+// A relative profile_file is looked up in the working directory, then in
+// the FMU's resources folder.
+fn locate(file: &str, resources: Option<&Path>) -> PathBuf {
+    let p = PathBuf::from(file);
+    if p.is_absolute() || p.exists() {
+        return p;
+    }
+    match resources {
+        Some(r) if r.join(&p).exists() => r.join(p),
+        _ => p,
+    }
+}
+
+impl Model for RoadFmu {
+    const INFO: ModelInfo = ModelInfo {
+        name: "Road",
+        identifier: "Road",
+        token: "{c41a7e2d-6f93-4b1c-8e07-3d5b9a2f6c03}",
+        description: "ISO 8608 random road profile (random-phase cosines, tyre-patch \
+                      moving average) or a measured CSV profile",
+    };
+    const VARIABLES: &'static [Variable] = &[
+        Variable::TIME,
+        Variable::parameter(
+            "Gd_n0",
+            8e-6,
+            Some("m3"),
+            "Displacement PSD at n_0 (class A: 8e-6)",
+        ),
+        Variable::parameter("n_0", 0.1, Some("1/m"), "Reference spatial frequency"),
+        Variable::parameter("waviness", 2.0, None, "PSD exponent w"),
+        Variable::parameter("n_min", 0.01, Some("1/m"), "Lowest spatial frequency"),
+        Variable::parameter("n_max", 10.0, Some("1/m"), "Highest spatial frequency"),
+        Variable::parameter("seed", 0.0, None, "Seed of the random phases")
+            .with_start(Kind::UInt64, Start::U64(1)),
+        Variable::parameter(
+            "smoothing_length",
+            0.24,
+            Some("m"),
+            "Tyre-patch moving average length",
+        ),
+        Variable::parameter(
+            "length",
+            110.0,
+            Some("m"),
+            "Profile length: it spans [0, length]",
+        ),
+        Variable::parameter(
+            "profile_file",
+            0.0,
+            None,
+            "CSV file (x, y) replacing the generated profile",
+        )
+        .with_start(Kind::String, Start::Str("")),
+        Variable::input("x_1", 0.0, "m", "Position of axle 1"),
+        Variable::input("x_2", 0.0, "m", "Position of axle 2"),
+        Variable::output("y_1", "m", "Profile under axle 1, up positive", &[10]),
+        Variable::output("y_2", "m", "Profile under axle 2, up positive", &[11]),
+    ];
+
+    fn validate(values: &Values) -> Result<(), String> {
+        if values.string(FILE).is_empty() {
+            spec(values).validate().map_err(|e| e.to_string())?;
+        }
+        Ok(())
+    }
+
+    fn build(values: &Values, resources: Option<&Path>) -> Result<Self, String> {
+        let file = values.string(FILE);
+        let profile = if file.is_empty() {
+            spec(values).generate()
+        } else {
+            Profile::from_csv_file(&locate(&file, resources))
+        }
+        .map_err(|e| e.to_string())?;
+        Ok(Self { profile })
+    }
+
+    fn calculate(&mut self, v: &mut Values, _dt: Option<f64>, _elapsed: f64) -> Result<(), String> {
+        for i in 0..2 {
+            let y = self
+                .profile
+                .elevation(v.f64(X_1 + i))
+                .map_err(|e| format!("x_{}: {e}", i + 1))?;
+            v.set_f64(Y_1 + i, y);
+        }
+        Ok(())
+    }
+
+    fn commit(&mut self) {}
+}
+
+export_fmu!(RoadFmu);

@@ -1,0 +1,6 @@
+//! The committed modelDescription/Road.xml is the one the variable table writes.
+
+#[test]
+fn committed_model_description_matches_the_table() {
+    fmu_export::xml::check_committed::<road_fmu::RoadFmu>().unwrap();
+}

@@ -1,0 +1,84 @@
+//! The vehicle rows that the HalfCar and ProfileEstimator tables share,
+//! and the checks both make on them.
+
+use driveby_core::{HalfCarParams, Newmark};
+use fmu_export::{Values, Variable};
+
+/// The 12 Table 1 parameters, starting at the track column, in the order of
+/// [`HalfCarParams::named`]; then `speed`, `x_start`, `gamma`.
+pub const VEHICLE: [Variable; 15] = {
+    let p = HalfCarParams::TRACK;
+    [
+        Variable::parameter("m_s", p.m_s, Some("kg"), "Body (sprung) mass"),
+        Variable::parameter("I_s", p.i_s, Some("kg.m2"), "Pitch moment of inertia"),
+        Variable::parameter("m_u1", p.m_u1, Some("kg"), "Axle mass, axle 1 (leading)"),
+        Variable::parameter("m_u2", p.m_u2, Some("kg"), "Axle mass, axle 2"),
+        Variable::parameter("K_s1", p.k_s1, Some("N/m"), "Suspension stiffness, axle 1"),
+        Variable::parameter("K_s2", p.k_s2, Some("N/m"), "Suspension stiffness, axle 2"),
+        Variable::parameter("C_s1", p.c_s1, Some("N.s/m"), "Suspension damping, axle 1"),
+        Variable::parameter("C_s2", p.c_s2, Some("N.s/m"), "Suspension damping, axle 2"),
+        Variable::parameter("K_t1", p.k_t1, Some("N/m"), "Tyre stiffness, axle 1"),
+        Variable::parameter("K_t2", p.k_t2, Some("N/m"), "Tyre stiffness, axle 2"),
+        Variable::parameter(
+            "D_1",
+            p.d_1,
+            Some("m"),
+            "Axle 1 ahead of the centre of gravity",
+        ),
+        Variable::parameter(
+            "D_2",
+            p.d_2,
+            Some("m"),
+            "Axle 2 behind the centre of gravity",
+        ),
+        Variable::parameter("speed", 20.0, Some("m/s"), "Vehicle speed"),
+        Variable::parameter(
+            "x_start",
+            0.0,
+            Some("m"),
+            "Position of axle 1 at the start time",
+        ),
+        Variable::parameter(
+            "gamma",
+            0.5,
+            None,
+            "Newmark gamma (beta = (0.5 + gamma)^2 / 4)",
+        ),
+    ]
+};
+
+/// The vehicle block read from `values`, its first row at value reference `first`.
+#[derive(Debug, Clone, Copy)]
+pub struct Vehicle {
+    /// Table 1.
+    pub params: HalfCarParams,
+    /// m/s.
+    pub speed: f64,
+    /// m.
+    pub x_start: f64,
+    /// Newmark γ.
+    pub gamma: f64,
+}
+
+impl Vehicle {
+    /// Reads and checks the block.
+    pub fn read(values: &Values, first: u32) -> Result<Self, String> {
+        let params =
+            HalfCarParams::from_array(std::array::from_fn(|i| values.f64(first + i as u32)));
+        params.validate().map_err(|e| e.to_string())?;
+        let gamma = values.f64(first + 14);
+        Newmark::new(gamma).map_err(|e| e.to_string())?;
+        Ok(Self {
+            params,
+            speed: values.f64(first + 12),
+            x_start: values.f64(first + 13),
+            gamma,
+        })
+    }
+
+    /// Axle positions after `elapsed` seconds; axle 1 leads.
+    pub fn positions(&self, elapsed: f64) -> [f64; 2] {
+        let x1 = self.x_start + self.speed * elapsed;
+        [x1, x1 - self.params.wheelbase()]
+    }
+}

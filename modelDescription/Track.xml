@@ -1,0 +1,58 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="Track" instantiationToken="{9d3e1f47-2c6b-4e8a-b0d5-7a4c2e9f1b02}" description="Beam-on-elastic-foundation railway track: UIC60 rail (Euler-Bernoulli, consistent mass), a spring and damper at every sleeper, damage zone" generationTool="driveby fmu-export 0.1.0" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="Track" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="false" canSerializeFMUState="false" canBeInstantiatedOnlyOncePerProcess="false" hasEventMode="false" providesIntermediateUpdate="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="N.m2">
+      <BaseUnit kg="1" m="3" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi3Error, with the reason"/>
+    <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="length" valueReference="1" description="Rail span [0, length] where loads may stand" causality="parameter" variability="fixed" unit="m" start="140.0"/>
+    <Float64 name="sleeper_spacing" valueReference="2" description="Sleeper spacing" causality="parameter" variability="fixed" unit="m" start="0.6"/>
+    <Float64 name="EI" valueReference="3" description="Rail bending stiffness (UIC60)" causality="parameter" variability="fixed" unit="N.m2" start="6415500.0"/>
+    <Float64 name="rail_mass" valueReference="4" description="Rail mass per length (UIC60)" causality="parameter" variability="fixed" unit="kg/m" start="60.21"/>
+    <Float64 name="k_support" valueReference="5" description="Support stiffness per sleeper" causality="parameter" variability="fixed" unit="N/m" start="70000000.0"/>
+    <Float64 name="c_support" valueReference="6" description="Support damping per sleeper" causality="parameter" variability="fixed" unit="N.s/m" start="0.0"/>
+    <Float64 name="damage_start" valueReference="7" description="Start of the damage zone" causality="parameter" variability="fixed" unit="m" start="60.0"/>
+    <Float64 name="damage_end" valueReference="8" description="End of the damage zone" causality="parameter" variability="fixed" unit="m" start="65.0"/>
+    <Float64 name="damage_loss" valueReference="9" description="Fraction of support stiffness lost in the zone, [0, 1)" causality="parameter" variability="fixed" start="0.0"/>
+    <Float64 name="gamma" valueReference="10" description="Newmark gamma (beta = (0.5 + gamma)^2 / 4)" causality="parameter" variability="fixed" start="0.5"/>
+    <Int32 name="elements_per_spacing" valueReference="11" description="Beam elements per sleeper spacing" causality="parameter" variability="fixed" start="1"/>
+    <Float64 name="x_1" valueReference="12" description="Position of load 1 (axle 1)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="x_2" valueReference="13" description="Position of load 2 (axle 2)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="F_1" valueReference="14" description="Load 1 on the rail, down positive" causality="input" variability="continuous" unit="N" start="0.0"/>
+    <Float64 name="F_2" valueReference="15" description="Load 2 on the rail, down positive" causality="input" variability="continuous" unit="N" start="0.0"/>
+    <Float64 name="w_1" valueReference="16" description="Rail displacement at x_1, up positive" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="w_2" valueReference="17" description="Rail displacement at x_2, up positive" causality="output" variability="continuous" unit="m"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="16" dependencies="12 13 14 15" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="17" dependencies="12 13 14 15" dependenciesKind="dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="16" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+  </ModelStructure>
+</fmiModelDescription>
