@@ -1,0 +1,86 @@
+"""Shared fixtures: the built FMUs and a small driver over fmpy's FMU3Slave."""
+import os
+import shutil
+import subprocess
+import tempfile
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+from fmpy.fmi3 import FMU3Slave
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FMU_DIR = os.environ.get("FMU_DIR", os.path.join(TOP, "target", "fmu"))
+NAMES = ["HalfCar", "Track", "Road", "ProfileEstimator"]
+
+# Table 1, road column, where it differs from the track column.
+ROAD_PRESET = {"I_s": 93457.0, "D_1": 2.375, "D_2": 2.375}
+
+
+def fmu_path(name):
+    path = os.path.join(FMU_DIR, name + ".fmu")
+    if not os.path.exists(path):
+        pytest.fail(f"{path} is missing: run ./build_fmu.sh first")
+    return path
+
+
+class Unit:
+    """One FMU instance, addressed by variable names."""
+
+    _unzipped = {}
+
+    def __init__(self, name, instance_name=None, token=None, messages=None):
+        path = fmu_path(name)
+        if name not in Unit._unzipped:
+            d = tempfile.mkdtemp(prefix=name)
+            with zipfile.ZipFile(path) as z:
+                z.extractall(d)
+            Unit._unzipped[name] = d
+        self.md = read_model_description(path)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = messages if messages is not None else []
+        self.fmu = FMU3Slave(
+            guid=token or self.md.guid,
+            unzipDirectory=Unit._unzipped[name],
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=instance_name or name,
+        )
+        self.fmu.instantiate(logMessage=self._log)
+
+    def _log(self, env, status, category, message):
+        self.messages.append((status, category.decode(), message.decode()))
+
+    def set(self, **values):
+        names = list(values)
+        self.fmu.setFloat64([self.vr[n] for n in names], [float(values[n]) for n in names])
+
+    def get(self, *names):
+        out = self.fmu.getFloat64([self.vr[n] for n in names])
+        return out if len(names) > 1 else out[0]
+
+    def init(self, start=0.0, **params):
+        if params:
+            self.set(**params)
+        self.fmu.enterInitializationMode(startTime=start)
+
+    def free(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+@pytest.fixture(scope="session")
+def monolithic():
+    """The core's monolithic vehicle-track solution for a damage loss."""
+    cache = {}
+
+    def run(loss=0.0):
+        if loss not in cache:
+            out = subprocess.run(
+                ["cargo", "run", "--release", "--quiet", "--example", "monolithic", "--", str(loss)],
+                cwd=TOP, check=True, capture_output=True, text=True,
+            ).stdout
+            cache[loss] = np.genfromtxt(out.splitlines(), delimiter=",", names=True)
+        return cache[loss]
+
+    return run
