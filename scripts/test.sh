@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The project's test command (README, "Test"): sets up what a fresh machine
+# lacks, then runs every check. Safe to run again: finished steps are skipped.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+say() { printf '\n== %s\n' "$*"; }
+
+say "Python venv with the pinned fmpy (fmpy_tests/requirements.txt)"
+if ! .venv/bin/python -c "import fmpy, pytest, numpy" 2>/dev/null; then
+  rm -rf .venv
+  if ! python3 -m venv .venv 2>/dev/null; then
+    # Debian's python3 needs its venv package; pyenv builds have it.
+    apt-get update -qq && apt-get install -y -qq python3-venv
+    python3 -m venv .venv
+  fi
+  .venv/bin/pip install -q --disable-pip-version-check -r fmpy_tests/requirements.txt
+fi
+
+say "Formatting and lints"
+cargo fmt --all --check
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+
+say "Rust tests (core physics, export layer, model descriptions)"
+cargo test --workspace --release --quiet
+
+say "Build the FMUs"
+fmu_dir=$(./build_fmu.sh)
+echo "FMUs in $fmu_dir"
+
+say "fmpy tests"
+FMU_DIR="$fmu_dir" .venv/bin/python -m pytest fmpy_tests -q -rA -s
