@@ -1,1 +1,90 @@
-fn main() {}
+//! Core costs: the direct inverse per sample, the rigid-profile forward
+//! model per step, the FE track per step and the monolithic solver per
+//! step. Each benchmark runs a batch of N steps; scripts/bench.sh divides.
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use driveby_core::coupled::{Coupled, CoupledParams};
+use driveby_core::halfcar::{simulate_rigid, HalfCar, HalfCarParams};
+use driveby_core::inverse::DirectInverse;
+use driveby_core::road::RoadSpec;
+use driveby_core::track::{Track, TrackParams};
+
+const N: usize = 5000;
+
+fn road_samples() -> (Vec<f64>, Vec<f64>) {
+    let p = HalfCarParams::ROAD;
+    let road = RoadSpec::default().generate().unwrap();
+    let x0 = p.wheelbase() + 1.0;
+    let y1 = (0..N)
+        .map(|k| road.elevation(x0 + 0.02 * k as f64).unwrap())
+        .collect();
+    let y2 = (0..N)
+        .map(|k| {
+            road.elevation(x0 + 0.02 * k as f64 - p.wheelbase())
+                .unwrap()
+        })
+        .collect();
+    (y1, y2)
+}
+
+fn benches(c: &mut Criterion) {
+    let p = HalfCarParams::ROAD;
+    let (y1, y2) = road_samples();
+    let t: Vec<f64> = (0..N).map(|k| k as f64 * 1e-3).collect();
+    let states = simulate_rigid(p, 0.5, &t, &y1, &y2).unwrap();
+    let acc: Vec<f64> = states.iter().map(|s| s.acc_s()).collect();
+    let rate: Vec<f64> = states.iter().map(|s| s.pitch_rate()).collect();
+
+    c.bench_function("inverse_5000_samples", |b| {
+        b.iter(|| {
+            let mut inv = DirectInverse::new(p, 0.5, y1[0], y2[0]).unwrap();
+            for k in 1..N {
+                black_box(inv.step(1e-3, acc[k], rate[k]).unwrap());
+            }
+        })
+    });
+    c.bench_function("forward_rigid_5000_steps", |b| {
+        b.iter(|| {
+            let mut car = HalfCar::new(p, 0.5).unwrap();
+            for k in 1..N {
+                black_box(car.step(1e-3, y1[k], y2[k]).unwrap());
+            }
+        })
+    });
+    let track = Track::new(TrackParams::default(), 0.5).unwrap();
+    assert_eq!(track.elements(), 234);
+    c.bench_function("track_234_elements_1000_steps", |b| {
+        b.iter_batched(
+            || track.clone(),
+            |mut tr| {
+                for k in 1..=1000 {
+                    let x = 20.0 + 0.02 * k as f64;
+                    black_box(tr.step(1e-3, &[x, x - 8.26], &[86e3, 90e3]).unwrap());
+                }
+            },
+            BatchSize::LargeInput,
+        )
+    });
+    let coupled = Coupled::new(CoupledParams::default()).unwrap();
+    c.bench_function("monolithic_1000_steps", |b| {
+        b.iter_batched(
+            || coupled.clone(),
+            |mut sim| {
+                for _ in 0..1000 {
+                    black_box(sim.step(1e-3).unwrap());
+                }
+            },
+            BatchSize::LargeInput,
+        )
+    });
+}
+
+criterion_group! {
+    name = core;
+    config = Criterion::default().sample_size(20).measurement_time(Duration::from_secs(3));
+    targets = benches
+}
+criterion_main!(core);

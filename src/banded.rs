@@ -96,6 +96,26 @@ impl SymBand {
         }
     }
 
+    /// y += A x + B z in one pass over the band (B of the same shape).
+    pub fn mul_add_pair(&self, x: &[f64], other: &SymBand, z: &[f64], y: &mut [f64]) {
+        let (n, b) = (self.n, self.b);
+        assert_eq!((other.n, other.b), (n, b), "matrices of one shape");
+        let w = b + 1;
+        for i in 0..n {
+            let ra = &self.data[i * w..(i + 1) * w];
+            let rb = &other.data[i * w..(i + 1) * w];
+            let j0 = i.saturating_sub(b);
+            let (xi, zi) = (x[i], z[i]);
+            let mut acc = ra[b] * xi + rb[b] * zi;
+            for j in j0..i {
+                let (aij, bij) = (ra[j + b - i], rb[j + b - i]);
+                acc += aij * x[j] + bij * z[j];
+                y[j] += aij * xi + bij * zi;
+            }
+            y[i] += acc;
+        }
+    }
+
     /// The Cholesky factor L (A = L Lᵀ), with the same band.
     pub fn cholesky(&self) -> Result<BandCholesky, BandError> {
         let (n, b) = (self.n, self.b);
@@ -163,6 +183,36 @@ impl BandCholesky {
                 *yk -= lik * zi;
             }
         }
+    }
+
+    /// Solves L y = x in place for a sparse x that is zero before `start`,
+    /// stopping once b consecutive entries have fallen below 1e-20 of the
+    /// largest one: L⁻¹ of a beam on springs decays exponentially away from
+    /// the load, so the rest is zero to far below round-off. Returns the
+    /// end of the entries written (the rest of x stays zero).
+    pub fn forward_sparse_in_place(&self, x: &mut [f64], start: usize) -> usize {
+        let (b, w) = (self.b, self.b + 1);
+        let (mut peak, mut quiet) = (0.0f64, 0usize);
+        for i in start..self.n {
+            let row = &self.l[i * w..(i + 1) * w];
+            let mut sum = x[i];
+            for k in i.saturating_sub(b).max(start)..i {
+                sum -= row[k + b - i] * x[k];
+            }
+            let xi = sum / row[b];
+            x[i] = xi;
+            peak = peak.max(xi.abs());
+            // Past the load's own entries, count the negligible ones.
+            if i >= start + 4 && xi.abs() <= 1e-20 * peak {
+                quiet += 1;
+                if quiet > b {
+                    return i + 1;
+                }
+            } else {
+                quiet = 0;
+            }
+        }
+        self.n
     }
 
     /// Solves A x = rhs in place.

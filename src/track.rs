@@ -244,7 +244,9 @@ struct Prepared {
     // Δu = L⁻ᵀ (free − Σ F_j unit_j).
     free: Vec<f64>,
     unit: Vec<Vec<f64>>,
+    // Nonzero range [start, end) of each unit vector.
     starts: Vec<usize>,
+    ends: Vec<usize>,
     z0: Vec<f64>,
     compliance: Vec<f64>,
 }
@@ -265,6 +267,7 @@ pub struct Track {
     state: RailState,
     prepared: Option<Prepared>,
     scratch: Vec<f64>,
+    scratch2: Vec<f64>,
 }
 
 impl Track {
@@ -312,6 +315,7 @@ impl Track {
             },
             prepared: None,
             scratch: vec![0.0; n_dof],
+            scratch2: vec![0.0; 2 * n_dof],
         })
     }
 
@@ -416,17 +420,23 @@ impl Track {
         // so round-off in u is not amplified by a0 (static: K Δu = f − K u).
         p.free.clear();
         p.free.resize(n, 0.0);
-        self.stiffness.mul_add(&self.state.u, &mut p.free);
-        p.free.iter_mut().for_each(|x| *x = -*x);
         let (consts, factor) = match dt {
-            None => (None, &self.static_factor),
+            None => {
+                self.stiffness.mul_add(&self.state.u, &mut p.free);
+                p.free.iter_mut().for_each(|x| *x = -*x);
+                (None, &self.static_factor)
+            }
             Some(dt) => {
                 let (c, _) = self.dynamic_factor(dt)?;
                 let s = &self.state;
+                // With −u beside the history, one band pass gives −K u + M(a2 u̇ + a3 ü).
+                let (neg_u, hist) = self.scratch2.split_at_mut(n);
                 for i in 0..n {
-                    self.scratch[i] = c.inertia_increment_history(s.v[i], s.a[i]);
+                    neg_u[i] = -s.u[i];
+                    hist[i] = c.inertia_increment_history(s.v[i], s.a[i]);
                 }
-                self.mass.mul_add(&self.scratch, &mut p.free);
+                self.stiffness
+                    .mul_add_pair(neg_u, &self.mass, hist, &mut p.free);
                 for (i, d) in self.damping.iter().enumerate() {
                     if *d != 0.0 {
                         p.free[i] += d * c.damping_increment_history(s.v[i], s.a[i]);
@@ -439,11 +449,12 @@ impl Track {
         factor.forward_in_place(&mut p.free, 0);
         p.unit.resize_with(contacts.len(), Vec::new);
         p.starts.clear();
+        p.ends.clear();
         for (unit, c) in p.unit.iter_mut().zip(&contacts) {
             unit.clear();
             unit.resize(n, 0.0);
             unit[c.dof..c.dof + 4].copy_from_slice(&c.shape);
-            factor.forward_in_place(unit, c.dof);
+            p.ends.push(factor.forward_sparse_in_place(unit, c.dof));
             p.starts.push(c.dof);
         }
         // z0_i = N_iᵀ (u + K̄⁻¹ f) = N_iᵀu + (L⁻¹N_i)·(L⁻¹f); H_ij = (L⁻¹N_i)·(L⁻¹N_j).
@@ -456,7 +467,12 @@ impl Track {
         p.compliance = vec![0.0; m * m];
         for i in 0..m {
             for j in 0..=i {
-                let h = dot_from(&p.unit[i], &p.unit[j], p.starts[i].max(p.starts[j]));
+                let h = dot_range(
+                    &p.unit[i],
+                    &p.unit[j],
+                    p.starts[i].max(p.starts[j]),
+                    p.ends[i].min(p.ends[j]),
+                );
                 p.compliance[i * m + j] = h;
                 p.compliance[j * m + i] = h;
             }
@@ -519,8 +535,9 @@ impl Track {
         let p = self.prepared.take().expect("checked above");
         let x = &mut self.scratch;
         x.copy_from_slice(&p.free);
-        for (unit, (f, s)) in p.unit.iter().zip(forces.iter().zip(&p.starts)) {
-            for (xi, ui) in x[*s..].iter_mut().zip(&unit[*s..]) {
+        for (k, (unit, f)) in p.unit.iter().zip(forces).enumerate() {
+            let (s, e) = (p.starts[k], p.ends[k]);
+            for (xi, ui) in x[s..e].iter_mut().zip(&unit[s..e]) {
                 *xi -= f * ui;
             }
         }
@@ -573,6 +590,17 @@ impl Track {
         self.stiffness.mul_add(&self.state.u, &mut ku);
         0.5 * dot_from(&mv, &self.state.v, 0) + 0.5 * dot_from(&ku, &self.state.u, 0)
     }
+}
+
+fn dot_range(a: &[f64], b: &[f64], start: usize, end: usize) -> f64 {
+    if start >= end {
+        return 0.0;
+    }
+    a[start..end]
+        .iter()
+        .zip(&b[start..end])
+        .map(|(x, y)| x * y)
+        .sum()
 }
 
 fn dot_from(a: &[f64], b: &[f64], start: usize) -> f64 {
