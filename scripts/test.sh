@@ -5,6 +5,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 say() { printf '\n== %s\n' "$*"; }
 
+say "System packages: libclang-dev (bindgen in fmi-sys, importer-side tests only)"
+if ! dpkg -s libclang-dev >/dev/null 2>&1; then
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
+fi
+
 say "Python venv with the pinned fmpy (fmpy_tests/requirements.txt)"
 if ! .venv/bin/python -c "import fmpy, pytest, numpy" 2>/dev/null; then
   rm -rf .venv

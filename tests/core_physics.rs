@@ -137,6 +137,7 @@ fn road_round_trip_recovers_the_profile() {
     let rms = (y1.iter().map(|y| y * y).sum::<f64>() / y1.len() as f64).sqrt();
     assert!(rms > 1e-3 && rms < 1e-2, "class A profile RMS {rms}");
     let err = round_trip_error(&t, &y1, &y2);
+    eprintln!("road round trip: max error {err:.3e} m, profile RMS {rms:.3e} m");
     assert!(err <= 1e-8, "max error {err:e}");
 }
 
@@ -152,6 +153,7 @@ fn road_round_trip_with_variable_steps() {
     }
     let (t, y1, y2) = road_case(&t);
     let err = round_trip_error(&t, &y1, &y2);
+    eprintln!("road round trip, variable steps: max error {err:.3e} m");
     assert!(err <= 1e-8, "max error {err:e}");
 }
 
@@ -198,6 +200,7 @@ fn track_round_trip_recovers_the_loaded_profile() {
         .zip(&est)
         .map(|(s, e)| (s.w[0] - e.0).abs().max((s.w[1] - e.1).abs()))
         .fold(0.0, f64::max);
+    eprintln!("track round trip: max error {err:.3e} m");
     assert!(err <= 1e-9, "max error {err:e}");
 }
 
@@ -216,6 +219,7 @@ fn damage_zone_shows_in_the_profile_difference() {
             })
             .collect();
         let peak = diff.iter().map(|d| d.1).fold(0.0, f64::min);
+        eprintln!("damage, axle {}: peak {:.4} mm", axle + 1, peak * 1e3);
         assert!(
             (-0.45e-3..=-0.3e-3).contains(&peak),
             "axle {} peak {peak}",

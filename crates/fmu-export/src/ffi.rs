@@ -1,9 +1,9 @@
 //! The C types of the FMI 3.0 API (fmi3PlatformTypes.h, fmi3FunctionTypes.h).
 
-use std::ffi::{c_char, c_int, c_void};
+use std::ffi::{c_char, c_uint, c_void};
 
-/// fmi3Status.
-pub type Status = c_int;
+/// fmi3Status (a C enum: unsigned int, as bindgen and gcc see it).
+pub type Status = c_uint;
 /// fmi3OK.
 pub const OK: Status = 0;
 /// fmi3Warning.
@@ -24,9 +24,9 @@ pub type FmiString = *const c_char;
 /// fmi3Binary.
 pub type Binary = *const u8;
 /// fmi3DependencyKind (a C enum).
-pub type DependencyKind = c_int;
+pub type DependencyKind = c_uint;
 /// fmi3IntervalQualifier (a C enum).
-pub type IntervalQualifier = c_int;
+pub type IntervalQualifier = c_uint;
 
 /// fmi3LogMessageCallback.
 pub type LogMessageCallback = Option<

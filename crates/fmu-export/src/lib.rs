@@ -124,9 +124,10 @@ macro_rules! __untyped_set {
 #[macro_export]
 macro_rules! export_fmu {
     ($m:ident) => {
-        mod fmi3_exports {
+        /// The 75 exported `fmi3*` functions.
+        pub mod fmi3_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
-            use std::ffi::{c_char, c_int, c_void};
+            use std::ffi::{c_char, c_void};
             use $crate::ffi::*;
             use $crate::instance as api;
             use $crate::{Kind, Value};
@@ -138,7 +139,7 @@ macro_rules! export_fmu {
             const NO_CLOCKS: &str = "this FMU has no clocks";
 
             #[no_mangle]
-            pub extern "C" fn fmi3GetVersion() -> *const c_char {
+            pub unsafe extern "C" fn fmi3GetVersion() -> *const c_char {
                 c"3.0".as_ptr()
             }
 
@@ -351,8 +352,8 @@ macro_rules! export_fmu {
                 "adjoint derivatives are not provided");
             $crate::__unsupported!(M, fmi3EnterConfigurationMode() "this FMU has no structural parameters");
             $crate::__unsupported!(M, fmi3ExitConfigurationMode() "this FMU has no structural parameters");
-            $crate::__unsupported!(M, fmi3GetIntervalDecimal(vrs: *const ValueReference, nvr: usize, i: *mut f64, q: *mut c_int) NO_CLOCKS);
-            $crate::__unsupported!(M, fmi3GetIntervalFraction(vrs: *const ValueReference, nvr: usize, c: *mut u64, r: *mut u64, q: *mut c_int) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3GetIntervalDecimal(vrs: *const ValueReference, nvr: usize, i: *mut f64, q: *mut IntervalQualifier) NO_CLOCKS);
+            $crate::__unsupported!(M, fmi3GetIntervalFraction(vrs: *const ValueReference, nvr: usize, c: *mut u64, r: *mut u64, q: *mut IntervalQualifier) NO_CLOCKS);
             $crate::__unsupported!(M, fmi3GetShiftDecimal(vrs: *const ValueReference, nvr: usize, s: *mut f64) NO_CLOCKS);
             $crate::__unsupported!(M, fmi3GetShiftFraction(vrs: *const ValueReference, nvr: usize, c: *mut u64, r: *mut u64) NO_CLOCKS);
             $crate::__unsupported!(M, fmi3SetIntervalDecimal(vrs: *const ValueReference, nvr: usize, i: *const f64) NO_CLOCKS);

@@ -1,0 +1,5 @@
+//! Every export bound to the FMI 3 typedefs of fmi-sys.
+
+use track_fmu as fmu;
+
+include!("../../signatures.rs");
