@@ -87,6 +87,64 @@ macro_rules! __unsupported {
 
 #[doc(hidden)]
 #[macro_export]
+macro_rules! __scalar_get_set {
+    ($m:ty, $get:ident, $set:ident, $t:ty, $kind:ident, $variant:ident) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $get(
+            instance: Instance,
+            vrs: *const ValueReference,
+            nvr: usize,
+            values: *mut $t,
+            nv: usize,
+        ) -> Status {
+            // SAFETY: array lengths by the FMI contract.
+            unsafe {
+                $crate::instance::get_scalars::<$m, $t>(
+                    instance,
+                    stringify!($get),
+                    $crate::Kind::$kind,
+                    vrs,
+                    nvr,
+                    values,
+                    nv,
+                    |v| {
+                        if let $crate::Value::$variant(x) = v {
+                            Some(*x)
+                        } else {
+                            None
+                        }
+                    },
+                )
+            }
+        }
+
+        #[no_mangle]
+        pub unsafe extern "C" fn $set(
+            instance: Instance,
+            vrs: *const ValueReference,
+            nvr: usize,
+            values: *const $t,
+            nv: usize,
+        ) -> Status {
+            // SAFETY: array lengths by the FMI contract.
+            unsafe {
+                $crate::instance::set_scalars::<$m, $t>(
+                    instance,
+                    stringify!($set),
+                    $crate::Kind::$kind,
+                    vrs,
+                    nvr,
+                    values,
+                    nv,
+                    $crate::Value::$variant,
+                )
+            }
+        }
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
 macro_rules! __untyped_get {
     ($m:ty, $name:ident, $t:ty) => {
         #[no_mangle]
@@ -130,7 +188,6 @@ macro_rules! export_fmu {
             use std::ffi::{c_char, c_void};
             use $crate::ffi::*;
             use $crate::instance as api;
-            use $crate::{Kind, Value};
             type M = super::$m;
 
             const NO_EVENTS: &str = "event mode is not supported by this FMU";
@@ -219,68 +276,9 @@ macro_rules! export_fmu {
                 api::reset::<M>(instance)
             }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetFloat64(
-                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *mut f64, nv: usize,
-            ) -> Status {
-                // SAFETY: array lengths by the FMI contract.
-                unsafe {
-                    api::get_scalars::<M, f64>(instance, "fmi3GetFloat64", Kind::Float64, vrs, nvr, values, nv,
-                        |v| if let Value::F64(x) = v { Some(*x) } else { None })
-                }
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetFloat64(
-                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *const f64, nv: usize,
-            ) -> Status {
-                // SAFETY: array lengths by the FMI contract.
-                unsafe {
-                    api::set_scalars::<M, f64>(instance, "fmi3SetFloat64", Kind::Float64, vrs, nvr, values, nv, Value::F64)
-                }
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt32(
-                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *mut i32, nv: usize,
-            ) -> Status {
-                // SAFETY: array lengths by the FMI contract.
-                unsafe {
-                    api::get_scalars::<M, i32>(instance, "fmi3GetInt32", Kind::Int32, vrs, nvr, values, nv,
-                        |v| if let Value::I32(x) = v { Some(*x) } else { None })
-                }
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt32(
-                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *const i32, nv: usize,
-            ) -> Status {
-                // SAFETY: array lengths by the FMI contract.
-                unsafe {
-                    api::set_scalars::<M, i32>(instance, "fmi3SetInt32", Kind::Int32, vrs, nvr, values, nv, Value::I32)
-                }
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt64(
-                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *mut u64, nv: usize,
-            ) -> Status {
-                // SAFETY: array lengths by the FMI contract.
-                unsafe {
-                    api::get_scalars::<M, u64>(instance, "fmi3GetUInt64", Kind::UInt64, vrs, nvr, values, nv,
-                        |v| if let Value::U64(x) = v { Some(*x) } else { None })
-                }
-            }
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt64(
-                instance: Instance, vrs: *const ValueReference, nvr: usize, values: *const u64, nv: usize,
-            ) -> Status {
-                // SAFETY: array lengths by the FMI contract.
-                unsafe {
-                    api::set_scalars::<M, u64>(instance, "fmi3SetUInt64", Kind::UInt64, vrs, nvr, values, nv, Value::U64)
-                }
-            }
+            $crate::__scalar_get_set!(M, fmi3GetFloat64, fmi3SetFloat64, f64, Float64, F64);
+            $crate::__scalar_get_set!(M, fmi3GetInt32, fmi3SetInt32, i32, Int32, I32);
+            $crate::__scalar_get_set!(M, fmi3GetUInt64, fmi3SetUInt64, u64, UInt64, U64);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetString(
