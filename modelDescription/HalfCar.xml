@@ -36,41 +36,54 @@
       <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Time" quantity="Time" unit="s"/>
+    <Float64Type name="Length" quantity="Length" unit="m"/>
+    <Float64Type name="Angle" quantity="Angle" unit="rad"/>
+    <Float64Type name="Mass" quantity="Mass" unit="kg"/>
+    <Float64Type name="Force" quantity="Force" unit="N"/>
+    <Float64Type name="Velocity" quantity="Velocity" unit="m/s"/>
+    <Float64Type name="Acceleration" quantity="Acceleration" unit="m/s2"/>
+    <Float64Type name="AngularVelocity" quantity="AngularVelocity" unit="rad/s"/>
+    <Float64Type name="TranslationalSpringConstant" quantity="TranslationalSpringConstant" unit="N/m"/>
+    <Float64Type name="TranslationalDampingConstant" quantity="TranslationalDampingConstant" unit="N.s/m"/>
+    <Float64Type name="MomentOfInertia" quantity="MomentOfInertia" unit="kg.m2"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi3Error, with the reason"/>
     <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="m_s" valueReference="1" description="Body (sprung) mass" causality="parameter" variability="fixed" unit="kg" start="16200.0"/>
-    <Float64 name="I_s" valueReference="2" description="Pitch moment of inertia" causality="parameter" variability="fixed" unit="kg.m2" start="111193.0"/>
-    <Float64 name="m_u1" valueReference="3" description="Axle mass, axle 1 (leading)" causality="parameter" variability="fixed" unit="kg" start="700.0"/>
-    <Float64 name="m_u2" valueReference="4" description="Axle mass, axle 2" causality="parameter" variability="fixed" unit="kg" start="1100.0"/>
-    <Float64 name="K_s1" valueReference="5" description="Suspension stiffness, axle 1" causality="parameter" variability="fixed" unit="N/m" start="400000.0"/>
-    <Float64 name="K_s2" valueReference="6" description="Suspension stiffness, axle 2" causality="parameter" variability="fixed" unit="N/m" start="1000000.0"/>
-    <Float64 name="C_s1" valueReference="7" description="Suspension damping, axle 1" causality="parameter" variability="fixed" unit="N.s/m" start="10000.0"/>
-    <Float64 name="C_s2" valueReference="8" description="Suspension damping, axle 2" causality="parameter" variability="fixed" unit="N.s/m" start="20000.0"/>
-    <Float64 name="K_t1" valueReference="9" description="Tyre stiffness, axle 1" causality="parameter" variability="fixed" unit="N/m" start="1750000.0"/>
-    <Float64 name="K_t2" valueReference="10" description="Tyre stiffness, axle 2" causality="parameter" variability="fixed" unit="N/m" start="3500000.0"/>
-    <Float64 name="D_1" valueReference="11" description="Axle 1 ahead of the centre of gravity" causality="parameter" variability="fixed" unit="m" start="4.13"/>
-    <Float64 name="D_2" valueReference="12" description="Axle 2 behind the centre of gravity" causality="parameter" variability="fixed" unit="m" start="4.13"/>
-    <Float64 name="speed" valueReference="13" description="Vehicle speed" causality="parameter" variability="fixed" unit="m/s" start="20.0"/>
-    <Float64 name="x_start" valueReference="14" description="Position of axle 1 at the start time" causality="parameter" variability="fixed" unit="m" start="0.0"/>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="Time"/>
+    <Float64 name="m_s" valueReference="1" description="Body (sprung) mass" causality="parameter" variability="fixed" declaredType="Mass" start="16200.0"/>
+    <Float64 name="I_s" valueReference="2" description="Pitch moment of inertia" causality="parameter" variability="fixed" declaredType="MomentOfInertia" start="111193.0"/>
+    <Float64 name="m_u1" valueReference="3" description="Axle mass, axle 1 (leading)" causality="parameter" variability="fixed" declaredType="Mass" start="700.0"/>
+    <Float64 name="m_u2" valueReference="4" description="Axle mass, axle 2" causality="parameter" variability="fixed" declaredType="Mass" start="1100.0"/>
+    <Float64 name="K_s1" valueReference="5" description="Suspension stiffness, axle 1" causality="parameter" variability="fixed" declaredType="TranslationalSpringConstant" start="400000.0"/>
+    <Float64 name="K_s2" valueReference="6" description="Suspension stiffness, axle 2" causality="parameter" variability="fixed" declaredType="TranslationalSpringConstant" start="1000000.0"/>
+    <Float64 name="C_s1" valueReference="7" description="Suspension damping, axle 1" causality="parameter" variability="fixed" declaredType="TranslationalDampingConstant" start="10000.0"/>
+    <Float64 name="C_s2" valueReference="8" description="Suspension damping, axle 2" causality="parameter" variability="fixed" declaredType="TranslationalDampingConstant" start="20000.0"/>
+    <Float64 name="K_t1" valueReference="9" description="Tyre stiffness, axle 1" causality="parameter" variability="fixed" declaredType="TranslationalSpringConstant" start="1750000.0"/>
+    <Float64 name="K_t2" valueReference="10" description="Tyre stiffness, axle 2" causality="parameter" variability="fixed" declaredType="TranslationalSpringConstant" start="3500000.0"/>
+    <Float64 name="D_1" valueReference="11" description="Axle 1 ahead of the centre of gravity" causality="parameter" variability="fixed" declaredType="Length" start="4.13"/>
+    <Float64 name="D_2" valueReference="12" description="Axle 2 behind the centre of gravity" causality="parameter" variability="fixed" declaredType="Length" start="4.13"/>
+    <Float64 name="speed" valueReference="13" description="Vehicle speed" causality="parameter" variability="fixed" declaredType="Velocity" start="20.0"/>
+    <Float64 name="x_start" valueReference="14" description="Position of axle 1 at the start time" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
     <Float64 name="gamma" valueReference="15" description="Newmark gamma (beta = (0.5 + gamma)^2 / 4)" causality="parameter" variability="fixed" start="0.5"/>
-    <Float64 name="g" valueReference="16" description="Gravity (static wheel loads)" causality="parameter" variability="fixed" unit="m/s2" start="9.81"/>
-    <Float64 name="y_1" valueReference="17" description="Surface elevation under axle 1 (up positive)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="y_2" valueReference="18" description="Surface elevation under axle 2 (up positive)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="acc_s" valueReference="19" description="Sprung-mass bounce acceleration" causality="output" variability="continuous" unit="m/s2"/>
-    <Float64 name="pitch_rate" valueReference="20" description="Sprung-mass pitch rate" causality="output" variability="continuous" unit="rad/s"/>
-    <Float64 name="u_s" valueReference="21" description="Sprung-mass bounce displacement" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="theta_s" valueReference="22" description="Sprung-mass pitch (front up positive)" causality="output" variability="continuous" unit="rad"/>
-    <Float64 name="u_u1" valueReference="23" description="Axle 1 displacement" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="u_u2" valueReference="24" description="Axle 2 displacement" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="x_1" valueReference="25" description="Position of axle 1 (leading)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="x_2" valueReference="26" description="Position of axle 2" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="F_1" valueReference="27" description="Force of wheel 1 on the surface, down positive" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="F_2" valueReference="28" description="Force of wheel 2 on the surface, down positive" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="g" valueReference="16" description="Gravity (static wheel loads)" causality="parameter" variability="fixed" declaredType="Acceleration" start="9.81"/>
+    <Float64 name="y_1" valueReference="17" description="Surface elevation under axle 1 (up positive)" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="y_2" valueReference="18" description="Surface elevation under axle 2 (up positive)" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="acc_s" valueReference="19" description="Sprung-mass bounce acceleration" causality="output" variability="continuous" declaredType="Acceleration"/>
+    <Float64 name="pitch_rate" valueReference="20" description="Sprung-mass pitch rate" causality="output" variability="continuous" declaredType="AngularVelocity"/>
+    <Float64 name="u_s" valueReference="21" description="Sprung-mass bounce displacement" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="theta_s" valueReference="22" description="Sprung-mass pitch (front up positive)" causality="output" variability="continuous" declaredType="Angle"/>
+    <Float64 name="u_u1" valueReference="23" description="Axle 1 displacement" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="u_u2" valueReference="24" description="Axle 2 displacement" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="x_1" valueReference="25" description="Position of axle 1 (leading)" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="x_2" valueReference="26" description="Position of axle 2" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="F_1" valueReference="27" description="Force of wheel 1 on the surface, down positive" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="F_2" valueReference="28" description="Force of wheel 2 on the surface, down positive" causality="output" variability="continuous" declaredType="Force"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="19" dependencies="17 18" dependenciesKind="dependent dependent"/>

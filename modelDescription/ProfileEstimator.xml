@@ -33,40 +33,52 @@
       <BaseUnit kg="1" m="2"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Time" quantity="Time" unit="s"/>
+    <Float64Type name="Length" quantity="Length" unit="m"/>
+    <Float64Type name="Angle" quantity="Angle" unit="rad"/>
+    <Float64Type name="Mass" quantity="Mass" unit="kg"/>
+    <Float64Type name="Velocity" quantity="Velocity" unit="m/s"/>
+    <Float64Type name="Acceleration" quantity="Acceleration" unit="m/s2"/>
+    <Float64Type name="AngularVelocity" quantity="AngularVelocity" unit="rad/s"/>
+    <Float64Type name="TranslationalSpringConstant" quantity="TranslationalSpringConstant" unit="N/m"/>
+    <Float64Type name="TranslationalDampingConstant" quantity="TranslationalDampingConstant" unit="N.s/m"/>
+    <Float64Type name="MomentOfInertia" quantity="MomentOfInertia" unit="kg.m2"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi3Error, with the reason"/>
     <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="m_s" valueReference="1" description="Body (sprung) mass" causality="parameter" variability="fixed" unit="kg" start="16200.0"/>
-    <Float64 name="I_s" valueReference="2" description="Pitch moment of inertia" causality="parameter" variability="fixed" unit="kg.m2" start="111193.0"/>
-    <Float64 name="m_u1" valueReference="3" description="Axle mass, axle 1 (leading)" causality="parameter" variability="fixed" unit="kg" start="700.0"/>
-    <Float64 name="m_u2" valueReference="4" description="Axle mass, axle 2" causality="parameter" variability="fixed" unit="kg" start="1100.0"/>
-    <Float64 name="K_s1" valueReference="5" description="Suspension stiffness, axle 1" causality="parameter" variability="fixed" unit="N/m" start="400000.0"/>
-    <Float64 name="K_s2" valueReference="6" description="Suspension stiffness, axle 2" causality="parameter" variability="fixed" unit="N/m" start="1000000.0"/>
-    <Float64 name="C_s1" valueReference="7" description="Suspension damping, axle 1" causality="parameter" variability="fixed" unit="N.s/m" start="10000.0"/>
-    <Float64 name="C_s2" valueReference="8" description="Suspension damping, axle 2" causality="parameter" variability="fixed" unit="N.s/m" start="20000.0"/>
-    <Float64 name="K_t1" valueReference="9" description="Tyre stiffness, axle 1" causality="parameter" variability="fixed" unit="N/m" start="1750000.0"/>
-    <Float64 name="K_t2" valueReference="10" description="Tyre stiffness, axle 2" causality="parameter" variability="fixed" unit="N/m" start="3500000.0"/>
-    <Float64 name="D_1" valueReference="11" description="Axle 1 ahead of the centre of gravity" causality="parameter" variability="fixed" unit="m" start="4.13"/>
-    <Float64 name="D_2" valueReference="12" description="Axle 2 behind the centre of gravity" causality="parameter" variability="fixed" unit="m" start="4.13"/>
-    <Float64 name="speed" valueReference="13" description="Vehicle speed" causality="parameter" variability="fixed" unit="m/s" start="20.0"/>
-    <Float64 name="x_start" valueReference="14" description="Position of axle 1 at the start time" causality="parameter" variability="fixed" unit="m" start="0.0"/>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="Time"/>
+    <Float64 name="m_s" valueReference="1" description="Body (sprung) mass" causality="parameter" variability="fixed" declaredType="Mass" start="16200.0"/>
+    <Float64 name="I_s" valueReference="2" description="Pitch moment of inertia" causality="parameter" variability="fixed" declaredType="MomentOfInertia" start="111193.0"/>
+    <Float64 name="m_u1" valueReference="3" description="Axle mass, axle 1 (leading)" causality="parameter" variability="fixed" declaredType="Mass" start="700.0"/>
+    <Float64 name="m_u2" valueReference="4" description="Axle mass, axle 2" causality="parameter" variability="fixed" declaredType="Mass" start="1100.0"/>
+    <Float64 name="K_s1" valueReference="5" description="Suspension stiffness, axle 1" causality="parameter" variability="fixed" declaredType="TranslationalSpringConstant" start="400000.0"/>
+    <Float64 name="K_s2" valueReference="6" description="Suspension stiffness, axle 2" causality="parameter" variability="fixed" declaredType="TranslationalSpringConstant" start="1000000.0"/>
+    <Float64 name="C_s1" valueReference="7" description="Suspension damping, axle 1" causality="parameter" variability="fixed" declaredType="TranslationalDampingConstant" start="10000.0"/>
+    <Float64 name="C_s2" valueReference="8" description="Suspension damping, axle 2" causality="parameter" variability="fixed" declaredType="TranslationalDampingConstant" start="20000.0"/>
+    <Float64 name="K_t1" valueReference="9" description="Tyre stiffness, axle 1" causality="parameter" variability="fixed" declaredType="TranslationalSpringConstant" start="1750000.0"/>
+    <Float64 name="K_t2" valueReference="10" description="Tyre stiffness, axle 2" causality="parameter" variability="fixed" declaredType="TranslationalSpringConstant" start="3500000.0"/>
+    <Float64 name="D_1" valueReference="11" description="Axle 1 ahead of the centre of gravity" causality="parameter" variability="fixed" declaredType="Length" start="4.13"/>
+    <Float64 name="D_2" valueReference="12" description="Axle 2 behind the centre of gravity" causality="parameter" variability="fixed" declaredType="Length" start="4.13"/>
+    <Float64 name="speed" valueReference="13" description="Vehicle speed" causality="parameter" variability="fixed" declaredType="Velocity" start="20.0"/>
+    <Float64 name="x_start" valueReference="14" description="Position of axle 1 at the start time" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
     <Float64 name="gamma" valueReference="15" description="Newmark gamma (beta = (0.5 + gamma)^2 / 4)" causality="parameter" variability="fixed" start="0.5"/>
-    <Float64 name="y_1_start" valueReference="16" description="Initial profile under axle 1 (vehicle at rest on it)" causality="parameter" variability="fixed" unit="m" start="0.0"/>
-    <Float64 name="y_2_start" valueReference="17" description="Initial profile under axle 2" causality="parameter" variability="fixed" unit="m" start="0.0"/>
-    <Float64 name="acc_s" valueReference="18" description="Measured sprung-mass bounce acceleration" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
-    <Float64 name="pitch_rate" valueReference="19" description="Measured sprung-mass pitch rate" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="y_1" valueReference="20" description="Estimated profile under axle 1" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="y_2" valueReference="21" description="Estimated profile under axle 2" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="u_s" valueReference="22" description="Sprung-mass bounce displacement" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="theta_s" valueReference="23" description="Sprung-mass pitch" causality="output" variability="continuous" unit="rad"/>
-    <Float64 name="u_u1" valueReference="24" description="Axle 1 displacement" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="u_u2" valueReference="25" description="Axle 2 displacement" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="x_1" valueReference="26" description="Position of axle 1 (leading)" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="x_2" valueReference="27" description="Position of axle 2" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="y_1_start" valueReference="16" description="Initial profile under axle 1 (vehicle at rest on it)" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
+    <Float64 name="y_2_start" valueReference="17" description="Initial profile under axle 2" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
+    <Float64 name="acc_s" valueReference="18" description="Measured sprung-mass bounce acceleration" causality="input" variability="continuous" declaredType="Acceleration" start="0.0"/>
+    <Float64 name="pitch_rate" valueReference="19" description="Measured sprung-mass pitch rate" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
+    <Float64 name="y_1" valueReference="20" description="Estimated profile under axle 1" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="y_2" valueReference="21" description="Estimated profile under axle 2" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="u_s" valueReference="22" description="Sprung-mass bounce displacement" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="theta_s" valueReference="23" description="Sprung-mass pitch" causality="output" variability="continuous" declaredType="Angle"/>
+    <Float64 name="u_u1" valueReference="24" description="Axle 1 displacement" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="u_u2" valueReference="25" description="Axle 2 displacement" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="x_1" valueReference="26" description="Position of axle 1 (leading)" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="x_2" valueReference="27" description="Position of axle 2" causality="output" variability="continuous" declaredType="Length"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="20" dependencies="18 19" dependenciesKind="dependent dependent"/>

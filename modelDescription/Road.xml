@@ -15,28 +15,34 @@
       <BaseUnit m="-1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Time" quantity="Time" unit="s"/>
+    <Float64Type name="Length" quantity="Length" unit="m"/>
+    <Float64Type name="DisplacementSpectralDensity" quantity="DisplacementSpectralDensity" unit="m3"/>
+    <Float64Type name="SpatialFrequency" quantity="SpatialFrequency" unit="1/m"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi3Error, with the reason"/>
     <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="Gd_n0" valueReference="1" description="Displacement PSD at n_0 (class A: 8e-6)" causality="parameter" variability="fixed" unit="m3" start="8e-6"/>
-    <Float64 name="n_0" valueReference="2" description="Reference spatial frequency" causality="parameter" variability="fixed" unit="1/m" start="0.1"/>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="Time"/>
+    <Float64 name="Gd_n0" valueReference="1" description="Displacement PSD at n_0 (class A: 8e-6)" causality="parameter" variability="fixed" declaredType="DisplacementSpectralDensity" start="8e-6"/>
+    <Float64 name="n_0" valueReference="2" description="Reference spatial frequency" causality="parameter" variability="fixed" declaredType="SpatialFrequency" start="0.1"/>
     <Float64 name="waviness" valueReference="3" description="PSD exponent w" causality="parameter" variability="fixed" start="2.0"/>
-    <Float64 name="n_min" valueReference="4" description="Lowest spatial frequency" causality="parameter" variability="fixed" unit="1/m" start="0.01"/>
-    <Float64 name="n_max" valueReference="5" description="Highest spatial frequency" causality="parameter" variability="fixed" unit="1/m" start="10.0"/>
+    <Float64 name="n_min" valueReference="4" description="Lowest spatial frequency" causality="parameter" variability="fixed" declaredType="SpatialFrequency" start="0.01"/>
+    <Float64 name="n_max" valueReference="5" description="Highest spatial frequency" causality="parameter" variability="fixed" declaredType="SpatialFrequency" start="10.0"/>
     <UInt64 name="seed" valueReference="6" description="Seed of the random phases" causality="parameter" variability="fixed" start="1"/>
-    <Float64 name="smoothing_length" valueReference="7" description="Tyre-patch moving average length" causality="parameter" variability="fixed" unit="m" start="0.24"/>
-    <Float64 name="length" valueReference="8" description="Profile length: it spans [0, length]" causality="parameter" variability="fixed" unit="m" start="110.0"/>
+    <Float64 name="smoothing_length" valueReference="7" description="Tyre-patch moving average length" causality="parameter" variability="fixed" declaredType="Length" start="0.24"/>
+    <Float64 name="length" valueReference="8" description="Profile length: it spans [0, length]" causality="parameter" variability="fixed" declaredType="Length" start="110.0"/>
     <String name="profile_file" valueReference="9" description="CSV file (x, y) replacing the generated profile" causality="parameter" variability="fixed">
       <Start value=""/>
     </String>
-    <Float64 name="x_1" valueReference="10" description="Position of axle 1" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="x_2" valueReference="11" description="Position of axle 2" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="y_1" valueReference="12" description="Profile under axle 1, up positive" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="y_2" valueReference="13" description="Profile under axle 2, up positive" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="x_1" valueReference="10" description="Position of axle 1" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="x_2" valueReference="11" description="Position of axle 2" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="y_1" valueReference="12" description="Profile under axle 1, up positive" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="y_2" valueReference="13" description="Profile under axle 2, up positive" causality="output" variability="continuous" declaredType="Length"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="12" dependencies="10" dependenciesKind="dependent"/>

@@ -24,30 +24,39 @@
       <BaseUnit kg="1" m="3" s="-2"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Time" quantity="Time" unit="s"/>
+    <Float64Type name="Length" quantity="Length" unit="m"/>
+    <Float64Type name="Force" quantity="Force" unit="N"/>
+    <Float64Type name="TranslationalSpringConstant" quantity="TranslationalSpringConstant" unit="N/m"/>
+    <Float64Type name="TranslationalDampingConstant" quantity="TranslationalDampingConstant" unit="N.s/m"/>
+    <Float64Type name="MassPerLength" quantity="MassPerLength" unit="kg/m"/>
+    <Float64Type name="BendingStiffness" quantity="BendingStiffness" unit="N.m2"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi3Error, with the reason"/>
     <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="length" valueReference="1" description="Rail span [0, length] where loads may stand" causality="parameter" variability="fixed" unit="m" start="140.0"/>
-    <Float64 name="sleeper_spacing" valueReference="2" description="Sleeper spacing" causality="parameter" variability="fixed" unit="m" start="0.6"/>
-    <Float64 name="EI" valueReference="3" description="Rail bending stiffness (UIC60)" causality="parameter" variability="fixed" unit="N.m2" start="6415500.0"/>
-    <Float64 name="rail_mass" valueReference="4" description="Rail mass per length (UIC60)" causality="parameter" variability="fixed" unit="kg/m" start="60.21"/>
-    <Float64 name="k_support" valueReference="5" description="Support stiffness per sleeper" causality="parameter" variability="fixed" unit="N/m" start="70000000.0"/>
-    <Float64 name="c_support" valueReference="6" description="Support damping per sleeper" causality="parameter" variability="fixed" unit="N.s/m" start="0.0"/>
-    <Float64 name="damage_start" valueReference="7" description="Start of the damage zone" causality="parameter" variability="fixed" unit="m" start="60.0"/>
-    <Float64 name="damage_end" valueReference="8" description="End of the damage zone" causality="parameter" variability="fixed" unit="m" start="65.0"/>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="Time"/>
+    <Float64 name="length" valueReference="1" description="Rail span [0, length] where loads may stand" causality="parameter" variability="fixed" declaredType="Length" start="140.0"/>
+    <Float64 name="sleeper_spacing" valueReference="2" description="Sleeper spacing" causality="parameter" variability="fixed" declaredType="Length" start="0.6"/>
+    <Float64 name="EI" valueReference="3" description="Rail bending stiffness (UIC60)" causality="parameter" variability="fixed" declaredType="BendingStiffness" start="6415500.0"/>
+    <Float64 name="rail_mass" valueReference="4" description="Rail mass per length (UIC60)" causality="parameter" variability="fixed" declaredType="MassPerLength" start="60.21"/>
+    <Float64 name="k_support" valueReference="5" description="Support stiffness per sleeper" causality="parameter" variability="fixed" declaredType="TranslationalSpringConstant" start="70000000.0"/>
+    <Float64 name="c_support" valueReference="6" description="Support damping per sleeper" causality="parameter" variability="fixed" declaredType="TranslationalDampingConstant" start="0.0"/>
+    <Float64 name="damage_start" valueReference="7" description="Start of the damage zone" causality="parameter" variability="fixed" declaredType="Length" start="60.0"/>
+    <Float64 name="damage_end" valueReference="8" description="End of the damage zone" causality="parameter" variability="fixed" declaredType="Length" start="65.0"/>
     <Float64 name="damage_loss" valueReference="9" description="Fraction of support stiffness lost in the zone, [0, 1)" causality="parameter" variability="fixed" start="0.0"/>
     <Float64 name="gamma" valueReference="10" description="Newmark gamma (beta = (0.5 + gamma)^2 / 4)" causality="parameter" variability="fixed" start="0.5"/>
     <Int32 name="elements_per_spacing" valueReference="11" description="Beam elements per sleeper spacing" causality="parameter" variability="fixed" start="1"/>
-    <Float64 name="x_1" valueReference="12" description="Position of load 1 (axle 1)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="x_2" valueReference="13" description="Position of load 2 (axle 2)" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="F_1" valueReference="14" description="Load 1 on the rail, down positive" causality="input" variability="continuous" unit="N" start="0.0"/>
-    <Float64 name="F_2" valueReference="15" description="Load 2 on the rail, down positive" causality="input" variability="continuous" unit="N" start="0.0"/>
-    <Float64 name="w_1" valueReference="16" description="Rail displacement at x_1, up positive" causality="output" variability="continuous" unit="m"/>
-    <Float64 name="w_2" valueReference="17" description="Rail displacement at x_2, up positive" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="x_1" valueReference="12" description="Position of load 1 (axle 1)" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="x_2" valueReference="13" description="Position of load 2 (axle 2)" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="F_1" valueReference="14" description="Load 1 on the rail, down positive" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
+    <Float64 name="F_2" valueReference="15" description="Load 2 on the rail, down positive" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
+    <Float64 name="w_1" valueReference="16" description="Rail displacement at x_1, up positive" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="w_2" valueReference="17" description="Rail displacement at x_2, up positive" causality="output" variability="continuous" declaredType="Length"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="16" dependencies="12 13 14 15" dependenciesKind="dependent dependent dependent dependent"/>

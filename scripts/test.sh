@@ -26,12 +26,12 @@ say "Formatting and lints"
 cargo fmt --all --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 
-say "Rust tests (core physics, export layer, model descriptions)"
-cargo test --workspace --release --quiet
-
 say "Build the FMUs"
 fmu_dir=$(./build_fmu.sh)
 echo "FMUs in $fmu_dir"
+
+say "Rust tests (core physics, model descriptions, signatures, the fmi importer on the built FMUs)"
+FMU_DIR="$fmu_dir" cargo test --workspace --release --quiet
 
 say "fmpy tests"
 FMU_DIR="$fmu_dir" .venv/bin/python -m pytest fmpy_tests -q -rA -s

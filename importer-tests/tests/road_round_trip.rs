@@ -18,8 +18,6 @@ fn load(name: &str) -> Fmi3Import {
 }
 
 #[test]
-#[ignore = "fmi 0.8's schema parser rejects the standard unit attribute on Float64 \
-            (UnknownField); enable once the XML declares units through TypeDefinitions"]
 fn road_round_trip_through_the_fmi_importer() {
     let (road_fmu, car_fmu, est_fmu) = (load("Road"), load("HalfCar"), load("ProfileEstimator"));
     let mut road = road_fmu

@@ -6,25 +6,35 @@ use serde::Serialize;
 use crate::variables::{Causality, Kind, Start, Variability};
 use crate::{Model, LOG_CATEGORIES};
 
-/// Units the FMUs use, with their SI base-unit exponents (kg, m, s, rad).
-const UNITS: &[(&str, [i32; 4])] = &[
-    ("s", [0, 0, 1, 0]),
-    ("m", [0, 1, 0, 0]),
-    ("rad", [0, 0, 0, 1]),
-    ("kg", [1, 0, 0, 0]),
-    ("N", [1, 1, -2, 0]),
-    ("m/s", [0, 1, -1, 0]),
-    ("m/s2", [0, 1, -2, 0]),
-    ("rad/s", [0, 0, -1, 1]),
-    ("N/m", [1, 0, -2, 0]),
-    ("N.s/m", [1, 0, -1, 0]),
-    ("kg.m2", [1, 2, 0, 0]),
-    ("kg/m", [1, -1, 0, 0]),
-    ("N.m2", [1, 3, -2, 0]),
-    ("m3", [0, 3, 0, 0]),
-    ("1/m", [0, -1, 0, 0]),
+/// Units the FMUs use, with their SI base-unit exponents (kg, m, s, rad)
+/// and the Float64Type (named after its quantity) that carries each one.
+/// Variables refer to a type by declaredType rather than carrying `unit`
+/// themselves: both are standard, and importers whose parsers know only
+/// the first (the `fmi` crate 0.8) read the FMUs too.
+const UNITS: &[(&str, [i32; 4], &str)] = &[
+    ("s", [0, 0, 1, 0], "Time"),
+    ("m", [0, 1, 0, 0], "Length"),
+    ("rad", [0, 0, 0, 1], "Angle"),
+    ("kg", [1, 0, 0, 0], "Mass"),
+    ("N", [1, 1, -2, 0], "Force"),
+    ("m/s", [0, 1, -1, 0], "Velocity"),
+    ("m/s2", [0, 1, -2, 0], "Acceleration"),
+    ("rad/s", [0, 0, -1, 1], "AngularVelocity"),
+    ("N/m", [1, 0, -2, 0], "TranslationalSpringConstant"),
+    ("N.s/m", [1, 0, -1, 0], "TranslationalDampingConstant"),
+    ("kg.m2", [1, 2, 0, 0], "MomentOfInertia"),
+    ("kg/m", [1, -1, 0, 0], "MassPerLength"),
+    ("N.m2", [1, 3, -2, 0], "BendingStiffness"),
+    ("m3", [0, 3, 0, 0], "DisplacementSpectralDensity"),
+    ("1/m", [0, -1, 0, 0], "SpatialFrequency"),
 ];
 
+fn type_of(unit: &str) -> Option<&'static str> {
+    UNITS
+        .iter()
+        .find(|(u, _, _)| *u == unit)
+        .map(|(_, _, t)| *t)
+}
 #[derive(Serialize)]
 #[serde(rename = "fmiModelDescription")]
 struct Description {
@@ -44,6 +54,8 @@ struct Description {
     co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]
     units: UnitDefinitions,
+    #[serde(rename = "TypeDefinitions")]
+    types: TypeDefinitions,
     #[serde(rename = "LogCategories")]
     log_categories: LogCategories,
     #[serde(rename = "DefaultExperiment")]
@@ -84,6 +96,22 @@ struct Unit {
     name: &'static str,
     #[serde(rename = "BaseUnit")]
     base: BaseUnit,
+}
+
+#[derive(Serialize)]
+struct TypeDefinitions {
+    #[serde(rename = "Float64Type")]
+    types: Vec<Float64Type>,
+}
+
+#[derive(Serialize)]
+struct Float64Type {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@quantity")]
+    quantity: &'static str,
+    #[serde(rename = "@unit")]
+    unit: &'static str,
 }
 
 #[derive(Serialize)]
@@ -150,8 +178,8 @@ struct Attributes {
     causality: &'static str,
     #[serde(rename = "@variability")]
     variability: &'static str,
-    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
-    unit: Option<&'static str>,
+    #[serde(rename = "@declaredType", skip_serializing_if = "Option::is_none")]
+    declared_type: Option<&'static str>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     start: Option<String>,
 }
@@ -242,17 +270,17 @@ pub fn model_description<M: Model>() -> String {
             description: v.description,
             causality,
             variability,
-            unit: v.unit,
+            declared_type: v.unit.and_then(type_of),
             start,
         };
         variables.push(match v.kind {
             Kind::Float64 => ScalarVariable::Float64(attributes),
             Kind::Int32 => ScalarVariable::Int32(Attributes {
-                unit: None,
+                declared_type: None,
                 ..attributes
             }),
             Kind::UInt64 => ScalarVariable::UInt64(Attributes {
-                unit: None,
+                declared_type: None,
                 ..attributes
             }),
             Kind::String => ScalarVariable::String(StringVariable {
@@ -305,10 +333,13 @@ pub fn model_description<M: Model>() -> String {
         }
     }
     entries.extend(initial);
-    let units = UNITS
+    let used: Vec<_> = UNITS
         .iter()
-        .filter(|(name, _)| used_units.contains(name))
-        .map(|(name, [kg, m, s, rad])| Unit {
+        .filter(|(name, _, _)| used_units.contains(name))
+        .collect();
+    let units = used
+        .iter()
+        .map(|(name, [kg, m, s, rad], _)| Unit {
             name,
             base: BaseUnit {
                 kg: *kg,
@@ -316,6 +347,14 @@ pub fn model_description<M: Model>() -> String {
                 s: *s,
                 rad: *rad,
             },
+        })
+        .collect();
+    let types = used
+        .iter()
+        .map(|(unit, _, name)| Float64Type {
+            name,
+            quantity: name,
+            unit,
         })
         .collect();
     let description = Description {
@@ -335,6 +374,7 @@ pub fn model_description<M: Model>() -> String {
             intermediate_update: false,
         },
         units: UnitDefinitions { units },
+        types: TypeDefinitions { types },
         log_categories: LogCategories {
             categories: LOG_CATEGORIES
                 .iter()
@@ -374,7 +414,7 @@ pub fn check_table<M: Model>() -> Result<(), String> {
             return Err(format!("{}: start value given or missing wrongly", v.name));
         }
         if let Some(u) = v.unit {
-            if !UNITS.iter().any(|(n, _)| *n == u) {
+            if type_of(u).is_none() {
                 return Err(format!("{}: unit {u} is not defined", v.name));
             }
         }
