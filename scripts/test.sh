@@ -5,11 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 say() { printf '\n== %s\n' "$*"; }
 
-say "System packages: libclang-dev (bindgen in fmi-sys, importer-side tests only)"
-if ! dpkg -s libclang-dev >/dev/null 2>&1; then
-  apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
-fi
+say "System packages (scripts/system-packages.sh)"
+. scripts/system-packages.sh
 
 say "Python venv with the pinned fmpy (fmpy_tests/requirements.txt)"
 if ! .venv/bin/python -c "import fmpy, pytest, numpy" 2>/dev/null; then
@@ -30,7 +27,7 @@ say "Build the FMUs"
 fmu_dir=$(./build_fmu.sh)
 echo "FMUs in $fmu_dir"
 
-say "Rust tests (core physics, model descriptions, signatures, the fmi importer on the built FMUs)"
+say "Rust tests (core physics, model descriptions, signatures, the fmi importer and driveby on the built FMUs)"
 FMU_DIR="$fmu_dir" cargo test --workspace --release --quiet
 
 say "fmpy tests"

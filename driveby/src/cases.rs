@@ -1,0 +1,250 @@
+//! The three cases of the paper as complete jobs: run, write CSV, JSON
+//! and figures into the output folder, return the summary.
+
+use std::path::{Path, PathBuf};
+
+use plotters::style::RGBColor;
+use serde::Serialize;
+
+use crate::cosim::{self, Coupling, Options, RoadOptions, Run, TrackOptions};
+use crate::damage::{self, Zone};
+use crate::output::{write_csv, write_json, RunSummary};
+use crate::plot::{self, Figure, Panel, Series};
+use crate::Error;
+
+const TRUE: RGBColor = RGBColor(30, 30, 30);
+const CALC: RGBColor = RGBColor(220, 50, 40);
+const HEALTHY: RGBColor = RGBColor(40, 110, 200);
+
+/// The road case's report.
+#[derive(Debug, Clone, Serialize)]
+pub struct RoadReport {
+    /// Run figures.
+    #[serde(flatten)]
+    pub run: RunSummary,
+}
+
+/// Coupling statistics of a track run.
+#[derive(Debug, Clone, Serialize)]
+pub struct CouplingReport {
+    /// Scheme.
+    pub mode: Coupling,
+    /// Convergence tolerance on w, m (iterate only).
+    pub tolerance_m: f64,
+    /// Mean passes per communication point (the static start excluded).
+    pub mean_passes: f64,
+    /// Most passes at any point.
+    pub max_passes: usize,
+}
+
+/// The track case's report.
+#[derive(Debug, Clone, Serialize)]
+pub struct TrackReport {
+    /// Run figures (the true profile is the rail displacement under the wheels).
+    #[serde(flatten)]
+    pub run: RunSummary,
+    /// How the loop was closed.
+    pub coupling: CouplingReport,
+    /// Max |w − w_monolithic| under each axle against the core's monolithic solver, m.
+    pub monolithic_distance_m: [f64; 2],
+}
+
+/// The damage case's report.
+#[derive(Debug, Clone, Serialize)]
+pub struct DamageReport {
+    /// The true zone, m, and its stiffness loss.
+    pub true_zone: (f64, f64, f64),
+    /// The healthy pass.
+    pub healthy: TrackReport,
+    /// The damaged pass.
+    pub damaged: TrackReport,
+    /// Zone from damaged − healthy calculated profile, per axle.
+    pub zone_from_difference: [Option<Zone>; 2],
+    /// Zone from the damaged pass alone against its running median, per axle.
+    pub zone_single_pass: [Option<Zone>; 2],
+    /// Running-median window of the single-pass variant, m.
+    pub median_window_m: f64,
+}
+
+fn axle_points(run: &Run, axle: usize, f: impl Fn(&cosim::Sample) -> f64) -> Vec<(f64, f64)> {
+    run.samples.iter().map(|s| (s.x[axle], f(s))).collect()
+}
+
+fn series(label: &str, color: RGBColor, width: u32, points: Vec<(f64, f64)>) -> Series {
+    Series {
+        label: label.to_string(),
+        color,
+        width,
+        points,
+    }
+}
+
+fn profile_figure(run: &Run, true_label: &str) -> Figure {
+    let panels = (0..2)
+        .map(|a| Panel {
+            caption: format!("Axle {}", a + 1),
+            series: vec![
+                series(
+                    true_label,
+                    TRUE,
+                    1,
+                    axle_points(run, a, |s| s.y_true[a] * 1e3),
+                ),
+                series(
+                    "calculated profile",
+                    CALC,
+                    0,
+                    axle_points(run, a, |s| s.y_est[a] * 1e3),
+                ),
+            ],
+        })
+        .collect();
+    Figure {
+        x_label: "position of the axle x (m)".into(),
+        y_label: "profile (mm)".into(),
+        panels,
+        shade: None,
+    }
+}
+
+fn file(out: &Path, name: &str) -> PathBuf {
+    out.join(name)
+}
+
+fn prepare(out: &Path) -> Result<(), Error> {
+    std::fs::create_dir_all(out).map_err(|e| Error::Output {
+        path: out.to_path_buf(),
+        message: e.to_string(),
+    })
+}
+
+/// Figure 2(a): Road → HalfCar → ProfileEstimator.
+pub fn road(o: &Options, r: &RoadOptions, out: &Path) -> Result<RoadReport, Error> {
+    prepare(out)?;
+    let run = cosim::road(o, r)?;
+    write_csv(&file(out, "road.csv"), &run)?;
+    plot::save(&profile_figure(&run, "true profile"), &file(out, "road"))?;
+    let report = RoadReport {
+        run: RunSummary::of(&run, o.dt, o.speed),
+    };
+    write_json(&file(out, "road.json"), &report)?;
+    Ok(report)
+}
+
+fn track_report(o: &Options, tr: &TrackOptions, run: &Run) -> Result<TrackReport, Error> {
+    let points = &run.samples[1..];
+    let mean = points.iter().map(|s| s.passes as f64).sum::<f64>() / points.len().max(1) as f64;
+    Ok(TrackReport {
+        run: RunSummary::of(run, o.dt, o.speed),
+        coupling: CouplingReport {
+            mode: tr.coupling,
+            tolerance_m: tr.tolerance,
+            mean_passes: mean,
+            max_passes: points.iter().map(|s| s.passes).max().unwrap_or(0),
+        },
+        monolithic_distance_m: cosim::monolithic_distance(o, tr, run)?,
+    })
+}
+
+/// Figure 2(b): HalfCar ↔ Track → ProfileEstimator on the healthy track
+/// (or the damaged one, if `tr` says so).
+pub fn track(o: &Options, tr: &TrackOptions, out: &Path) -> Result<(TrackReport, Run), Error> {
+    prepare(out)?;
+    let run = cosim::track(o, tr)?;
+    write_csv(&file(out, "track.csv"), &run)?;
+    plot::save(
+        &profile_figure(&run, "true loaded profile (rail under the wheel)"),
+        &file(out, "track"),
+    )?;
+    let report = track_report(o, tr, &run)?;
+    write_json(&file(out, "track.json"), &report)?;
+    Ok((report, run))
+}
+
+/// Figure 3 and the damage report. `healthy` reuses a healthy run of the
+/// same options if the caller has one.
+pub fn damage(
+    o: &Options,
+    tr: &TrackOptions,
+    out: &Path,
+    healthy: Option<(TrackReport, Run)>,
+) -> Result<DamageReport, Error> {
+    prepare(out)?;
+    if tr.damage_loss.is_nan() || tr.damage_loss <= 0.0 {
+        return Err(Error::Input(
+            "the damage case needs --damage-loss > 0".into(),
+        ));
+    }
+    let healthy_options = TrackOptions {
+        damage_loss: 0.0,
+        ..*tr
+    };
+    let (healthy_report, healthy) = match healthy {
+        Some(h) => h,
+        None => {
+            let run = cosim::track(o, &healthy_options)?;
+            (track_report(o, &healthy_options, &run)?, run)
+        }
+    };
+    let damaged = cosim::track(o, tr)?;
+    write_csv(&file(out, "damage_healthy.csv"), &healthy)?;
+    write_csv(&file(out, "damage_damaged.csv"), &damaged)?;
+
+    let window_m = 20.0;
+    let window = ((window_m / (o.speed * o.dt)).round() as usize).max(3);
+    let mut from_diff = [None; 2];
+    let mut single = [None; 2];
+    for a in 0..2 {
+        let x: Vec<f64> = damaged.samples.iter().map(|s| s.x[a]).collect();
+        let diff: Vec<f64> = damaged
+            .samples
+            .iter()
+            .zip(&healthy.samples)
+            .map(|(d, h)| d.y_est[a] - h.y_est[a])
+            .collect();
+        from_diff[a] = damage::zone(&x, &diff);
+        let y: Vec<f64> = damaged.samples.iter().map(|s| s.y_est[a]).collect();
+        single[a] = damage::zone(&x, &damage::residual_from_median(&y, window));
+    }
+
+    let panels = (0..2)
+        .map(|a| Panel {
+            caption: format!("Axle {}", a + 1),
+            // The healthy line on top: away from the zone it hides the
+            // damaged one, so what shows is the difference.
+            series: vec![
+                series(
+                    &format!("calculated, {:.0} % stiffness loss", tr.damage_loss * 100.0),
+                    CALC,
+                    1,
+                    axle_points(&damaged, a, |s| s.y_est[a] * 1e3),
+                ),
+                series(
+                    "calculated, healthy track",
+                    HEALTHY,
+                    1,
+                    axle_points(&healthy, a, |s| s.y_est[a] * 1e3),
+                ),
+            ],
+        })
+        .collect();
+    plot::save(
+        &Figure {
+            x_label: "position of the axle x (m)".into(),
+            y_label: "calculated loaded profile (mm)".into(),
+            panels,
+            shade: Some((tr.damage_start, tr.damage_end, "damage zone".into())),
+        },
+        &file(out, "damage"),
+    )?;
+    let report = DamageReport {
+        true_zone: (tr.damage_start, tr.damage_end, tr.damage_loss),
+        healthy: healthy_report,
+        damaged: track_report(o, tr, &damaged)?,
+        zone_from_difference: from_diff,
+        zone_single_pass: single,
+        median_window_m: window_m,
+    };
+    write_json(&file(out, "damage.json"), &report)?;
+    Ok(report)
+}

@@ -1,0 +1,457 @@
+//! The co-simulations: Road → HalfCar → ProfileEstimator, and
+//! HalfCar ↔ Track → ProfileEstimator, all through the FMUs.
+//!
+//! At every communication point t_k each FMU is first stepped to t_k, then
+//! inputs are set and outputs read in the order of the data flow, which
+//! the FMUs answer with the solution at t_k (direct feedthrough). The
+//! vehicle ↔ track loop is closed at each point by the chosen coupling.
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use driveby_core::HalfCarParams;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde::Serialize;
+
+use crate::fmu::Unit;
+use crate::Error;
+
+/// How the vehicle ↔ track loop is closed at a communication point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Coupling {
+    /// Gauss–Seidel passes until the rail displacement stops changing.
+    Iterate,
+    /// One Gauss–Seidel pass: track with the previous forces, then the car.
+    GaussSeidel,
+    /// One Jacobi pass: both with the other's outputs of the previous point.
+    Jacobi,
+}
+
+/// Options shared by every case.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Folder with the four .fmu files.
+    pub fmu_dir: PathBuf,
+    /// Vehicle speed, m/s.
+    pub speed: f64,
+    /// Communication step, s.
+    pub dt: f64,
+    /// Front-axle start position, m (None: the case's default).
+    pub x_start: Option<f64>,
+    /// Front-axle end position, m (None: the case's default).
+    pub x_end: Option<f64>,
+    /// Table 1 overrides from a file, applied over the case's preset.
+    pub vehicle_file: Option<PathBuf>,
+    /// Show a progress bar on runs longer than a second.
+    pub progress: bool,
+}
+
+/// Road options.
+#[derive(Debug, Clone)]
+pub struct RoadOptions {
+    /// ISO 8608 G_d(n0), m³.
+    pub gd_n0: f64,
+    /// Seed of the random phases.
+    pub seed: u64,
+    /// A measured profile (x, y) instead of the generated one.
+    pub profile: Option<PathBuf>,
+}
+
+/// Track options.
+#[derive(Debug, Clone, Copy)]
+pub struct TrackOptions {
+    /// Rail length, m.
+    pub length: f64,
+    /// Damage zone start, m.
+    pub damage_start: f64,
+    /// Damage zone end, m.
+    pub damage_end: f64,
+    /// Fraction of support stiffness lost, [0, 1).
+    pub damage_loss: f64,
+    /// Coupling scheme.
+    pub coupling: Coupling,
+    /// Convergence tolerance on the rail displacement, m.
+    pub tolerance: f64,
+    /// Most passes per point with `iterate`.
+    pub max_passes: usize,
+}
+
+/// The state of the co-simulation at one communication point.
+#[derive(Debug, Clone, Copy, Default, Serialize)]
+pub struct Sample {
+    /// Time, s.
+    pub t: f64,
+    /// Axle positions, m.
+    pub x: [f64; 2],
+    /// True profile under each axle (road, or rail displacement), m.
+    pub y_true: [f64; 2],
+    /// Profile calculated by the estimator, m.
+    pub y_est: [f64; 2],
+    /// 'Measured' bounce acceleration, m/s².
+    pub acc_s: f64,
+    /// 'Measured' pitch rate, rad/s.
+    pub pitch_rate: f64,
+    /// Wheel forces on the surface, N.
+    pub force: [f64; 2],
+    /// u_s, θ_s, u_u1, u_u2 of the HalfCar FMU.
+    pub vehicle: [f64; 4],
+    /// Coupling passes at this point (1 for road runs).
+    pub passes: usize,
+}
+
+/// A finished run.
+#[derive(Debug, Clone)]
+pub struct Run {
+    /// One sample per communication point, the start included.
+    pub samples: Vec<Sample>,
+    /// Wall time of the co-simulation loop.
+    pub wall: Duration,
+}
+
+impl Run {
+    /// Largest |y_est − y_true| under each axle, m.
+    pub fn max_error(&self) -> [f64; 2] {
+        let mut e = [0.0f64; 2];
+        for s in &self.samples {
+            for (i, ei) in e.iter_mut().enumerate() {
+                *ei = ei.max((s.y_est[i] - s.y_true[i]).abs());
+            }
+        }
+        e
+    }
+
+    /// RMS of y_est − y_true under each axle, m.
+    pub fn rms_error(&self) -> [f64; 2] {
+        let n = self.samples.len().max(1) as f64;
+        let mut e = [0.0; 2];
+        for s in &self.samples {
+            for (i, ei) in e.iter_mut().enumerate() {
+                *ei += (s.y_est[i] - s.y_true[i]).powi(2);
+            }
+        }
+        e.map(|x| (x / n).sqrt())
+    }
+}
+
+/// Shows a bar only once a run has lasted a second, and never when quiet.
+struct Progress {
+    bar: ProgressBar,
+    enabled: bool,
+    shown: bool,
+    start: Instant,
+}
+
+impl Progress {
+    fn new(total: usize, enabled: bool, label: &str) -> Self {
+        let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::hidden());
+        if let Ok(style) =
+            ProgressStyle::with_template("{msg:>8} [{bar:40}] {pos}/{len} steps ({eta})")
+        {
+            bar.set_style(style.progress_chars("=> "));
+        }
+        bar.set_message(label.to_string());
+        Self {
+            bar,
+            enabled,
+            shown: false,
+            start: Instant::now(),
+        }
+    }
+
+    fn tick(&mut self, k: usize) {
+        if !k.is_multiple_of(128) {
+            return;
+        }
+        if self.enabled && !self.shown && self.start.elapsed() > Duration::from_secs(1) {
+            self.bar.set_draw_target(ProgressDrawTarget::stderr());
+            self.shown = true;
+        }
+        self.bar.set_position(k as u64);
+    }
+
+    fn finish(self) {
+        self.bar.finish_and_clear();
+    }
+}
+
+fn steps(o: &Options, x_start: f64, x_end: f64) -> Result<usize, Error> {
+    for (name, v) in [("speed", o.speed), ("dt", o.dt)] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(Error::Input(format!(
+                "--{name} must be finite and > 0, got {v}"
+            )));
+        }
+    }
+    if !(x_start.is_finite() && x_end.is_finite() && x_end > x_start) {
+        return Err(Error::Input(format!(
+            "--x-end ({x_end}) must be beyond --x-start ({x_start})"
+        )));
+    }
+    Ok(((x_end - x_start) / (o.speed * o.dt)).round() as usize)
+}
+
+fn vehicle(o: &Options, preset: HalfCarParams) -> Result<HalfCarParams, Error> {
+    match &o.vehicle_file {
+        Some(f) => crate::vehicle::load_overrides(preset, f),
+        None => Ok(preset),
+    }
+}
+
+/// Loads HalfCar or ProfileEstimator with the vehicle, speed and start.
+fn vehicle_unit(o: &Options, name: &str, p: &HalfCarParams, x_start: f64) -> Result<Unit, Error> {
+    let mut u = Unit::load(&o.fmu_dir, name)?;
+    let mut pairs: Vec<(&str, f64)> = p.named().to_vec();
+    pairs.push(("speed", o.speed));
+    pairs.push(("x_start", x_start));
+    u.set(&pairs)?;
+    Ok(u)
+}
+
+/// Road → HalfCar → ProfileEstimator (Figure 2(a)).
+pub fn road(o: &Options, r: &RoadOptions) -> Result<Run, Error> {
+    let p = vehicle(o, HalfCarParams::ROAD)?;
+    let x_start = o.x_start.unwrap_or(p.wheelbase() + 1.0);
+    let x_end = o.x_end.unwrap_or(x_start + 100.0);
+    let n = steps(o, x_start, x_end)?;
+    if x_start - p.wheelbase() < 0.0 {
+        return Err(Error::Input(format!(
+            "--x-start {x_start} puts the rear axle before the road start (wheelbase {} m)",
+            p.wheelbase()
+        )));
+    }
+    let mut road = Unit::load(&o.fmu_dir, "Road")?;
+    match &r.profile {
+        Some(file) => {
+            let abs = std::fs::canonicalize(file)
+                .map_err(|e| Error::Input(format!("{}: {e}", file.display())))?;
+            road.set_string("profile_file", &abs.to_string_lossy())?;
+        }
+        None => {
+            road.set(&[("Gd_n0", r.gd_n0), ("length", x_end + 1.0)])?;
+            road.set_u64("seed", r.seed)?;
+        }
+    }
+    let mut car = vehicle_unit(o, "HalfCar", &p, x_start)?;
+    let car_x = car.vrs(["x_1", "x_2"])?;
+    let car_y = car.vrs(["y_1", "y_2"])?;
+    let car_out = car.vrs([
+        "acc_s",
+        "pitch_rate",
+        "F_1",
+        "F_2",
+        "u_s",
+        "theta_s",
+        "u_u1",
+        "u_u2",
+    ])?;
+    let road_x = road.vrs(["x_1", "x_2"])?;
+    let road_y = road.vrs(["y_1", "y_2"])?;
+
+    road.enter_init(0.0)?;
+    car.enter_init(0.0)?;
+    // Profile under the axles at a point, and the car's response to it.
+    let flow = |road: &mut Unit, car: &mut Unit| -> Result<Sample, Error> {
+        let x = car.get_vr(&car_x)?;
+        road.set_vr(&road_x, &x)?;
+        let y = road.get_vr(&road_y)?;
+        car.set_vr(&car_y, &y)?;
+        let out = car.get_vr(&car_out)?;
+        Ok(Sample {
+            x,
+            y_true: y,
+            acc_s: out[0],
+            pitch_rate: out[1],
+            force: [out[2], out[3]],
+            vehicle: [out[4], out[5], out[6], out[7]],
+            passes: 1,
+            ..Sample::default()
+        })
+    };
+    let first = flow(&mut road, &mut car)?;
+    let mut est = vehicle_unit(o, "ProfileEstimator", &p, x_start)?;
+    est.set(&[
+        ("y_1_start", first.y_true[0]),
+        ("y_2_start", first.y_true[1]),
+    ])?;
+    let est_in = est.vrs(["acc_s", "pitch_rate"])?;
+    let est_out = est.vrs(["y_1", "y_2"])?;
+    est.enter_init(0.0)?;
+    for u in [&mut road, &mut car, &mut est] {
+        u.exit_init()?;
+    }
+    let mut samples = Vec::with_capacity(n + 1);
+    samples.push(Sample {
+        y_est: est.get_vr(&est_out)?,
+        ..first
+    });
+    let mut progress = Progress::new(n, o.progress, "road");
+    let start = Instant::now();
+    for k in 1..=n {
+        let t0 = (k - 1) as f64 * o.dt;
+        for u in [&mut road, &mut car, &mut est] {
+            u.step(t0, o.dt)?;
+        }
+        let mut s = flow(&mut road, &mut car)?;
+        est.set_vr(&est_in, &[s.acc_s, s.pitch_rate])?;
+        s.y_est = est.get_vr(&est_out)?;
+        s.t = k as f64 * o.dt;
+        samples.push(s);
+        progress.tick(k);
+    }
+    progress.finish();
+    Ok(Run {
+        samples,
+        wall: start.elapsed(),
+    })
+}
+
+/// HalfCar ↔ Track, coupled at each point, → ProfileEstimator (Figure 2(b)).
+pub fn track(o: &Options, tr: &TrackOptions) -> Result<Run, Error> {
+    let p = vehicle(o, HalfCarParams::TRACK)?;
+    let x_start = o.x_start.unwrap_or(20.0);
+    let x_end = o.x_end.unwrap_or(110.0);
+    let n = steps(o, x_start, x_end)?;
+    if !(tr.tolerance.is_finite() && tr.tolerance > 0.0) || tr.max_passes == 0 {
+        return Err(Error::Input(
+            "--tolerance must be > 0 and --max-passes >= 1".into(),
+        ));
+    }
+    let mut car = vehicle_unit(o, "HalfCar", &p, x_start)?;
+    let mut rail = Unit::load(&o.fmu_dir, "Track")?;
+    rail.set(&[
+        ("length", tr.length),
+        ("damage_start", tr.damage_start),
+        ("damage_end", tr.damage_end),
+        ("damage_loss", tr.damage_loss),
+    ])?;
+    let car_x = car.vrs(["x_1", "x_2"])?;
+    let car_y = car.vrs(["y_1", "y_2"])?;
+    let car_f = car.vrs(["F_1", "F_2"])?;
+    let car_out = car.vrs(["acc_s", "pitch_rate", "u_s", "theta_s", "u_u1", "u_u2"])?;
+    let rail_in = rail.vrs(["x_1", "x_2", "F_1", "F_2"])?;
+    let rail_w = rail.vrs(["w_1", "w_2"])?;
+
+    car.enter_init(0.0)?;
+    rail.enter_init(0.0)?;
+    // Closes the loop at one point from the previous point's outputs.
+    let couple = |car: &mut Unit,
+                  rail: &mut Unit,
+                  prev_w: [f64; 2],
+                  prev_f: [f64; 2],
+                  mode: Coupling|
+     -> Result<Sample, Error> {
+        let x = car.get_vr(&car_x)?;
+        let (mut w, mut f, mut passes) = (prev_w, prev_f, 0);
+        match mode {
+            Coupling::Jacobi => {
+                rail.set_vr(&rail_in, &[x[0], x[1], prev_f[0], prev_f[1]])?;
+                car.set_vr(&car_y, &prev_w)?;
+                w = rail.get_vr(&rail_w)?;
+                f = car.get_vr(&car_f)?;
+                passes = 1;
+            }
+            Coupling::GaussSeidel | Coupling::Iterate => loop {
+                rail.set_vr(&rail_in, &[x[0], x[1], f[0], f[1]])?;
+                let w_new = rail.get_vr(&rail_w)?;
+                car.set_vr(&car_y, &w_new)?;
+                f = car.get_vr(&car_f)?;
+                passes += 1;
+                let change = (w_new[0] - w[0]).abs().max((w_new[1] - w[1]).abs());
+                w = w_new;
+                if mode == Coupling::GaussSeidel || change <= tr.tolerance {
+                    break;
+                }
+                if passes >= tr.max_passes {
+                    return Err(Error::Input(format!(
+                        "coupling did not converge to {} m in {passes} passes (last change {change:e} m)",
+                        tr.tolerance
+                    )));
+                }
+            },
+        }
+        let out = car.get_vr(&car_out)?;
+        Ok(Sample {
+            x,
+            y_true: w,
+            acc_s: out[0],
+            pitch_rate: out[1],
+            force: f,
+            vehicle: [out[2], out[3], out[4], out[5]],
+            passes,
+            ..Sample::default()
+        })
+    };
+    // The static equilibrium is always iterated: the schemes differ in time.
+    let f0 = car.get_vr(&car_f)?;
+    let first = couple(&mut car, &mut rail, [f64::MAX; 2], f0, Coupling::Iterate)?;
+    let mut est = vehicle_unit(o, "ProfileEstimator", &p, x_start)?;
+    est.set(&[
+        ("y_1_start", first.y_true[0]),
+        ("y_2_start", first.y_true[1]),
+    ])?;
+    let est_in = est.vrs(["acc_s", "pitch_rate"])?;
+    let est_out = est.vrs(["y_1", "y_2"])?;
+    est.enter_init(0.0)?;
+    for u in [&mut car, &mut rail, &mut est] {
+        u.exit_init()?;
+    }
+    let mut samples = Vec::with_capacity(n + 1);
+    samples.push(Sample {
+        y_est: est.get_vr(&est_out)?,
+        ..first
+    });
+    let mut progress = Progress::new(n, o.progress, "track");
+    let start = Instant::now();
+    for k in 1..=n {
+        let t0 = (k - 1) as f64 * o.dt;
+        for u in [&mut car, &mut rail, &mut est] {
+            u.step(t0, o.dt)?;
+        }
+        let prev = samples[k - 1];
+        let mut s = couple(&mut car, &mut rail, prev.y_true, prev.force, tr.coupling)?;
+        est.set_vr(&est_in, &[s.acc_s, s.pitch_rate])?;
+        s.y_est = est.get_vr(&est_out)?;
+        s.t = k as f64 * o.dt;
+        samples.push(s);
+        progress.tick(k);
+    }
+    progress.finish();
+    Ok(Run {
+        samples,
+        wall: start.elapsed(),
+    })
+}
+
+/// The core's monolithic solution for the same track case, to report how
+/// far the co-simulation is from it: max |w_cosim − w_mono| under each axle.
+pub fn monolithic_distance(o: &Options, tr: &TrackOptions, run: &Run) -> Result<[f64; 2], Error> {
+    use driveby_core::coupled::{Coupled, CoupledParams};
+    use driveby_core::track::TrackParams;
+    let params = CoupledParams {
+        vehicle: vehicle(o, HalfCarParams::TRACK)?,
+        track: TrackParams {
+            length: tr.length,
+            damage_start: tr.damage_start,
+            damage_end: tr.damage_end,
+            damage_loss: tr.damage_loss,
+            ..TrackParams::default()
+        },
+        speed: o.speed,
+        x_start: o.x_start.unwrap_or(20.0),
+        ..CoupledParams::default()
+    };
+    let mut sim = Coupled::new(params).map_err(|e| Error::Input(e.to_string()))?;
+    let mut d = [0.0f64; 2];
+    for (k, s) in run.samples.iter().enumerate() {
+        let m = if k == 0 {
+            *sim.sample()
+        } else {
+            sim.step(o.dt).map_err(|e| Error::Input(e.to_string()))?
+        };
+        for (i, di) in d.iter_mut().enumerate() {
+            *di = di.max((m.w[i] - s.y_true[i]).abs());
+        }
+    }
+    Ok(d)
+}

@@ -1,0 +1,64 @@
+//! The `driveby` co-simulation master: loads the HalfCar, Track, Road and
+//! ProfileEstimator FMUs through the `fmi` crate, runs the paper's road,
+//! track and damage cases, and writes CSV, JSON and figures.
+//!
+//! The simulation goes through the FMUs' C API only; the core library is
+//! used for parameter types and for the monolithic reference that the
+//! track report compares against.
+
+pub mod cases;
+pub mod cosim;
+pub mod damage;
+pub mod fmu;
+pub mod output;
+pub mod plot;
+pub mod vehicle;
+
+use std::path::PathBuf;
+
+use thiserror::Error;
+
+/// Everything that can stop a run, each a one-line message.
+#[derive(Debug, Error)]
+pub enum Error {
+    /// An FMU file is not where it was looked for.
+    #[error("{0}: FMU not found (build them with ./build_fmu.sh, or pass --fmu-dir)")]
+    MissingFmu(PathBuf),
+    /// The importer could not load an FMU.
+    #[error("cannot load {path}: {message}")]
+    Load {
+        /// The FMU file.
+        path: PathBuf,
+        /// Why.
+        message: String,
+    },
+    /// An FMI call returned an error.
+    #[error("{fmu}: {call} failed: {message}")]
+    Call {
+        /// Which FMU.
+        fmu: String,
+        /// Which function.
+        call: &'static str,
+        /// The FMU's log message.
+        message: String,
+    },
+    /// The FMU lacks a variable the master needs.
+    #[error("{fmu} has no variable {name}")]
+    NoVariable {
+        /// Which FMU.
+        fmu: String,
+        /// The variable.
+        name: String,
+    },
+    /// Bad options or input files.
+    #[error("{0}")]
+    Input(String),
+    /// Writing an output failed.
+    #[error("{path}: {message}")]
+    Output {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        message: String,
+    },
+}

@@ -1,0 +1,212 @@
+//! `driveby`: simulate a vehicle over a road or a railway track through the
+//! FMUs, take its 'measured' bounce acceleration and pitch rate, calculate
+//! the profile directly and find the damage. `driveby --help` lists options.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use driveby::cases::{self, DamageReport, TrackReport};
+use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
+use driveby::damage::Zone;
+use driveby::fmu::install_logger;
+use driveby::Error;
+
+#[derive(Parser)]
+#[command(
+    version,
+    about = "Drive-by monitoring: co-simulate, measure, calculate the profile, find the damage"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+    /// Folder with HalfCar.fmu, Track.fmu, Road.fmu and ProfileEstimator.fmu.
+    #[arg(long, global = true, default_value = "target/fmu")]
+    fmu_dir: PathBuf,
+    /// Output folder for CSV, JSON and figures.
+    #[arg(long, global = true, default_value = "out")]
+    out: PathBuf,
+    /// Vehicle speed, m/s.
+    #[arg(long, global = true, default_value_t = 20.0)]
+    speed: f64,
+    /// Communication step, s.
+    #[arg(long, global = true, default_value_t = 1e-3)]
+    dt: f64,
+    /// Front-axle start position, m [road: wheelbase + 1; track: 20].
+    #[arg(long, global = true)]
+    x_start: Option<f64>,
+    /// Front-axle end position, m [road: start + 100; track: 110].
+    #[arg(long, global = true)]
+    x_end: Option<f64>,
+    /// Table 1 overrides: a TOML or JSON file of name = value (m_s, I_s, K_s1, ...).
+    #[arg(long, global = true)]
+    vehicle_params: Option<PathBuf>,
+    /// Vehicle <-> track coupling at each communication point.
+    #[arg(long, global = true, value_enum, default_value_t = Coupling::Iterate)]
+    coupling: Coupling,
+    /// Convergence tolerance of `iterate` on the rail displacement, m.
+    #[arg(long, global = true, default_value_t = 1e-15)]
+    tolerance: f64,
+    /// Most coupling passes per point with `iterate`.
+    #[arg(long, global = true, default_value_t = 50)]
+    max_passes: usize,
+    /// Rail length, m.
+    #[arg(long, global = true, default_value_t = 140.0)]
+    track_length: f64,
+    /// Damage zone start, m.
+    #[arg(long, global = true, default_value_t = 60.0)]
+    damage_start: f64,
+    /// Damage zone end, m.
+    #[arg(long, global = true, default_value_t = 65.0)]
+    damage_end: f64,
+    /// Fraction of sleeper-support stiffness lost in the zone.
+    #[arg(long, global = true, default_value_t = 0.5)]
+    damage_loss: f64,
+    /// ISO 8608 G_d(n0) of the road, m^3 (class A: 8e-6).
+    #[arg(long, global = true, default_value_t = 8e-6)]
+    gd_n0: f64,
+    /// Seed of the road's random phases.
+    #[arg(long, global = true, default_value_t = 1)]
+    seed: u64,
+    /// A measured road profile, CSV of x, y (m), instead of the ISO 8608 one.
+    #[arg(long, global = true)]
+    profile: Option<PathBuf>,
+    /// No progress bar and no report on stdout (the files are still written).
+    #[arg(long, global = true)]
+    quiet: bool,
+}
+
+#[derive(Subcommand, Clone, Copy, PartialEq, Eq)]
+enum Command {
+    /// Figure 2(a): Road -> HalfCar (road preset) -> ProfileEstimator.
+    Road,
+    /// Figure 2(b): HalfCar (track preset) <-> Track -> ProfileEstimator, healthy track.
+    Track,
+    /// Figure 3: healthy and damaged track, and the damage report.
+    Damage,
+    /// All three (the default).
+    All,
+}
+
+fn zone_text(z: &Option<Zone>) -> String {
+    match z {
+        Some(z) => format!("{:.2}-{:.2} m, peak {:.3} mm", z.start, z.end, z.peak * 1e3),
+        None => "none found".into(),
+    }
+}
+
+fn track_text(r: &TrackReport) -> String {
+    format!(
+        "max error {:.2e} / {:.2e} m; {} coupling: {:.2} passes per point (max {}); \
+         vs monolithic {:.2e} / {:.2e} m; {:.0} steps/s",
+        r.run.max_profile_error_m[0],
+        r.run.max_profile_error_m[1],
+        serde_json::to_value(r.coupling.mode)
+            .ok()
+            .and_then(|v| v.as_str().map(String::from))
+            .unwrap_or_default(),
+        r.coupling.mean_passes,
+        r.coupling.max_passes,
+        r.monolithic_distance_m[0],
+        r.monolithic_distance_m[1],
+        r.run.steps_per_second
+    )
+}
+
+fn damage_text(d: &DamageReport) -> String {
+    format!(
+        "true zone {:.2}-{:.2} m ({:.0} % loss)\n  from the difference: axle 1 {}; axle 2 {}\n  single pass:         axle 1 {}; axle 2 {}",
+        d.true_zone.0,
+        d.true_zone.1,
+        d.true_zone.2 * 100.0,
+        zone_text(&d.zone_from_difference[0]),
+        zone_text(&d.zone_from_difference[1]),
+        zone_text(&d.zone_single_pass[0]),
+        zone_text(&d.zone_single_pass[1]),
+    )
+}
+
+fn run(cli: &Cli) -> Result<(), Error> {
+    let command = cli.command.unwrap_or(Command::All);
+    let o = Options {
+        fmu_dir: cli.fmu_dir.clone(),
+        speed: cli.speed,
+        dt: cli.dt,
+        x_start: cli.x_start,
+        x_end: cli.x_end,
+        vehicle_file: cli.vehicle_params.clone(),
+        progress: !cli.quiet,
+    };
+    let road = RoadOptions {
+        gd_n0: cli.gd_n0,
+        seed: cli.seed,
+        profile: cli.profile.clone(),
+    };
+    let track = TrackOptions {
+        length: cli.track_length,
+        damage_start: cli.damage_start,
+        damage_end: cli.damage_end,
+        damage_loss: cli.damage_loss,
+        coupling: cli.coupling,
+        tolerance: cli.tolerance,
+        max_passes: cli.max_passes,
+    };
+    let healthy = TrackOptions {
+        damage_loss: 0.0,
+        ..track
+    };
+    let say = |s: String| {
+        if !cli.quiet {
+            println!("{s}");
+        }
+    };
+    let out = &cli.out;
+    let start = std::time::Instant::now();
+    if matches!(command, Command::Road | Command::All) {
+        let r = cases::road(&o, &road, out)?;
+        say(format!(
+            "road:   max error {:.2e} / {:.2e} m over {} steps ({:.0} steps/s) -> {}",
+            r.run.max_profile_error_m[0],
+            r.run.max_profile_error_m[1],
+            r.run.steps,
+            r.run.steps_per_second,
+            out.join("road.png").display()
+        ));
+    }
+    let mut healthy_run = None;
+    if matches!(command, Command::Track | Command::All) {
+        let (r, run) = cases::track(&o, &healthy, out)?;
+        say(format!(
+            "track:  {} -> {}",
+            track_text(&r),
+            out.join("track.png").display()
+        ));
+        healthy_run = Some((r, run));
+    }
+    if matches!(command, Command::Damage | Command::All) {
+        let d = cases::damage(&o, &track, out, healthy_run)?;
+        say(format!(
+            "damage: {} -> {}",
+            damage_text(&d),
+            out.join("damage.png").display()
+        ));
+    }
+    say(format!(
+        "done in {:.2} s; files in {}",
+        start.elapsed().as_secs_f64(),
+        out.display()
+    ));
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    install_logger();
+    let cli = Cli::parse();
+    match run(&cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("driveby: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,94 @@
+//! Per-run outputs: the CSV of every communication point and the JSON summary.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use serde::Serialize;
+
+use crate::cosim::Run;
+use crate::Error;
+
+fn write(path: &Path, text: &str) -> Result<(), Error> {
+    std::fs::write(path, text).map_err(|e| Error::Output {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })
+}
+
+/// Writes every sample of `run` as CSV.
+pub fn write_csv(path: &Path, run: &Run) -> Result<(), Error> {
+    let mut s = String::from(
+        "t,x_1,x_2,y_1_true,y_2_true,y_1_calc,y_2_calc,acc_s,pitch_rate,F_1,F_2,u_s,theta_s,u_u1,u_u2,passes\n",
+    );
+    for r in &run.samples {
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            r.t,
+            r.x[0],
+            r.x[1],
+            r.y_true[0],
+            r.y_true[1],
+            r.y_est[0],
+            r.y_est[1],
+            r.acc_s,
+            r.pitch_rate,
+            r.force[0],
+            r.force[1],
+            r.vehicle[0],
+            r.vehicle[1],
+            r.vehicle[2],
+            r.vehicle[3],
+            r.passes
+        );
+    }
+    write(path, &s)
+}
+
+/// Writes any summary as pretty JSON.
+pub fn write_json<T: Serialize>(path: &Path, summary: &T) -> Result<(), Error> {
+    let text = serde_json::to_string_pretty(summary).map_err(|e| Error::Output {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    write(path, &(text + "\n"))
+}
+
+/// Figures shared by every summary.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunSummary {
+    /// Communication steps.
+    pub steps: usize,
+    /// Step size, s.
+    pub dt: f64,
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Largest |calculated − true| profile under each axle, m.
+    pub max_profile_error_m: [f64; 2],
+    /// RMS of calculated − true under each axle, m.
+    pub rms_profile_error_m: [f64; 2],
+    /// Wall time of the co-simulation loop, s.
+    pub wall_time_s: f64,
+    /// Communication steps per wall second.
+    pub steps_per_second: f64,
+    /// Simulated seconds per wall second.
+    pub real_time_factor: f64,
+}
+
+impl RunSummary {
+    /// The summary of a run.
+    pub fn of(run: &Run, dt: f64, speed: f64) -> Self {
+        let steps = run.samples.len().saturating_sub(1);
+        let wall = run.wall.as_secs_f64().max(1e-12);
+        Self {
+            steps,
+            dt,
+            speed,
+            max_profile_error_m: run.max_error(),
+            rms_profile_error_m: run.rms_error(),
+            wall_time_s: wall,
+            steps_per_second: steps as f64 / wall,
+            real_time_factor: steps as f64 * dt / wall,
+        }
+    }
+}

@@ -1,0 +1,257 @@
+//! The master's bars, through the built FMUs (./build_fmu.sh first; FMU_DIR
+//! overrides the folder).
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use driveby::cases;
+use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
+use driveby::Error;
+
+fn fmu_dir() -> PathBuf {
+    std::env::var_os("FMU_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../target/fmu")))
+}
+
+fn out(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("driveby-test-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn options() -> Options {
+    driveby::fmu::install_logger();
+    Options {
+        fmu_dir: fmu_dir(),
+        speed: 20.0,
+        dt: 1e-3,
+        x_start: None,
+        x_end: None,
+        vehicle_file: None,
+        progress: false,
+    }
+}
+
+fn road_options() -> RoadOptions {
+    RoadOptions {
+        gd_n0: 8e-6,
+        seed: 1,
+        profile: None,
+    }
+}
+
+fn track_options(coupling: Coupling, loss: f64) -> TrackOptions {
+    TrackOptions {
+        length: 140.0,
+        damage_start: 60.0,
+        damage_end: 65.0,
+        damage_loss: loss,
+        coupling,
+        tolerance: 1e-15,
+        max_passes: 50,
+    }
+}
+
+#[test]
+fn road_case_recovers_the_profile_and_writes_its_files() {
+    let dir = out("road");
+    let r = cases::road(&options(), &road_options(), &dir).unwrap();
+    eprintln!(
+        "road: max error {:?} m over {} steps",
+        r.run.max_profile_error_m, r.run.steps
+    );
+    assert_eq!(r.run.steps, 5000);
+    assert!(r.run.max_profile_error_m.iter().all(|e| *e <= 1e-8));
+    for (f, min) in [
+        ("road.csv", 100_000),
+        ("road.json", 200),
+        ("road.png", 10_000),
+        ("road.svg", 10_000),
+    ] {
+        assert!(std::fs::metadata(dir.join(f)).unwrap().len() > min, "{f}");
+    }
+    let csv = std::fs::read_to_string(dir.join("road.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 5002);
+}
+
+#[test]
+fn track_case_matches_the_rail_and_the_monolithic_solver() {
+    let dir = out("track");
+    let (r, _) = cases::track(&options(), &track_options(Coupling::Iterate, 0.0), &dir).unwrap();
+    eprintln!(
+        "track iterate: estimate vs rail {:?} m, vs monolithic {:?} m, passes {:.2} (max {})",
+        r.run.max_profile_error_m,
+        r.monolithic_distance_m,
+        r.coupling.mean_passes,
+        r.coupling.max_passes
+    );
+    assert!(r.run.max_profile_error_m.iter().all(|e| *e <= 1e-9));
+    assert!(r.monolithic_distance_m.iter().all(|e| *e <= 1e-9));
+    assert!(r.coupling.max_passes < 50);
+
+    // One pass per point is an approximation: clearly off the monolithic
+    // solution, yet stable. Gauss-Seidel lags nothing but the forces'
+    // last correction (~2 um); Jacobi lags both sides a step (~60 um,
+    // about a tenth of the 0.54 mm static deflection).
+    for (mode, bound) in [(Coupling::GaussSeidel, 1e-5), (Coupling::Jacobi, 1e-4)] {
+        let (s, _) = cases::track(
+            &options(),
+            &track_options(mode, 0.0),
+            &out("track-one-pass"),
+        )
+        .unwrap();
+        let d = s.monolithic_distance_m[0].max(s.monolithic_distance_m[1]);
+        eprintln!(
+            "track {mode:?}: vs monolithic {:?} m",
+            s.monolithic_distance_m
+        );
+        assert!(d > 1e-9 && d < bound, "{mode:?}: {d:e}");
+        assert_eq!(s.coupling.max_passes, 1);
+    }
+}
+
+#[test]
+fn damage_case_finds_the_zone_both_ways() {
+    let d = cases::damage(
+        &options(),
+        &track_options(Coupling::Iterate, 0.5),
+        &out("damage"),
+        None,
+    )
+    .unwrap();
+    for (how, zones) in [
+        ("difference", d.zone_from_difference),
+        ("single pass", d.zone_single_pass),
+    ] {
+        for (a, z) in zones.iter().enumerate() {
+            let z = z.unwrap_or_else(|| panic!("{how}, axle {}: no zone", a + 1));
+            eprintln!(
+                "damage {how}, axle {}: {:.3}-{:.3} m, peak {:.4} mm",
+                a + 1,
+                z.start,
+                z.end,
+                z.peak * 1e3
+            );
+            assert!(
+                (z.start - 60.0).abs() <= 0.6 && (z.end - 65.0).abs() <= 0.6,
+                "{how}, axle {}",
+                a + 1
+            );
+            assert!((-0.45e-3..=-0.3e-3).contains(&z.peak));
+        }
+    }
+}
+
+#[test]
+fn healthy_track_shows_no_single_pass_zone() {
+    // The single-pass detector on the healthy pass must stay silent.
+    let (_, run) = cases::track(
+        &options(),
+        &track_options(Coupling::Iterate, 0.0),
+        &out("silent"),
+    )
+    .unwrap();
+    for a in 0..2 {
+        let x: Vec<f64> = run.samples.iter().map(|s| s.x[a]).collect();
+        let y: Vec<f64> = run.samples.iter().map(|s| s.y_est[a]).collect();
+        let r = driveby::damage::residual_from_median(&y, 1000);
+        let deepest = r.iter().copied().fold(0.0, f64::min);
+        eprintln!(
+            "healthy single pass, axle {}: deepest residual {:.4} mm",
+            a + 1,
+            deepest * 1e3
+        );
+        assert!(driveby::damage::zone(&x, &r).is_none(), "axle {}", a + 1);
+    }
+}
+
+#[test]
+fn vehicle_overrides_reach_both_fmus() {
+    let dir = out("params");
+    let file = dir.join("heavier.json");
+    std::fs::write(&file, r#"{"m_s": 18000, "K_s2": 1.2e6}"#).unwrap();
+    let o = Options {
+        vehicle_file: Some(file),
+        ..options()
+    };
+    let r = cases::road(&o, &road_options(), &dir).unwrap();
+    // Both the car and the estimator use the new vehicle, or this would be off by mm.
+    assert!(r.run.max_profile_error_m.iter().all(|e| *e <= 1e-8));
+    let plain = out("params-default");
+    cases::road(&options(), &road_options(), &plain).unwrap();
+    let column = |d: &PathBuf| -> Vec<String> {
+        let csv = std::fs::read_to_string(d.join("road.csv")).unwrap();
+        csv.lines()
+            .skip(2)
+            .take(50)
+            .map(|l| l.split(',').nth(7).unwrap().to_string())
+            .collect()
+    };
+    assert_ne!(
+        column(&dir),
+        column(&plain),
+        "acc_s must change with the vehicle"
+    );
+}
+
+#[test]
+fn bad_inputs_are_one_clear_error() {
+    let missing = Options {
+        fmu_dir: PathBuf::from("/nonexistent"),
+        ..options()
+    };
+    assert!(matches!(
+        cases::road(&missing, &road_options(), &out("bad")),
+        Err(Error::MissingFmu(_))
+    ));
+
+    let dir = out("bad-params");
+    let file = dir.join("bad.toml");
+    std::fs::write(&file, "m_z = 1.0\n").unwrap();
+    let o = Options {
+        vehicle_file: Some(file.clone()),
+        ..options()
+    };
+    match cases::road(&o, &road_options(), &dir) {
+        Err(Error::Input(m)) => assert!(m.contains("unknown vehicle parameter m_z"), "{m}"),
+        other => panic!("{other:?}"),
+    }
+    std::fs::write(&file, "m_s = -5.0\n").unwrap();
+    match cases::road(&o, &road_options(), &dir) {
+        Err(Error::Input(m)) => assert!(m.contains("m_s"), "{m}"),
+        other => panic!("{other:?}"),
+    }
+    // A step that fails inside an FMU: the front axle runs off the 140 m rail.
+    let far = Options {
+        x_end: Some(150.0),
+        ..options()
+    };
+    match cases::track(
+        &far,
+        &track_options(Coupling::Iterate, 0.0),
+        &out("off-rail"),
+    ) {
+        Err(Error::Call { fmu, message, .. }) => {
+            assert_eq!(fmu, "Track");
+            assert!(message.contains("outside the rail"), "{message}");
+        }
+        other => panic!("{:?}", other.map(|r| r.0)),
+    }
+}
+
+#[test]
+fn the_binary_fails_with_one_line_and_a_non_zero_exit() {
+    let o = Command::new(env!("CARGO_BIN_EXE_driveby"))
+        .args(["road", "--quiet", "--fmu-dir", "/nonexistent", "--out"])
+        .arg(out("cli"))
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("driveby: /nonexistent/Road.fmu: FMU not found"),
+        "{err}"
+    );
+}

@@ -1,0 +1,13 @@
+# Sourced by scripts/test.sh and ./driveby.sh: installs the Debian packages a
+# fresh machine lacks. libclang-dev: bindgen in fmi-sys (importer side only);
+# libfontconfig1-dev, pkg-config: plotters' font lookup at build time;
+# fonts-dejavu-core: a TrueType font for the figures' labels.
+need=()
+for p in libclang-dev libfontconfig1-dev pkg-config fonts-dejavu-core; do
+  dpkg -s "$p" >/dev/null 2>&1 || need+=("$p")
+done
+if [ ${#need[@]} -gt 0 ]; then
+  echo "installing ${need[*]}" >&2
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need[@]}" >/dev/null
+fi
