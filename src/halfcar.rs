@@ -271,6 +271,23 @@ impl VehicleState {
         self.v[1]
     }
 
+    /// u, u̇, ü as 12 numbers (for saving a state).
+    pub fn to_array(&self) -> [f64; 12] {
+        std::array::from_fn(|i| [&self.u, &self.v, &self.a][i / 4][i % 4])
+    }
+
+    /// The inverse of [`Self::to_array`]; None unless 12 finite numbers.
+    pub fn from_slice(x: &[f64]) -> Option<Self> {
+        if x.len() != 12 || !x.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        Some(Self {
+            u: Vector4::from_column_slice(&x[0..4]),
+            v: Vector4::from_column_slice(&x[4..8]),
+            a: Vector4::from_column_slice(&x[8..12]),
+        })
+    }
+
     /// Advances every DOF by the increments `du` with the constants `c`.
     pub fn advanced(&self, c: &Constants, du: Vector4<f64>) -> Self {
         let mut next = *self;

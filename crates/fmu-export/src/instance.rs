@@ -8,12 +8,15 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 
 use crate::ffi::{self, InstanceEnvironment, LogMessageCallback, Status, ValueReference};
+use crate::state::{snapshot_magic, Snapshot};
 use crate::variables::{Causality, Kind, Value, Values};
 use crate::{Model, LOG_CATEGORIES};
 
-// Marks a live instance: a freed or foreign pointer fails the check
-// instead of being used (as far as reading one word allows).
-const MAGIC: u64 = 0x4452_4956_4542_5933;
+// Marks a live instance of the FMU `M`: a freed pointer, or one of another
+// FMU, fails the check instead of being used (as far as reading one word allows).
+fn magic<M: Model>() -> u64 {
+    0x4452_4956_4542_5933 ^ crate::identity(M::INFO.token)
+}
 
 /// The FMI 3 Co-Simulation states this layer implements.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -61,7 +64,7 @@ pub struct Instance<M: Model> {
 impl<M: Model> Instance<M> {
     fn new(env: InstanceEnvironment, logger: LogMessageCallback, logging_on: bool) -> Self {
         Self {
-            magic: MAGIC,
+            magic: magic::<M>(),
             env,
             logger,
             logging_on,
@@ -203,7 +206,7 @@ pub fn enter<M: Model>(
     // returned by our fmi3Instantiate* and not yet freed; the magic word
     // rejects freed instances and foreign pointers that still map memory.
     let inst = unsafe { &mut *inst };
-    if inst.magic != MAGIC {
+    if inst.magic != magic::<M>() {
         return ffi::ERROR;
     }
     if !allowed.contains(&inst.mode) {
@@ -322,7 +325,7 @@ pub fn free_instance<M: Model>(ptr: *mut c_void) {
     // SAFETY: see `enter`; after the magic check the pointer is ours and
     // came from Box::into_raw, so Box::from_raw takes it back once.
     unsafe {
-        if (*inst).magic != MAGIC {
+        if (*inst).magic != magic::<M>() {
             return;
         }
         (*inst).magic = 0;
@@ -623,5 +626,196 @@ pub fn no_variables_of_type<M: Model>(
         } else {
             Err("this FMU has no variable of this type".into())
         }
+    })
+}
+
+impl<M: Model> Instance<M> {
+    fn snapshot(&self) -> Snapshot<M> {
+        Snapshot {
+            magic: snapshot_magic::<M>(),
+            mode: self.mode,
+            values: self.values.clone(),
+            model: self.model.clone(),
+            rebuild: self.rebuild,
+            recalculate: self.recalculate,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            pending_dt: self.pending_dt,
+        }
+    }
+
+    fn restore(&mut self, s: &Snapshot<M>) {
+        self.mode = s.mode;
+        self.values = s.values.clone();
+        self.model = s.model.clone();
+        self.rebuild = s.rebuild;
+        self.recalculate = s.recalculate;
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.pending_dt = s.pending_dt;
+    }
+}
+
+/// Borrows the snapshot behind an fmi3FMUState handle.
+///
+/// # Safety
+/// A non-NULL handle must come from this FMU's fmi3GetFMUState or
+/// fmi3DeserializeFMUState and not be freed (FMI contract); the magic word
+/// rejects freed and foreign handles that still map memory.
+unsafe fn snapshot_ref<'a, M: Model>(state: *mut c_void) -> Result<&'a Snapshot<M>, String> {
+    if state.is_null() {
+        return Err("FMUState is NULL".into());
+    }
+    // SAFETY: see the function's contract.
+    let s = unsafe { &*(state as *const Snapshot<M>) };
+    if s.magic != snapshot_magic::<M>() {
+        return Err("FMUState is not a state of this FMU (or was freed)".into());
+    }
+    Ok(s)
+}
+
+/// Stores `snapshot` in `*slot`, reusing the snapshot already there.
+///
+/// # Safety
+/// `slot` must be writable; `*slot` NULL or a live handle of this FMU.
+unsafe fn store<M: Model>(slot: *mut *mut c_void, snapshot: Snapshot<M>) -> Result<(), String> {
+    // SAFETY: slot checked non-NULL by the callers, writable by contract.
+    let current = unsafe { *slot };
+    if current.is_null() {
+        // SAFETY: as above.
+        unsafe { *slot = Box::into_raw(Box::new(snapshot)) as *mut c_void };
+    } else {
+        // SAFETY: a live handle of ours (checked by snapshot_ref).
+        unsafe { snapshot_ref::<M>(current)? };
+        // SAFETY: checked live above; overwritten in place as FMI allows.
+        unsafe { *(current as *mut Snapshot<M>) = snapshot };
+    }
+    Ok(())
+}
+
+/// fmi3GetFMUState: a new state, or the one in `*state` overwritten.
+///
+/// # Safety
+/// `state` must be NULL or writable.
+pub unsafe fn get_fmu_state<M: Model>(ptr: *mut c_void, state: *mut *mut c_void) -> Status {
+    enter::<M>(ptr, "fmi3GetFMUState", ALL, |inst| {
+        if state.is_null() {
+            return Err("FMUState is NULL".into());
+        }
+        // SAFETY: non-NULL, writable by contract.
+        unsafe { store::<M>(state, inst.snapshot())? };
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3SetFMUState: the instance continues exactly from the state.
+///
+/// # Safety
+/// `state` must be a live handle of this FMU or NULL.
+pub unsafe fn set_fmu_state<M: Model>(ptr: *mut c_void, state: *mut c_void) -> Status {
+    enter::<M>(ptr, "fmi3SetFMUState", ALL, |inst| {
+        // SAFETY: see snapshot_ref.
+        let s = unsafe { snapshot_ref::<M>(state)? };
+        inst.restore(s);
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3FreeFMUState: frees `*state` and sets it to NULL (NULL is a no-op).
+///
+/// # Safety
+/// `state` must be NULL or writable.
+pub unsafe fn free_fmu_state<M: Model>(ptr: *mut c_void, state: *mut *mut c_void) -> Status {
+    enter::<M>(ptr, "fmi3FreeFMUState", ALL, |_| {
+        if state.is_null() {
+            return Err("FMUState is NULL".into());
+        }
+        // SAFETY: non-NULL, writable by contract.
+        let current = unsafe { *state };
+        if current.is_null() {
+            return Ok(ffi::OK);
+        }
+        // SAFETY: checked live; it came from Box::into_raw in `store`.
+        unsafe {
+            snapshot_ref::<M>(current)?;
+            let mut boxed = Box::from_raw(current as *mut Snapshot<M>);
+            boxed.magic = 0;
+            drop(boxed);
+            *state = std::ptr::null_mut();
+        }
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3SerializedFMUStateSize.
+///
+/// # Safety
+/// `state` a live handle of this FMU; `size` writable.
+pub unsafe fn serialized_size<M: Model>(
+    ptr: *mut c_void,
+    state: *mut c_void,
+    size: *mut usize,
+) -> Status {
+    enter::<M>(ptr, "fmi3SerializedFMUStateSize", ALL, |_| {
+        if size.is_null() {
+            return Err("size is NULL".into());
+        }
+        // SAFETY: see snapshot_ref.
+        let s = unsafe { snapshot_ref::<M>(state)? };
+        // SAFETY: non-NULL, writable by contract.
+        unsafe { *size = s.to_bytes().len() };
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3SerializeFMUState.
+///
+/// # Safety
+/// `state` a live handle of this FMU; `bytes` writable for `size` bytes.
+pub unsafe fn serialize<M: Model>(
+    ptr: *mut c_void,
+    state: *mut c_void,
+    bytes: *mut u8,
+    size: usize,
+) -> Status {
+    enter::<M>(ptr, "fmi3SerializeFMUState", ALL, |_| {
+        // SAFETY: see snapshot_ref.
+        let s = unsafe { snapshot_ref::<M>(state)? };
+        let data = s.to_bytes();
+        if size < data.len() {
+            return Err(format!(
+                "size = {size} is smaller than the serialized state ({} bytes, see fmi3SerializedFMUStateSize)",
+                data.len()
+            ));
+        }
+        // SAFETY: size bytes writable by contract, checked non-NULL by slice_mut.
+        let out = unsafe { slice_mut(bytes, data.len(), "serializedState")? };
+        out.copy_from_slice(&data);
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3DeserializeFMUState: a new (or overwritten) state from bytes.
+///
+/// # Safety
+/// `bytes` readable for `size` bytes; `state` NULL or writable.
+pub unsafe fn deserialize<M: Model>(
+    ptr: *mut c_void,
+    bytes: *const u8,
+    size: usize,
+    state: *mut *mut c_void,
+) -> Status {
+    enter::<M>(ptr, "fmi3DeserializeFMUState", ALL, |inst| {
+        if state.is_null() {
+            return Err("FMUState is NULL".into());
+        }
+        // SAFETY: size bytes readable by contract.
+        let data = unsafe { slice(bytes, size, "serializedState")? };
+        let snapshot = Snapshot::<M>::from_bytes(data, inst.resources.as_deref())?;
+        // SAFETY: non-NULL, writable by contract.
+        unsafe { store::<M>(state, snapshot)? };
+        Ok(ffi::OK)
     })
 }

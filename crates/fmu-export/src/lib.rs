@@ -14,6 +14,7 @@
 
 pub mod ffi;
 pub mod instance;
+pub mod state;
 pub mod variables;
 pub mod xml;
 
@@ -31,6 +32,20 @@ pub struct ModelInfo {
     pub token: &'static str,
     /// description.
     pub description: &'static str,
+}
+
+/// A 64-bit FNV-1a hash of an FMU's instantiation token: mixed into the
+/// magic words of instances and state handles so that a pointer of one of
+/// our FMUs handed to another is refused instead of misread.
+pub const fn identity(token: &str) -> u64 {
+    let b = token.as_bytes();
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut i = 0;
+    while i < b.len() {
+        h = (h ^ b[i] as u64).wrapping_mul(0x0000_0100_0000_01b3);
+        i += 1;
+    }
+    h
 }
 
 /// The log categories every FMU declares; the layer logs only these.
@@ -71,6 +86,14 @@ pub trait Model: Sized + Clone + Send + 'static {
 
     /// Accepts the last calculation as the committed state.
     fn commit(&mut self);
+
+    /// The committed dynamic state as numbers (the parameters are not part
+    /// of it: `build` recreates everything else from the values).
+    fn save_state(&self) -> Vec<f64>;
+
+    /// Restores what [`Model::save_state`] gave into a freshly built model;
+    /// a slice of the wrong length or with non-finite numbers is an error.
+    fn load_state(&mut self, state: &[f64]) -> Result<(), String>;
 }
 
 #[doc(hidden)]
@@ -192,7 +215,6 @@ macro_rules! export_fmu {
 
             const NO_EVENTS: &str = "event mode is not supported by this FMU";
             const NO_ME: &str = "this FMU is Co-Simulation only";
-            const NO_STATE: &str = "FMU state is not supported (canGetAndSetFMUState = false)";
             const NO_CLOCKS: &str = "this FMU has no clocks";
 
             #[no_mangle]
@@ -336,12 +358,48 @@ macro_rules! export_fmu {
             $crate::__unsupported!(M, fmi3GetVariableDependencies(dependent: ValueReference, ed: *mut usize,
                 independents: *mut ValueReference, ei: *mut usize, kinds: *mut DependencyKind, n: usize)
                 "variable dependencies are given in the model description's ModelStructure");
-            $crate::__unsupported!(M, fmi3GetFMUState(state: *mut FmuState) NO_STATE);
-            $crate::__unsupported!(M, fmi3SetFMUState(state: FmuState) NO_STATE);
-            $crate::__unsupported!(M, fmi3FreeFMUState(state: *mut FmuState) NO_STATE);
-            $crate::__unsupported!(M, fmi3SerializedFMUStateSize(state: FmuState, size: *mut usize) NO_STATE);
-            $crate::__unsupported!(M, fmi3SerializeFMUState(state: FmuState, bytes: *mut u8, size: usize) NO_STATE);
-            $crate::__unsupported!(M, fmi3DeserializeFMUState(bytes: *const u8, size: usize, state: *mut FmuState) NO_STATE);
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetFMUState(instance: Instance, state: *mut FmuState) -> Status {
+                // SAFETY: the importer's pointers (FMI contract), checked inside.
+                unsafe { api::get_fmu_state::<M>(instance, state) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetFMUState(instance: Instance, state: FmuState) -> Status {
+                // SAFETY: as above.
+                unsafe { api::set_fmu_state::<M>(instance, state) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3FreeFMUState(instance: Instance, state: *mut FmuState) -> Status {
+                // SAFETY: as above.
+                unsafe { api::free_fmu_state::<M>(instance, state) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+                instance: Instance, state: FmuState, size: *mut usize,
+            ) -> Status {
+                // SAFETY: as above.
+                unsafe { api::serialized_size::<M>(instance, state, size) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SerializeFMUState(
+                instance: Instance, state: FmuState, bytes: *mut u8, size: usize,
+            ) -> Status {
+                // SAFETY: as above.
+                unsafe { api::serialize::<M>(instance, state, bytes, size) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3DeserializeFMUState(
+                instance: Instance, bytes: *const u8, size: usize, state: *mut FmuState,
+            ) -> Status {
+                // SAFETY: as above.
+                unsafe { api::deserialize::<M>(instance, bytes, size, state) }
+            }
+
             $crate::__unsupported!(M, fmi3GetDirectionalDerivative(u: *const ValueReference, nu: usize,
                 k: *const ValueReference, nk: usize, seed: *const f64, ns: usize, sens: *mut f64, nsens: usize)
                 "directional derivatives are not provided");

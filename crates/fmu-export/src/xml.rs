@@ -367,8 +367,8 @@ pub fn model_description<M: Model>() -> String {
         co_simulation: CoSimulation {
             identifier: info.identifier,
             variable_step: true,
-            get_set_state: false,
-            serialize_state: false,
+            get_set_state: true,
+            serialize_state: true,
             once_per_process: false,
             event_mode: false,
             intermediate_update: false,

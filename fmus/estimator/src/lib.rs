@@ -3,6 +3,7 @@
 //! it returns the profile under each axle at that same point.
 
 use driveby_core::inverse::{DirectInverse, Estimate};
+use driveby_core::VehicleState;
 use fmu_export::{export_fmu, Model, ModelInfo, Values, Variable};
 use fmu_shared::{Vehicle, VEHICLE};
 
@@ -110,6 +111,16 @@ impl Model for EstimatorFmu {
 
     fn commit(&mut self) {
         self.inverse.commit(&self.trial);
+    }
+
+    fn save_state(&self) -> Vec<f64> {
+        self.inverse.state().to_array().to_vec()
+    }
+
+    fn load_state(&mut self, state: &[f64]) -> Result<(), String> {
+        let s = VehicleState::from_slice(state).ok_or("vehicle state must be 12 finite numbers")?;
+        self.inverse.set_state(s);
+        Ok(())
     }
 }
 

@@ -138,6 +138,17 @@ impl Model for HalfCarFmu {
     fn commit(&mut self) {
         self.car.commit(self.trial);
     }
+
+    fn save_state(&self) -> Vec<f64> {
+        self.car.state().to_array().to_vec()
+    }
+
+    fn load_state(&mut self, state: &[f64]) -> Result<(), String> {
+        let s = VehicleState::from_slice(state).ok_or("vehicle state must be 12 finite numbers")?;
+        self.car.set_state(s);
+        self.trial = s;
+        Ok(())
+    }
 }
 
 export_fmu!(HalfCarFmu);

@@ -122,6 +122,22 @@ impl Model for RoadFmu {
     }
 
     fn commit(&mut self) {}
+
+    // A rigid road has no dynamic state.
+    fn save_state(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
+    fn load_state(&mut self, state: &[f64]) -> Result<(), String> {
+        if state.is_empty() {
+            Ok(())
+        } else {
+            Err(format!(
+                "a road has no dynamic state, got {} numbers",
+                state.len()
+            ))
+        }
+    }
 }
 
 export_fmu!(RoadFmu);

@@ -3,7 +3,7 @@
 //! communication point re-solves only the 2×2 contact part, so a master's
 //! fixed-point iteration costs O(1) per pass after the first.
 
-use driveby_core::track::{Track, TrackParams};
+use driveby_core::track::{RailState, Track, TrackParams};
 use fmu_export::{export_fmu, Kind, Model, ModelInfo, Start, Values, Variable};
 
 const GAMMA: u32 = 10;
@@ -144,6 +144,30 @@ impl Model for TrackFmu {
         if self.track.commit(&self.forces).is_ok() {
             self.prepared = None;
         }
+    }
+
+    fn save_state(&self) -> Vec<f64> {
+        let s = self.track.state();
+        [s.u.as_slice(), &s.v, &s.a].concat()
+    }
+
+    fn load_state(&mut self, state: &[f64]) -> Result<(), String> {
+        let n = self.track.dofs();
+        if state.len() != 3 * n || !state.iter().all(|x| x.is_finite()) {
+            return Err(format!(
+                "rail state must be {} finite numbers, got {}",
+                3 * n,
+                state.len()
+            ));
+        }
+        let rail = RailState {
+            u: state[..n].to_vec(),
+            v: state[n..2 * n].to_vec(),
+            a: state[2 * n..].to_vec(),
+        };
+        self.track.set_state(rail).map_err(|e| e.to_string())?;
+        self.prepared = None;
+        Ok(())
     }
 }
 
