@@ -323,3 +323,16 @@ def test_instances_in_several_threads_match_alone():
         assert len(results[name]) == 3
         for rows in results[name]:
             assert rows == alone[name], name
+
+
+@pytest.mark.parametrize("name, inputs, output", [
+    ("HalfCar", {"y_1": 1e306, "y_2": -1e306}, "F_1"),
+    ("ProfileEstimator", {"acc_s": 1e300, "pitch_rate": 1e300}, "y_1"),
+])
+def test_inputs_that_overflow_are_refused(name, inputs, output):
+    # Found by fuzzing: finite but absurd inputs gave NaN outputs with fmi3OK.
+    u = started(name)
+    u.fmu.doStep(0.0, DT)
+    expect_error(u, lambda: (u.set(**inputs), u.get(output)), "physical range")
+    CASES[name][0](u, 1)
+    assert all(math.isfinite(x) for x in u.get(*CASES[name][1]))

@@ -30,5 +30,8 @@ echo "FMUs in $fmu_dir"
 say "Rust tests (core physics, model descriptions, signatures, the fmi importer and driveby on the built FMUs)"
 FMU_DIR="$fmu_dir" cargo test --workspace --release --quiet
 
+say "valgrind memcheck over all four FMUs through their C API"
+./scripts/valgrind.sh 10
+
 say "fmpy tests"
 FMU_DIR="$fmu_dir" .venv/bin/python -m pytest fmpy_tests -q -rA -s

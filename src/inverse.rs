@@ -22,6 +22,15 @@ pub enum InverseError {
     /// Bad γ or step size.
     #[error(transparent)]
     Newmark(#[from] NewmarkError),
+    /// The samples overflowed the estimate (they are far outside any
+    /// physical range).
+    #[error("the samples acc_s = {acc_s:e}, pitch_rate = {pitch_rate:e} give a non-finite estimate: they are out of any physical range")]
+    Overflow {
+        /// The bounce acceleration given.
+        acc_s: f64,
+        /// The pitch rate given.
+        pitch_rate: f64,
+    },
     /// A measured sample is NaN or infinite.
     #[error("measured {name} = {value} is not finite")]
     Sample {
@@ -151,9 +160,13 @@ impl DirectInverse {
         // which is M ü + C u̇ + K u at t + Δt; this form avoids subtracting
         // the large a0·M terms from each other.
         let f = self.interaction_force(&next);
+        let (y_1, y_2) = (f[2] / p.k_t1, f[3] / p.k_t2);
+        if !(y_1.is_finite() && y_2.is_finite() && next.to_array().iter().all(|x| x.is_finite())) {
+            return Err(InverseError::Overflow { acc_s, pitch_rate });
+        }
         Ok(Estimate {
-            y_1: f[2] / p.k_t1,
-            y_2: f[3] / p.k_t2,
+            y_1,
+            y_2,
             state: next,
         })
     }

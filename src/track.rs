@@ -154,6 +154,17 @@ impl TrackParams {
                 "between 1 and 64",
             ));
         }
+        // Bounds memory (about 0.3 kB per element): 10^6 elements is 600 km
+        // of track at 0.6 m.
+        let elements =
+            (self.length / self.sleeper_spacing).ceil() * self.elements_per_spacing as f64;
+        if elements > MAX_ELEMENTS as f64 {
+            return Err(param(
+                "length",
+                self.length,
+                "at most 1e6 beam elements long (length / sleeper_spacing * elements_per_spacing)",
+            ));
+        }
         if !(self.damage_loss.is_finite() && (0.0..1.0).contains(&self.damage_loss)) {
             return Err(param("damage_loss", self.damage_loss, "in [0, 1)"));
         }
@@ -194,6 +205,9 @@ impl TrackParams {
         }
     }
 }
+
+/// Most beam elements a track may have.
+pub const MAX_ELEMENTS: usize = 1_000_000;
 
 fn param(name: &'static str, value: f64, rule: &'static str) -> TrackError {
     TrackError::Parameter { name, value, rule }

@@ -87,6 +87,13 @@ fn non_finite_samples_are_refused_and_lose_nothing() {
     ));
     let e = inv.step(1e-3, 0.1, 0.0).unwrap();
     assert!(e.y_1.is_finite() && e.y_2.is_finite());
+    // Found by fuzzing: finite samples that overflow the estimate.
+    let before = *inv.state();
+    assert!(matches!(
+        inv.step(1e-3, 1e300, 1e300),
+        Err(InverseError::Overflow { .. })
+    ));
+    assert_eq!(*inv.state(), before);
 }
 
 #[test]

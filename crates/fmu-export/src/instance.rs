@@ -120,6 +120,18 @@ impl<M: Model> Instance<M> {
             let mut values = self.values.clone();
             model.calculate(&mut values, self.pending_dt, self.time - self.start_time)?;
             values.set_f64(0, self.time);
+            // Finite inputs can still overflow (say 1e300 m/s²): refuse the
+            // step rather than hand out NaN or infinity.
+            for (v, var) in values.as_slice().iter().zip(M::VARIABLES) {
+                if let Value::F64(x) = v {
+                    if var.causality == Causality::Output && !x.is_finite() {
+                        return Err(format!(
+                            "the step gives {} = {x}: the inputs are out of any physical range",
+                            var.name
+                        ));
+                    }
+                }
+            }
             self.values = values;
             self.recalculate = false;
         }

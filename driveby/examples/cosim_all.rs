@@ -1,0 +1,72 @@
+//! All four FMUs through their C API, with no figures or files: the road
+//! case, and the track case healthy and damaged (shortened by default so
+//! it runs quickly under valgrind). `scripts/valgrind.sh` runs it.
+//!
+//! `cargo run --release -p driveby --example cosim_all -- [FMU_DIR] [METRES]`
+
+use std::path::PathBuf;
+
+use driveby::cosim::{self, Coupling, Options, RoadOptions, TrackOptions};
+
+fn main() {
+    driveby::fmu::install_logger();
+    let mut args = std::env::args().skip(1);
+    let fmu_dir = PathBuf::from(args.next().unwrap_or_else(|| "target/fmu".into()));
+    let metres: f64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(10.0);
+    let o = Options {
+        fmu_dir,
+        speed: 20.0,
+        dt: 1e-3,
+        x_start: None,
+        x_end: None,
+        vehicle_file: None,
+        progress: false,
+    };
+    let road = Options {
+        x_start: Some(5.75),
+        x_end: Some(5.75 + metres),
+        ..o.clone()
+    };
+    let track = Options {
+        x_start: Some(58.0),
+        x_end: Some(58.0 + metres),
+        ..o
+    };
+    let result = (|| -> Result<(), driveby::Error> {
+        let r = cosim::road(
+            &road,
+            &RoadOptions {
+                gd_n0: 8e-6,
+                seed: 1,
+                profile: None,
+            },
+        )?;
+        println!(
+            "road: {} steps, max error {:?} m",
+            r.samples.len() - 1,
+            r.max_error()
+        );
+        for loss in [0.0, 0.5] {
+            let t = TrackOptions {
+                length: 140.0,
+                damage_start: 60.0,
+                damage_end: 65.0,
+                damage_loss: loss,
+                coupling: Coupling::Iterate,
+                tolerance: 1e-15,
+                max_passes: 50,
+            };
+            let r = cosim::track(&track, &t)?;
+            println!(
+                "track (loss {loss}): {} steps, max error {:?} m",
+                r.samples.len() - 1,
+                r.max_error()
+            );
+        }
+        Ok(())
+    })();
+    if let Err(e) = result {
+        eprintln!("cosim_all: {e}");
+        std::process::exit(1);
+    }
+}
