@@ -117,12 +117,17 @@ impl<M: Model> Instance<M> {
         }
         if self.recalculate {
             let model = self.model.as_mut().ok_or("model not built")?;
-            let mut values = self.values.clone();
-            model.calculate(&mut values, self.pending_dt, self.time - self.start_time)?;
-            values.set_f64(0, self.time);
+            // Written in place: if the step fails, `recalculate` stays set,
+            // so no getter in Step Mode ever sees these outputs.
+            model.calculate(
+                &mut self.values,
+                self.pending_dt,
+                self.time - self.start_time,
+            )?;
+            self.values.set_f64(0, self.time);
             // Finite inputs can still overflow (say 1e300 m/s²): refuse the
             // step rather than hand out NaN or infinity.
-            for (v, var) in values.as_slice().iter().zip(M::VARIABLES) {
+            for (v, var) in self.values.as_slice().iter().zip(M::VARIABLES) {
                 if let Value::F64(x) = v {
                     if var.causality == Causality::Output && !x.is_finite() {
                         return Err(format!(
@@ -132,7 +137,6 @@ impl<M: Model> Instance<M> {
                     }
                 }
             }
-            self.values = values;
             self.recalculate = false;
         }
         Ok(())
@@ -151,25 +155,28 @@ impl<M: Model> Instance<M> {
         Ok(v)
     }
 
-    fn get(&mut self, vrs: &[ValueReference], kind: Kind) -> Result<Vec<Value>, String> {
+    fn prepare_get(&mut self, vrs: &[ValueReference], kind: Kind) -> Result<(), String> {
         for &vr in vrs {
             self.variable(vr, kind)?;
         }
         if self.mode != Mode::Terminated {
             self.refresh()?;
         }
-        Ok(vrs
-            .iter()
-            .map(|&vr| self.values.as_slice()[vr as usize].clone())
-            .collect())
+        Ok(())
     }
 
     // Sets all or nothing: every value is checked, and the parameters
-    // validated, before the instance changes.
-    fn set(&mut self, vrs: &[ValueReference], new: Vec<Value>, kind: Kind) -> Result<(), String> {
-        let mut values = self.values.clone();
+    // validated, before the instance changes. Only a parameter change
+    // copies the values (to validate them before they are kept).
+    fn set<T: Copy>(
+        &mut self,
+        vrs: &[ValueReference],
+        new: &[T],
+        kind: Kind,
+        wrap: impl Fn(T) -> Value,
+    ) -> Result<(), String> {
         let (mut params, mut inputs) = (false, false);
-        for (&vr, value) in vrs.iter().zip(new) {
+        for (&vr, &value) in vrs.iter().zip(new) {
             let v = self.variable(vr, kind)?;
             match v.causality {
                 Causality::Independent => return Err(format!("{} cannot be set", v.name)),
@@ -185,17 +192,25 @@ impl<M: Model> Instance<M> {
                 Causality::Parameter => params = true,
                 Causality::Input => inputs = true,
             }
-            if let Value::F64(x) = value {
+            if let Value::F64(x) = wrap(value) {
                 if !x.is_finite() {
                     return Err(format!("{} = {x} is not finite", v.name));
                 }
             }
-            *values.get_mut(vr).expect("checked above") = value;
         }
+        let apply = |values: &mut Values| {
+            for (&vr, &value) in vrs.iter().zip(new) {
+                *values.get_mut(vr).expect("checked above") = wrap(value);
+            }
+        };
         if params {
+            let mut values = self.values.clone();
+            apply(&mut values);
             M::validate(&values)?;
+            self.values = values;
+        } else {
+            apply(&mut self.values);
         }
-        self.values = values;
         self.rebuild |= params;
         self.recalculate |= params || inputs;
         Ok(())
@@ -531,9 +546,10 @@ pub unsafe fn get_scalars<M: Model, T: Copy>(
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
         // SAFETY: as above.
         let out = unsafe { slice_mut(out, nv, "values")? };
-        let got = inst.get(vrs, kind)?;
-        for (o, v) in out.iter_mut().zip(&got) {
-            *o = extract(v).ok_or("stored value of another type")?;
+        inst.prepare_get(vrs, kind)?;
+        let values = inst.values.as_slice();
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = extract(&values[vr as usize]).ok_or("stored value of another type")?;
         }
         Ok(ffi::OK)
     })
@@ -560,7 +576,7 @@ pub unsafe fn set_scalars<M: Model, T: Copy>(
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
         // SAFETY: as above.
         let values = unsafe { slice(values, nv, "values")? };
-        inst.set(vrs, values.iter().map(|v| wrap(*v)).collect(), kind)?;
+        inst.set(vrs, values, kind, wrap)?;
         Ok(ffi::OK)
     })
 }
@@ -582,7 +598,7 @@ pub unsafe fn get_strings<M: Model>(
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
         // SAFETY: as above.
         let out = unsafe { slice_mut(out, nv, "values")? };
-        inst.get(vrs, Kind::String)?;
+        inst.prepare_get(vrs, Kind::String)?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
             match &inst.values.as_slice()[vr as usize] {
                 Value::Str(s) => *o = s.as_ptr(),
@@ -610,15 +626,13 @@ pub unsafe fn set_strings<M: Model>(
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
         // SAFETY: as above.
         let values = unsafe { slice(values, nv, "values")? };
-        let mut new = Vec::with_capacity(nv);
-        for &s in values {
-            if s.is_null() {
-                return Err("a string value is NULL".into());
-            }
-            // SAFETY: non-NULL, NUL-terminated by the FMI contract.
-            new.push(Value::Str(unsafe { CStr::from_ptr(s) }.to_owned()));
+        if values.iter().any(|s| s.is_null()) {
+            return Err("a string value is NULL".into());
         }
-        inst.set(vrs, new, Kind::String)?;
+        // SAFETY: each non-NULL and NUL-terminated by the FMI contract.
+        inst.set(vrs, values, Kind::String, |s| {
+            Value::Str(unsafe { CStr::from_ptr(s) }.to_owned())
+        })?;
         Ok(ffi::OK)
     })
 }
