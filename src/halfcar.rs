@@ -396,9 +396,10 @@ impl HalfCar {
         self.k_inv.fixed_columns::<2>(2) * Matrix2::from_diagonal(&self.params.tyre_stiffness())
     }
 
-    fn system(&mut self, dt: f64) -> Result<StepSystem, HalfCarError> {
-        if let Some(s) = self.system.filter(|s| s.consts.dt == dt) {
-            return Ok(s);
+    // Makes sure `self.system` holds the effective system of `dt`.
+    fn ensure_system(&mut self, dt: f64) -> Result<(), HalfCarError> {
+        if self.system.as_ref().is_some_and(|s| s.consts.dt == dt) {
+            return Ok(());
         }
         let consts = self.newmark.constants(dt)?;
         let k_eff = self.k + consts.a0 * self.m + consts.a1 * self.c;
@@ -414,7 +415,7 @@ impl HalfCar {
             influence,
         };
         self.system = Some(s);
-        Ok(s)
+        Ok(())
     }
 
     /// The step's displacement increment with y = 0 (from the committed
@@ -425,9 +426,9 @@ impl HalfCar {
         &mut self,
         dt: f64,
     ) -> Result<(Constants, Vector4<f64>, Matrix4x2<f64>), HalfCarError> {
-        let s = self.system(dt)?;
-        let c = &s.consts;
-        let st = &self.state;
+        self.ensure_system(dt)?;
+        let s = self.system.as_ref().expect("ensured above");
+        let (c, st) = (&s.consts, &self.state);
         // Increment form: K̄ Δu = f − K u + M(a2 u̇ + a3 ü) + C(a4 u̇ + a5 ü).
         let inertia =
             st.v.zip_map(&st.a, |v, a| c.inertia_increment_history(v, a));

@@ -13,6 +13,8 @@
 #![warn(missing_docs)]
 
 pub mod banded;
+#[cfg(feature = "baseline")]
+pub mod baseline;
 pub mod coupled;
 pub mod halfcar;
 pub mod inverse;

@@ -365,7 +365,7 @@ pub fn moving_average(profile: &Profile, window: f64) -> Profile {
 }
 
 /// SplitMix64 (Steele, Lea and Flood 2014): small, fast, fully specified.
-struct SplitMix64(u64);
+pub(crate) struct SplitMix64(pub(crate) u64);
 
 impl SplitMix64 {
     fn next_u64(&mut self) -> u64 {
@@ -378,5 +378,13 @@ impl SplitMix64 {
 
     fn next_f64(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// A standard normal sample (Box–Muller).
+    #[cfg_attr(not(feature = "baseline"), allow(dead_code))]
+    pub(crate) fn normal(&mut self) -> f64 {
+        let u1 = 1.0 - self.next_f64(); // in (0, 1]
+        let u2 = self.next_f64();
+        (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
     }
 }

@@ -1,0 +1,176 @@
+//! The optimisation approach the paper's direct method replaces, as the
+//! earlier drive-by work describes it: the profile is found segment by
+//! segment by cross-entropy (CE) optimisation. Each trial profile of a
+//! segment runs through the forward half-car model, and is scored by the
+//! misfit between its simulated and the measured bounce acceleration and
+//! pitch rate; the best trials (the elite) set the next sampling
+//! distribution. Of each segment only the first part is kept, and the next
+//! segment starts there from the state the kept part leads to.
+//!
+//! Only behind the `baseline` feature: it exists to be measured against.
+
+use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams};
+use crate::road::SplitMix64;
+
+/// Settings of the CE search.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CrossEntropy {
+    /// Unknown elevations per axle in a segment.
+    pub segment: usize,
+    /// Time points between unknown elevations; the profile is linear
+    /// between them (1: one unknown per time point).
+    pub stride: usize,
+    /// Of them, how many are kept before the segment slides on.
+    pub keep: usize,
+    /// Trial profiles per CE iteration.
+    pub trials: usize,
+    /// Elite trials that set the next distribution.
+    pub elite: usize,
+    /// Most CE iterations per segment.
+    pub max_iterations: usize,
+    /// Stop once every standard deviation is below this (m).
+    pub tolerance: f64,
+    /// Standard deviation of the first iteration (m).
+    pub initial_spread: f64,
+    /// Weight of the new elite statistics against the old ones.
+    pub smoothing: f64,
+    /// Seed of the trials.
+    pub seed: u64,
+}
+
+impl Default for CrossEntropy {
+    fn default() -> Self {
+        Self {
+            // The best of the settings tried on the road case (5 m): see
+            // docs/benchmarks.md for what it reaches.
+            segment: 20,
+            stride: 10,
+            keep: 10,
+            trials: 300,
+            elite: 30,
+            max_iterations: 200,
+            tolerance: 1e-7,
+            initial_spread: 3e-3,
+            smoothing: 0.6,
+            seed: 7,
+        }
+    }
+}
+
+/// What a CE run found and what it cost.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CeResult {
+    /// Estimated (y_1, y_2) at every time point.
+    pub profile: Vec<(f64, f64)>,
+    /// Forward simulations of a segment run in all.
+    pub forward_simulations: usize,
+    /// Forward model steps run in all.
+    pub forward_steps: usize,
+}
+
+/// Estimates the profile from measured `acc_s` and `pitch_rate` at time
+/// points `t` (uniform step) by CE optimisation, the vehicle starting at
+/// rest in static equilibrium on `y_start`.
+pub fn estimate(
+    params: HalfCarParams,
+    gamma: f64,
+    t: &[f64],
+    acc_s: &[f64],
+    pitch_rate: &[f64],
+    y_start: (f64, f64),
+    ce: &CrossEntropy,
+) -> Result<CeResult, HalfCarError> {
+    let n = t.len();
+    let mut car = HalfCar::new(params, gamma)?;
+    car.rest_on(y_start.0, y_start.1)?;
+    // Misfits in units of each signal's RMS, so both count alike.
+    let rms = |x: &[f64]| {
+        (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64)
+            .sqrt()
+            .max(1e-30)
+    };
+    let (sa, sp) = (rms(acc_s), rms(pitch_rate));
+    let mut rng = SplitMix64(ce.seed);
+    let mut profile = vec![y_start; n];
+    let (mut sims, mut steps) = (0, 0);
+    // Each segment: `segment` knots per axle, `stride` time points apart,
+    // starting from the last kept point (known); linear in between.
+    let mut k0 = 1;
+    let mut mean = vec![(y_start.0, y_start.1); ce.segment];
+    while k0 < n {
+        let knots = ce.segment.min((n - k0).div_ceil(ce.stride));
+        let len = (knots * ce.stride).min(n - k0);
+        let base = profile[k0 - 1];
+        let at = |knot: &[f64], j: usize| -> (f64, f64) {
+            // Time point k0 + j lies between knots (j + 1) / stride.
+            let pos = (j + 1) as f64 / ce.stride as f64;
+            let i = (pos.ceil() as usize).clamp(1, knots);
+            let (a, b) = if i == 1 {
+                base
+            } else {
+                (knot[2 * (i - 2)], knot[2 * (i - 2) + 1])
+            };
+            let (c, d) = (knot[2 * (i - 1)], knot[2 * (i - 1) + 1]);
+            let w = (pos - (i - 1) as f64).clamp(0.0, 1.0);
+            (a + w * (c - a), b + w * (d - b))
+        };
+        let dim = 2 * knots;
+        let mut mu: Vec<f64> = mean[..knots].iter().flat_map(|(a, b)| [*a, *b]).collect();
+        let mut sigma = vec![ce.initial_spread; dim];
+        let mut scored: Vec<(f64, Vec<f64>)> = Vec::with_capacity(ce.trials);
+        for _ in 0..ce.max_iterations {
+            scored.clear();
+            for _ in 0..ce.trials {
+                let trial: Vec<f64> = (0..dim).map(|i| mu[i] + sigma[i] * rng.normal()).collect();
+                let mut sim = car.clone();
+                let mut misfit = 0.0;
+                for j in 0..len {
+                    let k = k0 + j;
+                    let (y1, y2) = at(&trial, j);
+                    let s = sim.step(t[k] - t[k - 1], y1, y2)?;
+                    misfit += ((s.acc_s() - acc_s[k]) / sa).powi(2)
+                        + ((s.pitch_rate() - pitch_rate[k]) / sp).powi(2);
+                }
+                sims += 1;
+                steps += len;
+                scored.push((misfit, trial));
+            }
+            scored.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let elite = &scored[..ce.elite.min(scored.len())];
+            for i in 0..dim {
+                let m = elite.iter().map(|e| e.1[i]).sum::<f64>() / elite.len() as f64;
+                let v =
+                    elite.iter().map(|e| (e.1[i] - m).powi(2)).sum::<f64>() / elite.len() as f64;
+                mu[i] = ce.smoothing * m + (1.0 - ce.smoothing) * mu[i];
+                sigma[i] = ce.smoothing * v.sqrt() + (1.0 - ce.smoothing) * sigma[i];
+            }
+            if sigma.iter().all(|s| *s < ce.tolerance) {
+                break;
+            }
+        }
+        // Keep the first knots, advance the car through them, and start
+        // the next segment's search from the rest of this one's mean.
+        let kept = (ce.keep.min(knots) * ce.stride).min(len);
+        for j in 0..kept {
+            let k = k0 + j;
+            profile[k] = at(&mu, j);
+            car.step(t[k] - t[k - 1], profile[k].0, profile[k].1)?;
+        }
+        let kept_knots = kept.div_ceil(ce.stride);
+        let last = (mu[dim - 2], mu[dim - 1]);
+        for (j, m) in mean.iter_mut().enumerate() {
+            let i = kept_knots + j;
+            *m = if i < knots {
+                (mu[2 * i], mu[2 * i + 1])
+            } else {
+                last
+            };
+        }
+        k0 += kept;
+    }
+    Ok(CeResult {
+        profile,
+        forward_simulations: sims,
+        forward_steps: steps,
+    })
+}
