@@ -51,17 +51,18 @@
     <Float64 name="damage_loss" valueReference="9" description="Fraction of support stiffness lost in the zone, [0, 1)" causality="parameter" variability="fixed" start="0.0"/>
     <Float64 name="gamma" valueReference="10" description="Newmark gamma (beta = (0.5 + gamma)^2 / 4)" causality="parameter" variability="fixed" start="0.5"/>
     <Int32 name="elements_per_spacing" valueReference="11" description="Beam elements per sleeper spacing" causality="parameter" variability="fixed" start="1"/>
-    <Float64 name="x_1" valueReference="12" description="Position of load 1 (axle 1)" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
-    <Float64 name="x_2" valueReference="13" description="Position of load 2 (axle 2)" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
-    <Float64 name="F_1" valueReference="14" description="Load 1 on the rail, down positive" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
-    <Float64 name="F_2" valueReference="15" description="Load 2 on the rail, down positive" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
-    <Float64 name="w_1" valueReference="16" description="Rail displacement at x_1, up positive" causality="output" variability="continuous" declaredType="Length"/>
-    <Float64 name="w_2" valueReference="17" description="Rail displacement at x_2, up positive" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="window_half_length" valueReference="12" description="Model only this far either side of the loads (0: the whole rail; 30 is exact to 1e-9 m with support damping; needs gamma &gt; 0.5)" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
+    <Float64 name="x_1" valueReference="13" description="Position of load 1 (axle 1)" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="x_2" valueReference="14" description="Position of load 2 (axle 2)" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="F_1" valueReference="15" description="Load 1 on the rail, down positive" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
+    <Float64 name="F_2" valueReference="16" description="Load 2 on the rail, down positive" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
+    <Float64 name="w_1" valueReference="17" description="Rail displacement at x_1, up positive" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="w_2" valueReference="18" description="Rail displacement at x_2, up positive" causality="output" variability="continuous" declaredType="Length"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="16" dependencies="12 13 14 15" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="17" dependencies="12 13 14 15" dependenciesKind="dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="16" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="17" dependencies="13 14 15 16" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="18" dependencies="13 14 15 16" dependenciesKind="dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -6,7 +6,7 @@
 //!
 //! The coupled system is solved exactly by condensing it to the two contact
 //! displacements z: the rail gives z = z0 − H F (its free response and
-//! compliance, [`Track::prepare`]), the car gives its axle displacements as
+//! compliance, [`crate::track::Track::prepare`]), the car gives its axle displacements as
 //! q = q0 + P z ([`HalfCar::step_response`]), and the tyres give
 //! F = W + K_t (z − q). That 2×2 system is the whole coupling.
 
@@ -15,7 +15,8 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
-use crate::track::{Track, TrackError, TrackParams};
+use crate::track::{TrackError, TrackParams};
+use crate::window::WindowedTrack;
 
 /// Errors of the coupled solver.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -54,8 +55,12 @@ pub struct CoupledParams {
     pub x_start: f64,
     /// Gravity, m/s².
     pub g: f64,
-    /// Newmark γ.
+    /// Newmark γ of the vehicle.
     pub gamma: f64,
+    /// Newmark γ of the rail (> 0.5 when it is modelled in a moving window).
+    pub rail_gamma: f64,
+    /// Model only this far either side of the wheels, m (None: the whole line).
+    pub window_half_length: Option<f64>,
 }
 
 impl Default for CoupledParams {
@@ -67,6 +72,8 @@ impl Default for CoupledParams {
             x_start: 20.0,
             g: 9.81,
             gamma: 0.5,
+            rail_gamma: 0.5,
+            window_half_length: None,
         }
     }
 }
@@ -91,7 +98,7 @@ pub struct CoupledSample {
 pub struct Coupled {
     params: CoupledParams,
     car: HalfCar,
-    track: Track,
+    track: WindowedTrack,
     loads: Vector2<f64>,
     sample: CoupledSample,
 }
@@ -120,7 +127,8 @@ impl Coupled {
             });
         }
         let mut car = HalfCar::new(params.vehicle, params.gamma)?;
-        let mut track = Track::new(params.track, params.gamma)?;
+        let mut track =
+            WindowedTrack::new(params.track, params.rail_gamma, params.window_half_length)?;
         let loads = params.vehicle.static_wheel_loads(params.g);
         let x = positions(&params, 0.0);
         track.prepare(None, &x)?;
@@ -151,7 +159,7 @@ impl Coupled {
     }
 
     /// The rail model and its committed state.
-    pub fn track(&self) -> &Track {
+    pub fn track(&self) -> &WindowedTrack {
         &self.track
     }
 
@@ -201,7 +209,7 @@ fn positions(p: &CoupledParams, t: f64) -> [f64; 2] {
 /// Solves the condensed contact problem for the prepared rail step:
 /// z = z0 − H F, q = q0 + P z, F = W + K_t (z − q).
 fn solve_contact(
-    track: &Track,
+    track: &WindowedTrack,
     vehicle: &HalfCarParams,
     loads: Vector2<f64>,
     q0: Vector2<f64>,

@@ -21,6 +21,7 @@ pub mod inverse;
 pub mod newmark;
 pub mod road;
 pub mod track;
+pub mod window;
 
 pub use halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
 pub use inverse::{DirectInverse, Estimate, InverseError};

@@ -595,6 +595,57 @@ impl Track {
         Ok(w)
     }
 
+    /// Adds support damping rising linearly to `c` (N s/m) at the end over
+    /// the last `length` m at the left and/or right end: an absorbing layer
+    /// where a truncated rail would continue (the ramp keeps the layer
+    /// itself from reflecting).
+    pub fn damp_ends(&mut self, length: f64, c: f64, left: bool, right: bool) {
+        let per = self.params.elements_per_spacing;
+        let s = self.params.sleeper_spacing;
+        let total = self.params.spacings();
+        for j in 0..=total {
+            let x = j as f64 * s;
+            let end = total as f64 * s;
+            let depth = match (left && x < length, right && x > end - length) {
+                (true, _) => (length - x) / length,
+                (_, true) => (x - (end - length)) / length,
+                _ => 0.0,
+            };
+            self.damping[2 * j * per] += c * depth;
+        }
+        self.dynamic_factor = None;
+        self.prepared = None;
+    }
+
+    /// Replaces the committed acceleration by the one the equation of motion
+    /// gives for the committed u, u̇ and the loads `forces` at `positions`:
+    /// M ü = f − C u̇ − K u. A state carried into a new model (a moved
+    /// window) must satisfy its equation of motion, or the average
+    /// acceleration scheme keeps the mismatch as an undamped oscillation.
+    pub fn make_acceleration_consistent(
+        &mut self,
+        positions: &[f64],
+        forces: &[f64],
+    ) -> Result<(), TrackError> {
+        let n = self.dofs();
+        let mut rhs = vec![0.0; n];
+        self.stiffness.mul_add(&self.state.u, &mut rhs);
+        for (i, d) in self.damping.iter().enumerate() {
+            rhs[i] += d * self.state.v[i];
+        }
+        rhs.iter_mut().for_each(|x| *x = -*x);
+        for (&x, &f) in positions.iter().zip(forces) {
+            let c = self.contact(x)?;
+            for (k, nk) in c.shape.iter().enumerate() {
+                rhs[c.dof + k] -= f * nk;
+            }
+        }
+        self.mass.cholesky()?.solve_in_place(&mut rhs);
+        self.state.a = rhs;
+        self.prepared = None;
+        Ok(())
+    }
+
     /// Mechanical energy ½u̇ᵀMu̇ + ½uᵀKu of the committed state.
     pub fn energy(&self) -> f64 {
         let n = self.dofs();

@@ -5,6 +5,7 @@ use driveby_core::halfcar::{simulate_rigid, HalfCar, HalfCarParams, VehicleState
 use driveby_core::inverse::{estimate_profile, DirectInverse};
 use driveby_core::road::RoadSpec;
 use driveby_core::track::{Track, TrackParams};
+use driveby_core::window::DEFAULT_HALF_LENGTH;
 use nalgebra::Vector4;
 
 fn assert_rel(actual: f64, expected: f64, rel: f64, what: &str) {
@@ -275,4 +276,99 @@ fn iso_8608_periodogram_follows_the_psd() {
     let a = base.generate().unwrap();
     assert_eq!(a, base.generate().unwrap());
     assert_ne!(a, RoadSpec { seed: 2, ..base }.generate().unwrap());
+}
+
+fn windowed_run(
+    track: TrackParams,
+    half: Option<f64>,
+) -> Vec<driveby_core::coupled::CoupledSample> {
+    windowed_run_for(track, half, 4500)
+}
+
+/// The rail with γ = 0.51 (a moving window needs γ > 0.5), the car with 0.5.
+fn windowed_run_for(
+    track: TrackParams,
+    half: Option<f64>,
+    steps: usize,
+) -> Vec<driveby_core::coupled::CoupledSample> {
+    let mut sim = Coupled::new(CoupledParams {
+        track,
+        window_half_length: half,
+        rail_gamma: 0.51,
+        ..CoupledParams::default()
+    })
+    .unwrap();
+    let mut out = vec![*sim.sample()];
+    for _ in 0..steps {
+        out.push(sim.step(1e-3).unwrap());
+    }
+    out
+}
+
+#[test]
+fn a_window_following_the_vehicle_matches_the_whole_line() {
+    let damped = TrackParams {
+        c_support: 2e4,
+        ..TrackParams::default()
+    };
+    let max_diff = |a: &[driveby_core::coupled::CoupledSample],
+                    b: &[driveby_core::coupled::CoupledSample]| {
+        a.iter()
+            .zip(b)
+            .map(|(a, b)| (a.w[0] - b.w[0]).abs().max((a.w[1] - b.w[1]).abs()))
+            .fold(0.0, f64::max)
+    };
+    // With support damping, what leaves the wheels dies out before either
+    // boundary: the 30 m window is the whole line to 1e-9 m.
+    for track in [
+        damped,
+        TrackParams {
+            damage_loss: 0.5,
+            ..damped
+        },
+    ] {
+        let d = max_diff(
+            &windowed_run(track, None),
+            &windowed_run(track, Some(DEFAULT_HALF_LENGTH)),
+        );
+        eprintln!(
+            "window 30 m vs whole line, c_support 2e4 (loss {}): {d:.3e} m",
+            track.damage_loss
+        );
+        assert!(d <= 1e-9, "{d:e}");
+    }
+    // Undamped (the default), the rail rings above its cut-off frequency and
+    // the ringing depends on where the rail ends, for the whole line too.
+    let d = max_diff(
+        &windowed_run(TrackParams::default(), None),
+        &windowed_run(TrackParams::default(), Some(DEFAULT_HALF_LENGTH)),
+    );
+    eprintln!("window 30 m vs whole line, undamped: {d:.3e} m");
+    assert!(d <= 1e-7, "{d:e}");
+    // Over a 1 km line the windowed run stays bounded: the loaded profile
+    // keeps within its sleeper ripple of the static 0.54 mm.
+    let long = TrackParams {
+        length: 1000.0,
+        ..TrackParams::default()
+    };
+    let run = windowed_run_for(long, Some(DEFAULT_HALF_LENGTH), 45_000);
+    let dev = run
+        .iter()
+        .map(|s| (s.w[0] + 0.535e-3).abs())
+        .fold(0.0, f64::max);
+    eprintln!("window 30 m over 900 m of a 1 km line: max |w_1 + 0.535 mm| = {dev:.3e} m");
+    assert!(dev < 2e-5, "{dev:e}");
+    // With gamma = 0.5 for the rail the window is refused (it would grow).
+    assert!(Coupled::new(CoupledParams {
+        track: long,
+        window_half_length: Some(40.0),
+        ..CoupledParams::default()
+    })
+    .is_err());
+    // A window too short to hold the static response is visibly wrong.
+    let d = max_diff(
+        &windowed_run(damped, None),
+        &windowed_run(damped, Some(0.6)),
+    );
+    assert!(d > 1e-6, "{d:e}");
 }

@@ -55,6 +55,7 @@ fn main() {
                 coupling: Coupling::Iterate,
                 tolerance: 1e-15,
                 max_passes: 50,
+                window: 0.0,
             };
             let r = cosim::track(&track, &t)?;
             println!(

@@ -75,6 +75,20 @@ pub struct TrackOptions {
     pub tolerance: f64,
     /// Most passes per point with `iterate`.
     pub max_passes: usize,
+    /// Track FMU window half-length, m (0: the whole rail).
+    pub window: f64,
+}
+
+impl TrackOptions {
+    /// Newmark γ of the rail: 0.51 with a moving window (which γ = 0.5
+    /// does not keep stable), else the paper's 0.5.
+    pub fn rail_gamma(&self) -> f64 {
+        if self.window > 0.0 {
+            0.51
+        } else {
+            0.5
+        }
+    }
 }
 
 /// The state of the co-simulation at one communication point.
@@ -324,6 +338,9 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<Run, Error> {
         ("damage_start", tr.damage_start),
         ("damage_end", tr.damage_end),
         ("damage_loss", tr.damage_loss),
+        // gamma first: a window is refused with the paper's 0.5.
+        ("gamma", tr.rail_gamma()),
+        ("window_half_length", tr.window),
     ])?;
     let car_x = car.vrs(["x_1", "x_2"])?;
     let car_y = car.vrs(["y_1", "y_2"])?;
@@ -364,8 +381,9 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<Run, Error> {
                 }
                 if passes >= tr.max_passes {
                     return Err(Error::Input(format!(
-                        "coupling did not converge to {} m in {passes} passes (last change {change:e} m)",
-                        tr.tolerance
+                        "coupling did not converge to {} m in {passes} passes at x_1 = {:.3} m \
+                         (last change {change:e} m; try a larger --tolerance)",
+                        tr.tolerance, x[0]
                     )));
                 }
             },
@@ -423,8 +441,9 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<Run, Error> {
     })
 }
 
-/// The core's monolithic solution for the same track case, to report how
-/// far the co-simulation is from it: max |w_cosim − w_mono| under each axle.
+/// The core's monolithic solution for the same track case (with the same
+/// window, if any), to report how far the co-simulation is from it:
+/// max |w_cosim − w_mono| under each axle.
 pub fn monolithic_distance(o: &Options, tr: &TrackOptions, run: &Run) -> Result<[f64; 2], Error> {
     use driveby_core::coupled::{Coupled, CoupledParams};
     use driveby_core::track::TrackParams;
@@ -439,6 +458,10 @@ pub fn monolithic_distance(o: &Options, tr: &TrackOptions, run: &Run) -> Result<
         },
         speed: o.speed,
         x_start: o.x_start.unwrap_or(20.0),
+        rail_gamma: tr.rail_gamma(),
+        // With a window the reference has the same window: the whole of a
+        // km-long line would cost a millisecond a step.
+        window_half_length: (tr.window > 0.0).then_some(tr.window),
         ..CoupledParams::default()
     };
     let mut sim = Coupled::new(params).map_err(|e| Error::Input(e.to_string()))?;

@@ -44,8 +44,9 @@ struct Cli {
     /// Vehicle <-> track coupling at each communication point.
     #[arg(long, global = true, value_enum, default_value_t = Coupling::Iterate)]
     coupling: Coupling,
-    /// Convergence tolerance of `iterate` on the rail displacement, m.
-    #[arg(long, global = true, default_value_t = 1e-15)]
+    /// Convergence tolerance of `iterate` on the rail displacement, m (1e-15
+    /// stalls on km-long lines, where passes cycle at about 2e-15 m).
+    #[arg(long, global = true, default_value_t = 1e-14)]
     tolerance: f64,
     /// Most coupling passes per point with `iterate`.
     #[arg(long, global = true, default_value_t = 50)]
@@ -53,6 +54,10 @@ struct Cli {
     /// Rail length, m.
     #[arg(long, global = true, default_value_t = 140.0)]
     track_length: f64,
+    /// Model the rail only this far either side of the wheels, m (0: all of it;
+    /// use 30 for km-long lines; the rail then takes Newmark gamma 0.51).
+    #[arg(long, global = true, default_value_t = 0.0)]
+    window: f64,
     /// Damage zone start, m.
     #[arg(long, global = true, default_value_t = 60.0)]
     damage_start: f64,
@@ -150,6 +155,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
         coupling: cli.coupling,
         tolerance: cli.tolerance,
         max_passes: cli.max_passes,
+        window: cli.window,
     };
     let healthy = TrackOptions {
         damage_loss: 0.0,

@@ -50,6 +50,7 @@ fn track_options(coupling: Coupling, loss: f64) -> TrackOptions {
         coupling,
         tolerance: 1e-15,
         max_passes: 50,
+        window: 0.0,
     }
 }
 

@@ -3,20 +3,22 @@
 //! communication point re-solves only the 2×2 contact part, so a master's
 //! fixed-point iteration costs O(1) per pass after the first.
 
-use driveby_core::track::{RailState, Track, TrackParams};
+use driveby_core::track::{RailState, TrackParams};
+use driveby_core::window::WindowedTrack;
 use fmu_export::{export_fmu, Kind, Model, ModelInfo, Start, Values, Variable};
 
 const GAMMA: u32 = 10;
 const ELEMENTS: u32 = 11;
-const X_1: u32 = 12;
-const F_1: u32 = 14;
-const W_1: u32 = 16;
-const INPUTS: &[u32] = &[12, 13, 14, 15];
+const WINDOW: u32 = 12;
+const X_1: u32 = 13;
+const F_1: u32 = 15;
+const W_1: u32 = 17;
+const INPUTS: &[u32] = &[13, 14, 15, 16];
 
 /// The Track FMU's model.
 #[derive(Clone)]
 pub struct TrackFmu {
-    track: Track,
+    track: WindowedTrack,
     // The (step, positions) the track is prepared for, and the forces of
     // the last calculation, which commit uses.
     prepared: Option<(Option<f64>, [f64; 2])>,
@@ -100,6 +102,13 @@ impl Model for TrackFmu {
             "Beam elements per sleeper spacing",
         )
         .with_start(Kind::Int32, Start::I32(1)),
+        Variable::parameter(
+            "window_half_length",
+            0.0,
+            Some("m"),
+            "Model only this far either side of the loads (0: the whole rail; 30 is exact to 1e-9 m \
+             with support damping; needs gamma > 0.5)",
+        ),
         Variable::input("x_1", 0.0, "m", "Position of load 1 (axle 1)"),
         Variable::input("x_2", 0.0, "m", "Position of load 2 (axle 2)"),
         Variable::input("F_1", 0.0, "N", "Load 1 on the rail, down positive"),
@@ -110,12 +119,25 @@ impl Model for TrackFmu {
 
     fn validate(values: &Values) -> Result<(), String> {
         params(values).validate().map_err(|e| e.to_string())?;
+        let w = values.f64(WINDOW);
+        if !(w.is_finite() && w >= 0.0) {
+            return Err(format!("window_half_length = {w} must be finite and >= 0"));
+        }
+        if w > 0.0 && values.f64(GAMMA) <= 0.5 {
+            return Err(format!(
+                "gamma = {} must be > 0.5 with window_half_length > 0 (0.51 suffices): a moving \
+                 window pumps the undamped high-frequency rail modes of gamma = 0.5",
+                values.f64(GAMMA)
+            ));
+        }
         driveby_core::Newmark::new(values.f64(GAMMA)).map_err(|e| e.to_string())?;
         Ok(())
     }
 
     fn build(values: &Values, _resources: Option<&std::path::Path>) -> Result<Self, String> {
-        let track = Track::new(params(values), values.f64(GAMMA)).map_err(|e| e.to_string())?;
+        let w = values.f64(WINDOW);
+        let track = WindowedTrack::new(params(values), values.f64(GAMMA), (w > 0.0).then_some(w))
+            .map_err(|e| e.to_string())?;
         Ok(Self {
             track,
             prepared: None,
@@ -146,26 +168,45 @@ impl Model for TrackFmu {
         }
     }
 
+    // The window's first sleeper and length, the last committed loads
+    // (count, positions, forces), then u, u̇, ü of the window's DOFs.
     fn save_state(&self) -> Vec<f64> {
-        let s = self.track.state();
-        [s.u.as_slice(), &s.v, &s.a].concat()
+        let (first, spacings, s) = self.track.state();
+        let (x, f) = self.track.committed_loads();
+        let mut out = vec![first as f64, spacings as f64, x.len() as f64];
+        out.extend_from_slice(x);
+        out.extend_from_slice(f);
+        out.extend_from_slice(&s.u);
+        out.extend_from_slice(&s.v);
+        out.extend_from_slice(&s.a);
+        out
     }
 
     fn load_state(&mut self, state: &[f64]) -> Result<(), String> {
-        let n = self.track.dofs();
-        if state.len() != 3 * n || !state.iter().all(|x| x.is_finite()) {
-            return Err(format!(
-                "rail state must be {} finite numbers, got {}",
-                3 * n,
-                state.len()
-            ));
+        let bad = || "rail state does not fit this track".to_string();
+        if state.len() < 3 || !state.iter().all(|x| x.is_finite()) {
+            return Err(bad());
+        }
+        let count = |x: f64| (x >= 0.0 && x.fract() == 0.0 && x < 1e9).then_some(x as usize);
+        let first = count(state[0]).ok_or_else(bad)?;
+        let spacings = count(state[1]).ok_or_else(bad)?;
+        let m = count(state[2]).ok_or_else(bad)?;
+        let loads = state.get(3..3 + 2 * m).ok_or_else(bad)?;
+        let rest = &state[3 + 2 * m..];
+        let n = 2 * (spacings * self.track.params().elements_per_spacing + 1);
+        if rest.len() != 3 * n {
+            return Err(bad());
         }
         let rail = RailState {
-            u: state[..n].to_vec(),
-            v: state[n..2 * n].to_vec(),
-            a: state[2 * n..].to_vec(),
+            u: rest[..n].to_vec(),
+            v: rest[n..2 * n].to_vec(),
+            a: rest[2 * n..].to_vec(),
         };
-        self.track.set_state(rail).map_err(|e| e.to_string())?;
+        self.track
+            .set_state(first, spacings, rail)
+            .map_err(|e| e.to_string())?;
+        self.track
+            .set_committed_loads(loads[..m].to_vec(), loads[m..].to_vec());
         self.prepared = None;
         Ok(())
     }
