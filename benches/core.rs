@@ -54,8 +54,9 @@ fn benches(c: &mut Criterion) {
             }
         })
     });
-    let track = Track::new(TrackParams::default(), 0.5).unwrap();
+    let mut track = Track::new(TrackParams::default(), 0.5).unwrap();
     assert_eq!(track.elements(), 234);
+    track.step(1e-3, &[20.0, 11.74], &[86e3, 90e3]).unwrap();
     c.bench_function("track_234_elements_1000_steps", |b| {
         b.iter_batched(
             || track.clone(),
@@ -63,6 +64,52 @@ fn benches(c: &mut Criterion) {
                 for k in 1..=1000 {
                     let x = 20.0 + 0.02 * k as f64;
                     black_box(tr.step(1e-3, &[x, x - 8.26], &[86e3, 90e3]).unwrap());
+                }
+            },
+            BatchSize::LargeInput,
+        )
+    });
+    // Longer lines, whole and in a 30 m window (rail gamma 0.51).
+    for (km, steps) in [(1.0, 100usize), (10.0, 10)] {
+        let mut long = Track::new(
+            TrackParams {
+                length: km * 1000.0,
+                ..TrackParams::default()
+            },
+            0.5,
+        )
+        .unwrap();
+        // Factorise K̄ outside the timing, as after a run's first step.
+        long.step(1e-3, &[500.0, 491.74], &[86e3, 90e3]).unwrap();
+        c.bench_function(&format!("track_{km}km_whole_{steps}_steps"), |b| {
+            b.iter_batched(
+                || long.clone(),
+                |mut tr| {
+                    for k in 1..=steps {
+                        let x = 500.0 + 0.02 * k as f64;
+                        black_box(tr.step(1e-3, &[x, x - 8.26], &[86e3, 90e3]).unwrap());
+                    }
+                },
+                BatchSize::LargeInput,
+            )
+        });
+    }
+    let windowed = Coupled::new(CoupledParams {
+        track: TrackParams {
+            length: 10_000.0,
+            ..TrackParams::default()
+        },
+        window_half_length: Some(driveby_core::window::DEFAULT_HALF_LENGTH),
+        rail_gamma: 0.51,
+        ..CoupledParams::default()
+    })
+    .unwrap();
+    c.bench_function("monolithic_10km_window_1000_steps", |b| {
+        b.iter_batched(
+            || windowed.clone(),
+            |mut sim| {
+                for _ in 0..1000 {
+                    black_box(sim.step(1e-3).unwrap());
                 }
             },
             BatchSize::LargeInput,

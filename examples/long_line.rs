@@ -16,6 +16,8 @@ fn run(length: f64, travel: f64, half: Option<f64>) -> (f64, usize) {
             ..TrackParams::default()
         },
         window_half_length: half,
+        // A moving window needs gamma > 0.5 for the rail; both runs use it.
+        rail_gamma: 0.51,
         ..CoupledParams::default()
     })
     .expect("valid case");
@@ -34,7 +36,7 @@ fn main() {
             .and_then(|s| s.parse().ok())
             .unwrap_or(d)
     };
-    let (km, travel, half) = (arg(1, 10.0), arg(2, 9_950.0), arg(3, 40.0));
+    let (km, travel, half) = (arg(1, 10.0), arg(2, 9_950.0), arg(3, 30.0));
     let length = km * 1000.0;
     let travel = travel.min(length - 30.0);
     for (label, h) in [("window", Some(half)), ("whole_line", None)] {

@@ -1,71 +1,124 @@
 #!/usr/bin/env bash
-# Runs the criterion benches of the core and writes docs/benchmarks.md from
-# criterion's own estimates (medians), with the machine they ran on.
+# Runs every benchmark and writes docs/benchmarks.md from what they print
+# (criterion medians, JSON lines); nothing in the report is typed by hand
+# except the flop counts per step, which are derived from the kernels
+# (see FLOPS below). Takes about five minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cargo bench --bench core --quiet >/dev/null
-./build_fmu.sh >/dev/null
+. scripts/system-packages.sh
+fmu_dir=$(./build_fmu.sh)
+[ -x .venv/bin/python ] || { python3 -m venv .venv && .venv/bin/pip install -q -r fmpy_tests/requirements.txt; }
+cargo bench --bench core --quiet >/dev/null 2>&1
+FMU_DIR="$fmu_dir" cargo bench -p driveby --bench fmi_overhead --quiet >/dev/null 2>&1
 cargo build --release --quiet -p driveby
+cargo build --release --quiet --features baseline --example baseline
+cargo build --release --quiet --example long_line
+work=$(mktemp -d)
+target/release/examples/baseline 5 > "$work/baseline.json"
+target/release/examples/long_line 10 9950 30 > "$work/long_line.jsonl"
+target/release/driveby road --quiet --fmu-dir "$fmu_dir" --out "$work/road"
+.venv/bin/python benchmarks/python_direct.py "$work/road/road.csv" "$fmu_dir/ProfileEstimator.fmu" > "$work/python.json"
+target/release/driveby track --quiet --fmu-dir "$fmu_dir" --out "$work/long" \
+  --track-length 10000 --x-start 20 --x-end 9970 --window 30
+for i in 1 2 3 4 5; do
+  /usr/bin/env python3 -c 'import time,subprocess,sys; t=time.perf_counter(); subprocess.run(sys.argv[1:],check=True); print(time.perf_counter()-t)' \
+    target/release/driveby all --quiet --fmu-dir "$fmu_dir" --out "$work/all" >> "$work/walls.txt"
+done
 mkdir -p docs
-python3 - <<'PY'
-import json, os, platform, subprocess
-def median_ns(name):
+WORK="$work" python3 - <<'PY'
+import json, os, statistics, subprocess
+work = os.environ["WORK"]
+def med(name):
     with open(f"target/criterion/{name}/new/estimates.json") as f:
         return json.load(f)["median"]["point_estimate"]
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "unknown")
+mhz = max(float(l.split(":")[1]) for l in open("/proc/cpuinfo") if l.startswith("cpu MHz"))
+flags = next((l for l in open("/proc/cpuinfo") if l.startswith("flags")), "")
+# Peak of one core: two 256-bit FMA pipes (AVX2 + FMA) = 16 double flops a cycle.
+peak = mhz * 1e6 * (16 if " fma" in flags and " avx2" in flags else 4)
 rustc = subprocess.run(["rustc", "--version"], capture_output=True, text=True).stdout.strip()
+ns = lambda x: f"{x:.1f} ns" if x < 1e3 else (f"{x / 1e3:.2f} us" if x < 1e6 else f"{x / 1e6:.2f} ms")
+# FLOPS per step, counted from the kernels: the inverse's eqs 9-23 with the
+# 4x4 force rows (~150); the forward car's K̄⁻¹ history products (~130);
+# the rail per DOF: fused K/M band pass 56, forward and backward solves
+# 16, history 4, Newmark update 8 (~84 per DOF, 2 DOF per element).
+dofs = lambda elements: 2 * (elements + 1)
 rows = [
-    ("Direct inverse, per sample (road case, 5000 samples)", "inverse_5000_samples", 4999, "<= 50 ns"),
-    ("Rigid-profile half-car forward, per step", "forward_rigid_5000_steps", 4999, "<= 50 ns"),
-    ("FE track, 234 elements (140 m), per step, two moving loads", "track_234_elements_1000_steps", 1000, "<= 10 us"),
-    ("Monolithic vehicle-track solver, per step", "monolithic_1000_steps", 1000, "(reported)"),
+    ("Direct inverse, per sample", med("inverse_5000_samples") / 4999, 150, "<= 50 ns"),
+    ("Rigid-profile half-car forward, per step", med("forward_rigid_5000_steps") / 4999, 130, "<= 50 ns"),
+    ("FE track 140 m (234 elements), per step", med("track_234_elements_1000_steps") / 1000, 84 * dofs(234), "<= 10 us"),
+    ("FE track 1 km (1667 elements), whole line", med("track_1km_whole_100_steps") / 100, 84 * dofs(1667), ""),
+    ("FE track 10 km (16667 elements), whole line", med("track_10km_whole_10_steps") / 10, 84 * dofs(16667), ""),
+    ("Monolithic car + track 140 m, per step", med("monolithic_1000_steps") / 1000, 84 * dofs(234) + 400, ""),
+    ("Monolithic car + 10 km track in a 30 m window", med("monolithic_10km_window_1000_steps") / 1000, 84 * dofs(115) + 400, ""),
 ]
-lines = [
+b = json.load(open(f"{work}/baseline.json"))
+py = json.load(open(f"{work}/python.json"))
+longs = [json.loads(l) for l in open(f"{work}/long_line.jsonl")]
+lt = json.load(open(f"{work}/long/track.json"))
+walls = [float(x) for x in open(f"{work}/walls.txt")]
+track = json.load(open(f"{work}/all/track.json"))
+L = [
     "# Benchmarks",
     "",
-    "Written by `scripts/bench.sh` from criterion's medians (`cargo bench --bench core`,",
-    "20 samples of a batch each); nothing here is typed by hand. This is a shared 2-core VM:",
-    "repeated runs have moved these medians by up to about 30 %; compare within one report.",
+    "Written by `scripts/bench.sh`: criterion medians (20 samples of a batch each) and the JSON the",
+    "examples and `driveby` print; nothing is typed by hand but the flop counts per step, which the",
+    "script derives from the kernels. This is a shared 2-core VM: repeated runs have moved the",
+    "medians by up to about 30 %; compare within one report.",
     "",
-    f"- Machine: {cpu}, {os.cpu_count()} cores, {platform.system()} {platform.machine()}",
+    f"- Machine: {cpu}, {os.cpu_count()} cores, {mhz:.0f} MHz; peak of one core taken as {peak / 1e9:.0f} GFLOP/s (2 × 256-bit FMA)",
     f"- Compiler: {rustc}, release profile",
     "",
-    "| what | per step | target (issue 2) |",
-    "|---|---|---|",
+    "## 1. Direct method against the optimisation it replaces (`examples/baseline.rs`, road case, first 5 m)",
+    "",
+    "| method | wall time | RMS error | max error | forward simulations |",
+    "|---|---|---|---|---|",
+    f"| direct (the paper) | {b['direct']['wall_s'] * 1e3:.3f} ms | {b['direct']['rms_error_m']:.1e} m | {b['direct']['max_error_m']:.1e} m | - |",
+    f"| cross-entropy, {b['cross_entropy']['segment']} knots every {b['cross_entropy']['stride']} samples, keep {b['cross_entropy']['keep']}, "
+    f"{b['cross_entropy']['trials']} trials, elite {b['cross_entropy']['elite']} | {b['cross_entropy']['wall_s']:.2f} s | "
+    f"{b['cross_entropy']['rms_error_m']:.1e} m | {b['cross_entropy']['max_error_m']:.1e} m | {b['cross_entropy']['forward_simulations']} |",
+    "",
+    f"Ratio of wall times: {b['speed_ratio']:.1e}. The profile's RMS over these 5 m is {b['profile_rms_m']:.1e} m:",
+    "the CE baseline as built here **does not converge** to a useful accuracy (its error is of the",
+    "order of the profile) with any of the settings tried; see the issue 6 note. 5 m, not 100 m, because",
+    "CE takes about 0.4 s per metre.",
+    "",
+    "## 2. Core costs",
+    "",
+    "| what | per step | flops per step | GFLOP/s | of one core's peak | target |",
+    "|---|---|---|---|---|---|",
 ]
-per = {}
-for label, name, n, target in rows:
-    ns = median_ns(name) / n
-    per[name] = ns
-    shown = f"{ns:.1f} ns" if ns < 1000 else f"{ns / 1000:.2f} us"
-    lines.append(f"| {label} | {shown} | {target} |")
-ratio = 33_000 / per["inverse_5000_samples"]
-import statistics, tempfile, time
-walls = []
-out = tempfile.mkdtemp(prefix="driveby-bench")
-for _ in range(5):
-    t0 = time.perf_counter()
-    subprocess.run(["target/release/driveby", "all", "--quiet", "--out", out], check=True)
-    walls.append(time.perf_counter() - t0)
-track = json.load(open(os.path.join(out, "track.json")))
-road = json.load(open(os.path.join(out, "road.json")))
-lines += [
+for label, t, f, target in rows:
+    L.append(f"| {label} | {ns(t)} | {f:,} | {f / t:.2f} | {100 * f / t * 1e9 / peak:.1f} % | {target} |")
+L += [
     "",
-    f"A plain NumPy loop of the same direct method takes about 33 us per sample on this",
-    f"machine (the figure given in issue 2; the NumPy benchmark itself is issue 6's work):",
-    f"the Rust inverse is about {ratio:.0f}x faster.",
+    f"A plain NumPy loop of the same direct method (`benchmarks/python_direct.py`) takes {py['numpy_loop']['us_per_sample']:.1f} us per",
+    f"sample here: the Rust inverse is about {py['numpy_loop']['us_per_sample'] * 1e3 / rows[0][1]:.0f}x faster.",
     "",
-    "## End to end (`target/release/driveby all --quiet`, median of 5 runs)",
+    "## 3. Through the C API (`driveby/benches/fmi_overhead.rs`: set inputs, doStep, get outputs, via the `fmi` crate)",
     "",
-    "Road, healthy track, damaged track (three co-simulations through the FMUs, the monolithic",
-    "reference checks, CSV, JSON and six figures):",
-    "",
-    f"- wall time: {statistics.median(walls):.2f} s (runs: {', '.join(f'{w:.2f}' for w in walls)})",
-    f"- road case: {road['steps_per_second']:.0f} communication steps/s, real-time factor {road['real_time_factor']:.0f}",
-    f"- track case (iterate, {track['coupling']['mean_passes']:.2f} passes per point): "
-    f"{track['steps_per_second']:.0f} steps/s, real-time factor {track['real_time_factor']:.0f}",
-    "",
+    "| FMU | per communication step | the core's own step | ratio | target |",
+    "|---|---|---|---|---|",
 ]
-open("docs/benchmarks.md", "w").write("\n".join(lines))
-print("\n".join(lines))
+for name, target in [("HalfCar", "<= 2x"), ("ProfileEstimator", "<= 2x"), ("Track", ""), ("Road", "")]:
+    f, c = med(f"fmi_step/{name}"), med(f"core_step/{name}")
+    L.append(f"| {name} | {ns(f)} | {ns(c)} | {f / c:.2f} | {target} |")
+L += [
+    "",
+    f"From Python: fmpy driving the ProfileEstimator FMU (FMU3Slave, set + doStep + get) costs",
+    f"{py['fmpy_estimator']['us_per_sample']:.1f} us per sample.",
+    "",
+    "## 4. End to end",
+    "",
+    f"- `driveby all --quiet` (road, healthy and damaged track, references, CSV, JSON, six figures): "
+    f"median {statistics.median(walls):.2f} s over 5 runs ({', '.join(f'{w:.2f}' for w in walls)})",
+    f"- track case of the paper through the FMUs: {track['steps_per_second']:.0f} steps/s, real-time factor {track['real_time_factor']:.0f}",
+    f"- a 10 km line at 20 m/s, dt = 1 ms, 30 m window, through the FMUs (`driveby track --track-length 10000 --window 30`): "
+    f"{lt['steps']} steps, real-time factor {lt['real_time_factor']:.0f} (target >= 50); estimate vs rail {max(lt['max_profile_error_m']):.1e} m",
+]
+for l in longs:
+    L.append(f"- core monolithic solver, 10 km line, {l['model'].replace('_', ' ')}: {ns(l['ns_per_step'])} per step, real-time factor {l['real_time_factor']:.1f}")
+L.append("")
+open("docs/benchmarks.md", "w").write("\n".join(L))
+print("\n".join(L))
 PY
