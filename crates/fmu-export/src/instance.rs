@@ -59,6 +59,8 @@ pub struct Instance<M: Model> {
     stop_time: Option<f64>,
     // Size of the step that ends at `time`; None before the first step.
     pending_dt: Option<f64>,
+    // Value references of the Float64 outputs, checked after every step.
+    outputs: Vec<u32>,
 }
 
 impl<M: Model> Instance<M> {
@@ -78,6 +80,12 @@ impl<M: Model> Instance<M> {
             start_time: 0.0,
             stop_time: None,
             pending_dt: None,
+            outputs: M::VARIABLES
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.causality == Causality::Output && v.kind == Kind::Float64)
+                .map(|(i, _)| i as u32)
+                .collect(),
         }
     }
 
@@ -127,14 +135,13 @@ impl<M: Model> Instance<M> {
             self.values.set_f64(0, self.time);
             // Finite inputs can still overflow (say 1e300 m/s²): refuse the
             // step rather than hand out NaN or infinity.
-            for (v, var) in self.values.as_slice().iter().zip(M::VARIABLES) {
-                if let Value::F64(x) = v {
-                    if var.causality == Causality::Output && !x.is_finite() {
-                        return Err(format!(
-                            "the step gives {} = {x}: the inputs are out of any physical range",
-                            var.name
-                        ));
-                    }
+            for &vr in &self.outputs {
+                let x = self.values.f64(vr);
+                if !x.is_finite() {
+                    return Err(format!(
+                        "the step gives {} = {x}: the inputs are out of any physical range",
+                        M::VARIABLES[vr as usize].name
+                    ));
                 }
             }
             self.recalculate = false;
