@@ -15,7 +15,9 @@ use crate::{Model, LOG_CATEGORIES};
 // Marks a live instance of the FMU `M`: a freed pointer, or one of another
 // FMU, fails the check instead of being used (as far as reading one word allows).
 fn magic<M: Model>() -> u64 {
-    0x4452_4956_4542_5933 ^ crate::identity(M::INFO.token)
+    // Evaluated at compile time: hashing the token on every call cost
+    // about 20 ns of each FMI call.
+    const { 0x4452_4956_4542_5933 ^ crate::identity(M::INFO.token) }
 }
 
 /// The FMI 3 Co-Simulation states this layer implements.

@@ -32,7 +32,7 @@ use crate::Model;
 
 /// Marks a live snapshot handle of the FMU `M`.
 pub(crate) fn snapshot_magic<M: Model>() -> u64 {
-    0x5354_4154_4544_5259 ^ crate::identity(M::INFO.token)
+    const { 0x5354_4154_4544_5259 ^ crate::identity(M::INFO.token) }
 }
 const FORMAT_MAGIC: &[u8; 8] = b"DRIVEBY\0";
 /// The byte format's version.
