@@ -100,6 +100,9 @@ impl SymBand {
     pub fn mul_add_pair(&self, x: &[f64], other: &SymBand, z: &[f64], y: &mut [f64]) {
         let (n, b) = (self.n, self.b);
         assert_eq!((other.n, other.b), (n, b), "matrices of one shape");
+        if b == 3 && n >= 4 {
+            return self.mul_add_pair_b3(x, other, z, y);
+        }
         let w = b + 1;
         for i in 0..n {
             let ra = &self.data[i * w..(i + 1) * w];
@@ -113,6 +116,38 @@ impl SymBand {
                 y[j] += aij * xi + bij * zi;
             }
             y[i] += acc;
+        }
+    }
+
+    // The beam's half-bandwidth 3 with fixed-size rows: no bounds checks
+    // or loop bookkeeping in the inner loop (same arithmetic, same order).
+    fn mul_add_pair_b3(&self, x: &[f64], other: &SymBand, z: &[f64], y: &mut [f64]) {
+        let n = self.n;
+        let (x, z, y) = (&x[..n], &z[..n], &mut y[..n]);
+        for i in 0..3 {
+            let (ra, rb) = (&self.data[i * 4..i * 4 + 4], &other.data[i * 4..i * 4 + 4]);
+            let (xi, zi) = (x[i], z[i]);
+            let mut acc = ra[3] * xi + rb[3] * zi;
+            for j in 0..i {
+                let (aij, bij) = (ra[j + 3 - i], rb[j + 3 - i]);
+                acc += aij * x[j] + bij * z[j];
+                y[j] += aij * xi + bij * zi;
+            }
+            y[i] += acc;
+        }
+        for i in 3..n {
+            let ra: &[f64; 4] = self.data[i * 4..i * 4 + 4].try_into().expect("row of 4");
+            let rb: &[f64; 4] = other.data[i * 4..i * 4 + 4].try_into().expect("row of 4");
+            let xs: &[f64; 4] = x[i - 3..=i].try_into().expect("4 entries");
+            let zs: &[f64; 4] = z[i - 3..=i].try_into().expect("4 entries");
+            let ys: &mut [f64; 4] = (&mut y[i - 3..=i]).try_into().expect("4 entries");
+            let (xi, zi) = (xs[3], zs[3]);
+            let mut acc = ra[3] * xi + rb[3] * zi;
+            for j in 0..3 {
+                acc += ra[j] * xs[j] + rb[j] * zs[j];
+                ys[j] += ra[j] * xi + rb[j] * zi;
+            }
+            ys[3] += acc;
         }
     }
 
@@ -138,7 +173,10 @@ impl SymBand {
                 }
             }
         }
-        Ok(BandCholesky { n, b, l })
+        // Reciprocal pivots: the solves multiply instead of divide, which
+        // is most of their cost otherwise.
+        let inv = (0..n).map(|i| 1.0 / l[i * w + b]).collect();
+        Ok(BandCholesky { n, b, l, inv })
     }
 }
 
@@ -148,6 +186,7 @@ pub struct BandCholesky {
     n: usize,
     b: usize,
     l: Vec<f64>,
+    inv: Vec<f64>,
 }
 
 impl BandCholesky {
@@ -160,21 +199,60 @@ impl BandCholesky {
     /// load vector starts late and its leading zeros stay zero).
     pub fn forward_in_place(&self, x: &mut [f64], start: usize) {
         let (b, w) = (self.b, self.b + 1);
+        if b == 3 && start == 0 && self.n >= 4 {
+            // Fixed-size rows past the first three (same arithmetic order).
+            let x = &mut x[..self.n];
+            for i in 0..3 {
+                let row = &self.l[i * 4 + 3 - i..i * 4 + 3];
+                let mut sum = x[i];
+                for (lik, xk) in row.iter().zip(&x[..i]) {
+                    sum -= lik * xk;
+                }
+                x[i] = sum * self.inv[i];
+            }
+            for i in 3..self.n {
+                let row: &[f64; 4] = self.l[i * 4..i * 4 + 4].try_into().expect("row of 4");
+                let sum = x[i] - row[0] * x[i - 3] - row[1] * x[i - 2] - row[2] * x[i - 1];
+                x[i] = sum * self.inv[i];
+            }
+            return;
+        }
         for i in start..self.n {
             let row = &self.l[i * w..(i + 1) * w];
             let mut sum = x[i];
             for k in i.saturating_sub(b).max(start)..i {
                 sum -= row[k + b - i] * x[k];
             }
-            x[i] = sum / row[b];
+            x[i] = sum * self.inv[i];
         }
     }
 
     /// Solves Lᵀ z = y in place.
     pub fn backward_in_place(&self, y: &mut [f64]) {
         let (b, w) = (self.b, self.b + 1);
+        if b == 3 && self.n >= 4 {
+            let y = &mut y[..self.n];
+            for i in (3..self.n).rev() {
+                let zi = y[i] * self.inv[i];
+                y[i] = zi;
+                let row: &[f64; 4] = self.l[i * 4..i * 4 + 4].try_into().expect("row of 4");
+                let ys: &mut [f64; 3] = (&mut y[i - 3..i]).try_into().expect("3 entries");
+                for k in 0..3 {
+                    ys[k] -= row[k] * zi;
+                }
+            }
+            for i in (0..3).rev() {
+                let zi = y[i] * self.inv[i];
+                y[i] = zi;
+                let row = &self.l[i * 4 + 3 - i..i * 4 + 3];
+                for (yk, lik) in y[..i].iter_mut().zip(row) {
+                    *yk -= lik * zi;
+                }
+            }
+            return;
+        }
         for i in (0..self.n).rev() {
-            let zi = y[i] / self.l[i * w + b];
+            let zi = y[i] * self.inv[i];
             y[i] = zi;
             // Column i of Lᵀ z: subtract from the rows above within the band.
             let k0 = i.saturating_sub(b);
@@ -199,7 +277,7 @@ impl BandCholesky {
             for k in i.saturating_sub(b).max(start)..i {
                 sum -= row[k + b - i] * x[k];
             }
-            let xi = sum / row[b];
+            let xi = sum * self.inv[i];
             x[i] = xi;
             peak = peak.max(xi.abs());
             // Past the load's own entries, count the negligible ones.
