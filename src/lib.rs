@@ -12,12 +12,14 @@
 //! on the surface downward positive.
 #![warn(missing_docs)]
 
+pub mod band;
 pub mod banded;
 #[cfg(feature = "baseline")]
 pub mod baseline;
 pub mod coupled;
 pub mod halfcar;
 pub mod inverse;
+pub mod kalman;
 pub mod newmark;
 pub mod road;
 pub mod track;

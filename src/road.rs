@@ -364,6 +364,14 @@ pub fn moving_average(profile: &Profile, window: f64) -> Profile {
     }
 }
 
+/// `n` samples of seeded Gaussian white noise of standard deviation `std`:
+/// the sensor noise added to 'measured' signals. The same seed gives the
+/// same samples on every machine.
+pub fn white_noise(seed: u64, std: f64, n: usize) -> Vec<f64> {
+    let mut rng = SplitMix64(seed);
+    (0..n).map(|_| std * rng.normal()).collect()
+}
+
 /// SplitMix64 (Steele, Lea and Flood 2014): small, fast, fully specified.
 pub(crate) struct SplitMix64(pub(crate) u64);
 
@@ -381,7 +389,6 @@ impl SplitMix64 {
     }
 
     /// A standard normal sample (Box–Muller).
-    #[cfg_attr(not(feature = "baseline"), allow(dead_code))]
     pub(crate) fn normal(&mut self) -> f64 {
         let u1 = 1.0 - self.next_f64(); // in (0, 1]
         let u2 = self.next_f64();

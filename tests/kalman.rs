@@ -1,0 +1,184 @@
+//! The Kalman/RTS estimator on the paper's road case with sensor noise:
+//! the bars of the noisy-data issue.
+
+use driveby_core::band::{band_error, BAND};
+use driveby_core::halfcar::{simulate_rigid, HalfCarParams};
+use driveby_core::inverse::estimate_profile;
+use driveby_core::kalman::{smooth_profile, KalmanEstimator, KalmanParams};
+use driveby_core::road::{white_noise, RoadSpec};
+
+const DT: f64 = 1e-3;
+const SPEED: f64 = 20.0;
+
+/// The road case: front axle from wheelbase + 1 m over 100 m at 20 m/s.
+struct RoadCase {
+    t: Vec<f64>,
+    x1: Vec<f64>,
+    x2: Vec<f64>,
+    y1: Vec<f64>,
+    y2: Vec<f64>,
+    acc: Vec<f64>,
+    rate: Vec<f64>,
+}
+
+fn road_case() -> RoadCase {
+    let params = HalfCarParams::ROAD;
+    let road = RoadSpec::default().generate().unwrap();
+    let x0 = params.wheelbase() + 1.0;
+    let t: Vec<f64> = (0..=5000).map(|k| k as f64 * DT).collect();
+    let x1: Vec<f64> = t.iter().map(|t| x0 + SPEED * t).collect();
+    let x2: Vec<f64> = x1.iter().map(|x| x - params.wheelbase()).collect();
+    let y1: Vec<f64> = x1.iter().map(|x| road.elevation(*x).unwrap()).collect();
+    let y2: Vec<f64> = x2.iter().map(|x| road.elevation(*x).unwrap()).collect();
+    let states = simulate_rigid(params, 0.5, &t, &y1, &y2).unwrap();
+    RoadCase {
+        acc: states.iter().map(|s| s.acc_s()).collect(),
+        rate: states.iter().map(|s| s.pitch_rate()).collect(),
+        t,
+        x1,
+        x2,
+        y1,
+        y2,
+    }
+}
+
+fn noisy(signal: &[f64], std: f64, seed: u64) -> Vec<f64> {
+    signal
+        .iter()
+        .zip(white_noise(seed, std, signal.len()))
+        .map(|(s, n)| s + n)
+        .collect()
+}
+
+fn kalman(noise_acc: f64, noise_rate: f64) -> KalmanParams {
+    KalmanParams {
+        noise_acc,
+        noise_pitch_rate: noise_rate,
+        ..KalmanParams::default()
+    }
+}
+
+/// Band RMS of the error of each axle, and of the true profile, m.
+fn band_errors(case: &RoadCase, est: &[(f64, f64)]) -> ([f64; 2], [f64; 2]) {
+    let mut err = [0.0; 2];
+    let mut truth = [0.0; 2];
+    for a in 0..2 {
+        let (x, y) = if a == 0 {
+            (&case.x1, &case.y1)
+        } else {
+            (&case.x2, &case.y2)
+        };
+        let e: Vec<f64> = est.iter().map(|p| if a == 0 { p.0 } else { p.1 }).collect();
+        (err[a], truth[a]) = band_error(x, &e, y, 0.02, BAND).unwrap();
+    }
+    (err, truth)
+}
+
+fn smoothed(case: &RoadCase, k: KalmanParams, acc: &[f64], rate: &[f64]) -> Vec<(f64, f64)> {
+    smooth_profile(HalfCarParams::ROAD, 0.5, k, &case.t, acc, rate, (0.0, 0.0))
+        .unwrap()
+        .iter()
+        .map(|s| s.smoothed)
+        .collect()
+}
+
+#[test]
+fn noise_free_kalman_and_direct_recover_the_band() {
+    let case = road_case();
+    let est = smoothed(&case, kalman(1e-6, 1e-8), &case.acc, &case.rate);
+    let (err, truth) = band_errors(&case, &est);
+    eprintln!(
+        "noise-free kalman: band error {:.3e} / {:.3e} m, band RMS {:.3e} / {:.3e} m",
+        err[0], err[1], truth[0], truth[1]
+    );
+    let direct = estimate_profile(
+        HalfCarParams::ROAD,
+        0.5,
+        &case.t,
+        &case.acc,
+        &case.rate,
+        (case.y1[0], case.y2[0]),
+    )
+    .unwrap();
+    let (derr, _) = band_errors(&case, &direct);
+    eprintln!(
+        "noise-free direct: band error {:.3e} / {:.3e} m",
+        derr[0], derr[1]
+    );
+    for a in 0..2 {
+        assert!(err[a] <= 1e-5, "kalman axle {}: {}", a + 1, err[a]);
+        assert!(derr[a] <= 1e-8, "direct axle {}: {}", a + 1, derr[a]);
+    }
+}
+
+#[test]
+fn noisy_road_profile_within_the_band_bars() {
+    let case = road_case();
+    for (na, nr, bar) in [(0.01, 1e-4, 0.10), (0.001, 1e-5, 0.02)] {
+        let acc = noisy(&case.acc, na, 11);
+        let rate = noisy(&case.rate, nr, 12);
+        let est = smoothed(&case, kalman(na, nr), &acc, &rate);
+        let (err, truth) = band_errors(&case, &est);
+        let direct =
+            estimate_profile(HalfCarParams::ROAD, 0.5, &case.t, &acc, &rate, (0.0, 0.0)).unwrap();
+        let (derr, _) = band_errors(&case, &direct);
+        eprintln!(
+            "noise {na}/{nr}: kalman band error {:.2} % / {:.2} %, direct {:.2e} % / {:.2e} %",
+            100.0 * err[0] / truth[0],
+            100.0 * err[1] / truth[1],
+            100.0 * derr[0] / truth[0],
+            100.0 * derr[1] / truth[1]
+        );
+        for a in 0..2 {
+            assert!(err[a] <= bar * truth[a], "axle {}: {}", a + 1, err[a]);
+            // The direct method integrates the noise: orders of magnitude off.
+            assert!(derr[a] > 100.0 * truth[a], "direct axle {}", a + 1);
+        }
+    }
+}
+
+#[test]
+fn fixed_lag_outputs_match_the_offline_smoother() {
+    let case = road_case();
+    let (na, nr) = (0.01, 1e-4);
+    let acc = noisy(&case.acc, na, 21);
+    let rate = noisy(&case.rate, nr, 22);
+    let k = kalman(na, nr);
+    let offline = smoothed(&case, k, &acc, &rate);
+    let mut est = KalmanEstimator::new(HalfCarParams::ROAD, 0.5, k, (0.0, 0.0), 2.0).unwrap();
+    let mut lagged = vec![None; case.t.len()];
+    for i in 1..case.t.len() {
+        let e = est.step(DT, acc[i], rate[i]).unwrap();
+        let j = (e.t_smooth / DT).round() as usize;
+        assert!((e.t_smooth - j as f64 * DT).abs() < 1e-9);
+        assert!((case.t[i] - e.t_smooth - 2.0).abs() < 1e-9 || e.t_smooth == 0.0);
+        lagged[j] = Some((e.y_1_smooth, e.y_2_smooth));
+    }
+    assert!(est.window_len() <= 2001);
+    // Every point up to 2 s before the end has its fixed-lag value.
+    let n = lagged.iter().take_while(|v| v.is_some()).count();
+    assert_eq!(n, case.t.len() - 2000);
+    let diff: Vec<(f64, f64)> = lagged[..n]
+        .iter()
+        .zip(&offline)
+        .map(|(l, o)| (l.unwrap().0 - o.0, l.unwrap().1 - o.1))
+        .collect();
+    let sub = RoadCase {
+        t: case.t[..n].to_vec(),
+        x1: case.x1[..n].to_vec(),
+        x2: case.x2[..n].to_vec(),
+        y1: vec![0.0; n],
+        y2: vec![0.0; n],
+        acc: vec![],
+        rate: vec![],
+    };
+    let (d, _) = band_errors(&sub, &diff);
+    let (_, truth) = band_errors(&case, &offline);
+    eprintln!(
+        "fixed lag 2 s vs offline: band difference {:.3e} / {:.3e} m, band RMS {:.3e} / {:.3e} m",
+        d[0], d[1], truth[0], truth[1]
+    );
+    for a in 0..2 {
+        assert!(d[a] <= 0.05 * truth[a], "axle {}: {}", a + 1, d[a]);
+    }
+}
