@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ProfileEstimator" instantiationToken="{e8f2b6a1-4d7c-4a39-9c1e-5b8d3f0a7d04}" description="Direct calculation of the road or loaded track profile from measured bounce acceleration and pitch rate (Newmark-beta run backwards)" generationTool="driveby fmu-export 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="ProfileEstimator" instantiationToken="{e8f2b6a1-4d7c-4a39-9c1e-5b8d3f0a7d04}" description="Road or loaded track profile from measured bounce acceleration and pitch rate: the paper's direct Newmark-beta inverse, or a Kalman filter with a fixed-lag RTS smoother for noisy sensors" generationTool="driveby fmu-export 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="ProfileEstimator" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" hasEventMode="false" providesIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -32,6 +32,9 @@
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
     </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="Time" quantity="Time" unit="s"/>
@@ -44,6 +47,11 @@
     <Float64Type name="TranslationalSpringConstant" quantity="TranslationalSpringConstant" unit="N/m"/>
     <Float64Type name="TranslationalDampingConstant" quantity="TranslationalDampingConstant" unit="N.s/m"/>
     <Float64Type name="MomentOfInertia" quantity="MomentOfInertia" unit="kg.m2"/>
+    <Float64Type name="DisplacementSpectralDensity" quantity="DisplacementSpectralDensity" unit="m3"/>
+    <EnumerationType name="EstimationMethod">
+      <Item name="direct" value="1" description="The paper's direct inverse: exact on noise-free data, unstable on noise"/>
+      <Item name="kalman" value="2" description="Kalman filter and fixed-lag RTS smoother for noisy sensors"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi3Error, with the reason"/>
@@ -67,11 +75,11 @@
     <Float64 name="speed" valueReference="13" description="Vehicle speed" causality="parameter" variability="fixed" declaredType="Velocity" start="20.0"/>
     <Float64 name="x_start" valueReference="14" description="Position of axle 1 at the start time" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
     <Float64 name="gamma" valueReference="15" description="Newmark gamma (beta = (0.5 + gamma)^2 / 4)" causality="parameter" variability="fixed" start="0.5"/>
-    <Float64 name="y_1_start" valueReference="16" description="Initial profile under axle 1 (vehicle at rest on it)" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
+    <Float64 name="y_1_start" valueReference="16" description="Initial profile under axle 1 (vehicle at rest on it; the prior mean for kalman)" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
     <Float64 name="y_2_start" valueReference="17" description="Initial profile under axle 2" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
     <Float64 name="acc_s" valueReference="18" description="Measured sprung-mass bounce acceleration" causality="input" variability="continuous" declaredType="Acceleration" start="0.0"/>
     <Float64 name="pitch_rate" valueReference="19" description="Measured sprung-mass pitch rate" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
-    <Float64 name="y_1" valueReference="20" description="Estimated profile under axle 1" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="y_1" valueReference="20" description="Estimated profile under axle 1 (kalman: the filter's, lag-free)" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="y_2" valueReference="21" description="Estimated profile under axle 2" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="u_s" valueReference="22" description="Sprung-mass bounce displacement" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="theta_s" valueReference="23" description="Sprung-mass pitch" causality="output" variability="continuous" declaredType="Angle"/>
@@ -79,6 +87,15 @@
     <Float64 name="u_u2" valueReference="25" description="Axle 2 displacement" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="x_1" valueReference="26" description="Position of axle 1 (leading)" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="x_2" valueReference="27" description="Position of axle 2" causality="output" variability="continuous" declaredType="Length"/>
+    <Enumeration name="method" valueReference="28" description="Estimation method" causality="parameter" variability="fixed" declaredType="EstimationMethod" start="1"/>
+    <Float64 name="noise_acc" valueReference="29" description="kalman: standard deviation of the bounce acceleration noise" causality="parameter" variability="fixed" declaredType="Acceleration" start="0.01"/>
+    <Float64 name="noise_pitch_rate" valueReference="30" description="kalman: standard deviation of the pitch-rate noise" causality="parameter" variability="fixed" declaredType="AngularVelocity" start="0.0001"/>
+    <Float64 name="prior_Gd_n0" valueReference="31" description="kalman: ISO 8608 G_d(0.1 /m) of the profile prior (waviness 2, a random walk)" causality="parameter" variability="fixed" declaredType="DisplacementSpectralDensity" start="8e-6"/>
+    <Float64 name="lag" valueReference="32" description="kalman: lag of the fixed-lag smoother outputs" causality="parameter" variability="fixed" declaredType="Time" start="2.0"/>
+    <Float64 name="y_start_std" valueReference="33" description="kalman: standard deviation of the unknown initial profile" causality="parameter" variability="fixed" declaredType="Length" start="0.01"/>
+    <Float64 name="y_1_smooth" valueReference="34" description="Smoothed profile under axle 1 at t_smooth (direct: y_1)" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="y_2_smooth" valueReference="35" description="Smoothed profile under axle 2 at t_smooth" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="t_smooth" valueReference="36" description="Time of the smoothed outputs: time - lag, or the start time before that (direct: time)" causality="output" variability="continuous" declaredType="Time"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="20" dependencies="18 19" dependenciesKind="dependent dependent"/>
@@ -89,13 +106,19 @@
     <Output valueReference="25" dependencies="18 19" dependenciesKind="dependent dependent"/>
     <Output valueReference="26" dependencies="" dependenciesKind=""/>
     <Output valueReference="27" dependencies="" dependenciesKind=""/>
-    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="34" dependencies="18 19" dependenciesKind="dependent dependent"/>
+    <Output valueReference="35" dependencies="18 19" dependenciesKind="dependent dependent"/>
+    <Output valueReference="36" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

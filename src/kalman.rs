@@ -793,6 +793,130 @@ pub fn smooth_profile(
     Ok(out)
 }
 
+/// On a rigid road the rear axle rides the front axle's profile a
+/// wheelbase later: fuses the two estimates of that one profile.
+///
+/// `x_1` are the front axle's positions (increasing), `y` the estimates
+/// (y_1, y_2) at each point, the rear axle at x_1 − `wheelbase`. Where both
+/// axles have passed, the profile is `w_front` times the front estimate
+/// plus the rest times the rear one, after the rear one is aligned to the
+/// front one by the least-squares line of their difference (level and
+/// slope are not observable, and each axle's estimate has its own);
+/// elsewhere each axle keeps its own estimate. Returns (y_1, y_2) at every
+/// point, the rear again with its own line.
+pub fn fuse_rigid_axles(
+    x_1: &[f64],
+    y: &[(f64, f64)],
+    wheelbase: f64,
+    w_front: f64,
+) -> Vec<(f64, f64)> {
+    let n = x_1.len().min(y.len());
+    if n < 2 {
+        return y.to_vec();
+    }
+    let x_2: Vec<f64> = x_1[..n].iter().map(|x| x - wheelbase).collect();
+    let rear: Vec<f64> = y[..n].iter().map(|p| p.1).collect();
+    // The rear estimate where the front axle was, on the overlap.
+    let overlap = x_1[..n].iter().take_while(|&&x| x <= x_2[n - 1]).count();
+    if overlap < 2 {
+        return y.to_vec();
+    }
+    let d: Vec<f64> = (0..overlap)
+        .map(|k| interpolate(&x_2, &rear, x_1[k]) - y[k].0)
+        .collect();
+    let (alpha, beta) = line_fit(&x_1[..overlap], &d);
+    let fused: Vec<f64> = (0..n)
+        .map(|k| {
+            if k < overlap {
+                y[k].0 + (1.0 - w_front) * (d[k] - alpha - beta * x_1[k])
+            } else {
+                y[k].0
+            }
+        })
+        .collect();
+    (0..n)
+        .map(|k| {
+            let y_2 = if x_2[k] >= x_1[0] {
+                interpolate(&x_1[..n], &fused, x_2[k]) + alpha + beta * x_2[k]
+            } else {
+                rear[k]
+            };
+            (fused[k], y_2)
+        })
+        .collect()
+}
+
+/// The front-axle weight of [`fuse_rigid_axles`] that minimises the band
+/// error of the fused profile, from the estimator's own error statistics.
+///
+/// The estimator is linear and exact on noise-free data, so its error is
+/// its answer to the noise alone: this runs it on a seeded realisation of
+/// white sensor noise of the model's standard deviations and takes
+/// w = (σ2² − c) / (σ1² + σ2² − 2c) from the band-passed errors of the two
+/// axles at the same place (σ² their variances, c their covariance: they
+/// come from the same body signals). Falls back to ½ on passes too short
+/// for the band.
+pub fn rigid_fusion_weight(
+    params: HalfCarParams,
+    gamma: f64,
+    kalman: KalmanParams,
+    t: &[f64],
+    x_1: &[f64],
+    seed: u64,
+) -> Result<f64, KalmanError> {
+    let n = t.len();
+    let acc = crate::road::white_noise(seed, kalman.noise_acc, n);
+    let rate = crate::road::white_noise(seed ^ 0x5555, kalman.noise_pitch_rate, n);
+    let err = smooth_profile(params, gamma, kalman, t, &acc, &rate, (0.0, 0.0))?;
+    let x_2: Vec<f64> = x_1.iter().map(|x| x - params.wheelbase()).collect();
+    let rear: Vec<f64> = err.iter().map(|s| s.smoothed.1).collect();
+    let overlap = x_1.iter().take_while(|&&x| x <= x_2[n - 1]).count();
+    let fallback = Ok(0.5);
+    if overlap < 8 {
+        return fallback;
+    }
+    let e1: Vec<f64> = err[..overlap].iter().map(|s| s.smoothed.0).collect();
+    let e2: Vec<f64> = x_1[..overlap]
+        .iter()
+        .map(|&x| interpolate(&x_2, &rear, x))
+        .collect();
+    let dx = (x_1[overlap - 1] - x_1[0]) / (overlap - 1) as f64;
+    let band = |e: &[f64]| {
+        crate::band::resample(&x_1[..overlap], e, dx)
+            .and_then(|r| crate::band::band_pass(&r, dx, crate::band::BAND.0, crate::band::BAND.1))
+    };
+    let (Ok(b1), Ok(b2)) = (band(&e1), band(&e2)) else {
+        return fallback;
+    };
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let (v1, v2, c) = (dot(&b1, &b1), dot(&b2, &b2), dot(&b1, &b2));
+    let denom = v1 + v2 - 2.0 * c;
+    if !(denom > 0.0) {
+        return fallback;
+    }
+    Ok(((v2 - c) / denom).clamp(0.0, 1.0))
+}
+
+/// Linear interpolation in an increasing grid, clamped at its ends.
+fn interpolate(x: &[f64], y: &[f64], at: f64) -> f64 {
+    let j = x.partition_point(|&v| v <= at).clamp(1, x.len() - 1);
+    let s = ((at - x[j - 1]) / (x[j] - x[j - 1])).clamp(0.0, 1.0);
+    y[j - 1] + s * (y[j] - y[j - 1])
+}
+
+/// Least-squares line y ≈ α + β x.
+fn line_fit(x: &[f64], y: &[f64]) -> (f64, f64) {
+    let n = x.len() as f64;
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for (a, b) in x.iter().zip(y) {
+        sxy += (a - mx) * (b - my);
+        sxx += (a - mx) * (a - mx);
+    }
+    let beta = if sxx > 0.0 { sxy / sxx } else { 0.0 };
+    (my - beta * mx, beta)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

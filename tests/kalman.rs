@@ -4,7 +4,9 @@
 use driveby_core::band::{band_error, BAND};
 use driveby_core::halfcar::{simulate_rigid, HalfCarParams};
 use driveby_core::inverse::estimate_profile;
-use driveby_core::kalman::{smooth_profile, KalmanEstimator, KalmanParams};
+use driveby_core::kalman::{
+    fuse_rigid_axles, rigid_fusion_weight, smooth_profile, KalmanEstimator, KalmanParams,
+};
 use driveby_core::road::{white_noise, RoadSpec};
 
 const DT: f64 = 1e-3;
@@ -128,6 +130,27 @@ fn noisy_road_profile_within_the_band_bars() {
             100.0 * err[1] / truth[1],
             100.0 * derr[0] / truth[0],
             100.0 * derr[1] / truth[1]
+        );
+        let w = rigid_fusion_weight(
+            HalfCarParams::ROAD,
+            0.5,
+            kalman(na, nr),
+            &case.t,
+            &case.x1,
+            7,
+        )
+        .unwrap();
+        let fused = fuse_rigid_axles(&case.x1, &est, HalfCarParams::ROAD.wheelbase(), w);
+        let (ferr, _) = band_errors(&case, &fused);
+        let damped =
+            estimate_profile(HalfCarParams::ROAD, 0.6, &case.t, &acc, &rate, (0.0, 0.0)).unwrap();
+        let (gerr, _) = band_errors(&case, &damped);
+        eprintln!(
+            "noise {na}/{nr}: fused axles (front weight {w:.3}) {:.2} % / {:.2} %, damped direct (gamma 0.6) {:.2} % / {:.2} %",
+            100.0 * ferr[0] / truth[0],
+            100.0 * ferr[1] / truth[1],
+            100.0 * gerr[0] / truth[0],
+            100.0 * gerr[1] / truth[1]
         );
         for a in 0..2 {
             assert!(err[a] <= bar * truth[a], "axle {}: {}", a + 1, err[a]);

@@ -127,6 +127,8 @@ impl<M: Model> Instance<M> {
         }
         if self.recalculate {
             let model = self.model.as_mut().ok_or("model not built")?;
+            // The model may read the time it solves for.
+            self.values.set_f64(0, self.time);
             // Written in place: if the step fails, `recalculate` stays set,
             // so no getter in Step Mode ever sees these outputs.
             model.calculate(
@@ -134,7 +136,6 @@ impl<M: Model> Instance<M> {
                 self.pending_dt,
                 self.time - self.start_time,
             )?;
-            self.values.set_f64(0, self.time);
             // Finite inputs can still overflow (say 1e300 m/s²): refuse the
             // step rather than hand out NaN or infinity.
             for &vr in &self.outputs {
@@ -155,7 +156,7 @@ impl<M: Model> Instance<M> {
         let v = M::VARIABLES
             .get(vr as usize)
             .ok_or_else(|| format!("unknown value reference {vr}"))?;
-        if v.kind != kind {
+        if v.kind.api() != kind {
             return Err(format!(
                 "value reference {vr} ({}) is {:?}, not {kind:?}",
                 v.name, v.kind
@@ -201,10 +202,20 @@ impl<M: Model> Instance<M> {
                 Causality::Parameter => params = true,
                 Causality::Input => inputs = true,
             }
-            if let Value::F64(x) = wrap(value) {
-                if !x.is_finite() {
+            match (wrap(value), v.kind) {
+                (Value::F64(x), _) if !x.is_finite() => {
                     return Err(format!("{} = {x} is not finite", v.name));
                 }
+                (Value::I64(x), Kind::Enumeration(ty))
+                    if !ty.items.iter().any(|(_, item, _)| *item == x) =>
+                {
+                    return Err(format!(
+                        "{} = {x} is not one of its items {}",
+                        v.name,
+                        ty.listing()
+                    ));
+                }
+                _ => {}
             }
         }
         let apply = |values: &mut Values| {
@@ -534,7 +545,7 @@ pub unsafe fn do_step<M: Model>(
     })
 }
 
-/// fmi3GetFloat64, fmi3GetInt32, fmi3GetUInt64 in one body.
+/// fmi3GetFloat64, fmi3GetInt32, fmi3GetInt64, fmi3GetUInt64 in one body.
 ///
 /// # Safety
 /// `vrs` and `out` must hold `nvr` and `nv` elements.
@@ -564,7 +575,7 @@ pub unsafe fn get_scalars<M: Model, T: Copy>(
     })
 }
 
-/// fmi3SetFloat64, fmi3SetInt32, fmi3SetUInt64 in one body.
+/// fmi3SetFloat64, fmi3SetInt32, fmi3SetInt64, fmi3SetUInt64 in one body.
 ///
 /// # Safety
 /// `vrs` and `values` must hold `nvr` and `nv` elements.

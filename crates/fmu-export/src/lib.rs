@@ -19,7 +19,9 @@ pub mod variables;
 pub mod xml;
 
 pub use instance::Instance;
-pub use variables::{Causality, Kind, Start, Value, Values, Variability, Variable};
+pub use variables::{
+    Causality, EnumerationType, Kind, Start, Value, Values, Variability, Variable,
+};
 
 /// What an FMU is, for its model description and the instantiation check.
 #[derive(Debug, Clone, Copy)]
@@ -75,8 +77,8 @@ pub trait Model: Sized + Clone + Send + 'static {
     /// Solves for the outputs with the current inputs and writes them into
     /// `values`: `dt = None` is the static equilibrium (initialisation),
     /// `Some(h)` the step of size h from the committed state. `elapsed` is
-    /// the time since the start time that the outputs belong to. The
-    /// committed state does not change.
+    /// the time since the start time that the outputs belong to, and
+    /// `values.f64(0)` that time itself. The committed state does not change.
     fn calculate(
         &mut self,
         values: &mut Values,
@@ -300,6 +302,7 @@ macro_rules! export_fmu {
 
             $crate::__scalar_get_set!(M, fmi3GetFloat64, fmi3SetFloat64, f64, Float64, F64);
             $crate::__scalar_get_set!(M, fmi3GetInt32, fmi3SetInt32, i32, Int32, I32);
+            $crate::__scalar_get_set!(M, fmi3GetInt64, fmi3SetInt64, i64, Int64, I64);
             $crate::__scalar_get_set!(M, fmi3GetUInt64, fmi3SetUInt64, u64, UInt64, U64);
 
             #[no_mangle]
@@ -324,7 +327,6 @@ macro_rules! export_fmu {
             $crate::__untyped_get!(M, fmi3GetInt16, i16);
             $crate::__untyped_get!(M, fmi3GetUInt16, u16);
             $crate::__untyped_get!(M, fmi3GetUInt32, u32);
-            $crate::__untyped_get!(M, fmi3GetInt64, i64);
             $crate::__untyped_get!(M, fmi3GetBoolean, bool);
             $crate::__untyped_set!(M, fmi3SetFloat32, f32);
             $crate::__untyped_set!(M, fmi3SetInt8, i8);
@@ -332,7 +334,6 @@ macro_rules! export_fmu {
             $crate::__untyped_set!(M, fmi3SetInt16, i16);
             $crate::__untyped_set!(M, fmi3SetUInt16, u16);
             $crate::__untyped_set!(M, fmi3SetUInt32, u32);
-            $crate::__untyped_set!(M, fmi3SetInt64, i64);
             $crate::__untyped_set!(M, fmi3SetBoolean, bool);
 
             #[no_mangle]

@@ -112,6 +112,10 @@ impl<M: Model> Snapshot<M> {
                     out.push(3);
                     put_str(&mut out, s.as_bytes());
                 }
+                Value::I64(x) => {
+                    out.push(4);
+                    out.extend_from_slice(&x.to_le_bytes());
+                }
             }
         }
         let state = self.model.as_ref().map(M::save_state).unwrap_or_default();
@@ -177,6 +181,18 @@ impl<M: Model> Snapshot<M> {
                 (0, Kind::Float64) => Value::F64(r.f64()?),
                 (1, Kind::Int32) => Value::I32(r.i32()?),
                 (2, Kind::UInt64) => Value::U64(r.u64()?),
+                (4, Kind::Int64) => Value::I64(r.i64()?),
+                (4, Kind::Enumeration(ty)) => {
+                    let x = r.i64()?;
+                    if !ty.items.iter().any(|(_, item, _)| *item == x) {
+                        return Err(format!(
+                            "serialized {} = {x} is not one of its items {}",
+                            var.name,
+                            ty.listing()
+                        ));
+                    }
+                    Value::I64(x)
+                }
                 (3, Kind::String) => Value::Str(
                     CString::new(r.string()?).map_err(|_| "a string value contains NUL")?,
                 ),
@@ -255,6 +271,10 @@ impl Reader<'_> {
 
     fn i32(&mut self) -> Result<i32, String> {
         self.take().map(i32::from_le_bytes)
+    }
+
+    fn i64(&mut self) -> Result<i64, String> {
+        self.take().map(i64::from_le_bytes)
     }
 
     fn u64(&mut self) -> Result<u64, String> {

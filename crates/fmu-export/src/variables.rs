@@ -10,10 +10,44 @@ pub enum Kind {
     Float64,
     /// fmi3Int32.
     Int32,
+    /// fmi3Int64.
+    Int64,
     /// fmi3UInt64.
     UInt64,
     /// fmi3String.
     String,
+    /// An Enumeration of the given type: read and written as fmi3Int64.
+    Enumeration(&'static EnumerationType),
+}
+
+impl Kind {
+    /// The fmi3Get/Set family that reads and writes this kind.
+    pub fn api(self) -> Kind {
+        match self {
+            Kind::Enumeration(_) => Kind::Int64,
+            k => k,
+        }
+    }
+}
+
+/// An EnumerationType of TypeDefinitions.
+#[derive(Debug, PartialEq, Eq)]
+pub struct EnumerationType {
+    /// Its name, which variables declare as declaredType.
+    pub name: &'static str,
+    /// Its items: name, value, description.
+    pub items: &'static [(&'static str, i64, &'static str)],
+}
+
+impl EnumerationType {
+    /// The items as `1 (direct), 2 (kalman)`, for error messages.
+    pub fn listing(&self) -> String {
+        self.items
+            .iter()
+            .map(|(n, v, _)| format!("{v} ({n})"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
 }
 
 /// causality.
@@ -47,6 +81,8 @@ pub enum Start {
     F64(f64),
     /// An Int32 start.
     I32(i32),
+    /// An Int64 or Enumeration start.
+    I64(i64),
     /// A UInt64 start.
     U64(u64),
     /// A String start.
@@ -144,6 +180,25 @@ impl Variable {
         }
     }
 
+    /// A fixed Enumeration parameter of type `ty`.
+    pub const fn enumeration(
+        name: &'static str,
+        ty: &'static EnumerationType,
+        start: i64,
+        description: &'static str,
+    ) -> Self {
+        Self {
+            name,
+            kind: Kind::Enumeration(ty),
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            start: Start::I64(start),
+            unit: None,
+            description,
+            depends_on: &[],
+        }
+    }
+
     /// The same row with another type and start (UInt64, Int32, String parameters).
     pub const fn with_start(self, kind: Kind, start: Start) -> Self {
         Self {
@@ -161,6 +216,8 @@ pub enum Value {
     F64(f64),
     /// Int32.
     I32(i32),
+    /// Int64 or Enumeration.
+    I64(i64),
     /// UInt64.
     U64(u64),
     /// String (kept as a C string so fmi3GetString can hand out a pointer).
@@ -180,10 +237,12 @@ impl Values {
                 .map(|v| match (v.kind, v.start) {
                     (_, Start::F64(x)) => Value::F64(x),
                     (_, Start::I32(x)) => Value::I32(x),
+                    (_, Start::I64(x)) => Value::I64(x),
                     (_, Start::U64(x)) => Value::U64(x),
                     (_, Start::Str(s)) => Value::Str(CString::new(s).unwrap_or_default()),
                     (Kind::Float64, Start::None) => Value::F64(0.0),
                     (Kind::Int32, Start::None) => Value::I32(0),
+                    (Kind::Int64 | Kind::Enumeration(_), Start::None) => Value::I64(0),
                     (Kind::UInt64, Start::None) => Value::U64(0),
                     (Kind::String, Start::None) => Value::Str(CString::default()),
                 })
@@ -221,6 +280,14 @@ impl Values {
     pub fn u64(&self, vr: u32) -> u64 {
         match self.0.get(vr as usize) {
             Some(Value::U64(x)) => *x,
+            _ => 0,
+        }
+    }
+
+    /// The Int64 or Enumeration at `vr`.
+    pub fn i64(&self, vr: u32) -> i64 {
+        match self.0.get(vr as usize) {
+            Some(Value::I64(x)) => *x,
             _ => 0,
         }
     }

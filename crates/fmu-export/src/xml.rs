@@ -102,6 +102,26 @@ struct Unit {
 struct TypeDefinitions {
     #[serde(rename = "Float64Type")]
     types: Vec<Float64Type>,
+    #[serde(rename = "EnumerationType")]
+    enumerations: Vec<EnumerationTypeXml>,
+}
+
+#[derive(Serialize)]
+struct EnumerationTypeXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "Item")]
+    items: Vec<Item>,
+}
+
+#[derive(Serialize)]
+struct Item {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@value")]
+    value: i64,
+    #[serde(rename = "@description")]
+    description: &'static str,
 }
 
 #[derive(Serialize)]
@@ -162,7 +182,9 @@ struct ModelVariables {
 enum ScalarVariable {
     Float64(Attributes),
     Int32(Attributes),
+    Int64(Attributes),
     UInt64(Attributes),
+    Enumeration(Attributes),
     String(StringVariable),
 }
 
@@ -240,6 +262,7 @@ pub fn model_description<M: Model>() -> String {
     let mut entries = Vec::new();
     let mut initial = Vec::new();
     let mut used_units: Vec<&str> = Vec::new();
+    let mut enumerations = Vec::new();
     for (vr, v) in M::VARIABLES.iter().enumerate() {
         let vr = vr as u32;
         let causality = match v.causality {
@@ -256,6 +279,7 @@ pub fn model_description<M: Model>() -> String {
             Start::None => None,
             Start::F64(x) => Some(number(x)),
             Start::I32(x) => Some(x.to_string()),
+            Start::I64(x) => Some(x.to_string()),
             Start::U64(x) => Some(x.to_string()),
             Start::Str(_) => None,
         };
@@ -279,10 +303,37 @@ pub fn model_description<M: Model>() -> String {
                 declared_type: None,
                 ..attributes
             }),
+            Kind::Int64 => ScalarVariable::Int64(Attributes {
+                declared_type: None,
+                ..attributes
+            }),
             Kind::UInt64 => ScalarVariable::UInt64(Attributes {
                 declared_type: None,
                 ..attributes
             }),
+            Kind::Enumeration(ty) => {
+                if !enumerations
+                    .iter()
+                    .any(|e: &EnumerationTypeXml| e.name == ty.name)
+                {
+                    enumerations.push(EnumerationTypeXml {
+                        name: ty.name,
+                        items: ty
+                            .items
+                            .iter()
+                            .map(|&(name, value, description)| Item {
+                                name,
+                                value,
+                                description,
+                            })
+                            .collect(),
+                    });
+                }
+                ScalarVariable::Enumeration(Attributes {
+                    declared_type: Some(ty.name),
+                    ..attributes
+                })
+            }
             Kind::String => ScalarVariable::String(StringVariable {
                 name: v.name,
                 vr,
@@ -374,7 +425,10 @@ pub fn model_description<M: Model>() -> String {
             intermediate_update: false,
         },
         units: UnitDefinitions { units },
-        types: TypeDefinitions { types },
+        types: TypeDefinitions {
+            types,
+            enumerations,
+        },
         log_categories: LogCategories {
             categories: LOG_CATEGORIES
                 .iter()

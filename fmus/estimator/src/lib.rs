@@ -1,10 +1,13 @@
-//! ProfileEstimator FMU: the paper's direct inverse method. Fed with the
-//! measured bounce acceleration and pitch rate at each communication point,
-//! it returns the profile under each axle at that same point.
+//! ProfileEstimator FMU: the profile under each axle from the measured
+//! bounce acceleration and pitch rate, at each communication point.
+//! `method = direct` is the paper's direct inverse (exact on noise-free
+//! data); `method = kalman` the Kalman filter with a fixed-lag RTS
+//! smoother for noisy sensors.
 
 use driveby_core::inverse::{DirectInverse, Estimate};
+use driveby_core::kalman::{KalmanEstimate, KalmanEstimator, KalmanParams, KalmanTrial};
 use driveby_core::VehicleState;
-use fmu_export::{export_fmu, Model, ModelInfo, Values, Variable};
+use fmu_export::{export_fmu, EnumerationType, Model, ModelInfo, Values, Variable};
 use fmu_shared::{Vehicle, VEHICLE};
 
 const Y_START: u32 = 16;
@@ -12,13 +15,56 @@ const ACC: u32 = 18;
 const RATE: u32 = 19;
 const INPUTS: &[u32] = &[ACC, RATE];
 const OUT: u32 = 20;
+const METHOD: u32 = 28;
+const KALMAN: u32 = 29;
+const SMOOTH_OUT: u32 = 34;
+
+const DIRECT: i64 = 1;
+const METHODS: EnumerationType = EnumerationType {
+    name: "EstimationMethod",
+    items: &[
+        (
+            "direct",
+            DIRECT,
+            "The paper's direct inverse: exact on noise-free data, unstable on noise",
+        ),
+        (
+            "kalman",
+            2,
+            "Kalman filter and fixed-lag RTS smoother for noisy sensors",
+        ),
+    ],
+};
+
+/// The estimator behind the FMU and its last trial.
+#[derive(Clone)]
+enum Engine {
+    Direct {
+        inverse: DirectInverse,
+        trial: Estimate,
+    },
+    Kalman {
+        estimator: Box<KalmanEstimator>,
+        trial: Option<Box<KalmanTrial>>,
+    },
+}
 
 /// The ProfileEstimator FMU's model.
 #[derive(Clone)]
 pub struct EstimatorFmu {
-    inverse: DirectInverse,
+    engine: Engine,
     vehicle: Vehicle,
-    trial: Estimate,
+}
+
+fn kalman_params(values: &Values, speed: f64) -> KalmanParams {
+    KalmanParams {
+        noise_acc: values.f64(KALMAN),
+        noise_pitch_rate: values.f64(KALMAN + 1),
+        prior_gd_n0: values.f64(KALMAN + 2),
+        initial_std: values.f64(KALMAN + 4),
+        speed,
+        ..KalmanParams::default()
+    }
 }
 
 impl Model for EstimatorFmu {
@@ -26,8 +72,9 @@ impl Model for EstimatorFmu {
         name: "ProfileEstimator",
         identifier: "ProfileEstimator",
         token: "{e8f2b6a1-4d7c-4a39-9c1e-5b8d3f0a7d04}",
-        description: "Direct calculation of the road or loaded track profile from measured \
-                      bounce acceleration and pitch rate (Newmark-beta run backwards)",
+        description: "Road or loaded track profile from measured bounce acceleration and pitch \
+                      rate: the paper's direct Newmark-beta inverse, or a Kalman filter with a \
+                      fixed-lag RTS smoother for noisy sensors",
     };
     const VARIABLES: &'static [Variable] = &[
         Variable::TIME,
@@ -50,7 +97,7 @@ impl Model for EstimatorFmu {
             "y_1_start",
             0.0,
             Some("m"),
-            "Initial profile under axle 1 (vehicle at rest on it)",
+            "Initial profile under axle 1 (vehicle at rest on it; the prior mean for kalman)",
         ),
         Variable::parameter("y_2_start", 0.0, Some("m"), "Initial profile under axle 2"),
         Variable::input(
@@ -65,7 +112,12 @@ impl Model for EstimatorFmu {
             "rad/s",
             "Measured sprung-mass pitch rate",
         ),
-        Variable::output("y_1", "m", "Estimated profile under axle 1", INPUTS),
+        Variable::output(
+            "y_1",
+            "m",
+            "Estimated profile under axle 1 (kalman: the filter's, lag-free)",
+            INPUTS,
+        ),
         Variable::output("y_2", "m", "Estimated profile under axle 2", INPUTS),
         Variable::output("u_s", "m", "Sprung-mass bounce displacement", INPUTS),
         Variable::output("theta_s", "rad", "Sprung-mass pitch", INPUTS),
@@ -73,53 +125,176 @@ impl Model for EstimatorFmu {
         Variable::output("u_u2", "m", "Axle 2 displacement", INPUTS),
         Variable::output("x_1", "m", "Position of axle 1 (leading)", &[]),
         Variable::output("x_2", "m", "Position of axle 2", &[]),
+        Variable::enumeration("method", &METHODS, DIRECT, "Estimation method"),
+        Variable::parameter(
+            "noise_acc",
+            0.01,
+            Some("m/s2"),
+            "kalman: standard deviation of the bounce acceleration noise",
+        ),
+        Variable::parameter(
+            "noise_pitch_rate",
+            1e-4,
+            Some("rad/s"),
+            "kalman: standard deviation of the pitch-rate noise",
+        ),
+        Variable::parameter(
+            "prior_Gd_n0",
+            8e-6,
+            Some("m3"),
+            "kalman: ISO 8608 G_d(0.1 /m) of the profile prior (waviness 2, a random walk)",
+        ),
+        Variable::parameter(
+            "lag",
+            2.0,
+            Some("s"),
+            "kalman: lag of the fixed-lag smoother outputs",
+        ),
+        Variable::parameter(
+            "y_start_std",
+            0.01,
+            Some("m"),
+            "kalman: standard deviation of the unknown initial profile",
+        ),
+        Variable::output(
+            "y_1_smooth",
+            "m",
+            "Smoothed profile under axle 1 at t_smooth (direct: y_1)",
+            INPUTS,
+        ),
+        Variable::output(
+            "y_2_smooth",
+            "m",
+            "Smoothed profile under axle 2 at t_smooth",
+            INPUTS,
+        ),
+        Variable::output(
+            "t_smooth",
+            "s",
+            "Time of the smoothed outputs: time - lag, or the start time before that \
+             (direct: time)",
+            &[],
+        ),
     ];
 
     fn validate(values: &Values) -> Result<(), String> {
-        Vehicle::read(values, 1).map(|_| ())
+        let vehicle = Vehicle::read(values, 1)?;
+        kalman_params(values, vehicle.speed)
+            .validate()
+            .map_err(|e| e.to_string())?;
+        let lag = values.f64(KALMAN + 3);
+        if !(lag.is_finite() && lag >= 0.0) {
+            return Err(format!("lag = {lag} must be finite and >= 0"));
+        }
+        Ok(())
     }
 
     fn build(values: &Values, _resources: Option<&std::path::Path>) -> Result<Self, String> {
         let vehicle = Vehicle::read(values, 1)?;
-        let (y1, y2) = (values.f64(Y_START), values.f64(Y_START + 1));
-        let inverse =
-            DirectInverse::new(vehicle.params, vehicle.gamma, y1, y2).map_err(|e| e.to_string())?;
-        Ok(Self {
-            trial: inverse.initial(),
-            inverse,
-            vehicle,
-        })
+        let y_start = (values.f64(Y_START), values.f64(Y_START + 1));
+        let engine = if values.i64(METHOD) == DIRECT {
+            let inverse = DirectInverse::new(vehicle.params, vehicle.gamma, y_start.0, y_start.1)
+                .map_err(|e| e.to_string())?;
+            Engine::Direct {
+                trial: inverse.initial(),
+                inverse,
+            }
+        } else {
+            let estimator = KalmanEstimator::new(
+                vehicle.params,
+                vehicle.gamma,
+                kalman_params(values, vehicle.speed),
+                y_start,
+                values.f64(KALMAN + 3),
+            )
+            .map_err(|e| e.to_string())?;
+            Engine::Kalman {
+                estimator: Box::new(estimator),
+                trial: None,
+            }
+        };
+        Ok(Self { engine, vehicle })
     }
 
     fn calculate(&mut self, v: &mut Values, dt: Option<f64>, elapsed: f64) -> Result<(), String> {
-        let e = match dt {
-            None => self.inverse.initial(),
-            Some(h) => self
-                .inverse
-                .trial(h, v.f64(ACC), v.f64(RATE))
-                .map_err(|e| e.to_string())?,
+        let now = v.f64(0);
+        let (acc, rate) = (v.f64(ACC), v.f64(RATE));
+        let (y, state, smooth) = match &mut self.engine {
+            Engine::Direct { inverse, trial } => {
+                *trial = match dt {
+                    None => inverse.initial(),
+                    Some(h) => inverse.trial(h, acc, rate).map_err(|e| e.to_string())?,
+                };
+                (
+                    (trial.y_1, trial.y_2),
+                    trial.state,
+                    (trial.y_1, trial.y_2, now),
+                )
+            }
+            Engine::Kalman { estimator, trial } => {
+                let e: KalmanEstimate = match dt {
+                    None => {
+                        *trial = None;
+                        estimator.initial()
+                    }
+                    Some(h) => {
+                        let t = estimator.trial(h, acc, rate).map_err(|e| e.to_string())?;
+                        let e = *t.estimate();
+                        *trial = Some(Box::new(t));
+                        e
+                    }
+                };
+                let t_smooth = now - (elapsed - e.t_smooth);
+                (
+                    (e.y_1, e.y_2),
+                    e.state,
+                    (e.y_1_smooth, e.y_2_smooth, t_smooth),
+                )
+            }
         };
         let x = self.vehicle.positions(elapsed);
-        let s = &e.state;
-        let outputs = [e.y_1, e.y_2, s.u[0], s.u[1], s.u[2], s.u[3], x[0], x[1]];
+        let outputs = [
+            y.0, y.1, state.u[0], state.u[1], state.u[2], state.u[3], x[0], x[1],
+        ];
         for (i, value) in outputs.into_iter().enumerate() {
             v.set_f64(OUT + i as u32, value);
         }
-        self.trial = e;
+        for (i, value) in [smooth.0, smooth.1, smooth.2].into_iter().enumerate() {
+            v.set_f64(SMOOTH_OUT + i as u32, value);
+        }
         Ok(())
     }
 
     fn commit(&mut self) {
-        self.inverse.commit(&self.trial);
+        match &mut self.engine {
+            Engine::Direct { inverse, trial } => inverse.commit(trial),
+            Engine::Kalman { estimator, trial } => {
+                if let Some(t) = trial.take() {
+                    estimator.commit(*t);
+                }
+            }
+        }
     }
 
     fn save_state(&self) -> Vec<f64> {
-        self.inverse.state().to_array().to_vec()
+        match &self.engine {
+            Engine::Direct { inverse, .. } => inverse.state().to_array().to_vec(),
+            Engine::Kalman { estimator, .. } => estimator.save_state(),
+        }
     }
 
     fn load_state(&mut self, state: &[f64]) -> Result<(), String> {
-        let s = VehicleState::from_slice(state).ok_or("vehicle state must be 12 finite numbers")?;
-        self.inverse.set_state(s);
+        match &mut self.engine {
+            Engine::Direct { inverse, .. } => {
+                let s = VehicleState::from_slice(state)
+                    .ok_or("vehicle state must be 12 finite numbers")?;
+                inverse.set_state(s);
+            }
+            Engine::Kalman { estimator, trial } => {
+                estimator.load_state(state)?;
+                *trial = None;
+            }
+        }
         Ok(())
     }
 }
