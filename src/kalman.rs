@@ -891,7 +891,7 @@ pub fn rigid_fusion_weight(
     let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
     let (v1, v2, c) = (dot(&b1, &b1), dot(&b2, &b2), dot(&b1, &b2));
     let denom = v1 + v2 - 2.0 * c;
-    if !(denom > 0.0) {
+    if denom.is_nan() || denom <= 0.0 {
         return fallback;
     }
     Ok(((v2 - c) / denom).clamp(0.0, 1.0))
