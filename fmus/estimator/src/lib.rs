@@ -40,8 +40,8 @@ const METHODS: EnumerationType = EnumerationType {
 #[derive(Clone)]
 enum Engine {
     Direct {
-        inverse: DirectInverse,
-        trial: Estimate,
+        inverse: Box<DirectInverse>,
+        trial: Box<Estimate>,
     },
     Kalman {
         estimator: Box<KalmanEstimator>,
@@ -196,8 +196,8 @@ impl Model for EstimatorFmu {
             let inverse = DirectInverse::new(vehicle.params, vehicle.gamma, y_start.0, y_start.1)
                 .map_err(|e| e.to_string())?;
             Engine::Direct {
-                trial: inverse.initial(),
-                inverse,
+                trial: Box::new(inverse.initial()),
+                inverse: Box::new(inverse),
             }
         } else {
             let estimator = KalmanEstimator::new(
@@ -221,7 +221,7 @@ impl Model for EstimatorFmu {
         let (acc, rate) = (v.f64(ACC), v.f64(RATE));
         let (y, state, smooth) = match &mut self.engine {
             Engine::Direct { inverse, trial } => {
-                *trial = match dt {
+                **trial = match dt {
                     None => inverse.initial(),
                     Some(h) => inverse.trial(h, acc, rate).map_err(|e| e.to_string())?,
                 };
