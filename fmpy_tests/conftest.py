@@ -14,6 +14,12 @@ TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FMU_DIR = os.environ.get("FMU_DIR", os.path.join(TOP, "target", "fmu"))
 NAMES = ["HalfCar", "Track", "Road", "ProfileEstimator"]
 
+# Named variants of an FMU: (FMU, Enumeration/Int64 values, Float64 values)
+# set right after instantiation.
+VARIANTS = {
+    "ProfileEstimator:kalman": ("ProfileEstimator", {"method": 2}, {"lag": 0.05}),
+}
+
 # Table 1, road column, where it differs from the track column.
 ROAD_PRESET = {"I_s": 93457.0, "D_1": 2.375, "D_2": 2.375}
 
@@ -31,6 +37,7 @@ class Unit:
     _unzipped = {}
 
     def __init__(self, name, instance_name=None, token=None, messages=None):
+        name, ints, floats = VARIANTS.get(name, (name, {}, {}))
         path = fmu_path(name)
         if name not in Unit._unzipped:
             d = tempfile.mkdtemp(prefix=name)
@@ -47,6 +54,14 @@ class Unit:
             instanceName=instance_name or name,
         )
         self.fmu.instantiate(logMessage=self._log)
+        if ints:
+            self.set_int64(**ints)
+        if floats:
+            self.set(**floats)
+
+    def set_int64(self, **values):
+        names = list(values)
+        self.fmu.setInt64([self.vr[n] for n in names], [int(values[n]) for n in names])
 
     def _log(self, env, status, category, message):
         self.messages.append((status, category.decode(), message.decode()))

@@ -43,6 +43,9 @@ CASES = {
     "HalfCar": (drive_halfcar, ["acc_s", "pitch_rate", "u_s", "u_u1", "F_1", "F_2"]),
     "Track": (drive_track, ["w_1", "w_2"]),
     "ProfileEstimator": (drive_estimator, ["y_1", "y_2", "u_s", "theta_s"]),
+    # lag 0.05 s: the smoother's window fills, drops and regroups within 100 steps.
+    "ProfileEstimator:kalman": (
+        drive_estimator, ["y_1", "y_2", "u_s", "y_1_smooth", "y_2_smooth", "t_smooth"]),
     "Road": (drive_road, ["y_1", "y_2"]),
 }
 
@@ -110,7 +113,7 @@ json.dump([[x.hex() for x in r] for r in rows], open(out, "w"))
 """
 
 
-@pytest.mark.parametrize("name", ["HalfCar", "Track"])
+@pytest.mark.parametrize("name", ["HalfCar", "Track", "ProfileEstimator:kalman"])
 def test_serialized_state_restores_in_another_process(name, tmp_path):
     u = started(name)
     run(u, name, 0, 100)

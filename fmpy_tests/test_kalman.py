@@ -1,0 +1,132 @@
+"""ProfileEstimator in `method = kalman` through fmpy: noisy 'measurements'
+of the road case, the fixed-lag outputs, and its parameter checks."""
+import numpy as np
+import pytest
+from fmpy.fmi1 import FMICallException
+
+from conftest import ROAD_PRESET, Unit
+
+DT = 1e-3
+X0 = 4.75 + 1.0
+
+
+def band(y, dx, lo=1.0, hi=30.0):
+    """The 1-30 m band of a uniformly spaced series: the least-squares line
+    removed, mirrored, ideal in the wavenumber domain (as driveby_core::band)."""
+    n = len(y)
+    i = np.arange(n)
+    y = y - np.polyval(np.polyfit(i, y, 1), i)
+    f = np.fft.fft(np.concatenate([y, y[::-1]]))
+    k = np.arange(2 * n)
+    nb = np.minimum(k, 2 * n - k) / (2 * n * dx)
+    f[(nb < 1 / hi) | (nb > 1 / lo)] = 0
+    return np.real(np.fft.ifft(f))[:n]
+
+
+def rms(x):
+    return float(np.sqrt(np.mean(np.square(x))))
+
+
+def measured_road(steps, noise_acc, noise_rate, seed=1):
+    """Road -> HalfCar over `steps` points; returns truth and noisy signals."""
+    road, car = Unit("Road"), Unit("HalfCar")
+    car.init(x_start=X0, **ROAD_PRESET)
+    road.init(length=X0 + steps * DT * 20.0 + 1.0)
+    rows = []
+    for k in range(steps + 1):
+        if k:
+            for u in (road, car):
+                u.fmu.doStep((k - 1) * DT, DT)
+        x1, x2 = car.get("x_1", "x_2")
+        road.set(x_1=x1, x_2=x2)
+        y = road.get("y_1", "y_2")
+        car.set(y_1=y[0], y_2=y[1])
+        if k == 0:
+            for u in (road, car):
+                u.fmu.exitInitializationMode()
+        rows.append((x1, x2, *y, *car.get("acc_s", "pitch_rate")))
+    a = np.array(rows)
+    rng = np.random.default_rng(seed)
+    a[:, 4] += rng.normal(0.0, noise_acc, len(a))
+    a[:, 5] += rng.normal(0.0, noise_rate, len(a))
+    a[0, 4:] = 0.0  # the start is the known static rest
+    return a  # x_1, x_2, y_1, y_2, acc_s, pitch_rate
+
+
+def estimate(a, method, **params):
+    est = Unit("ProfileEstimator")
+    est.set_int64(method=method)
+    est.init(x_start=X0, **ROAD_PRESET, **params)
+    est.fmu.exitInitializationMode()
+    out = [(*est.get("y_1", "y_2", "y_1_smooth", "y_2_smooth", "t_smooth"),)]
+    for k in range(1, len(a)):
+        est.fmu.doStep((k - 1) * DT, DT)
+        est.set(acc_s=a[k, 4], pitch_rate=a[k, 5])
+        out.append(est.get("y_1", "y_2", "y_1_smooth", "y_2_smooth", "t_smooth"))
+    est.free()
+    return np.array(out)
+
+
+@pytest.fixture(scope="module")
+def noisy():
+    # 100 m evaluated, plus the 40 m that the 2 s lag needs after it.
+    return measured_road(7000, 0.01, 1e-4)
+
+
+def test_fixed_lag_kalman_recovers_a_noisy_road(noisy):
+    a = noisy
+    out = estimate(a, 2, noise_acc=0.01, noise_pitch_rate=1e-4, lag=2.0)
+    t = np.arange(len(a)) * DT
+    # t_smooth is the start until the lag has passed, then time - lag.
+    assert np.all(out[:2001, 4] == 0.0)
+    assert np.max(np.abs(out[2000:, 4] - (t[2000:] - 2.0))) < 1e-9
+    # The smoothed value for point j arrives at j + 2000.
+    smooth = out[2000:, 2:4][:5001]
+    for axle in (0, 1):
+        truth = band(a[:5001, 2 + axle], 0.02)
+        err = band(smooth[:, axle] - a[:5001, 2 + axle], 0.02)
+        filt = band(out[:5001, axle] - a[:5001, 2 + axle], 0.02)
+        ratio = rms(err) / rms(truth)
+        print(f"axle {axle + 1}: fixed-lag band error {100 * ratio:.2f} %, "
+              f"filter {100 * rms(filt) / rms(truth):.2f} %")
+        assert ratio <= 0.10
+
+
+def test_direct_method_fails_on_the_same_noise(noisy):
+    a = noisy[:5001]
+    out = estimate(a, 1, y_1_start=a[0, 2], y_2_start=a[0, 3])
+    for axle in (0, 1):
+        truth = band(a[:, 2 + axle], 0.02)
+        err = band(out[:, axle] - a[:, 2 + axle], 0.02)
+        print(f"axle {axle + 1}: direct band error {100 * rms(err) / rms(truth):.3g} %")
+        assert rms(err) > 100 * rms(truth)
+    # In direct mode the 'smoothed' outputs are the estimate itself, now.
+    assert np.array_equal(out[:, 2:4], out[:, 0:2])
+    assert np.allclose(out[:, 4], np.arange(len(a)) * DT, atol=1e-12)
+
+
+def expect_error(unit, call, contains):
+    before = len(unit.messages)
+    with pytest.raises(FMICallException):
+        call()
+    new = unit.messages[before:]
+    assert len(new) == 1 and new[0][1] == "logStatusError", new
+    assert contains in new[0][2], new[0][2]
+
+
+def test_method_and_kalman_parameters_are_checked():
+    est = Unit("ProfileEstimator")
+    expect_error(est, lambda: est.set_int64(method=3), "1 (direct), 2 (kalman)")
+    expect_error(est, lambda: est.set(lag=-1.0), "lag")
+    expect_error(est, lambda: est.set(noise_acc=0.0), "noise_acc")
+    expect_error(est, lambda: est.set(prior_Gd_n0=float("inf")), "prior_Gd_n0")
+    expect_error(est, lambda: est.fmu.setInt64([est.vr["lag"]], [2]), "Float64")
+    est.set_int64(method=2)
+    est.init()
+    assert est.fmu.getInt64([est.vr["method"]]) == [2]
+    est.fmu.exitInitializationMode()
+    expect_error(est, lambda: est.set_int64(method=1), "Step Mode")
+    est.fmu.doStep(0.0, DT)
+    est.set(acc_s=0.01, pitch_rate=0.0)
+    assert np.isfinite(est.get("y_1_smooth"))
+    est.free()
