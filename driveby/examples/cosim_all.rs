@@ -1,12 +1,14 @@
 //! All four FMUs through their C API, with no figures or files: the road
 //! case, and the track case healthy and damaged (shortened by default so
-//! it runs quickly under valgrind). `scripts/valgrind.sh` runs it.
+//! it runs quickly under valgrind), the track through the Kalman
+//! estimator. `scripts/valgrind.sh` runs it.
 //!
 //! `cargo run --release -p driveby --example cosim_all -- [FMU_DIR] [METRES]`
 
 use std::path::PathBuf;
 
 use driveby::cosim::{self, Coupling, Options, RoadOptions, TrackOptions};
+use driveby::estimation::{Estimation, Method};
 
 fn main() {
     driveby::fmu::install_logger();
@@ -21,15 +23,25 @@ fn main() {
         x_end: None,
         vehicle_file: None,
         progress: false,
+        estimation: Estimation::default(),
     };
     let road = Options {
         x_start: Some(5.75),
         x_end: Some(5.75 + metres),
         ..o.clone()
     };
+    // The track through the Kalman estimator, with noise: its Int64 and
+    // state paths run under memcheck too.
     let track = Options {
         x_start: Some(58.0),
         x_end: Some(58.0 + metres),
+        estimation: Estimation {
+            method: Method::Kalman,
+            noise_acc: 0.02,
+            noise_pitch_rate: 1e-3,
+            lag: 0.1,
+            ..Estimation::default()
+        },
         ..o
     };
     let result = (|| -> Result<(), driveby::Error> {
@@ -43,8 +55,8 @@ fn main() {
         )?;
         println!(
             "road: {} steps, max error {:?} m",
-            r.samples.len() - 1,
-            r.max_error()
+            r.run.samples.len() - 1,
+            r.run.max_error()
         );
         for loss in [0.0, 0.5] {
             let t = TrackOptions {
@@ -59,9 +71,9 @@ fn main() {
             };
             let r = cosim::track(&track, &t)?;
             println!(
-                "track (loss {loss}): {} steps, max error {:?} m",
-                r.samples.len() - 1,
-                r.max_error()
+                "track (loss {loss}, kalman with noise): {} steps, max error {:?} m",
+                r.run.samples.len() - 1,
+                r.run.max_error()
             );
         }
         Ok(())

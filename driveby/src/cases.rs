@@ -3,11 +3,13 @@
 
 use std::path::{Path, PathBuf};
 
+use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
 use serde::Serialize;
 
-use crate::cosim::{self, Coupling, Options, RoadOptions, Run, TrackOptions};
+use crate::cosim::{self, Coupling, Options, RawRun, RoadOptions, Run, TrackOptions};
 use crate::damage::{self, Zone};
+use crate::estimation::{self, EstimationReport};
 use crate::output::{write_csv, write_json, RunSummary};
 use crate::plot::{self, Figure, Panel, Series};
 use crate::Error;
@@ -22,6 +24,8 @@ pub struct RoadReport {
     /// Run figures.
     #[serde(flatten)]
     pub run: RunSummary,
+    /// Noise, method and the band errors.
+    pub estimation: EstimationReport,
 }
 
 /// Coupling statistics of a track run.
@@ -47,6 +51,8 @@ pub struct TrackReport {
     pub coupling: CouplingReport,
     /// Max |w − w_monolithic| under each axle against the core's monolithic solver, m.
     pub monolithic_distance_m: [f64; 2],
+    /// Noise, method and the band errors.
+    pub estimation: EstimationReport,
 }
 
 /// The damage case's report.
@@ -62,6 +68,11 @@ pub struct DamageReport {
     pub zone_from_difference: [Option<Zone>; 2],
     /// Zone from the damaged pass alone against its running median, per axle.
     pub zone_single_pass: [Option<Zone>; 2],
+    /// Zone from the difference (less its running median), both axles
+    /// averaged on the same positions, as the best-fitting box.
+    pub zone_from_difference_both_axles: Option<Zone>,
+    /// Zone from the damaged pass's running-median residual, both axles, as the best-fitting box.
+    pub zone_single_pass_both_axles: Option<Zone>,
     /// Running-median window of the single-pass variant, m.
     pub median_window_m: f64,
 }
@@ -79,10 +90,19 @@ fn series(label: &str, color: RGBColor, width: u32, points: Vec<(f64, f64)>) -> 
     }
 }
 
-fn profile_figure(run: &Run, true_label: &str) -> Figure {
+fn profile_figure(run: &Run, true_label: &str, e: &EstimationReport) -> Figure {
+    let method = serde_json::to_value(e.options.method)
+        .ok()
+        .and_then(|v| v.as_str().map(String::from))
+        .unwrap_or_default();
     let panels = (0..2)
         .map(|a| Panel {
-            caption: format!("Axle {}", a + 1),
+            caption: format!(
+                "Axle {}: {method}, 1-30 m band error {:.2} % of the band RMS {:.3} mm",
+                a + 1,
+                e.band_error_percent[a],
+                e.band_rms_m[a] * 1e3
+            ),
             series: vec![
                 series(
                     true_label,
@@ -121,17 +141,47 @@ fn prepare(out: &Path) -> Result<(), Error> {
 /// Figure 2(a): Road → HalfCar → ProfileEstimator.
 pub fn road(o: &Options, r: &RoadOptions, out: &Path) -> Result<RoadReport, Error> {
     prepare(out)?;
-    let run = cosim::road(o, r)?;
+    let (run, estimation) = finished(o, cosim::road(o, r)?, true)?;
     write_csv(&file(out, "road.csv"), &run)?;
-    plot::save(&profile_figure(&run, "true profile"), &file(out, "road"))?;
+    plot::save(
+        &profile_figure(&run, "true profile", &estimation),
+        &file(out, "road"),
+    )?;
     let report = RoadReport {
         run: RunSummary::of(&run, o.dt, o.speed),
+        estimation,
     };
     write_json(&file(out, "road.json"), &report)?;
     Ok(report)
 }
 
-fn track_report(o: &Options, tr: &TrackOptions, run: &Run) -> Result<TrackReport, Error> {
+/// The run with its profile filled in by the estimation, and its report.
+fn finished(o: &Options, raw: RawRun, rigid: bool) -> Result<(Run, EstimationReport), Error> {
+    let RawRun { mut run, estimator } = raw;
+    let (params, prior) = if rigid {
+        (HalfCarParams::ROAD, estimation::ROAD_PRIOR)
+    } else {
+        (HalfCarParams::TRACK, estimation::TRACK_PRIOR)
+    };
+    let params = cosim::vehicle(o, params)?;
+    let report = estimation::finish(
+        &mut run,
+        &estimator,
+        &o.estimation,
+        params,
+        o.speed,
+        prior,
+        rigid,
+    )?;
+    Ok((run, report))
+}
+
+fn track_report(
+    o: &Options,
+    tr: &TrackOptions,
+    run: &Run,
+    estimation: EstimationReport,
+) -> Result<TrackReport, Error> {
     let points = &run.samples[1..];
     let mean = points.iter().map(|s| s.passes as f64).sum::<f64>() / points.len().max(1) as f64;
     Ok(TrackReport {
@@ -143,6 +193,7 @@ fn track_report(o: &Options, tr: &TrackOptions, run: &Run) -> Result<TrackReport
             max_passes: points.iter().map(|s| s.passes).max().unwrap_or(0),
         },
         monolithic_distance_m: cosim::monolithic_distance(o, tr, run)?,
+        estimation,
     })
 }
 
@@ -150,13 +201,17 @@ fn track_report(o: &Options, tr: &TrackOptions, run: &Run) -> Result<TrackReport
 /// (or the damaged one, if `tr` says so).
 pub fn track(o: &Options, tr: &TrackOptions, out: &Path) -> Result<(TrackReport, Run), Error> {
     prepare(out)?;
-    let run = cosim::track(o, tr)?;
+    let (run, estimation) = finished(o, cosim::track(o, tr)?, false)?;
     write_csv(&file(out, "track.csv"), &run)?;
     plot::save(
-        &profile_figure(&run, "true loaded profile (rail under the wheel)"),
+        &profile_figure(
+            &run,
+            "true loaded profile (rail under the wheel)",
+            &estimation,
+        ),
         &file(out, "track"),
     )?;
-    let report = track_report(o, tr, &run)?;
+    let report = track_report(o, tr, &run, estimation)?;
     write_json(&file(out, "track.json"), &report)?;
     Ok((report, run))
 }
@@ -182,11 +237,19 @@ pub fn damage(
     let (healthy_report, healthy) = match healthy {
         Some(h) => h,
         None => {
-            let run = cosim::track(o, &healthy_options)?;
-            (track_report(o, &healthy_options, &run)?, run)
+            let (run, e) = finished(o, cosim::track(o, &healthy_options)?, false)?;
+            (track_report(o, &healthy_options, &run, e)?, run)
         }
     };
-    let damaged = cosim::track(o, tr)?;
+    // A second pass has its own sensor noise.
+    let second = Options {
+        estimation: crate::estimation::Estimation {
+            seed: o.estimation.seed ^ 0x005E_C04D_9A55,
+            ..o.estimation
+        },
+        ..o.clone()
+    };
+    let (damaged, damaged_estimation) = finished(&second, cosim::track(&second, tr)?, false)?;
     write_csv(&file(out, "damage_healthy.csv"), &healthy)?;
     write_csv(&file(out, "damage_damaged.csv"), &damaged)?;
 
@@ -194,6 +257,8 @@ pub fn damage(
     let window = ((window_m / (o.speed * o.dt)).round() as usize).max(3);
     let mut from_diff = [None; 2];
     let mut single = [None; 2];
+    let mut diff_residual: [Vec<f64>; 2] = Default::default();
+    let mut single_residual: [Vec<f64>; 2] = Default::default();
     for a in 0..2 {
         let x: Vec<f64> = damaged.samples.iter().map(|s| s.x[a]).collect();
         let diff: Vec<f64> = damaged
@@ -203,9 +268,19 @@ pub fn damage(
             .map(|(d, h)| d.y_est[a] - h.y_est[a])
             .collect();
         from_diff[a] = damage::zone(&x, &diff);
+        diff_residual[a] = damage::residual_from_median(&diff, window);
         let y: Vec<f64> = damaged.samples.iter().map(|s| s.y_est[a]).collect();
-        single[a] = damage::zone(&x, &damage::residual_from_median(&y, window));
+        single_residual[a] = damage::residual_from_median(&y, window);
+        single[a] = damage::zone(&x, &single_residual[a]);
     }
+    let xs: [Vec<f64>; 2] =
+        std::array::from_fn(|a| damaged.samples.iter().map(|s| s.x[a]).collect());
+    let both = |r: &[Vec<f64>; 2]| {
+        let (x, mean) = damage::both_axles(&xs[0], &r[0], &xs[1], &r[1]);
+        damage::box_zone(&x, &mean, window * 3 / 4)
+    };
+    let diff_both = both(&diff_residual);
+    let single_both = both(&single_residual);
 
     let panels = (0..2)
         .map(|a| Panel {
@@ -240,9 +315,11 @@ pub fn damage(
     let report = DamageReport {
         true_zone: (tr.damage_start, tr.damage_end, tr.damage_loss),
         healthy: healthy_report,
-        damaged: track_report(o, tr, &damaged)?,
+        damaged: track_report(o, tr, &damaged, damaged_estimation)?,
         zone_from_difference: from_diff,
         zone_single_pass: single,
+        zone_from_difference_both_axles: diff_both,
+        zone_single_pass_both_axles: single_both,
         median_window_m: window_m,
     };
     write_json(&file(out, "damage.json"), &report)?;

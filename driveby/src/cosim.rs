@@ -13,6 +13,7 @@ use driveby_core::HalfCarParams;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 
+use crate::estimation::{self, Estimation};
 use crate::fmu::Unit;
 use crate::Error;
 
@@ -45,6 +46,8 @@ pub struct Options {
     pub vehicle_file: Option<PathBuf>,
     /// Show a progress bar on runs longer than a second.
     pub progress: bool,
+    /// Sensor noise and estimation method.
+    pub estimation: Estimation,
 }
 
 /// Road options.
@@ -100,11 +103,15 @@ pub struct Sample {
     pub x: [f64; 2],
     /// True profile under each axle (road, or rail displacement), m.
     pub y_true: [f64; 2],
-    /// Profile calculated by the estimator, m.
+    /// Profile calculated by the estimator, m (kalman: the offline smoother's).
     pub y_est: [f64; 2],
-    /// 'Measured' bounce acceleration, m/s².
+    /// The estimator FMU's y_1, y_2 at this point (kalman: the filter's).
+    pub y_filter: [f64; 2],
+    /// kalman: the FMU's fixed-lag smoothed profile for this point.
+    pub y_lagged: Option<[f64; 2]>,
+    /// 'Measured' bounce acceleration (with the added noise), m/s².
     pub acc_s: f64,
-    /// 'Measured' pitch rate, rad/s.
+    /// 'Measured' pitch rate (with the added noise), rad/s.
     pub pitch_rate: f64,
     /// Wheel forces on the surface, N.
     pub force: [f64; 2],
@@ -121,6 +128,16 @@ pub struct Run {
     pub samples: Vec<Sample>,
     /// Wall time of the co-simulation loop.
     pub wall: Duration,
+}
+
+/// A run, its profile as the estimator FMU gave it, and all the FMU's
+/// outputs at each point ([`estimation::OUTPUTS`]) for [`estimation::finish`].
+#[derive(Debug, Clone)]
+pub struct RawRun {
+    /// The run; `y_est` is the estimator FMU's y_1, y_2.
+    pub run: Run,
+    /// The estimator's outputs at every point.
+    pub estimator: Vec<[f64; 5]>,
 }
 
 impl Run {
@@ -190,6 +207,7 @@ impl Progress {
 }
 
 fn steps(o: &Options, x_start: f64, x_end: f64) -> Result<usize, Error> {
+    o.estimation.validate()?;
     for (name, v) in [("speed", o.speed), ("dt", o.dt)] {
         if !(v.is_finite() && v > 0.0) {
             return Err(Error::Input(format!(
@@ -205,7 +223,8 @@ fn steps(o: &Options, x_start: f64, x_end: f64) -> Result<usize, Error> {
     Ok(((x_end - x_start) / (o.speed * o.dt)).round() as usize)
 }
 
-fn vehicle(o: &Options, preset: HalfCarParams) -> Result<HalfCarParams, Error> {
+/// The vehicle of a case: its Table 1 preset with the run's overrides.
+pub fn vehicle(o: &Options, preset: HalfCarParams) -> Result<HalfCarParams, Error> {
     match &o.vehicle_file {
         Some(f) => crate::vehicle::load_overrides(preset, f),
         None => Ok(preset),
@@ -223,7 +242,7 @@ fn vehicle_unit(o: &Options, name: &str, p: &HalfCarParams, x_start: f64) -> Res
 }
 
 /// Road → HalfCar → ProfileEstimator (Figure 2(a)).
-pub fn road(o: &Options, r: &RoadOptions) -> Result<Run, Error> {
+pub fn road(o: &Options, r: &RoadOptions) -> Result<RawRun, Error> {
     let p = vehicle(o, HalfCarParams::ROAD)?;
     let x_start = o.x_start.unwrap_or(p.wheelbase() + 1.0);
     let x_end = o.x_end.unwrap_or(x_start + 100.0);
@@ -284,21 +303,24 @@ pub fn road(o: &Options, r: &RoadOptions) -> Result<Run, Error> {
     };
     let first = flow(&mut road, &mut car)?;
     let mut est = vehicle_unit(o, "ProfileEstimator", &p, x_start)?;
-    est.set(&[
-        ("y_1_start", first.y_true[0]),
-        ("y_2_start", first.y_true[1]),
-    ])?;
+    o.estimation
+        .configure(&mut est, first.y_true, o.speed, estimation::ROAD_PRIOR)?;
     let est_in = est.vrs(["acc_s", "pitch_rate"])?;
-    let est_out = est.vrs(["y_1", "y_2"])?;
+    let est_out = est.vrs(estimation::OUTPUTS)?;
     est.enter_init(0.0)?;
     for u in [&mut road, &mut car, &mut est] {
         u.exit_init()?;
     }
+    let (noise_acc, noise_rate) = o.estimation.noise(n + 1);
     let mut samples = Vec::with_capacity(n + 1);
+    let mut raw = Vec::with_capacity(n + 1);
+    let r = est.get_vr(&est_out)?;
     samples.push(Sample {
-        y_est: est.get_vr(&est_out)?,
+        y_est: [r[0], r[1]],
+        y_filter: [r[0], r[1]],
         ..first
     });
+    raw.push(r);
     let mut progress = Progress::new(n, o.progress, "road");
     let start = Instant::now();
     for k in 1..=n {
@@ -307,21 +329,28 @@ pub fn road(o: &Options, r: &RoadOptions) -> Result<Run, Error> {
             u.step(t0, o.dt)?;
         }
         let mut s = flow(&mut road, &mut car)?;
+        s.acc_s += noise_acc[k];
+        s.pitch_rate += noise_rate[k];
         est.set_vr(&est_in, &[s.acc_s, s.pitch_rate])?;
-        s.y_est = est.get_vr(&est_out)?;
+        let r = est.get_vr(&est_out)?;
+        (s.y_est, s.y_filter) = ([r[0], r[1]], [r[0], r[1]]);
+        raw.push(r);
         s.t = k as f64 * o.dt;
         samples.push(s);
         progress.tick(k);
     }
     progress.finish();
-    Ok(Run {
-        samples,
-        wall: start.elapsed(),
+    Ok(RawRun {
+        run: Run {
+            samples,
+            wall: start.elapsed(),
+        },
+        estimator: raw,
     })
 }
 
 /// HalfCar ↔ Track, coupled at each point, → ProfileEstimator (Figure 2(b)).
-pub fn track(o: &Options, tr: &TrackOptions) -> Result<Run, Error> {
+pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
     let p = vehicle(o, HalfCarParams::TRACK)?;
     let x_start = o.x_start.unwrap_or(20.0);
     let x_end = o.x_end.unwrap_or(110.0);
@@ -404,21 +433,24 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<Run, Error> {
     let f0 = car.get_vr(&car_f)?;
     let first = couple(&mut car, &mut rail, [f64::MAX; 2], f0, Coupling::Iterate)?;
     let mut est = vehicle_unit(o, "ProfileEstimator", &p, x_start)?;
-    est.set(&[
-        ("y_1_start", first.y_true[0]),
-        ("y_2_start", first.y_true[1]),
-    ])?;
+    o.estimation
+        .configure(&mut est, first.y_true, o.speed, estimation::TRACK_PRIOR)?;
     let est_in = est.vrs(["acc_s", "pitch_rate"])?;
-    let est_out = est.vrs(["y_1", "y_2"])?;
+    let est_out = est.vrs(estimation::OUTPUTS)?;
     est.enter_init(0.0)?;
     for u in [&mut car, &mut rail, &mut est] {
         u.exit_init()?;
     }
+    let (noise_acc, noise_rate) = o.estimation.noise(n + 1);
     let mut samples = Vec::with_capacity(n + 1);
+    let mut raw = Vec::with_capacity(n + 1);
+    let r = est.get_vr(&est_out)?;
     samples.push(Sample {
-        y_est: est.get_vr(&est_out)?,
+        y_est: [r[0], r[1]],
+        y_filter: [r[0], r[1]],
         ..first
     });
+    raw.push(r);
     let mut progress = Progress::new(n, o.progress, "track");
     let start = Instant::now();
     for k in 1..=n {
@@ -428,16 +460,23 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<Run, Error> {
         }
         let prev = samples[k - 1];
         let mut s = couple(&mut car, &mut rail, prev.y_true, prev.force, tr.coupling)?;
+        s.acc_s += noise_acc[k];
+        s.pitch_rate += noise_rate[k];
         est.set_vr(&est_in, &[s.acc_s, s.pitch_rate])?;
-        s.y_est = est.get_vr(&est_out)?;
+        let r = est.get_vr(&est_out)?;
+        (s.y_est, s.y_filter) = ([r[0], r[1]], [r[0], r[1]]);
+        raw.push(r);
         s.t = k as f64 * o.dt;
         samples.push(s);
         progress.tick(k);
     }
     progress.finish();
-    Ok(Run {
-        samples,
-        wall: start.elapsed(),
+    Ok(RawRun {
+        run: Run {
+            samples,
+            wall: start.elapsed(),
+        },
+        estimator: raw,
     })
 }
 

@@ -54,6 +54,36 @@ fn last_error() -> String {
         .unwrap_or_else(|| "no message from the FMU".into())
 }
 
+/// (name, valueReference) of every `<Enumeration>` variable in a model
+/// description: the fmi crate's schema (0.8) skips them.
+pub fn enumeration_vrs(xml: &str) -> Result<Vec<(String, u32)>, String> {
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut out = Vec::new();
+    loop {
+        match reader.read_event() {
+            Ok(Event::Start(e) | Event::Empty(e)) if e.name().as_ref() == b"Enumeration" => {
+                let (mut name, mut vr) = (None, None);
+                for a in e.attributes().flatten() {
+                    let value = a.unescape_value().map_err(|e| e.to_string())?;
+                    match a.key.as_ref() {
+                        b"name" => name = Some(value.into_owned()),
+                        b"valueReference" => vr = value.parse::<u32>().ok(),
+                        _ => {}
+                    }
+                }
+                match (name, vr) {
+                    (Some(n), Some(v)) => out.push((n, v)),
+                    _ => return Err("an Enumeration lacks its name or valueReference".into()),
+                }
+            }
+            Ok(Event::Eof) => return Ok(out),
+            Err(e) => return Err(e.to_string()),
+            Ok(_) => {}
+        }
+    }
+}
+
 /// One Co-Simulation instance of an FMU.
 pub struct Unit {
     name: String,
@@ -74,12 +104,21 @@ impl Unit {
             path: path.clone(),
             message: e.to_string(),
         })?;
-        let vrs = import
+        let mut vrs: HashMap<String, u32> = import
             .model_description()
             .model_variables
             .iter_abstract()
             .map(|v| (v.name().to_string(), v.value_reference()))
             .collect();
+        let xml_path = import.archive_path().join("modelDescription.xml");
+        let xml = std::fs::read_to_string(&xml_path).map_err(|e| Error::Load {
+            path: xml_path.clone(),
+            message: e.to_string(),
+        })?;
+        vrs.extend(enumeration_vrs(&xml).map_err(|message| Error::Load {
+            path: xml_path,
+            message,
+        })?);
         let instance = import
             .instantiate_cs(name, false, true, false, false, &[])
             .map_err(|e| Error::Load {
@@ -142,6 +181,13 @@ impl Unit {
         let [vr] = self.vrs([name])?;
         let r = self.instance.set_uint64(&[vr], &[value]);
         r.map(|_| ()).map_err(self.fail("fmi3SetUInt64"))
+    }
+
+    /// Sets an Int64 or Enumeration variable by name.
+    pub fn set_i64(&mut self, name: &str, value: i64) -> Result<(), Error> {
+        let [vr] = self.vrs([name])?;
+        let r = self.instance.set_int64(&[vr], &[value]);
+        r.map(|_| ()).map_err(self.fail("fmi3SetInt64"))
     }
 
     /// Sets a String variable by name.

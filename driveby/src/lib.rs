@@ -9,6 +9,7 @@
 pub mod cases;
 pub mod cosim;
 pub mod damage;
+pub mod estimation;
 pub mod fmu;
 pub mod output;
 pub mod plot;

@@ -9,6 +9,7 @@ use clap::{Parser, Subcommand};
 use driveby::cases::{self, DamageReport, TrackReport};
 use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
 use driveby::damage::Zone;
+use driveby::estimation::{Estimation, EstimationReport, Method};
 use driveby::fmu::install_logger;
 use driveby::Error;
 
@@ -70,9 +71,27 @@ struct Cli {
     /// ISO 8608 G_d(n0) of the road, m^3 (class A: 8e-6).
     #[arg(long, global = true, default_value_t = 8e-6)]
     gd_n0: f64,
-    /// Seed of the road's random phases.
+    /// Seed of the road's random phases and of the sensor noise.
     #[arg(long, global = true, default_value_t = 1)]
     seed: u64,
+    /// How the profile is calculated from the measured signals.
+    #[arg(long, global = true, value_enum, default_value_t = Method::Direct)]
+    method: Method,
+    /// White noise added to the measured bounce acceleration, m/s^2 (standard deviation).
+    #[arg(long, global = true, default_value_t = 0.0)]
+    noise_acc: f64,
+    /// White noise added to the measured pitch rate, rad/s (standard deviation).
+    #[arg(long, global = true, default_value_t = 0.0)]
+    noise_pitch_rate: f64,
+    /// Lag of the estimator FMU's fixed-lag smoother, s (kalman).
+    #[arg(long, global = true, default_value_t = 2.0)]
+    lag: f64,
+    /// G_d(n0) of the filter's profile prior, m^3 (kalman) [road: 8e-6; track: 3e-8].
+    #[arg(long, global = true)]
+    prior_gd: Option<f64>,
+    /// Newmark gamma of the damped direct method.
+    #[arg(long, global = true, default_value_t = 0.6)]
+    damped_gamma: f64,
     /// A measured road profile, CSV of x, y (m), instead of the ISO 8608 one.
     #[arg(long, global = true)]
     profile: Option<PathBuf>,
@@ -100,10 +119,33 @@ fn zone_text(z: &Option<Zone>) -> String {
     }
 }
 
+fn band_text(e: &EstimationReport) -> String {
+    let mut s = format!(
+        "1-30 m band error {:.2e} / {:.2e} m ({:.3} / {:.3} % of the band RMS {:.2e} / {:.2e} m)",
+        e.band_error_m[0],
+        e.band_error_m[1],
+        e.band_error_percent[0],
+        e.band_error_percent[1],
+        e.band_rms_m[0],
+        e.band_rms_m[1]
+    );
+    if let Some(l) = e.fixed_lag_vs_offline_percent {
+        s += &format!("; FMU fixed lag vs offline {:.2} / {:.2} %", l[0], l[1]);
+    }
+    if let (Some(w), Some(u)) = (e.fusion_front_weight, e.unfused_band_error_percent) {
+        s += &format!(
+            "; two-axle fusion (front weight {w:.2}) from {:.2} / {:.2} %",
+            u[0], u[1]
+        );
+    }
+    s
+}
+
 fn track_text(r: &TrackReport) -> String {
     format!(
-        "max error {:.2e} / {:.2e} m; {} coupling: {:.2} passes per point (max {}); \
+        "{}; max error {:.2e} / {:.2e} m; {} coupling: {:.2} passes per point (max {}); \
          vs monolithic {:.2e} / {:.2e} m; {:.0} steps/s",
+        band_text(&r.estimation),
         r.run.max_profile_error_m[0],
         r.run.max_profile_error_m[1],
         serde_json::to_value(r.coupling.mode)
@@ -120,14 +162,16 @@ fn track_text(r: &TrackReport) -> String {
 
 fn damage_text(d: &DamageReport) -> String {
     format!(
-        "true zone {:.2}-{:.2} m ({:.0} % loss)\n  from the difference: axle 1 {}; axle 2 {}\n  single pass:         axle 1 {}; axle 2 {}",
+        "true zone {:.2}-{:.2} m ({:.0} % loss)\n  from the difference: axle 1 {}; axle 2 {}; both axles (box fit) {}\n  single pass:         axle 1 {}; axle 2 {}; both axles (box fit) {}",
         d.true_zone.0,
         d.true_zone.1,
         d.true_zone.2 * 100.0,
         zone_text(&d.zone_from_difference[0]),
         zone_text(&d.zone_from_difference[1]),
+        zone_text(&d.zone_from_difference_both_axles),
         zone_text(&d.zone_single_pass[0]),
         zone_text(&d.zone_single_pass[1]),
+        zone_text(&d.zone_single_pass_both_axles),
     )
 }
 
@@ -141,6 +185,15 @@ fn run(cli: &Cli) -> Result<(), Error> {
         x_end: cli.x_end,
         vehicle_file: cli.vehicle_params.clone(),
         progress: !cli.quiet,
+        estimation: Estimation {
+            method: cli.method,
+            noise_acc: cli.noise_acc,
+            noise_pitch_rate: cli.noise_pitch_rate,
+            seed: cli.seed,
+            lag: cli.lag,
+            prior_gd_n0: cli.prior_gd,
+            damped_gamma: cli.damped_gamma,
+        },
     };
     let road = RoadOptions {
         gd_n0: cli.gd_n0,
@@ -171,7 +224,8 @@ fn run(cli: &Cli) -> Result<(), Error> {
     if matches!(command, Command::Road | Command::All) {
         let r = cases::road(&o, &road, out)?;
         say(format!(
-            "road:   max error {:.2e} / {:.2e} m over {} steps ({:.0} steps/s) -> {}",
+            "road:   {}; max error {:.2e} / {:.2e} m over {} steps ({:.0} steps/s) -> {}",
+            band_text(&r.estimation),
             r.run.max_profile_error_m[0],
             r.run.max_profile_error_m[1],
             r.run.steps,

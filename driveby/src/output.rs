@@ -15,15 +15,23 @@ fn write(path: &Path, text: &str) -> Result<(), Error> {
     })
 }
 
-/// Writes every sample of `run` as CSV.
+/// A fixed-lag value, or an empty field where there is none.
+fn lagged(y: Option<[f64; 2]>, axle: usize) -> String {
+    y.map(|v| v[axle].to_string()).unwrap_or_default()
+}
+
+/// Writes every sample of `run` as CSV: the estimator FMU's own outputs
+/// (`y_fmu`; kalman: the filter's, and the fixed-lag smoother's) after the
+/// profile the run reports (`y_calc`).
 pub fn write_csv(path: &Path, run: &Run) -> Result<(), Error> {
     let mut s = String::from(
-        "t,x_1,x_2,y_1_true,y_2_true,y_1_calc,y_2_calc,acc_s,pitch_rate,F_1,F_2,u_s,theta_s,u_u1,u_u2,passes\n",
+        "t,x_1,x_2,y_1_true,y_2_true,y_1_calc,y_2_calc,acc_s,pitch_rate,F_1,F_2,u_s,theta_s,u_u1,u_u2,passes,\
+         y_1_fmu,y_2_fmu,y_1_fixed_lag,y_2_fixed_lag\n",
     );
     for r in &run.samples {
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.t,
             r.x[0],
             r.x[1],
@@ -39,7 +47,11 @@ pub fn write_csv(path: &Path, run: &Run) -> Result<(), Error> {
             r.vehicle[1],
             r.vehicle[2],
             r.vehicle[3],
-            r.passes
+            r.passes,
+            r.y_filter[0],
+            r.y_filter[1],
+            lagged(r.y_lagged, 0),
+            lagged(r.y_lagged, 1),
         );
     }
     write(path, &s)

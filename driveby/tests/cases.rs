@@ -6,6 +6,7 @@ use std::process::Command;
 
 use driveby::cases;
 use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
+use driveby::estimation::{Estimation, Method};
 use driveby::Error;
 
 fn fmu_dir() -> PathBuf {
@@ -30,6 +31,20 @@ fn options() -> Options {
         x_end: None,
         vehicle_file: None,
         progress: false,
+        estimation: Estimation::default(),
+    }
+}
+
+fn noisy(method: Method, noise_acc: f64, noise_pitch_rate: f64, seed: u64) -> Options {
+    Options {
+        estimation: Estimation {
+            method,
+            noise_acc,
+            noise_pitch_rate,
+            seed,
+            ..Estimation::default()
+        },
+        ..options()
     }
 }
 
@@ -255,4 +270,90 @@ fn the_binary_fails_with_one_line_and_a_non_zero_exit() {
         err.starts_with("driveby: /nonexistent/Road.fmu: FMU not found"),
         "{err}"
     );
+}
+
+#[test]
+fn noise_free_band_errors_of_kalman_and_direct() {
+    let direct = cases::road(&options(), &road_options(), &out("band-direct")).unwrap();
+    let kalman = cases::road(
+        &noisy(Method::Kalman, 0.0, 0.0, 1),
+        &road_options(),
+        &out("band-kalman"),
+    )
+    .unwrap();
+    eprintln!(
+        "noise-free 1-30 m band error: direct {:?} m, kalman {:?} m (band RMS {:?} m)",
+        direct.estimation.band_error_m,
+        kalman.estimation.band_error_m,
+        kalman.estimation.band_rms_m
+    );
+    for a in 0..2 {
+        assert!(direct.estimation.band_error_m[a] <= 1e-8);
+        assert!(kalman.estimation.band_error_m[a] <= 1e-5);
+        assert!(kalman.estimation.band_rms_m[a] > 1e-3);
+    }
+}
+
+#[test]
+fn kalman_meets_the_band_bars_on_a_noisy_road_where_direct_fails() {
+    for (na, nr, bar) in [(0.01, 1e-4, 10.0), (0.001, 1e-5, 2.0)] {
+        let run = |m| {
+            cases::road(&noisy(m, na, nr, 3), &road_options(), &out("noisy-road"))
+                .unwrap()
+                .estimation
+        };
+        let (k, d, g) = (
+            run(Method::Kalman),
+            run(Method::Direct),
+            run(Method::Damped),
+        );
+        eprintln!(
+            "noise {na} m/s2, {nr} rad/s, band error %: kalman {:?} (unfused {:?}, fixed lag vs offline {:?}), direct {:?}, damped {:?}",
+            k.band_error_percent,
+            k.unfused_band_error_percent.unwrap(),
+            k.fixed_lag_vs_offline_percent.unwrap(),
+            d.band_error_percent,
+            g.band_error_percent
+        );
+        for a in 0..2 {
+            assert!(k.band_error_percent[a] <= bar, "kalman axle {}", a + 1);
+            assert!(d.band_error_percent[a] > 1e4, "direct axle {}", a + 1);
+            assert!(g.band_error_percent[a] > k.band_error_percent[a]);
+            assert!(k.fixed_lag_vs_offline_percent.unwrap()[a] <= 5.0);
+        }
+        // The two-axle fusion helps the worse axle and does not spoil the other.
+        let unfused = k.unfused_band_error_percent.unwrap();
+        assert!(k.band_error_percent[0] < unfused[0]);
+        assert!(k.band_error_percent[1] < 1.1 * unfused[1]);
+    }
+}
+
+#[test]
+fn noisy_passes_locate_the_damage_zone() {
+    // Sensors 0.02 m/s2 and 1e-3 rad/s; the damaged pass has noise of its own.
+    for seed in 1..=4 {
+        let d = cases::damage(
+            &noisy(Method::Kalman, 0.02, 1e-3, seed),
+            &track_options(Coupling::Iterate, 0.5),
+            &out("noisy-damage"),
+            None,
+        )
+        .unwrap();
+        for (how, z) in [
+            ("two passes", d.zone_from_difference_both_axles),
+            ("single pass", d.zone_single_pass_both_axles),
+        ] {
+            let z = z.unwrap_or_else(|| panic!("seed {seed}, {how}: no zone"));
+            eprintln!(
+                "seed {seed}, {how}: {:.2}-{:.2} m, depth {:.3} mm",
+                z.start,
+                z.end,
+                z.peak * 1e3
+            );
+            assert!(
+                (z.start - 60.0).abs() <= 0.6 && (z.end - 65.0).abs() <= 0.6,
+                "seed {seed}, {how}: {z:?}"
+            );
+        }
+    }
 }
