@@ -9,6 +9,7 @@ use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use driveby_core::coupled::{Coupled, CoupledParams};
 use driveby_core::halfcar::{simulate_rigid, HalfCar, HalfCarParams};
 use driveby_core::inverse::DirectInverse;
+use driveby_core::kalman::{smooth_profile, KalmanEstimator, KalmanParams};
 use driveby_core::road::RoadSpec;
 use driveby_core::track::{Track, TrackParams};
 
@@ -44,6 +45,27 @@ fn benches(c: &mut Criterion) {
             for k in 1..N {
                 black_box(inv.step(1e-3, acc[k], rate[k]).unwrap());
             }
+        })
+    });
+    // The filter alone (lag 0), with the 2 s fixed lag, and the offline
+    // filter + RTS smoother over the pass.
+    for lag in [0.0, 2.0] {
+        c.bench_function(&format!("kalman_lag_{lag}s_5000_samples"), |b| {
+            b.iter(|| {
+                let mut k =
+                    KalmanEstimator::new(p, 0.5, KalmanParams::default(), (0.0, 0.0), lag).unwrap();
+                for i in 1..N {
+                    black_box(k.step(1e-3, acc[i], rate[i]).unwrap());
+                }
+            })
+        });
+    }
+    c.bench_function("kalman_offline_smoother_5000_samples", |b| {
+        b.iter(|| {
+            black_box(
+                smooth_profile(p, 0.5, KalmanParams::default(), &t, &acc, &rate, (0.0, 0.0))
+                    .unwrap(),
+            )
         })
     });
     c.bench_function("forward_rigid_5000_steps", |b| {

@@ -18,6 +18,13 @@ target/release/examples/baseline 5 > "$work/baseline.json"
 target/release/examples/long_line 10 9950 30 > "$work/long_line.jsonl"
 target/release/driveby road --quiet --fmu-dir "$fmu_dir" --out "$work/road"
 .venv/bin/python benchmarks/python_direct.py "$work/road/road.csv" "$fmu_dir/ProfileEstimator.fmu" > "$work/python.json"
+for m in direct damped kalman; do
+  for n in "0.01 1e-4" "0.001 1e-5"; do
+    set -- $n
+    target/release/driveby road --quiet --fmu-dir "$fmu_dir" --out "$work/noisy-$m-$1" \
+      --method "$m" --noise-acc "$1" --noise-pitch-rate "$2"
+  done
+done
 target/release/driveby track --quiet --fmu-dir "$fmu_dir" --out "$work/long" \
   --track-length 10000 --x-start 20 --x-end 9970 --window 30
 for i in 1 2 3 4 5; do
@@ -46,6 +53,13 @@ dofs = lambda elements: 2 * (elements + 1)
 rows = [
     ("Direct inverse, per sample", med("inverse_5000_samples") / 4999, 150, "<= 50 ns"),
     ("Rigid-profile half-car forward, per step", med("forward_rigid_5000_steps") / 4999, 130, "<= 50 ns"),
+    # Kalman, 10 states: predict A P Aᵀ 2000, Joseph update 2200, gain and
+    # S 300, smoother gain (10x10 Cholesky and 10 solves) 2300, map 200:
+    # about 7000 multiply-adds, 14000 flops; the fixed lag adds about three
+    # 10x10 compositions (6000 flops) amortised per step.
+    ("Kalman filter (lag 0), per sample", med("kalman_lag_0s_5000_samples") / 4999, 14000, ""),
+    ("Kalman filter + fixed-lag smoother (2 s), per sample", med("kalman_lag_2s_5000_samples") / 4999, 20000, ""),
+    ("Kalman filter + offline RTS smoother, per sample", med("kalman_offline_smoother_5000_samples") / 4999, 14200, ""),
     ("FE track 140 m (234 elements), per step", med("track_234_elements_1000_steps") / 1000, 84 * dofs(234), "<= 10 us"),
     ("FE track 1 km (1667 elements), whole line", med("track_1km_whole_100_steps") / 100, 84 * dofs(1667), ""),
     ("FE track 10 km (16667 elements), whole line", med("track_10km_whole_10_steps") / 10, 84 * dofs(16667), ""),
@@ -100,7 +114,7 @@ L += [
     "| FMU | per communication step | the core's own step | ratio | target |",
     "|---|---|---|---|---|",
 ]
-for name, target in [("HalfCar", "<= 2x"), ("ProfileEstimator", "<= 2x"), ("Track", ""), ("Road", "")]:
+for name, target in [("HalfCar", "<= 2x"), ("ProfileEstimator", "<= 2x"), ("ProfileEstimator-kalman", ""), ("Track", ""), ("Road", "")]:
     f, c = med(f"fmi_step/{name}"), med(f"core_step/{name}")
     L.append(f"| {name} | {ns(f)} | {ns(c)} | {f / c:.2f} | {target} |")
 L += [
@@ -118,6 +132,31 @@ L += [
 ]
 for l in longs:
     L.append(f"- core monolithic solver, 10 km line, {l['model'].replace('_', ' ')}: {ns(l['ns_per_step'])} per step, real-time factor {l['real_time_factor']:.1f}")
+L += [
+    "",
+    "## 5. Noisy sensors: accuracy and cost of each method (road case, `driveby road --method M --noise-acc A --noise-pitch-rate R`)",
+    "",
+    "Error in the 1-30 m wavelength band, % of the true profile's band RMS, axle 1 / axle 2. The wall",
+    "time is the co-simulation loop of the 0.001 m/s2 run (three FMUs; with kalman the estimator FMU",
+    "runs its filter and 2 s fixed-lag smoother); the offline smoother's cost is in section 2.",
+    "",
+    "| method | noise 0.01 m/s2, 1e-4 rad/s | noise 0.001 m/s2, 1e-5 rad/s | loop wall time |",
+    "|---|---|---|---|",
+]
+for m in ["direct", "damped", "kalman"]:
+    cells = []
+    for a in ["0.01", "0.001"]:
+        r = json.load(open(f"{work}/noisy-{m}-{a}/road.json"))
+        e = r["estimation"]["band_error_percent"]
+        cells.append(f"{e[0]:.3g} / {e[1]:.3g} %")
+    L.append(f"| {m} | {cells[0]} | {cells[1]} | {r['wall_time_s'] * 1e3:.0f} ms |")
+k = json.load(open(f"{work}/noisy-kalman-0.01/road.json"))["estimation"]
+L += [
+    "",
+    f"kalman at 0.01 m/s2: before the two-axle fusion {k['unfused_band_error_percent'][0]:.2f} / {k['unfused_band_error_percent'][1]:.2f} % "
+    f"(front weight {k['fusion_front_weight']:.2f}); the FMU's 2 s fixed-lag outputs differ from the offline smoother by "
+    f"{k['fixed_lag_vs_offline_percent'][0]:.2f} / {k['fixed_lag_vs_offline_percent'][1]:.2f} % of the band RMS.",
+]
 L.append("")
 open("docs/benchmarks.md", "w").write("\n".join(L))
 print("\n".join(L))

@@ -10,6 +10,7 @@ use std::time::{Duration, Instant};
 use criterion::{criterion_group, criterion_main, Criterion};
 use driveby::fmu::Unit;
 use driveby_core::inverse::DirectInverse;
+use driveby_core::kalman::{KalmanEstimator, KalmanParams};
 use driveby_core::road::RoadSpec;
 use driveby_core::track::{Track, TrackParams};
 use driveby_core::{HalfCar, HalfCarParams};
@@ -23,7 +24,12 @@ fn fmu_dir() -> PathBuf {
 }
 
 fn started(name: &str) -> Unit {
+    let kalman = name == "ProfileEstimator-kalman";
+    let name = if kalman { "ProfileEstimator" } else { name };
     let mut u = Unit::load(&fmu_dir(), name).unwrap();
+    if kalman {
+        u.set_i64("method", 2).unwrap();
+    }
     if name == "Track" {
         u.set(&[("x_1", 30.0), ("x_2", 21.74), ("F_1", 86e3), ("F_2", 90e3)])
             .unwrap();
@@ -113,6 +119,12 @@ fn benches(c: &mut Criterion) {
             track_inputs,
         ),
         ("Road", ["x_1", "x_2", "", ""], ["y_1", "y_2"], road_inputs),
+        (
+            "ProfileEstimator-kalman",
+            ["acc_s", "pitch_rate", "", ""],
+            ["y_1_smooth", "y_2_smooth"],
+            est_inputs,
+        ),
     ] {
         let mut u = started(name);
         let names: Vec<&str> = ins.iter().copied().filter(|s| !s.is_empty()).collect();
@@ -148,6 +160,21 @@ fn benches(c: &mut Criterion) {
             k += 1;
             let m = est_x[k % 4096];
             black_box(inv.step(DT, m[0], m[1]).unwrap())
+        })
+    });
+    let mut kalman = KalmanEstimator::new(
+        HalfCarParams::TRACK,
+        0.5,
+        KalmanParams::default(),
+        (0.0, 0.0),
+        2.0,
+    )
+    .unwrap();
+    g.bench_function("ProfileEstimator-kalman", |b| {
+        b.iter(|| {
+            k += 1;
+            let m = est_x[k % 4096];
+            black_box(kalman.step(DT, m[0], m[1]).unwrap())
         })
     });
     let mut track = Track::new(TrackParams::default(), 0.5).unwrap();
