@@ -504,3 +504,79 @@ pub fn check_committed<M: Model>() -> Result<(), String> {
     }
     Ok(())
 }
+
+/// The interface table of `M` in Markdown, as the README shows it: one row
+/// per variable but `time`, written from the same table as the XML.
+pub fn interface_table<M: Model>() -> String {
+    let mut out = String::from(
+        "| vr | name | causality | type | unit | start | description |\n|---|---|---|---|---|---|---|\n",
+    );
+    for (vr, v) in M::VARIABLES.iter().enumerate().skip(1) {
+        let causality = match v.causality {
+            Causality::Independent => "independent",
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        };
+        let kind = match v.kind {
+            Kind::Float64 => "Float64".to_string(),
+            Kind::Int32 => "Int32".to_string(),
+            Kind::Int64 => "Int64".to_string(),
+            Kind::UInt64 => "UInt64".to_string(),
+            Kind::String => "String".to_string(),
+            Kind::Enumeration(ty) => format!("Enumeration: {}", ty.listing()),
+        };
+        let start = match (v.start, v.kind) {
+            (Start::None, _) => "-".to_string(),
+            (Start::F64(x), _) => number(x),
+            (Start::I32(x), _) => x.to_string(),
+            (Start::I64(x), Kind::Enumeration(ty)) => ty
+                .items
+                .iter()
+                .find(|(_, value, _)| *value == x)
+                .map(|(name, _, _)| format!("{x} ({name})"))
+                .unwrap_or_else(|| x.to_string()),
+            (Start::I64(x), _) => x.to_string(),
+            (Start::U64(x), _) => x.to_string(),
+            (Start::Str(""), _) => "(empty)".to_string(),
+            (Start::Str(s), _) => s.to_string(),
+        };
+        out += &format!(
+            "| {vr} | `{}` | {causality} | {kind} | {} | {start} | {} |\n",
+            v.name,
+            v.unit.unwrap_or("-"),
+            v.description
+        );
+    }
+    out
+}
+
+/// Checks that README.md at the workspace top shows `M`'s interface table
+/// under `### <modelName>`; with `UPDATE_MODEL_DESCRIPTION=1` it rewrites
+/// that table instead.
+pub fn check_readme<M: Model>() -> Result<(), String> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md");
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let heading = format!("### {}\n\n", M::INFO.name);
+    let at = text
+        .find(&heading)
+        .ok_or_else(|| format!("README.md has no section {}", heading.trim()))?
+        + heading.len();
+    let len: usize = text[at..]
+        .split_inclusive('\n')
+        .take_while(|l| l.starts_with('|'))
+        .map(str::len)
+        .sum();
+    let table = interface_table::<M>();
+    if text[at..at + len] == table {
+        return Ok(());
+    }
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+        let new = format!("{}{table}{}", &text[..at], &text[at + len..]);
+        return std::fs::write(&path, new).map_err(|e| format!("{}: {e}", path.display()));
+    }
+    Err(format!(
+        "README.md's {} table differs from the variable table; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it:\n{table}",
+        M::INFO.name
+    ))
+}

@@ -4,3 +4,8 @@
 fn committed_model_description_matches_the_table() {
     fmu_export::xml::check_committed::<halfcar_fmu::HalfCarFmu>().unwrap();
 }
+
+#[test]
+fn readme_interface_table_matches_the_table() {
+    fmu_export::xml::check_readme::<halfcar_fmu::HalfCarFmu>().unwrap();
+}

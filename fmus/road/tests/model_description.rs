@@ -4,3 +4,8 @@
 fn committed_model_description_matches_the_table() {
     fmu_export::xml::check_committed::<road_fmu::RoadFmu>().unwrap();
 }
+
+#[test]
+fn readme_interface_table_matches_the_table() {
+    fmu_export::xml::check_readme::<road_fmu::RoadFmu>().unwrap();
+}
