@@ -151,6 +151,11 @@ fuzz_target!(|data: &[u8]| {
                     let mut out = [0u64; 1];
                     let vr = input.u32().unwrap_or(0) % (n_vars + 2);
                     ok(e::fmi3GetUInt64(inst, &vr, 1, out.as_mut_ptr(), 1));
+                    // Int64 and Enumerations (the estimator's method: 1, 2; others refused).
+                    let v = [i64::from(input.u8().unwrap_or(1) % 4)];
+                    ok(e::fmi3SetInt64(inst, &vr, 1, v.as_ptr(), 1));
+                    let mut i = [0i64; 1];
+                    ok(e::fmi3GetInt64(inst, &vr, 1, i.as_mut_ptr(), 1));
                     ok(e::fmi3SetDebugLogging(inst, true, 1, [c"logStatusError".as_ptr()].as_ptr()));
                     ok(e::fmi3EnterEventMode(inst));
                 }

@@ -205,3 +205,31 @@ fn fixed_lag_outputs_match_the_offline_smoother() {
         assert!(d[a] <= 0.05 * truth[a], "axle {}: {}", a + 1, d[a]);
     }
 }
+
+#[test]
+fn variable_steps_keep_the_noise_free_band_error() {
+    // Steps cycling through 0.5, 1.3, 0.9, 2 ms over the same 5 s.
+    let params = HalfCarParams::ROAD;
+    let road = RoadSpec::default().generate().unwrap();
+    let steps = [0.5e-3, 1.3e-3, 0.9e-3, 2.0e-3];
+    let mut t = vec![0.0];
+    while *t.last().unwrap() < 5.0 {
+        let next: f64 = t[t.len() - 1] + steps[t.len() % 4];
+        t.push(next.min(5.0));
+    }
+    let x0 = params.wheelbase() + 1.0;
+    let x1: Vec<f64> = t.iter().map(|t| x0 + SPEED * t).collect();
+    let x2: Vec<f64> = x1.iter().map(|x| x - params.wheelbase()).collect();
+    let y1: Vec<f64> = x1.iter().map(|x| road.elevation(*x).unwrap()).collect();
+    let y2: Vec<f64> = x2.iter().map(|x| road.elevation(*x).unwrap()).collect();
+    let states = simulate_rigid(params, 0.5, &t, &y1, &y2).unwrap();
+    let acc: Vec<f64> = states.iter().map(|s| s.acc_s()).collect();
+    let rate: Vec<f64> = states.iter().map(|s| s.pitch_rate()).collect();
+    let est = smooth_profile(params, 0.5, kalman(1e-6, 1e-8), &t, &acc, &rate, (0.0, 0.0)).unwrap();
+    let e1: Vec<f64> = est.iter().map(|s| s.smoothed.0).collect();
+    let e2: Vec<f64> = est.iter().map(|s| s.smoothed.1).collect();
+    let (err1, _) = band_error(&x1, &e1, &y1, 0.02, BAND).unwrap();
+    let (err2, _) = band_error(&x2, &e2, &y2, 0.02, BAND).unwrap();
+    eprintln!("noise-free kalman, variable steps: band error {err1:.3e} / {err2:.3e} m");
+    assert!(err1 <= 1e-5 && err2 <= 1e-5);
+}
