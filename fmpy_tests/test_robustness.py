@@ -339,3 +339,16 @@ def test_inputs_that_overflow_are_refused(name, inputs, output):
     expect_error(u, lambda: (u.set(**inputs), u.get(output)), "physical range")
     CASES[name][0](u, 1)
     assert all(math.isfinite(x) for x in u.get(*CASES[name][1]))
+
+
+@pytest.mark.parametrize("name", ["ProfileEstimator", "ProfileEstimator:kalman"])
+def test_a_failed_step_leaves_no_outputs_behind(name):
+    # Found by fuzzing: an initial profile of -1.7e308 m overflows the static
+    # equilibrium; the getter refused it, but after fmi3Terminate (where
+    # getters read the stored values) -inf came back with fmi3OK.
+    u = Unit(name)
+    u.set(y_1_start=-1.7e308)
+    u.init()
+    expect_error(u, lambda: u.get("u_u1"), "physical range")
+    u.fmu.terminate()
+    assert all(math.isfinite(x) for x in u.get("y_1", "u_s", "u_u1", "u_u2"))

@@ -47,9 +47,9 @@ fn ok(status: u32) -> bool {
     status == 0
 }
 
-fn check_finite(status: u32, values: &[f64]) {
+fn check_finite(status: u32, vr: u32, values: &[f64]) {
     if ok(status) {
-        assert!(values.iter().all(|v| v.is_finite()), "non-finite output {values:?}");
+        assert!(values.iter().all(|v| v.is_finite()), "non-finite value {values:?} at vr {vr}");
     }
 }
 
@@ -101,7 +101,7 @@ fuzz_target!(|data: &[u8]| {
                 7 | 8 => {
                     let vr = input.u32().unwrap_or(0) % (n_vars + 2);
                     let mut out = [0.0f64; 1];
-                    check_finite(e::fmi3GetFloat64(inst, &vr, 1, out.as_mut_ptr(), 1), &out);
+                    check_finite(e::fmi3GetFloat64(inst, &vr, 1, out.as_mut_ptr(), 1), vr, &out);
                 }
                 9 | 10 => {
                     let (mut a, mut b, mut c, mut d) = (false, false, false, 0.0);

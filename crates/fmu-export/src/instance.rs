@@ -63,6 +63,8 @@ pub struct Instance<M: Model> {
     pending_dt: Option<f64>,
     // Value references of the Float64 outputs, checked after every step.
     outputs: Vec<u32>,
+    // Their last good values, put back when a calculation fails.
+    last_good: Vec<f64>,
 }
 
 impl<M: Model> Instance<M> {
@@ -88,6 +90,7 @@ impl<M: Model> Instance<M> {
                 .filter(|(_, v)| v.causality == Causality::Output && v.kind == Kind::Float64)
                 .map(|(i, _)| i as u32)
                 .collect(),
+            last_good: Vec::new(),
         }
     }
 
@@ -126,28 +129,44 @@ impl<M: Model> Instance<M> {
             self.recalculate = true;
         }
         if self.recalculate {
-            let model = self.model.as_mut().ok_or("model not built")?;
-            // The model may read the time it solves for.
-            self.values.set_f64(0, self.time);
-            // Written in place: if the step fails, `recalculate` stays set,
-            // so no getter in Step Mode ever sees these outputs.
-            model.calculate(
-                &mut self.values,
-                self.pending_dt,
-                self.time - self.start_time,
-            )?;
-            // Finite inputs can still overflow (say 1e300 m/s²): refuse the
-            // step rather than hand out NaN or infinity.
-            for &vr in &self.outputs {
-                let x = self.values.f64(vr);
-                if !x.is_finite() {
-                    return Err(format!(
-                        "the step gives {} = {x}: the inputs are out of any physical range",
-                        M::VARIABLES[vr as usize].name
-                    ));
+            // The model writes the outputs in place; if it fails, the last
+            // good ones are put back (getters after fmi3Terminate read the
+            // stored values), and `recalculate` stays set, so no getter in
+            // Step Mode ever sees a failed step's outputs.
+            self.last_good.clear();
+            self.last_good
+                .extend(self.outputs.iter().map(|&vr| self.values.f64(vr)));
+            let result = self.calculate();
+            if result.is_err() {
+                for (&vr, &x) in self.outputs.iter().zip(&self.last_good) {
+                    self.values.set_f64(vr, x);
                 }
             }
+            result?;
             self.recalculate = false;
+        }
+        Ok(())
+    }
+
+    fn calculate(&mut self) -> Result<(), String> {
+        let model = self.model.as_mut().ok_or("model not built")?;
+        // The model may read the time it solves for.
+        self.values.set_f64(0, self.time);
+        model.calculate(
+            &mut self.values,
+            self.pending_dt,
+            self.time - self.start_time,
+        )?;
+        // Finite inputs can still overflow (say 1e300 m/s²): refuse the
+        // step rather than hand out NaN or infinity.
+        for &vr in &self.outputs {
+            let x = self.values.f64(vr);
+            if !x.is_finite() {
+                return Err(format!(
+                    "the step gives {} = {x}: the inputs are out of any physical range",
+                    M::VARIABLES[vr as usize].name
+                ));
+            }
         }
         Ok(())
     }
