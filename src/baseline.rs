@@ -8,6 +8,18 @@
 //! segment starts there from the state the kept part leads to.
 //!
 //! Only behind the `baseline` feature: it exists to be measured against.
+//!
+//! What limits it, measured on the road case: with one unknown per time
+//! point the true profile is the misfit's exact minimiser, but the misfit
+//! is a quadratic with a Hessian condition number of about 2e11 (10
+//! samples, both axles); a full-covariance Gaussian follows its valleys
+//! further than a diagonal one, yet stalls at a misfit of about 1e-8
+//! (knot errors ~1e-5 m). The kept knots then start the next segment from
+//! a slightly wrong state, and the segment-by-segment fit propagates that
+//! error through the same undamped roots as the direct method: over 1 m
+//! the error is 0.08 mm RMS, over 5 m 0.37 mm, on a 0.85 mm profile.
+
+use nalgebra::{DMatrix, DVector};
 
 use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams};
 use crate::road::SplitMix64;
@@ -18,17 +30,20 @@ pub struct CrossEntropy {
     /// Unknown elevations per axle in a segment.
     pub segment: usize,
     /// Time points between unknown elevations; the profile is linear
-    /// between them (1: one unknown per time point).
+    /// between them (1: one unknown per time point, which represents the
+    /// profile exactly: with more, the true profile is not the misfit's
+    /// minimiser and the search converges to a wrong one).
     pub stride: usize,
     /// Of them, how many are kept before the segment slides on.
     pub keep: usize,
     /// Trial profiles per CE iteration.
     pub trials: usize,
-    /// Elite trials that set the next distribution.
+    /// Elite trials that set the next distribution (at least 2 × segment + 1
+    /// for a full-rank covariance).
     pub elite: usize,
     /// Most CE iterations per segment.
     pub max_iterations: usize,
-    /// Stop once every standard deviation is below this (m).
+    /// Stop once the largest standard deviation is below this (m).
     pub tolerance: f64,
     /// Standard deviation of the first iteration (m).
     pub initial_spread: f64,
@@ -41,22 +56,20 @@ pub struct CrossEntropy {
 impl Default for CrossEntropy {
     fn default() -> Self {
         Self {
-            // The best of the settings tried on the road case (5 m): see
-            // docs/benchmarks.md for what it reaches.
-            segment: 20,
-            stride: 10,
-            keep: 10,
-            trials: 300,
-            elite: 30,
-            max_iterations: 200,
-            tolerance: 1e-7,
-            initial_spread: 3e-3,
-            smoothing: 0.6,
+            // The best of the settings tried (see docs/benchmarks.md).
+            segment: 10,
+            stride: 1,
+            keep: 5,
+            trials: 400,
+            elite: 100,
+            max_iterations: 400,
+            tolerance: 1e-9,
+            initial_spread: 1e-3,
+            smoothing: 0.7,
             seed: 7,
         }
     }
 }
-
 /// What a CE run found and what it cost.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CeResult {
@@ -115,18 +128,29 @@ pub fn estimate(
             (a + w * (c - a), b + w * (d - b))
         };
         let dim = 2 * knots;
-        let mut mu: Vec<f64> = mean[..knots].iter().flat_map(|(a, b)| [*a, *b]).collect();
-        let mut sigma = vec![ce.initial_spread; dim];
-        let mut scored: Vec<(f64, Vec<f64>)> = Vec::with_capacity(ce.trials);
+        // A Gaussian with a full covariance: the misfit is an ill-conditioned
+        // quadratic in the knots (condition number ~5e5 for 10 knots a
+        // sample apart), whose valleys a diagonal Gaussian cannot follow:
+        // it collapses millimetres from the minimum.
+        let mut mu = DVector::from_iterator(dim, mean[..knots].iter().flat_map(|(a, b)| [*a, *b]));
+        let mut cov = DMatrix::<f64>::identity(dim, dim) * ce.initial_spread.powi(2);
+        let mut scored: Vec<(f64, DVector<f64>)> = Vec::with_capacity(ce.trials);
         for _ in 0..ce.max_iterations {
+            // A tiny ridge keeps the factor defined when the elite spans less.
+            let ridge = 1e-12 * cov.diagonal().max().max(1e-300);
+            let l = (cov.clone() + DMatrix::identity(dim, dim) * ridge)
+                .cholesky()
+                .map(|c| c.l())
+                .unwrap_or_else(|| DMatrix::from_diagonal(&cov.diagonal().map(|v| v.max(0.0).sqrt())));
             scored.clear();
             for _ in 0..ce.trials {
-                let trial: Vec<f64> = (0..dim).map(|i| mu[i] + sigma[i] * rng.normal()).collect();
+                let e = DVector::from_iterator(dim, (0..dim).map(|_| rng.normal()));
+                let trial = &mu + &l * e;
                 let mut sim = car.clone();
                 let mut misfit = 0.0;
                 for j in 0..len {
                     let k = k0 + j;
-                    let (y1, y2) = at(&trial, j);
+                    let (y1, y2) = at(trial.as_slice(), j);
                     let s = sim.step(t[k] - t[k - 1], y1, y2)?;
                     misfit += ((s.acc_s() - acc_s[k]) / sa).powi(2)
                         + ((s.pitch_rate() - pitch_rate[k]) / sp).powi(2);
@@ -136,18 +160,22 @@ pub fn estimate(
                 scored.push((misfit, trial));
             }
             scored.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let elite = &scored[..ce.elite.min(scored.len())];
-            for i in 0..dim {
-                let m = elite.iter().map(|e| e.1[i]).sum::<f64>() / elite.len() as f64;
-                let v =
-                    elite.iter().map(|e| (e.1[i] - m).powi(2)).sum::<f64>() / elite.len() as f64;
-                mu[i] = ce.smoothing * m + (1.0 - ce.smoothing) * mu[i];
-                sigma[i] = ce.smoothing * v.sqrt() + (1.0 - ce.smoothing) * sigma[i];
-            }
-            if sigma.iter().all(|s| *s < ce.tolerance) {
+            let elite = &scored[..ce.elite.clamp(1, scored.len())];
+            let m = elite
+                .iter()
+                .fold(DVector::zeros(dim), |acc, e| acc + &e.1)
+                / elite.len() as f64;
+            let c = elite.iter().fold(DMatrix::zeros(dim, dim), |acc, e| {
+                let d = &e.1 - &m;
+                acc + &d * d.transpose()
+            }) / elite.len() as f64;
+            mu = &m * ce.smoothing + &mu * (1.0 - ce.smoothing);
+            cov = c * ce.smoothing + &cov * (1.0 - ce.smoothing);
+            if cov.diagonal().max().sqrt() < ce.tolerance {
                 break;
             }
         }
+        let mu: Vec<f64> = mu.iter().copied().collect();
         // Keep the first knots, advance the car through them, and start
         // the next segment's search from the rest of this one's mean.
         let kept = (ce.keep.min(knots) * ce.stride).min(len);
