@@ -141,7 +141,9 @@ pub fn estimate(
             let l = (cov.clone() + DMatrix::identity(dim, dim) * ridge)
                 .cholesky()
                 .map(|c| c.l())
-                .unwrap_or_else(|| DMatrix::from_diagonal(&cov.diagonal().map(|v| v.max(0.0).sqrt())));
+                .unwrap_or_else(|| {
+                    DMatrix::from_diagonal(&cov.diagonal().map(|v| v.max(0.0).sqrt()))
+                });
             scored.clear();
             for _ in 0..ce.trials {
                 let e = DVector::from_iterator(dim, (0..dim).map(|_| rng.normal()));
@@ -161,10 +163,8 @@ pub fn estimate(
             }
             scored.sort_by(|a, b| a.0.total_cmp(&b.0));
             let elite = &scored[..ce.elite.clamp(1, scored.len())];
-            let m = elite
-                .iter()
-                .fold(DVector::zeros(dim), |acc, e| acc + &e.1)
-                / elite.len() as f64;
+            let m =
+                elite.iter().fold(DVector::zeros(dim), |acc, e| acc + &e.1) / elite.len() as f64;
             let c = elite.iter().fold(DMatrix::zeros(dim, dim), |acc, e| {
                 let d = &e.1 - &m;
                 acc + &d * d.transpose()
