@@ -96,12 +96,12 @@ impl SymBand {
         }
     }
 
-    /// y += A x + B z in one pass over the band (B of the same shape).
-    pub fn mul_add_pair(&self, x: &[f64], other: &SymBand, z: &[f64], y: &mut [f64]) {
+    /// y += B z − A x in one pass over the band (B of the same shape).
+    pub fn mul_sub_add_pair(&self, x: &[f64], other: &SymBand, z: &[f64], y: &mut [f64]) {
         let (n, b) = (self.n, self.b);
         assert_eq!((other.n, other.b), (n, b), "matrices of one shape");
         if b == 3 && n >= 4 {
-            return self.mul_add_pair_b3(x, other, z, y);
+            return self.mul_sub_add_pair_b3(x, other, z, y);
         }
         let w = b + 1;
         for i in 0..n {
@@ -109,11 +109,11 @@ impl SymBand {
             let rb = &other.data[i * w..(i + 1) * w];
             let j0 = i.saturating_sub(b);
             let (xi, zi) = (x[i], z[i]);
-            let mut acc = ra[b] * xi + rb[b] * zi;
+            let mut acc = rb[b] * zi - ra[b] * xi;
             for j in j0..i {
                 let (aij, bij) = (ra[j + b - i], rb[j + b - i]);
-                acc += aij * x[j] + bij * z[j];
-                y[j] += aij * xi + bij * zi;
+                acc += bij * z[j] - aij * x[j];
+                y[j] += bij * zi - aij * xi;
             }
             y[i] += acc;
         }
@@ -121,17 +121,17 @@ impl SymBand {
 
     // The beam's half-bandwidth 3 with fixed-size rows: no bounds checks
     // or loop bookkeeping in the inner loop (same arithmetic, same order).
-    fn mul_add_pair_b3(&self, x: &[f64], other: &SymBand, z: &[f64], y: &mut [f64]) {
+    fn mul_sub_add_pair_b3(&self, x: &[f64], other: &SymBand, z: &[f64], y: &mut [f64]) {
         let n = self.n;
         let (x, z, y) = (&x[..n], &z[..n], &mut y[..n]);
         for i in 0..3 {
             let (ra, rb) = (&self.data[i * 4..i * 4 + 4], &other.data[i * 4..i * 4 + 4]);
             let (xi, zi) = (x[i], z[i]);
-            let mut acc = ra[3] * xi + rb[3] * zi;
+            let mut acc = rb[3] * zi - ra[3] * xi;
             for j in 0..i {
                 let (aij, bij) = (ra[j + 3 - i], rb[j + 3 - i]);
-                acc += aij * x[j] + bij * z[j];
-                y[j] += aij * xi + bij * zi;
+                acc += bij * z[j] - aij * x[j];
+                y[j] += bij * zi - aij * xi;
             }
             y[i] += acc;
         }
@@ -142,10 +142,10 @@ impl SymBand {
             let zs: &[f64; 4] = z[i - 3..=i].try_into().expect("4 entries");
             let ys: &mut [f64; 4] = (&mut y[i - 3..=i]).try_into().expect("4 entries");
             let (xi, zi) = (xs[3], zs[3]);
-            let mut acc = ra[3] * xi + rb[3] * zi;
+            let mut acc = rb[3] * zi - ra[3] * xi;
             for j in 0..3 {
-                acc += ra[j] * xs[j] + rb[j] * zs[j];
-                ys[j] += ra[j] * xi + rb[j] * zi;
+                acc += rb[j] * zs[j] - ra[j] * xs[j];
+                ys[j] += rb[j] * zi - ra[j] * xi;
             }
             ys[3] += acc;
         }
@@ -177,6 +177,77 @@ impl SymBand {
         // is most of their cost otherwise.
         let inv = (0..n).map(|i| 1.0 / l[i * w + b]).collect();
         Ok(BandCholesky { n, b, l, inv })
+    }
+}
+
+/// Two symmetric matrices of half-bandwidth 3 (the beam's) stored as full
+/// rows: entries (i, i−3) … (i, i+3) and a zero pad. A product then writes
+/// each y_i once from a sliding window, instead of scattering into the rows
+/// above as the symmetric storage must, and the eight products of a row are
+/// independent: the pass runs about twice as fast.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FullRowPair3 {
+    n: usize,
+    a: Vec<[f64; 8]>,
+    b: Vec<[f64; 8]>,
+}
+
+impl FullRowPair3 {
+    /// The pair (A, B); None unless both have half-bandwidth 3 and size ≥ 8.
+    pub fn new(a: &SymBand, b: &SymBand) -> Option<Self> {
+        if a.b != 3 || b.b != 3 || a.n != b.n || a.n < 8 {
+            return None;
+        }
+        let rows = |m: &SymBand| -> Vec<[f64; 8]> {
+            (0..m.n)
+                .map(|i| {
+                    let mut r = [0.0; 8];
+                    for (d, rd) in r.iter_mut().enumerate().take(7) {
+                        if let Some(j) = (i + d).checked_sub(3).filter(|&j| j < m.n) {
+                            *rd = m.get(i, j);
+                        }
+                    }
+                    r
+                })
+                .collect()
+        };
+        Some(Self {
+            n: a.n,
+            a: rows(a),
+            b: rows(b),
+        })
+    }
+
+    /// y += B z − A x.
+    pub fn mul_sub_add(&self, x: &[f64], z: &[f64], y: &mut [f64]) {
+        let n = self.n;
+        let (x, z, y) = (&x[..n], &z[..n], &mut y[..n]);
+        let edge = |i: usize| -> f64 {
+            let mut acc = 0.0;
+            for d in 0..7 {
+                if let Some(j) = (i + d).checked_sub(3).filter(|&j| j < n) {
+                    acc += self.b[i][d] * z[j] - self.a[i][d] * x[j];
+                }
+            }
+            acc
+        };
+        for (i, yi) in y.iter_mut().enumerate().take(3) {
+            *yi += edge(i);
+        }
+        for i in 3..n - 4 {
+            let xs: &[f64; 8] = x[i - 3..i + 5].try_into().expect("8 entries");
+            let zs: &[f64; 8] = z[i - 3..i + 5].try_into().expect("8 entries");
+            let (ra, rb) = (&self.a[i], &self.b[i]);
+            let mut p = [0.0; 8];
+            for d in 0..8 {
+                p[d] = rb[d] * zs[d] - ra[d] * xs[d];
+            }
+            // A fixed tree: the same sum on every machine.
+            y[i] += ((p[0] + p[4]) + (p[1] + p[5])) + ((p[2] + p[6]) + (p[3] + p[7]));
+        }
+        for i in n - 4..n {
+            y[i] += edge(i);
+        }
     }
 }
 
@@ -229,12 +300,20 @@ impl BandCholesky {
 
     /// Solves Lᵀ z = y in place.
     pub fn backward_in_place(&self, y: &mut [f64]) {
+        self.backward_each(y, |_, _| {});
+    }
+
+    /// Solves Lᵀ z = y in place, handing each z_i to `done` as soon as it
+    /// is final (from the last to the first): a caller that only consumes
+    /// z saves a pass over it.
+    pub fn backward_each(&self, y: &mut [f64], mut done: impl FnMut(usize, f64)) {
         let (b, w) = (self.b, self.b + 1);
         if b == 3 && self.n >= 4 {
             let y = &mut y[..self.n];
             for i in (3..self.n).rev() {
                 let zi = y[i] * self.inv[i];
                 y[i] = zi;
+                done(i, zi);
                 let row: &[f64; 4] = self.l[i * 4..i * 4 + 4].try_into().expect("row of 4");
                 let ys: &mut [f64; 3] = (&mut y[i - 3..i]).try_into().expect("3 entries");
                 for k in 0..3 {
@@ -244,6 +323,7 @@ impl BandCholesky {
             for i in (0..3).rev() {
                 let zi = y[i] * self.inv[i];
                 y[i] = zi;
+                done(i, zi);
                 let row = &self.l[i * 4 + 3 - i..i * 4 + 3];
                 for (yk, lik) in y[..i].iter_mut().zip(row) {
                     *yk -= lik * zi;
@@ -254,6 +334,7 @@ impl BandCholesky {
         for i in (0..self.n).rev() {
             let zi = y[i] * self.inv[i];
             y[i] = zi;
+            done(i, zi);
             // Column i of Lᵀ z: subtract from the rows above within the band.
             let k0 = i.saturating_sub(b);
             let row = &self.l[i * w + k0 + b - i..i * w + b];
@@ -313,6 +394,24 @@ mod tests {
             }
         }
         a
+    }
+
+    #[test]
+    fn full_rows_give_the_symmetric_product() {
+        let (a, b) = (
+            example(40, 3),
+            SymBand::combination(&[(0.5, &example(40, 3))]),
+        );
+        let pair = FullRowPair3::new(&a, &b).unwrap();
+        let x: Vec<f64> = (0..40).map(|i| (i as f64 * 0.37).sin()).collect();
+        let z: Vec<f64> = (0..40).map(|i| (i as f64 * 0.11).cos()).collect();
+        let (mut y1, mut y2) = (vec![1.0; 40], vec![1.0; 40]);
+        a.mul_sub_add_pair(&x, &b, &z, &mut y1);
+        pair.mul_sub_add(&x, &z, &mut y2);
+        for (p, q) in y1.iter().zip(&y2) {
+            assert!((p - q).abs() <= 1e-13 * (1.0 + p.abs()), "{p} vs {q}");
+        }
+        assert!(FullRowPair3::new(&example(40, 2), &example(40, 2)).is_none());
     }
 
     #[test]

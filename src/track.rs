@@ -19,7 +19,7 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::banded::{BandCholesky, BandError, SymBand};
+use crate::banded::{BandCholesky, BandError, FullRowPair3, SymBand};
 use crate::newmark::{Constants, Newmark, NewmarkError};
 
 /// Errors of the track model.
@@ -274,14 +274,19 @@ pub struct Track {
     n_elements: usize,
     mass: SymBand,
     stiffness: SymBand,
+    // K and M as full rows, for the history pass of every step.
+    rows: Option<FullRowPair3>,
     // Support dampers act on the translational DOF of sleeper nodes only.
     damping: Vec<f64>,
+    // The DOFs with a damper (most rails have none): the history loop visits only these.
+    damped: Vec<usize>,
     static_factor: BandCholesky,
     dynamic_factor: Option<(Constants, BandCholesky)>,
     state: RailState,
     prepared: Option<Prepared>,
     scratch: Vec<f64>,
     scratch2: Vec<f64>,
+    contact_buffer: Vec<Contact>,
 }
 
 impl Track {
@@ -312,6 +317,7 @@ impl Track {
             damping[2 * node] = params.c_support;
         }
         let static_factor = stiffness.cholesky()?;
+        let rows = FullRowPair3::new(&stiffness, &mass);
         Ok(Self {
             params,
             newmark,
@@ -319,6 +325,7 @@ impl Track {
             n_elements,
             mass,
             stiffness,
+            damped: damped_dofs(&damping),
             damping,
             static_factor,
             dynamic_factor: None,
@@ -329,7 +336,9 @@ impl Track {
             },
             prepared: None,
             scratch: vec![0.0; n_dof],
-            scratch2: vec![0.0; 2 * n_dof],
+            scratch2: vec![0.0; n_dof],
+            contact_buffer: Vec::new(),
+            rows,
         })
     }
 
@@ -424,10 +433,18 @@ impl Track {
     /// problem) with loads at `positions`: after this, [`Self::deflections`]
     /// and [`Self::commit`] take the load magnitudes.
     pub fn prepare(&mut self, dt: Option<f64>, positions: &[f64]) -> Result<(), TrackError> {
-        let contacts = positions
-            .iter()
-            .map(|&x| self.contact(x))
-            .collect::<Result<Vec<_>, _>>()?;
+        // Buffers are reused from step to step: a step allocates nothing.
+        let mut contacts = std::mem::take(&mut self.contact_buffer);
+        contacts.clear();
+        for &x in positions {
+            match self.contact(x) {
+                Ok(c) => contacts.push(c),
+                Err(e) => {
+                    self.contact_buffer = contacts;
+                    return Err(e);
+                }
+            }
+        }
         let mut p = self.prepared.take().unwrap_or_default();
         let n = self.dofs();
         // Increment form: K̄ Δu = f − K u + M(a2 u̇ + a3 ü) + C(a4 u̇ + a5 ü),
@@ -443,18 +460,19 @@ impl Track {
             Some(dt) => {
                 let (c, _) = self.dynamic_factor(dt)?;
                 let s = &self.state;
-                // With −u beside the history, one band pass gives −K u + M(a2 u̇ + a3 ü).
-                let (neg_u, hist) = self.scratch2.split_at_mut(n);
+                // One band pass gives M(a2 u̇ + a3 ü) − K u.
+                let hist = &mut self.scratch2[..n];
                 for i in 0..n {
-                    neg_u[i] = -s.u[i];
                     hist[i] = c.inertia_increment_history(s.v[i], s.a[i]);
                 }
-                self.stiffness
-                    .mul_add_pair(neg_u, &self.mass, hist, &mut p.free);
-                for (i, d) in self.damping.iter().enumerate() {
-                    if *d != 0.0 {
-                        p.free[i] += d * c.damping_increment_history(s.v[i], s.a[i]);
-                    }
+                match &self.rows {
+                    Some(rows) => rows.mul_sub_add(&s.u, hist, &mut p.free),
+                    None => self
+                        .stiffness
+                        .mul_sub_add_pair(&s.u, &self.mass, hist, &mut p.free),
+                }
+                for &i in &self.damped {
+                    p.free[i] += self.damping[i] * c.damping_increment_history(s.v[i], s.a[i]);
                 }
                 let (_, f) = self.dynamic_factor.as_ref().expect("factor made above");
                 (Some(c), f)
@@ -462,23 +480,31 @@ impl Track {
         };
         factor.forward_in_place(&mut p.free, 0);
         p.unit.resize_with(contacts.len(), Vec::new);
-        p.starts.clear();
-        p.ends.clear();
-        for (unit, c) in p.unit.iter_mut().zip(&contacts) {
-            unit.clear();
-            unit.resize(n, 0.0);
+        p.starts.resize(contacts.len(), 0);
+        p.ends.resize(contacts.len(), 0);
+        for (k, (unit, c)) in p.unit.iter_mut().zip(&contacts).enumerate() {
+            // Only [start, end) of the last step's vector is nonzero.
+            if unit.len() == n {
+                unit[p.starts[k]..p.ends[k]].fill(0.0);
+            } else {
+                unit.clear();
+                unit.resize(n, 0.0);
+            }
             unit[c.dof..c.dof + 4].copy_from_slice(&c.shape);
-            p.ends.push(factor.forward_sparse_in_place(unit, c.dof));
-            p.starts.push(c.dof);
+            p.ends[k] = factor.forward_sparse_in_place(unit, c.dof);
+            p.starts[k] = c.dof;
         }
         // z0_i = N_iᵀ (u + K̄⁻¹ f) = N_iᵀu + (L⁻¹N_i)·(L⁻¹f); H_ij = (L⁻¹N_i)·(L⁻¹N_j).
         let m = contacts.len();
-        p.z0 = (0..m)
-            .map(|i| {
-                contacts[i].displacement(&self.state.u) + dot_from(&p.unit[i], &p.free, p.starts[i])
-            })
-            .collect();
-        p.compliance = vec![0.0; m * m];
+        p.z0.clear();
+        for i in 0..m {
+            p.z0.push(
+                contacts[i].displacement(&self.state.u)
+                    + dot_range(&p.unit[i], &p.free, p.starts[i], p.ends[i]),
+            );
+        }
+        p.compliance.clear();
+        p.compliance.resize(m * m, 0.0);
         for i in 0..m {
             for j in 0..=i {
                 let h = dot_range(
@@ -492,7 +518,7 @@ impl Track {
             }
         }
         p.consts = consts;
-        p.contacts = contacts;
+        self.contact_buffer = std::mem::replace(&mut p.contacts, contacts);
         p.ready = true;
         self.prepared = Some(p);
         Ok(())
@@ -565,10 +591,8 @@ impl Track {
             }
             Some(c) => {
                 let (_, f) = self.dynamic_factor.as_ref().expect("prepared with it");
-                f.backward_in_place(x);
-                for (i, du) in x.iter().enumerate() {
-                    c.advance(*du, &mut s.u[i], &mut s.v[i], &mut s.a[i]);
-                }
+                let (u, v, a) = (&mut s.u, &mut s.v, &mut s.a);
+                f.backward_each(x, |i, du| c.advance(du, &mut u[i], &mut v[i], &mut a[i]));
             }
         }
         self.prepared = Some(Prepared { ready: false, ..p });
@@ -613,6 +637,7 @@ impl Track {
             };
             self.damping[2 * j * per] += c * depth;
         }
+        self.damped = damped_dofs(&self.damping);
         self.dynamic_factor = None;
         self.prepared = None;
     }
@@ -655,6 +680,10 @@ impl Track {
         self.stiffness.mul_add(&self.state.u, &mut ku);
         0.5 * dot_from(&mv, &self.state.v, 0) + 0.5 * dot_from(&ku, &self.state.u, 0)
     }
+}
+
+fn damped_dofs(damping: &[f64]) -> Vec<usize> {
+    (0..damping.len()).filter(|&i| damping[i] != 0.0).collect()
 }
 
 fn dot_range(a: &[f64], b: &[f64], start: usize, end: usize) -> f64 {
