@@ -245,8 +245,8 @@ impl FullRowPair3 {
             // A fixed tree: the same sum on every machine.
             y[i] += ((p[0] + p[4]) + (p[1] + p[5])) + ((p[2] + p[6]) + (p[3] + p[7]));
         }
-        for i in n - 4..n {
-            y[i] += edge(i);
+        for (i, yi) in y.iter_mut().enumerate().skip(n - 4) {
+            *yi += edge(i);
         }
     }
 }

@@ -462,8 +462,8 @@ impl Track {
                 let s = &self.state;
                 // One band pass gives M(a2 u̇ + a3 ü) − K u.
                 let hist = &mut self.scratch2[..n];
-                for i in 0..n {
-                    hist[i] = c.inertia_increment_history(s.v[i], s.a[i]);
+                for ((h, v), a) in hist.iter_mut().zip(&s.v).zip(&s.a) {
+                    *h = c.inertia_increment_history(*v, *a);
                 }
                 match &self.rows {
                     Some(rows) => rows.mul_sub_add(&s.u, hist, &mut p.free),
@@ -497,9 +497,9 @@ impl Track {
         // z0_i = N_iᵀ (u + K̄⁻¹ f) = N_iᵀu + (L⁻¹N_i)·(L⁻¹f); H_ij = (L⁻¹N_i)·(L⁻¹N_j).
         let m = contacts.len();
         p.z0.clear();
-        for i in 0..m {
+        for (i, c) in contacts.iter().enumerate() {
             p.z0.push(
-                contacts[i].displacement(&self.state.u)
+                c.displacement(&self.state.u)
                     + dot_range(&p.unit[i], &p.free, p.starts[i], p.ends[i]),
             );
         }
