@@ -351,4 +351,13 @@ def test_a_failed_step_leaves_no_outputs_behind(name):
     u.init()
     expect_error(u, lambda: u.get("u_u1"), "physical range")
     u.fmu.terminate()
-    assert all(math.isfinite(x) for x in u.get("y_1", "u_s", "u_u1", "u_u2"))
+    expect_error(u, lambda: u.get("u_u1"), "no outputs")
+    # After a successful calculation the outputs are readable after Terminate.
+    v = Unit(name)
+    v.init()
+    v.fmu.exitInitializationMode()
+    v.fmu.doStep(0.0, DT)
+    CASES["ProfileEstimator"][0](v, 1)
+    before = v.get("y_1", "u_s")
+    v.fmu.terminate()
+    assert v.get("y_1", "u_s") == before

@@ -61,10 +61,9 @@ pub struct Instance<M: Model> {
     stop_time: Option<f64>,
     // Size of the step that ends at `time`; None before the first step.
     pending_dt: Option<f64>,
-    // Value references of the Float64 outputs, checked after every step.
-    outputs: Vec<u32>,
-    // Their last good values, put back when a calculation fails.
-    last_good: Vec<f64>,
+    // The last calculation failed: the stored outputs are not a solution
+    // (getters after fmi3Terminate, which read them as stored, refuse).
+    failed: bool,
 }
 
 impl<M: Model> Instance<M> {
@@ -84,13 +83,7 @@ impl<M: Model> Instance<M> {
             start_time: 0.0,
             stop_time: None,
             pending_dt: None,
-            outputs: M::VARIABLES
-                .iter()
-                .enumerate()
-                .filter(|(_, v)| v.causality == Causality::Output && v.kind == Kind::Float64)
-                .map(|(i, _)| i as u32)
-                .collect(),
-            last_good: Vec::new(),
+            failed: false,
         }
     }
 
@@ -129,20 +122,13 @@ impl<M: Model> Instance<M> {
             self.recalculate = true;
         }
         if self.recalculate {
-            // The model writes the outputs in place; if it fails, the last
-            // good ones are put back (getters after fmi3Terminate read the
-            // stored values), and `recalculate` stays set, so no getter in
-            // Step Mode ever sees a failed step's outputs.
-            self.last_good.clear();
-            self.last_good
-                .extend(self.outputs.iter().map(|&vr| self.values.f64(vr)));
-            let result = self.calculate();
-            if result.is_err() {
-                for (&vr, &x) in self.outputs.iter().zip(&self.last_good) {
-                    self.values.set_f64(vr, x);
-                }
-            }
-            result?;
+            // The model writes the outputs in place; if it fails,
+            // `recalculate` stays set, so no getter in Step Mode ever sees a
+            // failed step's outputs, and `failed` makes the getters after
+            // fmi3Terminate refuse them too.
+            self.failed = true;
+            self.calculate()?;
+            self.failed = false;
             self.recalculate = false;
         }
         Ok(())
@@ -152,21 +138,21 @@ impl<M: Model> Instance<M> {
         let model = self.model.as_mut().ok_or("model not built")?;
         // The model may read the time it solves for.
         self.values.set_f64(0, self.time);
+        self.values.take_non_finite();
         model.calculate(
             &mut self.values,
             self.pending_dt,
             self.time - self.start_time,
         )?;
         // Finite inputs can still overflow (say 1e300 m/s²): refuse the
-        // step rather than hand out NaN or infinity.
-        for &vr in &self.outputs {
-            let x = self.values.f64(vr);
-            if !x.is_finite() {
-                return Err(format!(
-                    "the step gives {} = {x}: the inputs are out of any physical range",
-                    M::VARIABLES[vr as usize].name
-                ));
-            }
+        // step rather than hand out NaN or infinity. Models write outputs
+        // only through set_f64, which notes the first non-finite one.
+        if let Some(vr) = self.values.take_non_finite() {
+            return Err(format!(
+                "the step gives {} = {}: the inputs are out of any physical range",
+                M::VARIABLES[vr as usize].name,
+                self.values.f64(vr)
+            ));
         }
         Ok(())
     }
@@ -190,6 +176,8 @@ impl<M: Model> Instance<M> {
         }
         if self.mode != Mode::Terminated {
             self.refresh()?;
+        } else if self.failed {
+            return Err("the last calculation failed: there are no outputs to read".into());
         }
         Ok(())
     }
@@ -577,7 +565,7 @@ pub unsafe fn get_scalars<M: Model, T: Copy>(
     nvr: usize,
     out: *mut T,
     nv: usize,
-    extract: fn(&Value) -> Option<T>,
+    extract: impl Fn(&Value) -> Option<T>,
 ) -> Status {
     enter::<M>(ptr, function, GETTABLE, |inst| {
         counts(nvr, nv)?;
@@ -607,7 +595,7 @@ pub unsafe fn set_scalars<M: Model, T: Copy>(
     nvr: usize,
     values: *const T,
     nv: usize,
-    wrap: fn(T) -> Value,
+    wrap: impl Fn(T) -> Value,
 ) -> Status {
     enter::<M>(ptr, function, SETTABLE, |inst| {
         counts(nvr, nv)?;

@@ -226,7 +226,7 @@ pub enum Value {
 
 /// The current value of every variable, indexed by value reference.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Values(Vec<Value>);
+pub struct Values(Vec<Value>, Option<u32>);
 
 impl Values {
     /// Every variable at its start value (outputs and time at 0).
@@ -247,7 +247,15 @@ impl Values {
                     (Kind::String, Start::None) => Value::Str(CString::default()),
                 })
                 .collect(),
+            None,
         )
+    }
+
+    /// The first value reference given a non-finite number by
+    /// [`Self::set_f64`] since the last call, which clears it: the check of
+    /// a model's outputs costs nothing on the way.
+    pub fn take_non_finite(&mut self) -> Option<u32> {
+        self.1.take()
     }
 
     /// All values.
@@ -273,6 +281,9 @@ impl Values {
     pub fn set_f64(&mut self, vr: u32, x: f64) {
         if let Some(Value::F64(v)) = self.0.get_mut(vr as usize) {
             *v = x;
+            if !x.is_finite() && self.1.is_none() {
+                self.1 = Some(vr);
+            }
         }
     }
 
