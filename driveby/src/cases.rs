@@ -9,10 +9,11 @@ use serde::Serialize;
 
 use crate::cosim::{self, Coupling, Options, RawRun, RoadOptions, Run, TrackOptions};
 use crate::damage::{self, Zone};
-use crate::estimation::{self, EstimationReport};
+use crate::estimation::{self, EstimationReport, Method};
 use crate::output::{write_csv, write_json, RunSummary};
 use crate::plot::{self, Figure, Panel, Series};
 use crate::Error;
+use driveby_core::band::{band_pass, BAND};
 
 const TRUE: RGBColor = RGBColor(30, 30, 30);
 const CALC: RGBColor = RGBColor(220, 50, 40);
@@ -77,10 +78,6 @@ pub struct DamageReport {
     pub median_window_m: f64,
 }
 
-fn axle_points(run: &Run, axle: usize, f: impl Fn(&cosim::Sample) -> f64) -> Vec<(f64, f64)> {
-    run.samples.iter().map(|s| (s.x[axle], f(s))).collect()
-}
-
 fn series(label: &str, color: RGBColor, width: u32, points: Vec<(f64, f64)>) -> Series {
     Series {
         label: label.to_string(),
@@ -90,11 +87,34 @@ fn series(label: &str, color: RGBColor, width: u32, points: Vec<(f64, f64)>) -> 
     }
 }
 
+/// True and calculated profile under each axle. The Kalman estimate's level
+/// and longest waves are not observable (they drift within the prior), so
+/// for it both are drawn in the 1–30 m band its error is judged in.
 fn profile_figure(run: &Run, true_label: &str, e: &EstimationReport) -> Figure {
     let method = serde_json::to_value(e.options.method)
         .ok()
         .and_then(|v| v.as_str().map(String::from))
         .unwrap_or_default();
+    let in_band = e.options.method == Method::Kalman;
+    let n = run.samples.len();
+    let dx = if n > 1 {
+        (run.samples[n - 1].x[0] - run.samples[0].x[0]) / (n - 1) as f64
+    } else {
+        1.0
+    };
+    let shown = |a: usize, f: &dyn Fn(&cosim::Sample) -> f64| -> Vec<(f64, f64)> {
+        let y: Vec<f64> = run.samples.iter().map(f).collect();
+        let y = if in_band {
+            band_pass(&y, dx, BAND.0, BAND.1).unwrap_or(y)
+        } else {
+            y
+        };
+        run.samples
+            .iter()
+            .zip(y)
+            .map(|(s, v)| (s.x[a], v * 1e3))
+            .collect()
+    };
     let panels = (0..2)
         .map(|a| Panel {
             caption: format!(
@@ -104,24 +124,18 @@ fn profile_figure(run: &Run, true_label: &str, e: &EstimationReport) -> Figure {
                 e.band_rms_m[a] * 1e3
             ),
             series: vec![
-                series(
-                    true_label,
-                    TRUE,
-                    1,
-                    axle_points(run, a, |s| s.y_true[a] * 1e3),
-                ),
-                series(
-                    "calculated profile",
-                    CALC,
-                    0,
-                    axle_points(run, a, |s| s.y_est[a] * 1e3),
-                ),
+                series(true_label, TRUE, 1, shown(a, &|s| s.y_true[a])),
+                series("calculated profile", CALC, 0, shown(a, &|s| s.y_est[a])),
             ],
         })
         .collect();
     Figure {
         x_label: "position of the axle x (m)".into(),
-        y_label: "profile (mm)".into(),
+        y_label: if in_band {
+            "profile in the 1-30 m band (mm)".into()
+        } else {
+            "profile (mm)".into()
+        },
         panels,
         shade: None,
     }
@@ -282,6 +296,23 @@ pub fn damage(
     let diff_both = both(&diff_residual);
     let single_both = both(&single_residual);
 
+    // With noisy sensors the estimate's level drifts (it is not observable):
+    // the figure then shows what the detector sees, each pass less its
+    // running median.
+    let residuals = o.estimation.method == Method::Kalman;
+    let drawn = |run: &Run, a: usize| -> Vec<(f64, f64)> {
+        let y: Vec<f64> = run.samples.iter().map(|s| s.y_est[a]).collect();
+        let y = if residuals {
+            damage::residual_from_median(&y, window)
+        } else {
+            y
+        };
+        run.samples
+            .iter()
+            .zip(y)
+            .map(|(s, v)| (s.x[a], v * 1e3))
+            .collect()
+    };
     let panels = (0..2)
         .map(|a| Panel {
             caption: format!("Axle {}", a + 1),
@@ -292,21 +323,20 @@ pub fn damage(
                     &format!("calculated, {:.0} % stiffness loss", tr.damage_loss * 100.0),
                     CALC,
                     1,
-                    axle_points(&damaged, a, |s| s.y_est[a] * 1e3),
+                    drawn(&damaged, a),
                 ),
-                series(
-                    "calculated, healthy track",
-                    HEALTHY,
-                    1,
-                    axle_points(&healthy, a, |s| s.y_est[a] * 1e3),
-                ),
+                series("calculated, healthy track", HEALTHY, 1, drawn(&healthy, a)),
             ],
         })
         .collect();
     plot::save(
         &Figure {
             x_label: "position of the axle x (m)".into(),
-            y_label: "calculated loaded profile (mm)".into(),
+            y_label: if residuals {
+                format!("calculated profile - {window_m:.0} m median (mm)")
+            } else {
+                "calculated loaded profile (mm)".into()
+            },
             panels,
             shade: Some((tr.damage_start, tr.damage_end, "damage zone".into())),
         },
