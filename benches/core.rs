@@ -9,7 +9,7 @@ use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use driveby_core::coupled::{Coupled, CoupledParams};
 use driveby_core::halfcar::{simulate_rigid, HalfCar, HalfCarParams};
 use driveby_core::inverse::DirectInverse;
-use driveby_core::kalman::{smooth_profile, KalmanEstimator, KalmanParams};
+use driveby_core::kalman::{smooth_profile, smooth_rigid_road, KalmanEstimator, KalmanParams};
 use driveby_core::road::RoadSpec;
 use driveby_core::track::{Track, TrackParams};
 
@@ -65,6 +65,13 @@ fn benches(c: &mut Criterion) {
             black_box(
                 smooth_profile(p, 0.5, KalmanParams::default(), &t, &acc, &rate, (0.0, 0.0))
                     .unwrap(),
+            )
+        })
+    });
+    c.bench_function("kalman_rigid_road_5000_samples", |b| {
+        b.iter(|| {
+            black_box(
+                smooth_rigid_road(p, 0.5, KalmanParams::default(), 1e-3, &acc, &rate, 0.0).unwrap(),
             )
         })
     });

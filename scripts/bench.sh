@@ -60,6 +60,9 @@ rows = [
     ("Kalman filter (lag 0), per sample", med("kalman_lag_0s_5000_samples") / 4999, 14000, ""),
     ("Kalman filter + fixed-lag smoother (2 s), per sample", med("kalman_lag_2s_5000_samples") / 4999, 20000, ""),
     ("Kalman filter + offline RTS smoother, per sample", med("kalman_offline_smoother_5000_samples") / 4999, 14200, ""),
+    # The delay-line smoother, n = 247 states: predict 2 n (8·13 + n), two
+    # scalar Joseph updates about 4 n² each, the backward pass about 6 n.
+    ("Joint rigid-road smoother (247 states), per sample", med("kalman_rigid_road_5000_samples") / 4999, 2 * 247 * (104 + 247) + 8 * 247 * 247 + 6 * 247, ""),
     ("FE track 140 m (234 elements), per step", med("track_234_elements_1000_steps") / 1000, 84 * dofs(234), "<= 10 us"),
     ("FE track 1 km (1667 elements), whole line", med("track_1km_whole_100_steps") / 100, 84 * dofs(1667), ""),
     ("FE track 10 km (16667 elements), whole line", med("track_10km_whole_10_steps") / 10, 84 * dofs(16667), ""),
@@ -156,8 +159,8 @@ for m in ["direct", "damped", "kalman"]:
 k = json.load(open(f"{work}/noisy-kalman-0.01/road.json"))["estimation"]
 L += [
     "",
-    f"kalman at 0.01 m/s2: before the two-axle fusion {k['unfused_band_error_percent'][0]:.2f} / {k['unfused_band_error_percent'][1]:.2f} % "
-    f"(front weight {k['fusion_front_weight']:.2f}); the FMU's 2 s fixed-lag outputs differ from the offline smoother by "
+    f"kalman at 0.01 m/s2 is the joint rigid-road smoother (one profile under both axles); the per-axle smoother reaches "
+    f"{k['per_axle_band_error_percent'][0]:.2f} / {k['per_axle_band_error_percent'][1]:.2f} %, and the FMU's 2 s fixed-lag outputs differ from it by "
     f"{k['fixed_lag_vs_offline_percent'][0]:.2f} / {k['fixed_lag_vs_offline_percent'][1]:.2f} % of the band RMS.",
 ]
 L.append("")

@@ -4,9 +4,7 @@
 use driveby_core::band::{band_error, BAND};
 use driveby_core::halfcar::{simulate_rigid, HalfCarParams};
 use driveby_core::inverse::estimate_profile;
-use driveby_core::kalman::{
-    fuse_rigid_axles, rigid_fusion_weight, smooth_profile, KalmanEstimator, KalmanParams,
-};
+use driveby_core::kalman::{smooth_profile, smooth_rigid_road, KalmanEstimator, KalmanParams};
 use driveby_core::road::{white_noise, RoadSpec};
 
 const DT: f64 = 1e-3;
@@ -131,24 +129,11 @@ fn noisy_road_profile_within_the_band_bars() {
             100.0 * derr[0] / truth[0],
             100.0 * derr[1] / truth[1]
         );
-        let w = rigid_fusion_weight(
-            HalfCarParams::ROAD,
-            0.5,
-            kalman(na, nr),
-            &case.t,
-            &case.x1,
-            7,
-        )
-        .unwrap();
-        let fused = fuse_rigid_axles(&case.x1, &est, HalfCarParams::ROAD.wheelbase(), w);
-        let (ferr, _) = band_errors(&case, &fused);
         let damped =
             estimate_profile(HalfCarParams::ROAD, 0.6, &case.t, &acc, &rate, (0.0, 0.0)).unwrap();
         let (gerr, _) = band_errors(&case, &damped);
         eprintln!(
-            "noise {na}/{nr}: fused axles (front weight {w:.3}) {:.2} % / {:.2} %, damped direct (gamma 0.6) {:.2} % / {:.2} %",
-            100.0 * ferr[0] / truth[0],
-            100.0 * ferr[1] / truth[1],
+            "noise {na}/{nr}: damped direct (gamma 0.6) {:.2} % / {:.2} %",
             100.0 * gerr[0] / truth[0],
             100.0 * gerr[1] / truth[1]
         );
@@ -232,4 +217,39 @@ fn variable_steps_keep_the_noise_free_band_error() {
     let (err2, _) = band_error(&x2, &e2, &y2, 0.02, BAND).unwrap();
     eprintln!("noise-free kalman, variable steps: band error {err1:.3e} / {err2:.3e} m");
     assert!(err1 <= 1e-5 && err2 <= 1e-5);
+}
+
+#[test]
+fn joint_rigid_road_smoother_beats_the_per_axle_one() {
+    // The delay-line smoother: one profile under both axles.
+    let case = road_case();
+    for (na, nr, bar) in [(1e-6, 1e-8, 1e-5), (0.01, 1e-4, 0.10), (0.001, 1e-5, 0.02)] {
+        let noise_free = na < 1e-5;
+        let (acc, rate) = if noise_free {
+            (case.acc.clone(), case.rate.clone())
+        } else {
+            (noisy(&case.acc, na, 11), noisy(&case.rate, nr, 12))
+        };
+        let k = kalman(na, nr);
+        let joint = smooth_rigid_road(HalfCarParams::ROAD, 0.5, k, DT, &acc, &rate, 0.0).unwrap();
+        let (err, truth) = band_errors(&case, &joint);
+        let (per_axle, _) = band_errors(&case, &smoothed(&case, k, &acc, &rate));
+        eprintln!(
+            "noise {na}/{nr}: joint rigid-road smoother {:.3e} / {:.3e} m ({:.2} / {:.2} %), per axle {:.2} / {:.2} %",
+            err[0],
+            err[1],
+            100.0 * err[0] / truth[0],
+            100.0 * err[1] / truth[1],
+            100.0 * per_axle[0] / truth[0],
+            100.0 * per_axle[1] / truth[1]
+        );
+        for a in 0..2 {
+            if noise_free {
+                assert!(err[a] <= bar, "axle {}: {}", a + 1, err[a]);
+            } else {
+                assert!(err[a] <= bar * truth[a], "axle {}: {}", a + 1, err[a]);
+                assert!(err[a] < per_axle[a], "axle {}", a + 1);
+            }
+        }
+    }
 }

@@ -7,11 +7,12 @@
 //! profile from the core's offline RTS smoother over the same samples (a
 //! fixed lag leaves the last `lag` seconds of a pass unsmoothed); the
 //! report says how far the FMU's fixed-lag outputs are from it. On a road
-//! the two axles' estimates are then fused (the rear rides the front's
-//! profile a wheelbase later).
+//! the pass is then smoothed once more with the core's joint rigid-road
+//! smoother, which knows the rear axle rides the front one's profile a
+//! wheelbase later, and that is the pass's profile.
 
 use driveby_core::band::{band_error, BAND};
-use driveby_core::kalman::{fuse_rigid_axles, rigid_fusion_weight, smooth_profile, KalmanParams};
+use driveby_core::kalman::{smooth_profile, smooth_rigid_road, KalmanParams};
 use driveby_core::road::white_noise;
 use driveby_core::HalfCarParams;
 use serde::Serialize;
@@ -189,15 +190,14 @@ pub struct EstimationReport {
     /// kalman: the FMU's fixed-lag outputs against the offline smoother,
     /// band RMS of the difference over the points they cover, % of band_rms.
     pub fixed_lag_vs_offline_percent: Option<[f64; 2]>,
-    /// kalman on a road: the front-axle weight of the two-axle fusion.
-    pub fusion_front_weight: Option<f64>,
-    /// kalman on a road: the band error before the fusion, %.
-    pub unfused_band_error_percent: Option<[f64; 2]>,
+    /// kalman on a road: the band error of the per-axle smoother, which
+    /// does not use the rear axle's delay, %.
+    pub per_axle_band_error_percent: Option<[f64; 2]>,
 }
 
 /// Completes a run's profile from what the estimator FMU gave (`raw`, the
 /// [`OUTPUTS`] at each point): kept as it is for the direct methods, the
-/// offline smoother's (fused on a road) for kalman; and reports the band
+/// offline smoother's (on a road the joint one) for kalman; and reports the band
 /// errors. `rigid` says the two axles ride one profile (a road).
 pub fn finish(
     run: &mut Run,
@@ -215,8 +215,7 @@ pub fn finish(
         1.0
     };
     let mut lag_percent = None;
-    let mut fusion = None;
-    let mut unfused = None;
+    let mut per_axle = None;
     if e.method == Method::Kalman {
         // The fixed-lag value of point j arrives when t_smooth = t_j.
         let t0 = run.samples[0].t;
@@ -252,20 +251,12 @@ pub fn finish(
         }
         if rigid {
             let (before, _) = band_errors(run, |s| s.y_est)?;
-            unfused = Some([100.0 * before[0] / truth[0], 100.0 * before[1] / truth[1]]);
-            let x1: Vec<f64> = run.samples.iter().map(|s| s.x[0]).collect();
-            let w = rigid_fusion_weight(params, 0.5, k, &t, &x1, e.seed ^ 0xF00D)
-                .map_err(|err| Error::Input(format!("kalman fusion: {err}")))?;
-            let est: Vec<(f64, f64)> = run
-                .samples
-                .iter()
-                .map(|s| (s.y_est[0], s.y_est[1]))
-                .collect();
-            let fused = fuse_rigid_axles(&x1, &est, params.wheelbase(), w);
-            for (s, f) in run.samples.iter_mut().zip(fused) {
-                s.y_est = [f.0, f.1];
+            per_axle = Some([100.0 * before[0] / truth[0], 100.0 * before[1] / truth[1]]);
+            let joint = smooth_rigid_road(params, 0.5, k, dt, &acc, &rate, 0.0)
+                .map_err(|err| Error::Input(format!("kalman rigid-road smoother: {err}")))?;
+            for (s, p) in run.samples.iter_mut().zip(joint) {
+                s.y_est = [p.0, p.1];
             }
-            fusion = Some(w);
         }
     }
     let (err, truth) = band_errors(run, |s| s.y_est)?;
@@ -276,8 +267,7 @@ pub fn finish(
         band_rms_m: truth,
         band_error_percent: [100.0 * err[0] / truth[0], 100.0 * err[1] / truth[1]],
         fixed_lag_vs_offline_percent: lag_percent,
-        fusion_front_weight: fusion,
-        unfused_band_error_percent: unfused,
+        per_axle_band_error_percent: per_axle,
     })
 }
 

@@ -132,9 +132,9 @@ fn band_text(e: &EstimationReport) -> String {
     if let Some(l) = e.fixed_lag_vs_offline_percent {
         s += &format!("; FMU fixed lag vs offline {:.2} / {:.2} %", l[0], l[1]);
     }
-    if let (Some(w), Some(u)) = (e.fusion_front_weight, e.unfused_band_error_percent) {
+    if let Some(u) = e.per_axle_band_error_percent {
         s += &format!(
-            "; two-axle fusion (front weight {w:.2}) from {:.2} / {:.2} %",
+            "; one profile under both axles (per axle: {:.2} / {:.2} %)",
             u[0], u[1]
         );
     }

@@ -308,9 +308,9 @@ fn kalman_meets_the_band_bars_on_a_noisy_road_where_direct_fails() {
             run(Method::Damped),
         );
         eprintln!(
-            "noise {na} m/s2, {nr} rad/s, band error %: kalman {:?} (unfused {:?}, fixed lag vs offline {:?}), direct {:?}, damped {:?}",
+            "noise {na} m/s2, {nr} rad/s, band error %: kalman {:?} (per axle {:?}, fixed lag vs offline {:?}), direct {:?}, damped {:?}",
             k.band_error_percent,
-            k.unfused_band_error_percent.unwrap(),
+            k.per_axle_band_error_percent.unwrap(),
             k.fixed_lag_vs_offline_percent.unwrap(),
             d.band_error_percent,
             g.band_error_percent
@@ -321,10 +321,11 @@ fn kalman_meets_the_band_bars_on_a_noisy_road_where_direct_fails() {
             assert!(g.band_error_percent[a] > k.band_error_percent[a]);
             assert!(k.fixed_lag_vs_offline_percent.unwrap()[a] <= 5.0);
         }
-        // The two-axle fusion helps the worse axle and does not spoil the other.
-        let unfused = k.unfused_band_error_percent.unwrap();
-        assert!(k.band_error_percent[0] < unfused[0]);
-        assert!(k.band_error_percent[1] < 1.1 * unfused[1]);
+        // One profile under both axles beats a profile per axle.
+        let per_axle = k.per_axle_band_error_percent.unwrap();
+        for (a, (joint, alone)) in k.band_error_percent.iter().zip(per_axle).enumerate() {
+            assert!(*joint < alone, "axle {}", a + 1);
+        }
     }
 }
 
