@@ -27,6 +27,10 @@
 //! and the fixed-lag smoother ([`KalmanEstimator`]) share it; the fixed
 //! lag composes the maps in a two-stack queue, O(1) amortised per step
 //! whatever the lag.
+//!
+//! On a rigid road the two axles ride one profile: [`smooth_rigid_road`]
+//! carries that profile between the axles as a delay line and smooths it
+//! once, for both.
 
 use nalgebra::{Matrix2, Matrix4, SMatrix, SVector, Vector2, Vector4};
 use serde::{Deserialize, Serialize};

@@ -6,7 +6,9 @@
 //! integrator ([`newmark`], the only place that computes Newmark
 //! constants), the rail model ([`track`], with its banded solver in
 //! [`banded`]), the surface profile ([`road`]), the paper's direct inverse
-//! ([`inverse`]) and the monolithic vehicle–track reference ([`coupled`]).
+//! ([`inverse`]), the Kalman/RTS estimator for noisy sensors ([`kalman`],
+//! its errors judged in the wavelength band of [`band`]) and the
+//! monolithic vehicle–track reference ([`coupled`]).
 //!
 //! Conventions: SI units, displacements upward positive, forces of a wheel
 //! on the surface downward positive.
