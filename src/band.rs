@@ -96,7 +96,7 @@ fn detrend(y: &[f64]) -> Vec<f64> {
 }
 
 /// Linear interpolation of (x, y) onto a uniform grid of spacing `dx`
-/// from x[0]; x must increase.
+/// from `x[0]`; x must increase.
 pub fn resample(x: &[f64], y: &[f64], dx: f64) -> Result<Vec<f64>, BandError> {
     if x.len() != y.len()
         || x.len() < 4

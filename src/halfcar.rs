@@ -487,7 +487,7 @@ fn check_finite(name: &'static str, value: f64) -> Result<(), HalfCarError> {
 
 /// Runs the half-car over a rigid profile sampled at the time points
 /// `t[0] < t[1] < …`, starting at rest in static equilibrium on
-/// (y_1[0], y_2[0]). Returns the state at every time point.
+/// (`y_1[0]`, `y_2[0]`). Returns the state at every time point.
 pub fn simulate_rigid(
     params: HalfCarParams,
     gamma: f64,

@@ -189,7 +189,7 @@ impl DirectInverse {
 }
 
 /// Runs the direct method over whole sample series at time points `t`
-/// (t[0] is the start, where the car rests on (y_1,start, y_2,start)).
+/// (`t[0]` is the start, where the car rests on (y_1,start, y_2,start)).
 /// Returns (y_1, y_2) at every time point.
 pub fn estimate_profile(
     params: HalfCarParams,

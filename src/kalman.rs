@@ -736,7 +736,7 @@ pub struct Smoothed {
 }
 
 /// The Kalman filter and RTS smoother over whole sample series at time
-/// points `t` (t[0] is the start, where the car rests on the unknown
+/// points `t` (`t[0]` is the start, where the car rests on the unknown
 /// initial profile of mean `y_start`).
 pub fn smooth_profile(
     params: HalfCarParams,
