@@ -78,6 +78,15 @@ pub struct DamageReport {
     pub median_window_m: f64,
 }
 
+/// (position of `axle`, value in mm) for every sample of `run`.
+fn points_mm(run: &Run, axle: usize, values: Vec<f64>) -> Vec<(f64, f64)> {
+    run.samples
+        .iter()
+        .zip(values)
+        .map(|(s, v)| (s.x[axle], v * 1e3))
+        .collect()
+}
+
 fn series(label: &str, color: RGBColor, width: u32, points: Vec<(f64, f64)>) -> Series {
     Series {
         label: label.to_string(),
@@ -109,11 +118,7 @@ fn profile_figure(run: &Run, true_label: &str, e: &EstimationReport) -> Figure {
         } else {
             y
         };
-        run.samples
-            .iter()
-            .zip(y)
-            .map(|(s, v)| (s.x[a], v * 1e3))
-            .collect()
+        points_mm(run, a, y)
     };
     let panels = (0..2)
         .map(|a| Panel {
@@ -307,11 +312,7 @@ pub fn damage(
         } else {
             y
         };
-        run.samples
-            .iter()
-            .zip(y)
-            .map(|(s, v)| (s.x[a], v * 1e3))
-            .collect()
+        points_mm(run, a, y)
     };
     let panels = (0..2)
         .map(|a| Panel {

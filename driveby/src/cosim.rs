@@ -241,6 +241,58 @@ fn vehicle_unit(o: &Options, name: &str, p: &HalfCarParams, x_start: f64) -> Res
     Ok(u)
 }
 
+/// The ProfileEstimator of a run: fed the 'measured' signals with the run's
+/// sensor noise added, it keeps all its outputs at every point.
+struct Estimator {
+    unit: Unit,
+    inputs: [u32; 2],
+    outputs: [u32; 5],
+    noise: (Vec<f64>, Vec<f64>),
+    raw: Vec<[f64; 5]>,
+}
+
+impl Estimator {
+    /// Loaded, configured for the run's method and in Initialization Mode.
+    fn new(
+        o: &Options,
+        p: &HalfCarParams,
+        x_start: f64,
+        y_start: [f64; 2],
+        prior: f64,
+        steps: usize,
+    ) -> Result<Self, Error> {
+        let mut unit = vehicle_unit(o, "ProfileEstimator", p, x_start)?;
+        o.estimation.configure(&mut unit, y_start, o.speed, prior)?;
+        let inputs = unit.vrs(["acc_s", "pitch_rate"])?;
+        let outputs = unit.vrs(estimation::OUTPUTS)?;
+        unit.enter_init(0.0)?;
+        Ok(Self {
+            unit,
+            inputs,
+            outputs,
+            noise: o.estimation.noise(steps + 1),
+            raw: Vec::with_capacity(steps + 1),
+        })
+    }
+
+    /// The estimate at the current point, into `s` (and kept).
+    fn read(&mut self, s: &mut Sample) -> Result<(), Error> {
+        let r = self.unit.get_vr(&self.outputs)?;
+        (s.y_est, s.y_filter) = ([r[0], r[1]], [r[0], r[1]]);
+        self.raw.push(r);
+        Ok(())
+    }
+
+    /// Point k: the noise joins the signals of `s`, which the estimator
+    /// takes; its estimate goes into `s`.
+    fn measure(&mut self, k: usize, s: &mut Sample) -> Result<(), Error> {
+        s.acc_s += self.noise.0[k];
+        s.pitch_rate += self.noise.1[k];
+        self.unit.set_vr(&self.inputs, &[s.acc_s, s.pitch_rate])?;
+        self.read(s)
+    }
+}
+
 /// Road → HalfCar → ProfileEstimator (Figure 2(a)).
 pub fn road(o: &Options, r: &RoadOptions) -> Result<RawRun, Error> {
     let p = vehicle(o, HalfCarParams::ROAD)?;
@@ -301,40 +353,23 @@ pub fn road(o: &Options, r: &RoadOptions) -> Result<RawRun, Error> {
             ..Sample::default()
         })
     };
-    let first = flow(&mut road, &mut car)?;
-    let mut est = vehicle_unit(o, "ProfileEstimator", &p, x_start)?;
-    o.estimation
-        .configure(&mut est, first.y_true, o.speed, estimation::ROAD_PRIOR)?;
-    let est_in = est.vrs(["acc_s", "pitch_rate"])?;
-    let est_out = est.vrs(estimation::OUTPUTS)?;
-    est.enter_init(0.0)?;
-    for u in [&mut road, &mut car, &mut est] {
+    let mut first = flow(&mut road, &mut car)?;
+    let mut est = Estimator::new(o, &p, x_start, first.y_true, estimation::ROAD_PRIOR, n)?;
+    for u in [&mut road, &mut car, &mut est.unit] {
         u.exit_init()?;
     }
-    let (noise_acc, noise_rate) = o.estimation.noise(n + 1);
+    est.read(&mut first)?;
     let mut samples = Vec::with_capacity(n + 1);
-    let mut raw = Vec::with_capacity(n + 1);
-    let r = est.get_vr(&est_out)?;
-    samples.push(Sample {
-        y_est: [r[0], r[1]],
-        y_filter: [r[0], r[1]],
-        ..first
-    });
-    raw.push(r);
+    samples.push(first);
     let mut progress = Progress::new(n, o.progress, "road");
     let start = Instant::now();
     for k in 1..=n {
         let t0 = (k - 1) as f64 * o.dt;
-        for u in [&mut road, &mut car, &mut est] {
+        for u in [&mut road, &mut car, &mut est.unit] {
             u.step(t0, o.dt)?;
         }
         let mut s = flow(&mut road, &mut car)?;
-        s.acc_s += noise_acc[k];
-        s.pitch_rate += noise_rate[k];
-        est.set_vr(&est_in, &[s.acc_s, s.pitch_rate])?;
-        let r = est.get_vr(&est_out)?;
-        (s.y_est, s.y_filter) = ([r[0], r[1]], [r[0], r[1]]);
-        raw.push(r);
+        est.measure(k, &mut s)?;
         s.t = k as f64 * o.dt;
         samples.push(s);
         progress.tick(k);
@@ -345,7 +380,7 @@ pub fn road(o: &Options, r: &RoadOptions) -> Result<RawRun, Error> {
             samples,
             wall: start.elapsed(),
         },
-        estimator: raw,
+        estimator: est.raw,
     })
 }
 
@@ -431,41 +466,24 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
     };
     // The static equilibrium is always iterated: the schemes differ in time.
     let f0 = car.get_vr(&car_f)?;
-    let first = couple(&mut car, &mut rail, [f64::MAX; 2], f0, Coupling::Iterate)?;
-    let mut est = vehicle_unit(o, "ProfileEstimator", &p, x_start)?;
-    o.estimation
-        .configure(&mut est, first.y_true, o.speed, estimation::TRACK_PRIOR)?;
-    let est_in = est.vrs(["acc_s", "pitch_rate"])?;
-    let est_out = est.vrs(estimation::OUTPUTS)?;
-    est.enter_init(0.0)?;
-    for u in [&mut car, &mut rail, &mut est] {
+    let mut first = couple(&mut car, &mut rail, [f64::MAX; 2], f0, Coupling::Iterate)?;
+    let mut est = Estimator::new(o, &p, x_start, first.y_true, estimation::TRACK_PRIOR, n)?;
+    for u in [&mut car, &mut rail, &mut est.unit] {
         u.exit_init()?;
     }
-    let (noise_acc, noise_rate) = o.estimation.noise(n + 1);
+    est.read(&mut first)?;
     let mut samples = Vec::with_capacity(n + 1);
-    let mut raw = Vec::with_capacity(n + 1);
-    let r = est.get_vr(&est_out)?;
-    samples.push(Sample {
-        y_est: [r[0], r[1]],
-        y_filter: [r[0], r[1]],
-        ..first
-    });
-    raw.push(r);
+    samples.push(first);
     let mut progress = Progress::new(n, o.progress, "track");
     let start = Instant::now();
     for k in 1..=n {
         let t0 = (k - 1) as f64 * o.dt;
-        for u in [&mut car, &mut rail, &mut est] {
+        for u in [&mut car, &mut rail, &mut est.unit] {
             u.step(t0, o.dt)?;
         }
         let prev = samples[k - 1];
         let mut s = couple(&mut car, &mut rail, prev.y_true, prev.force, tr.coupling)?;
-        s.acc_s += noise_acc[k];
-        s.pitch_rate += noise_rate[k];
-        est.set_vr(&est_in, &[s.acc_s, s.pitch_rate])?;
-        let r = est.get_vr(&est_out)?;
-        (s.y_est, s.y_filter) = ([r[0], r[1]], [r[0], r[1]]);
-        raw.push(r);
+        est.measure(k, &mut s)?;
         s.t = k as f64 * o.dt;
         samples.push(s);
         progress.tick(k);
@@ -476,7 +494,7 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
             samples,
             wall: start.elapsed(),
         },
-        estimator: raw,
+        estimator: est.raw,
     })
 }
 
