@@ -39,6 +39,8 @@ use thiserror::Error;
 use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
 use crate::newmark::{Newmark, NewmarkError};
 
+pub use crate::rigid::{smooth_rigid_road, RIGID_NOISE_FLOOR};
+
 /// Size of the filter state {u (4), u̇ (4), y (2)}.
 pub const STATE_SIZE: usize = 10;
 
@@ -157,21 +159,25 @@ struct Transition {
 /// The linear state-space model: matrices of the half-car, the
 /// measurement matrix and noise, and the transition of the last step size.
 #[derive(Debug, Clone)]
-struct Model {
-    params: HalfCarParams,
-    kalman: KalmanParams,
-    newmark: Newmark,
-    m: Matrix4<f64>,
+pub(crate) struct Model {
+    pub(crate) params: HalfCarParams,
+    pub(crate) kalman: KalmanParams,
+    pub(crate) newmark: Newmark,
+    pub(crate) m: Matrix4<f64>,
     m_inv: Matrix4<f64>,
-    c: Matrix4<f64>,
-    k: Matrix4<f64>,
-    h: Observation,
-    r: Matrix2<f64>,
+    pub(crate) c: Matrix4<f64>,
+    pub(crate) k: Matrix4<f64>,
+    pub(crate) h: Observation,
+    pub(crate) r: Matrix2<f64>,
     transition: Option<Transition>,
 }
 
 impl Model {
-    fn new(params: HalfCarParams, gamma: f64, kalman: KalmanParams) -> Result<Self, KalmanError> {
+    pub(crate) fn new(
+        params: HalfCarParams,
+        gamma: f64,
+        kalman: KalmanParams,
+    ) -> Result<Self, KalmanError> {
         kalman.validate()?;
         let car = HalfCar::new(params, gamma)?;
         let (m, c, k) = (
@@ -205,7 +211,12 @@ impl Model {
     }
 
     /// Acceleration from the equation of motion.
-    fn acceleration(&self, u: &Vector4<f64>, v: &Vector4<f64>, y: &Vector2<f64>) -> Vector4<f64> {
+    pub(crate) fn acceleration(
+        &self,
+        u: &Vector4<f64>,
+        v: &Vector4<f64>,
+        y: &Vector2<f64>,
+    ) -> Vector4<f64> {
         let f = self.params.interaction_force(y[0], y[1]);
         self.m_inv * (f - self.c * v - self.k * u)
     }
@@ -795,318 +806,6 @@ pub fn smooth_profile(
         };
     }
     Ok(out)
-}
-
-/// The smallest noise standard deviations [`smooth_rigid_road`] works with:
-/// bounce acceleration m/s², pitch rate rad/s.
-pub const RIGID_NOISE_FLOOR: (f64, f64) = (1e-4, 1e-6);
-
-/// The optimal use of a rigid road: one profile under both axles.
-///
-/// The state carries the vehicle and the profile at every front-axle
-/// sample between the rear and the front axle (a delay line of
-/// ⌈wheelbase / (speed·dt)⌉ + 1 points, 247 states on the road case), so
-/// the rear axle's input is the front axle's estimate a wheelbase later.
-/// The filter costs O(n²) per sample through the structure of the
-/// transition (a shift and a few dense vehicle rows). Smoothing is the
-/// Bryson–Frazier (adjoint) form of the RTS smoother, x_s(k) = x_p(k) +
-/// P_p(k) λ_k with λ_k = Hᵀ S_k⁻¹ ν_k + (I − K_k H)ᵀ Aᵀ λ_(k+1): it needs no
-/// inverse of a covariance and, since each profile point is read once,
-/// only one row of P_p(k) per sample. Uniform steps `dt` only (the delay
-/// line is in samples); returns (y_1, y_2) at every sample, the rear
-/// interpolated in the one smoothed profile.
-///
-/// Noise standard deviations below [`RIGID_NOISE_FLOOR`] are taken as the
-/// floor: with less, the 247-state covariance loses definiteness to
-/// round-off (noise-free data still come out within 3e-7 m in the band).
-pub fn smooth_rigid_road(
-    params: HalfCarParams,
-    gamma: f64,
-    kalman: KalmanParams,
-    dt: f64,
-    acc_s: &[f64],
-    pitch_rate: &[f64],
-    y_start: f64,
-) -> Result<Vec<(f64, f64)>, KalmanError> {
-    let nt = acc_s.len();
-    if pitch_rate.len() != nt {
-        return Err(HalfCarError::SampleCount {
-            what: "pitch_rate",
-            expected: nt,
-            got: pitch_rate.len(),
-        }
-        .into());
-    }
-    kalman.validate()?;
-    let kalman = KalmanParams {
-        noise_acc: kalman.noise_acc.max(RIGID_NOISE_FLOOR.0),
-        noise_pitch_rate: kalman.noise_pitch_rate.max(RIGID_NOISE_FLOOR.1),
-        ..kalman
-    };
-    let model = Model::new(params, gamma, kalman)?;
-    let consts = model.newmark.constants(dt)?;
-    if nt == 0 {
-        return Ok(Vec::new());
-    }
-    // The delay line: points i = 0 (oldest) … np − 1 (front); the rear
-    // axle sits at the constant local position np − 1 − delay.
-    let delay = params.wheelbase() / (kalman.speed * dt);
-    if !(delay.is_finite() && delay < 1e5) {
-        return Err(KalmanError::Parameter {
-            name: "speed",
-            value: kalman.speed,
-            rule: "such that the wheelbase spans at most 1e5 samples",
-        });
-    }
-    let np = delay.ceil() as usize + 1;
-    let frac = (np - 1) as f64 - delay; // rear = (1 − frac) p_0 + frac p_1
-    let n = 8 + np;
-    let front = 8 + np - 1;
-    let rear = |x: &[f64]| (1.0 - frac) * x[8] + frac * x[9];
-    let k_eff = model.k + consts.a0 * model.m + consts.a1 * model.c;
-    let k_eff_inv = k_eff
-        .cholesky()
-        .map(|ch| ch.inverse())
-        .ok_or(NewmarkError::Step(dt))?;
-    // One step of the linear model on a state (and the front increment w).
-    let step = |x: &[f64], w: f64| -> Vec<f64> {
-        let u = Vector4::from_column_slice(&x[0..4]);
-        let v = Vector4::from_column_slice(&x[4..8]);
-        let a = model.acceleration(&u, &v, &Vector2::new(x[front], rear(x)));
-        let mut next = vec![0.0; n];
-        next[8..front].copy_from_slice(&x[9..n]);
-        next[front] = x[front] + w;
-        let f = params.interaction_force(next[front], rear(&next));
-        let inertia = v.zip_map(&a, |v, a| consts.inertia_increment_history(v, a));
-        let damping = v.zip_map(&a, |v, a| consts.damping_increment_history(v, a));
-        let du = k_eff_inv * (f - model.k * u + model.m * inertia + model.c * damping);
-        for i in 0..4 {
-            next[i] = u[i] + du[i];
-            next[4 + i] = consts.velocity_from_displacement(du[i], 0.0, v[i], a[i]);
-        }
-        next
-    };
-    // The vehicle rows of A as sparse rows; the profile rows are a shift
-    // (row 8 + i reads column 9 + i, the front row itself).
-    let mut vehicle_rows: Vec<Vec<(usize, f64)>> = vec![Vec::new(); 8];
-    let mut unit = vec![0.0; n];
-    for c in 0..n {
-        unit[c] = 1.0;
-        let col = step(&unit, 0.0);
-        unit[c] = 0.0;
-        for (r, row) in vehicle_rows.iter_mut().enumerate() {
-            if col[r] != 0.0 {
-                row.push((c, col[r]));
-            }
-        }
-    }
-    let b = step(&vec![0.0; n], 1.0);
-    let src = |r: usize| if r < front { r + 1 } else { front };
-    let q = kalman.increment_variance_per_metre() * kalman.speed * dt;
-    let h = &model.h;
-    let r_noise = &model.r;
-
-    // Prior: the car at rest on the profile, which is a random walk
-    // backwards from the front point (standard deviation initial_std).
-    let car = HalfCar::new(params, gamma)?;
-    let s_inf = car.static_influence();
-    let mut x = vec![0.0; n];
-    let mut p = vec![0.0; n * n];
-    {
-        // Points as y_i = y_front + Σ increments: a linear map of np
-        // independent unknowns; the vehicle follows statically.
-        let mut g = vec![0.0; n * np]; // state = G z, z = (y_front, w_1, …)
-        for i in 0..np {
-            g[(8 + i) * np] = 1.0;
-            for j in (i + 1)..np {
-                g[(8 + i) * np + (np - j)] = 1.0;
-            }
-        }
-        for c in 0..np {
-            let (y1, y2) = (
-                g[front * np + c],
-                (1.0 - frac) * g[8 * np + c] + frac * g[9 * np + c],
-            );
-            let u = s_inf * Vector2::new(y1, y2);
-            for r in 0..4 {
-                g[r * np + c] = u[r];
-            }
-        }
-        let var: Vec<f64> = (0..np)
-            .map(|c| {
-                if c == 0 {
-                    kalman.initial_std.powi(2)
-                } else {
-                    q
-                }
-            })
-            .collect();
-        for r1 in 0..n {
-            for r2 in 0..n {
-                p[r1 * n + r2] = (0..np)
-                    .map(|c| g[r1 * np + c] * var[c] * g[r2 * np + c])
-                    .sum();
-            }
-        }
-        let s0 = car.static_state(y_start, y_start)?;
-        x[..4].copy_from_slice(s0.u.as_slice());
-        for xi in &mut x[8..] {
-            *xi = y_start;
-        }
-    }
-    let p0 = p.clone();
-    let x0 = x.clone();
-
-    // Forward: filter, keeping what the backward pass needs.
-    let mut gains = vec![0.0; nt * 2 * n];
-    let mut scaled_innovation = vec![0.0; nt * 2];
-    let mut front_rows = vec![0.0; nt * n];
-    let mut front_pred = vec![0.0; nt];
-    let mut t = vec![0.0; n * n];
-    for k in 1..nt {
-        for (name, value) in [("acc_s", acc_s[k]), ("pitch_rate", pitch_rate[k])] {
-            if !value.is_finite() {
-                return Err(KalmanError::Sample { name, value });
-            }
-        }
-        // Predict: x = A x; P = A P Aᵀ + q b bᵀ, through the structure.
-        x = step(&x, 0.0);
-        for r in 0..n {
-            let row = &mut t[r * n..(r + 1) * n];
-            if r < 8 {
-                row.fill(0.0);
-                for &(c, a) in &vehicle_rows[r] {
-                    for (tj, pj) in row.iter_mut().zip(&p[c * n..(c + 1) * n]) {
-                        *tj += a * pj;
-                    }
-                }
-            } else {
-                row.copy_from_slice(&p[src(r) * n..(src(r) + 1) * n]);
-            }
-        }
-        for i in 0..n {
-            let ti = &t[i * n..(i + 1) * n];
-            let pi = &mut p[i * n..(i + 1) * n];
-            for r in 0..n {
-                pi[r] = if r < 8 {
-                    vehicle_rows[r].iter().map(|&(c, a)| a * ti[c]).sum::<f64>()
-                } else {
-                    ti[src(r)]
-                } + q * b[i] * b[r];
-            }
-        }
-        symmetrise(&mut p, n);
-        front_pred[k] = x[front];
-        front_rows[k * n..(k + 1) * n].copy_from_slice(&p[front * n..(front + 1) * n]);
-        // Update: the two measurements one after the other (R is
-        // diagonal, so this is the joint update), each in Joseph form
-        // through its rank-1 structure: scalar innovation variances stay
-        // positive where a 2×2 one loses definiteness to round-off.
-        let overflow = KalmanError::Overflow {
-            acc_s: acc_s[k],
-            pitch_rate: pitch_rate[k],
-        };
-        for (m, z) in [acc_s[k], pitch_rate[k]].into_iter().enumerate() {
-            let hm: Vec<f64> = (0..8).map(|c| h[(m, c)]).collect();
-            let ph: Vec<f64> = (0..n)
-                .map(|i| (0..8).map(|c| p[i * n + c] * hm[c]).sum())
-                .collect();
-            let r_m = r_noise[(m, m)];
-            let s_m = (0..8).map(|c| hm[c] * ph[c]).sum::<f64>() + r_m;
-            if !(s_m.is_finite() && s_m > 0.0) {
-                return Err(overflow);
-            }
-            let gain: Vec<f64> = ph.iter().map(|v| v / s_m).collect();
-            let nu = z - (0..8).map(|c| hm[c] * x[c]).sum::<f64>();
-            for (xi, g) in x.iter_mut().zip(&gain) {
-                *xi += g * nu;
-            }
-            for i in 0..n {
-                for j in 0..n {
-                    p[i * n + j] -= gain[i] * ph[j];
-                }
-            }
-            let lph: Vec<f64> = (0..n)
-                .map(|i| (0..8).map(|c| p[i * n + c] * hm[c]).sum())
-                .collect();
-            for i in 0..n {
-                for j in 0..n {
-                    p[i * n + j] += -lph[i] * gain[j] + r_m * gain[i] * gain[j];
-                }
-            }
-            symmetrise(&mut p, n);
-            gains[(k * 2 + m) * n..(k * 2 + m + 1) * n].copy_from_slice(&gain);
-            scaled_innovation[k * 2 + m] = nu / s_m;
-        }
-        if !(x.iter().all(|v| v.is_finite()) && p[front * n + front].is_finite()) {
-            return Err(overflow);
-        }
-    }
-
-    // Backward: the adjoint λ, and the front point of every sample.
-    let mut profile = vec![0.0; nt + np - 1]; // global points −(np − 1) … nt − 1
-    let mut lambda = vec![0.0; n];
-    let mut u = vec![0.0; n];
-    for k in (0..nt).rev() {
-        // u = Aᵀ λ_(k+1) (zero past the end).
-        u.fill(0.0);
-        if k + 1 < nt {
-            for (r, row) in vehicle_rows.iter().enumerate() {
-                for &(c, a) in row {
-                    u[c] += a * lambda[r];
-                }
-            }
-            for r in 8..n {
-                u[src(r)] += lambda[r];
-            }
-        }
-        if k == 0 {
-            // No measurement at the start: x_s(0) = x_0 + P_0 λ_0.
-            for i in 0..np {
-                let row = &p0[(8 + i) * n..(9 + i) * n];
-                profile[i] = x0[8 + i] + row.iter().zip(&u).map(|(a, b)| a * b).sum::<f64>();
-            }
-            break;
-        }
-        // Through the two scalar updates, the last one first.
-        for m in [1, 0] {
-            let g = &gains[(k * 2 + m) * n..(k * 2 + m + 1) * n];
-            let kt: f64 = g.iter().zip(&u).map(|(a, b)| a * b).sum();
-            let d = scaled_innovation[k * 2 + m] - kt;
-            for c in 0..8 {
-                u[c] += h[(m, c)] * d;
-            }
-        }
-        std::mem::swap(&mut lambda, &mut u);
-        let row = &front_rows[k * n..(k + 1) * n];
-        profile[k + np - 1] =
-            front_pred[k] + row.iter().zip(&lambda).map(|(a, b)| a * b).sum::<f64>();
-    }
-    if !profile.iter().all(|v| v.is_finite()) {
-        return Err(KalmanError::Overflow {
-            acc_s: f64::NAN,
-            pitch_rate: f64::NAN,
-        });
-    }
-    // The front axle at sample k is point k; the rear one np − 1 − frac
-    // points behind it, interpolated.
-    Ok((0..nt)
-        .map(|k| {
-            let j = k + np - 1; // index of the front point in `profile`
-            let y2 = (1.0 - frac) * profile[j + 1 - np] + frac * profile[j + 2 - np];
-            (profile[j], y2)
-        })
-        .collect())
-}
-
-fn symmetrise(p: &mut [f64], n: usize) {
-    for i in 0..n {
-        for j in (i + 1)..n {
-            let m = 0.5 * (p[i * n + j] + p[j * n + i]);
-            p[i * n + j] = m;
-            p[j * n + i] = m;
-        }
-    }
 }
 
 #[cfg(test)]

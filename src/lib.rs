@@ -23,6 +23,7 @@ pub mod halfcar;
 pub mod inverse;
 pub mod kalman;
 pub mod newmark;
+mod rigid;
 pub mod road;
 pub mod track;
 pub mod window;
