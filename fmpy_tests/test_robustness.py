@@ -158,11 +158,11 @@ def bad_blobs(good):
     corrupted = bytearray(good)
     corrupted[len(good) // 2] ^= 0xFF
     version = bytearray(good)
-    version[8] = 2
+    version[8] = 9
     return {
         "truncated": (bytes(truncated), "corrupted"),
         "corrupted": (bytes(corrupted), "corrupted"),
-        "other version": (bytes(version), "version 2"),
+        "other version": (bytes(version), "version 9"),
         "empty": (b"", "bad magic"),
         "random": (os.urandom(300), "bad magic"),
     }

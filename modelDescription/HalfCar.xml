@@ -29,6 +29,9 @@
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
     </Unit>
+    <Unit name="m/N">
+      <BaseUnit kg="-1" s="2"/>
+    </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
     </Unit>
@@ -46,6 +49,7 @@
     <Float64Type name="Acceleration" quantity="Acceleration" unit="m/s2"/>
     <Float64Type name="AngularVelocity" quantity="AngularVelocity" unit="rad/s"/>
     <Float64Type name="TranslationalSpringConstant" quantity="TranslationalSpringConstant" unit="N/m"/>
+    <Float64Type name="TranslationalCompliance" quantity="TranslationalCompliance" unit="m/N"/>
     <Float64Type name="TranslationalDampingConstant" quantity="TranslationalDampingConstant" unit="N.s/m"/>
     <Float64Type name="MomentOfInertia" quantity="MomentOfInertia" unit="kg.m2"/>
   </TypeDefinitions>
@@ -84,27 +88,57 @@
     <Float64 name="x_2" valueReference="26" description="Position of axle 2" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="F_1" valueReference="27" description="Force of wheel 1 on the surface, down positive" causality="output" variability="continuous" declaredType="Force"/>
     <Float64 name="F_2" valueReference="28" description="Force of wheel 2 on the surface, down positive" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="axle_speed" valueReference="29" description="Speed of the axles along the line (for the speed input of Road and Track)" causality="output" variability="continuous" declaredType="Velocity"/>
+    <Float64 name="t_outputs" valueReference="30" description="Time of the outputs acc_s .. u_u2, F_1, F_2: the current time once inputs are set, the previous communication point while they are held after a step" causality="output" variability="continuous" declaredType="Time"/>
+    <Float64 name="dF_dy_11" valueReference="31" description="dF_1/dy_1 of the pending step" causality="output" variability="continuous" declaredType="TranslationalSpringConstant"/>
+    <Float64 name="dF_dy_12" valueReference="32" description="dF_1/dy_2 of the pending step" causality="output" variability="continuous" declaredType="TranslationalSpringConstant"/>
+    <Float64 name="dF_dy_21" valueReference="33" description="dF_2/dy_1 of the pending step" causality="output" variability="continuous" declaredType="TranslationalSpringConstant"/>
+    <Float64 name="dF_dy_22" valueReference="34" description="dF_2/dy_2 of the pending step" causality="output" variability="continuous" declaredType="TranslationalSpringConstant"/>
+    <Float64 name="y_1_ref" valueReference="35" description="Profile under axle 1 at which the pending step's forces are F_1, F_2: F(y) = F + dF_dy (y - y_ref)" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="y_2_ref" valueReference="36" description="Profile under axle 2 at which the pending step's forces are F_1, F_2" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="dw_dF_11" valueReference="37" description="Track's dw_1/dF_1 (from its dw_dF_11; 0 when unconnected: y taken as it is)" causality="input" variability="continuous" declaredType="TranslationalCompliance" start="0.0"/>
+    <Float64 name="dw_dF_12" valueReference="38" description="Track's dw_1/dF_2" causality="input" variability="continuous" declaredType="TranslationalCompliance" start="0.0"/>
+    <Float64 name="dw_dF_21" valueReference="39" description="Track's dw_2/dF_1" causality="input" variability="continuous" declaredType="TranslationalCompliance" start="0.0"/>
+    <Float64 name="dw_dF_22" valueReference="40" description="Track's dw_2/dF_2" causality="input" variability="continuous" declaredType="TranslationalCompliance" start="0.0"/>
+    <Float64 name="F_1_ref" valueReference="41" description="Track's F_1_ref: its displacements are y + dw_dF (F - F_ref)" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
+    <Float64 name="F_2_ref" valueReference="42" description="Track's F_2_ref" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="19" dependencies="17 18" dependenciesKind="dependent dependent"/>
-    <Output valueReference="20" dependencies="17 18" dependenciesKind="dependent dependent"/>
-    <Output valueReference="21" dependencies="17 18" dependenciesKind="dependent dependent"/>
-    <Output valueReference="22" dependencies="17 18" dependenciesKind="dependent dependent"/>
-    <Output valueReference="23" dependencies="17 18" dependenciesKind="dependent dependent"/>
-    <Output valueReference="24" dependencies="17 18" dependenciesKind="dependent dependent"/>
+    <Output valueReference="19" dependencies="17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="20" dependencies="17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="21" dependencies="17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="22" dependencies="17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="23" dependencies="17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="24" dependencies="17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="25" dependencies="" dependenciesKind=""/>
     <Output valueReference="26" dependencies="" dependenciesKind=""/>
-    <Output valueReference="27" dependencies="17 18" dependenciesKind="dependent dependent"/>
-    <Output valueReference="28" dependencies="17 18" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="27" dependencies="17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="28" dependencies="17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="29" dependencies="" dependenciesKind=""/>
+    <Output valueReference="30" dependencies="" dependenciesKind=""/>
+    <Output valueReference="31" dependencies="" dependenciesKind=""/>
+    <Output valueReference="32" dependencies="" dependenciesKind=""/>
+    <Output valueReference="33" dependencies="" dependenciesKind=""/>
+    <Output valueReference="34" dependencies="" dependenciesKind=""/>
+    <Output valueReference="35" dependencies="17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="36" dependencies="17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -96,6 +96,7 @@
     <Float64 name="y_1_smooth" valueReference="34" description="Smoothed profile under axle 1 at t_smooth (direct: y_1)" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="y_2_smooth" valueReference="35" description="Smoothed profile under axle 2 at t_smooth" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="t_smooth" valueReference="36" description="Time of the smoothed outputs: time - lag, or the start time before that (direct: time)" causality="output" variability="continuous" declaredType="Time"/>
+    <Float64 name="t_estimate" valueReference="37" description="Time of y_1, y_2, the state and position outputs: the current time once the sample is set, the previous communication point while it is held after a step" causality="output" variability="continuous" declaredType="Time"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="20" dependencies="18 19" dependenciesKind="dependent dependent"/>
@@ -109,6 +110,7 @@
     <Output valueReference="34" dependencies="18 19" dependenciesKind="dependent dependent"/>
     <Output valueReference="35" dependencies="18 19" dependenciesKind="dependent dependent"/>
     <Output valueReference="36" dependencies="" dependenciesKind=""/>
+    <Output valueReference="37" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -120,5 +122,6 @@
     <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

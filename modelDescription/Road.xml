@@ -8,6 +8,9 @@
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
     <Unit name="m3">
       <BaseUnit m="3"/>
     </Unit>
@@ -18,6 +21,7 @@
   <TypeDefinitions>
     <Float64Type name="Time" quantity="Time" unit="s"/>
     <Float64Type name="Length" quantity="Length" unit="m"/>
+    <Float64Type name="Velocity" quantity="Velocity" unit="m/s"/>
     <Float64Type name="DisplacementSpectralDensity" quantity="DisplacementSpectralDensity" unit="m3"/>
     <Float64Type name="SpatialFrequency" quantity="SpatialFrequency" unit="1/m"/>
   </TypeDefinitions>
@@ -43,11 +47,12 @@
     <Float64 name="x_2" valueReference="11" description="Position of axle 2" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
     <Float64 name="y_1" valueReference="12" description="Profile under axle 1, up positive" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="y_2" valueReference="13" description="Profile under axle 2, up positive" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="speed" valueReference="14" description="Speed of the axles along the road: while the inputs are held after a step, the positions are predicted to have moved on at it (0: held where they were)" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="12" dependencies="10" dependenciesKind="dependent"/>
-    <Output valueReference="13" dependencies="11" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="12" dependencies="1 2 3 4 5 6 7 8 9 10" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="13" dependencies="1 2 3 4 5 6 7 8 9 11" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="12" dependencies="10 14" dependenciesKind="dependent dependent"/>
+    <Output valueReference="13" dependencies="11 14" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="12" dependencies="1 2 3 4 5 6 7 8 9 10 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="13" dependencies="1 2 3 4 5 6 7 8 9 11 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -11,8 +11,14 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="m/N">
+      <BaseUnit kg="-1" s="2"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
@@ -28,7 +34,9 @@
     <Float64Type name="Time" quantity="Time" unit="s"/>
     <Float64Type name="Length" quantity="Length" unit="m"/>
     <Float64Type name="Force" quantity="Force" unit="N"/>
+    <Float64Type name="Velocity" quantity="Velocity" unit="m/s"/>
     <Float64Type name="TranslationalSpringConstant" quantity="TranslationalSpringConstant" unit="N/m"/>
+    <Float64Type name="TranslationalCompliance" quantity="TranslationalCompliance" unit="m/N"/>
     <Float64Type name="TranslationalDampingConstant" quantity="TranslationalDampingConstant" unit="N.s/m"/>
     <Float64Type name="MassPerLength" quantity="MassPerLength" unit="kg/m"/>
     <Float64Type name="BendingStiffness" quantity="BendingStiffness" unit="N.m2"/>
@@ -58,11 +66,39 @@
     <Float64 name="F_2" valueReference="16" description="Load 2 on the rail, down positive" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
     <Float64 name="w_1" valueReference="17" description="Rail displacement at x_1, up positive" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="w_2" valueReference="18" description="Rail displacement at x_2, up positive" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="t_outputs" valueReference="19" description="Time of w_1, w_2: the current time once inputs are set, the previous communication point while they are held after a step" causality="output" variability="continuous" declaredType="Time"/>
+    <Float64 name="dw_dF_11" valueReference="20" description="dw_1/dF_1 of the pending step" causality="output" variability="continuous" declaredType="TranslationalCompliance"/>
+    <Float64 name="dw_dF_12" valueReference="21" description="dw_1/dF_2 of the pending step" causality="output" variability="continuous" declaredType="TranslationalCompliance"/>
+    <Float64 name="dw_dF_21" valueReference="22" description="dw_2/dF_1 of the pending step" causality="output" variability="continuous" declaredType="TranslationalCompliance"/>
+    <Float64 name="dw_dF_22" valueReference="23" description="dw_2/dF_2 of the pending step" causality="output" variability="continuous" declaredType="TranslationalCompliance"/>
+    <Float64 name="F_1_ref" valueReference="24" description="Load 1 at which the pending step's displacements are w_1, w_2: w(F) = w + dw_dF (F - F_ref)" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="F_2_ref" valueReference="25" description="Load 2 at which the pending step's displacements are w_1, w_2" causality="output" variability="continuous" declaredType="Force"/>
+    <Float64 name="speed" valueReference="26" description="Speed of the loads along the rail: while the inputs are held after a step, the positions are predicted to have moved on at it (0: held where they were)" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
+    <Float64 name="dF_dy_11" valueReference="27" description="Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)" causality="input" variability="continuous" declaredType="TranslationalSpringConstant" start="0.0"/>
+    <Float64 name="dF_dy_12" valueReference="28" description="Vehicle's dF_1/dy_2" causality="input" variability="continuous" declaredType="TranslationalSpringConstant" start="0.0"/>
+    <Float64 name="dF_dy_21" valueReference="29" description="Vehicle's dF_2/dy_1" causality="input" variability="continuous" declaredType="TranslationalSpringConstant" start="0.0"/>
+    <Float64 name="dF_dy_22" valueReference="30" description="Vehicle's dF_2/dy_2" causality="input" variability="continuous" declaredType="TranslationalSpringConstant" start="0.0"/>
+    <Float64 name="y_1_ref" valueReference="31" description="Vehicle's y_1_ref: its forces are F + dF_dy (y - y_ref)" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="y_2_ref" valueReference="32" description="Vehicle's y_2_ref" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="17" dependencies="13 14 15 16" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="18" dependencies="13 14 15 16" dependenciesKind="dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="17" dependencies="13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="18" dependencies="13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="19" dependencies="" dependenciesKind=""/>
+    <Output valueReference="20" dependencies="13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="21" dependencies="13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="22" dependencies="13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="23" dependencies="13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="24" dependencies="13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="25" dependencies="13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 26 27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

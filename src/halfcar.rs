@@ -448,6 +448,22 @@ impl HalfCar {
         Ok(self.state.advanced(&c, du))
     }
 
+    /// ∂F/∂y: how the wheel forces of [`HalfCar::wheel_forces`] change with
+    /// the profile under each axle, for the step of size `dt` from any
+    /// committed state (`None`: the static equilibrium). The step is
+    /// linear and time-invariant, so this depends on `dt` alone:
+    /// ∂F_i/∂y_j = K_t,i (δ_ij − ∂u_ui/∂y_j).
+    pub fn force_sensitivity(&mut self, dt: Option<f64>) -> Result<Matrix2<f64>, HalfCarError> {
+        let influence = match dt {
+            None => self.static_influence(),
+            Some(h) => self.step_response(h)?.2,
+        };
+        let kt = self.params.tyre_stiffness();
+        Ok(Matrix2::from_fn(|i, j| {
+            kt[i] * (f64::from(u8::from(i == j)) - influence[(2 + i, j)])
+        }))
+    }
+
     /// Accepts a state as the committed one.
     pub fn commit(&mut self, state: VehicleState) {
         self.state = state;

@@ -8,7 +8,9 @@
 //! [`banded`]), the surface profile ([`road`]), the paper's direct inverse
 //! ([`inverse`]), the Kalman/RTS estimator for noisy sensors ([`kalman`],
 //! its errors judged in the wavelength band of [`band`]) and the
-//! monolithic vehicle–track reference ([`coupled`]).
+//! monolithic vehicle–track reference ([`coupled`]), and the one-exchange
+//! coupling of a vehicle and a track through their interface Jacobians
+//! ([`interface`]).
 //!
 //! Conventions: SI units, displacements upward positive, forces of a wheel
 //! on the surface downward positive.
@@ -20,6 +22,7 @@ pub mod banded;
 pub mod baseline;
 pub mod coupled;
 pub mod halfcar;
+pub mod interface;
 pub mod inverse;
 pub mod kalman;
 pub mod newmark;

@@ -61,6 +61,9 @@ pub struct Instance<M: Model> {
     stop_time: Option<f64>,
     // Size of the step that ends at `time`; None before the first step.
     pending_dt: Option<f64>,
+    // The time at which the master last set an input: before `time`, the
+    // inputs are held from an earlier point (after a doStep).
+    inputs_time: f64,
     // The last calculation failed: the stored outputs are not a solution
     // (getters after fmi3Terminate, which read them as stored, refuse).
     failed: bool,
@@ -88,6 +91,7 @@ impl<M: Model> Instance<M> {
             start_time: 0.0,
             stop_time: None,
             pending_dt: None,
+            inputs_time: 0.0,
             failed: false,
             api_codes: M::VARIABLES.iter().map(|v| v.kind.api_code()).collect(),
             float_inputs: M::VARIABLES
@@ -159,11 +163,12 @@ impl<M: Model> Instance<M> {
         // The model may read the time it solves for.
         self.values.set_f64(0, self.time);
         self.values.take_non_finite();
-        model.calculate(
-            &mut self.values,
-            self.pending_dt,
-            self.time - self.start_time,
-        )?;
+        let point = crate::Point {
+            dt: self.pending_dt,
+            elapsed: self.time - self.start_time,
+            input_age: (self.time - self.inputs_time).max(0.0),
+        };
+        model.calculate(&mut self.values, point)?;
         // Finite inputs can still overflow (say 1e300 m/s²): refuse the
         // step rather than hand out NaN or infinity. Models write outputs
         // only through set_f64, which notes the first non-finite one.
@@ -227,7 +232,10 @@ impl<M: Model> Instance<M> {
                     self.values.set_f64(vr, x);
                 }
             }
-            self.recalculate |= !vrs.is_empty();
+            if !vrs.is_empty() {
+                self.recalculate = true;
+                self.inputs_time = self.time;
+            }
             return Ok(());
         }
         let (mut params, mut inputs) = (false, false);
@@ -278,6 +286,9 @@ impl<M: Model> Instance<M> {
         }
         self.rebuild |= params;
         self.recalculate |= params || inputs;
+        if inputs {
+            self.inputs_time = self.time;
+        }
         Ok(())
     }
 }
@@ -501,6 +512,7 @@ pub fn enter_initialization_mode<M: Model>(
             inst.start_time = start_time;
             inst.stop_time = stop_time_defined.then_some(stop_time);
             inst.pending_dt = None;
+            inst.inputs_time = start_time;
             inst.mode = Mode::Initialization;
             Ok(ffi::OK)
         },
@@ -751,6 +763,8 @@ impl<M: Model> Instance<M> {
             start_time: self.start_time,
             stop_time: self.stop_time,
             pending_dt: self.pending_dt,
+            inputs_time: self.inputs_time,
+            failed: self.failed,
         }
     }
 
@@ -764,6 +778,8 @@ impl<M: Model> Instance<M> {
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         self.pending_dt = s.pending_dt;
+        self.inputs_time = s.inputs_time;
+        self.failed = s.failed;
     }
 }
 

@@ -52,6 +52,28 @@ pub const fn identity(token: &str) -> u64 {
     h
 }
 
+/// Where a calculation stands in time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Point {
+    /// `None`: the static equilibrium (initialisation, and Step Mode
+    /// before the first step); `Some(h)`: the step of size h from the
+    /// committed state.
+    pub dt: Option<f64>,
+    /// Time since the start time that the outputs belong to.
+    pub elapsed: f64,
+    /// How long ago the inputs were set: 0 once the master has set an input
+    /// at this point, the time since that point while they are held.
+    pub input_age: f64,
+}
+
+impl Point {
+    /// The inputs are those of an earlier point (after fmi3DoStep, before
+    /// the master set any).
+    pub fn inputs_held(&self) -> bool {
+        self.input_age > 0.0
+    }
+}
+
 /// The log categories every FMU declares; the layer logs only these.
 pub const LOG_CATEGORIES: [(&str, &str); 2] = [
     (
@@ -77,16 +99,15 @@ pub trait Model: Sized + Clone + Send + 'static {
     fn build(values: &Values, resources: Option<&std::path::Path>) -> Result<Self, String>;
 
     /// Solves for the outputs with the current inputs and writes them into
-    /// `values`: `dt = None` is the static equilibrium (initialisation),
-    /// `Some(h)` the step of size h from the committed state. `elapsed` is
-    /// the time since the start time that the outputs belong to, and
-    /// `values.f64(0)` that time itself. The committed state does not change.
-    fn calculate(
-        &mut self,
-        values: &mut Values,
-        dt: Option<f64>,
-        elapsed: f64,
-    ) -> Result<(), String>;
+    /// `values` (`values.f64(0)` is the time they belong to). The committed
+    /// state does not change. `point.input_age > 0` means the inputs are
+    /// held from an earlier point (after fmi3DoStep, before the master set
+    /// any): the model then writes what its communication-point rule says
+    /// for held inputs (sample-and-hold, or predicted inputs), and must
+    /// still leave a trial that [`Model::commit`] can take, as a doStep
+    /// with held inputs commits it. On entry `values` holds the outputs of
+    /// the last calculation, which after a doStep is the committed one.
+    fn calculate(&mut self, values: &mut Values, point: Point) -> Result<(), String>;
 
     /// Accepts the last calculation as the committed state.
     fn commit(&mut self);

@@ -2,16 +2,17 @@
 //! fmi3SetFMUState) and its portable byte form (fmi3SerializeFMUState /
 //! fmi3DeserializeFMUState).
 //!
-//! Byte format, version 1, all numbers little-endian:
+//! Byte format, version 2, all numbers little-endian:
 //!
 //! ```text
 //! magic        8 bytes  "DRIVEBY\0"
-//! version      u32      1
+//! version      u32      2
 //! identifier   u32 length + UTF-8   modelIdentifier of the FMU that wrote it
 //! token        u32 length + UTF-8   its instantiationToken
 //! mode         u8       0 Instantiated, 1 Initialization, 2 Step, 3 Terminated
-//! flags        u8       bit 0 rebuild, 1 recalculate, 2 stop time set, 3 pending step set, 4 model built
-//! time, start_time, stop_time, pending_dt   f64 × 4
+//! flags        u8       bit 0 rebuild, 1 recalculate, 2 stop time set, 3 pending step set,
+//!                       4 model built, 5 the last calculation failed
+//! time, start_time, stop_time, pending_dt, inputs_time   f64 × 5
 //! values       u32 count, then per variable: u8 tag (0 F64, 1 I32, 2 U64, 3 String) + value
 //!              (f64 | i32 | u64 | u32 length + UTF-8)
 //! model state  u64 count + f64 × count  (Model::save_state)
@@ -36,7 +37,7 @@ pub(crate) fn snapshot_magic<M: Model>() -> u64 {
 }
 const FORMAT_MAGIC: &[u8; 8] = b"DRIVEBY\0";
 /// The byte format's version.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Everything an instance needs to continue exactly from where it was.
 #[derive(Clone)]
@@ -51,6 +52,8 @@ pub struct Snapshot<M: Model> {
     pub(crate) start_time: f64,
     pub(crate) stop_time: Option<f64>,
     pub(crate) pending_dt: Option<f64>,
+    pub(crate) inputs_time: f64,
+    pub(crate) failed: bool,
 }
 
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -82,13 +85,15 @@ impl<M: Model> Snapshot<M> {
             | u8::from(self.recalculate) << 1
             | u8::from(self.stop_time.is_some()) << 2
             | u8::from(self.pending_dt.is_some()) << 3
-            | u8::from(self.model.is_some()) << 4;
+            | u8::from(self.model.is_some()) << 4
+            | u8::from(self.failed) << 5;
         out.push(flags);
         for x in [
             self.time,
             self.start_time,
             self.stop_time.unwrap_or(0.0),
             self.pending_dt.unwrap_or(0.0),
+            self.inputs_time,
         ] {
             out.extend_from_slice(&x.to_le_bytes());
         }
@@ -164,10 +169,11 @@ impl<M: Model> Snapshot<M> {
             m => return Err(format!("serialized state has an unknown mode {m}")),
         };
         let flags = r.u8()?;
-        if flags >> 5 != 0 {
+        if flags >> 6 != 0 {
             return Err(format!("serialized state has unknown flags {flags:#x}"));
         }
-        let [time, start_time, stop, pending] = [r.f64()?, r.f64()?, r.f64()?, r.f64()?];
+        let [time, start_time, stop, pending, inputs_time] =
+            [r.f64()?, r.f64()?, r.f64()?, r.f64()?, r.f64()?];
         let n = r.u32()? as usize;
         if n != M::VARIABLES.len() {
             return Err(format!(
@@ -223,7 +229,11 @@ impl<M: Model> Snapshot<M> {
         } else {
             return Err("serialized model state without a model".into());
         };
-        for (what, x) in [("time", time), ("start time", start_time)] {
+        for (what, x) in [
+            ("time", time),
+            ("start time", start_time),
+            ("input time", inputs_time),
+        ] {
             if !x.is_finite() {
                 return Err(format!("serialized {what} {x} is not finite"));
             }
@@ -241,6 +251,8 @@ impl<M: Model> Snapshot<M> {
             start_time,
             stop_time: (flags & 4 != 0).then_some(stop),
             pending_dt: (flags & 8 != 0).then_some(pending),
+            inputs_time,
+            failed: flags & 32 != 0,
         })
     }
 }

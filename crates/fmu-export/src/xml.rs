@@ -21,6 +21,7 @@ const UNITS: &[(&str, [i32; 4], &str)] = &[
     ("m/s2", [0, 1, -2, 0], "Acceleration"),
     ("rad/s", [0, 0, -1, 1], "AngularVelocity"),
     ("N/m", [1, 0, -2, 0], "TranslationalSpringConstant"),
+    ("m/N", [-1, 0, 2, 0], "TranslationalCompliance"),
     ("N.s/m", [1, 0, -1, 0], "TranslationalDampingConstant"),
     ("kg.m2", [1, 2, 0, 0], "MomentOfInertia"),
     ("kg/m", [1, -1, 0, 0], "MassPerLength"),

@@ -3,11 +3,16 @@
 //! `method = direct` is the paper's direct inverse (exact on noise-free
 //! data); `method = kalman` the Kalman filter with a fixed-lag RTS
 //! smoother for noisy sensors.
+//!
+//! Sample-and-hold: after a step, until the master sets the next sample,
+//! the outputs hold the estimate of the last committed sample and
+//! `t_estimate` says its time; a master that sets and then reads at a
+//! point gets that point's estimate (`t_estimate` = time).
 
 use driveby_core::inverse::{DirectInverse, Estimate};
 use driveby_core::kalman::{KalmanEstimate, KalmanEstimator, KalmanParams, KalmanTrial};
 use driveby_core::VehicleState;
-use fmu_export::{export_fmu, EnumerationType, Model, ModelInfo, Values, Variable};
+use fmu_export::{export_fmu, EnumerationType, Model, ModelInfo, Point, Values, Variable};
 use fmu_shared::{Vehicle, VEHICLE};
 
 const Y_START: u32 = 16;
@@ -18,6 +23,7 @@ const OUT: u32 = 20;
 const METHOD: u32 = 28;
 const KALMAN: u32 = 29;
 const SMOOTH_OUT: u32 = 34;
+const T_ESTIMATE: u32 = 37;
 
 const DIRECT: i64 = 1;
 const METHODS: EnumerationType = EnumerationType {
@@ -175,6 +181,13 @@ impl Model for EstimatorFmu {
              (direct: time)",
             &[],
         ),
+        Variable::output(
+            "t_estimate",
+            "s",
+            "Time of y_1, y_2, the state and position outputs: the current time once the \
+             sample is set, the previous communication point while it is held after a step",
+            &[],
+        ),
     ];
 
     fn validate(values: &Values) -> Result<(), String> {
@@ -216,8 +229,16 @@ impl Model for EstimatorFmu {
         Ok(Self { engine, vehicle })
     }
 
-    fn calculate(&mut self, v: &mut Values, dt: Option<f64>, elapsed: f64) -> Result<(), String> {
+    fn calculate(&mut self, v: &mut Values, point: Point) -> Result<(), String> {
+        let (dt, elapsed) = (point.dt, point.elapsed);
         let now = v.f64(0);
+        // A held sample is one the estimator has already used: the outputs
+        // keep that estimate (on entry, `v` holds it), and the trial that a
+        // doStep without a new sample would commit reuses it.
+        let hold = match dt {
+            Some(h) if point.inputs_held() => Some(now - h),
+            _ => None,
+        };
         let (acc, rate) = (v.f64(ACC), v.f64(RATE));
         let x = self.vehicle.positions(elapsed);
         match &mut self.engine {
@@ -226,8 +247,10 @@ impl Model for EstimatorFmu {
                     None => inverse.initial(),
                     Some(h) => inverse.trial(h, acc, rate).map_err(|e| e.to_string())?,
                 };
-                let y = (trial.y_1, trial.y_2);
-                write_outputs(v, y, &trial.state, x, (y.0, y.1, now));
+                if hold.is_none() {
+                    let y = (trial.y_1, trial.y_2);
+                    write_outputs(v, y, &trial.state, x, (y.0, y.1, now));
+                }
             }
             Engine::Kalman { estimator, trial } => {
                 let e: KalmanEstimate = match dt {
@@ -242,11 +265,14 @@ impl Model for EstimatorFmu {
                         e
                     }
                 };
-                let t_smooth = now - (elapsed - e.t_smooth);
-                let smooth = (e.y_1_smooth, e.y_2_smooth, t_smooth);
-                write_outputs(v, (e.y_1, e.y_2), &e.state, x, smooth);
+                if hold.is_none() {
+                    let t_smooth = now - (elapsed - e.t_smooth);
+                    let smooth = (e.y_1_smooth, e.y_2_smooth, t_smooth);
+                    write_outputs(v, (e.y_1, e.y_2), &e.state, x, smooth);
+                }
             }
         }
+        v.set_f64(T_ESTIMATE, hold.unwrap_or(now));
         Ok(())
     }
 

@@ -91,7 +91,14 @@ fn main() {
             rounds[4].push(per_call(|k| {
                 values.set_f64s(Y_VRS[0], &y[k % 4096]);
                 model
-                    .calculate(&mut values, Some(1e-3), k as f64 * 1e-3)
+                    .calculate(
+                        &mut values,
+                        fmu_export::Point {
+                            dt: Some(1e-3),
+                            elapsed: k as f64 * 1e-3,
+                            input_age: 0.0,
+                        },
+                    )
                     .expect("finite");
                 model.commit();
                 black_box(values.f64(OUT_VRS[0]));

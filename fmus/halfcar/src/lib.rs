@@ -1,17 +1,38 @@
 //! HalfCar FMU: the 4-DOF half-car of Table 1. Its inputs are the surface
 //! elevation under each axle (a road, or the rail displacement at the
 //! contact point), so it couples to any track or road model.
+//!
+//! After a step, until the master sets inputs, the outputs that depend on
+//! the inputs hold the committed solution (at `t_outputs`), and
+//! `dF_dy`, `y_ref` describe the forces of the pending step as an affine
+//! function of the profile. A track that publishes its own map (`dw_dF`,
+//! `F_ref`) closes the contact in one exchange; left unconnected, those
+//! inputs are zero and `y_1`, `y_2` are taken as they are.
 
+use driveby_core::interface::{solve_contact, AffineMap};
 use driveby_core::{HalfCar, VehicleState};
-use fmu_export::{export_fmu, Model, ModelInfo, Values, Variable};
+use fmu_export::{export_fmu, Model, ModelInfo, Point, Values, Variable};
 use fmu_shared::{Vehicle, VEHICLE};
-use nalgebra::Vector2;
+use nalgebra::{Matrix2, Vector2};
 
 const Y_1: u32 = 17;
 const Y_2: u32 = 18;
-const INPUTS: &[u32] = &[Y_1, Y_2];
 const G: u32 = 16;
 const OUT: u32 = 19;
+const F_OUT: u32 = 27;
+const SPEED_OUT: u32 = 29;
+const DW_DF: u32 = 37;
+const F_REF: u32 = 41;
+const INPUTS: &[u32] = &[
+    Y_1,
+    Y_2,
+    DW_DF,
+    DW_DF + 1,
+    DW_DF + 2,
+    DW_DF + 3,
+    F_REF,
+    F_REF + 1,
+];
 
 /// The HalfCar FMU's model.
 #[derive(Clone)]
@@ -21,6 +42,14 @@ pub struct HalfCarFmu {
     // Static wheel loads for the parameter g.
     loads: Vector2<f64>,
     trial: VehicleState,
+    // ∂F/∂y of the step size it was computed for (the step is
+    // time-invariant, so it changes only with the step size).
+    sensitivity: Option<(Option<f64>, Matrix2<f64>)>,
+}
+
+// Reads a 2×2 matrix stored row by row from value reference `first`.
+fn matrix(v: &Values, first: u32) -> Matrix2<f64> {
+    Matrix2::from_fn(|i, j| v.f64(first + 2 * i as u32 + j as u32))
 }
 
 impl Model for HalfCarFmu {
@@ -86,6 +115,52 @@ impl Model for HalfCarFmu {
             "Force of wheel 2 on the surface, down positive",
             INPUTS,
         ),
+        Variable::output(
+            "axle_speed",
+            "m/s",
+            "Speed of the axles along the line (for the speed input of Road and Track)",
+            &[],
+        ),
+        Variable::output(
+            "t_outputs",
+            "s",
+            "Time of the outputs acc_s .. u_u2, F_1, F_2: the current time once inputs are set, \
+             the previous communication point while they are held after a step",
+            &[],
+        ),
+        Variable::output("dF_dy_11", "N/m", "dF_1/dy_1 of the pending step", &[]),
+        Variable::output("dF_dy_12", "N/m", "dF_1/dy_2 of the pending step", &[]),
+        Variable::output("dF_dy_21", "N/m", "dF_2/dy_1 of the pending step", &[]),
+        Variable::output("dF_dy_22", "N/m", "dF_2/dy_2 of the pending step", &[]),
+        Variable::output(
+            "y_1_ref",
+            "m",
+            "Profile under axle 1 at which the pending step's forces are F_1, F_2: \
+             F(y) = F + dF_dy (y - y_ref)",
+            INPUTS,
+        ),
+        Variable::output(
+            "y_2_ref",
+            "m",
+            "Profile under axle 2 at which the pending step's forces are F_1, F_2",
+            INPUTS,
+        ),
+        Variable::input(
+            "dw_dF_11",
+            0.0,
+            "m/N",
+            "Track's dw_1/dF_1 (from its dw_dF_11; 0 when unconnected: y taken as it is)",
+        ),
+        Variable::input("dw_dF_12", 0.0, "m/N", "Track's dw_1/dF_2"),
+        Variable::input("dw_dF_21", 0.0, "m/N", "Track's dw_2/dF_1"),
+        Variable::input("dw_dF_22", 0.0, "m/N", "Track's dw_2/dF_2"),
+        Variable::input(
+            "F_1_ref",
+            0.0,
+            "N",
+            "Track's F_1_ref: its displacements are y + dw_dF (F - F_ref)",
+        ),
+        Variable::input("F_2_ref", 0.0, "N", "Track's F_2_ref"),
     ];
 
     fn validate(values: &Values) -> Result<(), String> {
@@ -106,34 +181,77 @@ impl Model for HalfCarFmu {
             car,
             loads: vehicle.params.static_wheel_loads(values.f64(G)),
             vehicle,
+            sensitivity: None,
         })
     }
 
-    fn calculate(&mut self, v: &mut Values, dt: Option<f64>, elapsed: f64) -> Result<(), String> {
-        let (y1, y2) = (v.f64(Y_1), v.f64(Y_2));
+    fn calculate(&mut self, v: &mut Values, point: Point) -> Result<(), String> {
+        let dt = point.dt;
+        let jh = self.sensitivity(dt)?;
+        // The profile: as given, or the contact state with the track's map.
+        let given = Vector2::new(v.f64(Y_1), v.f64(Y_2));
+        let jt = matrix(v, DW_DF);
+        let y = if jt == Matrix2::zeros() {
+            given
+        } else {
+            let track = AffineMap {
+                value: given,
+                slope: jt,
+                at: Vector2::new(v.f64(F_REF), v.f64(F_REF + 1)),
+            };
+            let free = self.forces_for(dt, &Vector2::zeros())?;
+            let forces = AffineMap {
+                value: free,
+                slope: jh,
+                at: Vector2::zeros(),
+            };
+            solve_contact(&forces, &track).map_err(|e| e.to_string())?.0
+        };
         // Written straight into `trial`: a local copy of the state cost more
         // than the outputs.
         self.trial = match dt {
-            None => self.car.static_state(y1, y2),
-            Some(h) => self.car.trial(h, y1, y2),
+            None => self.car.static_state(y[0], y[1]),
+            Some(h) => self.car.trial(h, y[0], y[1]),
         }
         .map_err(|e| e.to_string())?;
-        let s = &self.trial;
-        let f = self.car.wheel_forces(s, y1, y2, &self.loads);
-        let x = self.vehicle.positions(elapsed);
-        let outputs = [
-            s.acc_s(),
-            s.pitch_rate(),
-            s.u[0],
-            s.u[1],
-            s.u[2],
-            s.u[3],
-            x[0],
-            x[1],
-            f[0],
-            f[1],
-        ];
-        v.set_f64s(OUT, &outputs);
+        let f = self.car.wheel_forces(&self.trial, y[0], y[1], &self.loads);
+        let x = self.vehicle.positions(point.elapsed);
+        let now = v.f64(0);
+        let (t_outputs, y_ref) = match dt {
+            // Held inputs: the outputs keep the committed solution (on
+            // entry, `v` holds it); the map passes through its forces.
+            Some(h) if point.inputs_held() => {
+                let shown = Vector2::new(v.f64(F_OUT), v.f64(F_OUT + 1));
+                let map = AffineMap {
+                    value: f,
+                    slope: jh,
+                    at: y,
+                };
+                let y_ref = map.through(&shown).ok_or("dF/dy of the step is singular")?;
+                (now - h, y_ref)
+            }
+            _ => {
+                let s = &self.trial;
+                let outputs = [s.acc_s(), s.pitch_rate(), s.u[0], s.u[1], s.u[2], s.u[3]];
+                v.set_f64s(OUT, &outputs);
+                v.set_f64s(F_OUT, &[f[0], f[1]]);
+                (now, y)
+            }
+        };
+        v.set_f64s(OUT + 6, &x);
+        v.set_f64s(
+            SPEED_OUT,
+            &[
+                self.vehicle.speed,
+                t_outputs,
+                jh[(0, 0)],
+                jh[(0, 1)],
+                jh[(1, 0)],
+                jh[(1, 1)],
+                y_ref[0],
+                y_ref[1],
+            ],
+        );
         Ok(())
     }
 
@@ -150,6 +268,30 @@ impl Model for HalfCarFmu {
         self.car.set_state(s);
         self.trial = s;
         Ok(())
+    }
+}
+
+impl HalfCarFmu {
+    // ∂F/∂y for the step `dt`, computed once per step size.
+    fn sensitivity(&mut self, dt: Option<f64>) -> Result<Matrix2<f64>, String> {
+        match self.sensitivity {
+            Some((at, jh)) if at == dt => Ok(jh),
+            _ => {
+                let jh = self.car.force_sensitivity(dt).map_err(|e| e.to_string())?;
+                self.sensitivity = Some((dt, jh));
+                Ok(jh)
+            }
+        }
+    }
+
+    // The wheel forces of the step `dt` on the profile `y`.
+    fn forces_for(&mut self, dt: Option<f64>, y: &Vector2<f64>) -> Result<Vector2<f64>, String> {
+        let s = match dt {
+            None => self.car.static_state(y[0], y[1]),
+            Some(h) => self.car.trial(h, y[0], y[1]),
+        }
+        .map_err(|e| e.to_string())?;
+        Ok(self.car.wheel_forces(&s, y[0], y[1], &self.loads))
     }
 }
 

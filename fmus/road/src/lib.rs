@@ -1,16 +1,19 @@
 //! Road FMU: an ISO 8608 random profile (or a measured CSV profile) read
 //! under each axle. A rigid road has no dynamics: the outputs follow the
-//! inputs at once.
+//! inputs at once. After a step, until the master sets the positions, the
+//! axles are predicted to have moved on at the `speed` input, so a master
+//! that exchanges after stepping still reads the profile of the current time.
 
 use std::path::{Path, PathBuf};
 
 use driveby_core::road::{Profile, RoadSpec};
-use fmu_export::{export_fmu, Kind, Model, ModelInfo, Start, Values, Variable};
+use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Values, Variable};
 
 const SEED: u32 = 6;
 const FILE: u32 = 9;
 const X_1: u32 = 10;
 const Y_1: u32 = 12;
+const SPEED: u32 = 14;
 
 /// The Road FMU's model.
 #[derive(Clone)]
@@ -88,8 +91,15 @@ impl Model for RoadFmu {
         .with_start(Kind::String, Start::Str("")),
         Variable::input("x_1", 0.0, "m", "Position of axle 1"),
         Variable::input("x_2", 0.0, "m", "Position of axle 2"),
-        Variable::output("y_1", "m", "Profile under axle 1, up positive", &[10]),
-        Variable::output("y_2", "m", "Profile under axle 2, up positive", &[11]),
+        Variable::output("y_1", "m", "Profile under axle 1, up positive", &[10, 14]),
+        Variable::output("y_2", "m", "Profile under axle 2, up positive", &[11, 14]),
+        Variable::input(
+            "speed",
+            0.0,
+            "m/s",
+            "Speed of the axles along the road: while the inputs are held after a step, the \
+             positions are predicted to have moved on at it (0: held where they were)",
+        ),
     ];
 
     fn validate(values: &Values) -> Result<(), String> {
@@ -110,11 +120,13 @@ impl Model for RoadFmu {
         Ok(Self { profile })
     }
 
-    fn calculate(&mut self, v: &mut Values, _dt: Option<f64>, _elapsed: f64) -> Result<(), String> {
+    fn calculate(&mut self, v: &mut Values, point: Point) -> Result<(), String> {
+        // Held after a step, the axles have moved on at the given speed.
+        let advance = v.f64(SPEED) * point.input_age;
         for i in 0..2 {
             let y = self
                 .profile
-                .elevation(v.f64(X_1 + i))
+                .elevation(v.f64(X_1 + i) + advance)
                 .map_err(|e| format!("x_{}: {e}", i + 1))?;
             v.set_f64(Y_1 + i, y);
         }

@@ -2,10 +2,20 @@
 //! two moving wheel loads. Setting the loads again at the same
 //! communication point re-solves only the 2×2 contact part, so a master's
 //! fixed-point iteration costs O(1) per pass after the first.
+//!
+//! After a step, until the master sets inputs, the loads are predicted to
+//! have moved on at the `speed` input, `w_1`, `w_2` hold the committed
+//! solution (at `t_outputs`), and `dw_dF`, `F_ref` describe the pending
+//! step's displacements as an affine function of the loads. A vehicle that
+//! publishes its own map (`dF_dy`, `y_ref`) closes the contact in one
+//! exchange; left unconnected, those inputs are zero and `F_1`, `F_2` are
+//! taken as they are.
 
+use driveby_core::interface::{solve_contact, AffineMap};
 use driveby_core::track::{RailState, TrackParams};
 use driveby_core::window::WindowedTrack;
-use fmu_export::{export_fmu, Kind, Model, ModelInfo, Start, Values, Variable};
+use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Values, Variable};
+use nalgebra::{Matrix2, Vector2};
 
 const GAMMA: u32 = 10;
 const ELEMENTS: u32 = 11;
@@ -13,7 +23,16 @@ const WINDOW: u32 = 12;
 const X_1: u32 = 13;
 const F_1: u32 = 15;
 const W_1: u32 = 17;
-const INPUTS: &[u32] = &[13, 14, 15, 16];
+const T_OUTPUTS: u32 = 19;
+const SPEED: u32 = 26;
+const DF_DY: u32 = 27;
+const Y_REF: u32 = 31;
+const INPUTS: &[u32] = &[13, 14, 15, 16, 26, 27, 28, 29, 30, 31, 32];
+
+// Reads a 2×2 matrix stored row by row from value reference `first`.
+fn matrix(v: &Values, first: u32) -> Matrix2<f64> {
+    Matrix2::from_fn(|i, j| v.f64(first + 2 * i as u32 + j as u32))
+}
 
 /// The Track FMU's model.
 #[derive(Clone)]
@@ -115,6 +134,53 @@ impl Model for TrackFmu {
         Variable::input("F_2", 0.0, "N", "Load 2 on the rail, down positive"),
         Variable::output("w_1", "m", "Rail displacement at x_1, up positive", INPUTS),
         Variable::output("w_2", "m", "Rail displacement at x_2, up positive", INPUTS),
+        Variable::output(
+            "t_outputs",
+            "s",
+            "Time of w_1, w_2: the current time once inputs are set, the previous \
+             communication point while they are held after a step",
+            &[],
+        ),
+        Variable::output("dw_dF_11", "m/N", "dw_1/dF_1 of the pending step", INPUTS),
+        Variable::output("dw_dF_12", "m/N", "dw_1/dF_2 of the pending step", INPUTS),
+        Variable::output("dw_dF_21", "m/N", "dw_2/dF_1 of the pending step", INPUTS),
+        Variable::output("dw_dF_22", "m/N", "dw_2/dF_2 of the pending step", INPUTS),
+        Variable::output(
+            "F_1_ref",
+            "N",
+            "Load 1 at which the pending step's displacements are w_1, w_2: \
+             w(F) = w + dw_dF (F - F_ref)",
+            INPUTS,
+        ),
+        Variable::output(
+            "F_2_ref",
+            "N",
+            "Load 2 at which the pending step's displacements are w_1, w_2",
+            INPUTS,
+        ),
+        Variable::input(
+            "speed",
+            0.0,
+            "m/s",
+            "Speed of the loads along the rail: while the inputs are held after a step, the \
+             positions are predicted to have moved on at it (0: held where they were)",
+        ),
+        Variable::input(
+            "dF_dy_11",
+            0.0,
+            "N/m",
+            "Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)",
+        ),
+        Variable::input("dF_dy_12", 0.0, "N/m", "Vehicle's dF_1/dy_2"),
+        Variable::input("dF_dy_21", 0.0, "N/m", "Vehicle's dF_2/dy_1"),
+        Variable::input("dF_dy_22", 0.0, "N/m", "Vehicle's dF_2/dy_2"),
+        Variable::input(
+            "y_1_ref",
+            0.0,
+            "m",
+            "Vehicle's y_1_ref: its forces are F + dF_dy (y - y_ref)",
+        ),
+        Variable::input("y_2_ref", 0.0, "m", "Vehicle's y_2_ref"),
     ];
 
     fn validate(values: &Values) -> Result<(), String> {
@@ -145,18 +211,79 @@ impl Model for TrackFmu {
         })
     }
 
-    fn calculate(&mut self, v: &mut Values, dt: Option<f64>, _elapsed: f64) -> Result<(), String> {
-        let x = [v.f64(X_1), v.f64(X_1 + 1)];
-        let f = [v.f64(F_1), v.f64(F_1 + 1)];
+    fn calculate(&mut self, v: &mut Values, point: Point) -> Result<(), String> {
+        let dt = point.dt;
+        let held = dt.is_some() && point.inputs_held();
+        // Held after a step, the loads have moved on at the given speed.
+        let advance = if held {
+            v.f64(SPEED) * point.input_age
+        } else {
+            0.0
+        };
+        let x = [v.f64(X_1) + advance, v.f64(X_1 + 1) + advance];
         if self.prepared != Some((dt, x)) {
             self.prepared = None;
             self.track.prepare(dt, &x).map_err(|e| e.to_string())?;
             self.prepared = Some((dt, x));
         }
-        let w = self.track.deflections(&f).map_err(|e| e.to_string())?;
-        v.set_f64(W_1, w[0]);
-        v.set_f64(W_1 + 1, w[1]);
-        self.forces = f;
+        let (free, jt) = self.map()?;
+        // The loads: as given, or the contact state with the vehicle's map.
+        let given = Vector2::new(v.f64(F_1), v.f64(F_1 + 1));
+        let jh = matrix(v, DF_DY);
+        let f = if jh == Matrix2::zeros() {
+            given
+        } else {
+            let vehicle = AffineMap {
+                value: given,
+                slope: jh,
+                at: Vector2::new(v.f64(Y_REF), v.f64(Y_REF + 1)),
+            };
+            let rail = AffineMap {
+                value: free,
+                slope: jt,
+                at: Vector2::zeros(),
+            };
+            solve_contact(&vehicle, &rail).map_err(|e| e.to_string())?.1
+        };
+        let w = self
+            .track
+            .deflections(&[f[0], f[1]])
+            .map_err(|e| e.to_string())?;
+        let w = Vector2::new(w[0], w[1]);
+        self.forces = [f[0], f[1]];
+        let map = AffineMap {
+            value: w,
+            slope: jt,
+            at: f,
+        };
+        let now = v.f64(0);
+        let (t_outputs, f_ref) = match dt {
+            // Held inputs: w keeps the committed solution (on entry, `v`
+            // holds it); the map passes through it.
+            Some(h) if held => {
+                let shown = Vector2::new(v.f64(W_1), v.f64(W_1 + 1));
+                let f_ref = map
+                    .through(&shown)
+                    .ok_or("the rail's compliance at the loads is singular")?;
+                (now - h, f_ref)
+            }
+            _ => {
+                v.set_f64s(W_1, &[w[0], w[1]]);
+                (now, f)
+            }
+        };
+        v.set_f64s(
+            T_OUTPUTS,
+            &[
+                t_outputs,
+                jt[(0, 0)],
+                jt[(0, 1)],
+                jt[(1, 0)],
+                jt[(1, 1)],
+                f_ref[0],
+                f_ref[1],
+            ],
+        );
         Ok(())
     }
 
@@ -209,6 +336,21 @@ impl Model for TrackFmu {
             .set_committed_loads(loads[..m].to_vec(), loads[m..].to_vec());
         self.prepared = None;
         Ok(())
+    }
+}
+
+impl TrackFmu {
+    // The prepared step's free displacements at the loads and dw/dF there.
+    fn map(&self) -> Result<(Vector2<f64>, Matrix2<f64>), String> {
+        let (z0, h) = self
+            .track
+            .free_deflection_and_compliance()
+            .ok_or("the track is not prepared for the step")?;
+        // w_i = z0_i − Σ_j H_ij F_j (H the compliance, loads down positive).
+        Ok((
+            Vector2::new(z0[0], z0[1]),
+            Matrix2::new(-h[0], -h[1], -h[2], -h[3]),
+        ))
     }
 }
 

@@ -1,0 +1,147 @@
+//! Interface-Jacobian coupling of a vehicle and a track at their two wheel
+//! contacts (Sadjina et al. 2017): each unit is linear within a step, so
+//! each one's outputs are an affine function of its inputs, and the
+//! contact condition (profile = rail displacement) closes in one 2×2 solve
+//! instead of a fixed-point iteration. Both units solve the same problem
+//! from what they exchange, so both find the same contact state.
+
+use nalgebra::{Matrix2, Vector2};
+use thiserror::Error;
+
+/// Errors of the contact solve.
+#[derive(Debug, Error, PartialEq)]
+pub enum InterfaceError {
+    /// I − ∂w/∂F · ∂F/∂y has no inverse: the coupled step is not unique.
+    #[error("the coupled contact problem is singular (I - dw/dF * dF/dy has no inverse)")]
+    Singular,
+    /// A sensitivity or value is NaN or infinite.
+    #[error("the coupling data are not finite")]
+    NotFinite,
+}
+
+/// One unit's outputs at the contacts as an affine function of its
+/// inputs there: `out(input) = value + slope · (input − at)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AffineMap {
+    /// The outputs at `at`.
+    pub value: Vector2<f64>,
+    /// ∂out/∂input.
+    pub slope: Matrix2<f64>,
+    /// The inputs at which the outputs are `value`.
+    pub at: Vector2<f64>,
+}
+
+impl AffineMap {
+    /// The outputs for `input`.
+    pub fn eval(&self, input: &Vector2<f64>) -> Vector2<f64> {
+        self.value + self.slope * (input - self.at)
+    }
+
+    /// The inputs at which the map gives `value`: the reference point of
+    /// the same map written through another value (`slope` must be invertible).
+    pub fn through(&self, value: &Vector2<f64>) -> Option<Vector2<f64>> {
+        self.slope
+            .try_inverse()
+            .map(|inv| self.at + inv * (value - self.value))
+    }
+}
+
+/// The contact state (profile y under each wheel, wheel forces F) that
+/// satisfies both the vehicle's `forces` map F(y) and the track's
+/// `displacements` map w(F), with y = w.
+pub fn solve_contact(
+    forces: &AffineMap,
+    displacements: &AffineMap,
+) -> Result<(Vector2<f64>, Vector2<f64>), InterfaceError> {
+    let finite = |m: &AffineMap| {
+        m.value
+            .iter()
+            .chain(m.slope.iter())
+            .chain(m.at.iter())
+            .all(|x| x.is_finite())
+    };
+    if !(finite(forces) && finite(displacements)) {
+        return Err(InterfaceError::NotFinite);
+    }
+    // y = w_b + J_T (F_a + J_H (y − y_a) − F_b)
+    //   ⇔ (I − J_T J_H) y = w_b + J_T (F_a − J_H y_a − F_b)
+    let (jh, jt) = (forces.slope, displacements.slope);
+    let a = Matrix2::identity() - jt * jh;
+    let b = displacements.value + jt * (forces.value - jh * forces.at - displacements.at);
+    let y = a.lu().solve(&b).ok_or(InterfaceError::Singular)?;
+    let f = forces.eval(&y);
+    if !(y.iter().chain(f.iter()).all(|x| x.is_finite())) {
+        return Err(InterfaceError::Singular);
+    }
+    Ok((y, f))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_contact_state_satisfies_both_maps() {
+        let forces = AffineMap {
+            value: Vector2::new(8.0e4, 1.2e5),
+            slope: Matrix2::new(1.7e6, -2.0e4, -3.0e4, 3.4e6),
+            at: Vector2::new(1e-3, -2e-3),
+        };
+        let displacements = AffineMap {
+            value: Vector2::new(-1e-3, -1.5e-3),
+            slope: Matrix2::new(-1.1e-8, -1e-10, -1e-10, -1.1e-8),
+            at: Vector2::new(7e4, 1.1e5),
+        };
+        let (y, f) = solve_contact(&forces, &displacements).unwrap();
+        let (fy, wf) = (forces.eval(&y), displacements.eval(&f));
+        assert!((fy - f).norm() <= 1e-9 * f.norm());
+        assert!((wf - y).norm() <= 1e-15, "{:e}", (wf - y).norm());
+    }
+
+    #[test]
+    fn a_zero_track_slope_takes_the_displacements_as_they_are() {
+        let forces = AffineMap {
+            value: Vector2::new(1.0, 2.0),
+            slope: Matrix2::new(3.0, 0.0, 0.0, 4.0),
+            at: Vector2::zeros(),
+        };
+        let displacements = AffineMap {
+            value: Vector2::new(0.5, -0.25),
+            slope: Matrix2::zeros(),
+            at: Vector2::new(9.0, 9.0),
+        };
+        let (y, _) = solve_contact(&forces, &displacements).unwrap();
+        assert_eq!(y, displacements.value);
+    }
+
+    #[test]
+    fn through_moves_the_reference_along_the_map() {
+        let m = AffineMap {
+            value: Vector2::new(1.0, 2.0),
+            slope: Matrix2::new(2.0, 1.0, 0.0, 4.0),
+            at: Vector2::new(0.1, 0.2),
+        };
+        let v = Vector2::new(-3.0, 5.0);
+        let at = m.through(&v).unwrap();
+        assert!((m.eval(&at) - v).norm() < 1e-14);
+    }
+
+    #[test]
+    fn singular_and_non_finite_problems_are_errors() {
+        let forces = AffineMap {
+            value: Vector2::zeros(),
+            slope: Matrix2::identity(),
+            at: Vector2::zeros(),
+        };
+        let mut displacements = forces;
+        assert_eq!(
+            solve_contact(&forces, &displacements),
+            Err(InterfaceError::Singular)
+        );
+        displacements.value[0] = f64::NAN;
+        assert_eq!(
+            solve_contact(&forces, &displacements),
+            Err(InterfaceError::NotFinite)
+        );
+    }
+}
