@@ -2,7 +2,8 @@
 # Builds the four FMUs (profile dist: release with LTO) and packs them into one folder:
 #   ./build_fmu.sh [OUTPUT_DIR]      (default: target/fmu)
 # Each .fmu holds modelDescription.xml (from modelDescription/),
-# binaries/x86_64-linux/<modelIdentifier>.so and documentation/index.html.
+# binaries/x86_64-linux/<modelIdentifier>.so and documentation/index.html;
+# beside them HalfCarRoad.ssp and HalfCarTrack.ssp (scripts/make_ssp.py).
 set -euo pipefail
 top=$(cd "$(dirname "$0")" && pwd)
 out=${1:-$top/target/fmu}
@@ -47,4 +48,6 @@ with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as z:
 PY
   rm -rf "$stage"
 done
+# The paper's systems around them, for SSP importers (Ecos).
+python3 scripts/make_ssp.py "$out" || die "writing the SSPs failed"
 echo "$out"

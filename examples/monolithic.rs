@@ -1,21 +1,27 @@
-//! Writes the monolithic vehicle–track reference (the paper's track case:
-//! track preset, 20 m/s, Δt = 1 ms, axle 1 from 20 m to 110 m on a 140 m
-//! track) as CSV, for tests of co-simulation masters in other languages.
+//! Writes the core's reference solutions as CSV, for tests of co-simulation
+//! masters in other languages:
 //!
-//! `cargo run --release --example monolithic -- [DAMAGE_LOSS] > reference.csv`
+//! - `track [DAMAGE_LOSS]` (the default): the monolithic vehicle–track
+//!   solution of the paper's track case (track preset, 20 m/s, Δt = 1 ms,
+//!   axle 1 from 20 m to 110 m on a 140 m undamped track);
+//! - `road`: the half-car of the road preset at 20 m/s over the default
+//!   generated road (seed 1, class A, 110 m), axle 1 from 5.75 m over
+//!   100 m, Δt = 1 ms: the profile under each axle and the response.
+//!
+//! `cargo run --release --example monolithic -- [track [LOSS] | road] > reference.csv`
 
 use driveby_core::coupled::{Coupled, CoupledParams};
+use driveby_core::halfcar::simulate_rigid;
+use driveby_core::road::RoadSpec;
 use driveby_core::track::TrackParams;
+use driveby_core::HalfCarParams;
 
-fn main() {
-    let loss: f64 = match std::env::args().nth(1).map(|s| s.parse()) {
-        None => 0.0,
-        Some(Ok(x)) => x,
-        Some(Err(e)) => {
-            eprintln!("monolithic: DAMAGE_LOSS must be a number: {e}");
-            std::process::exit(2);
-        }
-    };
+fn fail(message: String) -> ! {
+    eprintln!("monolithic: {message}");
+    std::process::exit(1);
+}
+
+fn track(loss: f64) {
     let params = CoupledParams {
         track: TrackParams {
             damage_loss: loss,
@@ -23,18 +29,12 @@ fn main() {
         },
         ..CoupledParams::default()
     };
-    let mut sim = match Coupled::new(params) {
-        Ok(s) => s,
-        Err(e) => {
-            eprintln!("monolithic: {e}");
-            std::process::exit(1);
-        }
-    };
+    let mut sim = Coupled::new(params).unwrap_or_else(|e| fail(e.to_string()));
     println!("t,x_1,x_2,w_1,w_2,F_1,F_2,acc_s,pitch_rate");
     let mut s = *sim.sample();
     for k in 0..=4500 {
         if k > 0 {
-            s = sim.step(1e-3).expect("the run stays on the rail");
+            s = sim.step(1e-3).unwrap_or_else(|e| fail(e.to_string()));
         }
         println!(
             "{},{},{},{},{},{},{},{},{}",
@@ -48,5 +48,50 @@ fn main() {
             s.vehicle.acc_s(),
             s.vehicle.pitch_rate()
         );
+    }
+}
+
+fn road() {
+    let p = HalfCarParams::ROAD;
+    let profile = RoadSpec::default()
+        .generate()
+        .unwrap_or_else(|e| fail(e.to_string()));
+    let (speed, dt, x0) = (20.0, 1e-3, p.wheelbase() + 1.0);
+    let t: Vec<f64> = (0..=5000).map(|k| k as f64 * dt).collect();
+    let under = |offset: f64| -> Vec<f64> {
+        t.iter()
+            .map(|t| profile.elevation(x0 - offset + speed * t))
+            .collect::<Result<_, _>>()
+            .unwrap_or_else(|e| fail(e.to_string()))
+    };
+    let (y_1, y_2) = (under(0.0), under(p.wheelbase()));
+    let states = simulate_rigid(p, 0.5, &t, &y_1, &y_2).unwrap_or_else(|e| fail(e.to_string()));
+    println!("t,x_1,x_2,y_1,y_2,acc_s,pitch_rate");
+    for (k, s) in states.iter().enumerate() {
+        let x_1 = x0 + speed * t[k];
+        println!(
+            "{},{},{},{},{},{},{}",
+            t[k],
+            x_1,
+            x_1 - p.wheelbase(),
+            y_1[k],
+            y_2[k],
+            s.acc_s(),
+            s.pitch_rate()
+        );
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let number = |s: &String| {
+        s.parse::<f64>()
+            .unwrap_or_else(|e| fail(format!("DAMAGE_LOSS must be a number: {e}")))
+    };
+    match args.first().map(String::as_str) {
+        None | Some("track") => track(args.get(1).map(number).unwrap_or(0.0)),
+        Some("road") => road(),
+        // The first form of the command took the loss alone.
+        Some(_) => track(number(&args[0])),
     }
 }

@@ -86,13 +86,15 @@ class Unit:
 
 @pytest.fixture(scope="session")
 def monolithic():
-    """The core's monolithic vehicle-track solution for a damage loss."""
+    """The core's reference: the monolithic vehicle-track solution for a
+    damage loss, or (loss = "road") the half-car on the default road."""
     cache = {}
 
     def run(loss=0.0):
         if loss not in cache:
+            case = ["road"] if loss == "road" else ["track", str(loss)]
             out = subprocess.run(
-                ["cargo", "run", "--release", "--quiet", "--example", "monolithic", "--", str(loss)],
+                ["cargo", "run", "--release", "--quiet", "--example", "monolithic", "--", *case],
                 cwd=TOP, check=True, capture_output=True, text=True,
             ).stdout
             cache[loss] = np.genfromtxt(out.splitlines(), delimiter=",", names=True)

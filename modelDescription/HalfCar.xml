@@ -89,13 +89,13 @@
     <Float64 name="F_1" valueReference="27" description="Force of wheel 1 on the surface, down positive" causality="output" variability="continuous" declaredType="Force"/>
     <Float64 name="F_2" valueReference="28" description="Force of wheel 2 on the surface, down positive" causality="output" variability="continuous" declaredType="Force"/>
     <Float64 name="axle_speed" valueReference="29" description="Speed of the axles along the line (for the speed input of Road and Track)" causality="output" variability="continuous" declaredType="Velocity"/>
-    <Float64 name="t_outputs" valueReference="30" description="Time of the outputs acc_s .. u_u2, F_1, F_2: the current time once inputs are set, the previous communication point while they are held after a step" causality="output" variability="continuous" declaredType="Time"/>
+    <Float64 name="t_outputs" valueReference="30" description="Time of acc_s .. u_u2: the current time once inputs are set, the previous communication point while they are held after a step (F_1, F_2 are always the current step's, for the profile y_ref)" causality="output" variability="continuous" declaredType="Time"/>
     <Float64 name="dF_dy_11" valueReference="31" description="dF_1/dy_1 of the pending step" causality="output" variability="continuous" declaredType="TranslationalSpringConstant"/>
     <Float64 name="dF_dy_12" valueReference="32" description="dF_1/dy_2 of the pending step" causality="output" variability="continuous" declaredType="TranslationalSpringConstant"/>
     <Float64 name="dF_dy_21" valueReference="33" description="dF_2/dy_1 of the pending step" causality="output" variability="continuous" declaredType="TranslationalSpringConstant"/>
     <Float64 name="dF_dy_22" valueReference="34" description="dF_2/dy_2 of the pending step" causality="output" variability="continuous" declaredType="TranslationalSpringConstant"/>
-    <Float64 name="y_1_ref" valueReference="35" description="Profile under axle 1 at which the pending step's forces are F_1, F_2: F(y) = F + dF_dy (y - y_ref)" causality="output" variability="continuous" declaredType="Length"/>
-    <Float64 name="y_2_ref" valueReference="36" description="Profile under axle 2 at which the pending step's forces are F_1, F_2" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="y_1_ref" valueReference="35" description="Profile under axle 1 that F_1, F_2 are for (the held one after a step): F(y) = F + dF_dy (y - y_ref)" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="y_2_ref" valueReference="36" description="Profile under axle 2 that F_1, F_2 are for" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="dw_dF_11" valueReference="37" description="Track's dw_1/dF_1 (from its dw_dF_11; 0 when unconnected: y taken as it is)" causality="input" variability="continuous" declaredType="TranslationalCompliance" start="0.0"/>
     <Float64 name="dw_dF_12" valueReference="38" description="Track's dw_1/dF_2" causality="input" variability="continuous" declaredType="TranslationalCompliance" start="0.0"/>
     <Float64 name="dw_dF_21" valueReference="39" description="Track's dw_2/dF_1" causality="input" variability="continuous" declaredType="TranslationalCompliance" start="0.0"/>

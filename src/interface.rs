@@ -36,14 +36,6 @@ impl AffineMap {
     pub fn eval(&self, input: &Vector2<f64>) -> Vector2<f64> {
         self.value + self.slope * (input - self.at)
     }
-
-    /// The inputs at which the map gives `value`: the reference point of
-    /// the same map written through another value (`slope` must be invertible).
-    pub fn through(&self, value: &Vector2<f64>) -> Option<Vector2<f64>> {
-        self.slope
-            .try_inverse()
-            .map(|inv| self.at + inv * (value - self.value))
-    }
 }
 
 /// The contact state (profile y under each wheel, wheel forces F) that
@@ -112,18 +104,6 @@ mod tests {
         };
         let (y, _) = solve_contact(&forces, &displacements).unwrap();
         assert_eq!(y, displacements.value);
-    }
-
-    #[test]
-    fn through_moves_the_reference_along_the_map() {
-        let m = AffineMap {
-            value: Vector2::new(1.0, 2.0),
-            slope: Matrix2::new(2.0, 1.0, 0.0, 4.0),
-            at: Vector2::new(0.1, 0.2),
-        };
-        let v = Vector2::new(-3.0, 5.0);
-        let at = m.through(&v).unwrap();
-        assert!((m.eval(&at) - v).norm() < 1e-14);
     }
 
     #[test]

@@ -2,10 +2,10 @@
 //! elevation under each axle (a road, or the rail displacement at the
 //! contact point), so it couples to any track or road model.
 //!
-//! After a step, until the master sets inputs, the outputs that depend on
-//! the inputs hold the committed solution (at `t_outputs`), and
-//! `dF_dy`, `y_ref` describe the forces of the pending step as an affine
-//! function of the profile. A track that publishes its own map (`dw_dF`,
+//! After a step, until the master sets inputs, the body's outputs
+//! (`acc_s` .. `u_u2`) hold the committed solution (at `t_outputs`), while
+//! `F_1`, `F_2` are the pending step's forces with the held profile
+//! `y_ref`, and `dF_dy` how they change with it: F(y) = F + dF_dy (y − y_ref). A track that publishes its own map (`dw_dF`,
 //! `F_ref`) closes the contact in one exchange; left unconnected, those
 //! inputs are zero and `y_1`, `y_2` are taken as they are.
 
@@ -124,8 +124,9 @@ impl Model for HalfCarFmu {
         Variable::output(
             "t_outputs",
             "s",
-            "Time of the outputs acc_s .. u_u2, F_1, F_2: the current time once inputs are set, \
-             the previous communication point while they are held after a step",
+            "Time of acc_s .. u_u2: the current time once inputs are set, the previous \
+             communication point while they are held after a step (F_1, F_2 are always the \
+             current step's, for the profile y_ref)",
             &[],
         ),
         Variable::output("dF_dy_11", "N/m", "dF_1/dy_1 of the pending step", &[]),
@@ -135,14 +136,14 @@ impl Model for HalfCarFmu {
         Variable::output(
             "y_1_ref",
             "m",
-            "Profile under axle 1 at which the pending step's forces are F_1, F_2: \
+            "Profile under axle 1 that F_1, F_2 are for (the held one after a step): \
              F(y) = F + dF_dy (y - y_ref)",
             INPUTS,
         ),
         Variable::output(
             "y_2_ref",
             "m",
-            "Profile under axle 2 at which the pending step's forces are F_1, F_2",
+            "Profile under axle 2 that F_1, F_2 are for",
             INPUTS,
         ),
         Variable::input(
@@ -217,27 +218,19 @@ impl Model for HalfCarFmu {
         let f = self.car.wheel_forces(&self.trial, y[0], y[1], &self.loads);
         let x = self.vehicle.positions(point.elapsed);
         let now = v.f64(0);
-        let (t_outputs, y_ref) = match dt {
-            // Held inputs: the outputs keep the committed solution (on
-            // entry, `v` holds it); the map passes through its forces.
-            Some(h) if point.inputs_held() => {
-                let shown = Vector2::new(v.f64(F_OUT), v.f64(F_OUT + 1));
-                let map = AffineMap {
-                    value: f,
-                    slope: jh,
-                    at: y,
-                };
-                let y_ref = map.through(&shown).ok_or("dF/dy of the step is singular")?;
-                (now - h, y_ref)
-            }
+        // Held inputs: the body's outputs keep the committed solution (on
+        // entry, `v` holds it); the forces are the pending step's with the
+        // held profile, the best guess a plain exchange can pass on.
+        let t_outputs = match dt {
+            Some(h) if point.inputs_held() => now - h,
             _ => {
                 let s = &self.trial;
                 let outputs = [s.acc_s(), s.pitch_rate(), s.u[0], s.u[1], s.u[2], s.u[3]];
                 v.set_f64s(OUT, &outputs);
-                v.set_f64s(F_OUT, &[f[0], f[1]]);
-                (now, y)
+                now
             }
         };
+        v.set_f64s(F_OUT, &[f[0], f[1]]);
         v.set_f64s(OUT + 6, &x);
         v.set_f64s(
             SPEED_OUT,
@@ -248,8 +241,8 @@ impl Model for HalfCarFmu {
                 jh[(0, 1)],
                 jh[(1, 0)],
                 jh[(1, 1)],
-                y_ref[0],
-                y_ref[1],
+                y[0],
+                y[1],
             ],
         );
         Ok(())

@@ -4,9 +4,9 @@
 //! fixed-point iteration costs O(1) per pass after the first.
 //!
 //! After a step, until the master sets inputs, the loads are predicted to
-//! have moved on at the `speed` input, `w_1`, `w_2` hold the committed
-//! solution (at `t_outputs`), and `dw_dF`, `F_ref` describe the pending
-//! step's displacements as an affine function of the loads. A vehicle that
+//! have moved on at the `speed` input, and `w_1`, `w_2` are the pending
+//! step's displacements there under the held loads `F_ref`; `dw_dF` is how
+//! they change with the loads: w(F) = w + dw_dF (F − F_ref). A vehicle that
 //! publishes its own map (`dF_dy`, `y_ref`) closes the contact in one
 //! exchange; left unconnected, those inputs are zero and `F_1`, `F_2` are
 //! taken as they are.
@@ -23,11 +23,11 @@ const WINDOW: u32 = 12;
 const X_1: u32 = 13;
 const F_1: u32 = 15;
 const W_1: u32 = 17;
-const T_OUTPUTS: u32 = 19;
-const SPEED: u32 = 26;
-const DF_DY: u32 = 27;
-const Y_REF: u32 = 31;
-const INPUTS: &[u32] = &[13, 14, 15, 16, 26, 27, 28, 29, 30, 31, 32];
+const MAP_OUT: u32 = 19;
+const SPEED: u32 = 25;
+const DF_DY: u32 = 26;
+const Y_REF: u32 = 30;
+const INPUTS: &[u32] = &[13, 14, 15, 16, 25, 26, 27, 28, 29, 30, 31];
 
 // Reads a 2×2 matrix stored row by row from value reference `first`.
 fn matrix(v: &Values, first: u32) -> Matrix2<f64> {
@@ -134,13 +134,6 @@ impl Model for TrackFmu {
         Variable::input("F_2", 0.0, "N", "Load 2 on the rail, down positive"),
         Variable::output("w_1", "m", "Rail displacement at x_1, up positive", INPUTS),
         Variable::output("w_2", "m", "Rail displacement at x_2, up positive", INPUTS),
-        Variable::output(
-            "t_outputs",
-            "s",
-            "Time of w_1, w_2: the current time once inputs are set, the previous \
-             communication point while they are held after a step",
-            &[],
-        ),
         Variable::output("dw_dF_11", "m/N", "dw_1/dF_1 of the pending step", INPUTS),
         Variable::output("dw_dF_12", "m/N", "dw_1/dF_2 of the pending step", INPUTS),
         Variable::output("dw_dF_21", "m/N", "dw_2/dF_1 of the pending step", INPUTS),
@@ -148,14 +141,14 @@ impl Model for TrackFmu {
         Variable::output(
             "F_1_ref",
             "N",
-            "Load 1 at which the pending step's displacements are w_1, w_2: \
+            "Load 1 that w_1, w_2 are for (the held one after a step): \
              w(F) = w + dw_dF (F - F_ref)",
             INPUTS,
         ),
         Variable::output(
             "F_2_ref",
             "N",
-            "Load 2 at which the pending step's displacements are w_1, w_2",
+            "Load 2 that w_1, w_2 are for",
             INPUTS,
         ),
         Variable::input(
@@ -251,38 +244,10 @@ impl Model for TrackFmu {
             .map_err(|e| e.to_string())?;
         let w = Vector2::new(w[0], w[1]);
         self.forces = [f[0], f[1]];
-        let map = AffineMap {
-            value: w,
-            slope: jt,
-            at: f,
-        };
-        let now = v.f64(0);
-        let (t_outputs, f_ref) = match dt {
-            // Held inputs: w keeps the committed solution (on entry, `v`
-            // holds it); the map passes through it.
-            Some(h) if held => {
-                let shown = Vector2::new(v.f64(W_1), v.f64(W_1 + 1));
-                let f_ref = map
-                    .through(&shown)
-                    .ok_or("the rail's compliance at the loads is singular")?;
-                (now - h, f_ref)
-            }
-            _ => {
-                v.set_f64s(W_1, &[w[0], w[1]]);
-                (now, f)
-            }
-        };
+        v.set_f64s(W_1, &[w[0], w[1]]);
         v.set_f64s(
-            T_OUTPUTS,
-            &[
-                t_outputs,
-                jt[(0, 0)],
-                jt[(0, 1)],
-                jt[(1, 0)],
-                jt[(1, 1)],
-                f_ref[0],
-                f_ref[1],
-            ],
+            MAP_OUT,
+            &[jt[(0, 0)], jt[(0, 1)], jt[(1, 0)], jt[(1, 1)], f[0], f[1]],
         );
         Ok(())
     }

@@ -1,0 +1,208 @@
+"""The importer matrix: our FMUs in standard masters, each against the core's
+reference (examples/monolithic.rs).
+
+- fmpy's simulate_fmu with input arrays (like fmusim --input-file): sets the
+  inputs at t_k, steps, then records at t_k+h;
+- fmpy's container FMU and Ecos with the SSPs of build_fmu.sh: every FMU is
+  stepped, then outputs pass to inputs;
+- the fmu-manipulation-toolbox checker on every FMU.
+
+Outputs that depend on inputs carry the time they refer to (t_estimate,
+t_outputs), so each comparison is made at that time; the latency is
+asserted too.
+"""
+import os
+import sys
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+from conftest import FMU_DIR, NAMES, ROAD_PRESET, TOP, Unit
+from masters import ROAD_SYSTEM, TRACK_SYSTEM, container, plain
+
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+import make_ssp  # noqa: E402
+
+DT = 1e-3
+CASES = {"road": "road", "track": 0.0, "damage": 0.5}
+
+
+def profile_keys(case):
+    return ("y_1", "y_2") if case == "road" else ("w_1", "w_2")
+
+
+def at(ref, column, times):
+    """The reference column at the given times (on its 1 ms grid)."""
+    k = np.rint(np.asarray(times) / DT).astype(int)
+    assert np.allclose(ref["t"][k], times, atol=1e-9)
+    return ref[column][k]
+
+
+def estimator_inputs(ref, case):
+    y1, y2 = profile_keys(case)
+    start = {"x_start": ref["x_1"][0], "y_1_start": ref[y1][0], "y_2_start": ref[y2][0]}
+    if case == "road":
+        start.update(ROAD_PRESET)
+    signals = np.array(list(zip(ref["t"], ref["acc_s"], ref["pitch_rate"])),
+                       dtype=[("time", float), ("acc_s", float), ("pitch_rate", float)])
+    return start, signals
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_simulate_fmu_with_inputs_gets_the_held_estimate(case, monolithic):
+    ref = monolithic(CASES[case])
+    start, signals = estimator_inputs(ref, case)
+    res = simulate_fmu(os.path.join(FMU_DIR, "ProfileEstimator.fmu"), start_values=start,
+                       input=signals, output=["y_1", "y_2", "t_estimate"], step_size=DT,
+                       output_interval=DT, stop_time=ref["t"][-1])
+    y1, y2 = profile_keys(case)
+    err = max(np.max(np.abs(res["y_1"] - at(ref, y1, res["t_estimate"]))),
+              np.max(np.abs(res["y_2"] - at(ref, y2, res["t_estimate"]))))
+    latency = res["time"] - res["t_estimate"]
+    # Read as if it belonged to the recording time, the estimate is off.
+    stale = np.max(np.abs(res["y_1"] - at(ref, y1, res["time"])))
+    print(f"simulate_fmu, {case}: |y - y_true(t_estimate)| max {err:.2e} m; "
+          f"latency {latency.max() * 1e3:.3f} ms; against y_true(time) {stale:.2e} m")
+    # Measured: road 1.5e-9, track 5.6e-13, damage 5.3e-11 m (target 1e-8).
+    assert err <= {"road": 3e-9, "track": 1.2e-12, "damage": 1.1e-10}[case]
+    assert np.allclose(latency[1:], DT, atol=1e-12) and latency[0] == 0.0
+    assert stale > 1e-6
+
+
+def test_simulate_fmu_kalman_is_the_set_then_read_estimate_one_sample_late(monolithic):
+    ref = monolithic(0.0)
+    start, signals = estimator_inputs(ref, "track")
+    n = 600
+    params = {"lag": 0.05, "noise_acc": 1e-3, "noise_pitch_rate": 1e-5}
+    res = simulate_fmu(os.path.join(FMU_DIR, "ProfileEstimator.fmu"),
+                       start_values={**start, **params, "method": 2}, input=signals,
+                       output=["y_1", "y_2", "y_1_smooth", "t_estimate"], step_size=DT,
+                       output_interval=DT, stop_time=n * DT)
+    est = Unit("ProfileEstimator")
+    est.set_int64(method=2)
+    est.init(**start, **params)
+    est.fmu.exitInitializationMode()
+    ours = [est.get("y_1", "y_2", "y_1_smooth")]
+    for k in range(1, n + 1):
+        est.fmu.doStep((k - 1) * DT, DT)
+        est.set(acc_s=ref["acc_s"][k], pitch_rate=ref["pitch_rate"][k])
+        ours.append(est.get("y_1", "y_2", "y_1_smooth"))
+    est.free()
+    ours = np.array(ours)
+    held = np.column_stack([res["y_1"], res["y_2"], res["y_1_smooth"]])
+    # Row k + 1 of the recording holds the estimate of sample k.
+    diff = np.max(np.abs(held[1:] - ours[:-1]))
+    print(f"simulate_fmu, kalman: held estimate vs set-then-read one sample earlier: {diff:.1e} m")
+    # Measured 3.9e-15 m: fmpy interpolates the inputs at t_k, to the last bit.
+    assert diff <= 1e-14
+    assert np.allclose(res["t_estimate"][1:], res["time"][:-1], atol=1e-12)
+
+
+def relative_error(ref, rec, column, times):
+    return np.max(np.abs(rec - at(ref, column, times))) / np.max(np.abs(ref[column]))
+
+
+# Measured max |acc_s| error (share of its max) at t_outputs, and, for the
+# track, |w| error in m: (acc, w).
+CONTAINER = {
+    ("road", "jacobian"): (2.5e-13, None),
+    ("track", "jacobian"): (1.3e-11, 3.4e-16),
+}
+
+
+@pytest.mark.parametrize("system,wiring", [("road", "jacobian"), ("track", "jacobian"),
+                                           ("track", "plain")])
+def test_fmpy_container_fmu(system, wiring, monolithic, tmp_path):
+    s = ROAD_SYSTEM if system == "road" else TRACK_SYSTEM
+    s = s if wiring == "jacobian" else plain(s)
+    ref = monolithic("road" if system == "road" else 0.0)
+    outputs = ["car.acc_s", "car.t_outputs"] + (["track.w_1"] if system == "track" else [])
+    res = simulate_fmu(container(s, str(tmp_path / "Container.fmu")), step_size=DT,
+                       output_interval=DT, stop_time=ref["t"][-1], output=outputs)
+    acc = relative_error(ref, res["car.acc_s"], "acc_s", res["car.t_outputs"])
+    w = None
+    if system == "track":
+        w = np.max(np.abs(res["track.w_1"] - at(ref, "w_1", res["time"])))
+    print(f"container FMU, {system} ({wiring} wiring): acc_s {acc:.2e} of its max"
+          + (f", w_1 {w:.2e} m" if w is not None else ""))
+    if wiring == "plain":
+        # Without the Jacobian wires, one plain exchange: measured 1.4 %, 1.9e-6 m.
+        assert 0.007 < acc < 0.028 and 1e-6 < w < 4e-6
+    else:
+        bar_acc, bar_w = CONTAINER[(system, wiring)]
+        assert acc <= 2 * bar_acc
+        if bar_w is not None:
+            assert w <= 2 * bar_w
+    assert np.max(res["time"] - res["car.t_outputs"]) <= 1e-12
+
+
+def write_ssp(name, wiring, tmp_path):
+    if wiring == "jacobian":
+        return os.path.join(FMU_DIR, name + ".ssp")
+    case = dict(make_ssp.SYSTEMS[name])
+    extra = ("dF_dy", "dw_dF", "_ref", "axle_speed")
+    case["connections"] = [c for c in case["connections"] if not any(e in c[1] for e in extra)]
+    path = tmp_path / f"{name}-plain.ssp"
+    import zipfile
+    with zipfile.ZipFile(path, "w") as z:
+        z.writestr("SystemStructure.ssd", make_ssp.ssd(name, case))
+        for fmu in sorted({f for _, f, _ in case["components"]}):
+            z.write(os.path.join(FMU_DIR, fmu + ".fmu"), f"resources/{fmu}.fmu")
+    return str(path)
+
+
+def run_ecos(path, steps, names):
+    from ecospy import EcosSimulation
+    sim = EcosSimulation(step_size=DT, ssp_path=path)
+    sim.init(parameter_set=make_ssp.PARAMETER_SET)
+    rows = []
+    for k in range(steps + 1):
+        if k:
+            sim.step()
+        rows.append([sim.get_time()] + [sim.get_real(n) for n in names])
+    sim.terminate()
+    sim.free()
+    return np.array(rows)
+
+
+# Measured: (acc_s share of its max, w in m) at t_outputs. Ecos passes the
+# car's positions to the road before it reads the road, so the plain road
+# wiring is as exact as the full one.
+ECOS = {
+    ("HalfCarRoad", "jacobian"): (6.9e-12, None),
+    ("HalfCarTrack", "jacobian"): (1.7e-13, 9.6e-18),
+}
+
+
+@pytest.mark.parametrize("name,wiring", [("HalfCarRoad", "jacobian"), ("HalfCarTrack", "jacobian"),
+                                         ("HalfCarRoad", "plain"), ("HalfCarTrack", "plain")])
+def test_ecos_runs_the_ssp(name, wiring, monolithic, tmp_path):
+    track = name == "HalfCarTrack"
+    ref = monolithic(0.0 if track else "road")
+    names = ["car::acc_s", "car::t_outputs"] + (["track::w_1"] if track else [])
+    rec = run_ecos(write_ssp(name, wiring, tmp_path), len(ref) - 1, names)
+    acc = relative_error(ref, rec[:, 1], "acc_s", rec[:, 2])
+    w = np.max(np.abs(rec[:, 3] - at(ref, "w_1", rec[:, 0]))) if track else None
+    print(f"Ecos, {name} ({wiring} wiring): acc_s {acc:.2e} of its max"
+          + (f", w_1 {w:.2e} m" if track else "") + f"; latency {np.max(rec[:, 0] - rec[:, 2]):.1e} s")
+    if (name, wiring) == ("HalfCarTrack", "plain"):
+        # One exchange without the Jacobian wires: measured 1.4 %, 1.9e-6 m.
+        assert 0.007 < acc < 0.028 and 1e-6 < w < 4e-6
+        return
+    bar_acc, bar_w = ECOS[(name, "jacobian")]
+    assert acc <= 2 * bar_acc
+    if track:
+        assert w <= 2 * bar_w
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_fmu_manipulation_toolbox_finds_the_fmus_compliant(name):
+    import subprocess
+    out = subprocess.run([os.path.join(os.path.dirname(sys.executable), "fmutool"), "-input",
+                          os.path.join(FMU_DIR, name + ".fmu"), "-summary", "-check"],
+                         capture_output=True, text=True)
+    text = out.stdout + out.stderr
+    assert out.returncode == 0, text
+    assert "This FMU seems to be compliant with FMI-3.0." in text, text
+    assert "No semantic error against the FMI-3 standard." in text, text

@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+"""Writes the SSP 1.0 systems of the paper's cases around the built FMUs:
+
+    make_ssp.py FMU_DIR      -> FMU_DIR/HalfCarRoad.ssp, FMU_DIR/HalfCarTrack.ssp
+
+Each .ssp holds SystemStructure.ssd and the FMUs it uses (resources/).
+The connections include the interface-Jacobian ones (dF_dy, y_ref from the
+car; dw_dF, F_ref from the track) and the axle speed that lets Road and
+Track predict positions, so a master that steps every FMU and then passes
+outputs to inputs (Ecos) reproduces the monolithic solution. The case's
+values are one parameter set, "paper", bound inline to each component.
+"""
+import os
+import sys
+import zipfile
+from xml.sax.saxutils import quoteattr
+
+NS = (
+    'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
+    'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
+    'xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"'
+)
+PARAMETER_SET = "paper"
+ROAD_PRESET = {"I_s": 93457.0, "D_1": 2.375, "D_2": 2.375}
+PAIRS = ["11", "12", "21", "22"]
+
+# One case: components (name, FMU, {parameter or input: value}),
+# connections (from, output, to, input) and the stop time.
+ROAD = {
+    "components": [
+        ("car", "HalfCar", {**ROAD_PRESET, "speed": 20.0, "x_start": 5.75}),
+        # The axles' positions at the start, so that the static equilibrium
+        # of the first exchange is on the right profile.
+        ("road", "Road", {"x_1": 5.75, "x_2": 1.0, "speed": 20.0}),
+    ],
+    "connections": [("car", "x_1", "road", "x_1"), ("car", "x_2", "road", "x_2"),
+                    ("car", "axle_speed", "road", "speed"),
+                    ("road", "y_1", "car", "y_1"), ("road", "y_2", "car", "y_2")],
+    "stop": 5.0,
+}
+TRACK = {
+    "components": [
+        ("car", "HalfCar", {"speed": 20.0, "x_start": 20.0}),
+        ("track", "Track", {"length": 140.0, "x_1": 20.0, "x_2": 11.74, "speed": 20.0}),
+    ],
+    "connections": (
+        [("car", f"x_{i}", "track", f"x_{i}") for i in (1, 2)]
+        + [("car", f"F_{i}", "track", f"F_{i}") for i in (1, 2)]
+        + [("car", "axle_speed", "track", "speed")]
+        + [("car", f"dF_dy_{ij}", "track", f"dF_dy_{ij}") for ij in PAIRS]
+        + [("car", f"y_{i}_ref", "track", f"y_{i}_ref") for i in (1, 2)]
+        + [("track", f"w_{i}", "car", f"y_{i}") for i in (1, 2)]
+        + [("track", f"dw_dF_{ij}", "car", f"dw_dF_{ij}") for ij in PAIRS]
+        + [("track", f"F_{i}_ref", "car", f"F_{i}_ref") for i in (1, 2)]
+    ),
+    "stop": 4.5,
+}
+SYSTEMS = {"HalfCarRoad": ROAD, "HalfCarTrack": TRACK}
+
+
+def ssd(name, case):
+    kinds = {}
+    for a, out, b, inp in case["connections"]:
+        kinds.setdefault(a, {})[out] = "output"
+        kinds.setdefault(b, {})[inp] = "input"
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             f'<ssd:SystemStructureDescription {NS} version="1.0" name={quoteattr(name)}>',
+             f'  <ssd:System name={quoteattr(name)}>', "    <ssd:Elements>"]
+    for comp, fmu, values in case["components"]:
+        lines.append(f'      <ssd:Component name="{comp}" type="application/x-fmu-sharedlibrary" '
+                     f'source="resources/{fmu}.fmu">')
+        lines.append("        <ssd:Connectors>")
+        for var, kind in kinds.get(comp, {}).items():
+            lines.append(f'          <ssd:Connector name="{var}" kind="{kind}"><ssc:Real/></ssd:Connector>')
+        lines.append("        </ssd:Connectors>")
+        lines += ["        <ssd:ParameterBindings>", "          <ssd:ParameterBinding>",
+                  "            <ssd:ParameterValues>",
+                  f'              <ssv:ParameterSet version="1.0" name="{PARAMETER_SET}">',
+                  "                <ssv:Parameters>"]
+        for var, value in values.items():
+            lines.append(f'                  <ssv:Parameter name="{var}"><ssv:Real value="{value!r}"/>'
+                         "</ssv:Parameter>")
+        lines += ["                </ssv:Parameters>", "              </ssv:ParameterSet>",
+                  "            </ssd:ParameterValues>", "          </ssd:ParameterBinding>",
+                  "        </ssd:ParameterBindings>", "      </ssd:Component>"]
+    lines += ["    </ssd:Elements>", "    <ssd:Connections>"]
+    for a, out, b, inp in case["connections"]:
+        lines.append(f'      <ssd:Connection startElement="{a}" startConnector="{out}" '
+                     f'endElement="{b}" endConnector="{inp}"/>')
+    lines += ["    </ssd:Connections>", "  </ssd:System>",
+              f'  <ssd:DefaultExperiment startTime="0" stopTime="{case["stop"]!r}"/>',
+              "</ssd:SystemStructureDescription>", ""]
+    return "\n".join(lines)
+
+
+def main(fmu_dir):
+    for name, case in SYSTEMS.items():
+        target = os.path.join(fmu_dir, name + ".ssp")
+        with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as z:
+            z.writestr("SystemStructure.ssd", ssd(name, case))
+            for fmu in sorted({f for _, f, _ in case["components"]}):
+                z.write(os.path.join(fmu_dir, fmu + ".fmu"), f"resources/{fmu}.fmu")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: make_ssp.py FMU_DIR")
+    main(sys.argv[1])
