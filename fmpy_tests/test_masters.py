@@ -206,3 +206,56 @@ def test_fmu_manipulation_toolbox_finds_the_fmus_compliant(name):
     assert out.returncode == 0, text
     assert "This FMU seems to be compliant with FMI-3.0." in text, text
     assert "No semantic error against the FMI-3 standard." in text, text
+
+
+def jacobian(unit, unknowns, knowns):
+    """∂unknowns/∂knowns by fmi3GetDirectionalDerivative, column by column."""
+    u = [unit.vr[n] for n in unknowns]
+    k = [unit.vr[n] for n in knowns]
+    cols = [unit.fmu.getDirectionalDerivative(u, k, list(np.eye(len(k))[j])) for j in range(len(k))]
+    return np.array(cols).T
+
+
+def test_a_master_using_directional_derivatives_couples_in_one_pass(monolithic):
+    ref = monolithic(0.0)
+    car, track = Unit("HalfCar"), Unit("Track")
+    car.init(x_start=20.0)
+    track.init()
+
+    def couple(y_prev, f_prev):
+        """One exchange: provisional outputs, their Jacobians, one 2x2 solve."""
+        x = car.get("x_1", "x_2")
+        track.set(x_1=x[0], x_2=x[1], F_1=f_prev[0], F_2=f_prev[1])
+        car.set(y_1=y_prev[0], y_2=y_prev[1])
+        f, w = np.array(car.get("F_1", "F_2")), np.array(track.get("w_1", "w_2"))
+        jh = jacobian(car, ["F_1", "F_2"], ["y_1", "y_2"])
+        jt = jacobian(track, ["w_1", "w_2"], ["F_1", "F_2"])
+        y = np.linalg.solve(np.eye(2) - jt @ jh, w + jt @ (f - jh @ y_prev - f_prev))
+        f = f + jh @ (y - y_prev)
+        car.set(y_1=y[0], y_2=y[1])
+        track.set(F_1=f[0], F_2=f[1])
+        return y, f, jh, np.array(car.get("dF_dy_11", "dF_dy_12", "dF_dy_21", "dF_dy_22")).reshape(2, 2)
+
+    y, f = np.zeros(2), np.array(car.get("F_1", "F_2"))
+    for _ in range(2):  # the static equilibrium is affine too: twice is exact
+        y, f, _, _ = couple(y, f)
+    car.fmu.exitInitializationMode()
+    track.fmu.exitInitializationMode()
+    err_w, err_acc, err_jh = 0.0, 0.0, 0.0
+    n = 1500
+    for k in range(1, n + 1):
+        for u in (car, track):
+            u.fmu.doStep((k - 1) * DT, DT)
+        y, f, jh, published = couple(y, f)
+        w = np.array(track.get("w_1", "w_2"))
+        err_w = max(err_w, np.max(np.abs(w - [ref["w_1"][k], ref["w_2"][k]])), np.max(np.abs(y - w)))
+        err_acc = max(err_acc, abs(car.get("acc_s") - ref["acc_s"][k]))
+        err_jh = max(err_jh, np.max(np.abs(jh - published)) / np.max(np.abs(published)))
+    for u in (car, track):
+        u.free()
+    amax = np.max(np.abs(ref["acc_s"][: n + 1]))
+    print(f"directional derivatives, one pass: w {err_w:.2e} m, acc_s {err_acc / amax:.2e} of its max; "
+          f"dF/dy against the published dF_dy {err_jh:.1e}")
+    # Measured 5.6e-17 m, 2.1e-12, 1.3e-16 (the bars asked: 1e-9 m, 1e-6).
+    assert err_w <= 1.2e-16 and err_acc <= 4.2e-12 * amax
+    assert err_jh <= 3e-16

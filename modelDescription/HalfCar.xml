@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="HalfCar" instantiationToken="{5b0c3c52-8f0e-4d7a-9a51-1d2f6a0c4b01}" description="4-DOF half-car (Table 1) of the drive-by monitoring paper; wheels couple to any track or road model" generationTool="driveby fmu-export 0.1.0" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="HalfCar" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" hasEventMode="false" providesIntermediateUpdate="false"/>
+  <CoSimulation modelIdentifier="HalfCar" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" hasEventMode="false" providesIntermediateUpdate="false" providesDirectionalDerivatives="true"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="ProfileEstimator" instantiationToken="{e8f2b6a1-4d7c-4a39-9c1e-5b8d3f0a7d04}" description="Road or loaded track profile from measured bounce acceleration and pitch rate: the paper's direct Newmark-beta inverse, or a Kalman filter with a fixed-lag RTS smoother for noisy sensors" generationTool="driveby fmu-export 0.1.0" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="ProfileEstimator" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" hasEventMode="false" providesIntermediateUpdate="false"/>
+  <CoSimulation modelIdentifier="ProfileEstimator" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" hasEventMode="false" providesIntermediateUpdate="false" providesDirectionalDerivatives="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>

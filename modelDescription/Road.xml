@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="Road" instantiationToken="{c41a7e2d-6f93-4b1c-8e07-3d5b9a2f6c03}" description="ISO 8608 random road profile (random-phase cosines, tyre-patch moving average) or a measured CSV profile" generationTool="driveby fmu-export 0.1.0" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="Road" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" hasEventMode="false" providesIntermediateUpdate="false"/>
+  <CoSimulation modelIdentifier="Road" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" hasEventMode="false" providesIntermediateUpdate="false" providesDirectionalDerivatives="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>

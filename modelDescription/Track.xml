@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="Track" instantiationToken="{9d3e1f47-2c6b-4e8a-b0d5-7a4c2e9f1b02}" description="Beam-on-elastic-foundation railway track: UIC60 rail (Euler-Bernoulli, consistent mass), a spring and damper at every sleeper, damage zone" generationTool="driveby fmu-export 0.1.0" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="Track" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" hasEventMode="false" providesIntermediateUpdate="false"/>
+  <CoSimulation modelIdentifier="Track" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" hasEventMode="false" providesIntermediateUpdate="false" providesDirectionalDerivatives="true"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>

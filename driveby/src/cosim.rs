@@ -27,6 +27,10 @@ pub enum Coupling {
     GaussSeidel,
     /// One Jacobi pass: both with the other's outputs of the previous point.
     Jacobi,
+    /// One exchange of the units' interface Jacobians (dF_dy, y_ref from
+    /// the car; dw_dF, F_ref from the track): each solves the same 2×2
+    /// contact problem, exact for these linear units.
+    Jacobian,
 }
 
 /// Options shared by every case.
@@ -412,6 +416,23 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
     let car_out = car.vrs(["acc_s", "pitch_rate", "u_s", "theta_s", "u_u1", "u_u2"])?;
     let rail_in = rail.vrs(["x_1", "x_2", "F_1", "F_2"])?;
     let rail_w = rail.vrs(["w_1", "w_2"])?;
+    // The interface Jacobians: what each unit publishes, where the other takes it.
+    let car_map = car.vrs([
+        "F_1", "F_2", "dF_dy_11", "dF_dy_12", "dF_dy_21", "dF_dy_22", "y_1_ref", "y_2_ref",
+    ])?;
+    let rail_map_in = rail.vrs([
+        "F_1", "F_2", "dF_dy_11", "dF_dy_12", "dF_dy_21", "dF_dy_22", "y_1_ref", "y_2_ref",
+    ])?;
+    let rail_map = rail.vrs([
+        "w_1", "w_2", "dw_dF_11", "dw_dF_12", "dw_dF_21", "dw_dF_22", "F_1_ref", "F_2_ref",
+    ])?;
+    let car_map_in = car.vrs([
+        "y_1", "y_2", "dw_dF_11", "dw_dF_12", "dw_dF_21", "dw_dF_22", "F_1_ref", "F_2_ref",
+    ])?;
+    if tr.coupling == Coupling::Jacobian {
+        // Held after a step, the track predicts where the loads have moved.
+        rail.set(&[("speed", o.speed)])?;
+    }
 
     car.enter_init(0.0)?;
     rail.enter_init(0.0)?;
@@ -428,6 +449,18 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
             Coupling::Jacobi => {
                 rail.set_vr(&rail_in, &[x[0], x[1], prev_f[0], prev_f[1]])?;
                 car.set_vr(&car_y, &prev_w)?;
+                w = rail.get_vr(&rail_w)?;
+                f = car.get_vr(&car_f)?;
+                passes = 1;
+            }
+            Coupling::Jacobian => {
+                // Both read before either is set: each publishes the
+                // pending step's map with its held inputs.
+                let from_car = car.get_vr(&car_map)?;
+                let from_rail = rail.get_vr(&rail_map)?;
+                rail.set_vr(&rail_in[..2], &x)?;
+                rail.set_vr(&rail_map_in, &from_car)?;
+                car.set_vr(&car_map_in, &from_rail)?;
                 w = rail.get_vr(&rail_w)?;
                 f = car.get_vr(&car_f)?;
                 passes = 1;

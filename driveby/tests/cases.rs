@@ -128,6 +128,26 @@ fn track_case_matches_the_rail_and_the_monolithic_solver() {
 }
 
 #[test]
+fn jacobian_coupling_is_monolithic_in_one_pass() {
+    // The units exchange their interface Jacobians once per point and each
+    // solves the same 2x2 contact problem: exact for these linear units.
+    let (s, _) = cases::track(
+        &options(),
+        &track_options(Coupling::Jacobian, 0.0),
+        &out("track-jacobian"),
+    )
+    .unwrap();
+    let d = s.monolithic_distance_m[0].max(s.monolithic_distance_m[1]);
+    eprintln!(
+        "track Jacobian: vs monolithic {:?} m",
+        s.monolithic_distance_m
+    );
+    // Measured 3.4e-16 m (iterating to 1e-15 m gives 2.7e-15 m).
+    assert!(d <= 7e-16, "{d:e}");
+    assert_eq!(s.coupling.max_passes, 1);
+}
+
+#[test]
 fn damage_case_finds_the_zone_both_ways() {
     let d = cases::damage(
         &options(),

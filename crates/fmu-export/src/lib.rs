@@ -90,6 +90,13 @@ pub trait Model: Sized + Clone + Send + 'static {
     /// The variable table; entry i has value reference i (0 is `time`).
     const VARIABLES: &'static [Variable];
 
+    /// The inputs that every output is affine in within a step, each with
+    /// a scale of its typical change: fmi3GetDirectionalDerivative is
+    /// provided with respect to these (and declared if there are any). An
+    /// affine map's difference quotient is exact whatever the step, so the
+    /// layer takes it over the scale, where rounding costs least.
+    const AFFINE_INPUTS: &'static [(u32, f64)] = &[];
+
     /// Checks the parameter values without building anything, so a bad
     /// setter call can be refused at once. The message names the variable.
     fn validate(values: &Values) -> Result<(), String>;
@@ -414,9 +421,20 @@ macro_rules! export_fmu {
                 unsafe { api::deserialize::<M>(instance, bytes, size, state) }
             }
 
-            $crate::__unsupported!(M, fmi3GetDirectionalDerivative(u: *const ValueReference, nu: usize,
-                k: *const ValueReference, nk: usize, seed: *const f64, ns: usize, sens: *mut f64, nsens: usize)
-                "directional derivatives are not provided");
+            #[no_mangle]
+            #[allow(clippy::too_many_arguments)]
+            pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+                instance: Instance, unknowns: *const ValueReference, nu: usize,
+                knowns: *const ValueReference, nk: usize, seed: *const f64, ns: usize,
+                sensitivity: *mut f64, nsens: usize,
+            ) -> Status {
+                // SAFETY: array lengths by the FMI contract.
+                unsafe {
+                    api::directional_derivative::<M>(
+                        instance, unknowns, nu, knowns, nk, seed, ns, sensitivity, nsens,
+                    )
+                }
+            }
             $crate::__unsupported!(M, fmi3GetAdjointDerivative(u: *const ValueReference, nu: usize,
                 k: *const ValueReference, nk: usize, seed: *const f64, ns: usize, sens: *mut f64, nsens: usize)
                 "adjoint derivatives are not provided");

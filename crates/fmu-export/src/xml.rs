@@ -83,6 +83,8 @@ struct CoSimulation {
     event_mode: bool,
     #[serde(rename = "@providesIntermediateUpdate")]
     intermediate_update: bool,
+    #[serde(rename = "@providesDirectionalDerivatives")]
+    directional_derivatives: bool,
 }
 
 #[derive(Serialize)]
@@ -424,6 +426,7 @@ pub fn model_description<M: Model>() -> String {
             once_per_process: false,
             event_mode: false,
             intermediate_update: false,
+            directional_derivatives: !M::AFFINE_INPUTS.is_empty(),
         },
         units: UnitDefinitions { units },
         types: TypeDefinitions {

@@ -164,6 +164,9 @@ impl Model for HalfCarFmu {
         Variable::input("F_2_ref", 0.0, "N", "Track's F_2_ref"),
     ];
 
+    // The step is linear in the profile (with or without the track's map).
+    const AFFINE_INPUTS: &'static [(u32, f64)] = &[(Y_1, 1.0), (Y_2, 1.0)];
+
     fn validate(values: &Values) -> Result<(), String> {
         Vehicle::read(values, 1)?;
         let g = values.f64(G);

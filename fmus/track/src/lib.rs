@@ -176,6 +176,10 @@ impl Model for TrackFmu {
         Variable::input("y_2_ref", 0.0, "m", "Vehicle's y_2_ref"),
     ];
 
+    // The step is linear in the loads at given positions (with or without
+    // the vehicle's map); the scale is a wheel load.
+    const AFFINE_INPUTS: &'static [(u32, f64)] = &[(F_1, 1e5), (F_1 + 1, 1e5)];
+
     fn validate(values: &Values) -> Result<(), String> {
         params(values).validate().map_err(|e| e.to_string())?;
         let w = values.f64(WINDOW);
@@ -214,7 +218,10 @@ impl Model for TrackFmu {
             0.0
         };
         let x = [v.f64(X_1) + advance, v.f64(X_1 + 1) + advance];
-        if self.prepared != Some((dt, x)) {
+        // Positions within a picometre are the same load points: a master's
+        // positions and the track's prediction of them differ in rounding.
+        let same = |p: &[f64; 2]| p.iter().zip(&x).all(|(a, b)| (a - b).abs() <= 1e-12);
+        if !matches!(self.prepared, Some((pdt, p)) if pdt == dt && same(&p)) {
             self.prepared = None;
             self.track.prepare(dt, &x).map_err(|e| e.to_string())?;
             self.prepared = Some((dt, x));
