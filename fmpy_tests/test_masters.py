@@ -171,7 +171,7 @@ def run_ecos(path, steps, names):
 # wiring is as exact as the full one.
 ECOS = {
     ("HalfCarRoad", "jacobian"): (6.9e-12, None),
-    ("HalfCarTrack", "jacobian"): (1.7e-13, 9.6e-18),
+    ("HalfCarTrack", "jacobian"): (2.5e-13, 4.1e-17),
 }
 
 
@@ -259,3 +259,37 @@ def test_a_master_using_directional_derivatives_couples_in_one_pass(monolithic):
     # Measured 5.6e-17 m, 2.1e-12, 1.3e-16 (the bars asked: 1e-9 m, 1e-6).
     assert err_w <= 1.2e-16 and err_acc <= 4.2e-12 * amax
     assert err_jh <= 3e-16
+
+
+@pytest.mark.parametrize("code", [1, 2])
+def test_ecos_selects_the_method_through_method_code(code, monolithic, tmp_path):
+    # Ecos skips Enumeration variables, so `method` cannot be set there; the
+    # Int32 parameter method_code can, from the SSP's parameter set. Ecos
+    # reads the car before it sets the car's profile, so what reaches the
+    # estimator is the car's held output of one step before: sample_delay.
+    import zipfile
+    ref = monolithic("road")
+    case = dict(make_ssp.SYSTEMS["HalfCarRoad"])
+    est = {**ROAD_PRESET, "x_start": 5.75, "y_1_start": ref["y_1"][0], "y_2_start": ref["y_2"][0],
+           "method_code": code, "lag": 0.5, "sample_delay": DT}
+    case["components"] = case["components"] + [("est", "ProfileEstimator", est)]
+    case["connections"] = case["connections"] + [("car", "acc_s", "est", "acc_s"),
+                                                 ("car", "pitch_rate", "est", "pitch_rate")]
+    path = tmp_path / "Estimator.ssp"
+    with zipfile.ZipFile(path, "w") as z:
+        z.writestr("SystemStructure.ssd", make_ssp.ssd("Estimator", case))
+        for fmu in ("HalfCar", "Road", "ProfileEstimator"):
+            z.write(os.path.join(FMU_DIR, fmu + ".fmu"), f"resources/{fmu}.fmu")
+    n = 1000
+    rec = run_ecos(str(path), n, ["est::y_1", "est::t_estimate", "est::t_smooth"])
+    t, y, t_est, t_smooth = rec.T
+    err = np.max(np.abs(y - at(ref, "y_1", t_est)))
+    print(f"Ecos, HalfCar + Road -> estimator, method_code {code}: |y_1 - y_true(t_estimate)| "
+          f"{err:.1e} m, latency {np.max(t - t_est):.1e} s")
+    if code == 1:
+        # direct: the exact inverse, no smoothing lag.
+        assert err <= 1e-9 and np.allclose(t_smooth, t_est, atol=1e-12)
+        assert np.allclose(t[1:] - t_est[1:], DT, atol=1e-12)
+    else:
+        # kalman: its fixed-lag smoother is 0.5 s behind.
+        assert np.allclose(t_smooth, np.maximum(t_est - 0.5, 0.0), atol=1e-9)

@@ -78,7 +78,8 @@ def ssd(name, case):
                   f'              <ssv:ParameterSet version="1.0" name="{PARAMETER_SET}">',
                   "                <ssv:Parameters>"]
         for var, value in values.items():
-            lines.append(f'                  <ssv:Parameter name="{var}"><ssv:Real value="{value!r}"/>'
+            kind, text = ("Integer", str(value)) if isinstance(value, int) else ("Real", repr(float(value)))
+            lines.append(f'                  <ssv:Parameter name="{var}"><ssv:{kind} value="{text}"/>'
                          "</ssv:Parameter>")
         lines += ["                </ssv:Parameters>", "              </ssv:ParameterSet>",
                   "            </ssd:ParameterValues>", "          </ssd:ParameterBinding>",

@@ -12,7 +12,9 @@
 use driveby_core::inverse::{DirectInverse, Estimate};
 use driveby_core::kalman::{KalmanEstimate, KalmanEstimator, KalmanParams, KalmanTrial};
 use driveby_core::VehicleState;
-use fmu_export::{export_fmu, EnumerationType, Model, ModelInfo, Point, Values, Variable};
+use fmu_export::{
+    export_fmu, EnumerationType, Kind, Model, ModelInfo, Point, Start, Values, Variable,
+};
 use fmu_shared::{Vehicle, VEHICLE};
 
 const Y_START: u32 = 16;
@@ -24,6 +26,17 @@ const METHOD: u32 = 28;
 const KALMAN: u32 = 29;
 const SMOOTH_OUT: u32 = 34;
 const T_ESTIMATE: u32 = 37;
+const METHOD_CODE: u32 = 38;
+const SAMPLE_DELAY: u32 = 39;
+
+// The method in force: `method_code` when set (importers without
+// Enumerations, such as Ecos, cannot write `method`), else `method`.
+fn method(values: &Values) -> i64 {
+    match values.i32(METHOD_CODE) {
+        0 => values.i64(METHOD),
+        code => i64::from(code),
+    }
+}
 
 const DIRECT: i64 = 1;
 const METHODS: EnumerationType = EnumerationType {
@@ -60,6 +73,8 @@ enum Engine {
 pub struct EstimatorFmu {
     engine: Engine,
     vehicle: Vehicle,
+    // How long after it was taken a sample arrives, s.
+    delay: f64,
 }
 
 fn kalman_params(values: &Values, speed: f64) -> KalmanParams {
@@ -188,13 +203,39 @@ impl Model for EstimatorFmu {
              sample is set, the previous communication point while it is held after a step",
             &[],
         ),
+        Variable::parameter(
+            "method_code",
+            0.0,
+            None,
+            "The method as an integer, for importers without Enumerations: 1 direct, 2 kalman \
+             (0: as `method` says)",
+        )
+        .with_start(Kind::Int32, Start::I32(0)),
+        Variable::parameter(
+            "sample_delay",
+            0.0,
+            Some("s"),
+            "How long after it was taken a sample is set (one step when fed from HalfCar in a \
+             master that reads outputs before it sets inputs, like Ecos; a logger's latency): \
+             the estimate is of that earlier time, and t_estimate says so",
+        ),
     ];
 
     fn validate(values: &Values) -> Result<(), String> {
+        let code = values.i32(METHOD_CODE);
+        if !(0..=2).contains(&code) {
+            return Err(format!(
+                "method_code = {code} must be 0 (as method says), 1 (direct) or 2 (kalman)"
+            ));
+        }
         let vehicle = Vehicle::read(values, 1)?;
         kalman_params(values, vehicle.speed)
             .validate()
             .map_err(|e| e.to_string())?;
+        let delay = values.f64(SAMPLE_DELAY);
+        if !(delay.is_finite() && delay >= 0.0) {
+            return Err(format!("sample_delay = {delay} must be finite and >= 0"));
+        }
         let lag = values.f64(KALMAN + 3);
         if !(lag.is_finite() && lag >= 0.0) {
             return Err(format!("lag = {lag} must be finite and >= 0"));
@@ -205,7 +246,7 @@ impl Model for EstimatorFmu {
     fn build(values: &Values, _resources: Option<&std::path::Path>) -> Result<Self, String> {
         let vehicle = Vehicle::read(values, 1)?;
         let y_start = (values.f64(Y_START), values.f64(Y_START + 1));
-        let engine = if values.i64(METHOD) == DIRECT {
+        let engine = if method(values) == DIRECT {
             let inverse = DirectInverse::new(vehicle.params, vehicle.gamma, y_start.0, y_start.1)
                 .map_err(|e| e.to_string())?;
             Engine::Direct {
@@ -226,28 +267,35 @@ impl Model for EstimatorFmu {
                 trial: None,
             }
         };
-        Ok(Self { engine, vehicle })
+        Ok(Self {
+            engine,
+            vehicle,
+            delay: values.f64(SAMPLE_DELAY),
+        })
     }
 
     fn calculate(&mut self, v: &mut Values, point: Point) -> Result<(), String> {
-        let (dt, elapsed) = (point.dt, point.elapsed);
         let now = v.f64(0);
+        // The sample belongs to `sample_delay` before now; until that is
+        // past the start, the vehicle is still at rest where it started.
+        let elapsed = point.elapsed - self.delay;
+        let dt = point.dt.filter(|h| elapsed > 0.5 * h);
         // A held sample is one the estimator has already used: the outputs
-        // keep that estimate (on entry, `v` holds it), and the trial that a
-        // doStep without a new sample would commit reuses it.
-        let hold = match dt {
-            Some(h) if point.inputs_held() => Some(now - h),
-            _ => None,
-        };
+        // keep that estimate and its t_estimate (on entry, `v` holds them),
+        // and the trial that a doStep without a new sample would commit
+        // reuses it.
+        let hold = point.dt.is_some() && point.inputs_held();
         let (acc, rate) = (v.f64(ACC), v.f64(RATE));
+        let elapsed = elapsed.max(0.0);
         let x = self.vehicle.positions(elapsed);
+        let now = now - point.elapsed + elapsed;
         match &mut self.engine {
             Engine::Direct { inverse, trial } => {
                 **trial = match dt {
                     None => inverse.initial(),
                     Some(h) => inverse.trial(h, acc, rate).map_err(|e| e.to_string())?,
                 };
-                if hold.is_none() {
+                if !hold {
                     let y = (trial.y_1, trial.y_2);
                     write_outputs(v, y, &trial.state, x, (y.0, y.1, now));
                 }
@@ -265,14 +313,16 @@ impl Model for EstimatorFmu {
                         e
                     }
                 };
-                if hold.is_none() {
+                if !hold {
                     let t_smooth = now - (elapsed - e.t_smooth);
                     let smooth = (e.y_1_smooth, e.y_2_smooth, t_smooth);
                     write_outputs(v, (e.y_1, e.y_2), &e.state, x, smooth);
                 }
             }
         }
-        v.set_f64(T_ESTIMATE, hold.unwrap_or(now));
+        if !hold {
+            v.set_f64(T_ESTIMATE, now);
+        }
         Ok(())
     }
 
