@@ -293,3 +293,18 @@ def test_ecos_selects_the_method_through_method_code(code, monolithic, tmp_path)
     else:
         # kalman: its fixed-lag smoother is 0.5 s behind.
         assert np.allclose(t_smooth, np.maximum(t_est - 0.5, 0.0), atol=1e-9)
+
+
+@pytest.mark.parametrize("name", list(make_ssp.SYSTEMS))
+def test_the_ssps_validate_against_the_ssp_1_0_schema(name, tmp_path):
+    from fmpy.ssp.ssd import read_ssd
+    ssd = read_ssd(os.path.join(FMU_DIR, name + ".ssp"), validate=True)
+    assert len(ssd.system.connections) == len(make_ssp.SYSTEMS[name]["connections"])
+    # The check is real: a connector of an unknown kind is refused.
+    import zipfile
+    bad = tmp_path / "bad.ssp"
+    text = make_ssp.ssd(name, make_ssp.SYSTEMS[name]).replace('kind="input"', 'kind="sideways"', 1)
+    with zipfile.ZipFile(bad, "w") as z:
+        z.writestr("SystemStructure.ssd", text)
+    with pytest.raises(Exception, match="validate"):
+        read_ssd(str(bad), validate=True)
