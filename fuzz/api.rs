@@ -158,6 +158,14 @@ fuzz_target!(|data: &[u8]| {
                     ok(e::fmi3GetInt64(inst, &vr, 1, i.as_mut_ptr(), 1));
                     ok(e::fmi3SetDebugLogging(inst, true, 1, [c"logStatusError".as_ptr()].as_ptr()));
                     ok(e::fmi3EnterEventMode(inst));
+                    // Directional derivatives: a finite sensitivity on fmi3OK.
+                    let (unknown, known) = (vr, input.u32().unwrap_or(0) % (n_vars + 2));
+                    let seed = [input.f64().unwrap_or(1.0)];
+                    let mut sens = [0.0f64; 1];
+                    let status = e::fmi3GetDirectionalDerivative(
+                        inst, &unknown, 1, &known, 1, seed.as_ptr(), 1, sens.as_mut_ptr(), 1,
+                    );
+                    check_finite(status, unknown, &sens);
                 }
             }
         }

@@ -772,6 +772,12 @@ impl<M: Model> Instance<M> {
             self.calculate()?;
             for ((o, &vr), b) in out.iter_mut().zip(unknowns).zip(&base) {
                 *o = (self.values.f64(vr) - b) / scale;
+                if !o.is_finite() {
+                    return Err(format!(
+                        "the sensitivity of {} overflows for this seed",
+                        M::VARIABLES[vr as usize].name
+                    ));
+                }
             }
             Ok(())
         })();
