@@ -15,6 +15,7 @@
 //! Conventions: SI units, displacements upward positive, forces of a wheel
 //! on the surface downward positive.
 #![warn(missing_docs)]
+#![forbid(unsafe_code)]
 
 pub mod band;
 pub mod banded;

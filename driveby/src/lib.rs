@@ -6,6 +6,8 @@
 //! used for parameter types and for the monolithic reference that the
 //! track report compares against.
 
+#![forbid(unsafe_code)]
+
 pub mod cases;
 pub mod cosim;
 pub mod damage;

@@ -2,6 +2,8 @@
 //! FMUs, take its 'measured' bounce acceleration and pitch rate, calculate
 //! the profile directly and find the damage. `driveby --help` lists options.
 
+#![forbid(unsafe_code)]
+
 use std::path::PathBuf;
 use std::process::ExitCode;
 

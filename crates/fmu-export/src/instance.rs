@@ -1,14 +1,15 @@
 //! The instance, its state machine and the generic bodies of the exported
-//! functions. Every body runs through [`enter`]: NULL and identity check,
+//! functions. Every body runs through [`live`] (NULL and identity check
+//! through a raw read of the handle's magic word) and [`run`] (the
 //! state check, `catch_unwind`, and an fmi3Error with one log line on any
-//! failure. The `export_fmu!` macro only forwards the C symbols here.
+//! failure). The `export_fmu!` macro only forwards the C symbols here.
 
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 
 use crate::ffi::{self, InstanceEnvironment, LogMessageCallback, Status, ValueReference};
-use crate::state::{snapshot_magic, Snapshot};
+use crate::state::{snapshot_magic, Core, Snapshot};
 use crate::variables::{Causality, Kind, Scalar, Value, Values};
 use crate::{Model, LOG_CATEGORIES};
 
@@ -31,6 +32,10 @@ pub enum Mode {
     Step,
     /// After fmi3Terminate.
     Terminated,
+    /// After a panic was caught in a call: the instance may be half
+    /// updated, so only fmi3Reset, fmi3SetFMUState and fmi3FreeInstance
+    /// are allowed.
+    Poisoned,
 }
 
 const ALL: &[Mode] = &[
@@ -39,39 +44,33 @@ const ALL: &[Mode] = &[
     Mode::Step,
     Mode::Terminated,
 ];
+// The calls that bring a poisoned instance back.
+const RECOVERY: &[Mode] = &[
+    Mode::Instantiated,
+    Mode::Initialization,
+    Mode::Step,
+    Mode::Terminated,
+    Mode::Poisoned,
+];
 const GETTABLE: &[Mode] = &[Mode::Initialization, Mode::Step, Mode::Terminated];
 const SETTABLE: &[Mode] = &[Mode::Instantiated, Mode::Initialization, Mode::Step];
 
-/// One FMU instance.
+/// One FMU instance: a magic word first (`repr(C)`), so a handle can be
+/// checked through a raw read before any reference to it exists; the
+/// importer's context; and the [`Core`] that a state snapshot copies whole.
+#[repr(C)]
 pub struct Instance<M: Model> {
     magic: u64,
     env: InstanceEnvironment,
     logger: LogMessageCallback,
     logging_on: bool,
     resources: Option<PathBuf>,
-    mode: Mode,
-    values: Values,
-    model: Option<M>,
-    // Parameters changed since the model was built / inputs since the
-    // outputs were calculated.
-    rebuild: bool,
-    recalculate: bool,
-    time: f64,
-    start_time: f64,
-    stop_time: Option<f64>,
-    // Size of the step that ends at `time`; None before the first step.
-    pending_dt: Option<f64>,
-    // The time at which the master last set an input: before `time`, the
-    // inputs are held from an earlier point (after a doStep).
-    inputs_time: f64,
-    // The last calculation failed: the stored outputs are not a solution
-    // (getters after fmi3Terminate, which read them as stored, refuse).
-    failed: bool,
     // Per value reference: the API kind code and whether it is a Float64
     // input, so the checks of a get or set of inputs and outputs need not
     // read the variable table.
     api_codes: Box<[u8]>,
     float_inputs: Box<[bool]>,
+    core: Core<M>,
 }
 
 impl<M: Model> Instance<M> {
@@ -82,28 +81,18 @@ impl<M: Model> Instance<M> {
             logger,
             logging_on,
             resources: None,
-            mode: Mode::Instantiated,
-            values: Values::from_table(M::VARIABLES),
-            model: None,
-            rebuild: true,
-            recalculate: true,
-            time: 0.0,
-            start_time: 0.0,
-            stop_time: None,
-            pending_dt: None,
-            inputs_time: 0.0,
-            failed: false,
             api_codes: M::VARIABLES.iter().map(|v| v.kind.api_code()).collect(),
             float_inputs: M::VARIABLES
                 .iter()
                 .map(|v| v.kind == Kind::Float64 && v.causality == Causality::Input)
                 .collect(),
+            core: Core::new(),
         }
     }
 
     /// The state the instance is in.
     pub fn mode(&self) -> Mode {
-        self.mode
+        self.core.mode
     }
 
     fn log(&self, status: Status, message: &str) {
@@ -130,18 +119,30 @@ impl<M: Model> Instance<M> {
     // if inputs changed, so getters always see the current solution.
     #[inline]
     fn refresh(&mut self) -> Result<(), String> {
-        if self.rebuild {
+        if self.core.rebuild {
             self.build()?;
         }
-        if self.recalculate {
+        if self.core.recalculate {
             // The model writes the outputs in place; if it fails,
             // `recalculate` stays set, so no getter in Step Mode ever sees a
             // failed step's outputs, and `failed` makes the getters after
             // fmi3Terminate refuse them too.
-            self.failed = true;
+            self.core.failed = true;
             self.calculate()?;
-            self.failed = false;
-            self.recalculate = false;
+            self.core.failed = false;
+            self.core.recalculate = false;
+            self.core.uncommitted = true;
+        }
+        Ok(())
+    }
+
+    // Commits the calculation behind the current outputs, once: after
+    // fmi3ExitInitializationMode the first doStep has nothing new.
+    fn commit(&mut self) -> Result<(), String> {
+        if self.core.uncommitted {
+            let model = self.core.model.as_mut().ok_or("model not built")?;
+            model.commit()?;
+            self.core.uncommitted = false;
         }
         Ok(())
     }
@@ -151,32 +152,32 @@ impl<M: Model> Instance<M> {
     #[cold]
     #[inline(never)]
     fn build(&mut self) -> Result<(), String> {
-        let model = M::build(&self.values, self.resources.as_deref())?;
-        self.model = Some(model);
-        self.rebuild = false;
-        self.recalculate = true;
+        let model = M::build(&self.core.values, self.resources.as_deref())?;
+        self.core.model = Some(model);
+        self.core.rebuild = false;
+        self.core.recalculate = true;
         Ok(())
     }
 
     fn calculate(&mut self) -> Result<(), String> {
-        let model = self.model.as_mut().ok_or("model not built")?;
+        let model = self.core.model.as_mut().ok_or("model not built")?;
         // The model may read the time it solves for.
-        self.values.set_f64(0, self.time);
-        self.values.take_non_finite();
+        self.core.values.set_f64(0, self.core.time);
+        self.core.values.take_non_finite();
         let point = crate::Point {
-            dt: self.pending_dt,
-            elapsed: self.time - self.start_time,
-            input_age: (self.time - self.inputs_time).max(0.0),
+            dt: self.core.pending_dt,
+            elapsed: self.core.time - self.core.start_time,
+            input_age: (self.core.time - self.core.inputs_time).max(0.0),
         };
-        model.calculate(&mut self.values, point)?;
+        model.calculate(&mut self.core.values, point)?;
         // Finite inputs can still overflow (say 1e300 m/s²): refuse the
         // step rather than hand out NaN or infinity. Models write outputs
         // only through set_f64, which notes the first non-finite one.
-        if let Some(vr) = self.values.take_non_finite() {
+        if let Some(vr) = self.core.values.take_non_finite() {
             return Err(format!(
                 "the step gives {} = {}: the inputs are out of any physical range",
                 M::VARIABLES[vr as usize].name,
-                self.values.f64(vr)
+                self.core.values.f64(vr)
             ));
         }
         Ok(())
@@ -202,9 +203,9 @@ impl<M: Model> Instance<M> {
                 self.variable(vr, kind)?;
             }
         }
-        if self.mode != Mode::Terminated {
+        if self.core.mode != Mode::Terminated {
             self.refresh()?;
-        } else if self.failed {
+        } else if self.core.failed {
             return Err("the last calculation failed: there are no outputs to read".into());
         }
         Ok(())
@@ -229,12 +230,12 @@ impl<M: Model> Instance<M> {
         if vrs.iter().zip(new).all(plain_input) {
             for (&vr, &value) in vrs.iter().zip(new) {
                 if let Value::F64(x) = wrap(value) {
-                    self.values.set_f64(vr, x);
+                    self.core.values.set_f64(vr, x);
                 }
             }
             if !vrs.is_empty() {
-                self.recalculate = true;
-                self.inputs_time = self.time;
+                self.core.recalculate = true;
+                self.core.inputs_time = self.core.time;
             }
             return Ok(());
         }
@@ -246,7 +247,7 @@ impl<M: Model> Instance<M> {
                 Causality::Output => {
                     return Err(format!("{} is an output and cannot be set", v.name))
                 }
-                Causality::Parameter if self.mode == Mode::Step => {
+                Causality::Parameter if self.core.mode == Mode::Step => {
                     return Err(format!(
                         "{} is a fixed parameter: it cannot be set in Step Mode",
                         v.name
@@ -277,46 +278,69 @@ impl<M: Model> Instance<M> {
             }
         };
         if params {
-            let mut values = self.values.clone();
+            let mut values = self.core.values.clone();
             apply(&mut values);
             M::validate(&values)?;
-            self.values = values;
+            self.core.values = values;
         } else {
-            apply(&mut self.values);
+            apply(&mut self.core.values);
         }
-        self.rebuild |= params;
-        self.recalculate |= params || inputs;
+        self.core.rebuild |= params;
+        self.core.recalculate |= params || inputs;
         if inputs {
-            self.inputs_time = self.time;
+            self.core.inputs_time = self.core.time;
         }
         Ok(())
     }
 }
 
-/// Runs `body` on the live instance behind `ptr` if its mode is allowed.
-/// Any error or panic becomes fmi3Error with one log line.
+/// The live instance of `M` behind `ptr`, or `None`.
+///
+/// # Safety
+/// `ptr` must be NULL or point to memory at least as large as an
+/// `Instance<M>` header that is readable (by the FMI contract: a pointer
+/// that our fmi3Instantiate* returned and fmi3FreeInstance has not freed).
+/// The magic word, read before any reference to the instance is formed,
+/// refuses NULL, the instances of our other FMUs, and freed instances whose
+/// memory still holds the cleared word; it cannot make reading memory that
+/// was returned to the allocator defined.
 #[inline(always)]
-pub fn enter<M: Model>(
-    ptr: *mut c_void,
+pub unsafe fn live<'a, M: Model>(ptr: *mut c_void) -> Option<&'a mut Instance<M>> {
+    if ptr.is_null() {
+        return None;
+    }
+    let inst = ptr as *mut Instance<M>;
+    // SAFETY: non-NULL and readable for a header by the contract above;
+    // `magic` is the first field of the repr(C) struct, read without
+    // forming a reference.
+    let magic_word = unsafe { std::ptr::addr_of!((*inst).magic).read() };
+    if magic_word != magic::<M>() {
+        return None;
+    }
+    // SAFETY: the magic word says this is a live instance of `M`, which
+    // only our Box::into_raw made; the importer calls it from one thread
+    // at a time (FMI contract), so this is the only reference.
+    Some(unsafe { &mut *inst })
+}
+
+/// Runs `body` on the instance if its mode is allowed (`None`, a handle
+/// [`live`] refused, is fmi3Error without a log line: there is no logger to
+/// use). Any error or panic becomes fmi3Error with one log line; a panic
+/// also poisons the instance (see [`Mode::Poisoned`]).
+#[inline(always)]
+pub fn run<M: Model>(
+    inst: Option<&mut Instance<M>>,
     function: &str,
     allowed: &[Mode],
     body: impl FnOnce(&mut Instance<M>) -> Result<Status, String>,
 ) -> Status {
-    if ptr.is_null() {
+    let Some(inst) = inst else {
         return ffi::ERROR;
-    }
-    let inst = ptr as *mut Instance<M>;
-    // SAFETY: a non-NULL fmi3Instance is, by the FMI contract, a pointer
-    // returned by our fmi3Instantiate* and not yet freed; the magic word
-    // rejects freed instances and foreign pointers that still map memory.
-    let inst = unsafe { &mut *inst };
-    if inst.magic != magic::<M>() {
-        return ffi::ERROR;
-    }
-    if !allowed.contains(&inst.mode) {
+    };
+    if !allowed.contains(&inst.core.mode) {
         inst.log(
             ffi::ERROR,
-            &format!("{function}: not allowed in {:?} mode", inst.mode),
+            &format!("{function}: not allowed in {:?} mode", inst.core.mode),
         );
         return ffi::ERROR;
     }
@@ -328,7 +352,14 @@ pub fn enter<M: Model>(
             ffi::ERROR
         }
         Err(_) => {
-            inst.log(ffi::ERROR, &format!("{function}: internal error (panic)"));
+            inst.core.mode = Mode::Poisoned;
+            inst.log(
+                ffi::ERROR,
+                &format!(
+                    "{function}: internal error (panic); the instance is poisoned: only \
+                     fmi3Reset, fmi3SetFMUState and fmi3FreeInstance are allowed"
+                ),
+            );
             ffi::ERROR
         }
     }
@@ -437,30 +468,42 @@ pub unsafe fn instantiate<M: Model>(
 }
 
 /// fmi3FreeInstance: NULL is a no-op.
-pub fn free_instance<M: Model>(ptr: *mut c_void) {
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn free_instance<M: Model>(ptr: *mut c_void) {
     if ptr.is_null() {
         return;
     }
     let inst = ptr as *mut Instance<M>;
-    // SAFETY: see `enter`; after the magic check the pointer is ours and
-    // came from Box::into_raw, so Box::from_raw takes it back once.
+    // SAFETY: see `live`: the magic word is read raw, first.
+    let magic_word = unsafe { std::ptr::addr_of!((*inst).magic).read() };
+    if magic_word != magic::<M>() {
+        return;
+    }
+    // SAFETY: a live instance of ours, made by Box::into_raw: cleared, so a
+    // second free of the same pointer is refused while its memory lasts,
+    // and taken back once.
     unsafe {
-        if (*inst).magic != magic::<M>() {
-            return;
-        }
-        (*inst).magic = 0;
+        std::ptr::addr_of_mut!((*inst).magic).write(0);
         drop(Box::from_raw(inst));
     }
 }
 
 /// Logs and refuses a call this FMU does not support.
-pub fn unsupported<M: Model>(ptr: *mut c_void, function: &str, why: &str) -> Status {
-    enter::<M>(ptr, function, ALL, |_| Err(why.to_string()))
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn unsupported<M: Model>(ptr: *mut c_void, function: &str, why: &str) -> Status {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, function, ALL, |_| Err(why.to_string()))
 }
 
 /// fmi3SetDebugLogging.
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// `categories` must hold `n` NUL-terminated strings.
 pub unsafe fn set_debug_logging<M: Model>(
     ptr: *mut c_void,
@@ -468,7 +511,9 @@ pub unsafe fn set_debug_logging<M: Model>(
     n: usize,
     categories: *const *const c_char,
 ) -> Status {
-    enter::<M>(ptr, "fmi3SetDebugLogging", ALL, |inst| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3SetDebugLogging", ALL, |inst| {
         // SAFETY: n entries by the FMI contract.
         let cats = unsafe { slice(categories, n, "categories")? };
         for &c in cats {
@@ -487,7 +532,10 @@ pub unsafe fn set_debug_logging<M: Model>(
 }
 
 /// fmi3EnterInitializationMode.
-pub fn enter_initialization_mode<M: Model>(
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn enter_initialization_mode<M: Model>(
     ptr: *mut c_void,
     _tolerance_defined: bool,
     _tolerance: f64,
@@ -495,8 +543,10 @@ pub fn enter_initialization_mode<M: Model>(
     stop_time_defined: bool,
     stop_time: f64,
 ) -> Status {
-    enter::<M>(
-        ptr,
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(
+        inst,
         "fmi3EnterInitializationMode",
         &[Mode::Instantiated],
         |inst| {
@@ -508,48 +558,63 @@ pub fn enter_initialization_mode<M: Model>(
                     "stopTime = {stop_time} is not finite and >= startTime"
                 ));
             }
-            inst.time = start_time;
-            inst.start_time = start_time;
-            inst.stop_time = stop_time_defined.then_some(stop_time);
-            inst.pending_dt = None;
-            inst.inputs_time = start_time;
-            inst.mode = Mode::Initialization;
+            inst.core.time = start_time;
+            inst.core.start_time = start_time;
+            inst.core.stop_time = stop_time_defined.then_some(stop_time);
+            inst.core.pending_dt = None;
+            inst.core.inputs_time = start_time;
+            inst.core.mode = Mode::Initialization;
             Ok(ffi::OK)
         },
     )
 }
 
 /// fmi3ExitInitializationMode: the static equilibrium becomes the committed state.
-pub fn exit_initialization_mode<M: Model>(ptr: *mut c_void) -> Status {
-    enter::<M>(
-        ptr,
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn exit_initialization_mode<M: Model>(ptr: *mut c_void) -> Status {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(
+        inst,
         "fmi3ExitInitializationMode",
         &[Mode::Initialization],
         |inst| {
             inst.refresh()?;
-            inst.model.as_mut().ok_or("model not built")?.commit();
-            inst.mode = Mode::Step;
+            inst.commit()?;
+            inst.core.mode = Mode::Step;
             Ok(ffi::OK)
         },
     )
 }
 
 /// fmi3Terminate.
-pub fn terminate<M: Model>(ptr: *mut c_void) -> Status {
-    enter::<M>(
-        ptr,
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn terminate<M: Model>(ptr: *mut c_void) -> Status {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(
+        inst,
         "fmi3Terminate",
         &[Mode::Initialization, Mode::Step],
         |inst| {
-            inst.mode = Mode::Terminated;
+            inst.core.mode = Mode::Terminated;
             Ok(ffi::OK)
         },
     )
 }
 
 /// fmi3Reset: back to Instantiated with every start value.
-pub fn reset<M: Model>(ptr: *mut c_void) -> Status {
-    enter::<M>(ptr, "fmi3Reset", ALL, |inst| {
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn reset<M: Model>(ptr: *mut c_void) -> Status {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3Reset", RECOVERY, |inst| {
         let fresh = Instance::<M>::new(inst.env, inst.logger, inst.logging_on);
         let resources = inst.resources.take();
         *inst = fresh;
@@ -561,6 +626,7 @@ pub fn reset<M: Model>(ptr: *mut c_void) -> Status {
 /// fmi3DoStep.
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// The four output pointers must be NULL or writable.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn do_step<M: Model>(
@@ -572,7 +638,9 @@ pub unsafe fn do_step<M: Model>(
     early_return: *mut bool,
     last_successful_time: *mut f64,
 ) -> Status {
-    enter::<M>(ptr, "fmi3DoStep", &[Mode::Step], |inst| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3DoStep", &[Mode::Step], |inst| {
         let nulls = [
             event_handling_needed.is_null(),
             terminate_simulation.is_null(),
@@ -588,11 +656,11 @@ pub unsafe fn do_step<M: Model>(
             ];
             return Err(is_null(names[i]));
         }
-        let tol = 1e-9 * inst.time.abs().max(1.0);
-        if !(current.is_finite() && (current - inst.time).abs() <= tol) {
+        let tol = 1e-9 * inst.core.time.abs().max(1.0);
+        if !(current.is_finite() && (current - inst.core.time).abs() <= tol) {
             return Err(format!(
                 "currentCommunicationPoint = {current} is not the current time {}",
-                inst.time
+                inst.core.time
             ));
         }
         if !(h.is_finite() && h > 0.0) {
@@ -600,7 +668,7 @@ pub unsafe fn do_step<M: Model>(
                 "communicationStepSize = {h} must be finite and > 0"
             ));
         }
-        if let Some(stop) = inst.stop_time {
+        if let Some(stop) = inst.core.stop_time {
             if current + h > stop + 1e-9 * stop.abs().max(1.0) {
                 return Err(format!(
                     "step to {} passes the stop time {stop}",
@@ -609,16 +677,16 @@ pub unsafe fn do_step<M: Model>(
             }
         }
         inst.refresh()?;
-        inst.model.as_mut().ok_or("model not built")?.commit();
-        inst.time = current + h;
-        inst.pending_dt = Some(h);
-        inst.recalculate = true;
+        inst.commit()?;
+        inst.core.time = current + h;
+        inst.core.pending_dt = Some(h);
+        inst.core.recalculate = true;
         // SAFETY: all four checked non-NULL above; the importer owns them.
         unsafe {
             *event_handling_needed = false;
             *terminate_simulation = false;
             *early_return = false;
-            *last_successful_time = inst.time;
+            *last_successful_time = inst.core.time;
         }
         Ok(ffi::OK)
     })
@@ -627,6 +695,7 @@ pub unsafe fn do_step<M: Model>(
 /// fmi3GetFloat64, fmi3GetInt32, fmi3GetInt64, fmi3GetUInt64 in one body.
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// `vrs` and `out` must hold `nvr` and `nv` elements.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn get_scalars<M: Model, T: Scalar>(
@@ -637,7 +706,9 @@ pub unsafe fn get_scalars<M: Model, T: Scalar>(
     out: *mut T,
     nv: usize,
 ) -> Status {
-    enter::<M>(ptr, function, GETTABLE, |inst| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, function, GETTABLE, |inst| {
         counts(nvr, nv)?;
         // SAFETY: lengths by the FMI contract.
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
@@ -645,7 +716,7 @@ pub unsafe fn get_scalars<M: Model, T: Scalar>(
         let out = unsafe { slice_mut(out, nv, "values")? };
         inst.prepare_get(vrs, T::KIND)?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = T::read(&inst.values, vr).ok_or("stored value of another type")?;
+            *o = T::read(&inst.core.values, vr).ok_or("stored value of another type")?;
         }
         Ok(ffi::OK)
     })
@@ -654,6 +725,7 @@ pub unsafe fn get_scalars<M: Model, T: Scalar>(
 /// fmi3SetFloat64, fmi3SetInt32, fmi3SetInt64, fmi3SetUInt64 in one body.
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// `vrs` and `values` must hold `nvr` and `nv` elements.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn set_scalars<M: Model, T: Scalar>(
@@ -664,7 +736,9 @@ pub unsafe fn set_scalars<M: Model, T: Scalar>(
     values: *const T,
     nv: usize,
 ) -> Status {
-    enter::<M>(ptr, function, SETTABLE, |inst| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, function, SETTABLE, |inst| {
         counts(nvr, nv)?;
         // SAFETY: lengths by the FMI contract.
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
@@ -681,6 +755,7 @@ pub unsafe fn set_scalars<M: Model, T: Scalar>(
 /// among [`Model::AFFINE_INPUTS`], unknowns Float64 outputs.
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// Each array must hold as many elements as its count says.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn directional_derivative<M: Model>(
@@ -695,7 +770,9 @@ pub unsafe fn directional_derivative<M: Model>(
     nsens: usize,
 ) -> Status {
     let modes = &[Mode::Initialization, Mode::Step];
-    enter::<M>(ptr, "fmi3GetDirectionalDerivative", modes, |inst| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3GetDirectionalDerivative", modes, |inst| {
         if ns != nk || nsens != nu {
             return Err(format!(
                 "nSeed = {ns} must equal nKnowns = {nk} and nSensitivity = {nsens} nUnknowns = {nu}"
@@ -755,23 +832,26 @@ impl<M: Model> Instance<M> {
             out.fill(0.0);
             return Ok(());
         }
-        if self.rebuild {
+        if self.core.rebuild {
             self.build()?;
         }
         // Both evaluations as if the master had just set the knowns; the
         // instance's own values and trial come back by recalculation.
-        let kept = self.values.clone();
-        let inputs_time = self.inputs_time;
-        self.inputs_time = self.time;
+        let kept = self.core.values.clone();
+        let inputs_time = self.core.inputs_time;
+        self.core.inputs_time = self.core.time;
         let result = (|| {
             self.calculate()?;
-            let base: Vec<f64> = unknowns.iter().map(|&vr| self.values.f64(vr)).collect();
+            let base: Vec<f64> = unknowns
+                .iter()
+                .map(|&vr| self.core.values.f64(vr))
+                .collect();
             for (&vr, &s) in knowns.iter().zip(seed) {
-                self.values.set_f64(vr, kept.f64(vr) + scale * s);
+                self.core.values.set_f64(vr, kept.f64(vr) + scale * s);
             }
             self.calculate()?;
             for ((o, &vr), b) in out.iter_mut().zip(unknowns).zip(&base) {
-                *o = (self.values.f64(vr) - b) / scale;
+                *o = (self.core.values.f64(vr) - b) / scale;
                 if !o.is_finite() {
                     return Err(format!(
                         "the sensitivity of {} overflows for this seed",
@@ -781,9 +861,9 @@ impl<M: Model> Instance<M> {
             }
             Ok(())
         })();
-        self.values = kept;
-        self.inputs_time = inputs_time;
-        self.recalculate = true;
+        self.core.values = kept;
+        self.core.inputs_time = inputs_time;
+        self.core.recalculate = true;
         result
     }
 }
@@ -791,6 +871,7 @@ impl<M: Model> Instance<M> {
 /// fmi3GetString. The pointers stay valid until the next call on the instance.
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// `vrs` and `out` must hold `nvr` and `nv` elements.
 pub unsafe fn get_strings<M: Model>(
     ptr: *mut c_void,
@@ -799,7 +880,9 @@ pub unsafe fn get_strings<M: Model>(
     out: *mut *const c_char,
     nv: usize,
 ) -> Status {
-    enter::<M>(ptr, "fmi3GetString", GETTABLE, |inst| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3GetString", GETTABLE, |inst| {
         counts(nvr, nv)?;
         // SAFETY: lengths by the FMI contract.
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
@@ -808,6 +891,7 @@ pub unsafe fn get_strings<M: Model>(
         inst.prepare_get(vrs, Kind::String)?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = inst
+                .core
                 .values
                 .c_str(vr)
                 .ok_or("stored value of another type")?
@@ -820,6 +904,7 @@ pub unsafe fn get_strings<M: Model>(
 /// fmi3SetString.
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// `vrs` and `values` must hold `nvr` and `nv` elements, each string NUL-terminated.
 pub unsafe fn set_strings<M: Model>(
     ptr: *mut c_void,
@@ -828,7 +913,9 @@ pub unsafe fn set_strings<M: Model>(
     values: *const *const c_char,
     nv: usize,
 ) -> Status {
-    enter::<M>(ptr, "fmi3SetString", SETTABLE, |inst| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3SetString", SETTABLE, |inst| {
         counts(nvr, nv)?;
         // SAFETY: lengths by the FMI contract.
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
@@ -847,14 +934,19 @@ pub unsafe fn set_strings<M: Model>(
 
 /// Getters and setters of types this FMU has no variable of: an empty
 /// call succeeds, any value reference is refused.
-pub fn no_variables_of_type<M: Model>(
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn no_variables_of_type<M: Model>(
     ptr: *mut c_void,
     function: &str,
     nvr: usize,
     getter: bool,
 ) -> Status {
     let modes = if getter { GETTABLE } else { SETTABLE };
-    enter::<M>(ptr, function, modes, |_| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, function, modes, |_| {
         if nvr == 0 {
             Ok(ffi::OK)
         } else {
@@ -867,32 +959,12 @@ impl<M: Model> Instance<M> {
     fn snapshot(&self) -> Snapshot<M> {
         Snapshot {
             magic: snapshot_magic::<M>(),
-            mode: self.mode,
-            values: self.values.clone(),
-            model: self.model.clone(),
-            rebuild: self.rebuild,
-            recalculate: self.recalculate,
-            time: self.time,
-            start_time: self.start_time,
-            stop_time: self.stop_time,
-            pending_dt: self.pending_dt,
-            inputs_time: self.inputs_time,
-            failed: self.failed,
+            core: self.core.clone(),
         }
     }
 
     fn restore(&mut self, s: &Snapshot<M>) {
-        self.mode = s.mode;
-        self.values = s.values.clone();
-        self.model = s.model.clone();
-        self.rebuild = s.rebuild;
-        self.recalculate = s.recalculate;
-        self.time = s.time;
-        self.start_time = s.start_time;
-        self.stop_time = s.stop_time;
-        self.pending_dt = s.pending_dt;
-        self.inputs_time = s.inputs_time;
-        self.failed = s.failed;
+        self.core = s.core.clone();
     }
 }
 
@@ -906,12 +978,15 @@ unsafe fn snapshot_ref<'a, M: Model>(state: *mut c_void) -> Result<&'a Snapshot<
     if state.is_null() {
         return Err("FMUState is NULL".into());
     }
-    // SAFETY: see the function's contract.
-    let s = unsafe { &*(state as *const Snapshot<M>) };
-    if s.magic != snapshot_magic::<M>() {
+    let s = state as *const Snapshot<M>;
+    // SAFETY: see the function's contract; `magic` is the first field of
+    // the repr(C) struct, read raw before any reference exists.
+    let magic_word = unsafe { std::ptr::addr_of!((*s).magic).read() };
+    if magic_word != snapshot_magic::<M>() {
         return Err("FMUState is not a state of this FMU (or was freed)".into());
     }
-    Ok(s)
+    // SAFETY: the magic word says it is a live snapshot of `M`.
+    Ok(unsafe { &*s })
 }
 
 /// Stores `snapshot` in `*slot`, reusing the snapshot already there.
@@ -936,9 +1011,12 @@ unsafe fn store<M: Model>(slot: *mut *mut c_void, snapshot: Snapshot<M>) -> Resu
 /// fmi3GetFMUState: a new state, or the one in `*state` overwritten.
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// `state` must be NULL or writable.
 pub unsafe fn get_fmu_state<M: Model>(ptr: *mut c_void, state: *mut *mut c_void) -> Status {
-    enter::<M>(ptr, "fmi3GetFMUState", ALL, |inst| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3GetFMUState", ALL, |inst| {
         if state.is_null() {
             return Err("FMUState is NULL".into());
         }
@@ -951,9 +1029,12 @@ pub unsafe fn get_fmu_state<M: Model>(ptr: *mut c_void, state: *mut *mut c_void)
 /// fmi3SetFMUState: the instance continues exactly from the state.
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// `state` must be a live handle of this FMU or NULL.
 pub unsafe fn set_fmu_state<M: Model>(ptr: *mut c_void, state: *mut c_void) -> Status {
-    enter::<M>(ptr, "fmi3SetFMUState", ALL, |inst| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3SetFMUState", RECOVERY, |inst| {
         // SAFETY: see snapshot_ref.
         let s = unsafe { snapshot_ref::<M>(state)? };
         inst.restore(s);
@@ -964,9 +1045,12 @@ pub unsafe fn set_fmu_state<M: Model>(ptr: *mut c_void, state: *mut c_void) -> S
 /// fmi3FreeFMUState: frees `*state` and sets it to NULL (NULL is a no-op).
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// `state` must be NULL or writable.
 pub unsafe fn free_fmu_state<M: Model>(ptr: *mut c_void, state: *mut *mut c_void) -> Status {
-    enter::<M>(ptr, "fmi3FreeFMUState", ALL, |_| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3FreeFMUState", RECOVERY, |_| {
         if state.is_null() {
             return Err("FMUState is NULL".into());
         }
@@ -990,13 +1074,16 @@ pub unsafe fn free_fmu_state<M: Model>(ptr: *mut c_void, state: *mut *mut c_void
 /// fmi3SerializedFMUStateSize.
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// `state` a live handle of this FMU; `size` writable.
 pub unsafe fn serialized_size<M: Model>(
     ptr: *mut c_void,
     state: *mut c_void,
     size: *mut usize,
 ) -> Status {
-    enter::<M>(ptr, "fmi3SerializedFMUStateSize", ALL, |_| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3SerializedFMUStateSize", ALL, |_| {
         if size.is_null() {
             return Err("size is NULL".into());
         }
@@ -1011,6 +1098,7 @@ pub unsafe fn serialized_size<M: Model>(
 /// fmi3SerializeFMUState.
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// `state` a live handle of this FMU; `bytes` writable for `size` bytes.
 pub unsafe fn serialize<M: Model>(
     ptr: *mut c_void,
@@ -1018,7 +1106,9 @@ pub unsafe fn serialize<M: Model>(
     bytes: *mut u8,
     size: usize,
 ) -> Status {
-    enter::<M>(ptr, "fmi3SerializeFMUState", ALL, |_| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3SerializeFMUState", ALL, |_| {
         // SAFETY: see snapshot_ref.
         let s = unsafe { snapshot_ref::<M>(state)? };
         let data = s.to_bytes();
@@ -1038,6 +1128,7 @@ pub unsafe fn serialize<M: Model>(
 /// fmi3DeserializeFMUState: a new (or overwritten) state from bytes.
 ///
 /// # Safety
+/// `ptr` as [`live`] requires.
 /// `bytes` readable for `size` bytes; `state` NULL or writable.
 pub unsafe fn deserialize<M: Model>(
     ptr: *mut c_void,
@@ -1045,7 +1136,9 @@ pub unsafe fn deserialize<M: Model>(
     size: usize,
     state: *mut *mut c_void,
 ) -> Status {
-    enter::<M>(ptr, "fmi3DeserializeFMUState", ALL, |inst| {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3DeserializeFMUState", ALL, |inst| {
         if state.is_null() {
             return Err("FMUState is NULL".into());
         }

@@ -116,8 +116,9 @@ pub trait Model: Sized + Clone + Send + 'static {
     /// the last calculation, which after a doStep is the committed one.
     fn calculate(&mut self, values: &mut Values, point: Point) -> Result<(), String>;
 
-    /// Accepts the last calculation as the committed state.
-    fn commit(&mut self);
+    /// Accepts the last calculation as the committed state; an error
+    /// (the core refused it) fails the doStep and leaves the state as it was.
+    fn commit(&mut self) -> Result<(), String>;
 
     /// The committed dynamic state as numbers (the parameters are not part
     /// of it: `build` recreates everything else from the values).
@@ -135,7 +136,8 @@ macro_rules! __unsupported {
         #[no_mangle]
         pub unsafe extern "C" fn $name(instance: Instance, $($arg: $ty),*) -> Status {
             $(let _ = $arg;)*
-            $crate::instance::unsupported::<$m>(instance, stringify!($name), $why)
+            // SAFETY: the importer passes a handle of ours or NULL (FMI contract).
+            unsafe { $crate::instance::unsupported::<$m>(instance, stringify!($name), $why) }
         }
     };
 }
@@ -200,7 +202,10 @@ macro_rules! __untyped_get {
             _values: *mut $t,
             _nv: usize,
         ) -> Status {
-            $crate::instance::no_variables_of_type::<$m>(instance, stringify!($name), nvr, true)
+            // SAFETY: the importer passes a handle of ours or NULL (FMI contract).
+            unsafe {
+                $crate::instance::no_variables_of_type::<$m>(instance, stringify!($name), nvr, true)
+            }
         }
     };
 }
@@ -217,7 +222,15 @@ macro_rules! __untyped_set {
             _values: *const $t,
             _nv: usize,
         ) -> Status {
-            $crate::instance::no_variables_of_type::<$m>(instance, stringify!($name), nvr, false)
+            // SAFETY: the importer passes a handle of ours or NULL (FMI contract).
+            unsafe {
+                $crate::instance::no_variables_of_type::<$m>(
+                    instance,
+                    stringify!($name),
+                    nvr,
+                    false,
+                )
+            }
         }
     };
 }
@@ -292,7 +305,8 @@ macro_rules! export_fmu {
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeInstance(instance: Instance) {
-                api::free_instance::<M>(instance)
+                // SAFETY: the importer passes a handle of ours or NULL (FMI contract).
+                unsafe { api::free_instance::<M>(instance) }
             }
 
             #[no_mangle]
@@ -300,24 +314,26 @@ macro_rules! export_fmu {
                 instance: Instance, tolerance_defined: bool, tolerance: f64, start_time: f64,
                 stop_time_defined: bool, stop_time: f64,
             ) -> Status {
-                api::enter_initialization_mode::<M>(
-                    instance, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time,
-                )
+                // SAFETY: the importer passes a handle of ours or NULL (FMI contract).
+                unsafe { api::enter_initialization_mode::<M>(instance, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time,) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: Instance) -> Status {
-                api::exit_initialization_mode::<M>(instance)
+                // SAFETY: the importer passes a handle of ours or NULL (FMI contract).
+                unsafe { api::exit_initialization_mode::<M>(instance) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Terminate(instance: Instance) -> Status {
-                api::terminate::<M>(instance)
+                // SAFETY: the importer passes a handle of ours or NULL (FMI contract).
+                unsafe { api::terminate::<M>(instance) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Reset(instance: Instance) -> Status {
-                api::reset::<M>(instance)
+                // SAFETY: the importer passes a handle of ours or NULL (FMI contract).
+                unsafe { api::reset::<M>(instance) }
             }
 
             $crate::__scalar_get_set!(M, fmi3GetFloat64, fmi3SetFloat64, f64);
@@ -361,7 +377,8 @@ macro_rules! export_fmu {
                 instance: Instance, _vrs: *const ValueReference, nvr: usize, _sizes: *mut usize,
                 _values: *mut Binary, _nv: usize,
             ) -> Status {
-                api::no_variables_of_type::<M>(instance, "fmi3GetBinary", nvr, true)
+                // SAFETY: the importer passes a handle of ours or NULL (FMI contract).
+                unsafe { api::no_variables_of_type::<M>(instance, "fmi3GetBinary", nvr, true) }
             }
 
             #[no_mangle]
@@ -369,7 +386,8 @@ macro_rules! export_fmu {
                 instance: Instance, _vrs: *const ValueReference, nvr: usize, _sizes: *const usize,
                 _values: *const Binary, _nv: usize,
             ) -> Status {
-                api::no_variables_of_type::<M>(instance, "fmi3SetBinary", nvr, false)
+                // SAFETY: the importer passes a handle of ours or NULL (FMI contract).
+                unsafe { api::no_variables_of_type::<M>(instance, "fmi3SetBinary", nvr, false) }
             }
 
             $crate::__unsupported!(M, fmi3GetClock(vrs: *const ValueReference, nvr: usize, values: *mut bool) NO_CLOCKS);

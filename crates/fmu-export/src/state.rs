@@ -9,7 +9,7 @@
 //! version      u32      2
 //! identifier   u32 length + UTF-8   modelIdentifier of the FMU that wrote it
 //! token        u32 length + UTF-8   its instantiationToken
-//! mode         u8       0 Instantiated, 1 Initialization, 2 Step, 3 Terminated
+//! mode         u8       0 Instantiated, 1 Initialization, 2 Step, 3 Terminated (4, poisoned, is refused)
 //! flags        u8       bit 0 rebuild, 1 recalculate, 2 stop time set, 3 pending step set,
 //!                       4 model built, 5 the last calculation failed
 //! time, start_time, stop_time, pending_dt, inputs_time   f64 × 5
@@ -39,21 +39,60 @@ const FORMAT_MAGIC: &[u8; 8] = b"DRIVEBY\0";
 /// The byte format's version.
 pub const FORMAT_VERSION: u32 = 2;
 
-/// Everything an instance needs to continue exactly from where it was.
+/// Everything an instance needs to continue exactly from where it was: the
+/// instance holds one, a snapshot is a copy of it, so nothing an instance
+/// depends on can be left out of its snapshots.
 #[derive(Clone)]
-pub struct Snapshot<M: Model> {
-    pub(crate) magic: u64,
+pub struct Core<M: Model> {
     pub(crate) mode: Mode,
     pub(crate) values: Values,
     pub(crate) model: Option<M>,
+    // Parameters changed since the model was built / inputs since the
+    // outputs were calculated.
     pub(crate) rebuild: bool,
     pub(crate) recalculate: bool,
     pub(crate) time: f64,
     pub(crate) start_time: f64,
     pub(crate) stop_time: Option<f64>,
+    // Size of the step that ends at `time`; None before the first step.
     pub(crate) pending_dt: Option<f64>,
+    // The time at which the master last set an input: before `time`, the
+    // inputs are held from an earlier point (after a doStep).
     pub(crate) inputs_time: f64,
+    // The last calculation failed: the stored outputs are not a solution
+    // (getters after fmi3Terminate, which read them as stored, refuse).
     pub(crate) failed: bool,
+    // The model holds a calculation that no doStep has committed yet.
+    pub(crate) uncommitted: bool,
+}
+
+impl<M: Model> Core<M> {
+    /// A fresh instance's: Instantiated, every start value.
+    pub(crate) fn new() -> Self {
+        Self {
+            mode: Mode::Instantiated,
+            values: Values::from_table(M::VARIABLES),
+            model: None,
+            rebuild: true,
+            recalculate: true,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            pending_dt: None,
+            inputs_time: 0.0,
+            failed: false,
+            uncommitted: false,
+        }
+    }
+}
+
+/// A state handle's target: a magic word first (`repr(C)`, checked through
+/// a raw read), then the instance's [`Core`].
+#[derive(Clone)]
+#[repr(C)]
+pub struct Snapshot<M: Model> {
+    pub(crate) magic: u64,
+    pub(crate) core: Core<M>,
 }
 
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -75,29 +114,31 @@ impl<M: Model> Snapshot<M> {
         out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
         put_str(&mut out, M::INFO.identifier.as_bytes());
         put_str(&mut out, M::INFO.token.as_bytes());
-        out.push(match self.mode {
+        out.push(match self.core.mode {
             Mode::Instantiated => 0,
             Mode::Initialization => 1,
             Mode::Step => 2,
             Mode::Terminated => 3,
+            // Never stored: fmi3GetFMUState is refused on a poisoned instance.
+            Mode::Poisoned => 4,
         });
-        let flags = u8::from(self.rebuild)
-            | u8::from(self.recalculate) << 1
-            | u8::from(self.stop_time.is_some()) << 2
-            | u8::from(self.pending_dt.is_some()) << 3
-            | u8::from(self.model.is_some()) << 4
-            | u8::from(self.failed) << 5;
+        let flags = u8::from(self.core.rebuild)
+            | u8::from(self.core.recalculate) << 1
+            | u8::from(self.core.stop_time.is_some()) << 2
+            | u8::from(self.core.pending_dt.is_some()) << 3
+            | u8::from(self.core.model.is_some()) << 4
+            | u8::from(self.core.failed) << 5;
         out.push(flags);
         for x in [
-            self.time,
-            self.start_time,
-            self.stop_time.unwrap_or(0.0),
-            self.pending_dt.unwrap_or(0.0),
-            self.inputs_time,
+            self.core.time,
+            self.core.start_time,
+            self.core.stop_time.unwrap_or(0.0),
+            self.core.pending_dt.unwrap_or(0.0),
+            self.core.inputs_time,
         ] {
             out.extend_from_slice(&x.to_le_bytes());
         }
-        let values = &self.values;
+        let values = &self.core.values;
         out.extend_from_slice(&(values.len() as u32).to_le_bytes());
         for v in (0..values.len() as u32).filter_map(|vr| values.value(vr)) {
             match &v {
@@ -123,7 +164,12 @@ impl<M: Model> Snapshot<M> {
                 }
             }
         }
-        let state = self.model.as_ref().map(M::save_state).unwrap_or_default();
+        let state = self
+            .core
+            .model
+            .as_ref()
+            .map(M::save_state)
+            .unwrap_or_default();
         out.extend_from_slice(&(state.len() as u64).to_le_bytes());
         for x in state {
             out.extend_from_slice(&x.to_le_bytes());
@@ -240,19 +286,23 @@ impl<M: Model> Snapshot<M> {
         }
         Ok(Self {
             magic: snapshot_magic::<M>(),
-            mode,
-            values,
-            rebuild: flags & 1 != 0 || model.is_none(),
-            // The trial of the current point is recomputed, not stored: it
-            // follows exactly from the committed state and the inputs.
-            recalculate: true,
-            model,
-            time,
-            start_time,
-            stop_time: (flags & 4 != 0).then_some(stop),
-            pending_dt: (flags & 8 != 0).then_some(pending),
-            inputs_time,
-            failed: flags & 32 != 0,
+            core: Core {
+                mode,
+                values,
+                rebuild: flags & 1 != 0 || model.is_none(),
+                // The trial of the current point is recomputed, not stored:
+                // it follows exactly from the committed state and the inputs.
+                recalculate: true,
+                model,
+                time,
+                start_time,
+                stop_time: (flags & 4 != 0).then_some(stop),
+                pending_dt: (flags & 8 != 0).then_some(pending),
+                inputs_time,
+                failed: flags & 32 != 0,
+                // Recalculated before anything reads or commits it.
+                uncommitted: false,
+            },
         })
     }
 }

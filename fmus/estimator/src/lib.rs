@@ -326,7 +326,7 @@ impl Model for EstimatorFmu {
         Ok(())
     }
 
-    fn commit(&mut self) {
+    fn commit(&mut self) -> Result<(), String> {
         match &mut self.engine {
             Engine::Direct { inverse, trial } => inverse.commit(trial),
             Engine::Kalman { estimator, trial } => {
@@ -335,6 +335,7 @@ impl Model for EstimatorFmu {
                 }
             }
         }
+        Ok(())
     }
 
     fn save_state(&self) -> Vec<f64> {

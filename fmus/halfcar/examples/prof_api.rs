@@ -100,7 +100,7 @@ fn main() {
                         },
                     )
                     .expect("finite");
-                model.commit();
+                model.commit().expect("a committed step");
                 black_box(values.f64(OUT_VRS[0]));
             }));
             rounds[5].push(per_call(|k| {

@@ -251,8 +251,9 @@ impl Model for HalfCarFmu {
         Ok(())
     }
 
-    fn commit(&mut self) {
+    fn commit(&mut self) -> Result<(), String> {
         self.car.commit(self.trial);
+        Ok(())
     }
 
     fn save_state(&self) -> Vec<f64> {

@@ -133,7 +133,9 @@ impl Model for RoadFmu {
         Ok(())
     }
 
-    fn commit(&mut self) {}
+    fn commit(&mut self) -> Result<(), String> {
+        Ok(())
+    }
 
     // A rigid road has no dynamic state.
     fn save_state(&self) -> Vec<f64> {

@@ -259,12 +259,14 @@ impl Model for TrackFmu {
         Ok(())
     }
 
-    fn commit(&mut self) {
+    fn commit(&mut self) -> Result<(), String> {
         // calculate ran for this step just before (the layer guarantees it),
         // so the prepared step and the forces are those of the outputs.
-        if self.track.commit(&self.forces).is_ok() {
-            self.prepared = None;
-        }
+        self.track
+            .commit(&self.forces)
+            .map_err(|e| format!("the rail refused the step: {e}"))?;
+        self.prepared = None;
+        Ok(())
     }
 
     // The window's first sleeper and length, the last committed loads
