@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # valgrind memcheck over a co-simulation of all four FMUs through their C
 # API (no fmpy, no figures): the road case and the track case healthy and
-# damaged, METRES of travel each (default 10).
+# damaged (iterated and with the one-exchange Jacobian coupling), METRES of
+# travel each (default 10); then over the error, rollback and serialization
+# paths: the export layer's own tests (every refused argument, snapshots,
+# a failed calculation, a refused commit, a poisoned instance) and the
+# FMU-state tests through the importer on the built HalfCar.
 #   ./scripts/valgrind.sh [METRES]
 # Fails on any invalid read or write, use of uninitialised memory, or a
 # definite or indirect leak. One "possibly lost" block of 48 bytes is the
@@ -11,6 +15,15 @@ cd "$(dirname "$0")/.."
 metres=${1:-10}
 fmu_dir=$(./build_fmu.sh)
 cargo build --release --quiet -p driveby --example cosim_all
-valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 \
-  target/release/examples/cosim_all "$fmu_dir" "$metres" 2>&1 \
-  | grep -E "^(road|track)|ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|Invalid"
+memcheck() {
+  valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 "$@" 2>&1 \
+    | grep -E "^(road|track)|^test result|ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|Invalid"
+}
+memcheck target/release/examples/cosim_all "$fmu_dir" "$metres"
+# The test binaries, by the paths cargo reports for them.
+binary() { cargo test --release --no-run "$@" 2>&1 | grep -o 'target/release/deps/[A-Za-z0-9_-]*' | tail -1; }
+layer=$(binary -p fmu-export --test layer)
+state=$(binary -p importer-tests --test fmu_state)
+[ -n "$layer" ] && [ -n "$state" ] || { echo "valgrind.sh: test binaries not found" >&2; exit 1; }
+memcheck "$layer" --test-threads=1
+FMU_DIR="$fmu_dir" memcheck "$state" --test-threads=1

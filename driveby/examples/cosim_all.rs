@@ -58,20 +58,24 @@ fn main() {
             r.run.samples.len() - 1,
             r.run.max_error()
         );
-        for loss in [0.0, 0.5] {
+        for (loss, coupling) in [
+            (0.0, Coupling::Iterate),
+            (0.5, Coupling::Iterate),
+            (0.5, Coupling::Jacobian),
+        ] {
             let t = TrackOptions {
                 length: 140.0,
                 damage_start: 60.0,
                 damage_end: 65.0,
                 damage_loss: loss,
-                coupling: Coupling::Iterate,
+                coupling,
                 tolerance: 1e-15,
                 max_passes: 50,
                 window: 0.0,
             };
             let r = cosim::track(&track, &t)?;
             println!(
-                "track (loss {loss}, kalman with noise): {} steps, max error {:?} m",
+                "track (loss {loss}, {coupling:?}, kalman with noise): {} steps, max error {:?} m",
                 r.run.samples.len() - 1,
                 r.run.max_error()
             );
