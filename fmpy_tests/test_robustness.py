@@ -1,4 +1,4 @@
-"""Issue 5: rollback and FMU state (in memory, serialized, across
+"""Rollback and FMU state (in memory, serialized, across
 processes), one test per argument or call-sequence rule, and instances in
 several threads. Every refused call must return fmi3Error with one log
 line, and the next legal call must still work."""

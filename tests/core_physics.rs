@@ -1,4 +1,4 @@
-//! The physics bars of the core issue, each asserting numbers.
+//! The physics bars of the core, each asserting numbers.
 
 use driveby_core::coupled::{Coupled, CoupledParams};
 use driveby_core::halfcar::{simulate_rigid, HalfCar, HalfCarParams, VehicleState};

@@ -120,13 +120,30 @@ fn profile_figure(run: &Run, true_label: &str, e: &EstimationReport) -> Figure {
         };
         points_mm(run, a, y)
     };
+    let max_error = run.max_error();
+    // A loaded track profile on healthy rail has almost nothing in the
+    // band (a sleeper ripple below it): a share of that says nothing.
+    let band = |a: usize| {
+        if e.band_rms_m[a] < 1e-6 {
+            format!(
+                "no 1-30 m content to speak of (band RMS {:.1e} m)",
+                e.band_rms_m[a]
+            )
+        } else {
+            format!(
+                "1-30 m band error {:.2} % of the band RMS {:.3} mm",
+                e.band_error_percent[a],
+                e.band_rms_m[a] * 1e3
+            )
+        }
+    };
     let panels = (0..2)
         .map(|a| Panel {
             caption: format!(
-                "Axle {}: {method}, 1-30 m band error {:.2} % of the band RMS {:.3} mm",
+                "Axle {}: {method}, max |error| {:.1e} m; {}",
                 a + 1,
-                e.band_error_percent[a],
-                e.band_rms_m[a] * 1e3
+                max_error[a],
+                band(a)
             ),
             series: vec![
                 series(true_label, TRUE, 1, shown(a, &|s| s.y_true[a])),

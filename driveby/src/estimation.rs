@@ -12,6 +12,13 @@
 //! wheelbase later, and that is the pass's profile.
 
 use driveby_core::band::{band_error, BAND};
+
+/// Newmark γ and initial profile of the Kalman estimation, in the FMU and in
+/// the master's offline smoothers alike: the paper's γ, and a filter that
+/// does not know where the profile starts (its prior has mean 0).
+pub const KALMAN_GAMMA: f64 = 0.5;
+/// See [`KALMAN_GAMMA`].
+pub const KALMAN_Y_START: [f64; 2] = [0.0; 2];
 use driveby_core::kalman::{smooth_profile, smooth_rigid_road, KalmanParams};
 use driveby_core::road::white_noise;
 use driveby_core::HalfCarParams;
@@ -163,6 +170,9 @@ impl Estimation {
                     ("noise_pitch_rate", k.noise_pitch_rate),
                     ("prior_Gd_n0", k.prior_gd_n0),
                     ("lag", self.lag),
+                    ("gamma", KALMAN_GAMMA),
+                    ("y_1_start", KALMAN_Y_START[0]),
+                    ("y_2_start", KALMAN_Y_START[1]),
                 ])?;
             }
         }
@@ -229,7 +239,8 @@ pub fn finish(
         let t: Vec<f64> = run.samples.iter().map(|s| s.t).collect();
         let acc: Vec<f64> = run.samples.iter().map(|s| s.acc_s).collect();
         let rate: Vec<f64> = run.samples.iter().map(|s| s.pitch_rate).collect();
-        let smoothed = smooth_profile(params, 0.5, k, &t, &acc, &rate, (0.0, 0.0))
+        let y0 = (KALMAN_Y_START[0], KALMAN_Y_START[1]);
+        let smoothed = smooth_profile(params, KALMAN_GAMMA, k, &t, &acc, &rate, y0)
             .map_err(|err| Error::Input(format!("kalman smoother: {err}")))?;
         for (s, p) in run.samples.iter_mut().zip(&smoothed) {
             s.y_est = [p.smoothed.0, p.smoothed.1];
@@ -252,7 +263,7 @@ pub fn finish(
         if rigid {
             let (before, _) = band_errors(run, |s| s.y_est)?;
             per_axle = Some([100.0 * before[0] / truth[0], 100.0 * before[1] / truth[1]]);
-            let joint = smooth_rigid_road(params, 0.5, k, dt, &acc, &rate, 0.0)
+            let joint = smooth_rigid_road(params, KALMAN_GAMMA, k, dt, &acc, &rate, y0.0)
                 .map_err(|err| Error::Input(format!("kalman rigid-road smoother: {err}")))?;
             for (s, p) in run.samples.iter_mut().zip(joint) {
                 s.y_est = [p.0, p.1];

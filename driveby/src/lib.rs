@@ -2,9 +2,11 @@
 //! ProfileEstimator FMUs through the `fmi` crate, runs the paper's road,
 //! track and damage cases, and writes CSV, JSON and figures.
 //!
-//! The simulation goes through the FMUs' C API only; the core library is
-//! used for parameter types and for the monolithic reference that the
-//! track report compares against.
+//! The simulation goes through the FMUs' C API only. The core library is
+//! used in-process for parameter types, for the monolithic reference that
+//! the track report compares against, and, with `--method kalman`, for the
+//! offline smoothers that give a whole pass its profile (configured with
+//! the same parameters as the estimator FMU: see `estimation`).
 
 #![forbid(unsafe_code)]
 
