@@ -255,24 +255,27 @@ fn periodogram(y: &[f64], dx: f64, k: usize) -> f64 {
 
 #[test]
 fn iso_8608_periodogram_follows_the_psd() {
+    // Each component has the amplitude sqrt(2 G_d(n_k) Δn) at a frequency
+    // that is periodic on the profile, so the periodogram of one period
+    // equals G_d(n_k) in every bin, for every seed: exact to round-off.
     let base = RoadSpec {
         length: 100.0,
         ..RoadSpec::default()
     };
-    let mut mean = vec![0.0; 46];
-    for seed in 0..20 {
+    let mut worst = 0.0f64;
+    for seed in 0..5 {
         let spec = RoadSpec { seed, ..base };
         let p = spec.generate_raw().unwrap();
         let y = &p.ys()[..p.ys().len() - 1]; // one period: [0, length)
-        for (i, k) in (5..=50).enumerate() {
-            mean[i] += periodogram(y, spec.dx, k) / 20.0;
+        for k in 1..=1000 {
+            let n = k as f64 / 100.0;
+            let ratio = periodogram(y, spec.dx, k) / base.psd(n);
+            worst = worst.max((ratio - 1.0).abs());
         }
     }
-    for (i, k) in (5..=50).enumerate() {
-        let n = k as f64 / 100.0;
-        let ratio = mean[i] / base.psd(n);
-        assert!((0.75..=1.25).contains(&ratio), "n = {n}: ratio {ratio}");
-    }
+    eprintln!("ISO 8608 periodogram: worst |ratio - 1| {worst:.1e} over 5 seeds, 0.01-10 /m");
+    // Measured 5.6e-11 (the smallest bins hold ~1e-9 of the largest's power).
+    assert!(worst <= 1.2e-10, "{worst:e}");
     let a = base.generate().unwrap();
     assert_eq!(a, base.generate().unwrap());
     assert_ne!(a, RoadSpec { seed: 2, ..base }.generate().unwrap());

@@ -73,16 +73,19 @@ fn noise_free_kalman_and_direct_recover_the_band() {
         "noise-free direct: band error {:.3e} / {:.3e} m",
         derr[0], derr[1]
     );
+    // Measured 5.8e-8 / 2.3e-8 m (kalman), 4.9e-12 / 1.9e-12 m (direct).
+    let (kbar, dbar) = ([1.2e-7, 4.6e-8], [1e-11, 4e-12]);
     for a in 0..2 {
-        assert!(err[a] <= 1e-5, "kalman axle {}: {}", a + 1, err[a]);
-        assert!(derr[a] <= 1e-8, "direct axle {}: {}", a + 1, derr[a]);
+        assert!(err[a] <= kbar[a], "kalman axle {}: {}", a + 1, err[a]);
+        assert!(derr[a] <= dbar[a], "direct axle {}: {}", a + 1, derr[a]);
     }
 }
 
 #[test]
 fn noisy_road_profile_within_the_band_bars() {
     let case = road_case();
-    for (na, nr, bar) in [(0.01, 1e-4, 0.10), (0.001, 1e-5, 0.02)] {
+    // Measured 4.60 / 2.25 % and 1.08 / 0.47 % of the band RMS.
+    for (na, nr, bar) in [(0.01, 1e-4, [0.092, 0.045]), (0.001, 1e-5, [0.022, 0.0095])] {
         let acc = noisy(&case.acc, na, 11);
         let rate = noisy(&case.rate, nr, 12);
         let est = smoothed(&case, kalman(na, nr), &acc, &rate);
@@ -106,7 +109,7 @@ fn noisy_road_profile_within_the_band_bars() {
             100.0 * gerr[1] / truth[1]
         );
         for a in 0..2 {
-            assert!(err[a] <= bar * truth[a], "axle {}: {}", a + 1, err[a]);
+            assert!(err[a] <= bar[a] * truth[a], "axle {}: {}", a + 1, err[a]);
             // The direct method integrates the noise: orders of magnitude off.
             assert!(derr[a] > 100.0 * truth[a], "direct axle {}", a + 1);
         }
@@ -154,8 +157,9 @@ fn fixed_lag_outputs_match_the_offline_smoother() {
         "fixed lag 2 s vs offline: band difference {:.3e} / {:.3e} m, band RMS {:.3e} / {:.3e} m",
         d[0], d[1], truth[0], truth[1]
     );
+    // Measured 0.84 / 0.89 % of the band RMS.
     for a in 0..2 {
-        assert!(d[a] <= 0.05 * truth[a], "axle {}: {}", a + 1, d[a]);
+        assert!(d[a] <= 0.018 * truth[a], "axle {}: {}", a + 1, d[a]);
     }
 }
 
@@ -184,14 +188,20 @@ fn variable_steps_keep_the_noise_free_band_error() {
     let (err1, _) = band_error(&x1, &e1, &y1, 0.02, BAND).unwrap();
     let (err2, _) = band_error(&x2, &e2, &y2, 0.02, BAND).unwrap();
     eprintln!("noise-free kalman, variable steps: band error {err1:.3e} / {err2:.3e} m");
-    assert!(err1 <= 1e-5 && err2 <= 1e-5);
+    // Measured 6.5e-8 / 2.5e-8 m.
+    assert!(err1 <= 1.3e-7 && err2 <= 5.1e-8);
 }
 
 #[test]
 fn joint_rigid_road_smoother_beats_the_per_axle_one() {
     // The delay-line smoother: one profile under both axles.
     let case = road_case();
-    for (na, nr, bar) in [(1e-6, 1e-8, 1e-5), (0.01, 1e-4, 0.10), (0.001, 1e-5, 0.02)] {
+    // Measured: 3.1e-7 / 7.1e-8 m noise-free; 1.64 / 1.46 % and 0.26 / 0.15 %.
+    for (na, nr, bar) in [
+        (1e-6, 1e-8, [6.2e-7, 1.4e-7]),
+        (0.01, 1e-4, [0.033, 0.029]),
+        (0.001, 1e-5, [0.0052, 0.003]),
+    ] {
         let noise_free = na < 1e-5;
         let (acc, rate) = if noise_free {
             (case.acc.clone(), case.rate.clone())
@@ -213,9 +223,9 @@ fn joint_rigid_road_smoother_beats_the_per_axle_one() {
         );
         for a in 0..2 {
             if noise_free {
-                assert!(err[a] <= bar, "axle {}: {}", a + 1, err[a]);
+                assert!(err[a] <= bar[a], "axle {}: {}", a + 1, err[a]);
             } else {
-                assert!(err[a] <= bar * truth[a], "axle {}: {}", a + 1, err[a]);
+                assert!(err[a] <= bar[a] * truth[a], "axle {}: {}", a + 1, err[a]);
                 assert!(err[a] < per_axle[a], "axle {}", a + 1);
             }
         }
