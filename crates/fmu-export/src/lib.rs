@@ -25,6 +25,77 @@ pub use variables::{
     Causality, EnumerationType, Kind, Scalar, Start, Value, Values, Variability, Variable,
 };
 
+/// Declares an FMU's variables once, in value-reference order: an enum
+/// whose discriminants are the value references (`Var::y_1.vr()`), and the
+/// table `Var::TABLE` for [`Model::VARIABLES`]. Each entry's name must be
+/// its identifier, which the compiler checks, so a value reference can be
+/// neither typed by hand nor out of step with the table. The first entry
+/// is `time = Variable::TIME`.
+///
+/// ```
+/// use fmu_export::{variables, Variable};
+/// variables! {
+///     /// The variables of a spring.
+///     pub enum Var {
+///         time = Variable::TIME,
+///         k = Variable::parameter("k", 1.0, Some("N/m"), "Stiffness"),
+///         F = Variable::input("F", 0.0, "N", "Force"),
+///         x = Variable::output("x", "m", "Displacement", &[Var::F.vr()]),
+///     }
+/// }
+/// assert_eq!(Var::x.vr(), 3);
+/// assert_eq!(Var::TABLE[Var::F.vr() as usize].name, "F");
+/// ```
+#[macro_export]
+macro_rules! variables {
+    ($(#[$meta:meta])* $vis:vis enum $name:ident { $($var:ident = $decl:expr),+ $(,)? }) => {
+        $(#[$meta])*
+        #[allow(non_camel_case_types, dead_code)]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        #[repr(u32)]
+        $vis enum $name {
+            $(
+                #[doc = concat!("`", stringify!($var), "`")]
+                $var
+            ),+
+        }
+
+        impl $name {
+            /// The variable table: entry i has value reference i.
+            pub const TABLE: &'static [$crate::Variable] = &[$($decl),+];
+
+            /// The value reference.
+            pub const fn vr(self) -> u32 {
+                self as u32
+            }
+        }
+
+        const _: () = $crate::check_names($name::TABLE, &[$(stringify!($var)),+]);
+    };
+}
+
+#[doc(hidden)]
+/// Compile-time check of [`variables!`]: entry i of the table is named as
+/// identifier i.
+pub const fn check_names(table: &[Variable], names: &[&str]) {
+    assert!(table.len() == names.len());
+    let mut i = 0;
+    while i < table.len() {
+        let (a, b) = (table[i].name.as_bytes(), names[i].as_bytes());
+        let mut same = a.len() == b.len();
+        let mut j = 0;
+        while same && j < a.len() {
+            same = a[j] == b[j];
+            j += 1;
+        }
+        assert!(
+            same,
+            "a variable's name differs from its identifier in variables!"
+        );
+        i += 1;
+    }
+}
+
 /// What an FMU is, for its model description and the instantiation check.
 #[derive(Debug, Clone, Copy)]
 pub struct ModelInfo {

@@ -11,11 +11,22 @@ use fmu_export::ffi::{self, Status};
 use fmu_export::instance as api;
 use fmu_export::{Model, ModelInfo, Point, Values, Variable};
 
-const K: u32 = 1;
-const TAU: u32 = 2;
-const F: u32 = 3;
-const X: u32 = 4;
-const AGE: u32 = 5;
+fmu_export::variables! {
+    /// The test model's variables.
+    enum Var {
+        time = Variable::TIME,
+        k = Variable::parameter("k", 2.0, Some("N/m"), "Stiffness"),
+        tau = Variable::parameter("tau", 0.5, Some("s"), "Time constant"),
+        F = Variable::input("F", 0.0, "N", "Force"),
+        x = Variable::output("x", "m", "Displacement", &[Var::F.vr()]),
+        input_age = Variable::output("input_age", "s", "The layer's input_age", &[]),
+    }
+}
+const K: u32 = Var::k.vr();
+const TAU: u32 = Var::tau.vr();
+const F: u32 = Var::F.vr();
+const X: u32 = Var::x.vr();
+const AGE: u32 = Var::input_age.vr();
 // Inputs that make the model misbehave on purpose.
 const PANIC: f64 = 666.0;
 const REFUSE_COMMIT: f64 = -1.0;
@@ -35,14 +46,7 @@ impl Model for Lag {
         token: "{lag-test-model}",
         description: "First-order lag for the layer's own tests",
     };
-    const VARIABLES: &'static [Variable] = &[
-        Variable::TIME,
-        Variable::parameter("k", 2.0, Some("N/m"), "Stiffness"),
-        Variable::parameter("tau", 0.5, Some("s"), "Time constant"),
-        Variable::input("F", 0.0, "N", "Force"),
-        Variable::output("x", "m", "Displacement", &[F]),
-        Variable::output("input_age", "s", "The layer's input_age", &[]),
-    ];
+    const VARIABLES: &'static [Variable] = Var::TABLE;
     const AFFINE_INPUTS: &'static [(u32, f64)] = &[(F, 1.0)];
 
     fn validate(values: &Values) -> Result<(), String> {

@@ -17,23 +17,13 @@ use fmu_export::{
 };
 use fmu_shared::{Vehicle, VEHICLE};
 
-const Y_START: u32 = 16;
-const ACC: u32 = 18;
-const RATE: u32 = 19;
-const INPUTS: &[u32] = &[ACC, RATE];
-const OUT: u32 = 20;
-const METHOD: u32 = 28;
-const KALMAN: u32 = 29;
-const SMOOTH_OUT: u32 = 34;
-const T_ESTIMATE: u32 = 37;
-const METHOD_CODE: u32 = 38;
-const SAMPLE_DELAY: u32 = 39;
+const INPUTS: &[u32] = &[Var::acc_s.vr(), Var::pitch_rate.vr()];
 
 // The method in force: `method_code` when set (importers without
 // Enumerations, such as Ecos, cannot write `method`), else `method`.
 fn method(values: &Values) -> i64 {
-    match values.i32(METHOD_CODE) {
-        0 => values.i64(METHOD),
+    match values.i32(Var::method_code.vr()) {
+        0 => values.i64(Var::method.vr()),
         code => i64::from(code),
     }
 }
@@ -54,6 +44,133 @@ const METHODS: EnumerationType = EnumerationType {
         ),
     ],
 };
+
+fmu_export::variables! {
+    /// The variables, in value-reference order.
+    pub enum Var {
+        time = Variable::TIME,
+        m_s = VEHICLE[0],
+        I_s = VEHICLE[1],
+        m_u1 = VEHICLE[2],
+        m_u2 = VEHICLE[3],
+        K_s1 = VEHICLE[4],
+        K_s2 = VEHICLE[5],
+        C_s1 = VEHICLE[6],
+        C_s2 = VEHICLE[7],
+        K_t1 = VEHICLE[8],
+        K_t2 = VEHICLE[9],
+        D_1 = VEHICLE[10],
+        D_2 = VEHICLE[11],
+        speed = VEHICLE[12],
+        x_start = VEHICLE[13],
+        gamma = VEHICLE[14],
+        y_1_start = Variable::parameter(
+            "y_1_start",
+            0.0,
+            Some("m"),
+            "Initial profile under axle 1 (vehicle at rest on it; the prior mean for kalman)",
+        ),
+        y_2_start = Variable::parameter("y_2_start", 0.0, Some("m"), "Initial profile under axle 2"),
+        acc_s = Variable::input(
+            "acc_s",
+            0.0,
+            "m/s2",
+            "Measured sprung-mass bounce acceleration",
+        ),
+        pitch_rate = Variable::input(
+            "pitch_rate",
+            0.0,
+            "rad/s",
+            "Measured sprung-mass pitch rate",
+        ),
+        y_1 = Variable::output(
+            "y_1",
+            "m",
+            "Estimated profile under axle 1 (kalman: the filter's, lag-free)",
+            INPUTS,
+        ),
+        y_2 = Variable::output("y_2", "m", "Estimated profile under axle 2", INPUTS),
+        u_s = Variable::output("u_s", "m", "Sprung-mass bounce displacement", INPUTS),
+        theta_s = Variable::output("theta_s", "rad", "Sprung-mass pitch", INPUTS),
+        u_u1 = Variable::output("u_u1", "m", "Axle 1 displacement", INPUTS),
+        u_u2 = Variable::output("u_u2", "m", "Axle 2 displacement", INPUTS),
+        x_1 = Variable::output("x_1", "m", "Position of axle 1 (leading)", &[]),
+        x_2 = Variable::output("x_2", "m", "Position of axle 2", &[]),
+        method = Variable::enumeration("method", &METHODS, DIRECT, "Estimation method"),
+        noise_acc = Variable::parameter(
+            "noise_acc",
+            0.01,
+            Some("m/s2"),
+            "kalman: standard deviation of the bounce acceleration noise",
+        ),
+        noise_pitch_rate = Variable::parameter(
+            "noise_pitch_rate",
+            1e-4,
+            Some("rad/s"),
+            "kalman: standard deviation of the pitch-rate noise",
+        ),
+        prior_Gd_n0 = Variable::parameter(
+            "prior_Gd_n0",
+            8e-6,
+            Some("m3"),
+            "kalman: ISO 8608 G_d(0.1 /m) of the profile prior (waviness 2, a random walk)",
+        ),
+        lag = Variable::parameter(
+            "lag",
+            2.0,
+            Some("s"),
+            "kalman: lag of the fixed-lag smoother outputs",
+        ),
+        y_start_std = Variable::parameter(
+            "y_start_std",
+            0.01,
+            Some("m"),
+            "kalman: standard deviation of the unknown initial profile",
+        ),
+        y_1_smooth = Variable::output(
+            "y_1_smooth",
+            "m",
+            "Smoothed profile under axle 1 at t_smooth (direct: y_1)",
+            INPUTS,
+        ),
+        y_2_smooth = Variable::output(
+            "y_2_smooth",
+            "m",
+            "Smoothed profile under axle 2 at t_smooth",
+            INPUTS,
+        ),
+        t_smooth = Variable::output(
+            "t_smooth",
+            "s",
+            "Time of the smoothed outputs: time - lag, or the start time before that \
+             (direct: time)",
+            &[],
+        ),
+        t_estimate = Variable::output(
+            "t_estimate",
+            "s",
+            "Time of y_1, y_2, the state and position outputs: the current time once the \
+             sample is set, the previous communication point while it is held after a step",
+            &[],
+        ),
+        method_code = Variable::parameter(
+            "method_code",
+            0.0,
+            None,
+            "The method as an integer, for importers without Enumerations: 1 direct, 2 kalman \
+             (0: as `method` says)",
+        )
+        .with_start(Kind::Int32, Start::I32(0)),
+        sample_delay = Variable::parameter(
+            "sample_delay",
+            0.0,
+            Some("s"),
+            "How long after it was taken a sample is set (one step when fed from HalfCar in a \
+             master that reads outputs before it sets inputs, like Ecos; a logger's latency): \
+             the estimate is of that earlier time, and t_estimate says so",
+        ),
+    }
+}
 
 /// The estimator behind the FMU and its last trial.
 #[derive(Clone)]
@@ -79,10 +196,10 @@ pub struct EstimatorFmu {
 
 fn kalman_params(values: &Values, speed: f64) -> KalmanParams {
     KalmanParams {
-        noise_acc: values.f64(KALMAN),
-        noise_pitch_rate: values.f64(KALMAN + 1),
-        prior_gd_n0: values.f64(KALMAN + 2),
-        initial_std: values.f64(KALMAN + 4),
+        noise_acc: values.f64(Var::noise_acc.vr()),
+        noise_pitch_rate: values.f64(Var::noise_pitch_rate.vr()),
+        prior_gd_n0: values.f64(Var::prior_Gd_n0.vr()),
+        initial_std: values.f64(Var::y_start_std.vr()),
         speed,
         ..KalmanParams::default()
     }
@@ -97,146 +214,24 @@ impl Model for EstimatorFmu {
                       rate: the paper's direct Newmark-beta inverse, or a Kalman filter with a \
                       fixed-lag RTS smoother for noisy sensors",
     };
-    const VARIABLES: &'static [Variable] = &[
-        Variable::TIME,
-        VEHICLE[0],
-        VEHICLE[1],
-        VEHICLE[2],
-        VEHICLE[3],
-        VEHICLE[4],
-        VEHICLE[5],
-        VEHICLE[6],
-        VEHICLE[7],
-        VEHICLE[8],
-        VEHICLE[9],
-        VEHICLE[10],
-        VEHICLE[11],
-        VEHICLE[12],
-        VEHICLE[13],
-        VEHICLE[14],
-        Variable::parameter(
-            "y_1_start",
-            0.0,
-            Some("m"),
-            "Initial profile under axle 1 (vehicle at rest on it; the prior mean for kalman)",
-        ),
-        Variable::parameter("y_2_start", 0.0, Some("m"), "Initial profile under axle 2"),
-        Variable::input(
-            "acc_s",
-            0.0,
-            "m/s2",
-            "Measured sprung-mass bounce acceleration",
-        ),
-        Variable::input(
-            "pitch_rate",
-            0.0,
-            "rad/s",
-            "Measured sprung-mass pitch rate",
-        ),
-        Variable::output(
-            "y_1",
-            "m",
-            "Estimated profile under axle 1 (kalman: the filter's, lag-free)",
-            INPUTS,
-        ),
-        Variable::output("y_2", "m", "Estimated profile under axle 2", INPUTS),
-        Variable::output("u_s", "m", "Sprung-mass bounce displacement", INPUTS),
-        Variable::output("theta_s", "rad", "Sprung-mass pitch", INPUTS),
-        Variable::output("u_u1", "m", "Axle 1 displacement", INPUTS),
-        Variable::output("u_u2", "m", "Axle 2 displacement", INPUTS),
-        Variable::output("x_1", "m", "Position of axle 1 (leading)", &[]),
-        Variable::output("x_2", "m", "Position of axle 2", &[]),
-        Variable::enumeration("method", &METHODS, DIRECT, "Estimation method"),
-        Variable::parameter(
-            "noise_acc",
-            0.01,
-            Some("m/s2"),
-            "kalman: standard deviation of the bounce acceleration noise",
-        ),
-        Variable::parameter(
-            "noise_pitch_rate",
-            1e-4,
-            Some("rad/s"),
-            "kalman: standard deviation of the pitch-rate noise",
-        ),
-        Variable::parameter(
-            "prior_Gd_n0",
-            8e-6,
-            Some("m3"),
-            "kalman: ISO 8608 G_d(0.1 /m) of the profile prior (waviness 2, a random walk)",
-        ),
-        Variable::parameter(
-            "lag",
-            2.0,
-            Some("s"),
-            "kalman: lag of the fixed-lag smoother outputs",
-        ),
-        Variable::parameter(
-            "y_start_std",
-            0.01,
-            Some("m"),
-            "kalman: standard deviation of the unknown initial profile",
-        ),
-        Variable::output(
-            "y_1_smooth",
-            "m",
-            "Smoothed profile under axle 1 at t_smooth (direct: y_1)",
-            INPUTS,
-        ),
-        Variable::output(
-            "y_2_smooth",
-            "m",
-            "Smoothed profile under axle 2 at t_smooth",
-            INPUTS,
-        ),
-        Variable::output(
-            "t_smooth",
-            "s",
-            "Time of the smoothed outputs: time - lag, or the start time before that \
-             (direct: time)",
-            &[],
-        ),
-        Variable::output(
-            "t_estimate",
-            "s",
-            "Time of y_1, y_2, the state and position outputs: the current time once the \
-             sample is set, the previous communication point while it is held after a step",
-            &[],
-        ),
-        Variable::parameter(
-            "method_code",
-            0.0,
-            None,
-            "The method as an integer, for importers without Enumerations: 1 direct, 2 kalman \
-             (0: as `method` says)",
-        )
-        .with_start(Kind::Int32, Start::I32(0)),
-        Variable::parameter(
-            "sample_delay",
-            0.0,
-            Some("s"),
-            "How long after it was taken a sample is set (one step when fed from HalfCar in a \
-             master that reads outputs before it sets inputs, like Ecos; a logger's latency): \
-             the estimate is of that earlier time, and t_estimate says so",
-        ),
-    ];
+    const VARIABLES: &'static [Variable] = Var::TABLE;
 
     fn validate(values: &Values) -> Result<(), String> {
-        let code = values.i32(METHOD_CODE);
+        let code = values.i32(Var::method_code.vr());
         if !(0..=2).contains(&code) {
             return Err(format!(
                 "method_code = {code} must be 0 (as method says), 1 (direct) or 2 (kalman)"
             ));
         }
-        let vehicle = Vehicle::read(values, 1)?;
+        let vehicle = Vehicle::read(values, Var::m_s.vr())?;
         kalman_params(values, vehicle.speed)
             .validate()
             .map_err(|e| e.to_string())?;
-        let delay = values.f64(SAMPLE_DELAY);
+        let delay = values.f64(Var::sample_delay.vr());
         if !(delay.is_finite() && delay >= 0.0) {
             return Err(format!("sample_delay = {delay} must be finite and >= 0"));
         }
-        let lag = values.f64(KALMAN + 3);
+        let lag = values.f64(Var::lag.vr());
         if !(lag.is_finite() && lag >= 0.0) {
             return Err(format!("lag = {lag} must be finite and >= 0"));
         }
@@ -244,8 +239,11 @@ impl Model for EstimatorFmu {
     }
 
     fn build(values: &Values, _resources: Option<&std::path::Path>) -> Result<Self, String> {
-        let vehicle = Vehicle::read(values, 1)?;
-        let y_start = (values.f64(Y_START), values.f64(Y_START + 1));
+        let vehicle = Vehicle::read(values, Var::m_s.vr())?;
+        let y_start = (
+            values.f64(Var::y_1_start.vr()),
+            values.f64(Var::y_2_start.vr()),
+        );
         let engine = if method(values) == DIRECT {
             let inverse = DirectInverse::new(vehicle.params, vehicle.gamma, y_start.0, y_start.1)
                 .map_err(|e| e.to_string())?;
@@ -259,7 +257,7 @@ impl Model for EstimatorFmu {
                 vehicle.gamma,
                 kalman_params(values, vehicle.speed),
                 y_start,
-                values.f64(KALMAN + 3),
+                values.f64(Var::lag.vr()),
             )
             .map_err(|e| e.to_string())?;
             Engine::Kalman {
@@ -270,7 +268,7 @@ impl Model for EstimatorFmu {
         Ok(Self {
             engine,
             vehicle,
-            delay: values.f64(SAMPLE_DELAY),
+            delay: values.f64(Var::sample_delay.vr()),
         })
     }
 
@@ -285,7 +283,7 @@ impl Model for EstimatorFmu {
         // and the trial that a doStep without a new sample would commit
         // reuses it.
         let hold = point.dt.is_some() && point.inputs_held();
-        let (acc, rate) = (v.f64(ACC), v.f64(RATE));
+        let (acc, rate) = (v.f64(Var::acc_s.vr()), v.f64(Var::pitch_rate.vr()));
         let elapsed = elapsed.max(0.0);
         let x = self.vehicle.positions(elapsed);
         let now = now - point.elapsed + elapsed;
@@ -321,7 +319,7 @@ impl Model for EstimatorFmu {
             }
         }
         if !hold {
-            v.set_f64(T_ESTIMATE, now);
+            v.set_f64(Var::t_estimate.vr(), now);
         }
         Ok(())
     }
@@ -370,8 +368,11 @@ fn write_outputs(
     x: [f64; 2],
     smooth: (f64, f64, f64),
 ) {
-    v.set_f64s(OUT, &[y.0, y.1, s.u[0], s.u[1], s.u[2], s.u[3], x[0], x[1]]);
-    v.set_f64s(SMOOTH_OUT, &[smooth.0, smooth.1, smooth.2]);
+    v.set_f64s(
+        Var::y_1.vr(),
+        &[y.0, y.1, s.u[0], s.u[1], s.u[2], s.u[3], x[0], x[1]],
+    );
+    v.set_f64s(Var::y_1_smooth.vr(), &[smooth.0, smooth.1, smooth.2]);
 }
 
 export_fmu!(EstimatorFmu);

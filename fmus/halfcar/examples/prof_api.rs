@@ -8,14 +8,14 @@
 use driveby_core::{HalfCar, HalfCarParams};
 use fmu_export::{Model, Values};
 use halfcar_fmu::fmi3_exports as e;
-use halfcar_fmu::HalfCarFmu;
+use halfcar_fmu::{HalfCarFmu, Var};
 use std::hint::black_box;
 use std::ptr::{null, null_mut};
 use std::time::Instant;
 
 const N: usize = 2_000_000;
-const Y_VRS: [u32; 2] = [17, 18];
-const OUT_VRS: [u32; 2] = [19, 20];
+const Y_VRS: [u32; 2] = [Var::y_1.vr(), Var::y_2.vr()];
+const OUT_VRS: [u32; 2] = [Var::acc_s.vr(), Var::pitch_rate.vr()];
 
 /// ns per iteration of `f` over N iterations.
 fn per_call(mut f: impl FnMut(usize)) -> f64 {

@@ -15,24 +15,124 @@ use fmu_export::{export_fmu, Model, ModelInfo, Point, Values, Variable};
 use fmu_shared::{Vehicle, VEHICLE};
 use nalgebra::{Matrix2, Vector2};
 
-const Y_1: u32 = 17;
-const Y_2: u32 = 18;
-const G: u32 = 16;
-const OUT: u32 = 19;
-const F_OUT: u32 = 27;
-const SPEED_OUT: u32 = 29;
-const DW_DF: u32 = 37;
-const F_REF: u32 = 41;
+// Every input: the outputs that depend on them depend on all.
 const INPUTS: &[u32] = &[
-    Y_1,
-    Y_2,
-    DW_DF,
-    DW_DF + 1,
-    DW_DF + 2,
-    DW_DF + 3,
-    F_REF,
-    F_REF + 1,
+    Var::y_1.vr(),
+    Var::y_2.vr(),
+    Var::dw_dF_11.vr(),
+    Var::dw_dF_12.vr(),
+    Var::dw_dF_21.vr(),
+    Var::dw_dF_22.vr(),
+    Var::F_1_ref.vr(),
+    Var::F_2_ref.vr(),
 ];
+
+fmu_export::variables! {
+    /// The variables, in value-reference order.
+    pub enum Var {
+        time = Variable::TIME,
+        m_s = VEHICLE[0],
+        I_s = VEHICLE[1],
+        m_u1 = VEHICLE[2],
+        m_u2 = VEHICLE[3],
+        K_s1 = VEHICLE[4],
+        K_s2 = VEHICLE[5],
+        C_s1 = VEHICLE[6],
+        C_s2 = VEHICLE[7],
+        K_t1 = VEHICLE[8],
+        K_t2 = VEHICLE[9],
+        D_1 = VEHICLE[10],
+        D_2 = VEHICLE[11],
+        speed = VEHICLE[12],
+        x_start = VEHICLE[13],
+        gamma = VEHICLE[14],
+        g = Variable::parameter("g", 9.81, Some("m/s2"), "Gravity (static wheel loads)"),
+        y_1 = Variable::input(
+            "y_1",
+            0.0,
+            "m",
+            "Surface elevation under axle 1 (up positive)",
+        ),
+        y_2 = Variable::input(
+            "y_2",
+            0.0,
+            "m",
+            "Surface elevation under axle 2 (up positive)",
+        ),
+        acc_s = Variable::output("acc_s", "m/s2", "Sprung-mass bounce acceleration", INPUTS),
+        pitch_rate = Variable::output("pitch_rate", "rad/s", "Sprung-mass pitch rate", INPUTS),
+        u_s = Variable::output("u_s", "m", "Sprung-mass bounce displacement", INPUTS),
+        theta_s = Variable::output(
+            "theta_s",
+            "rad",
+            "Sprung-mass pitch (front up positive)",
+            INPUTS,
+        ),
+        u_u1 = Variable::output("u_u1", "m", "Axle 1 displacement", INPUTS),
+        u_u2 = Variable::output("u_u2", "m", "Axle 2 displacement", INPUTS),
+        x_1 = Variable::output("x_1", "m", "Position of axle 1 (leading)", &[]),
+        x_2 = Variable::output("x_2", "m", "Position of axle 2", &[]),
+        F_1 = Variable::output(
+            "F_1",
+            "N",
+            "Force of wheel 1 on the surface, down positive",
+            INPUTS,
+        ),
+        F_2 = Variable::output(
+            "F_2",
+            "N",
+            "Force of wheel 2 on the surface, down positive",
+            INPUTS,
+        ),
+        axle_speed = Variable::output(
+            "axle_speed",
+            "m/s",
+            "Speed of the axles along the line (for the speed input of Road and Track)",
+            &[],
+        ),
+        t_outputs = Variable::output(
+            "t_outputs",
+            "s",
+            "Time of acc_s .. u_u2: the current time once inputs are set, the previous \
+             communication point while they are held after a step (F_1, F_2 are always the \
+             current step's, for the profile y_ref)",
+            &[],
+        ),
+        dF_dy_11 = Variable::output("dF_dy_11", "N/m", "dF_1/dy_1 of the pending step", &[]),
+        dF_dy_12 = Variable::output("dF_dy_12", "N/m", "dF_1/dy_2 of the pending step", &[]),
+        dF_dy_21 = Variable::output("dF_dy_21", "N/m", "dF_2/dy_1 of the pending step", &[]),
+        dF_dy_22 = Variable::output("dF_dy_22", "N/m", "dF_2/dy_2 of the pending step", &[]),
+        y_1_ref = Variable::output(
+            "y_1_ref",
+            "m",
+            "Profile under axle 1 that F_1, F_2 are for (the held one after a step): \
+             F(y) = F + dF_dy (y - y_ref)",
+            INPUTS,
+        ),
+        y_2_ref = Variable::output(
+            "y_2_ref",
+            "m",
+            "Profile under axle 2 that F_1, F_2 are for",
+            INPUTS,
+        ),
+        dw_dF_11 = Variable::input(
+            "dw_dF_11",
+            0.0,
+            "m/N",
+            "Track's dw_1/dF_1 (from its dw_dF_11; 0 when unconnected: y taken as it is)",
+        ),
+        dw_dF_12 = Variable::input("dw_dF_12", 0.0, "m/N", "Track's dw_1/dF_2"),
+        dw_dF_21 = Variable::input("dw_dF_21", 0.0, "m/N", "Track's dw_2/dF_1"),
+        dw_dF_22 = Variable::input("dw_dF_22", 0.0, "m/N", "Track's dw_2/dF_2"),
+        F_1_ref = Variable::input(
+            "F_1_ref",
+            0.0,
+            "N",
+            "Track's F_1_ref: its displacements are y + dw_dF (F - F_ref)",
+        ),
+        F_2_ref = Variable::input("F_2_ref", 0.0, "N", "Track's F_2_ref"),
+    }
+}
 
 /// The HalfCar FMU's model.
 #[derive(Clone)]
@@ -47,9 +147,9 @@ pub struct HalfCarFmu {
     sensitivity: Option<(Option<f64>, Matrix2<f64>)>,
 }
 
-// Reads a 2×2 matrix stored row by row from value reference `first`.
-fn matrix(v: &Values, first: u32) -> Matrix2<f64> {
-    Matrix2::from_fn(|i, j| v.f64(first + 2 * i as u32 + j as u32))
+// Reads a 2×2 matrix declared row by row from `first` (`*_11` .. `*_22`).
+fn matrix(v: &Values, first: Var) -> Matrix2<f64> {
+    Matrix2::from_fn(|i, j| v.f64(first.vr() + 2 * i as u32 + j as u32))
 }
 
 impl Model for HalfCarFmu {
@@ -60,116 +160,14 @@ impl Model for HalfCarFmu {
         description: "4-DOF half-car (Table 1) of the drive-by monitoring paper; \
                       wheels couple to any track or road model",
     };
-    const VARIABLES: &'static [Variable] = &[
-        Variable::TIME,
-        VEHICLE[0],
-        VEHICLE[1],
-        VEHICLE[2],
-        VEHICLE[3],
-        VEHICLE[4],
-        VEHICLE[5],
-        VEHICLE[6],
-        VEHICLE[7],
-        VEHICLE[8],
-        VEHICLE[9],
-        VEHICLE[10],
-        VEHICLE[11],
-        VEHICLE[12],
-        VEHICLE[13],
-        VEHICLE[14],
-        Variable::parameter("g", 9.81, Some("m/s2"), "Gravity (static wheel loads)"),
-        Variable::input(
-            "y_1",
-            0.0,
-            "m",
-            "Surface elevation under axle 1 (up positive)",
-        ),
-        Variable::input(
-            "y_2",
-            0.0,
-            "m",
-            "Surface elevation under axle 2 (up positive)",
-        ),
-        Variable::output("acc_s", "m/s2", "Sprung-mass bounce acceleration", INPUTS),
-        Variable::output("pitch_rate", "rad/s", "Sprung-mass pitch rate", INPUTS),
-        Variable::output("u_s", "m", "Sprung-mass bounce displacement", INPUTS),
-        Variable::output(
-            "theta_s",
-            "rad",
-            "Sprung-mass pitch (front up positive)",
-            INPUTS,
-        ),
-        Variable::output("u_u1", "m", "Axle 1 displacement", INPUTS),
-        Variable::output("u_u2", "m", "Axle 2 displacement", INPUTS),
-        Variable::output("x_1", "m", "Position of axle 1 (leading)", &[]),
-        Variable::output("x_2", "m", "Position of axle 2", &[]),
-        Variable::output(
-            "F_1",
-            "N",
-            "Force of wheel 1 on the surface, down positive",
-            INPUTS,
-        ),
-        Variable::output(
-            "F_2",
-            "N",
-            "Force of wheel 2 on the surface, down positive",
-            INPUTS,
-        ),
-        Variable::output(
-            "axle_speed",
-            "m/s",
-            "Speed of the axles along the line (for the speed input of Road and Track)",
-            &[],
-        ),
-        Variable::output(
-            "t_outputs",
-            "s",
-            "Time of acc_s .. u_u2: the current time once inputs are set, the previous \
-             communication point while they are held after a step (F_1, F_2 are always the \
-             current step's, for the profile y_ref)",
-            &[],
-        ),
-        Variable::output("dF_dy_11", "N/m", "dF_1/dy_1 of the pending step", &[]),
-        Variable::output("dF_dy_12", "N/m", "dF_1/dy_2 of the pending step", &[]),
-        Variable::output("dF_dy_21", "N/m", "dF_2/dy_1 of the pending step", &[]),
-        Variable::output("dF_dy_22", "N/m", "dF_2/dy_2 of the pending step", &[]),
-        Variable::output(
-            "y_1_ref",
-            "m",
-            "Profile under axle 1 that F_1, F_2 are for (the held one after a step): \
-             F(y) = F + dF_dy (y - y_ref)",
-            INPUTS,
-        ),
-        Variable::output(
-            "y_2_ref",
-            "m",
-            "Profile under axle 2 that F_1, F_2 are for",
-            INPUTS,
-        ),
-        Variable::input(
-            "dw_dF_11",
-            0.0,
-            "m/N",
-            "Track's dw_1/dF_1 (from its dw_dF_11; 0 when unconnected: y taken as it is)",
-        ),
-        Variable::input("dw_dF_12", 0.0, "m/N", "Track's dw_1/dF_2"),
-        Variable::input("dw_dF_21", 0.0, "m/N", "Track's dw_2/dF_1"),
-        Variable::input("dw_dF_22", 0.0, "m/N", "Track's dw_2/dF_2"),
-        Variable::input(
-            "F_1_ref",
-            0.0,
-            "N",
-            "Track's F_1_ref: its displacements are y + dw_dF (F - F_ref)",
-        ),
-        Variable::input("F_2_ref", 0.0, "N", "Track's F_2_ref"),
-    ];
+    const VARIABLES: &'static [Variable] = Var::TABLE;
 
     // The step is linear in the profile (with or without the track's map).
-    const AFFINE_INPUTS: &'static [(u32, f64)] = &[(Y_1, 1.0), (Y_2, 1.0)];
+    const AFFINE_INPUTS: &'static [(u32, f64)] = &[(Var::y_1.vr(), 1.0), (Var::y_2.vr(), 1.0)];
 
     fn validate(values: &Values) -> Result<(), String> {
-        Vehicle::read(values, 1)?;
-        let g = values.f64(G);
+        Vehicle::read(values, Var::m_s.vr())?;
+        let g = values.f64(Var::g.vr());
         if !(g.is_finite() && g >= 0.0) {
             return Err(format!("g = {g} must be finite and >= 0"));
         }
@@ -178,12 +176,12 @@ impl Model for HalfCarFmu {
 
     fn build(values: &Values, _resources: Option<&std::path::Path>) -> Result<Self, String> {
         Self::validate(values)?;
-        let vehicle = Vehicle::read(values, 1)?;
+        let vehicle = Vehicle::read(values, Var::m_s.vr())?;
         let car = HalfCar::new(vehicle.params, vehicle.gamma).map_err(|e| e.to_string())?;
         Ok(Self {
             trial: *car.state(),
             car,
-            loads: vehicle.params.static_wheel_loads(values.f64(G)),
+            loads: vehicle.params.static_wheel_loads(values.f64(Var::g.vr())),
             vehicle,
             sensitivity: None,
         })
@@ -193,15 +191,15 @@ impl Model for HalfCarFmu {
         let dt = point.dt;
         let jh = self.sensitivity(dt)?;
         // The profile: as given, or the contact state with the track's map.
-        let given = Vector2::new(v.f64(Y_1), v.f64(Y_2));
-        let jt = matrix(v, DW_DF);
+        let given = Vector2::new(v.f64(Var::y_1.vr()), v.f64(Var::y_2.vr()));
+        let jt = matrix(v, Var::dw_dF_11);
         let y = if jt == Matrix2::zeros() {
             given
         } else {
             let track = AffineMap {
                 value: given,
                 slope: jt,
-                at: Vector2::new(v.f64(F_REF), v.f64(F_REF + 1)),
+                at: Vector2::new(v.f64(Var::F_1_ref.vr()), v.f64(Var::F_2_ref.vr())),
             };
             let free = self.forces_for(dt, &Vector2::zeros())?;
             let forces = AffineMap {
@@ -229,14 +227,14 @@ impl Model for HalfCarFmu {
             _ => {
                 let s = &self.trial;
                 let outputs = [s.acc_s(), s.pitch_rate(), s.u[0], s.u[1], s.u[2], s.u[3]];
-                v.set_f64s(OUT, &outputs);
+                v.set_f64s(Var::acc_s.vr(), &outputs);
                 now
             }
         };
-        v.set_f64s(F_OUT, &[f[0], f[1]]);
-        v.set_f64s(OUT + 6, &x);
+        v.set_f64s(Var::F_1.vr(), &[f[0], f[1]]);
+        v.set_f64s(Var::x_1.vr(), &x);
         v.set_f64s(
-            SPEED_OUT,
+            Var::axle_speed.vr(),
             &[
                 self.vehicle.speed,
                 t_outputs,

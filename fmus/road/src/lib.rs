@@ -9,11 +9,54 @@ use std::path::{Path, PathBuf};
 use driveby_core::road::{Profile, RoadSpec};
 use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Values, Variable};
 
-const SEED: u32 = 6;
-const FILE: u32 = 9;
-const X_1: u32 = 10;
-const Y_1: u32 = 12;
-const SPEED: u32 = 14;
+fmu_export::variables! {
+    /// The variables, in value-reference order.
+    pub enum Var {
+        time = Variable::TIME,
+        Gd_n0 = Variable::parameter(
+            "Gd_n0",
+            8e-6,
+            Some("m3"),
+            "Displacement PSD at n_0 (class A: 8e-6)",
+        ),
+        n_0 = Variable::parameter("n_0", 0.1, Some("1/m"), "Reference spatial frequency"),
+        waviness = Variable::parameter("waviness", 2.0, None, "PSD exponent w"),
+        n_min = Variable::parameter("n_min", 0.01, Some("1/m"), "Lowest spatial frequency"),
+        n_max = Variable::parameter("n_max", 10.0, Some("1/m"), "Highest spatial frequency"),
+        seed = Variable::parameter("seed", 0.0, None, "Seed of the random phases")
+            .with_start(Kind::UInt64, Start::U64(1)),
+        smoothing_length = Variable::parameter(
+            "smoothing_length",
+            0.24,
+            Some("m"),
+            "Tyre-patch moving average length",
+        ),
+        length = Variable::parameter(
+            "length",
+            110.0,
+            Some("m"),
+            "Profile length: it spans [0, length]",
+        ),
+        profile_file = Variable::parameter(
+            "profile_file",
+            0.0,
+            None,
+            "CSV file (x, y) replacing the generated profile",
+        )
+        .with_start(Kind::String, Start::Str("")),
+        x_1 = Variable::input("x_1", 0.0, "m", "Position of axle 1"),
+        x_2 = Variable::input("x_2", 0.0, "m", "Position of axle 2"),
+        y_1 = Variable::output("y_1", "m", "Profile under axle 1, up positive", &[Var::x_1.vr(), Var::speed.vr()]),
+        y_2 = Variable::output("y_2", "m", "Profile under axle 2, up positive", &[Var::x_2.vr(), Var::speed.vr()]),
+        speed = Variable::input(
+            "speed",
+            0.0,
+            "m/s",
+            "Speed of the axles along the road: while the inputs are held after a step, the \
+             positions are predicted to have moved on at it (0: held where they were)",
+        ),
+    }
+}
 
 /// The Road FMU's model.
 #[derive(Clone)]
@@ -23,14 +66,14 @@ pub struct RoadFmu {
 
 fn spec(v: &Values) -> RoadSpec {
     RoadSpec {
-        gd_n0: v.f64(1),
-        n_0: v.f64(2),
-        waviness: v.f64(3),
-        n_min: v.f64(4),
-        n_max: v.f64(5),
-        seed: v.u64(SEED),
-        smoothing_length: v.f64(7),
-        length: v.f64(8),
+        gd_n0: v.f64(Var::Gd_n0.vr()),
+        n_0: v.f64(Var::n_0.vr()),
+        waviness: v.f64(Var::waviness.vr()),
+        n_min: v.f64(Var::n_min.vr()),
+        n_max: v.f64(Var::n_max.vr()),
+        seed: v.u64(Var::seed.vr()),
+        smoothing_length: v.f64(Var::smoothing_length.vr()),
+        length: v.f64(Var::length.vr()),
         ..RoadSpec::default()
     }
 }
@@ -56,61 +99,17 @@ impl Model for RoadFmu {
         description: "ISO 8608 random road profile (random-phase cosines, tyre-patch \
                       moving average) or a measured CSV profile",
     };
-    const VARIABLES: &'static [Variable] = &[
-        Variable::TIME,
-        Variable::parameter(
-            "Gd_n0",
-            8e-6,
-            Some("m3"),
-            "Displacement PSD at n_0 (class A: 8e-6)",
-        ),
-        Variable::parameter("n_0", 0.1, Some("1/m"), "Reference spatial frequency"),
-        Variable::parameter("waviness", 2.0, None, "PSD exponent w"),
-        Variable::parameter("n_min", 0.01, Some("1/m"), "Lowest spatial frequency"),
-        Variable::parameter("n_max", 10.0, Some("1/m"), "Highest spatial frequency"),
-        Variable::parameter("seed", 0.0, None, "Seed of the random phases")
-            .with_start(Kind::UInt64, Start::U64(1)),
-        Variable::parameter(
-            "smoothing_length",
-            0.24,
-            Some("m"),
-            "Tyre-patch moving average length",
-        ),
-        Variable::parameter(
-            "length",
-            110.0,
-            Some("m"),
-            "Profile length: it spans [0, length]",
-        ),
-        Variable::parameter(
-            "profile_file",
-            0.0,
-            None,
-            "CSV file (x, y) replacing the generated profile",
-        )
-        .with_start(Kind::String, Start::Str("")),
-        Variable::input("x_1", 0.0, "m", "Position of axle 1"),
-        Variable::input("x_2", 0.0, "m", "Position of axle 2"),
-        Variable::output("y_1", "m", "Profile under axle 1, up positive", &[10, 14]),
-        Variable::output("y_2", "m", "Profile under axle 2, up positive", &[11, 14]),
-        Variable::input(
-            "speed",
-            0.0,
-            "m/s",
-            "Speed of the axles along the road: while the inputs are held after a step, the \
-             positions are predicted to have moved on at it (0: held where they were)",
-        ),
-    ];
+    const VARIABLES: &'static [Variable] = Var::TABLE;
 
     fn validate(values: &Values) -> Result<(), String> {
-        if values.string(FILE).is_empty() {
+        if values.string(Var::profile_file.vr()).is_empty() {
             spec(values).validate().map_err(|e| e.to_string())?;
         }
         Ok(())
     }
 
     fn build(values: &Values, resources: Option<&Path>) -> Result<Self, String> {
-        let file = values.string(FILE);
+        let file = values.string(Var::profile_file.vr());
         let profile = if file.is_empty() {
             spec(values).generate()
         } else {
@@ -122,13 +121,14 @@ impl Model for RoadFmu {
 
     fn calculate(&mut self, v: &mut Values, point: Point) -> Result<(), String> {
         // Held after a step, the axles have moved on at the given speed.
-        let advance = v.f64(SPEED) * point.input_age;
-        for i in 0..2 {
+        let advance = v.f64(Var::speed.vr()) * point.input_age;
+        let axles = [(Var::x_1, Var::y_1), (Var::x_2, Var::y_2)];
+        for (i, (x, y_out)) in axles.into_iter().enumerate() {
             let y = self
                 .profile
-                .elevation(v.f64(X_1 + i) + advance)
+                .elevation(v.f64(x.vr()) + advance)
                 .map_err(|e| format!("x_{}: {e}", i + 1))?;
-            v.set_f64(Y_1 + i, y);
+            v.set_f64(y_out.vr(), y);
         }
         Ok(())
     }

@@ -17,21 +17,136 @@ use driveby_core::window::WindowedTrack;
 use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Values, Variable};
 use nalgebra::{Matrix2, Vector2};
 
-const GAMMA: u32 = 10;
-const ELEMENTS: u32 = 11;
-const WINDOW: u32 = 12;
-const X_1: u32 = 13;
-const F_1: u32 = 15;
-const W_1: u32 = 17;
-const MAP_OUT: u32 = 19;
-const SPEED: u32 = 25;
-const DF_DY: u32 = 26;
-const Y_REF: u32 = 30;
-const INPUTS: &[u32] = &[13, 14, 15, 16, 25, 26, 27, 28, 29, 30, 31];
+// Every input: the outputs that depend on them depend on all.
+const INPUTS: &[u32] = &[
+    Var::x_1.vr(),
+    Var::x_2.vr(),
+    Var::F_1.vr(),
+    Var::F_2.vr(),
+    Var::speed.vr(),
+    Var::dF_dy_11.vr(),
+    Var::dF_dy_12.vr(),
+    Var::dF_dy_21.vr(),
+    Var::dF_dy_22.vr(),
+    Var::y_1_ref.vr(),
+    Var::y_2_ref.vr(),
+];
 
-// Reads a 2×2 matrix stored row by row from value reference `first`.
-fn matrix(v: &Values, first: u32) -> Matrix2<f64> {
-    Matrix2::from_fn(|i, j| v.f64(first + 2 * i as u32 + j as u32))
+// Reads a 2×2 matrix declared row by row from `first` (`*_11` .. `*_22`).
+fn matrix(v: &Values, first: Var) -> Matrix2<f64> {
+    Matrix2::from_fn(|i, j| v.f64(first.vr() + 2 * i as u32 + j as u32))
+}
+
+fmu_export::variables! {
+    /// The variables, in value-reference order.
+    pub enum Var {
+        time = Variable::TIME,
+        length = Variable::parameter(
+            "length",
+            140.0,
+            Some("m"),
+            "Rail span [0, length] where loads may stand",
+        ),
+        sleeper_spacing = Variable::parameter("sleeper_spacing", 0.6, Some("m"), "Sleeper spacing"),
+        EI = Variable::parameter(
+            "EI",
+            6.4155e6,
+            Some("N.m2"),
+            "Rail bending stiffness (UIC60)",
+        ),
+        rail_mass = Variable::parameter(
+            "rail_mass",
+            60.21,
+            Some("kg/m"),
+            "Rail mass per length (UIC60)",
+        ),
+        k_support = Variable::parameter(
+            "k_support",
+            7e7,
+            Some("N/m"),
+            "Support stiffness per sleeper",
+        ),
+        c_support = Variable::parameter(
+            "c_support",
+            0.0,
+            Some("N.s/m"),
+            "Support damping per sleeper",
+        ),
+        damage_start = Variable::parameter("damage_start", 60.0, Some("m"), "Start of the damage zone"),
+        damage_end = Variable::parameter("damage_end", 65.0, Some("m"), "End of the damage zone"),
+        damage_loss = Variable::parameter(
+            "damage_loss",
+            0.0,
+            None,
+            "Fraction of support stiffness lost in the zone, [0, 1)",
+        ),
+        gamma = Variable::parameter(
+            "gamma",
+            0.5,
+            None,
+            "Newmark gamma (beta = (0.5 + gamma)^2 / 4)",
+        ),
+        elements_per_spacing = Variable::parameter(
+            "elements_per_spacing",
+            0.0,
+            None,
+            "Beam elements per sleeper spacing",
+        )
+        .with_start(Kind::Int32, Start::I32(1)),
+        window_half_length = Variable::parameter(
+            "window_half_length",
+            0.0,
+            Some("m"),
+            "Model only this far either side of the loads (0: the whole rail; 30 is exact to 1e-9 m \
+             with support damping; needs gamma > 0.5)",
+        ),
+        x_1 = Variable::input("x_1", 0.0, "m", "Position of load 1 (axle 1)"),
+        x_2 = Variable::input("x_2", 0.0, "m", "Position of load 2 (axle 2)"),
+        F_1 = Variable::input("F_1", 0.0, "N", "Load 1 on the rail, down positive"),
+        F_2 = Variable::input("F_2", 0.0, "N", "Load 2 on the rail, down positive"),
+        w_1 = Variable::output("w_1", "m", "Rail displacement at x_1, up positive", INPUTS),
+        w_2 = Variable::output("w_2", "m", "Rail displacement at x_2, up positive", INPUTS),
+        dw_dF_11 = Variable::output("dw_dF_11", "m/N", "dw_1/dF_1 of the pending step", INPUTS),
+        dw_dF_12 = Variable::output("dw_dF_12", "m/N", "dw_1/dF_2 of the pending step", INPUTS),
+        dw_dF_21 = Variable::output("dw_dF_21", "m/N", "dw_2/dF_1 of the pending step", INPUTS),
+        dw_dF_22 = Variable::output("dw_dF_22", "m/N", "dw_2/dF_2 of the pending step", INPUTS),
+        F_1_ref = Variable::output(
+            "F_1_ref",
+            "N",
+            "Load 1 that w_1, w_2 are for (the held one after a step): \
+             w(F) = w + dw_dF (F - F_ref)",
+            INPUTS,
+        ),
+        F_2_ref = Variable::output(
+            "F_2_ref",
+            "N",
+            "Load 2 that w_1, w_2 are for",
+            INPUTS,
+        ),
+        speed = Variable::input(
+            "speed",
+            0.0,
+            "m/s",
+            "Speed of the loads along the rail: while the inputs are held after a step, the \
+             positions are predicted to have moved on at it (0: held where they were)",
+        ),
+        dF_dy_11 = Variable::input(
+            "dF_dy_11",
+            0.0,
+            "N/m",
+            "Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)",
+        ),
+        dF_dy_12 = Variable::input("dF_dy_12", 0.0, "N/m", "Vehicle's dF_1/dy_2"),
+        dF_dy_21 = Variable::input("dF_dy_21", 0.0, "N/m", "Vehicle's dF_2/dy_1"),
+        dF_dy_22 = Variable::input("dF_dy_22", 0.0, "N/m", "Vehicle's dF_2/dy_2"),
+        y_1_ref = Variable::input(
+            "y_1_ref",
+            0.0,
+            "m",
+            "Vehicle's y_1_ref: its forces are F + dF_dy (y - y_ref)",
+        ),
+        y_2_ref = Variable::input("y_2_ref", 0.0, "m", "Vehicle's y_2_ref"),
+    }
 }
 
 /// The Track FMU's model.
@@ -46,16 +161,16 @@ pub struct TrackFmu {
 
 fn params(v: &Values) -> TrackParams {
     TrackParams {
-        length: v.f64(1),
-        sleeper_spacing: v.f64(2),
-        ei: v.f64(3),
-        rail_mass: v.f64(4),
-        k_support: v.f64(5),
-        c_support: v.f64(6),
-        damage_start: v.f64(7),
-        damage_end: v.f64(8),
-        damage_loss: v.f64(9),
-        elements_per_spacing: usize::try_from(v.i32(ELEMENTS)).unwrap_or(0),
+        length: v.f64(Var::length.vr()),
+        sleeper_spacing: v.f64(Var::sleeper_spacing.vr()),
+        ei: v.f64(Var::EI.vr()),
+        rail_mass: v.f64(Var::rail_mass.vr()),
+        k_support: v.f64(Var::k_support.vr()),
+        c_support: v.f64(Var::c_support.vr()),
+        damage_start: v.f64(Var::damage_start.vr()),
+        damage_end: v.f64(Var::damage_end.vr()),
+        damage_loss: v.f64(Var::damage_loss.vr()),
+        elements_per_spacing: usize::try_from(v.i32(Var::elements_per_spacing.vr())).unwrap_or(0),
     }
 }
 
@@ -67,140 +182,37 @@ impl Model for TrackFmu {
         description: "Beam-on-elastic-foundation railway track: UIC60 rail (Euler-Bernoulli, \
                       consistent mass), a spring and damper at every sleeper, damage zone",
     };
-    const VARIABLES: &'static [Variable] = &[
-        Variable::TIME,
-        Variable::parameter(
-            "length",
-            140.0,
-            Some("m"),
-            "Rail span [0, length] where loads may stand",
-        ),
-        Variable::parameter("sleeper_spacing", 0.6, Some("m"), "Sleeper spacing"),
-        Variable::parameter(
-            "EI",
-            6.4155e6,
-            Some("N.m2"),
-            "Rail bending stiffness (UIC60)",
-        ),
-        Variable::parameter(
-            "rail_mass",
-            60.21,
-            Some("kg/m"),
-            "Rail mass per length (UIC60)",
-        ),
-        Variable::parameter(
-            "k_support",
-            7e7,
-            Some("N/m"),
-            "Support stiffness per sleeper",
-        ),
-        Variable::parameter(
-            "c_support",
-            0.0,
-            Some("N.s/m"),
-            "Support damping per sleeper",
-        ),
-        Variable::parameter("damage_start", 60.0, Some("m"), "Start of the damage zone"),
-        Variable::parameter("damage_end", 65.0, Some("m"), "End of the damage zone"),
-        Variable::parameter(
-            "damage_loss",
-            0.0,
-            None,
-            "Fraction of support stiffness lost in the zone, [0, 1)",
-        ),
-        Variable::parameter(
-            "gamma",
-            0.5,
-            None,
-            "Newmark gamma (beta = (0.5 + gamma)^2 / 4)",
-        ),
-        Variable::parameter(
-            "elements_per_spacing",
-            0.0,
-            None,
-            "Beam elements per sleeper spacing",
-        )
-        .with_start(Kind::Int32, Start::I32(1)),
-        Variable::parameter(
-            "window_half_length",
-            0.0,
-            Some("m"),
-            "Model only this far either side of the loads (0: the whole rail; 30 is exact to 1e-9 m \
-             with support damping; needs gamma > 0.5)",
-        ),
-        Variable::input("x_1", 0.0, "m", "Position of load 1 (axle 1)"),
-        Variable::input("x_2", 0.0, "m", "Position of load 2 (axle 2)"),
-        Variable::input("F_1", 0.0, "N", "Load 1 on the rail, down positive"),
-        Variable::input("F_2", 0.0, "N", "Load 2 on the rail, down positive"),
-        Variable::output("w_1", "m", "Rail displacement at x_1, up positive", INPUTS),
-        Variable::output("w_2", "m", "Rail displacement at x_2, up positive", INPUTS),
-        Variable::output("dw_dF_11", "m/N", "dw_1/dF_1 of the pending step", INPUTS),
-        Variable::output("dw_dF_12", "m/N", "dw_1/dF_2 of the pending step", INPUTS),
-        Variable::output("dw_dF_21", "m/N", "dw_2/dF_1 of the pending step", INPUTS),
-        Variable::output("dw_dF_22", "m/N", "dw_2/dF_2 of the pending step", INPUTS),
-        Variable::output(
-            "F_1_ref",
-            "N",
-            "Load 1 that w_1, w_2 are for (the held one after a step): \
-             w(F) = w + dw_dF (F - F_ref)",
-            INPUTS,
-        ),
-        Variable::output(
-            "F_2_ref",
-            "N",
-            "Load 2 that w_1, w_2 are for",
-            INPUTS,
-        ),
-        Variable::input(
-            "speed",
-            0.0,
-            "m/s",
-            "Speed of the loads along the rail: while the inputs are held after a step, the \
-             positions are predicted to have moved on at it (0: held where they were)",
-        ),
-        Variable::input(
-            "dF_dy_11",
-            0.0,
-            "N/m",
-            "Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)",
-        ),
-        Variable::input("dF_dy_12", 0.0, "N/m", "Vehicle's dF_1/dy_2"),
-        Variable::input("dF_dy_21", 0.0, "N/m", "Vehicle's dF_2/dy_1"),
-        Variable::input("dF_dy_22", 0.0, "N/m", "Vehicle's dF_2/dy_2"),
-        Variable::input(
-            "y_1_ref",
-            0.0,
-            "m",
-            "Vehicle's y_1_ref: its forces are F + dF_dy (y - y_ref)",
-        ),
-        Variable::input("y_2_ref", 0.0, "m", "Vehicle's y_2_ref"),
-    ];
+    const VARIABLES: &'static [Variable] = Var::TABLE;
 
     // The step is linear in the loads at given positions (with or without
     // the vehicle's map); the scale is a wheel load.
-    const AFFINE_INPUTS: &'static [(u32, f64)] = &[(F_1, 1e5), (F_1 + 1, 1e5)];
+    const AFFINE_INPUTS: &'static [(u32, f64)] = &[(Var::F_1.vr(), 1e5), (Var::F_2.vr(), 1e5)];
 
     fn validate(values: &Values) -> Result<(), String> {
         params(values).validate().map_err(|e| e.to_string())?;
-        let w = values.f64(WINDOW);
+        let w = values.f64(Var::window_half_length.vr());
         if !(w.is_finite() && w >= 0.0) {
             return Err(format!("window_half_length = {w} must be finite and >= 0"));
         }
-        if w > 0.0 && values.f64(GAMMA) <= 0.5 {
+        if w > 0.0 && values.f64(Var::gamma.vr()) <= 0.5 {
             return Err(format!(
                 "gamma = {} must be > 0.5 with window_half_length > 0 (0.51 suffices): a moving \
                  window pumps the undamped high-frequency rail modes of gamma = 0.5",
-                values.f64(GAMMA)
+                values.f64(Var::gamma.vr())
             ));
         }
-        driveby_core::Newmark::new(values.f64(GAMMA)).map_err(|e| e.to_string())?;
+        driveby_core::Newmark::new(values.f64(Var::gamma.vr())).map_err(|e| e.to_string())?;
         Ok(())
     }
 
     fn build(values: &Values, _resources: Option<&std::path::Path>) -> Result<Self, String> {
-        let w = values.f64(WINDOW);
-        let track = WindowedTrack::new(params(values), values.f64(GAMMA), (w > 0.0).then_some(w))
-            .map_err(|e| e.to_string())?;
+        let w = values.f64(Var::window_half_length.vr());
+        let track = WindowedTrack::new(
+            params(values),
+            values.f64(Var::gamma.vr()),
+            (w > 0.0).then_some(w),
+        )
+        .map_err(|e| e.to_string())?;
         Ok(Self {
             track,
             prepared: None,
@@ -213,11 +225,14 @@ impl Model for TrackFmu {
         let held = dt.is_some() && point.inputs_held();
         // Held after a step, the loads have moved on at the given speed.
         let advance = if held {
-            v.f64(SPEED) * point.input_age
+            v.f64(Var::speed.vr()) * point.input_age
         } else {
             0.0
         };
-        let x = [v.f64(X_1) + advance, v.f64(X_1 + 1) + advance];
+        let x = [
+            v.f64(Var::x_1.vr()) + advance,
+            v.f64(Var::x_2.vr()) + advance,
+        ];
         // Positions within a picometre are the same load points: a master's
         // positions and the track's prediction of them differ in rounding.
         let same = |p: &[f64; 2]| p.iter().zip(&x).all(|(a, b)| (a - b).abs() <= 1e-12);
@@ -228,15 +243,15 @@ impl Model for TrackFmu {
         }
         let (free, jt) = self.map()?;
         // The loads: as given, or the contact state with the vehicle's map.
-        let given = Vector2::new(v.f64(F_1), v.f64(F_1 + 1));
-        let jh = matrix(v, DF_DY);
+        let given = Vector2::new(v.f64(Var::F_1.vr()), v.f64(Var::F_2.vr()));
+        let jh = matrix(v, Var::dF_dy_11);
         let f = if jh == Matrix2::zeros() {
             given
         } else {
             let vehicle = AffineMap {
                 value: given,
                 slope: jh,
-                at: Vector2::new(v.f64(Y_REF), v.f64(Y_REF + 1)),
+                at: Vector2::new(v.f64(Var::y_1_ref.vr()), v.f64(Var::y_2_ref.vr())),
             };
             let rail = AffineMap {
                 value: free,
@@ -251,9 +266,9 @@ impl Model for TrackFmu {
             .map_err(|e| e.to_string())?;
         let w = Vector2::new(w[0], w[1]);
         self.forces = [f[0], f[1]];
-        v.set_f64s(W_1, &[w[0], w[1]]);
+        v.set_f64s(Var::w_1.vr(), &[w[0], w[1]]);
         v.set_f64s(
-            MAP_OUT,
+            Var::dw_dF_11.vr(),
             &[jt[(0, 0)], jt[(0, 1)], jt[(1, 0)], jt[(1, 1)], f[0], f[1]],
         );
         Ok(())
