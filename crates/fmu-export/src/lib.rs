@@ -107,6 +107,22 @@ pub struct ModelInfo {
     pub token: &'static str,
     /// description.
     pub description: &'static str,
+    /// The units its variables use, each with the Float64Type that carries it.
+    pub units: &'static [UnitDefinition],
+    /// DefaultExperiment's stepSize, s.
+    pub default_step: f64,
+}
+
+/// One unit of an FMU: its name, SI base-unit exponents and the quantity
+/// of the Float64Type that variables with this unit name in `declaredType`.
+#[derive(Debug, Clone, Copy)]
+pub struct UnitDefinition {
+    /// The unit's name, as variables give it (`"m/s2"`).
+    pub name: &'static str,
+    /// Exponents of kg, m, s, rad.
+    pub base: [i32; 4],
+    /// The quantity, also the name of its Float64Type (`"Acceleration"`).
+    pub quantity: &'static str,
 }
 
 /// A 64-bit FNV-1a hash of an FMU's instantiation token: mixed into the

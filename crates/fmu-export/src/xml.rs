@@ -6,35 +6,16 @@ use serde::Serialize;
 use crate::variables::{Causality, Kind, Start, Variability};
 use crate::{Model, LOG_CATEGORIES};
 
-/// Units the FMUs use, with their SI base-unit exponents (kg, m, s, rad)
-/// and the Float64Type (named after its quantity) that carries each one.
-/// Variables refer to a type by declaredType rather than carrying `unit`
-/// themselves: both are standard, and importers whose parsers know only
-/// the first (the `fmi` crate 0.8) read the FMUs too.
-const UNITS: &[(&str, [i32; 4], &str)] = &[
-    ("s", [0, 0, 1, 0], "Time"),
-    ("m", [0, 1, 0, 0], "Length"),
-    ("rad", [0, 0, 0, 1], "Angle"),
-    ("kg", [1, 0, 0, 0], "Mass"),
-    ("N", [1, 1, -2, 0], "Force"),
-    ("m/s", [0, 1, -1, 0], "Velocity"),
-    ("m/s2", [0, 1, -2, 0], "Acceleration"),
-    ("rad/s", [0, 0, -1, 1], "AngularVelocity"),
-    ("N/m", [1, 0, -2, 0], "TranslationalSpringConstant"),
-    ("m/N", [-1, 0, 2, 0], "TranslationalCompliance"),
-    ("N.s/m", [1, 0, -1, 0], "TranslationalDampingConstant"),
-    ("kg.m2", [1, 2, 0, 0], "MomentOfInertia"),
-    ("kg/m", [1, -1, 0, 0], "MassPerLength"),
-    ("N.m2", [1, 3, -2, 0], "BendingStiffness"),
-    ("m3", [0, 3, 0, 0], "DisplacementSpectralDensity"),
-    ("1/m", [0, -1, 0, 0], "SpatialFrequency"),
-];
+// Variables refer to their unit's Float64Type by declaredType rather than
+// carrying `unit` themselves: both are standard, and importers whose
+// parsers know only the first (the `fmi` crate 0.8) read the FMUs too.
 
-fn type_of(unit: &str) -> Option<&'static str> {
-    UNITS
+fn type_of<M: Model>(unit: &str) -> Option<&'static str> {
+    M::INFO
+        .units
         .iter()
-        .find(|(u, _, _)| *u == unit)
-        .map(|(_, _, t)| *t)
+        .find(|u| u.name == unit)
+        .map(|u| u.quantity)
 }
 #[derive(Serialize)]
 #[serde(rename = "fmiModelDescription")]
@@ -297,7 +278,7 @@ pub fn model_description<M: Model>() -> String {
             description: v.description,
             causality,
             variability,
-            declared_type: v.unit.and_then(type_of),
+            declared_type: v.unit.and_then(type_of::<M>),
             start,
         };
         variables.push(match v.kind {
@@ -387,9 +368,11 @@ pub fn model_description<M: Model>() -> String {
         }
     }
     entries.extend(initial);
-    let used: Vec<_> = UNITS
+    let used: Vec<_> = M::INFO
+        .units
         .iter()
-        .filter(|(name, _, _)| used_units.contains(name))
+        .filter(|u| used_units.contains(&u.name))
+        .map(|u| (u.name, u.base, u.quantity))
         .collect();
     let units = used
         .iter()
@@ -441,7 +424,7 @@ pub fn model_description<M: Model>() -> String {
         },
         experiment: Experiment {
             start: 0.0,
-            step: 1e-3,
+            step: info.default_step,
         },
         variables: ModelVariables { variables },
         structure: ModelStructure { entries },
@@ -472,7 +455,7 @@ pub fn check_table<M: Model>() -> Result<(), String> {
             return Err(format!("{}: start value given or missing wrongly", v.name));
         }
         if let Some(u) = v.unit {
-            if type_of(u).is_none() {
+            if type_of::<M>(u).is_none() {
                 return Err(format!("{}: unit {u} is not defined", v.name));
             }
         }

@@ -9,7 +9,7 @@ use std::ptr::{null, null_mut};
 
 use fmu_export::ffi::{self, Status};
 use fmu_export::instance as api;
-use fmu_export::{Model, ModelInfo, Point, Values, Variable};
+use fmu_export::{Model, ModelInfo, Point, UnitDefinition, Values, Variable};
 
 fmu_export::variables! {
     /// The test model's variables.
@@ -45,6 +45,29 @@ impl Model for Lag {
         identifier: "Lag",
         token: "{lag-test-model}",
         description: "First-order lag for the layer's own tests",
+        units: &[
+            UnitDefinition {
+                name: "s",
+                base: [0, 0, 1, 0],
+                quantity: "Time",
+            },
+            UnitDefinition {
+                name: "m",
+                base: [0, 1, 0, 0],
+                quantity: "Length",
+            },
+            UnitDefinition {
+                name: "N",
+                base: [1, 1, -2, 0],
+                quantity: "Force",
+            },
+            UnitDefinition {
+                name: "N/m",
+                base: [1, 0, -2, 0],
+                quantity: "Stiffness",
+            },
+        ],
+        default_step: 0.1,
     };
     const VARIABLES: &'static [Variable] = Var::TABLE;
     const AFFINE_INPUTS: &'static [(u32, f64)] = &[(F, 1.0)];

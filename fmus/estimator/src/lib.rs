@@ -213,6 +213,8 @@ impl Model for EstimatorFmu {
         description: "Road or loaded track profile from measured bounce acceleration and pitch \
                       rate: the paper's direct Newmark-beta inverse, or a Kalman filter with a \
                       fixed-lag RTS smoother for noisy sensors",
+        units: fmu_shared::UNITS,
+        default_step: fmu_shared::DEFAULT_STEP,
     };
     const VARIABLES: &'static [Variable] = Var::TABLE;
 

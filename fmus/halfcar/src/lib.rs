@@ -159,6 +159,8 @@ impl Model for HalfCarFmu {
         token: "{5b0c3c52-8f0e-4d7a-9a51-1d2f6a0c4b01}",
         description: "4-DOF half-car (Table 1) of the drive-by monitoring paper; \
                       wheels couple to any track or road model",
+        units: fmu_shared::UNITS,
+        default_step: fmu_shared::DEFAULT_STEP,
     };
     const VARIABLES: &'static [Variable] = Var::TABLE;
 

@@ -98,6 +98,8 @@ impl Model for RoadFmu {
         token: "{c41a7e2d-6f93-4b1c-8e07-3d5b9a2f6c03}",
         description: "ISO 8608 random road profile (random-phase cosines, tyre-patch \
                       moving average) or a measured CSV profile",
+        units: fmu_shared::UNITS,
+        default_step: fmu_shared::DEFAULT_STEP,
     };
     const VARIABLES: &'static [Variable] = Var::TABLE;
 

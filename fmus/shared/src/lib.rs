@@ -2,7 +2,39 @@
 //! and the checks both make on them.
 
 use driveby_core::{HalfCarParams, Newmark};
-use fmu_export::{Values, Variable};
+use fmu_export::{UnitDefinition, Values, Variable};
+
+const fn unit(name: &'static str, base: [i32; 4], quantity: &'static str) -> UnitDefinition {
+    UnitDefinition {
+        name,
+        base,
+        quantity,
+    }
+}
+
+/// The units of the four FMUs, with their SI base-unit exponents (kg, m,
+/// s, rad) and the quantity whose Float64Type carries each one.
+pub const UNITS: &[UnitDefinition] = &[
+    unit("s", [0, 0, 1, 0], "Time"),
+    unit("m", [0, 1, 0, 0], "Length"),
+    unit("rad", [0, 0, 0, 1], "Angle"),
+    unit("kg", [1, 0, 0, 0], "Mass"),
+    unit("N", [1, 1, -2, 0], "Force"),
+    unit("m/s", [0, 1, -1, 0], "Velocity"),
+    unit("m/s2", [0, 1, -2, 0], "Acceleration"),
+    unit("rad/s", [0, 0, -1, 1], "AngularVelocity"),
+    unit("N/m", [1, 0, -2, 0], "TranslationalSpringConstant"),
+    unit("m/N", [-1, 0, 2, 0], "TranslationalCompliance"),
+    unit("N.s/m", [1, 0, -1, 0], "TranslationalDampingConstant"),
+    unit("kg.m2", [1, 2, 0, 0], "MomentOfInertia"),
+    unit("kg/m", [1, -1, 0, 0], "MassPerLength"),
+    unit("N.m2", [1, 3, -2, 0], "BendingStiffness"),
+    unit("m3", [0, 3, 0, 0], "DisplacementSpectralDensity"),
+    unit("1/m", [0, -1, 0, 0], "SpatialFrequency"),
+];
+
+/// The default communication step of the paper's cases, s.
+pub const DEFAULT_STEP: f64 = 1e-3;
 
 /// The 12 Table 1 parameters, starting at the track column, in the order of
 /// [`HalfCarParams::named`]; then `speed`, `x_start`, `gamma`.

@@ -181,6 +181,8 @@ impl Model for TrackFmu {
         token: "{9d3e1f47-2c6b-4e8a-b0d5-7a4c2e9f1b02}",
         description: "Beam-on-elastic-foundation railway track: UIC60 rail (Euler-Bernoulli, \
                       consistent mass), a spring and damper at every sleeper, damage zone",
+        units: fmu_shared::UNITS,
+        default_step: fmu_shared::DEFAULT_STEP,
     };
     const VARIABLES: &'static [Variable] = Var::TABLE;
 
