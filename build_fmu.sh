@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the four FMUs (profile dist: release with LTO) and packs them into one folder:
+# Builds the FMUs of fmus/manifest (profile dist: release with LTO) and packs them into one folder:
 #   ./build_fmu.sh [OUTPUT_DIR]      (default: target/fmu)
 # Each .fmu holds modelDescription.xml (from modelDescription/),
 # binaries/x86_64-linux/<modelIdentifier>.so and documentation/index.html;
@@ -14,12 +14,19 @@ command -v python3 >/dev/null || die "python3 is needed to zip the FMUs"
 [ "$(uname -sm)" = "Linux x86_64" ] || die "only x86_64-linux binaries are built here (this is $(uname -sm))"
 
 cd "$top"
-cargo build --profile dist --quiet -p fmu-halfcar -p fmu-track -p fmu-road -p fmu-estimator \
-  || die "cargo build failed"
+# The FMUs: fmus/manifest, one "modelIdentifier folder library" per line.
+mapfile -t fmus < <(grep -v '^#' fmus/manifest | awk 'NF == 3')
+[ ${#fmus[@]} -gt 0 ] || die "fmus/manifest lists no FMU"
+packages=()
+for line in "${fmus[@]}"; do
+  read -r _ folder _ <<< "$line"
+  packages+=(-p "fmu-$folder")
+done
+cargo build --profile dist --quiet "${packages[@]}" || die "cargo build failed"
 
 mkdir -p "$out"
-for spec in HalfCar:halfcar_fmu Track:track_fmu Road:road_fmu ProfileEstimator:estimator_fmu; do
-  id=${spec%%:*}; lib=${spec##*:}
+for line in "${fmus[@]}"; do
+  read -r id _ lib <<< "$line"
   so=target/dist/lib$lib.so
   xml=modelDescription/$id.xml
   [ -f "$so" ] || die "$so was not built"

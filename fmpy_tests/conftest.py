@@ -12,7 +12,9 @@ from fmpy.fmi3 import FMU3Slave
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FMU_DIR = os.environ.get("FMU_DIR", os.path.join(TOP, "target", "fmu"))
-NAMES = ["HalfCar", "Track", "Road", "ProfileEstimator"]
+# The FMUs, as fmus/manifest lists them.
+with open(os.path.join(TOP, "fmus", "manifest")) as _manifest:
+    NAMES = [line.split()[0] for line in _manifest if line.strip() and not line.startswith("#")]
 
 # Named variants of an FMU: (FMU, Enumeration/Int64 values, Float64 values)
 # set right after instantiation.
