@@ -8,7 +8,8 @@
 //! [`banded`]), the surface profile ([`road`]), the paper's direct inverse
 //! ([`inverse`]), the Kalman/RTS estimator for noisy sensors ([`kalman`],
 //! its errors judged in the wavelength band of [`band`]) and the
-//! monolithic vehicle–track reference ([`coupled`]), and the one-exchange
+//! monolithic vehicle–track reference ([`coupled`]), the soft-zone
+//! detection in calculated loaded profiles ([`damage`]), and the one-exchange
 //! coupling of a vehicle and a track through their interface Jacobians
 //! ([`interface`]).
 //!
@@ -22,6 +23,7 @@ pub mod banded;
 #[cfg(feature = "baseline")]
 pub mod baseline;
 pub mod coupled;
+pub mod damage;
 pub mod halfcar;
 pub mod interface;
 pub mod inverse;

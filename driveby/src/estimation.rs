@@ -24,8 +24,8 @@ use driveby_core::road::white_noise;
 use driveby_core::HalfCarParams;
 use serde::Serialize;
 
-use crate::cosim::Run;
 use crate::fmu::Unit;
+use crate::run::{Run, Sample};
 use crate::Error;
 
 /// Which estimator calculates the profile.
@@ -285,15 +285,15 @@ pub fn finish(
 /// Band RMS of `estimate − y_true` and of `y_true`, per axle.
 pub fn band_errors(
     run: &Run,
-    estimate: impl Fn(&crate::cosim::Sample) -> [f64; 2],
+    estimate: impl Fn(&Sample) -> [f64; 2],
 ) -> Result<([f64; 2], [f64; 2]), Error> {
     band_errors_against(run, estimate, |s| s.y_true)
 }
 
 fn band_errors_against(
     run: &Run,
-    estimate: impl Fn(&crate::cosim::Sample) -> [f64; 2],
-    truth: impl Fn(&crate::cosim::Sample) -> [f64; 2],
+    estimate: impl Fn(&Sample) -> [f64; 2],
+    truth: impl Fn(&Sample) -> [f64; 2],
 ) -> Result<([f64; 2], [f64; 2]), Error> {
     let mut err = [0.0; 2];
     let mut rms = [0.0; 2];

@@ -12,11 +12,13 @@
 
 pub mod cases;
 pub mod cosim;
-pub mod damage;
+/// Damage detection lives in the core (pure numerics); re-exported for the master.
+pub use driveby_core::damage;
 pub mod estimation;
 pub mod fmu;
 pub mod output;
 pub mod plot;
+pub mod run;
 pub mod vehicle;
 
 use std::path::PathBuf;

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use crate::cosim::Run;
+use crate::run::Run;
 use crate::Error;
 
 fn write(path: &Path, text: &str) -> Result<(), Error> {

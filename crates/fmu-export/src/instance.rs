@@ -9,6 +9,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 
 use crate::ffi::{self, InstanceEnvironment, LogMessageCallback, Status, ValueReference};
+pub use crate::mode::Mode;
 use crate::state::{snapshot_magic, Core, Snapshot};
 use crate::variables::{Causality, Kind, Scalar, Value, Values};
 use crate::{Model, LOG_CATEGORIES};
@@ -19,23 +20,6 @@ fn magic<M: Model>() -> u64 {
     // Evaluated at compile time: hashing the token on every call cost
     // about 20 ns of each FMI call.
     const { 0x4452_4956_4542_5933 ^ crate::identity(M::INFO.token) }
-}
-
-/// The FMI 3 Co-Simulation states this layer implements.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Mode {
-    /// After fmi3InstantiateCoSimulation.
-    Instantiated,
-    /// Between Enter and ExitInitializationMode.
-    Initialization,
-    /// Step Mode.
-    Step,
-    /// After fmi3Terminate.
-    Terminated,
-    /// After a panic was caught in a call: the instance may be half
-    /// updated, so only fmi3Reset, fmi3SetFMUState and fmi3FreeInstance
-    /// are allowed.
-    Poisoned,
 }
 
 const ALL: &[Mode] = &[

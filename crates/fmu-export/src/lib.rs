@@ -16,6 +16,7 @@
 
 pub mod ffi;
 pub mod instance;
+pub mod mode;
 pub mod state;
 pub mod variables;
 pub mod xml;

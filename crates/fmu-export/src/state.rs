@@ -27,7 +27,7 @@
 use std::ffi::CString;
 use std::path::Path;
 
-use crate::instance::Mode;
+use crate::mode::Mode;
 use crate::variables::{Kind, Value, Values};
 use crate::Model;
 

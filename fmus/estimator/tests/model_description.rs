@@ -2,10 +2,10 @@
 
 #[test]
 fn committed_model_description_matches_the_table() {
-    fmu_export::xml::check_committed::<estimator_fmu::EstimatorFmu>().unwrap();
+    fmu_checks::check_committed::<estimator_fmu::EstimatorFmu>().unwrap();
 }
 
 #[test]
 fn readme_interface_table_matches_the_table() {
-    fmu_export::xml::check_readme::<estimator_fmu::EstimatorFmu>().unwrap();
+    fmu_checks::check_readme::<estimator_fmu::EstimatorFmu>().unwrap();
 }

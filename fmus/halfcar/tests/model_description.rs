@@ -2,10 +2,10 @@
 
 #[test]
 fn committed_model_description_matches_the_table() {
-    fmu_export::xml::check_committed::<halfcar_fmu::HalfCarFmu>().unwrap();
+    fmu_checks::check_committed::<halfcar_fmu::HalfCarFmu>().unwrap();
 }
 
 #[test]
 fn readme_interface_table_matches_the_table() {
-    fmu_export::xml::check_readme::<halfcar_fmu::HalfCarFmu>().unwrap();
+    fmu_checks::check_readme::<halfcar_fmu::HalfCarFmu>().unwrap();
 }

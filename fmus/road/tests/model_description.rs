@@ -2,10 +2,10 @@
 
 #[test]
 fn committed_model_description_matches_the_table() {
-    fmu_export::xml::check_committed::<road_fmu::RoadFmu>().unwrap();
+    fmu_checks::check_committed::<road_fmu::RoadFmu>().unwrap();
 }
 
 #[test]
 fn readme_interface_table_matches_the_table() {
-    fmu_export::xml::check_readme::<road_fmu::RoadFmu>().unwrap();
+    fmu_checks::check_readme::<road_fmu::RoadFmu>().unwrap();
 }

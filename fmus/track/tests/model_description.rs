@@ -2,10 +2,10 @@
 
 #[test]
 fn committed_model_description_matches_the_table() {
-    fmu_export::xml::check_committed::<track_fmu::TrackFmu>().unwrap();
+    fmu_checks::check_committed::<track_fmu::TrackFmu>().unwrap();
 }
 
 #[test]
 fn readme_interface_table_matches_the_table() {
-    fmu_export::xml::check_readme::<track_fmu::TrackFmu>().unwrap();
+    fmu_checks::check_readme::<track_fmu::TrackFmu>().unwrap();
 }

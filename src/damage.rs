@@ -173,7 +173,7 @@ mod tests {
     #[test]
     fn a_noisy_box_dip_is_fitted_at_its_edges() {
         let x: Vec<f64> = (0..2000).map(|k| k as f64 * 0.05).collect();
-        let noise = driveby_core::road::white_noise(3, 1.5e-4, x.len());
+        let noise = crate::road::white_noise(3, 1.5e-4, x.len());
         let y: Vec<f64> = x
             .iter()
             .zip(&noise)

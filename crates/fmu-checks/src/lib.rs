@@ -1,0 +1,60 @@
+//! Repository checks of the FMUs, for their tests only (never in an FMU
+//! binary): the committed `modelDescription/*.xml` and the README's
+//! interface tables are what the variable tables write.
+
+#![forbid(unsafe_code)]
+
+use fmu_export::Model;
+
+/// Compares `modelDescription/<modelIdentifier>.xml` at the workspace top
+/// with what the table writes; with `UPDATE_MODEL_DESCRIPTION=1` in the
+/// environment it rewrites the file instead.
+pub fn check_committed<M: Model>() -> Result<(), String> {
+    fmu_export::xml::check_table::<M>()?;
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../modelDescription")
+        .join(format!("{}.xml", M::INFO.identifier));
+    let xml = fmu_export::xml::model_description::<M>();
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+        return std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()));
+    }
+    let committed =
+        std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    if committed != xml {
+        return Err(format!(
+            "{} differs from the variable table; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it",
+            path.display()
+        ));
+    }
+    Ok(())
+}
+
+/// Checks that README.md at the workspace top shows `M`'s interface table
+/// under `### <modelName>`; with `UPDATE_MODEL_DESCRIPTION=1` it rewrites
+/// that table instead.
+pub fn check_readme<M: Model>() -> Result<(), String> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md");
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let heading = format!("### {}\n\n", M::INFO.name);
+    let at = text
+        .find(&heading)
+        .ok_or_else(|| format!("README.md has no section {}", heading.trim()))?
+        + heading.len();
+    let len: usize = text[at..]
+        .split_inclusive('\n')
+        .take_while(|l| l.starts_with('|'))
+        .map(str::len)
+        .sum();
+    let table = fmu_export::xml::interface_table::<M>();
+    if text[at..at + len] == table {
+        return Ok(());
+    }
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+        let new = format!("{}{table}{}", &text[..at], &text[at + len..]);
+        return std::fs::write(&path, new).map_err(|e| format!("{}: {e}", path.display()));
+    }
+    Err(format!(
+        "README.md's {} table differs from the variable table; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it:\n{table}",
+        M::INFO.name
+    ))
+}
