@@ -1,0 +1,276 @@
+//! The calls that move an instance through its life: instantiate, free,
+//! initialise, step, terminate, reset; and the refusal of what this layer
+//! does not support.
+
+use super::*;
+
+/// fmi3InstantiateCoSimulation.
+///
+/// # Safety
+/// String arguments must be NULL or NUL-terminated.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate<M: Model>(
+    name: *const c_char,
+    token: *const c_char,
+    resource_path: *const c_char,
+    logging_on: bool,
+    env: InstanceEnvironment,
+    logger: LogMessageCallback,
+) -> *mut c_void {
+    let made = catch_unwind(AssertUnwindSafe(|| {
+        let inst = Instance::<M>::new(env, logger, logging_on);
+        let fail = |msg: &str| {
+            inst.log(ffi::ERROR, &format!("fmi3InstantiateCoSimulation: {msg}"));
+            std::ptr::null_mut()
+        };
+        if name.is_null() {
+            return fail("instanceName is NULL");
+        }
+        if token.is_null() {
+            return fail("instantiationToken is NULL");
+        }
+        // SAFETY: non-NULL, NUL-terminated by the FMI contract.
+        let token = unsafe { CStr::from_ptr(token) };
+        if token.to_bytes() != M::INFO.token.as_bytes() {
+            return fail(&format!(
+                "instantiationToken {:?} is not this FMU's {:?}",
+                token.to_string_lossy(),
+                M::INFO.token
+            ));
+        }
+        let mut inst = inst;
+        if !resource_path.is_null() {
+            // SAFETY: non-NULL, NUL-terminated by the FMI contract.
+            let path = unsafe { CStr::from_ptr(resource_path) }.to_string_lossy();
+            let path = path.strip_prefix("file://").unwrap_or(&path).to_string();
+            inst.resources = Some(PathBuf::from(path));
+        }
+        Box::into_raw(Box::new(inst)) as *mut c_void
+    }));
+    made.unwrap_or(std::ptr::null_mut())
+}
+
+/// fmi3FreeInstance: NULL is a no-op.
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn free_instance<M: Model>(ptr: *mut c_void) {
+    if ptr.is_null() {
+        return;
+    }
+    let inst = ptr as *mut Instance<M>;
+    // SAFETY: see `live`: the magic word is read raw, first.
+    let magic_word = unsafe { std::ptr::addr_of!((*inst).magic).read() };
+    if magic_word != magic::<M>() {
+        return;
+    }
+    // SAFETY: a live instance of ours, made by Box::into_raw: cleared, so a
+    // second free of the same pointer is refused while its memory lasts,
+    // and taken back once.
+    unsafe {
+        std::ptr::addr_of_mut!((*inst).magic).write(0);
+        drop(Box::from_raw(inst));
+    }
+}
+
+/// Logs and refuses a call this FMU does not support.
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn unsupported<M: Model>(ptr: *mut c_void, function: &str, why: &str) -> Status {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, function, ALL, |_| Err(why.to_string()))
+}
+
+/// fmi3SetDebugLogging.
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+/// `categories` must hold `n` NUL-terminated strings.
+pub unsafe fn set_debug_logging<M: Model>(
+    ptr: *mut c_void,
+    on: bool,
+    n: usize,
+    categories: *const *const c_char,
+) -> Status {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3SetDebugLogging", ALL, |inst| {
+        // SAFETY: n entries by the FMI contract.
+        let cats = unsafe { slice(categories, n, "categories")? };
+        for &c in cats {
+            if c.is_null() {
+                return Err("a category is NULL".into());
+            }
+            // SAFETY: non-NULL, NUL-terminated.
+            let c = unsafe { CStr::from_ptr(c) }.to_string_lossy();
+            if !LOG_CATEGORIES.iter().any(|(name, _)| *name == c) {
+                return Err(format!("unknown log category {c:?}"));
+            }
+        }
+        inst.logging_on = on;
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3EnterInitializationMode.
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn enter_initialization_mode<M: Model>(
+    ptr: *mut c_void,
+    _tolerance_defined: bool,
+    _tolerance: f64,
+    start_time: f64,
+    stop_time_defined: bool,
+    stop_time: f64,
+) -> Status {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(
+        inst,
+        "fmi3EnterInitializationMode",
+        &[Mode::Instantiated],
+        |inst| {
+            if !start_time.is_finite() {
+                return Err(format!("startTime = {start_time} is not finite"));
+            }
+            if stop_time_defined && !(stop_time.is_finite() && stop_time >= start_time) {
+                return Err(format!(
+                    "stopTime = {stop_time} is not finite and >= startTime"
+                ));
+            }
+            inst.core.time = start_time;
+            inst.core.start_time = start_time;
+            inst.core.stop_time = stop_time_defined.then_some(stop_time);
+            inst.core.pending_dt = None;
+            inst.core.inputs_time = start_time;
+            inst.core.mode = Mode::Initialization;
+            Ok(ffi::OK)
+        },
+    )
+}
+
+/// fmi3ExitInitializationMode: the static equilibrium becomes the committed state.
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn exit_initialization_mode<M: Model>(ptr: *mut c_void) -> Status {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(
+        inst,
+        "fmi3ExitInitializationMode",
+        &[Mode::Initialization],
+        |inst| {
+            inst.refresh()?;
+            inst.commit()?;
+            inst.core.mode = Mode::Step;
+            Ok(ffi::OK)
+        },
+    )
+}
+
+/// fmi3Terminate.
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn terminate<M: Model>(ptr: *mut c_void) -> Status {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(
+        inst,
+        "fmi3Terminate",
+        &[Mode::Initialization, Mode::Step],
+        |inst| {
+            inst.core.mode = Mode::Terminated;
+            Ok(ffi::OK)
+        },
+    )
+}
+
+/// fmi3Reset: back to Instantiated with every start value.
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+pub unsafe fn reset<M: Model>(ptr: *mut c_void) -> Status {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3Reset", RECOVERY, |inst| {
+        let fresh = Instance::<M>::new(inst.env, inst.logger, inst.logging_on);
+        let resources = inst.resources.take();
+        *inst = fresh;
+        inst.resources = resources;
+        Ok(ffi::OK)
+    })
+}
+
+/// fmi3DoStep.
+///
+/// # Safety
+/// `ptr` as [`live`] requires.
+/// The four output pointers must be NULL or writable.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn do_step<M: Model>(
+    ptr: *mut c_void,
+    current: f64,
+    h: f64,
+    event_handling_needed: *mut bool,
+    terminate_simulation: *mut bool,
+    early_return: *mut bool,
+    last_successful_time: *mut f64,
+) -> Status {
+    // SAFETY: the handle is as `live` requires, by this function's contract.
+    let inst = unsafe { live::<M>(ptr) };
+    run::<M>(inst, "fmi3DoStep", &[Mode::Step], |inst| {
+        let nulls = [
+            event_handling_needed.is_null(),
+            terminate_simulation.is_null(),
+            early_return.is_null(),
+            last_successful_time.is_null(),
+        ];
+        if let Some(i) = nulls.iter().position(|&null| null) {
+            let names = [
+                "eventHandlingNeeded",
+                "terminateSimulation",
+                "earlyReturn",
+                "lastSuccessfulTime",
+            ];
+            return Err(is_null(names[i]));
+        }
+        let tol = 1e-9 * inst.core.time.abs().max(1.0);
+        if !(current.is_finite() && (current - inst.core.time).abs() <= tol) {
+            return Err(format!(
+                "currentCommunicationPoint = {current} is not the current time {}",
+                inst.core.time
+            ));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!(
+                "communicationStepSize = {h} must be finite and > 0"
+            ));
+        }
+        if let Some(stop) = inst.core.stop_time {
+            if current + h > stop + 1e-9 * stop.abs().max(1.0) {
+                return Err(format!(
+                    "step to {} passes the stop time {stop}",
+                    current + h
+                ));
+            }
+        }
+        inst.refresh()?;
+        inst.commit()?;
+        inst.core.time = current + h;
+        inst.core.pending_dt = Some(h);
+        inst.core.recalculate = true;
+        // SAFETY: all four checked non-NULL above; the importer owns them.
+        unsafe {
+            *event_handling_needed = false;
+            *terminate_simulation = false;
+            *early_return = false;
+            *last_successful_time = inst.core.time;
+        }
+        Ok(ffi::OK)
+    })
+}
