@@ -29,7 +29,7 @@ pub mod interface;
 pub mod inverse;
 pub mod kalman;
 pub mod newmark;
-mod rigid;
+
 pub mod road;
 pub mod track;
 pub mod window;

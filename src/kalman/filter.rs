@@ -1,0 +1,118 @@
+//! One filter step (predict, Joseph-form update) and the smoother map it
+//! leaves: the affine backward step x_s(k) = c + G x_s(k+1).
+
+use super::*;
+
+/// One backward smoother step x_s(k) = c + G x_s(k+1).
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Affine {
+    pub(super) c: State,
+    pub(super) g: Cov,
+}
+
+impl Affine {
+    /// `self ∘ inner`.
+    pub(super) fn after(&self, inner: &Affine) -> Affine {
+        Affine {
+            c: self.c + self.g * inner.c,
+            g: self.g * inner.g,
+        }
+    }
+
+    pub(super) fn apply(&self, z: &State) -> State {
+        self.c + self.g * z
+    }
+
+    pub(super) fn to_vec(&self, out: &mut Vec<f64>) {
+        out.extend_from_slice(self.c.as_slice());
+        out.extend_from_slice(self.g.as_slice());
+    }
+
+    pub(super) fn from_slice(s: &[f64]) -> Affine {
+        Affine {
+            c: State::from_column_slice(&s[..STATE_SIZE]),
+            g: Cov::from_column_slice(&s[STATE_SIZE..STATE_SIZE + STATE_SIZE * STATE_SIZE]),
+        }
+    }
+}
+
+pub(super) const AFFINE_LEN: usize = STATE_SIZE + STATE_SIZE * STATE_SIZE;
+
+/// The filter's state at one time point.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Filtered {
+    pub(super) x: State,
+    pub(super) p: Cov,
+}
+
+/// One filter step: predict with the transition, update with the two
+/// measurements (Joseph form), and, if `with_map`, the smoother map back to
+/// the previous point (a third of the step's cost, and unused when no
+/// smoothing reaches back that far). Pure: the previous point is not changed.
+pub(super) fn filter_step(
+    model: &mut Model,
+    prev: &Filtered,
+    dt: f64,
+    acc_s: f64,
+    pitch_rate: f64,
+    with_map: bool,
+) -> Result<(Filtered, Option<Affine>), KalmanError> {
+    for (name, value) in [("acc_s", acc_s), ("pitch_rate", pitch_rate)] {
+        if !value.is_finite() {
+            return Err(KalmanError::Sample { name, value });
+        }
+    }
+    let tr = model.transition(dt)?;
+    let q = model.kalman.increment_variance_per_metre() * model.kalman.speed * dt;
+    let x_p = tr.a * prev.x;
+    let ap = tr.a * prev.p;
+    let p_p = symmetric(ap * tr.a.transpose() + tr.b * tr.b.transpose() * q);
+
+    let (h, r) = (&model.h, &model.r);
+    let ph = p_p * h.transpose();
+    let s = symmetric2(h * ph + r);
+    // S is at least R, positive definite: Cholesky always succeeds on
+    // finite numbers.
+    let overflow = KalmanError::Overflow { acc_s, pitch_rate };
+    let s_chol = s.cholesky().ok_or(overflow.clone())?;
+    let gain = s_chol.solve(&ph.transpose()).transpose();
+    let innovation = Vector2::new(acc_s, pitch_rate) - h * x_p;
+    let x = x_p + gain * innovation;
+    let ikh = Cov::identity() - gain * h;
+    let p = symmetric(ikh * p_p * ikh.transpose() + gain * r * gain.transpose());
+    if !(x.iter().all(|v| v.is_finite()) && p.iter().all(|v| v.is_finite())) {
+        return Err(overflow);
+    }
+    if !with_map {
+        return Ok((Filtered { x, p }, None));
+    }
+
+    // Smoother gain G = P_f Aᵀ P_p⁻¹, by solving P_p Gᵀ = A P_f; P_p can
+    // be near-singular (the level of the profile is unobservable), so a
+    // failed Cholesky falls back to a least-squares SVD solve.
+    let rhs = ap;
+    let g_t = match p_p.cholesky() {
+        Some(ch) => ch.solve(&rhs),
+        None => p_p
+            .svd(true, true)
+            .solve(&rhs, 1e-14 * p_p.norm())
+            .map_err(|_| overflow.clone())?,
+    };
+    let g = g_t.transpose();
+    let map = Affine {
+        c: prev.x - g * x_p,
+        g,
+    };
+    if !(map.g.iter().all(|v| v.is_finite()) && map.c.iter().all(|v| v.is_finite())) {
+        return Err(overflow);
+    }
+    Ok((Filtered { x, p }, Some(map)))
+}
+
+pub(super) fn symmetric(p: Cov) -> Cov {
+    (p + p.transpose()) * 0.5
+}
+
+pub(super) fn symmetric2(p: Matrix2<f64>) -> Matrix2<f64> {
+    (p + p.transpose()) * 0.5
+}

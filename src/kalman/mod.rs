@@ -1,0 +1,162 @@
+//! A Kalman filter and Rauch–Tung–Striebel smoother for the profile under
+//! each axle, over the same Newmark half-car transition as the forward
+//! model: the estimator for real, noisy sensors.
+//!
+//! The paper's direct method (see [`crate::inverse`]) is exact on
+//! noise-free data but, with γ = ½, its recursions have roots at −1 and
+//! integrate measurement noise without bound. Here the forward model is
+//! used as the linear state-space model it is:
+//!
+//! - state x = {u, u̇, y} (the 4 displacements, the 4 velocities and the
+//!   profile under each axle). Newmark's acceleration is not a state: it is
+//!   fixed by the equation of motion M ü = T y − C u̇ − K u;
+//! - transition: one Newmark step with the profile advanced by a random
+//!   walk in space (an ISO 8608 road with waviness w = 2 is a Wiener process
+//!   with increment variance 2π² n0² G_d(n0) per metre);
+//! - measurements: ü_s = −(C u̇ + K u)_s / m_s and θ̇_s, with white noise of
+//!   the given standard deviations;
+//! - prior: the vehicle at rest in static equilibrium on an unknown initial
+//!   profile (mean `y_start`, standard deviation `initial_std`).
+//!
+//! Accelerations carry no information on the absolute level of the profile
+//! nor on its longest wavelengths: the estimate is good in a band (see
+//! [`crate::band`]), and drifts outside it within the prior's freedom.
+//!
+//! The smoother's backward step x_s(k) = c_k + G_k x_s(k+1) is an affine
+//! map known as soon as step k+1 is filtered, so the offline RTS smoother
+//! and the fixed-lag smoother ([`KalmanEstimator`]) share it; the fixed
+//! lag composes the maps in a two-stack queue, O(1) amortised per step
+//! whatever the lag.
+//!
+//! On a rigid road the two axles ride one profile: [`smooth_rigid_road`]
+//! carries that profile between the axles as a delay line and smooths it
+//! once, for both.
+
+use nalgebra::{Matrix2, Matrix4, SMatrix, SVector, Vector2, Vector4};
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
+use crate::newmark::{Newmark, NewmarkError};
+
+mod filter;
+mod lag;
+mod model;
+mod offline;
+mod rigid;
+mod streaming;
+#[cfg(test)]
+mod tests;
+
+use filter::*;
+use lag::*;
+pub(crate) use model::Model;
+pub use offline::{smooth_profile, Smoothed};
+pub use rigid::{smooth_rigid_road, RIGID_NOISE_FLOOR};
+pub use streaming::{KalmanEstimate, KalmanEstimator, KalmanTrial};
+
+/// Size of the filter state {u (4), u̇ (4), y (2)}.
+pub const STATE_SIZE: usize = 10;
+
+type State = SVector<f64, STATE_SIZE>;
+type Cov = SMatrix<f64, STATE_SIZE, STATE_SIZE>;
+type Input = SMatrix<f64, STATE_SIZE, 2>;
+type Observation = SMatrix<f64, 2, STATE_SIZE>;
+
+/// Errors of the Kalman estimator.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum KalmanError {
+    /// A filter parameter broke its rule.
+    #[error("Kalman parameter {name} = {value} is invalid: must be {rule}")]
+    Parameter {
+        /// The parameter's name, as in the FMU interface.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// The rule it broke.
+        rule: &'static str,
+    },
+    /// Bad vehicle parameters or sample series.
+    #[error(transparent)]
+    Vehicle(#[from] HalfCarError),
+    /// Bad γ or step size.
+    #[error(transparent)]
+    Newmark(#[from] NewmarkError),
+    /// A measured sample is NaN or infinite.
+    #[error("measured {name} = {value} is not finite")]
+    Sample {
+        /// `acc_s` or `pitch_rate`.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// The samples drove the filter out of the floating-point range.
+    #[error("the samples acc_s = {acc_s:e}, pitch_rate = {pitch_rate:e} give a non-finite estimate: they are out of any physical range")]
+    Overflow {
+        /// The bounce acceleration given.
+        acc_s: f64,
+        /// The pitch rate given.
+        pitch_rate: f64,
+    },
+}
+
+/// The statistical model of the measurements and of the profile.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct KalmanParams {
+    /// Standard deviation of the bounce acceleration noise, m/s².
+    pub noise_acc: f64,
+    /// Standard deviation of the pitch-rate noise, rad/s.
+    pub noise_pitch_rate: f64,
+    /// ISO 8608 G_d(n0) of the profile prior, m³ (waviness 2).
+    #[serde(rename = "prior_Gd_n0")]
+    pub prior_gd_n0: f64,
+    /// Reference spatial frequency n0, cycle/m.
+    pub n_0: f64,
+    /// Vehicle speed, m/s: turns the profile's spatial random walk into time.
+    pub speed: f64,
+    /// Standard deviation of the unknown initial profile, m.
+    pub initial_std: f64,
+}
+
+impl Default for KalmanParams {
+    fn default() -> Self {
+        Self {
+            noise_acc: 0.01,
+            noise_pitch_rate: 1e-4,
+            prior_gd_n0: 8e-6,
+            n_0: 0.1,
+            speed: 20.0,
+            initial_std: 0.01,
+        }
+    }
+}
+
+impl KalmanParams {
+    /// Every value finite and > 0.
+    pub fn validate(&self) -> Result<(), KalmanError> {
+        for (name, value) in [
+            ("noise_acc", self.noise_acc),
+            ("noise_pitch_rate", self.noise_pitch_rate),
+            ("prior_Gd_n0", self.prior_gd_n0),
+            ("n_0", self.n_0),
+            ("speed", self.speed),
+            ("initial_std", self.initial_std),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(KalmanError::Parameter {
+                    name,
+                    value,
+                    rule: "finite and > 0",
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Increment variance of the profile per metre travelled, m²/m:
+    /// 2π² n0² G_d(n0) for waviness 2.
+    pub fn increment_variance_per_metre(&self) -> f64 {
+        2.0 * std::f64::consts::PI.powi(2) * self.n_0 * self.n_0 * self.prior_gd_n0
+    }
+}

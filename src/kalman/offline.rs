@@ -1,0 +1,75 @@
+//! The filter and RTS smoother over a whole recorded pass.
+
+use super::*;
+
+/// The offline result at every time point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Smoothed {
+    /// Filtered (causal) profile (y_1, y_2), m.
+    pub filtered: (f64, f64),
+    /// RTS-smoothed profile (y_1, y_2), m.
+    pub smoothed: (f64, f64),
+}
+
+/// The Kalman filter and RTS smoother over whole sample series at time
+/// points `t` (`t[0]` is the start, where the car rests on the unknown
+/// initial profile of mean `y_start`).
+pub fn smooth_profile(
+    params: HalfCarParams,
+    gamma: f64,
+    kalman: KalmanParams,
+    t: &[f64],
+    acc_s: &[f64],
+    pitch_rate: &[f64],
+    y_start: (f64, f64),
+) -> Result<Vec<Smoothed>, KalmanError> {
+    for (what, got) in [("acc_s", acc_s.len()), ("pitch_rate", pitch_rate.len())] {
+        if got != t.len() {
+            return Err(HalfCarError::SampleCount {
+                what,
+                expected: t.len(),
+                got,
+            }
+            .into());
+        }
+    }
+    let mut model = Model::new(params, gamma, kalman)?;
+    if t.is_empty() {
+        return Ok(Vec::new());
+    }
+    let (x, p) = model.prior(y_start)?;
+    let mut current = Filtered { x, p };
+    let mut filtered = vec![(x[8], x[9])];
+    let mut maps = Vec::with_capacity(t.len());
+    for k in 1..t.len() {
+        let (next, map) = filter_step(
+            &mut model,
+            &current,
+            t[k] - t[k - 1],
+            acc_s[k],
+            pitch_rate[k],
+            true,
+        )?;
+        filtered.push((next.x[8], next.x[9]));
+        maps.push(map.expect("filter_step makes the map when asked"));
+        current = next;
+    }
+    let mut out = vec![
+        Smoothed {
+            filtered: (0.0, 0.0),
+            smoothed: (0.0, 0.0)
+        };
+        t.len()
+    ];
+    let mut z = current.x;
+    for k in (0..t.len()).rev() {
+        if k < t.len() - 1 {
+            z = maps[k].apply(&z);
+        }
+        out[k] = Smoothed {
+            filtered: filtered[k],
+            smoothed: (z[8], z[9]),
+        };
+    }
+    Ok(out)
+}

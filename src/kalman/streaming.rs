@@ -1,0 +1,253 @@
+//! The streaming estimator behind the FMU: a committed point, a trial step
+//! per sample, a commit, and the fixed-lag smoothed estimate.
+
+use super::*;
+
+/// One estimate of the Kalman estimator.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KalmanEstimate {
+    /// Filtered profile under axle 1 at the newest point, m.
+    pub y_1: f64,
+    /// Filtered profile under axle 2 at the newest point, m.
+    pub y_2: f64,
+    /// Standard deviations of the filtered y_1, y_2, m.
+    pub std: (f64, f64),
+    /// The filtered vehicle state.
+    pub state: VehicleState,
+    /// Time of the fixed-lag smoothed point, s since the start.
+    pub t_smooth: f64,
+    /// Fixed-lag smoothed profile under axle 1 at `t_smooth`, m.
+    pub y_1_smooth: f64,
+    /// Fixed-lag smoothed profile under axle 2 at `t_smooth`, m.
+    pub y_2_smooth: f64,
+}
+
+/// A step that [`KalmanEstimator::trial`] solved and
+/// [`KalmanEstimator::commit`] may accept.
+#[derive(Debug, Clone)]
+pub struct KalmanTrial {
+    estimate: KalmanEstimate,
+    filtered: Filtered,
+    // None when the lag does not reach back to the committed point.
+    map: Option<Affine>,
+    elapsed: f64,
+}
+
+impl KalmanTrial {
+    /// The estimate of this step.
+    pub fn estimate(&self) -> &KalmanEstimate {
+        &self.estimate
+    }
+}
+
+/// The streaming Kalman filter with a fixed-lag RTS smoother: a committed
+/// point, a trial step per measured sample, and a commit.
+#[derive(Debug, Clone)]
+pub struct KalmanEstimator {
+    model: Model,
+    lag: f64,
+    current: Filtered,
+    elapsed: f64,
+    window: Window,
+}
+
+impl KalmanEstimator {
+    /// An estimator whose vehicle starts at rest in static equilibrium on
+    /// an initial profile of mean `y_start` (standard deviation
+    /// `kalman.initial_std`), smoothing with a fixed lag of `lag` seconds.
+    pub fn new(
+        params: HalfCarParams,
+        gamma: f64,
+        kalman: KalmanParams,
+        y_start: (f64, f64),
+        lag: f64,
+    ) -> Result<Self, KalmanError> {
+        if !(lag.is_finite() && lag >= 0.0) {
+            return Err(KalmanError::Parameter {
+                name: "lag",
+                value: lag,
+                rule: "finite and >= 0",
+            });
+        }
+        let model = Model::new(params, gamma, kalman)?;
+        let (x, p) = model.prior(y_start)?;
+        Ok(Self {
+            model,
+            lag,
+            current: Filtered { x, p },
+            elapsed: 0.0,
+            window: Window::default(),
+        })
+    }
+
+    /// The estimate at the start: the prior.
+    pub fn initial(&self) -> KalmanEstimate {
+        self.estimate_of(&self.current, self.current.x, 0.0)
+    }
+
+    /// Time since the start of the committed point, s.
+    pub fn elapsed(&self) -> f64 {
+        self.elapsed
+    }
+
+    /// Number of smoother maps held for the lag.
+    pub fn window_len(&self) -> usize {
+        self.window.len()
+    }
+
+    pub(super) fn estimate_of(&self, f: &Filtered, smooth: State, t_smooth: f64) -> KalmanEstimate {
+        KalmanEstimate {
+            y_1: f.x[8],
+            y_2: f.x[9],
+            std: (f.p[(8, 8)].max(0.0).sqrt(), f.p[(9, 9)].max(0.0).sqrt()),
+            state: self.model.vehicle(&f.x),
+            t_smooth,
+            y_1_smooth: smooth[8],
+            y_2_smooth: smooth[9],
+        }
+    }
+
+    pub(super) fn keep_from(&self, elapsed: f64) -> f64 {
+        // Times are sums of steps: a tolerance keeps t − lag landing on a
+        // point from dropping it by round-off.
+        elapsed - self.lag - 1e-9 * (1.0 + elapsed.abs())
+    }
+
+    /// The step of size `dt` with the samples at its end, from the
+    /// committed point, which does not change.
+    pub fn trial(
+        &mut self,
+        dt: f64,
+        acc_s: f64,
+        pitch_rate: f64,
+    ) -> Result<KalmanTrial, KalmanError> {
+        let elapsed = self.elapsed + dt;
+        let keep_from = self.keep_from(elapsed);
+        // The map back to the committed point is needed, now and in the
+        // window, only if that point is within the lag.
+        let smooths = self.elapsed >= keep_from;
+        let (filtered, map) = filter_step(
+            &mut self.model,
+            &self.current,
+            dt,
+            acc_s,
+            pitch_rate,
+            smooths,
+        )?;
+        let (mut z, mut t_smooth) = (filtered.x, elapsed);
+        if let Some(map) = &map {
+            z = map.apply(&z);
+            t_smooth = self.elapsed;
+            let (back, t) = self.window.smooth_back(keep_from, z);
+            z = back;
+            t_smooth = t.unwrap_or(t_smooth);
+        }
+        let estimate = self.estimate_of(&filtered, z, t_smooth);
+        let s = &estimate.state;
+        if !(z.iter().all(|v| v.is_finite())
+            && s.to_array().iter().all(|v| v.is_finite())
+            && estimate.std.0.is_finite()
+            && estimate.std.1.is_finite())
+        {
+            return Err(KalmanError::Overflow { acc_s, pitch_rate });
+        }
+        Ok(KalmanTrial {
+            estimate,
+            filtered,
+            map,
+            elapsed,
+        })
+    }
+
+    /// Accepts a trial as the committed point.
+    pub fn commit(&mut self, trial: KalmanTrial) {
+        if let Some(map) = trial.map {
+            self.window.push(Entry {
+                t: self.elapsed,
+                map,
+            });
+        }
+        self.current = trial.filtered;
+        self.elapsed = trial.elapsed;
+        let keep_from = self.keep_from(self.elapsed);
+        self.window.pop_before(keep_from);
+    }
+
+    /// Trial and commit in one.
+    pub fn step(
+        &mut self,
+        dt: f64,
+        acc_s: f64,
+        pitch_rate: f64,
+    ) -> Result<KalmanEstimate, KalmanError> {
+        let t = self.trial(dt, acc_s, pitch_rate)?;
+        let e = t.estimate;
+        self.commit(t);
+        Ok(e)
+    }
+
+    /// The committed dynamic state as numbers: elapsed time, filter mean
+    /// and covariance, then the window (count in `out`, count in `inn`,
+    /// and every entry's time and map, oldest first). The compositions are
+    /// rebuilt on load in the order they were built, so a restore is
+    /// bit-identical.
+    pub fn save_state(&self) -> Vec<f64> {
+        let mut s = vec![self.elapsed];
+        s.extend_from_slice(self.current.x.as_slice());
+        s.extend_from_slice(self.current.p.as_slice());
+        s.push(self.window.out.len() as f64);
+        s.push(self.window.inn.len() as f64);
+        for e in self
+            .window
+            .out
+            .iter()
+            .rev()
+            .map(|(e, _)| e)
+            .chain(self.window.inn.iter())
+        {
+            s.push(e.t);
+            e.map.to_vec(&mut s);
+        }
+        s
+    }
+
+    /// Restores what [`Self::save_state`] gave into an estimator built with
+    /// the same parameters.
+    pub fn load_state(&mut self, s: &[f64]) -> Result<(), String> {
+        let head = 1 + STATE_SIZE + STATE_SIZE * STATE_SIZE + 2;
+        if s.len() < head || !s.iter().all(|v| v.is_finite()) {
+            return Err("Kalman state: too short or not finite".into());
+        }
+        let (n_out, n_inn) = (s[head - 2], s[head - 1]);
+        let count_ok = |n: f64| n >= 0.0 && n.fract() == 0.0 && n < 1e9;
+        if !(count_ok(n_out) && count_ok(n_inn)) {
+            return Err("Kalman state: bad window counts".into());
+        }
+        let (n_out, n_inn) = (n_out as usize, n_inn as usize);
+        let entry_len = 1 + AFFINE_LEN;
+        if s.len() != head + (n_out + n_inn) * entry_len {
+            return Err("Kalman state: length does not match its window".into());
+        }
+        let x = State::from_column_slice(&s[1..1 + STATE_SIZE]);
+        let p = Cov::from_column_slice(&s[1 + STATE_SIZE..head - 2]);
+        let entries: Vec<Entry> = s[head..]
+            .chunks_exact(entry_len)
+            .map(|c| Entry {
+                t: c[0],
+                map: Affine::from_slice(&c[1..]),
+            })
+            .collect();
+        let mut window = Window::default();
+        for e in entries[..n_out].iter().cloned() {
+            window.inn.push(e);
+        }
+        window.transfer();
+        for e in entries[n_out..].iter().cloned() {
+            window.push(e);
+        }
+        self.elapsed = s[0];
+        self.current = Filtered { x, p };
+        self.window = window;
+        Ok(())
+    }
+}
