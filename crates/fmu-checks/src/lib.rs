@@ -31,15 +31,32 @@ pub fn check_committed<M: Model>() -> Result<(), String> {
 
 /// Checks that README.md at the workspace top shows `M`'s interface table
 /// under `### <modelName>`; with `UPDATE_MODEL_DESCRIPTION=1` it rewrites
-/// that table instead.
+/// that table instead, or adds the section for a new FMU at the end of
+/// "## FMU interfaces".
 pub fn check_readme<M: Model>() -> Result<(), String> {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md");
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let heading = format!("### {}\n\n", M::INFO.name);
-    let at = text
-        .find(&heading)
-        .ok_or_else(|| format!("README.md has no section {}", heading.trim()))?
-        + heading.len();
+    let update = std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some();
+    let Some(found) = text.find(&heading) else {
+        if !update {
+            return Err(format!(
+                "README.md has no section {}; run UPDATE_MODEL_DESCRIPTION=1 cargo test to add it",
+                heading.trim()
+            ));
+        }
+        // A new FMU: its section goes at the end of "## FMU interfaces".
+        let section = text
+            .find("## FMU interfaces\n")
+            .ok_or("README.md has no section ## FMU interfaces")?;
+        let end = text[section + 1..]
+            .find("\n## ")
+            .map_or(text.len(), |i| section + 2 + i);
+        let table = fmu_export::xml::interface_table::<M>();
+        let new = format!("{}{heading}{table}\n{}", &text[..end], &text[end..]);
+        return std::fs::write(&path, new).map_err(|e| format!("{}: {e}", path.display()));
+    };
+    let at = found + heading.len();
     let len: usize = text[at..]
         .split_inclusive('\n')
         .take_while(|l| l.starts_with('|'))
@@ -49,7 +66,7 @@ pub fn check_readme<M: Model>() -> Result<(), String> {
     if text[at..at + len] == table {
         return Ok(());
     }
-    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+    if update {
         let new = format!("{}{table}{}", &text[..at], &text[at + len..]);
         return std::fs::write(&path, new).map_err(|e| format!("{}: {e}", path.display()));
     }
