@@ -297,34 +297,15 @@ pub fn road(o: &Options, r: &RoadOptions) -> Result<RawRun, Error> {
             ..Sample::default()
         })
     };
-    let mut first = flow(&mut road, &mut car)?;
+    let first = flow(&mut road, &mut car)?;
     let mut est = Estimator::new(o, &p, x_start, first.y_true, estimation::ROAD_PRIOR, n)?;
     for u in [&mut road, &mut car, &mut est.unit] {
         u.exit_init()?;
     }
-    est.read(&mut first)?;
-    let mut samples = Vec::with_capacity(n + 1);
-    samples.push(first);
-    let mut progress = Progress::new(n, o.progress, "road");
-    let start = Instant::now();
-    for k in 1..=n {
-        let t0 = (k - 1) as f64 * o.dt;
-        for u in [&mut road, &mut car, &mut est.unit] {
-            u.step(t0, o.dt)?;
-        }
-        let mut s = flow(&mut road, &mut car)?;
-        est.measure(k, &mut s)?;
-        s.t = k as f64 * o.dt;
-        samples.push(s);
-        progress.tick(k);
-    }
-    progress.finish();
-    Ok(RawRun {
-        run: Run {
-            samples,
-            wall: start.elapsed(),
-        },
-        estimator: est.raw,
+    drive(o, n, "road", first, est, |t0, _| {
+        road.step(t0, o.dt)?;
+        car.step(t0, o.dt)?;
+        flow(&mut road, &mut car)
     })
 }
 
@@ -439,23 +420,39 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
     };
     // The static equilibrium is always iterated: the schemes differ in time.
     let f0 = car.get_vr(&car_f)?;
-    let mut first = couple(&mut car, &mut rail, [f64::MAX; 2], f0, Coupling::Iterate)?;
+    let first = couple(&mut car, &mut rail, [f64::MAX; 2], f0, Coupling::Iterate)?;
     let mut est = Estimator::new(o, &p, x_start, first.y_true, estimation::TRACK_PRIOR, n)?;
     for u in [&mut car, &mut rail, &mut est.unit] {
         u.exit_init()?;
     }
+    drive(o, n, "track", first, est, |t0, prev| {
+        car.step(t0, o.dt)?;
+        rail.step(t0, o.dt)?;
+        couple(&mut car, &mut rail, prev.y_true, prev.force, tr.coupling)
+    })
+}
+
+/// The loop both cases share. From the first point (the units out of
+/// Initialization Mode), at each point k: the estimator and, in `point`,
+/// the case's units step to it, `point` solves the vehicle on its surface
+/// there from the sample before, and the estimator takes the signals.
+fn drive(
+    o: &Options,
+    n: usize,
+    label: &str,
+    mut first: Sample,
+    mut est: Estimator,
+    mut point: impl FnMut(f64, &Sample) -> Result<Sample, Error>,
+) -> Result<RawRun, Error> {
     est.read(&mut first)?;
     let mut samples = Vec::with_capacity(n + 1);
     samples.push(first);
-    let mut progress = Progress::new(n, o.progress, "track");
+    let mut progress = Progress::new(n, o.progress, label);
     let start = Instant::now();
     for k in 1..=n {
         let t0 = (k - 1) as f64 * o.dt;
-        for u in [&mut car, &mut rail, &mut est.unit] {
-            u.step(t0, o.dt)?;
-        }
-        let prev = samples[k - 1];
-        let mut s = couple(&mut car, &mut rail, prev.y_true, prev.force, tr.coupling)?;
+        est.unit.step(t0, o.dt)?;
+        let mut s = point(t0, &samples[k - 1])?;
         est.measure(k, &mut s)?;
         s.t = k as f64 * o.dt;
         samples.push(s);
