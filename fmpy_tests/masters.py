@@ -1,6 +1,7 @@
 """Standard masters around our FMUs: the paper's systems as an fmpy container
 FMU (built here from fmpy.container_fmu) and the SSPs that build_fmu.sh writes."""
 import os
+import sys
 import tempfile
 from pathlib import Path
 
@@ -10,35 +11,29 @@ from fmpy.container_fmu.cli import create_container_fmu
 from fmpy.container_fmu.config import Component, Connection
 from fmpy.model_description import CoSimulation, ModelDescription, ModelVariable
 
-from conftest import FMU_DIR, ROAD_PRESET
+from conftest import FMU_DIR, TOP
 
-PAIRS = ["11", "12", "21", "22"]
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+import make_ssp  # noqa: E402
 
-# The two systems: components, fixed values bound to each, the wires
-# (from, output, to, input) and the variables the container exposes.
-ROAD_SYSTEM = {
-    "components": {"car": "HalfCar", "road": "Road"},
-    "values": {"car": {**ROAD_PRESET, "x_start": 5.75}, "road": {"x_1": 5.75, "x_2": 1.0, "speed": 20.0}},
-    "wires": [("car", "x_1", "road", "x_1"), ("car", "x_2", "road", "x_2"),
-              ("car", "axle_speed", "road", "speed"),
-              ("road", "y_1", "car", "y_1"), ("road", "y_2", "car", "y_2")],
-    "outputs": [("car", "acc_s"), ("car", "t_outputs"), ("car", "x_1")],
-}
-TRACK_SYSTEM = {
-    "components": {"car": "HalfCar", "track": "Track"},
-    "values": {"car": {"x_start": 20.0}, "track": {"x_1": 20.0, "x_2": 11.74, "speed": 20.0}},
-    "wires": (
-        [("car", f"x_{i}", "track", f"x_{i}") for i in (1, 2)]
-        + [("car", f"F_{i}", "track", f"F_{i}") for i in (1, 2)]
-        + [("car", "axle_speed", "track", "speed")]
-        + [("car", f"dF_dy_{ij}", "track", f"dF_dy_{ij}") for ij in PAIRS]
-        + [("car", f"y_{i}_ref", "track", f"y_{i}_ref") for i in (1, 2)]
-        + [("track", f"w_{i}", "car", f"y_{i}") for i in (1, 2)]
-        + [("track", f"dw_dF_{ij}", "car", f"dw_dF_{ij}") for ij in PAIRS]
-        + [("track", f"F_{i}_ref", "car", f"F_{i}_ref") for i in (1, 2)]
-    ),
-    "outputs": [("car", "acc_s"), ("car", "t_outputs"), ("track", "w_1"), ("track", "w_2")],
-}
+
+
+def from_ssp(name, outputs):
+    """The container version of one of make_ssp's systems: the same
+    components, bound values and wires, and the variables it exposes."""
+    case = make_ssp.SYSTEMS[name]
+    return {
+        "components": {comp: fmu for comp, fmu, _ in case["components"]},
+        "values": {comp: values for comp, _, values in case["components"]},
+        "wires": case["connections"],
+        "outputs": outputs,
+    }
+
+
+ROAD_SYSTEM = from_ssp("HalfCarRoad", [("car", "acc_s"), ("car", "t_outputs"), ("car", "x_1")])
+TRACK_SYSTEM = from_ssp(
+    "HalfCarTrack", [("car", "acc_s"), ("car", "t_outputs"), ("track", "w_1"), ("track", "w_2")]
+)
 
 
 def plain(system):
