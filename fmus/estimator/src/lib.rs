@@ -275,20 +275,20 @@ impl Model for EstimatorFmu {
     }
 
     fn calculate(&mut self, v: &mut Values, point: Point) -> Result<(), String> {
-        let now = v.f64(0);
         // The sample belongs to `sample_delay` before now; until that is
         // past the start, the vehicle is still at rest where it started.
-        let elapsed = point.elapsed - self.delay;
-        let dt = point.dt.filter(|h| elapsed > 0.5 * h);
+        let since_start = point.elapsed - self.delay;
+        let dt = point.dt.filter(|h| since_start > 0.5 * h);
+        let elapsed = since_start.max(0.0);
+        // The time the estimate is of.
+        let t_sample = v.f64(0) - point.elapsed + elapsed;
         // A held sample is one the estimator has already used: the outputs
         // keep that estimate and its t_estimate (on entry, `v` holds them),
         // and the trial that a doStep without a new sample would commit
         // reuses it.
         let hold = point.dt.is_some() && point.inputs_held();
         let (acc, rate) = (v.f64(Var::acc_s.vr()), v.f64(Var::pitch_rate.vr()));
-        let elapsed = elapsed.max(0.0);
         let x = self.vehicle.positions(elapsed);
-        let now = now - point.elapsed + elapsed;
         match &mut self.engine {
             Engine::Direct { inverse, trial } => {
                 **trial = match dt {
@@ -297,7 +297,7 @@ impl Model for EstimatorFmu {
                 };
                 if !hold {
                     let y = (trial.y_1, trial.y_2);
-                    write_outputs(v, y, &trial.state, x, (y.0, y.1, now));
+                    write_outputs(v, y, &trial.state, x, (y.0, y.1, t_sample));
                 }
             }
             Engine::Kalman { estimator, trial } => {
@@ -314,14 +314,14 @@ impl Model for EstimatorFmu {
                     }
                 };
                 if !hold {
-                    let t_smooth = now - (elapsed - e.t_smooth);
+                    let t_smooth = t_sample - (elapsed - e.t_smooth);
                     let smooth = (e.y_1_smooth, e.y_2_smooth, t_smooth);
                     write_outputs(v, (e.y_1, e.y_2), &e.state, x, smooth);
                 }
             }
         }
         if !hold {
-            v.set_f64(Var::t_estimate.vr(), now);
+            v.set_f64(Var::t_estimate.vr(), t_sample);
         }
         Ok(())
     }
