@@ -308,3 +308,25 @@ def test_the_ssps_validate_against_the_ssp_1_0_schema(name, tmp_path):
         z.writestr("SystemStructure.ssd", text)
     with pytest.raises(Exception, match="validate"):
         read_ssd(str(bad), validate=True)
+
+
+def test_halfcar_held_outputs_are_the_committed_state_after_two_steps_without_inputs():
+    # A master that steps twice without setting the profile: the held
+    # outputs are the committed state of the second point, labelled so.
+    def started():
+        car = Unit("HalfCar")
+        car.init(x_start=20.0)
+        car.set(y_1=0.01, y_2=-0.005)
+        car.fmu.exitInitializationMode()
+        return car
+
+    a, b = started(), started()
+    a.fmu.doStep(0.0, DT)
+    a.fmu.doStep(DT, DT)
+    held = a.get("acc_s", "u_u1", "t_outputs")
+    b.fmu.doStep(0.0, DT)
+    b.set(y_1=0.01, y_2=-0.005)
+    fresh = b.get("acc_s", "u_u1", "t_outputs")
+    assert held[:2] == fresh[:2] and held[2] == fresh[2] == DT, (held, fresh)
+    for u in (a, b):
+        u.free()

@@ -3,7 +3,7 @@
 //! contact point), so it couples to any track or road model.
 //!
 //! After a step, until the master sets inputs, the body's outputs
-//! (`acc_s` .. `u_u2`) hold the committed solution (at `t_outputs`), while
+//! (`acc_s` .. `u_u2`) are those of the committed state (at `t_outputs`), while
 //! `F_1`, `F_2` are the pending step's forces with the held profile
 //! `y_ref`, and `dF_dy` how they change with it: F(y) = F + dF_dy (y − y_ref). A track that publishes its own map (`dw_dF`,
 //! `F_ref`) closes the contact in one exchange; left unconnected, those
@@ -221,18 +221,16 @@ impl Model for HalfCarFmu {
         let f = self.car.wheel_forces(&self.trial, y[0], y[1], &self.loads);
         let x = self.vehicle.positions(point.elapsed);
         let now = v.f64(0);
-        // Held inputs: the body's outputs keep the committed solution (on
-        // entry, `v` holds it); the forces are the pending step's with the
-        // held profile, the best guess a plain exchange can pass on.
-        let t_outputs = match dt {
-            Some(h) if point.inputs_held() => now - h,
-            _ => {
-                let s = &self.trial;
-                let outputs = [s.acc_s(), s.pitch_rate(), s.u[0], s.u[1], s.u[2], s.u[3]];
-                v.set_f64s(Var::acc_s.vr(), &outputs);
-                now
-            }
+        // Held inputs: the body's outputs are those of the committed state
+        // (the last doStep's point, h ago); the forces are the pending
+        // step's with the held profile, the best guess a plain exchange
+        // can pass on.
+        let (s, t_outputs) = match dt {
+            Some(h) if point.inputs_held() => (self.car.state(), now - h),
+            _ => (&self.trial, now),
         };
+        let outputs = [s.acc_s(), s.pitch_rate(), s.u[0], s.u[1], s.u[2], s.u[3]];
+        v.set_f64s(Var::acc_s.vr(), &outputs);
         v.set_f64s(Var::F_1.vr(), &[f[0], f[1]]);
         v.set_f64s(Var::x_1.vr(), &x);
         v.set_f64s(
