@@ -17,7 +17,7 @@ fmu_dir=$(./build_fmu.sh)
 cargo build --release --quiet -p driveby --example cosim_all
 memcheck() {
   valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 "$@" 2>&1 \
-    | grep -E "^(road|track)|^test result|ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|Invalid"
+    | grep -E "^(road|track)|^test result|ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|Invalid|Conditional|uninitialised| at 0x| by 0x"
 }
 memcheck target/release/examples/cosim_all "$fmu_dir" "$metres"
 # The test binaries, by the paths cargo reports for them.

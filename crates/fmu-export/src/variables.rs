@@ -308,7 +308,9 @@ impl Values {
         };
         let mut values = Self {
             f64s: vec![0.0; table.len()],
-            others: vec![None; table.len()],
+            // Each None made on its own: valgrind reports the clones of
+            // vec![None; n] as jumps on uninitialised memory (their padding).
+            others: std::iter::repeat_with(|| None).take(table.len()).collect(),
             non_finite: None,
         };
         for (vr, v) in table.iter().enumerate() {
