@@ -143,13 +143,9 @@ def write_ssp(name, wiring, tmp_path):
     case = dict(make_ssp.SYSTEMS[name])
     extra = ("dF_dy", "dw_dF", "_ref", "axle_speed")
     case["connections"] = [c for c in case["connections"] if not any(e in c[1] for e in extra)]
-    path = tmp_path / f"{name}-plain.ssp"
-    import zipfile
-    with zipfile.ZipFile(path, "w") as z:
-        z.writestr("SystemStructure.ssd", make_ssp.ssd(name, case))
-        for fmu in sorted({f for _, f, _ in case["components"]}):
-            z.write(os.path.join(FMU_DIR, fmu + ".fmu"), f"resources/{fmu}.fmu")
-    return str(path)
+    path = str(tmp_path / f"{name}-plain.ssp")
+    make_ssp.write(path, name, case, FMU_DIR)
+    return path
 
 
 def run_ecos(path, steps, names):
@@ -267,7 +263,6 @@ def test_ecos_selects_the_method_through_method_code(code, monolithic, tmp_path)
     # Int32 parameter method_code can, from the SSP's parameter set. Ecos
     # reads the car before it sets the car's profile, so what reaches the
     # estimator is the car's held output of one step before: sample_delay.
-    import zipfile
     ref = monolithic("road")
     case = dict(make_ssp.SYSTEMS["HalfCarRoad"])
     est = {**ROAD_PRESET, "x_start": 5.75, "y_1_start": ref["y_1"][0], "y_2_start": ref["y_2"][0],
@@ -275,13 +270,10 @@ def test_ecos_selects_the_method_through_method_code(code, monolithic, tmp_path)
     case["components"] = case["components"] + [("est", "ProfileEstimator", est)]
     case["connections"] = case["connections"] + [("car", "acc_s", "est", "acc_s"),
                                                  ("car", "pitch_rate", "est", "pitch_rate")]
-    path = tmp_path / "Estimator.ssp"
-    with zipfile.ZipFile(path, "w") as z:
-        z.writestr("SystemStructure.ssd", make_ssp.ssd("Estimator", case))
-        for fmu in ("HalfCar", "Road", "ProfileEstimator"):
-            z.write(os.path.join(FMU_DIR, fmu + ".fmu"), f"resources/{fmu}.fmu")
+    path = str(tmp_path / "Estimator.ssp")
+    make_ssp.write(path, "Estimator", case, FMU_DIR)
     n = 1000
-    rec = run_ecos(str(path), n, ["est::y_1", "est::t_estimate", "est::t_smooth"])
+    rec = run_ecos(path, n, ["est::y_1", "est::t_estimate", "est::t_smooth"])
     t, y, t_est, t_smooth = rec.T
     err = np.max(np.abs(y - at(ref, "y_1", t_est)))
     print(f"Ecos, HalfCar + Road -> estimator, method_code {code}: |y_1 - y_true(t_estimate)| "

@@ -94,13 +94,17 @@ def ssd(name, case):
     return "\n".join(lines)
 
 
+def write(target, name, case, fmu_dir):
+    """One .ssp: the system's SystemStructure.ssd and the FMUs it uses."""
+    with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", ssd(name, case))
+        for fmu in sorted({f for _, f, _ in case["components"]}):
+            z.write(os.path.join(fmu_dir, fmu + ".fmu"), f"resources/{fmu}.fmu")
+
+
 def main(fmu_dir):
     for name, case in SYSTEMS.items():
-        target = os.path.join(fmu_dir, name + ".ssp")
-        with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as z:
-            z.writestr("SystemStructure.ssd", ssd(name, case))
-            for fmu in sorted({f for _, f, _ in case["components"]}):
-                z.write(os.path.join(fmu_dir, fmu + ".fmu"), f"resources/{fmu}.fmu")
+        write(os.path.join(fmu_dir, name + ".ssp"), name, case, fmu_dir)
 
 
 if __name__ == "__main__":

@@ -147,11 +147,6 @@ pub struct HalfCarFmu {
     sensitivity: Option<(Option<f64>, Matrix2<f64>)>,
 }
 
-// Reads a 2×2 matrix declared row by row from `first` (`*_11` .. `*_22`).
-fn matrix(v: &Values, first: Var) -> Matrix2<f64> {
-    Matrix2::from_fn(|i, j| v.f64(first.vr() + 2 * i as u32 + j as u32))
-}
-
 impl Model for HalfCarFmu {
     const INFO: ModelInfo = ModelInfo {
         name: "HalfCar",
@@ -194,7 +189,7 @@ impl Model for HalfCarFmu {
         let jh = self.sensitivity(dt)?;
         // The profile: as given, or the contact state with the track's map.
         let given = Vector2::new(v.f64(Var::y_1.vr()), v.f64(Var::y_2.vr()));
-        let jt = matrix(v, Var::dw_dF_11);
+        let jt = fmu_shared::matrix(v, Var::dw_dF_11.vr());
         let y = if jt == Matrix2::zeros() {
             given
         } else {

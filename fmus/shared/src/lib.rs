@@ -33,6 +33,12 @@ pub const UNITS: &[UnitDefinition] = &[
     unit("1/m", [0, -1, 0, 0], "SpatialFrequency"),
 ];
 
+/// A 2×2 matrix declared row by row from value reference `first`
+/// (`*_11`, `*_12`, `*_21`, `*_22`): the interface Jacobians.
+pub fn matrix(v: &Values, first: u32) -> nalgebra::Matrix2<f64> {
+    nalgebra::Matrix2::from_fn(|i, j| v.f64(first + 2 * i as u32 + j as u32))
+}
+
 /// The default communication step of the paper's cases, s.
 pub const DEFAULT_STEP: f64 = 1e-3;
 

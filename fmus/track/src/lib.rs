@@ -32,11 +32,6 @@ const INPUTS: &[u32] = &[
     Var::y_2_ref.vr(),
 ];
 
-// Reads a 2×2 matrix declared row by row from `first` (`*_11` .. `*_22`).
-fn matrix(v: &Values, first: Var) -> Matrix2<f64> {
-    Matrix2::from_fn(|i, j| v.f64(first.vr() + 2 * i as u32 + j as u32))
-}
-
 fmu_export::variables! {
     /// The variables, in value-reference order.
     pub enum Var {
@@ -246,7 +241,7 @@ impl Model for TrackFmu {
         let (free, jt) = self.map()?;
         // The loads: as given, or the contact state with the vehicle's map.
         let given = Vector2::new(v.f64(Var::F_1.vr()), v.f64(Var::F_2.vr()));
-        let jh = matrix(v, Var::dF_dy_11);
+        let jh = fmu_shared::matrix(v, Var::dF_dy_11.vr());
         let f = if jh == Matrix2::zeros() {
             given
         } else {
