@@ -11,7 +11,8 @@
 //! monolithic vehicle–track reference ([`coupled`]), the soft-zone
 //! detection in calculated loaded profiles ([`damage`]), and the one-exchange
 //! coupling of a vehicle and a track through their interface Jacobians
-//! ([`interface`]).
+//! ([`interface`]), and field data that the estimators' own model did not
+//! make: a finer truth and a sensor model ([`sensors`]).
 //!
 //! Conventions: SI units, displacements upward positive, forces of a wheel
 //! on the surface downward positive.
@@ -31,6 +32,7 @@ pub mod kalman;
 pub mod newmark;
 
 pub mod road;
+pub mod sensors;
 pub mod track;
 pub mod window;
 

@@ -46,13 +46,15 @@ pub(super) struct Filtered {
 }
 
 /// One filter step: predict with the transition, update with the two
-/// measurements (Joseph form), and, if `with_map`, the smoother map back to
+/// measurements (Joseph form), the profile having moved on by `distance`
+/// metres (its increment variance is per metre), and, if `with_map`, the smoother map back to
 /// the previous point (a third of the step's cost, and unused when no
 /// smoothing reaches back that far). Pure: the previous point is not changed.
 pub(super) fn filter_step(
     model: &mut Model,
     prev: &Filtered,
     dt: f64,
+    distance: f64,
     acc_s: f64,
     pitch_rate: f64,
     with_map: bool,
@@ -63,7 +65,7 @@ pub(super) fn filter_step(
         }
     }
     let tr = model.transition(dt)?;
-    let q = model.kalman.increment_variance_per_metre() * model.kalman.speed * dt;
+    let q = model.kalman.increment_variance_per_metre() * distance;
     let x_p = tr.a * prev.x;
     let ap = tr.a * prev.p;
     let p_p = symmetric(ap * tr.a.transpose() + tr.b * tr.b.transpose() * q);

@@ -51,8 +51,11 @@ mod tests;
 use filter::*;
 use lag::*;
 pub(crate) use model::Model;
-pub use offline::{smooth_profile, Smoothed};
-pub use rigid::{smooth_rigid_road, RIGID_NOISE_FLOOR};
+pub use offline::{smooth_profile, smooth_profile_pass, Smoothed};
+pub use rigid::{
+    smooth_rigid_pass, smooth_rigid_road, BiasPrior, RigidOptions, RigidPass, RigidProfile,
+    RIGID_NOISE_FLOOR,
+};
 pub use streaming::{KalmanEstimate, KalmanEstimator, KalmanTrial};
 
 /// Size of the filter state {u (4), u̇ (4), y (2)}.
@@ -89,6 +92,16 @@ pub enum KalmanError {
         name: &'static str,
         /// The value given.
         value: f64,
+    },
+    /// The front axle's positions do not increase strictly.
+    #[error("front-axle position {value} m at sample {index} does not increase from {previous} m: the speed must stay > 0")]
+    Position {
+        /// 0-based sample index.
+        index: usize,
+        /// The position there, m.
+        value: f64,
+        /// The position at the sample before, m.
+        previous: f64,
     },
     /// The samples drove the filter out of the floating-point range.
     #[error("the samples acc_s = {acc_s:e}, pitch_rate = {pitch_rate:e} give a non-finite estimate: they are out of any physical range")]

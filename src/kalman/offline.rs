@@ -13,7 +13,7 @@ pub struct Smoothed {
 
 /// The Kalman filter and RTS smoother over whole sample series at time
 /// points `t` (`t[0]` is the start, where the car rests on the unknown
-/// initial profile of mean `y_start`).
+/// initial profile of mean `y_start`), at the constant `kalman.speed`.
 pub fn smooth_profile(
     params: HalfCarParams,
     gamma: f64,
@@ -23,7 +23,30 @@ pub fn smooth_profile(
     pitch_rate: &[f64],
     y_start: (f64, f64),
 ) -> Result<Vec<Smoothed>, KalmanError> {
-    for (what, got) in [("acc_s", acc_s.len()), ("pitch_rate", pitch_rate.len())] {
+    kalman.validate()?;
+    let x: Vec<f64> = t.iter().map(|t| t * kalman.speed).collect();
+    smooth_profile_pass(params, gamma, kalman, t, &x, acc_s, pitch_rate, y_start)
+}
+
+/// [`smooth_profile`] at any speed: `x_front` is the front axle's position
+/// at each time point (strictly increasing); the profile's increment
+/// variance is per metre travelled between them.
+#[allow(clippy::too_many_arguments)]
+pub fn smooth_profile_pass(
+    params: HalfCarParams,
+    gamma: f64,
+    kalman: KalmanParams,
+    t: &[f64],
+    x_front: &[f64],
+    acc_s: &[f64],
+    pitch_rate: &[f64],
+    y_start: (f64, f64),
+) -> Result<Vec<Smoothed>, KalmanError> {
+    for (what, got) in [
+        ("acc_s", acc_s.len()),
+        ("pitch_rate", pitch_rate.len()),
+        ("x_front", x_front.len()),
+    ] {
         if got != t.len() {
             return Err(HalfCarError::SampleCount {
                 what,
@@ -42,10 +65,19 @@ pub fn smooth_profile(
     let mut filtered = vec![(x[8], x[9])];
     let mut maps = Vec::with_capacity(t.len());
     for k in 1..t.len() {
+        let distance = x_front[k] - x_front[k - 1];
+        if !(distance.is_finite() && distance > 0.0) {
+            return Err(KalmanError::Position {
+                index: k,
+                value: x_front[k],
+                previous: x_front[k - 1],
+            });
+        }
         let (next, map) = filter_step(
             &mut model,
             &current,
             t[k] - t[k - 1],
+            distance,
             acc_s[k],
             pitch_rate[k],
             true,

@@ -1,17 +1,20 @@
 //! The joint smoother for a rigid road: one profile under both axles.
 //!
-//! The state carries the vehicle and the profile at every front-axle sample
-//! between the rear and the front axle (a delay line of
-//! ⌈wheelbase / (speed·dt)⌉ + 1 points, 247 states on the road case), so the
-//! rear axle's input is the front axle's estimate a wheelbase later. The
-//! filter costs O(n²) per sample through the structure of the transition (a
-//! shift and eight dense vehicle rows). Smoothing is the Bryson–Frazier
+//! The state carries the vehicle, the profile at every front-axle sample
+//! between the rear and the front axle (a delay line: 247 points on the
+//! road case at constant speed), and the two sensors' biases. The rear
+//! axle's input is interpolated in the line where the rear axle is, so the
+//! speed may vary from sample to sample (the delay is then variable, and
+//! the line as long as the wheelbase at the slowest speed). The filter
+//! costs O(n²) per sample through the structure of the transition (a shift
+//! and eight sparse vehicle rows). Smoothing is the Bryson–Frazier
 //! (adjoint) form of the RTS smoother, x_s(k) = x_p(k) + P_p(k) λ_k with
 //! λ_k = Hᵀ S_k⁻¹ ν_k + (I − K_k H)ᵀ Aᵀ λ_(k+1): it needs no inverse of a
 //! covariance and, since each profile point is read once, only one row of
-//! P_p(k) per sample.
+//! P_p(k) per sample. Its covariance P_s = P_p − P_p Λ P_p follows the
+//! same recursion for Λ, at about the filter's cost, when asked for.
 
-use nalgebra::{Matrix4, Vector2, Vector4};
+use nalgebra::{Matrix4, SMatrix, Vector2, Vector4};
 
 use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams};
 use crate::kalman::{KalmanError, KalmanParams, Model};
@@ -21,9 +24,79 @@ use crate::newmark::{Constants, NewmarkError};
 /// bounce acceleration m/s², pitch rate rad/s.
 pub const RIGID_NOISE_FLOOR: (f64, f64) = (1e-4, 1e-6);
 
-/// One profile under both axles of a vehicle on a rigid road, smoothed
-/// over the whole pass from samples at uniform steps `dt` (the delay line
-/// is in samples). The vehicle starts at rest on a profile of mean
+/// The sensors' biases as the smoother models them: each a constant of
+/// unknown value (prior standard deviation) plus a random walk (density
+/// per √s). All zero (the default): unbiased sensors.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BiasPrior {
+    /// Prior standard deviation of the accelerometer's bias, m/s².
+    pub acc_std: f64,
+    /// Prior standard deviation of the gyroscope's bias, rad/s.
+    pub pitch_rate_std: f64,
+    /// Random-walk density of the accelerometer's bias, m/s² per √s.
+    pub acc_walk: f64,
+    /// Random-walk density of the gyroscope's bias, rad/s per √s.
+    pub pitch_rate_walk: f64,
+}
+
+impl BiasPrior {
+    /// Every value finite and ≥ 0.
+    pub fn validate(&self) -> Result<(), KalmanError> {
+        for (name, value) in [
+            ("bias_acc_std", self.acc_std),
+            ("bias_pitch_rate_std", self.pitch_rate_std),
+            ("bias_acc_walk", self.acc_walk),
+            ("bias_pitch_rate_walk", self.pitch_rate_walk),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(KalmanError::Parameter {
+                    name,
+                    value,
+                    rule: "finite and >= 0",
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A recorded pass on a rigid road: samples at uniform steps `dt`, with
+/// the front axle's position at each (strictly increasing: the speed may
+/// vary, it may not stop).
+#[derive(Debug, Clone, Copy)]
+pub struct RigidPass<'a> {
+    /// Sample period, s.
+    pub dt: f64,
+    /// Front-axle position at each sample, m.
+    pub x_front: &'a [f64],
+    /// Bounce acceleration, m/s².
+    pub acc_s: &'a [f64],
+    /// Pitch rate, rad/s.
+    pub pitch_rate: &'a [f64],
+}
+
+/// The smoothed profile of a pass.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RigidProfile {
+    /// Positions of the profile points, m, increasing: every front-axle
+    /// sample, preceded by the points under the car at the start.
+    pub x: Vec<f64>,
+    /// The smoothed profile at `x`, m.
+    pub y: Vec<f64>,
+    /// Its posterior standard deviation, m (empty unless asked for): the
+    /// level of a profile is not observable, so this grows with the
+    /// distance from where the prior pinned it.
+    pub y_std: Vec<f64>,
+    /// (y_1, y_2) under the two axles at every sample.
+    pub axles: Vec<(f64, f64)>,
+    /// The smoothed biases at the start (accelerometer m/s², gyroscope rad/s).
+    pub bias: (f64, f64),
+}
+
+/// One profile under both axles of a vehicle on a rigid road at constant
+/// speed (`kalman.speed`), smoothed over the whole pass from samples at
+/// uniform steps `dt`. The vehicle starts at rest on a profile of mean
 /// `y_start`. Returns (y_1, y_2) at every sample, the rear interpolated in
 /// the one smoothed profile.
 ///
@@ -39,25 +112,73 @@ pub fn smooth_rigid_road(
     pitch_rate: &[f64],
     y_start: f64,
 ) -> Result<Vec<(f64, f64)>, KalmanError> {
+    kalman.validate()?;
+    let x: Vec<f64> = (0..acc_s.len())
+        .map(|k| k as f64 * kalman.speed * dt)
+        .collect();
+    let pass = RigidPass {
+        dt,
+        x_front: &x,
+        acc_s,
+        pitch_rate,
+    };
+    let options = RigidOptions::default();
+    Ok(smooth_rigid_pass(params, gamma, kalman, &pass, y_start, options)?.axles)
+}
+
+/// What [`smooth_rigid_pass`] models and returns beyond the profile.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RigidOptions {
+    /// The sensors' biases.
+    pub bias: BiasPrior,
+    /// Whether to compute the profile's posterior standard deviation
+    /// (about doubles the cost).
+    pub with_std: bool,
+}
+
+/// The joint rigid-road smoother over a pass at any (positive) speed:
+/// the profile increments' variance is per metre travelled between
+/// samples (`kalman.speed` is not used). See [`smooth_rigid_road`].
+pub fn smooth_rigid_pass(
+    params: HalfCarParams,
+    gamma: f64,
+    kalman: KalmanParams,
+    pass: &RigidPass,
+    y_start: f64,
+    options: RigidOptions,
+) -> Result<RigidProfile, KalmanError> {
+    let (acc_s, pitch_rate) = (pass.acc_s, pass.pitch_rate);
     let nt = acc_s.len();
-    if pitch_rate.len() != nt {
-        return Err(HalfCarError::SampleCount {
-            what: "pitch_rate",
-            expected: nt,
-            got: pitch_rate.len(),
+    for (what, got) in [
+        ("pitch_rate", pitch_rate.len()),
+        ("x_front", pass.x_front.len()),
+    ] {
+        if got != nt {
+            return Err(HalfCarError::SampleCount {
+                what,
+                expected: nt,
+                got,
+            }
+            .into());
         }
-        .into());
     }
     kalman.validate()?;
+    options.bias.validate()?;
     let kalman = KalmanParams {
         noise_acc: kalman.noise_acc.max(RIGID_NOISE_FLOOR.0),
         noise_pitch_rate: kalman.noise_pitch_rate.max(RIGID_NOISE_FLOOR.1),
         ..kalman
     };
-    let line = DelayLine::new(params, gamma, kalman, dt)?;
     if nt == 0 {
-        return Ok(Vec::new());
+        return Ok(RigidProfile {
+            x: Vec::new(),
+            y: Vec::new(),
+            y_std: Vec::new(),
+            axles: Vec::new(),
+            bias: (0.0, 0.0),
+        });
     }
+    let line = DelayLine::new(params, gamma, kalman, options.bias, pass)?;
     let (mut x, mut p) = line.prior(y_start)?;
     let (x0, p0) = (x.clone(), p.clone());
     let mut record = Record::new(nt, line.n);
@@ -72,7 +193,7 @@ pub fn smooth_rigid_road(
             acc_s: acc_s[k],
             pitch_rate: pitch_rate[k],
         };
-        line.predict(&mut x, &mut p, &mut scratch);
+        line.predict(k - 1, &mut x, &mut p, &mut scratch);
         record.front_pred[k] = x[line.front];
         record.front_rows[k * line.n..(k + 1) * line.n]
             .copy_from_slice(&p[line.front * line.n..(line.front + 1) * line.n]);
@@ -82,36 +203,65 @@ pub fn smooth_rigid_road(
             return Err(overflow);
         }
     }
-    let profile = line.smooth(&record, &x0, &p0);
-    if !profile.iter().all(|v| v.is_finite()) {
+    let smoothed = line.smooth(&record, &x0, &p0, options.with_std);
+    if !(smoothed.y.iter().all(|v| v.is_finite()) && smoothed.var.iter().all(|v| v.is_finite())) {
         return Err(KalmanError::Overflow {
             acc_s: f64::NAN,
             pitch_rate: f64::NAN,
         });
     }
-    Ok(line.axles(&profile, nt))
+    Ok(RigidProfile {
+        axles: line.axles(&smoothed.y),
+        x: (0..smoothed.y.len())
+            .map(|i| line.position(i as isize - (line.np as isize - 1)))
+            .collect(),
+        y: smoothed.y,
+        y_std: smoothed.var.iter().map(|v| v.max(0.0).sqrt()).collect(),
+        bias: smoothed.bias,
+    })
 }
 
-/// The linear model over the delay line: points i = 0 (oldest) … np − 1
-/// (the front axle); the rear axle sits at the constant local position
-/// np − 1 − delay, between points 0 and 1.
-struct DelayLine {
+/// Where the rear axle is at a sample: between global profile points
+/// `left` and `left + 1`, the fraction `frac` of the way.
+#[derive(Debug, Clone, Copy)]
+struct Bracket {
+    left: isize,
+    frac: f64,
+}
+
+/// The linear model over the delay line: at sample k, line point i = 0
+/// (oldest) … np − 1 (the front axle) is global profile point
+/// k − (np − 1) + i; global point g ≥ 0 is the front axle's at sample g,
+/// points g < 0 lie behind the start at the first step's spacing. The
+/// state is {u (4), u̇ (4), line (np), bias_acc, bias_pitch_rate}.
+struct DelayLine<'a> {
     model: Model,
     params: HalfCarParams,
     gamma: f64,
-    consts: Constants,
-    k_eff_inv: Matrix4<f64>,
+    bias: BiasPrior,
+    dt: f64,
+    x_front: &'a [f64],
+    // Spacing of the points behind the start.
+    spacing0: f64,
+    // The rear axle at every sample.
+    rear: Vec<Bracket>,
     np: usize,
-    // rear = (1 − frac) p_0 + frac p_1
-    frac: f64,
     n: usize,
     front: usize,
-    // The vehicle rows of A, sparse; the profile rows are a shift (row
-    // 8 + i reads column 9 + i, the front row itself).
-    vehicle_rows: Vec<Vec<(usize, f64)>>,
-    // The response to a unit increment of the front point.
-    b: Vec<f64>,
-    // The increment variance per sample.
+    bias_acc: usize,
+    bias_rate: usize,
+    // The vehicle part of one step is linear in {u, u̇, y_now (2), y_next (2)}:
+    // its 8 × 12 matrix.
+    response: SMatrix<f64, 8, 12>,
+    // The increment variance per metre.
+    q_per_metre: f64,
+}
+
+/// The rows of the transition of one step that are not a shift: the eight
+/// vehicle rows (sparse), and the response b to the front point's increment.
+struct StepRows {
+    vehicle: [Vec<(usize, f64)>; 8],
+    b: Vec<(usize, f64)>,
     q: f64,
 }
 
@@ -119,8 +269,9 @@ struct DelayLine {
 struct Record {
     // The gain of each of the two scalar updates, n each.
     gains: Vec<f64>,
-    // Their innovations over their variances.
+    // Their innovations over their variances, and the variances.
     scaled_innovation: Vec<f64>,
+    variance: Vec<f64>,
     // Row `front` of P_p(k) and x_p(k)[front].
     front_rows: Vec<f64>,
     front_pred: Vec<f64>,
@@ -131,103 +282,182 @@ impl Record {
         Self {
             gains: vec![0.0; nt * 2 * n],
             scaled_innovation: vec![0.0; nt * 2],
+            variance: vec![0.0; nt * 2],
             front_rows: vec![0.0; nt * n],
             front_pred: vec![0.0; nt],
         }
     }
 }
 
-impl DelayLine {
+/// The backward pass's result: the profile at every global point, its
+/// variance (empty unless asked for), the biases at the start.
+struct Backward {
+    y: Vec<f64>,
+    var: Vec<f64>,
+    bias: (f64, f64),
+}
+
+impl<'a> DelayLine<'a> {
     fn new(
         params: HalfCarParams,
         gamma: f64,
         kalman: KalmanParams,
-        dt: f64,
+        bias: BiasPrior,
+        pass: &RigidPass<'a>,
     ) -> Result<Self, KalmanError> {
         let model = Model::new(params, gamma, kalman)?;
-        let consts = model.newmark.constants(dt)?;
-        let delay = params.wheelbase() / (kalman.speed * dt);
-        if !(delay.is_finite() && delay < 1e5) {
-            return Err(KalmanError::Parameter {
-                name: "speed",
-                value: kalman.speed,
-                rule: "such that the wheelbase spans at most 1e5 samples",
-            });
+        let consts = model.newmark.constants(pass.dt)?;
+        let x_front = pass.x_front;
+        for (i, w) in x_front.windows(2).enumerate() {
+            if !(w[0].is_finite() && w[1].is_finite() && w[1] > w[0]) {
+                return Err(KalmanError::Position {
+                    index: i + 1,
+                    value: w[1],
+                    previous: w[0],
+                });
+            }
         }
-        let np = delay.ceil() as usize + 1;
+        let spacing0 = if x_front.len() > 1 {
+            x_front[1] - x_front[0]
+        } else {
+            kalman.speed * pass.dt
+        };
+        let wheelbase = params.wheelbase();
+        let position = |g: isize| -> f64 {
+            if g < 0 {
+                x_front[0] + g as f64 * spacing0
+            } else {
+                x_front[g as usize]
+            }
+        };
+        let mut rear = Vec::with_capacity(x_front.len());
+        let mut np = 2;
+        let mut left = -((wheelbase / spacing0).ceil() as isize) - 1;
+        for (k, &xf) in x_front.iter().enumerate() {
+            let r = xf - wheelbase;
+            // The rear axle only moves on: walk the bracket forwards.
+            while position(left + 1) <= r {
+                left += 1;
+            }
+            while position(left) > r {
+                left -= 1;
+            }
+            let (x0, x1) = (position(left), position(left + 1));
+            rear.push(Bracket {
+                left,
+                frac: (r - x0) / (x1 - x0),
+            });
+            let span = k as isize - left + 1;
+            if span > 100_000 {
+                return Err(KalmanError::Parameter {
+                    name: "speed",
+                    value: (x_front[k] - x_front[k.saturating_sub(1)]) / pass.dt,
+                    rule: "such that the wheelbase spans at most 1e5 samples",
+                });
+            }
+            np = np.max(span as usize);
+        }
         let k_eff = model.k + consts.a0 * model.m + consts.a1 * model.c;
         let k_eff_inv = k_eff
             .cholesky()
             .map(|ch| ch.inverse())
-            .ok_or(NewmarkError::Step(dt))?;
-        let mut line = Self {
+            .ok_or(NewmarkError::Step(pass.dt))?;
+        let mut response = SMatrix::<f64, 8, 12>::zeros();
+        for c in 0..12 {
+            let mut input = [0.0; 12];
+            input[c] = 1.0;
+            let out = vehicle_step(&model, &consts, &k_eff_inv, &input);
+            response.set_column(c, &nalgebra::SVector::<f64, 8>::from_column_slice(&out));
+        }
+        let n = 8 + np + 2;
+        Ok(Self {
+            q_per_metre: kalman.increment_variance_per_metre(),
             model,
             params,
             gamma,
-            consts,
-            k_eff_inv,
+            bias,
+            dt: pass.dt,
+            x_front,
+            spacing0,
+            rear,
             np,
-            frac: (np - 1) as f64 - delay,
-            n: 8 + np,
+            n,
             front: 8 + np - 1,
-            vehicle_rows: vec![Vec::new(); 8],
-            b: Vec::new(),
-            q: kalman.increment_variance_per_metre() * kalman.speed * dt,
-        };
-        let mut unit = vec![0.0; line.n];
-        for c in 0..line.n {
-            unit[c] = 1.0;
-            let col = line.step(&unit, 0.0);
-            unit[c] = 0.0;
-            for (r, row) in line.vehicle_rows.iter_mut().enumerate() {
-                if col[r] != 0.0 {
-                    row.push((c, col[r]));
-                }
-            }
+            bias_acc: 8 + np,
+            bias_rate: 8 + np + 1,
+            response,
+        })
+    }
+
+    /// The position of global profile point `g`, m.
+    fn position(&self, g: isize) -> f64 {
+        if g < 0 {
+            self.x_front[0] + g as f64 * self.spacing0
+        } else {
+            self.x_front[g as usize]
         }
-        line.b = line.step(&vec![0.0; line.n], 1.0);
-        Ok(line)
     }
 
-    fn rear(&self, x: &[f64]) -> f64 {
-        (1.0 - self.frac) * x[8] + self.frac * x[9]
+    /// The rear axle's profile at sample k as state entries (index, weight).
+    fn rear_weights(&self, k: usize) -> [(usize, f64); 2] {
+        let b = self.rear[k];
+        // Line index of global point g at sample k.
+        let i = (b.left - (k as isize - (self.np as isize - 1))) as usize;
+        [(8 + i, 1.0 - b.frac), (8 + i + 1, b.frac)]
     }
 
-    /// The profile row that row r of A reads.
+    /// The profile row that row r of A reads (the line shifts by one; the
+    /// front point and the biases stay).
     fn src(&self, r: usize) -> usize {
         if r < self.front {
             r + 1
         } else {
-            self.front
+            r
         }
     }
 
-    /// One step of the linear model on a state, the front point moving on
-    /// by the increment w.
-    fn step(&self, x: &[f64], w: f64) -> Vec<f64> {
-        let (m, c) = (&self.model, &self.consts);
-        let (n, front) = (self.n, self.front);
-        let u = Vector4::from_column_slice(&x[0..4]);
-        let v = Vector4::from_column_slice(&x[4..8]);
-        let a = m.acceleration(&u, &v, &Vector2::new(x[front], self.rear(x)));
-        let mut next = vec![0.0; n];
-        next[8..front].copy_from_slice(&x[9..n]);
-        next[front] = x[front] + w;
-        let f = self.params.interaction_force(next[front], self.rear(&next));
-        let inertia = v.zip_map(&a, |v, a| c.inertia_increment_history(v, a));
-        let damping = v.zip_map(&a, |v, a| c.damping_increment_history(v, a));
-        let du = self.k_eff_inv * (f - m.k * u + m.m * inertia + m.c * damping);
-        for i in 0..4 {
-            next[i] = u[i] + du[i];
-            next[4 + i] = c.velocity_from_displacement(du[i], 0.0, v[i], a[i]);
+    /// The transition from sample k to k + 1 where it is not a shift.
+    fn step_rows(&self, k: usize) -> StepRows {
+        let d = &self.response;
+        let now = self.rear_weights(k);
+        // The rear at k + 1, in line indices at k + 1: line point i at
+        // k + 1 is line point i + 1 at k, except the new front point, which
+        // is the old front plus the increment.
+        let next = self.rear_weights(k + 1);
+        let mut vehicle: [Vec<(usize, f64)>; 8] = Default::default();
+        let mut b = Vec::with_capacity(9);
+        for (r, row) in vehicle.iter_mut().enumerate() {
+            for c in 0..8 {
+                if d[(r, c)] != 0.0 {
+                    row.push((c, d[(r, c)]));
+                }
+            }
+            row.push((self.front, d[(r, 8)] + d[(r, 10)]));
+            for (i, w) in now {
+                row.push((i, w * d[(r, 9)]));
+            }
+            let mut b_r = d[(r, 10)];
+            for (i, w) in next {
+                row.push((self.src(i), w * d[(r, 11)]));
+                if i == self.front {
+                    b_r += w * d[(r, 11)];
+                }
+            }
+            b.push((r, b_r));
         }
-        next
+        b.push((self.front, 1.0));
+        StepRows {
+            vehicle,
+            b,
+            q: self.q_per_metre * (self.position(k as isize + 1) - self.position(k as isize)),
+        }
     }
 
     /// The car at rest on the profile, which is a random walk backwards
-    /// from the front point (standard deviation initial_std there).
+    /// from the front point (standard deviation initial_std there); the
+    /// biases independent of it.
     fn prior(&self, y_start: f64) -> Result<(Vec<f64>, Vec<f64>), KalmanError> {
-        let (n, np, front, frac) = (self.n, self.np, self.front, self.frac);
+        let (n, np, front) = (self.n, self.np, self.front);
         let car = HalfCar::new(self.params, self.gamma)?;
         let s_inf = car.static_influence();
         // state = G z, z = (y_front, w_1, …): point i is y_front plus the
@@ -239,47 +469,56 @@ impl DelayLine {
                 g[(8 + i) * np + (np - j)] = 1.0;
             }
         }
+        let rear = self.rear_weights(0);
         for c in 0..np {
-            let (y1, y2) = (
-                g[front * np + c],
-                (1.0 - frac) * g[8 * np + c] + frac * g[9 * np + c],
-            );
-            let u = s_inf * Vector2::new(y1, y2);
+            let y2 = rear.iter().map(|&(i, w)| w * g[i * np + c]).sum::<f64>();
+            let u = s_inf * Vector2::new(g[front * np + c], y2);
             for r in 0..4 {
                 g[r * np + c] = u[r];
             }
         }
         let initial = self.model.kalman.initial_std.powi(2);
-        let var: Vec<f64> = (0..np)
-            .map(|c| if c == 0 { initial } else { self.q })
-            .collect();
+        let q0 = self.q_per_metre * self.spacing0;
+        let var: Vec<f64> = (0..np).map(|c| if c == 0 { initial } else { q0 }).collect();
         let mut p = vec![0.0; n * n];
-        for r1 in 0..n {
-            for r2 in 0..n {
+        for r1 in 0..8 + np {
+            for r2 in 0..8 + np {
                 p[r1 * n + r2] = (0..np)
                     .map(|c| g[r1 * np + c] * var[c] * g[r2 * np + c])
                     .sum();
             }
         }
+        p[self.bias_acc * n + self.bias_acc] = self.bias.acc_std.powi(2);
+        p[self.bias_rate * n + self.bias_rate] = self.bias.pitch_rate_std.powi(2);
         let mut x = vec![0.0; n];
         let s0 = car.static_state(y_start, y_start)?;
         x[..4].copy_from_slice(s0.u.as_slice());
-        for xi in &mut x[8..] {
+        for xi in &mut x[8..8 + np] {
             *xi = y_start;
         }
         Ok((x, p))
     }
 
-    /// x = A x; P = A P Aᵀ + q b bᵀ, through the structure (`t` is n × n
-    /// scratch).
-    fn predict(&self, x: &mut Vec<f64>, p: &mut [f64], t: &mut [f64]) {
+    /// The mean's step from sample k to k + 1.
+    fn step_mean(&self, rows: &StepRows, x: &[f64]) -> Vec<f64> {
+        let mut next: Vec<f64> = (0..self.n).map(|r| x[self.src(r)]).collect();
+        for (r, row) in rows.vehicle.iter().enumerate() {
+            next[r] = row.iter().map(|&(c, a)| a * x[c]).sum();
+        }
+        next
+    }
+
+    /// x = A x; P = A P Aᵀ + q b bᵀ (+ the biases' walks), through the
+    /// structure (`t` is n × n scratch), from sample k to k + 1.
+    fn predict(&self, k: usize, x: &mut Vec<f64>, p: &mut [f64], t: &mut [f64]) {
         let n = self.n;
-        *x = self.step(x, 0.0);
+        let rows = self.step_rows(k);
+        *x = self.step_mean(&rows, x);
         for r in 0..n {
             let row = &mut t[r * n..(r + 1) * n];
             if r < 8 {
                 row.fill(0.0);
-                for &(c, a) in &self.vehicle_rows[r] {
+                for &(c, a) in &rows.vehicle[r] {
                     for (tj, pj) in row.iter_mut().zip(&p[c * n..(c + 1) * n]) {
                         *tj += a * pj;
                     }
@@ -293,16 +532,37 @@ impl DelayLine {
             let pi = &mut p[i * n..(i + 1) * n];
             for r in 0..n {
                 pi[r] = if r < 8 {
-                    self.vehicle_rows[r]
-                        .iter()
-                        .map(|&(c, a)| a * ti[c])
-                        .sum::<f64>()
+                    rows.vehicle[r].iter().map(|&(c, a)| a * ti[c]).sum::<f64>()
                 } else {
                     ti[self.src(r)]
-                } + self.q * self.b[i] * self.b[r];
+                };
             }
         }
+        for &(i, bi) in &rows.b {
+            for &(j, bj) in &rows.b {
+                p[i * n + j] += rows.q * bi * bj;
+            }
+        }
+        p[self.bias_acc * n + self.bias_acc] += self.bias.acc_walk.powi(2) * self.dt;
+        p[self.bias_rate * n + self.bias_rate] += self.bias.pitch_rate_walk.powi(2) * self.dt;
         symmetrise(p, n);
+    }
+
+    /// Measurement m's row of H, sparse: the vehicle's part and the bias.
+    fn h_row(&self, m: usize) -> Vec<(usize, f64)> {
+        let mut h: Vec<(usize, f64)> = (0..8)
+            .map(|c| (c, self.model.h[(m, c)]))
+            .filter(|&(_, v)| v != 0.0)
+            .collect();
+        h.push((
+            if m == 0 {
+                self.bias_acc
+            } else {
+                self.bias_rate
+            },
+            1.0,
+        ));
+        h
     }
 
     /// The two measurements of sample k one after the other (R is
@@ -320,17 +580,17 @@ impl DelayLine {
     ) -> Option<()> {
         let n = self.n;
         for (m, z) in z.into_iter().enumerate() {
-            let hm: Vec<f64> = (0..8).map(|c| self.model.h[(m, c)]).collect();
-            let ph: Vec<f64> = (0..n)
-                .map(|i| (0..8).map(|c| p[i * n + c] * hm[c]).sum())
-                .collect();
+            let hm = self.h_row(m);
+            let row_h =
+                |p: &[f64], i: usize| -> f64 { hm.iter().map(|&(c, h)| p[i * n + c] * h).sum() };
+            let ph: Vec<f64> = (0..n).map(|i| row_h(p, i)).collect();
             let r_m = self.model.r[(m, m)];
-            let s_m = (0..8).map(|c| hm[c] * ph[c]).sum::<f64>() + r_m;
+            let s_m = hm.iter().map(|&(c, h)| h * ph[c]).sum::<f64>() + r_m;
             if !(s_m.is_finite() && s_m > 0.0) {
                 return None;
             }
             let gain: Vec<f64> = ph.iter().map(|v| v / s_m).collect();
-            let nu = z - (0..8).map(|c| hm[c] * x[c]).sum::<f64>();
+            let nu = z - hm.iter().map(|&(c, h)| h * x[c]).sum::<f64>();
             for (xi, g) in x.iter_mut().zip(&gain) {
                 *xi += g * nu;
             }
@@ -341,9 +601,7 @@ impl DelayLine {
                     p[i * n + j] -= gain[i] * ph[j];
                 }
             }
-            let lph: Vec<f64> = (0..n)
-                .map(|i| (0..8).map(|c| p[i * n + c] * hm[c]).sum())
-                .collect();
+            let lph: Vec<f64> = (0..n).map(|i| row_h(p, i)).collect();
             for i in 0..n {
                 for j in 0..n {
                     p[i * n + j] += -lph[i] * gain[j] + r_m * gain[i] * gain[j];
@@ -352,68 +610,216 @@ impl DelayLine {
             symmetrise(p, n);
             record.gains[(k * 2 + m) * n..(k * 2 + m + 1) * n].copy_from_slice(&gain);
             record.scaled_innovation[k * 2 + m] = nu / s_m;
+            record.variance[k * 2 + m] = s_m;
         }
         Some(())
     }
 
+    /// u = Aᵀ v for the step from sample k to k + 1.
+    fn transpose_apply(&self, rows: &StepRows, v: &[f64], u: &mut [f64]) {
+        u.fill(0.0);
+        for (r, row) in rows.vehicle.iter().enumerate() {
+            for &(c, a) in row {
+                u[c] += a * v[r];
+            }
+        }
+        for r in 8..self.n {
+            u[self.src(r)] += v[r];
+        }
+    }
+
     /// The backward pass: the adjoint λ and the smoothed front point of
     /// every sample; the points behind the front at the start come from
-    /// x_s(0) = x_0 + P_0 λ_0. Global points −(np − 1) … nt − 1.
-    fn smooth(&self, record: &Record, x0: &[f64], p0: &[f64]) -> Vec<f64> {
+    /// x_s(0) = x_0 + P_0 λ_0. Global points −(np − 1) … nt − 1. With
+    /// `with_std`, Λ too, for the variance P_p − P_p Λ P_p of each point.
+    fn smooth(&self, record: &Record, x0: &[f64], p0: &[f64], with_std: bool) -> Backward {
         let (n, np) = (self.n, self.np);
         let nt = record.front_pred.len();
-        let mut profile = vec![0.0; nt + np - 1];
+        let mut y = vec![0.0; nt + np - 1];
+        let mut var = if with_std {
+            vec![0.0; nt + np - 1]
+        } else {
+            Vec::new()
+        };
         let mut lambda = vec![0.0; n];
         let mut u = vec![0.0; n];
+        // Λ and scratch, n × n each, only with_std.
+        let (mut big, mut t) = if with_std {
+            (vec![0.0; n * n], vec![0.0; n * n])
+        } else {
+            (Vec::new(), Vec::new())
+        };
+        let quad = |m: &[f64], row: &[f64]| -> f64 {
+            (0..n)
+                .map(|i| {
+                    row[i]
+                        * m[i * n..(i + 1) * n]
+                            .iter()
+                            .zip(row)
+                            .map(|(a, b)| a * b)
+                            .sum::<f64>()
+                })
+                .sum()
+        };
         for k in (0..nt).rev() {
-            // u = Aᵀ λ_(k+1) (zero past the end).
-            u.fill(0.0);
+            // u = Aᵀ λ_(k+1) and Λ ← Aᵀ Λ_(k+1) A (zero past the end).
             if k + 1 < nt {
-                for (r, row) in self.vehicle_rows.iter().enumerate() {
-                    for &(c, a) in row {
-                        u[c] += a * lambda[r];
-                    }
+                let rows = self.step_rows(k);
+                self.transpose_apply(&rows, &lambda, &mut u);
+                if with_std {
+                    self.congruence(&rows, &mut big, &mut t);
                 }
-                for r in 8..n {
-                    u[self.src(r)] += lambda[r];
-                }
+            } else {
+                u.fill(0.0);
             }
             if k == 0 {
                 // No measurement at the start.
                 for i in 0..np {
                     let row = &p0[(8 + i) * n..(9 + i) * n];
-                    profile[i] = x0[8 + i] + row.iter().zip(&u).map(|(a, b)| a * b).sum::<f64>();
+                    y[i] = x0[8 + i] + row.iter().zip(&u).map(|(a, b)| a * b).sum::<f64>();
+                    if with_std {
+                        var[i] = p0[(8 + i) * n + 8 + i] - quad(&big, row);
+                    }
                 }
-                break;
+                let bias = |b: usize| {
+                    x0[b]
+                        + p0[b * n..(b + 1) * n]
+                            .iter()
+                            .zip(&u)
+                            .map(|(a, c)| a * c)
+                            .sum::<f64>()
+                };
+                return Backward {
+                    y,
+                    var,
+                    bias: (bias(self.bias_acc), bias(self.bias_rate)),
+                };
             }
             // Through the two scalar updates, the last one first.
             for m in [1, 0] {
                 let g = &record.gains[(k * 2 + m) * n..(k * 2 + m + 1) * n];
+                let hm = self.h_row(m);
                 let kt: f64 = g.iter().zip(&u).map(|(a, b)| a * b).sum();
                 let d = record.scaled_innovation[k * 2 + m] - kt;
-                for (c, uc) in u.iter_mut().enumerate().take(8) {
-                    *uc += self.model.h[(m, c)] * d;
+                for &(c, h) in &hm {
+                    u[c] += h * d;
+                }
+                if with_std {
+                    through_update(&mut big, &mut t[..n], n, g, &hm, record.variance[k * 2 + m]);
                 }
             }
             std::mem::swap(&mut lambda, &mut u);
             let row = &record.front_rows[k * n..(k + 1) * n];
-            profile[k + np - 1] =
+            y[k + np - 1] =
                 record.front_pred[k] + row.iter().zip(&lambda).map(|(a, b)| a * b).sum::<f64>();
+            if with_std {
+                var[k + np - 1] = row[self.front] - quad(&big, row);
+            }
         }
-        profile
+        unreachable!("the loop returns at k = 0")
     }
 
-    /// (y_1, y_2) at every sample: the front axle at sample k is point k,
-    /// the rear one np − 1 − frac points behind it, interpolated.
-    fn axles(&self, profile: &[f64], nt: usize) -> Vec<(f64, f64)> {
-        let (np, frac) = (self.np, self.frac);
-        (0..nt)
-            .map(|k| {
-                let j = k + np - 1;
-                let y2 = (1.0 - frac) * profile[j + 1 - np] + frac * profile[j + 2 - np];
-                (profile[j], y2)
+    /// Λ ← Aᵀ Λ A through the structure (`t` is n × n scratch).
+    fn congruence(&self, rows: &StepRows, big: &mut [f64], t: &mut [f64]) {
+        let n = self.n;
+        // t = Λ A, row by row: (Λ A)[i][c] = Σ_r Λ[i][r] A[r][c].
+        for i in 0..n {
+            let li = &big[i * n..(i + 1) * n];
+            let ti = &mut t[i * n..(i + 1) * n];
+            ti.fill(0.0);
+            for (r, row) in rows.vehicle.iter().enumerate() {
+                for &(c, a) in row {
+                    ti[c] += li[r] * a;
+                }
+            }
+            for r in 8..n {
+                ti[self.src(r)] += li[r];
+            }
+        }
+        // Λ = Aᵀ t: (Aᵀ t)[c][j] = Σ_r A[r][c] t[r][j].
+        big.fill(0.0);
+        for (r, row) in rows.vehicle.iter().enumerate() {
+            for &(c, a) in row {
+                for j in 0..n {
+                    big[c * n + j] += a * t[r * n + j];
+                }
+            }
+        }
+        for r in 8..n {
+            let c = self.src(r);
+            for j in 0..n {
+                big[c * n + j] += t[r * n + j];
+            }
+        }
+    }
+
+    /// (y_1, y_2) at every sample: the front axle at sample k is global
+    /// point k, the rear one interpolated at its bracket.
+    fn axles(&self, profile: &[f64]) -> Vec<(f64, f64)> {
+        let offset = self.np as isize - 1;
+        self.rear
+            .iter()
+            .enumerate()
+            .map(|(k, b)| {
+                let i = (b.left + offset) as usize;
+                let y2 = (1.0 - b.frac) * profile[i] + b.frac * profile[i + 1];
+                (profile[k + self.np - 1], y2)
             })
             .collect()
+    }
+}
+
+/// One step of the vehicle from the 12 inputs {u (4), u̇ (4), y_now (2),
+/// y_next (2)}: the Newmark increment form, linear in them.
+fn vehicle_step(
+    model: &Model,
+    c: &Constants,
+    k_eff_inv: &Matrix4<f64>,
+    input: &[f64; 12],
+) -> [f64; 8] {
+    let u = Vector4::from_column_slice(&input[0..4]);
+    let v = Vector4::from_column_slice(&input[4..8]);
+    let a = model.acceleration(&u, &v, &Vector2::new(input[8], input[9]));
+    let f = model.params.interaction_force(input[10], input[11]);
+    let inertia = v.zip_map(&a, |v, a| c.inertia_increment_history(v, a));
+    let damping = v.zip_map(&a, |v, a| c.damping_increment_history(v, a));
+    let du = k_eff_inv * (f - model.k * u + model.m * inertia + model.c * damping);
+    let mut out = [0.0; 8];
+    for i in 0..4 {
+        out[i] = u[i] + du[i];
+        out[4 + i] = c.velocity_from_displacement(du[i], 0.0, v[i], a[i]);
+    }
+    out
+}
+
+/// Λ ← Lᵀ Λ L + h hᵀ / s for one scalar update, L = I − g hᵀ, h sparse:
+/// Lᵀ Λ L = Λ − h (Λ g)ᵀ − (Λ g) hᵀ + (gᵀ Λ g) h hᵀ (`wg` is n scratch).
+fn through_update(
+    big: &mut [f64],
+    wg: &mut [f64],
+    n: usize,
+    g: &[f64],
+    h: &[(usize, f64)],
+    s: f64,
+) {
+    for i in 0..n {
+        wg[i] = big[i * n..(i + 1) * n]
+            .iter()
+            .zip(g)
+            .map(|(a, b)| a * b)
+            .sum();
+    }
+    let gwg: f64 = wg.iter().zip(g).map(|(a, b)| a * b).sum();
+    for &(c, hc) in h {
+        for j in 0..n {
+            big[c * n + j] -= hc * wg[j];
+            big[j * n + c] -= wg[j] * hc;
+        }
+    }
+    for &(c1, h1) in h {
+        for &(c2, h2) in h {
+            big[c1 * n + c2] += h1 * h2 * (gwg + 1.0 / s);
+        }
     }
 }
 

@@ -126,10 +126,12 @@ impl KalmanEstimator {
         // The map back to the committed point is needed, now and in the
         // window, only if that point is within the lag.
         let smooths = self.elapsed >= keep_from;
+        let distance = self.model.kalman.speed * dt;
         let (filtered, map) = filter_step(
             &mut self.model,
             &self.current,
             dt,
+            distance,
             acc_s,
             pitch_rate,
             smooths,
