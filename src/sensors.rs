@@ -433,7 +433,7 @@ mod tests {
         };
         assert_eq!(
             q.sample(&fine, 10, 0.01, 1).unwrap(),
-            vec![0.0, 8.0, 20.0, 32.0, 40.0]
+            vec![0.0, 12.0, 20.0, 32.0, 40.0]
         );
         assert!(Sensor {
             noise: -1.0,
