@@ -1,6 +1,7 @@
 //! The `driveby` co-simulation master: loads the HalfCar, Track, Road and
 //! ProfileEstimator FMUs through the `fmi` crate, runs the paper's road,
-//! track and damage cases, and writes CSV, JSON and figures.
+//! track and damage cases, and writes CSV, JSON and figures; and estimates
+//! the profile of a recorded pass (`driveby estimate`, in-process).
 //!
 //! The simulation goes through the FMUs' C API only. The core library is
 //! used in-process for parameter types, for the monolithic reference that
@@ -14,10 +15,13 @@ pub mod cases;
 pub mod cosim;
 /// Damage detection lives in the core (pure numerics); re-exported for the master.
 pub use driveby_core::damage;
+pub mod estimate;
 pub mod estimation;
+pub mod field;
 pub mod fmu;
 pub mod output;
 pub mod plot;
+pub mod recorded;
 pub mod run;
 pub mod vehicle;
 

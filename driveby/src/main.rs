@@ -4,16 +4,21 @@
 
 #![forbid(unsafe_code)]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use driveby::cases::{self, DamageReport, TrackReport};
 use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
 use driveby::damage::Zone;
+use driveby::estimate::{EstimateOptions, Source, Surface};
 use driveby::estimation::{Estimation, EstimationReport, Method};
+use driveby::field::{field, FieldOptions};
 use driveby::fmu::install_logger;
+use driveby::recorded::read_pass;
+use driveby::vehicle::load_overrides;
 use driveby::Error;
+use driveby_core::kalman::BiasPrior;
 
 #[derive(Parser)]
 #[command(
@@ -76,15 +81,28 @@ struct Cli {
     /// Seed of the road's random phases and of the sensor noise.
     #[arg(long, global = true, default_value_t = 1)]
     seed: u64,
-    /// How the profile is calculated from the measured signals.
-    #[arg(long, global = true, value_enum, default_value_t = Method::Direct)]
-    method: Method,
-    /// White noise added to the measured bounce acceleration, m/s^2 (standard deviation).
+    /// How the profile is calculated from the measured signals [estimate: kalman; the others: direct].
+    #[arg(long, global = true, value_enum)]
+    method: Option<Method>,
+    /// White noise added to the measured bounce acceleration, m/s^2 (standard deviation)
+    /// [0; estimate: the noise the filter assumes, estimated from the data when not given].
+    #[arg(long, global = true)]
+    noise_acc: Option<f64>,
+    /// White noise added to the measured pitch rate, rad/s (standard deviation) [as --noise-acc].
+    #[arg(long, global = true)]
+    noise_pitch_rate: Option<f64>,
+    /// Prior standard deviation of the accelerometer's bias in the road smoother, m/s^2 (estimate; 0: none).
+    #[arg(long, global = true, default_value_t = 0.1)]
+    bias_acc_std: f64,
+    /// Prior standard deviation of the gyroscope's bias in the road smoother, rad/s (estimate; 0: none).
+    #[arg(long, global = true, default_value_t = 1e-3)]
+    bias_pitch_rate_std: f64,
+    /// Random-walk density of the accelerometer's bias, m/s^2 per sqrt(s) (estimate).
     #[arg(long, global = true, default_value_t = 0.0)]
-    noise_acc: f64,
-    /// White noise added to the measured pitch rate, rad/s (standard deviation).
+    bias_acc_walk: f64,
+    /// Random-walk density of the gyroscope's bias, rad/s per sqrt(s) (estimate).
     #[arg(long, global = true, default_value_t = 0.0)]
-    noise_pitch_rate: f64,
+    bias_pitch_rate_walk: f64,
     /// Lag of the estimator FMU's fixed-lag smoother, s (kalman).
     #[arg(long, global = true, default_value_t = 2.0)]
     lag: f64,
@@ -94,6 +112,21 @@ struct Cli {
     /// Newmark gamma of the damped direct method.
     #[arg(long, global = true, default_value_t = 0.6)]
     damped_gamma: f64,
+    /// Spacing of the estimated profile's grid along the line, m (estimate, field).
+    #[arg(long, global = true, default_value_t = 0.02)]
+    grid: f64,
+    /// Internal steps of the field case's truth per sensor period.
+    #[arg(long, global = true, default_value_t = 20)]
+    truth_substeps: usize,
+    /// A speed log for the field case, CSV with columns time (s), speed (m/s).
+    #[arg(long, global = true)]
+    speed_profile: Option<PathBuf>,
+    /// Constant bias of the field case's accelerometer, m/s^2.
+    #[arg(long, global = true, default_value_t = 0.0)]
+    bias_acc: f64,
+    /// Constant bias of the field case's gyroscope, rad/s.
+    #[arg(long, global = true, default_value_t = 0.0)]
+    bias_pitch_rate: f64,
     /// A measured road profile, CSV of x, y (m), instead of the ISO 8608 one.
     #[arg(long, global = true)]
     profile: Option<PathBuf>,
@@ -102,7 +135,7 @@ struct Cli {
     quiet: bool,
 }
 
-#[derive(Subcommand, Clone, Copy, PartialEq, Eq)]
+#[derive(Subcommand, Clone, PartialEq)]
 enum Command {
     /// Figure 2(a): Road -> HalfCar (road preset) -> ProfileEstimator.
     Road,
@@ -110,8 +143,22 @@ enum Command {
     Track,
     /// Figure 3: healthy and damaged track, and the damage report.
     Damage,
-    /// All three (the default).
+    /// All four: road, track, damage and field (the default).
     All,
+    /// The profile of a recorded pass: a CSV with columns time (s), acc_s (m/s^2),
+    /// pitch_rate (rad/s) and speed (m/s) or position (m, front axle); writes
+    /// OUT/<stem>.profile.csv (x, y, y_std[, y_2]), OUT/<stem>.json and OUT/<stem>.png.
+    Estimate {
+        /// The pass.
+        pass: PathBuf,
+        /// The surface ridden, and so the Table 1 preset (--vehicle-params overrides it).
+        #[arg(long, value_enum, default_value_t = Surface::Road)]
+        vehicle: Surface,
+    },
+    /// Field data: the road case with a truth finer than the sensor
+    /// (--truth-substeps), sensor noise and bias, constant speed or --speed-profile;
+    /// every method on it, in-process.
+    Field,
 }
 
 fn zone_text(z: &Option<Zone>) -> String {
@@ -177,8 +224,68 @@ fn damage_text(d: &DamageReport) -> String {
     )
 }
 
+fn bias_prior(cli: &Cli) -> BiasPrior {
+    BiasPrior {
+        acc_std: cli.bias_acc_std,
+        pitch_rate_std: cli.bias_pitch_rate_std,
+        acc_walk: cli.bias_acc_walk,
+        pitch_rate_walk: cli.bias_pitch_rate_walk,
+    }
+}
+
+fn estimate(cli: &Cli, pass_file: &Path, surface: Surface) -> Result<(), Error> {
+    let params = match &cli.vehicle_params {
+        Some(f) => load_overrides(surface.preset(), f)?,
+        None => surface.preset(),
+    };
+    let pass = read_pass(pass_file, cli.x_start.unwrap_or(0.0))?;
+    let options = EstimateOptions {
+        surface,
+        params,
+        method: cli.method.unwrap_or(Method::Kalman),
+        noise_acc: cli.noise_acc,
+        noise_pitch_rate: cli.noise_pitch_rate,
+        prior_gd_n0: cli.prior_gd,
+        bias: bias_prior(cli),
+        grid: cli.grid,
+        damped_gamma: cli.damped_gamma,
+        direct_y_start: (0.0, 0.0),
+    };
+    let mut e = driveby::estimate::estimate(&pass, pass_file, &options)?;
+    let stem = pass_file
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "pass".into());
+    driveby::estimate::write(&cli.out, &stem, &mut e)?;
+    if !cli.quiet {
+        let s = &e.summary;
+        let said = |v: (f64, Source)| match v.1 {
+            Source::Given => format!("{:.2e}", v.0),
+            Source::EstimatedFromTheData => format!("{:.2e} (estimated from the data)", v.0),
+        };
+        println!(
+            "estimate: {} samples, {:.1} m at {:.1}-{:.1} m/s; noise {} m/s^2, {} rad/s{}; profile band RMS {:.3} mm -> {}",
+            s.samples,
+            s.x_front_m.1 - s.x_front_m.0,
+            s.speed_min_max_mean.0,
+            s.speed_min_max_mean.1,
+            said(s.noise_acc),
+            said(s.noise_pitch_rate),
+            s.bias_estimate
+                .map(|b| format!("; biases found {:.3e} m/s^2, {:.3e} rad/s", b.0, b.1))
+                .unwrap_or_default(),
+            s.band_rms_m[0] * 1e3,
+            cli.out.join(format!("{stem}.profile.csv")).display()
+        );
+    }
+    Ok(())
+}
+
 fn run(cli: &Cli) -> Result<(), Error> {
-    let command = cli.command.unwrap_or(Command::All);
+    let command = cli.command.clone().unwrap_or(Command::All);
+    if let Command::Estimate { pass, vehicle } = &command {
+        return estimate(cli, pass, *vehicle);
+    }
     let o = Options {
         fmu_dir: cli.fmu_dir.clone(),
         speed: cli.speed,
@@ -188,9 +295,9 @@ fn run(cli: &Cli) -> Result<(), Error> {
         vehicle_file: cli.vehicle_params.clone(),
         progress: !cli.quiet,
         estimation: Estimation {
-            method: cli.method,
-            noise_acc: cli.noise_acc,
-            noise_pitch_rate: cli.noise_pitch_rate,
+            method: cli.method.unwrap_or(Method::Direct),
+            noise_acc: cli.noise_acc.unwrap_or(0.0),
+            noise_pitch_rate: cli.noise_pitch_rate.unwrap_or(0.0),
             seed: cli.seed,
             lag: cli.lag,
             prior_gd_n0: cli.prior_gd,
@@ -251,6 +358,29 @@ fn run(cli: &Cli) -> Result<(), Error> {
             "damage: {} -> {}",
             damage_text(&d),
             out.join("damage.png").display()
+        ));
+    }
+    if matches!(command, Command::Field | Command::All) {
+        let f = FieldOptions {
+            truth_substeps: cli.truth_substeps,
+            speed_profile: cli.speed_profile.clone(),
+            bias: (cli.bias_acc, cli.bias_pitch_rate),
+            bias_prior: bias_prior(cli),
+            grid: cli.grid,
+        };
+        let r = field(&o, &road, &f, out)?;
+        let methods: Vec<String> = r
+            .methods
+            .iter()
+            .map(|m| format!("{} {:.3} %", m.method, m.band_error_percent))
+            .collect();
+        say(format!(
+            "field:  truth at {} substeps, {:.1}-{:.1} m/s, 1-30 m band error: {} -> {}",
+            cli.truth_substeps,
+            r.speed_min_max.0,
+            r.speed_min_max.1,
+            methods.join("; "),
+            out.join("field.png").display()
         ));
     }
     say(format!(

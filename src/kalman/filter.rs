@@ -58,7 +58,7 @@ pub(super) fn filter_step(
     acc_s: f64,
     pitch_rate: f64,
     with_map: bool,
-) -> Result<(Filtered, Option<Affine>), KalmanError> {
+) -> Result<(Filtered, Option<Affine>, Cov), KalmanError> {
     for (name, value) in [("acc_s", acc_s), ("pitch_rate", pitch_rate)] {
         if !value.is_finite() {
             return Err(KalmanError::Sample { name, value });
@@ -86,7 +86,7 @@ pub(super) fn filter_step(
         return Err(overflow);
     }
     if !with_map {
-        return Ok((Filtered { x, p }, None));
+        return Ok((Filtered { x, p }, None, p_p));
     }
 
     // Smoother gain G = P_f Aᵀ P_p⁻¹, by solving P_p Gᵀ = A P_f; P_p can
@@ -108,7 +108,7 @@ pub(super) fn filter_step(
     if !(map.g.iter().all(|v| v.is_finite()) && map.c.iter().all(|v| v.is_finite())) {
         return Err(overflow);
     }
-    Ok((Filtered { x, p }, Some(map)))
+    Ok((Filtered { x, p }, Some(map), p_p))
 }
 
 pub(super) fn symmetric(p: Cov) -> Cov {

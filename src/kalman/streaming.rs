@@ -127,7 +127,7 @@ impl KalmanEstimator {
         // window, only if that point is within the lag.
         let smooths = self.elapsed >= keep_from;
         let distance = self.model.kalman.speed * dt;
-        let (filtered, map) = filter_step(
+        let (filtered, map, _) = filter_step(
             &mut self.model,
             &self.current,
             dt,

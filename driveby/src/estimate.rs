@@ -1,0 +1,539 @@
+//! `driveby estimate PASS.csv`: the profile of a recorded pass, on a
+//! uniform grid along the line, with its standard deviation, a JSON
+//! summary and a figure. Runs the core's estimators in-process (no FMU):
+//! on a road the joint rigid-road smoother with sensor-bias states, on a
+//! track the per-axle smoother (the two wheels' loaded profiles differ),
+//! or the paper's direct method.
+
+use std::path::{Path, PathBuf};
+
+use driveby_core::band::{band_pass, rms, BAND};
+use driveby_core::inverse::estimate_profile;
+use driveby_core::kalman::{
+    smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidOptions, RigidPass,
+    RIGID_NOISE_FLOOR,
+};
+use driveby_core::HalfCarParams;
+use plotters::style::RGBColor;
+use serde::Serialize;
+
+use crate::estimation::{Method, KALMAN_GAMMA, KALMAN_Y_START, ROAD_PRIOR, TRACK_PRIOR};
+use crate::plot::{self, Figure, Panel, Series};
+use crate::recorded::Pass;
+use crate::Error;
+
+/// Which surface the vehicle rode: the Table 1 preset and the profile model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Surface {
+    /// A rigid road: both axles ride one profile.
+    Road,
+    /// A railway track: each wheel's loaded profile on its own.
+    Track,
+}
+
+impl Surface {
+    /// The Table 1 column.
+    pub fn preset(self) -> HalfCarParams {
+        match self {
+            Surface::Road => HalfCarParams::ROAD,
+            Surface::Track => HalfCarParams::TRACK,
+        }
+    }
+
+    fn prior(self) -> f64 {
+        match self {
+            Surface::Road => ROAD_PRIOR,
+            Surface::Track => TRACK_PRIOR,
+        }
+    }
+}
+
+/// The estimation of a recorded pass.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct EstimateOptions {
+    /// Road or track.
+    pub surface: Surface,
+    /// The vehicle (the preset with any overrides).
+    #[serde(skip)]
+    pub params: HalfCarParams,
+    /// Estimator.
+    pub method: Method,
+    /// Noise standard deviations, m/s² and rad/s (None: estimated from the data).
+    pub noise_acc: Option<f64>,
+    /// See `noise_acc`.
+    pub noise_pitch_rate: Option<f64>,
+    /// G_d(n0) of the profile prior, m³ (None: the surface's).
+    pub prior_gd_n0: Option<f64>,
+    /// The sensor biases the road smoother models.
+    pub bias: BiasPrior,
+    /// Spacing of the output grid, m.
+    pub grid: f64,
+    /// γ of the damped direct method.
+    pub damped_gamma: f64,
+    /// The direct methods' profile at the start (a recorded pass does not
+    /// know it: 0; a simulated one may give the truth).
+    pub direct_y_start: (f64, f64),
+}
+
+/// Where a noise level came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Source {
+    /// `--noise-acc` / `--noise-pitch-rate`.
+    Given,
+    /// From the data: the median absolute second difference (white noise
+    /// of std σ has second differences of std √6 σ; the signal's own at the
+    /// sample rate are far smaller).
+    EstimatedFromTheData,
+}
+
+/// The JSON summary of an estimated pass.
+#[derive(Debug, Clone, Serialize)]
+pub struct EstimateSummary {
+    /// The pass file.
+    pub input: PathBuf,
+    /// Samples.
+    pub samples: usize,
+    /// Sample period, s.
+    pub dt_s: f64,
+    /// Duration, s.
+    pub duration_s: f64,
+    /// Front-axle start and end, m.
+    pub x_front_m: (f64, f64),
+    /// Whether positions were integrated from the speed column.
+    pub position_from_speed: bool,
+    /// Speed range and mean, m/s.
+    pub speed_min_max_mean: (f64, f64, f64),
+    /// The options.
+    pub options: EstimateOptions,
+    /// Noise used, m/s², and its source.
+    pub noise_acc: (f64, Source),
+    /// Noise used, rad/s, and its source.
+    pub noise_pitch_rate: (f64, Source),
+    /// The biases the road smoother found (accelerometer m/s², gyroscope rad/s).
+    pub bias_estimate: Option<(f64, f64)>,
+    /// The output grid's first and last x, m, and its points.
+    pub grid_m: (f64, f64, usize),
+    /// RMS of the estimated profile in the 1–30 m band (front axle, and
+    /// rear where there is one), m.
+    pub band_rms_m: Vec<f64>,
+    /// What y_std means.
+    pub y_std_note: &'static str,
+    /// The files written.
+    pub outputs: Vec<PathBuf>,
+}
+
+/// The estimate on the output grid.
+#[derive(Debug, Clone)]
+pub struct Estimated {
+    /// Grid, m.
+    pub x: Vec<f64>,
+    /// Profile, m.
+    pub y: Vec<f64>,
+    /// Its standard deviation, m (None for the direct methods).
+    pub y_std: Option<Vec<f64>>,
+    /// The rear axle's profile at the same x, where the rear axle passed (per-axle estimators).
+    pub y_2: Option<Vec<Option<f64>>>,
+    /// The summary.
+    pub summary: EstimateSummary,
+}
+
+/// The std σ of white noise on `signal`, from its second differences
+/// (robust: the median absolute value, 0.6745 σ for a normal variable).
+pub fn noise_from_data(signal: &[f64]) -> f64 {
+    let mut d: Vec<f64> = signal
+        .windows(3)
+        .map(|w| (w[2] - 2.0 * w[1] + w[0]).abs())
+        .collect();
+    if d.is_empty() {
+        return 0.0;
+    }
+    let mid = d.len() / 2;
+    let (_, median, _) = d.select_nth_unstable_by(mid, |a, b| a.total_cmp(b));
+    *median / 0.6745 / 6f64.sqrt()
+}
+
+/// Linear interpolation of (xs, ys) at x; None outside [xs₀, xs_last].
+fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Option<f64> {
+    let n = xs.len();
+    if n == 0 || x < xs[0] || x > xs[n - 1] {
+        return None;
+    }
+    let i = xs.partition_point(|&v| v <= x).clamp(1, n - 1);
+    let (x0, x1) = (xs[i - 1], xs[i]);
+    let s = if x1 > x0 { (x - x0) / (x1 - x0) } else { 0.0 };
+    Some(ys[i - 1] + s * (ys[i] - ys[i - 1]))
+}
+
+/// The grid of spacing `dx` inside [a, b].
+fn grid(a: f64, b: f64, dx: f64) -> Vec<f64> {
+    let first = (a / dx - 1e-9).ceil() as i64;
+    let last = (b / dx + 1e-9).floor() as i64;
+    (first..=last).map(|i| i as f64 * dx).collect()
+}
+
+/// Estimates the profile of `pass` (read from `input`).
+pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estimated, Error> {
+    if !(o.grid.is_finite() && o.grid > 0.0 && 2.0 * o.grid <= BAND.0) {
+        return Err(Error::Input(format!(
+            "--grid must be > 0 and at most {} m (half the band's shortest wave), got {}",
+            BAND.0 / 2.0,
+            o.grid
+        )));
+    }
+    let given = |v: Option<f64>, name: &str| -> Result<Option<f64>, Error> {
+        match v {
+            Some(x) if !(x.is_finite() && x > 0.0) => Err(Error::Input(format!(
+                "--{name} must be finite and > 0, got {x}"
+            ))),
+            _ => Ok(v),
+        }
+    };
+    let noise =
+        |v: Option<f64>, name: &str, signal: &[f64], floor: f64| -> Result<(f64, Source), Error> {
+            Ok(match given(v, name)? {
+                Some(x) => (x, Source::Given),
+                None => (
+                    noise_from_data(signal).max(floor),
+                    Source::EstimatedFromTheData,
+                ),
+            })
+        };
+    let noise_acc = noise(o.noise_acc, "noise-acc", &pass.acc_s, RIGID_NOISE_FLOOR.0)?;
+    let noise_rate = noise(
+        o.noise_pitch_rate,
+        "noise-pitch-rate",
+        &pass.pitch_rate,
+        RIGID_NOISE_FLOOR.1,
+    )?;
+    o.bias
+        .validate()
+        .map_err(|e| Error::Input(format!("bias prior: {e}")))?;
+    let n = pass.t.len();
+    let mean_speed = (pass.x_front[n - 1] - pass.x_front[0]) / (pass.t[n - 1] - pass.t[0]);
+    let kalman = KalmanParams {
+        noise_acc: noise_acc.0,
+        noise_pitch_rate: noise_rate.0,
+        prior_gd_n0: o.prior_gd_n0.unwrap_or(o.surface.prior()),
+        speed: mean_speed,
+        ..KalmanParams::default()
+    };
+    let wheelbase = o.params.wheelbase();
+    let fail = |what: &str| {
+        let what = what.to_string();
+        move |e: String| Error::Input(format!("{}: {what}: {e}", input.display()))
+    };
+    let x = grid(pass.x_front[0], pass.x_front[n - 1], o.grid);
+    if x.len() < 8 {
+        return Err(Error::Input(format!(
+            "{}: the pass covers {:.3} m: too short for a profile on a {} m grid",
+            input.display(),
+            pass.x_front[n - 1] - pass.x_front[0],
+            o.grid
+        )));
+    }
+    let on_grid = |xs: &[f64], ys: &[f64]| -> Vec<f64> {
+        x.iter()
+            .map(|&x| interpolate(xs, ys, x).unwrap_or(f64::NAN))
+            .collect()
+    };
+    let rear_x: Vec<f64> = pass.x_front.iter().map(|x| x - wheelbase).collect();
+    let rear_on_grid = |ys: &[f64]| -> Vec<Option<f64>> {
+        x.iter().map(|&x| interpolate(&rear_x, ys, x)).collect()
+    };
+    let (y, y_std, y_2, bias) = match (o.method, o.surface) {
+        (Method::Kalman, Surface::Road) => {
+            let rp = RigidPass {
+                dt: pass.dt,
+                x_front: &pass.x_front,
+                acc_s: &pass.acc_s,
+                pitch_rate: &pass.pitch_rate,
+            };
+            let options = RigidOptions {
+                bias: o.bias,
+                with_std: true,
+            };
+            let p = smooth_rigid_pass(
+                o.params,
+                KALMAN_GAMMA,
+                kalman,
+                &rp,
+                KALMAN_Y_START[0],
+                options,
+            )
+            .map_err(|e| fail("kalman rigid-road smoother")(e.to_string()))?;
+            (
+                on_grid(&p.x, &p.y),
+                Some(on_grid(&p.x, &p.y_std)),
+                None,
+                Some(p.bias),
+            )
+        }
+        (Method::Kalman, Surface::Track) => {
+            let y0 = (KALMAN_Y_START[0], KALMAN_Y_START[1]);
+            let s = smooth_profile_pass(
+                o.params,
+                KALMAN_GAMMA,
+                kalman,
+                &pass.t,
+                &pass.x_front,
+                &pass.acc_s,
+                &pass.pitch_rate,
+                y0,
+            )
+            .map_err(|e| fail("kalman smoother")(e.to_string()))?;
+            let y1: Vec<f64> = s.iter().map(|s| s.smoothed.0).collect();
+            let y2: Vec<f64> = s.iter().map(|s| s.smoothed.1).collect();
+            let sd: Vec<f64> = s.iter().map(|s| s.smoothed_std.0).collect();
+            (
+                on_grid(&pass.x_front, &y1),
+                Some(on_grid(&pass.x_front, &sd)),
+                Some(rear_on_grid(&y2)),
+                None,
+            )
+        }
+        (Method::Direct | Method::Damped, _) => {
+            let gamma = if o.method == Method::Damped {
+                o.damped_gamma
+            } else {
+                0.5
+            };
+            let e = estimate_profile(
+                o.params,
+                gamma,
+                &pass.t,
+                &pass.acc_s,
+                &pass.pitch_rate,
+                o.direct_y_start,
+            )
+            .map_err(|e| fail("direct method")(e.to_string()))?;
+            let y1: Vec<f64> = e.iter().map(|p| p.0).collect();
+            let y2: Vec<f64> = e.iter().map(|p| p.1).collect();
+            (
+                on_grid(&pass.x_front, &y1),
+                None,
+                Some(rear_on_grid(&y2)),
+                None,
+            )
+        }
+    };
+    if !y.iter().all(|v| v.is_finite()) {
+        return Err(Error::Input(format!(
+            "{}: the estimate is not finite: the samples are out of any physical range",
+            input.display()
+        )));
+    }
+    let band = |ys: &[f64]| {
+        band_pass(ys, o.grid, BAND.0, BAND.1)
+            .map(|b| rms(&b))
+            .unwrap_or(f64::NAN)
+    };
+    let mut band_rms = vec![band(&y)];
+    if let Some(y2) = &y_2 {
+        let covered: Vec<f64> = y2.iter().flatten().copied().collect();
+        if covered.len() >= 8 && BAND.1 < covered.len() as f64 * o.grid {
+            band_rms.push(band(&covered));
+        }
+    }
+    let speeds = &pass.speed;
+    let summary = EstimateSummary {
+        input: input.to_path_buf(),
+        samples: n,
+        dt_s: pass.dt,
+        duration_s: pass.t[n - 1] - pass.t[0],
+        x_front_m: (pass.x_front[0], pass.x_front[n - 1]),
+        position_from_speed: pass.position_from_speed,
+        speed_min_max_mean: (
+            speeds.iter().copied().fold(f64::MAX, f64::min),
+            speeds.iter().copied().fold(f64::MIN, f64::max),
+            mean_speed,
+        ),
+        options: *o,
+        noise_acc,
+        noise_pitch_rate: noise_rate,
+        bias_estimate: bias,
+        grid_m: (x[0], x[x.len() - 1], x.len()),
+        band_rms_m: band_rms,
+        y_std_note: "posterior standard deviation of the profile itself: it includes the unobservable level (the prior's 1 cm), so it is far above the error within the 1-30 m band",
+        outputs: Vec::new(),
+    };
+    Ok(Estimated {
+        x,
+        y,
+        y_std,
+        y_2,
+        summary,
+    })
+}
+
+/// Writes `<stem>.profile.csv`, `<stem>.json`, `<stem>.png` and `.svg` into
+/// `dir`: each first to a hidden temporary file, renamed when all are
+/// written, so a failure leaves nothing half-written.
+pub fn write(dir: &Path, stem: &str, e: &mut Estimated) -> Result<(), Error> {
+    let out_err = |path: &Path| {
+        let path = path.to_path_buf();
+        move |err: std::io::Error| Error::Output {
+            path,
+            message: err.to_string(),
+        }
+    };
+    std::fs::create_dir_all(dir).map_err(out_err(dir))?;
+    let finals = [
+        dir.join(format!("{stem}.profile.csv")),
+        dir.join(format!("{stem}.json")),
+        dir.join(format!("{stem}.png")),
+        dir.join(format!("{stem}.svg")),
+    ];
+    // plot::save writes <figure stem>.png and .svg.
+    let figure_stem = dir.join(format!(".{stem}.figure-tmp"));
+    let temps = [
+        dir.join(format!(".{stem}.profile.csv.tmp")),
+        dir.join(format!(".{stem}.json.tmp")),
+        figure_stem.with_extension("png"),
+        figure_stem.with_extension("svg"),
+    ];
+    e.summary.outputs = finals.to_vec();
+    let result = (|| {
+        std::fs::write(&temps[0], csv(e)).map_err(out_err(&finals[0]))?;
+        let json = serde_json::to_string_pretty(&e.summary).map_err(|err| Error::Output {
+            path: finals[1].clone(),
+            message: err.to_string(),
+        })?;
+        std::fs::write(&temps[1], json + "\n").map_err(out_err(&finals[1]))?;
+        plot::save(&figure(e), &figure_stem)?;
+        for (t, f) in temps.iter().zip(&finals) {
+            std::fs::rename(t, f).map_err(out_err(f))?;
+        }
+        Ok(())
+    })();
+    if result.is_err() {
+        for t in &temps {
+            let _ = std::fs::remove_file(t);
+        }
+    }
+    result
+}
+
+fn csv(e: &Estimated) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::from("x,y,y_std");
+    if e.y_2.is_some() {
+        s += ",y_2";
+    }
+    s += "\n";
+    for i in 0..e.x.len() {
+        let _ = write!(s, "{},{}", e.x[i], e.y[i]);
+        let _ = match &e.y_std {
+            Some(sd) => write!(s, ",{}", sd[i]),
+            None => write!(s, ","),
+        };
+        if let Some(y2) = &e.y_2 {
+            let _ = match y2[i] {
+                Some(v) => write!(s, ",{v}"),
+                None => write!(s, ","),
+            };
+        }
+        s += "\n";
+    }
+    s
+}
+
+const FRONT: RGBColor = RGBColor(220, 50, 40);
+const REAR: RGBColor = RGBColor(40, 110, 200);
+
+fn figure(e: &Estimated) -> Figure {
+    let mm = |ys: &[f64]| -> Vec<(f64, f64)> {
+        e.x.iter().zip(ys).map(|(x, y)| (*x, y * 1e3)).collect()
+    };
+    let banded = |ys: &[f64]| {
+        band_pass(ys, e.summary.options.grid, BAND.0, BAND.1).unwrap_or_else(|_| ys.to_vec())
+    };
+    let rear: Option<(Vec<f64>, Vec<f64>)> = e.y_2.as_ref().map(|y2| {
+        e.x.iter()
+            .zip(y2)
+            .filter_map(|(x, y)| y.map(|y| (*x, y)))
+            .unzip()
+    });
+    let mut raw = vec![Series {
+        label: "front axle".into(),
+        color: FRONT,
+        width: 2,
+        points: mm(&e.y),
+    }];
+    let mut band = vec![Series {
+        label: "front axle".into(),
+        color: FRONT,
+        width: 2,
+        points: mm(&banded(&e.y)),
+    }];
+    if let Some((xs, ys)) = &rear {
+        if ys.len() >= 8 {
+            raw.push(Series {
+                label: "rear axle".into(),
+                color: REAR,
+                width: 1,
+                points: xs.iter().zip(ys).map(|(x, y)| (*x, y * 1e3)).collect(),
+            });
+            let b = band_pass(ys, e.summary.options.grid, BAND.0, BAND.1)
+                .unwrap_or_else(|_| ys.clone());
+            band.push(Series {
+                label: "rear axle".into(),
+                color: REAR,
+                width: 1,
+                points: xs.iter().zip(&b).map(|(x, y)| (*x, y * 1e3)).collect(),
+            });
+        }
+    }
+    let method = serde_json::to_value(e.summary.options.method)
+        .ok()
+        .and_then(|v| v.as_str().map(String::from))
+        .unwrap_or_default();
+    let name = e
+        .summary
+        .input
+        .file_name()
+        .map(|f| f.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    Figure {
+        x_label: "position along the line, m".into(),
+        y_label: "profile, mm".into(),
+        panels: vec![
+            Panel {
+                caption: format!(
+                    "{name}: profile as estimated ({method}; its level is not observable)"
+                ),
+                series: raw,
+            },
+            Panel {
+                caption: format!(
+                    "in the 1-30 m band: RMS {:.2} mm (front axle)",
+                    e.summary.band_rms_m[0] * 1e3
+                ),
+                series: band,
+            },
+        ],
+        shade: None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn noise_from_the_data_finds_white_noise() {
+        let n = driveby_core::road::white_noise(3, 0.01, 20_000);
+        let smooth: Vec<f64> = (0..20_000).map(|k| (k as f64 * 1e-3).sin()).collect();
+        let s: Vec<f64> = smooth.iter().zip(&n).map(|(a, b)| a + b).collect();
+        let est = noise_from_data(&s);
+        assert!((est / 0.01 - 1.0).abs() < 0.03, "{est}");
+    }
+
+    #[test]
+    fn grid_and_interpolation() {
+        assert_eq!(grid(0.01, 0.1, 0.02).len(), 5);
+        assert_eq!(interpolate(&[0.0, 1.0], &[0.0, 2.0], 0.25), Some(0.5));
+        assert_eq!(interpolate(&[0.0, 1.0], &[0.0, 2.0], 1.5), None);
+    }
+}

@@ -1,0 +1,291 @@
+//! Field passes and recorded data: the `field` case and `driveby estimate`
+//! (in-process estimators, no FMU).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use driveby::cosim::{Options, RoadOptions};
+use driveby::estimation::{Estimation, Method};
+use driveby::field::{field, FieldOptions};
+use driveby_core::band::{band_error, BAND};
+use driveby_core::kalman::BiasPrior;
+
+fn out(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("driveby-recorded-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn options(noise: (f64, f64)) -> Options {
+    Options {
+        fmu_dir: PathBuf::from("/nonexistent"),
+        speed: 20.0,
+        dt: 1e-3,
+        x_start: None,
+        x_end: None,
+        vehicle_file: None,
+        progress: false,
+        estimation: Estimation {
+            method: Method::Kalman,
+            noise_acc: noise.0,
+            noise_pitch_rate: noise.1,
+            seed: 1,
+            ..Estimation::default()
+        },
+    }
+}
+
+fn road() -> RoadOptions {
+    RoadOptions {
+        gd_n0: 8e-6,
+        seed: 1,
+        profile: None,
+    }
+}
+
+fn field_options(speed_profile: Option<PathBuf>, bias: (f64, f64)) -> FieldOptions {
+    FieldOptions {
+        truth_substeps: 20,
+        speed_profile,
+        bias,
+        bias_prior: BiasPrior {
+            acc_std: 0.1,
+            pitch_rate_std: 1e-3,
+            ..BiasPrior::default()
+        },
+        grid: 0.02,
+    }
+}
+
+fn percent(r: &driveby::field::FieldReport, method: &str) -> f64 {
+    r.methods
+        .iter()
+        .find(|m| m.method == method)
+        .unwrap_or_else(|| panic!("no {method}"))
+        .band_error_percent
+}
+
+#[test]
+fn field_case_with_biased_sensors() {
+    let dir = out("field-bias");
+    let r = field(
+        &options((0.01, 1e-4)),
+        &road(),
+        &field_options(None, (0.05, 5e-4)),
+        &dir,
+    )
+    .unwrap();
+    for m in &r.methods {
+        eprintln!("field, bias: {} {:.3} %", m.method, m.band_error_percent);
+    }
+    // Measured 1.95 %, 65 %, 244 %, 8.5e3 %.
+    assert!(percent(&r, "joint kalman (bias states)") < 4.0);
+    assert!(percent(&r, "joint kalman, no bias states") > 30.0);
+    assert!(percent(&r, "per-axle kalman") > 100.0);
+    assert!(percent(&r, "direct") > 1000.0);
+    let b = r.bias_found.unwrap();
+    assert!(
+        (b.0 / 0.05 - 1.0).abs() < 0.05 && (b.1 / 5e-4 - 1.0).abs() < 0.1,
+        "{b:?}"
+    );
+    for f in ["field.pass.csv", "field.json", "field.png", "field.svg"] {
+        assert!(dir.join(f).is_file(), "{f}");
+    }
+}
+
+#[test]
+fn field_case_at_variable_speed() {
+    let dir = out("field-speed");
+    let speed = dir.join("speed.csv");
+    std::fs::write(&speed, "time,speed\n0,10\n3,25\n6,12\n").unwrap();
+    let r = field(
+        &options((0.001, 1e-5)),
+        &road(),
+        &field_options(Some(speed), (0.0, 0.0)),
+        &dir,
+    )
+    .unwrap();
+    for m in &r.methods {
+        eprintln!(
+            "field, variable speed: {} {:.3} %",
+            m.method, m.band_error_percent
+        );
+    }
+    assert!((r.speed_min_max.0 - 10.0).abs() < 0.1 && r.speed_min_max.1 > 24.0);
+    // Measured 0.48 % (bias states on, no bias), 0.37 % without them.
+    assert!(percent(&r, "joint kalman (bias states)") < 1.0);
+    assert!(percent(&r, "joint kalman, no bias states") < 0.75);
+}
+
+fn driveby(args: &[&str], dir: &Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_driveby"))
+        .args(args)
+        .arg("--out")
+        .arg(dir)
+        .output()
+        .unwrap()
+}
+
+/// Rows of a CSV with a header, as numbers (empty fields NaN).
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| {
+            l.split(',')
+                .map(|f| f.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+    (header, rows)
+}
+
+#[test]
+fn estimate_a_recorded_pass() {
+    let dir = out("estimate");
+    let o = driveby(
+        &[
+            "field",
+            "--quiet",
+            "--noise-acc",
+            "0.01",
+            "--noise-pitch-rate",
+            "1e-4",
+            "--bias-acc",
+            "0.05",
+            "--bias-pitch-rate",
+            "5e-4",
+        ],
+        &dir,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let pass = dir.join("field.pass.csv");
+    let est = dir.join("est");
+    // No --noise-*: the noise comes from the data.
+    let o = driveby(&["estimate", pass.to_str().unwrap()], &est);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert!(said.contains("estimated from the data"), "{said}");
+    let (header, rows) = read_csv(&est.join("field.pass.profile.csv"));
+    assert_eq!(header, ["x", "y", "y_std"]);
+    let x: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+    let y: Vec<f64> = rows.iter().map(|r| r[1]).collect();
+    assert!(rows.iter().all(|r| r.iter().all(|v| v.is_finite())));
+    assert!(x.windows(2).all(|w| ((w[1] - w[0]) - 0.02).abs() < 1e-9));
+    // The truth, from the pass file, on the grid.
+    let (_, p) = read_csv(&pass);
+    let (px, py): (Vec<f64>, Vec<f64>) = p.iter().map(|r| (r[4], r[5])).unzip();
+    let truth: Vec<f64> = x
+        .iter()
+        .map(|&x| {
+            let i = px.partition_point(|&v| v <= x).clamp(1, px.len() - 1);
+            let s = (x - px[i - 1]) / (px[i] - px[i - 1]);
+            py[i - 1] + s * (py[i] - py[i - 1])
+        })
+        .collect();
+    let (e, t) = band_error(&x, &y, &truth, 0.02, BAND).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(est.join("field.pass.json")).unwrap())
+            .unwrap();
+    let noise = json["noise_acc"][0].as_f64().unwrap();
+    eprintln!(
+        "estimate: band error {:.3} %, noise_acc from the data {noise:.4e} (true 0.01), biases {}",
+        100.0 * e / t,
+        json["bias_estimate"]
+    );
+    // Measured 1.9 %; the noise 0.0095.
+    assert!(100.0 * e / t < 4.0);
+    assert_eq!(json["noise_acc"][1], "estimated_from_the_data");
+    assert!((noise / 0.01 - 1.0).abs() < 0.1, "{noise}");
+    assert!(est.join("field.pass.png").is_file() && est.join("field.pass.svg").is_file());
+}
+
+#[test]
+fn estimate_on_a_track_gives_both_wheels() {
+    let dir = out("estimate-track");
+    let pass = dir.join("p.csv");
+    // A car at rest on a flat track, moving at 20 m/s: the profile is 0.
+    let mut s = String::from("time,acc_s,pitch_rate,position\n");
+    for k in 0..2000 {
+        s += &format!("{},0,0,{}\n", k as f64 * 1e-3, k as f64 * 0.02);
+    }
+    std::fs::write(&pass, s).unwrap();
+    let o = driveby(
+        &[
+            "estimate",
+            pass.to_str().unwrap(),
+            "--vehicle",
+            "track",
+            "--quiet",
+        ],
+        &dir,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (header, rows) = read_csv(&dir.join("p.profile.csv"));
+    assert_eq!(header, ["x", "y", "y_std", "y_2"]);
+    assert!(rows.iter().all(|r| r[1].abs() < 1e-9 && r[2] > 0.0));
+    // The rear wheel (8.26 m behind) covers the first 40 - 8.26 m only.
+    let covered = rows.iter().filter(|r| r[3].is_finite()).count();
+    assert!(
+        (covered as f64 * 0.02 - (40.0 - 8.26)).abs() < 0.1,
+        "{covered}"
+    );
+}
+
+#[test]
+fn bad_pass_files_are_one_line_and_write_nothing() {
+    let dir = out("bad");
+    let good = |k: usize| format!("{},0.1,0.01,20", k as f64 * 1e-3);
+    let file = |name: &str, rows: Vec<String>| -> PathBuf {
+        let p = dir.join(name);
+        std::fs::write(&p, rows.join("\n")).unwrap();
+        p
+    };
+    let header = "time,acc_s,pitch_rate,speed".to_string();
+    let with = |k: usize, row: &str| -> Vec<String> {
+        std::iter::once(header.clone())
+            .chain((0..100).map(|i| if i == k { row.to_string() } else { good(i) }))
+            .collect()
+    };
+    let cases = [
+        (
+            file("missing.csv", vec!["time,acc_s,speed".into(), good(0)]),
+            "no column `pitch_rate`",
+        ),
+        (file("header.csv", vec![header.clone()]), "0 data rows"),
+        (
+            file("text.csv", with(10, "0.010,x,0.01,20")),
+            "line 12: column `acc_s`",
+        ),
+        (
+            file("nan.csv", with(10, "0.010,NaN,0.01,20")),
+            "line 12: column `acc_s`: NaN is not finite",
+        ),
+        (
+            file("time.csv", with(10, "0.009,0.1,0.01,20")),
+            "line 12: column `time`",
+        ),
+        (
+            file("uneven.csv", with(10, "0.0105,0.1,0.01,20")),
+            "uniform",
+        ),
+        (
+            file("stop.csv", with(10, "0.010,0.1,0.01,0")),
+            "line 12: column `speed`",
+        ),
+    ];
+    let est = dir.join("out");
+    for (path, expect) in &cases {
+        let o = driveby(&["estimate", path.to_str().unwrap()], &est);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(expect), "{err} (expected {expect})");
+        assert!(
+            !est.exists() || std::fs::read_dir(&est).unwrap().next().is_none(),
+            "wrote files"
+        );
+    }
+}
