@@ -72,7 +72,7 @@
     <Float64 name="K_t2" valueReference="10" description="Tyre stiffness, axle 2" causality="parameter" variability="fixed" declaredType="TranslationalSpringConstant" start="3500000.0"/>
     <Float64 name="D_1" valueReference="11" description="Axle 1 ahead of the centre of gravity" causality="parameter" variability="fixed" declaredType="Length" start="4.13"/>
     <Float64 name="D_2" valueReference="12" description="Axle 2 behind the centre of gravity" causality="parameter" variability="fixed" declaredType="Length" start="4.13"/>
-    <Float64 name="speed" valueReference="13" description="Vehicle speed" causality="parameter" variability="fixed" declaredType="Velocity" start="20.0"/>
+    <Float64 name="speed" valueReference="13" description="Vehicle speed along the line, linear over each step (positions are its exact integral); set once before initialisation, a constant speed" causality="input" variability="continuous" declaredType="Velocity" start="20.0"/>
     <Float64 name="x_start" valueReference="14" description="Position of axle 1 at the start time" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
     <Float64 name="gamma" valueReference="15" description="Newmark gamma (beta = (0.5 + gamma)^2 / 4)" causality="parameter" variability="fixed" start="0.5"/>
     <Float64 name="y_1_start" valueReference="16" description="Initial profile under axle 1 (vehicle at rest on it; the prior mean for kalman)" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
@@ -101,16 +101,16 @@
     <Float64 name="sample_delay" valueReference="39" description="How long after it was taken a sample is set (one step when fed from HalfCar in a master that reads outputs before it sets inputs, like Ecos; a logger's latency): the estimate is of that earlier time, and t_estimate says so" causality="parameter" variability="fixed" declaredType="Time" start="0.0"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="20" dependencies="18 19" dependenciesKind="dependent dependent"/>
-    <Output valueReference="21" dependencies="18 19" dependenciesKind="dependent dependent"/>
-    <Output valueReference="22" dependencies="18 19" dependenciesKind="dependent dependent"/>
-    <Output valueReference="23" dependencies="18 19" dependenciesKind="dependent dependent"/>
-    <Output valueReference="24" dependencies="18 19" dependenciesKind="dependent dependent"/>
-    <Output valueReference="25" dependencies="18 19" dependenciesKind="dependent dependent"/>
-    <Output valueReference="26" dependencies="" dependenciesKind=""/>
-    <Output valueReference="27" dependencies="" dependenciesKind=""/>
-    <Output valueReference="34" dependencies="18 19" dependenciesKind="dependent dependent"/>
-    <Output valueReference="35" dependencies="18 19" dependenciesKind="dependent dependent"/>
+    <Output valueReference="20" dependencies="18 19 13" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="21" dependencies="18 19 13" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="22" dependencies="18 19 13" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="23" dependencies="18 19 13" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="24" dependencies="18 19 13" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="25" dependencies="18 19 13" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="26" dependencies="13" dependenciesKind="dependent"/>
+    <Output valueReference="27" dependencies="13" dependenciesKind="dependent"/>
+    <Output valueReference="34" dependencies="18 19 13" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="35" dependencies="18 19 13" dependenciesKind="dependent dependent dependent"/>
     <Output valueReference="36" dependencies="" dependenciesKind=""/>
     <Output valueReference="37" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -123,7 +123,7 @@
     <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 14 15 16 17 28 29 30 31 32 33 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 14 15 16 17 28 29 30 31 32 33 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

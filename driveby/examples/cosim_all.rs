@@ -23,6 +23,7 @@ fn main() {
         x_end: None,
         vehicle_file: None,
         progress: false,
+        speed_profile: None,
         estimation: Estimation::default(),
     };
     let road = Options {

@@ -9,6 +9,7 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+use driveby_core::sensors::SpeedProfile;
 use driveby_core::HalfCarParams;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
@@ -53,6 +54,19 @@ pub struct Options {
     pub progress: bool,
     /// Sensor noise and estimation method.
     pub estimation: Estimation,
+    /// A speed that varies over time (the road and field cases), set at
+    /// every point on HalfCar's and ProfileEstimator's `speed` inputs;
+    /// None: the constant `speed`.
+    pub speed_profile: Option<SpeedProfile>,
+}
+
+impl Options {
+    /// The speed at time `t`, m/s.
+    pub fn speed_at(&self, t: f64) -> f64 {
+        self.speed_profile
+            .as_ref()
+            .map_or(self.speed, |p| p.speed(t))
+    }
 }
 
 /// Road options.
@@ -164,7 +178,38 @@ fn steps(o: &Options, x_start: f64, x_end: f64) -> Result<usize, Error> {
             "--x-end ({x_end}) must be beyond --x-start ({x_start})"
         )));
     }
-    Ok(((x_end - x_start) / (o.speed * o.dt)).round() as usize)
+    Ok(match &o.speed_profile {
+        None => ((x_end - x_start) / (o.speed * o.dt)).round() as usize,
+        Some(p) => (time_to(p, x_end - x_start) / o.dt).round() as usize,
+    })
+}
+
+/// The time at which a vehicle at speed `speed` has travelled `distance`.
+pub fn time_to(speed: &SpeedProfile, distance: f64) -> f64 {
+    let mut hi = 1.0;
+    while speed.distance(hi) < distance {
+        hi *= 2.0;
+    }
+    let mut lo = 0.0;
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if speed.distance(mid) < distance {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
+}
+
+/// Refuses a speed profile in the cases that take a constant speed.
+fn constant_speed(o: &Options, case: &str) -> Result<(), Error> {
+    if o.speed_profile.is_some() {
+        return Err(Error::Input(format!(
+            "--speed-profile is taken by the road and field cases, not by {case} (its monolithic reference runs at one speed)"
+        )));
+    }
+    Ok(())
 }
 
 /// The vehicle of a case: its Table 1 preset with the run's overrides.
@@ -179,7 +224,7 @@ pub fn vehicle(o: &Options, preset: HalfCarParams) -> Result<HalfCarParams, Erro
 fn vehicle_unit(o: &Options, name: &str, p: &HalfCarParams, x_start: f64) -> Result<Unit, Error> {
     let mut u = Unit::load(&o.fmu_dir, name)?;
     let mut pairs: Vec<(&str, f64)> = p.named().to_vec();
-    pairs.push(("speed", o.speed));
+    pairs.push(("speed", o.speed_at(0.0)));
     pairs.push(("x_start", x_start));
     u.set(&pairs)?;
     Ok(u)
@@ -189,7 +234,7 @@ fn vehicle_unit(o: &Options, name: &str, p: &HalfCarParams, x_start: f64) -> Res
 /// sensor noise added, it keeps all its outputs at every point.
 struct Estimator {
     unit: Unit,
-    inputs: [u32; 2],
+    inputs: [u32; 3],
     outputs: [u32; 5],
     noise: (Vec<f64>, Vec<f64>),
     raw: Vec<[f64; 5]>,
@@ -207,7 +252,7 @@ impl Estimator {
     ) -> Result<Self, Error> {
         let mut unit = vehicle_unit(o, "ProfileEstimator", p, x_start)?;
         o.estimation.configure(&mut unit, y_start, o.speed, prior)?;
-        let inputs = unit.vrs(["acc_s", "pitch_rate"])?;
+        let inputs = unit.vrs(["acc_s", "pitch_rate", "speed"])?;
         let outputs = unit.vrs(estimation::OUTPUTS)?;
         unit.enter_init(0.0)?;
         Ok(Self {
@@ -229,10 +274,11 @@ impl Estimator {
 
     /// Point k: the noise joins the signals of `s`, which the estimator
     /// takes; its estimate goes into `s`.
-    fn measure(&mut self, k: usize, s: &mut Sample) -> Result<(), Error> {
+    fn measure(&mut self, k: usize, s: &mut Sample, speed: f64) -> Result<(), Error> {
         s.acc_s += self.noise.0[k];
         s.pitch_rate += self.noise.1[k];
-        self.unit.set_vr(&self.inputs, &[s.acc_s, s.pitch_rate])?;
+        self.unit
+            .set_vr(&self.inputs, &[s.acc_s, s.pitch_rate, speed])?;
         self.read(s)
     }
 }
@@ -262,6 +308,7 @@ pub fn road(o: &Options, r: &RoadOptions) -> Result<RawRun, Error> {
         }
     }
     let mut car = vehicle_unit(o, "HalfCar", &p, x_start)?;
+    let car_speed = car.vrs(["speed"])?;
     let car_x = car.vrs(["x_1", "x_2"])?;
     let car_y = car.vrs(["y_1", "y_2"])?;
     let car_out = car.vrs([
@@ -305,6 +352,10 @@ pub fn road(o: &Options, r: &RoadOptions) -> Result<RawRun, Error> {
     drive(o, n, "road", first, est, |t0, _| {
         road.step(t0, o.dt)?;
         car.step(t0, o.dt)?;
+        // The speed at the new point, before the car says where it is.
+        if o.speed_profile.is_some() {
+            car.set_vr(&car_speed, &[o.speed_at(t0 + o.dt)])?;
+        }
         flow(&mut road, &mut car)
     })
 }
@@ -314,6 +365,7 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
     let p = vehicle(o, HalfCarParams::TRACK)?;
     let x_start = o.x_start.unwrap_or(20.0);
     let x_end = o.x_end.unwrap_or(110.0);
+    constant_speed(o, "the track case")?;
     let n = steps(o, x_start, x_end)?;
     if !(tr.tolerance.is_finite() && tr.tolerance > 0.0) || tr.max_passes == 0 {
         return Err(Error::Input(
@@ -453,8 +505,9 @@ fn drive(
         let t0 = (k - 1) as f64 * o.dt;
         est.unit.step(t0, o.dt)?;
         let mut s = point(t0, &samples[k - 1])?;
-        est.measure(k, &mut s)?;
         s.t = k as f64 * o.dt;
+        let speed = o.speed_at(s.t);
+        est.measure(k, &mut s, speed)?;
         samples.push(s);
         progress.tick(k);
     }

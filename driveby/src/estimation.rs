@@ -19,7 +19,9 @@ use driveby_core::band::{band_error, BAND};
 pub const KALMAN_GAMMA: f64 = 0.5;
 /// See [`KALMAN_GAMMA`].
 pub const KALMAN_Y_START: [f64; 2] = [0.0; 2];
-use driveby_core::kalman::{smooth_profile, smooth_rigid_road, KalmanParams};
+use driveby_core::kalman::{
+    smooth_profile_pass, smooth_rigid_pass, KalmanParams, RigidOptions, RigidPass,
+};
 use driveby_core::road::white_noise;
 use driveby_core::HalfCarParams;
 use serde::Serialize;
@@ -237,10 +239,13 @@ pub fn finish(
         }
         let k = e.kalman_params(speed, default_prior);
         let t: Vec<f64> = run.samples.iter().map(|s| s.t).collect();
+        // The front axle's positions as HalfCar reported them: the speed
+        // may vary.
+        let x_front: Vec<f64> = run.samples.iter().map(|s| s.x[0]).collect();
         let acc: Vec<f64> = run.samples.iter().map(|s| s.acc_s).collect();
         let rate: Vec<f64> = run.samples.iter().map(|s| s.pitch_rate).collect();
         let y0 = (KALMAN_Y_START[0], KALMAN_Y_START[1]);
-        let smoothed = smooth_profile(params, KALMAN_GAMMA, k, &t, &acc, &rate, y0)
+        let smoothed = smooth_profile_pass(params, KALMAN_GAMMA, k, &t, &x_front, &acc, &rate, y0)
             .map_err(|err| Error::Input(format!("kalman smoother: {err}")))?;
         for (s, p) in run.samples.iter_mut().zip(&smoothed) {
             s.y_est = [p.smoothed.0, p.smoothed.1];
@@ -263,8 +268,22 @@ pub fn finish(
         if rigid {
             let (before, _) = band_errors(run, |s| s.y_est)?;
             per_axle = Some([100.0 * before[0] / truth[0], 100.0 * before[1] / truth[1]]);
-            let joint = smooth_rigid_road(params, KALMAN_GAMMA, k, dt, &acc, &rate, y0.0)
-                .map_err(|err| Error::Input(format!("kalman rigid-road smoother: {err}")))?;
+            let pass = RigidPass {
+                dt,
+                x_front: &x_front,
+                acc_s: &acc,
+                pitch_rate: &rate,
+            };
+            let joint = smooth_rigid_pass(
+                params,
+                KALMAN_GAMMA,
+                k,
+                &pass,
+                y0.0,
+                RigidOptions::default(),
+            )
+            .map_err(|err| Error::Input(format!("kalman rigid-road smoother: {err}")))?
+            .axles;
             for (s, p) in run.samples.iter_mut().zip(joint) {
                 s.y_est = [p.0, p.1];
             }

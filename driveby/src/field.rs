@@ -1,13 +1,13 @@
 //! The `field` case: a pass whose data the estimators' own model did not
 //! make. The half-car rides the road with `--truth-substeps` internal
-//! steps per sensor period (the core's [`Truth`]), at a constant speed or
+//! steps per sensor period (the core's `Truth`), at a constant speed or
 //! along `--speed-profile`, and a sensor model with noise and bias samples
 //! it. The pass is written as a recorded pass (`field.pass.csv`, the
 //! format of `driveby estimate`), and every method estimates it through
 //! the same code as `driveby estimate`. Runs in-process: no FMU.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use driveby_core::band::{band_error, band_pass, BAND};
 use driveby_core::kalman::{BiasPrior, RIGID_NOISE_FLOOR};
@@ -17,12 +17,12 @@ use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
 use serde::Serialize;
 
-use crate::cosim::{self, Options, RoadOptions};
+use crate::cosim::{self, time_to, Options, RoadOptions};
 use crate::estimate::{self, EstimateOptions, Surface};
 use crate::estimation::{Method, ROAD_PRIOR};
 use crate::output::write_json;
 use crate::plot::{self, Figure, Panel, Series};
-use crate::recorded::{read_speed_profile, Pass};
+use crate::recorded::Pass;
 use crate::Error;
 
 /// What makes the field data.
@@ -30,8 +30,6 @@ use crate::Error;
 pub struct FieldOptions {
     /// Internal steps of the truth per sensor period.
     pub truth_substeps: usize,
-    /// A speed log (time, speed); None: the constant `--speed`.
-    pub speed_profile: Option<PathBuf>,
     /// Constant sensor biases (accelerometer m/s², gyroscope rad/s).
     pub bias: (f64, f64),
     /// The bias prior of the road smoother.
@@ -78,24 +76,6 @@ fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
     }
 }
 
-/// The time at which the front axle has travelled `distance`.
-fn time_to(speed: &SpeedProfile, distance: f64) -> f64 {
-    let mut hi = 1.0;
-    while speed.distance(hi) < distance {
-        hi *= 2.0;
-    }
-    let mut lo = 0.0;
-    for _ in 0..100 {
-        let mid = 0.5 * (lo + hi);
-        if speed.distance(mid) < distance {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    hi
-}
-
 /// Runs the field case into `out`.
 pub fn field(
     o: &Options,
@@ -112,8 +92,8 @@ pub fn field(
             params.wheelbase()
         )));
     }
-    let speed = match &f.speed_profile {
-        Some(file) => read_speed_profile(file)?,
+    let speed = match &o.speed_profile {
+        Some(p) => p.clone(),
         None => {
             SpeedProfile::constant(o.speed).map_err(|e| Error::Input(format!("--speed: {e}")))?
         }

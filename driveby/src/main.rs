@@ -15,7 +15,7 @@ use driveby::estimate::{EstimateOptions, Source, Surface};
 use driveby::estimation::{Estimation, EstimationReport, Method};
 use driveby::field::{field, FieldOptions};
 use driveby::fmu::install_logger;
-use driveby::recorded::read_pass;
+use driveby::recorded::{read_pass, read_speed_profile};
 use driveby::vehicle::load_overrides;
 use driveby::Error;
 use driveby_core::kalman::BiasPrior;
@@ -118,7 +118,8 @@ struct Cli {
     /// Internal steps of the field case's truth per sensor period.
     #[arg(long, global = true, default_value_t = 20)]
     truth_substeps: usize,
-    /// A speed log for the field case, CSV with columns time (s), speed (m/s).
+    /// A speed log for the road and field cases, CSV with columns time (s), speed (m/s),
+    /// linear in between (set on HalfCar's and ProfileEstimator's speed inputs).
     #[arg(long, global = true)]
     speed_profile: Option<PathBuf>,
     /// Constant bias of the field case's accelerometer, m/s^2.
@@ -294,6 +295,11 @@ fn run(cli: &Cli) -> Result<(), Error> {
         x_end: cli.x_end,
         vehicle_file: cli.vehicle_params.clone(),
         progress: !cli.quiet,
+        speed_profile: cli
+            .speed_profile
+            .as_ref()
+            .map(|p| read_speed_profile(p))
+            .transpose()?,
         estimation: Estimation {
             method: cli.method.unwrap_or(Method::Direct),
             noise_acc: cli.noise_acc.unwrap_or(0.0),
@@ -363,7 +369,6 @@ fn run(cli: &Cli) -> Result<(), Error> {
     if matches!(command, Command::Field | Command::All) {
         let f = FieldOptions {
             truth_substeps: cli.truth_substeps,
-            speed_profile: cli.speed_profile.clone(),
             bias: (cli.bias_acc, cli.bias_pitch_rate),
             bias_prior: bias_prior(cli),
             grid: cli.grid,

@@ -8,6 +8,7 @@ use driveby::cases;
 use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
 use driveby::estimation::{Estimation, Method};
 use driveby::Error;
+use driveby_core::HalfCarParams;
 
 fn fmu_dir() -> PathBuf {
     std::env::var_os("FMU_DIR")
@@ -31,6 +32,7 @@ fn options() -> Options {
         x_end: None,
         vehicle_file: None,
         progress: false,
+        speed_profile: None,
         estimation: Estimation::default(),
     }
 }
@@ -377,4 +379,38 @@ fn noisy_passes_locate_the_damage_zone() {
             );
         }
     }
+}
+
+#[test]
+fn road_case_at_variable_speed_through_the_fmus() {
+    // 10 -> 25 -> 12 m/s, set on HalfCar's and ProfileEstimator's speed
+    // inputs at every point; Road follows HalfCar's positions.
+    let speed =
+        driveby_core::sensors::SpeedProfile::new(vec![0.0, 3.0, 6.0], vec![10.0, 25.0, 12.0])
+            .unwrap();
+    let o = Options {
+        speed_profile: Some(speed.clone()),
+        ..options()
+    };
+    let dir = out("road-speed");
+    let r = cases::road(&o, &road_options(), &dir).unwrap();
+    let text = std::fs::read_to_string(dir.join("road.csv")).unwrap();
+    let x0 = HalfCarParams::ROAD.wheelbase() + 1.0;
+    let mut worst: f64 = 0.0;
+    for line in text.lines().skip(1) {
+        let f: Vec<f64> = line
+            .split(',')
+            .take(2)
+            .map(|v| v.parse().unwrap())
+            .collect();
+        worst = worst.max((f[1] - (x0 + speed.distance(f[0]))).abs());
+    }
+    eprintln!(
+        "variable speed through the FMUs: max profile error {:.2e} / {:.2e} m, position vs the exact integral {worst:.2e} m",
+        r.run.max_profile_error_m[0], r.run.max_profile_error_m[1]
+    );
+X
+    assert!(r.run.max_profile_error_m.iter().all(|e| *e <= 1e-8));
+    assert!(worst < 1e-10, "{worst}");
+    assert!(r.run.steps == 5399, "{}", r.run.steps);
 }

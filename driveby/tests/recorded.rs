@@ -7,6 +7,7 @@ use std::process::Command;
 use driveby::cosim::{Options, RoadOptions};
 use driveby::estimation::{Estimation, Method};
 use driveby::field::{field, FieldOptions};
+use driveby::recorded::read_speed_profile;
 use driveby_core::band::{band_error, BAND};
 use driveby_core::kalman::BiasPrior;
 
@@ -26,6 +27,7 @@ fn options(noise: (f64, f64)) -> Options {
         x_end: None,
         vehicle_file: None,
         progress: false,
+        speed_profile: None,
         estimation: Estimation {
             method: Method::Kalman,
             noise_acc: noise.0,
@@ -44,10 +46,9 @@ fn road() -> RoadOptions {
     }
 }
 
-fn field_options(speed_profile: Option<PathBuf>, bias: (f64, f64)) -> FieldOptions {
+fn field_options(bias: (f64, f64)) -> FieldOptions {
     FieldOptions {
         truth_substeps: 20,
-        speed_profile,
         bias,
         bias_prior: BiasPrior {
             acc_std: 0.1,
@@ -72,7 +73,7 @@ fn field_case_with_biased_sensors() {
     let r = field(
         &options((0.01, 1e-4)),
         &road(),
-        &field_options(None, (0.05, 5e-4)),
+        &field_options((0.05, 5e-4)),
         &dir,
     )
     .unwrap();
@@ -99,13 +100,11 @@ fn field_case_at_variable_speed() {
     let dir = out("field-speed");
     let speed = dir.join("speed.csv");
     std::fs::write(&speed, "time,speed\n0,10\n3,25\n6,12\n").unwrap();
-    let r = field(
-        &options((0.001, 1e-5)),
-        &road(),
-        &field_options(Some(speed), (0.0, 0.0)),
-        &dir,
-    )
-    .unwrap();
+    let o = Options {
+        speed_profile: Some(read_speed_profile(&speed).unwrap()),
+        ..options((0.001, 1e-5))
+    };
+    let r = field(&o, &road(), &field_options((0.0, 0.0)), &dir).unwrap();
     for m in &r.methods {
         eprintln!(
             "field, variable speed: {} {:.3} %",

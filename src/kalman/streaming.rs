@@ -114,19 +114,39 @@ impl KalmanEstimator {
     }
 
     /// The step of size `dt` with the samples at its end, from the
-    /// committed point, which does not change.
+    /// committed point, which does not change; at the constant speed of
+    /// the parameters.
     pub fn trial(
         &mut self,
         dt: f64,
         acc_s: f64,
         pitch_rate: f64,
     ) -> Result<KalmanTrial, KalmanError> {
+        let distance = self.model.kalman.speed * dt;
+        self.trial_over(dt, distance, acc_s, pitch_rate)
+    }
+
+    /// [`Self::trial`] for a step over which the vehicle moved on
+    /// `distance` metres (> 0): the profile's increment variance is per metre.
+    pub fn trial_over(
+        &mut self,
+        dt: f64,
+        distance: f64,
+        acc_s: f64,
+        pitch_rate: f64,
+    ) -> Result<KalmanTrial, KalmanError> {
+        if !(distance.is_finite() && distance > 0.0) {
+            return Err(KalmanError::Parameter {
+                name: "speed",
+                value: distance / dt,
+                rule: "finite and > 0 over every step",
+            });
+        }
         let elapsed = self.elapsed + dt;
         let keep_from = self.keep_from(elapsed);
         // The map back to the committed point is needed, now and in the
         // window, only if that point is within the lag.
         let smooths = self.elapsed >= keep_from;
-        let distance = self.model.kalman.speed * dt;
         let (filtered, map, _) = filter_step(
             &mut self.model,
             &self.current,

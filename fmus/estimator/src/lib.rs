@@ -15,9 +15,10 @@ use driveby_core::VehicleState;
 use fmu_export::{
     export_fmu, EnumerationType, Kind, Model, ModelInfo, Point, Start, Values, Variable,
 };
-use fmu_shared::{Vehicle, VEHICLE};
+use fmu_shared::{Travel, Vehicle, VEHICLE};
 
-const INPUTS: &[u32] = &[Var::acc_s.vr(), Var::pitch_rate.vr()];
+const INPUTS: &[u32] = &[Var::acc_s.vr(), Var::pitch_rate.vr(), Var::speed.vr()];
+const SPEED: &[u32] = &[Var::speed.vr()];
 
 // The method in force: `method_code` when set (importers without
 // Enumerations, such as Ecos, cannot write `method`), else `method`.
@@ -94,8 +95,8 @@ fmu_export::variables! {
         theta_s = Variable::output("theta_s", "rad", "Sprung-mass pitch", INPUTS),
         u_u1 = Variable::output("u_u1", "m", "Axle 1 displacement", INPUTS),
         u_u2 = Variable::output("u_u2", "m", "Axle 2 displacement", INPUTS),
-        x_1 = Variable::output("x_1", "m", "Position of axle 1 (leading)", &[]),
-        x_2 = Variable::output("x_2", "m", "Position of axle 2", &[]),
+        x_1 = Variable::output("x_1", "m", "Position of axle 1 (leading)", SPEED),
+        x_2 = Variable::output("x_2", "m", "Position of axle 2", SPEED),
         method = Variable::enumeration("method", &METHODS, DIRECT, "Estimation method"),
         noise_acc = Variable::parameter(
             "noise_acc",
@@ -190,6 +191,9 @@ enum Engine {
 pub struct EstimatorFmu {
     engine: Engine,
     vehicle: Vehicle,
+    // Where the car was at the committed sample, and at the pending one.
+    travel: Travel,
+    travel_trial: Travel,
     // How long after it was taken a sample arrives, s.
     delay: f64,
 }
@@ -269,6 +273,8 @@ impl Model for EstimatorFmu {
         };
         Ok(Self {
             engine,
+            travel: vehicle.start(),
+            travel_trial: vehicle.start(),
             vehicle,
             delay: values.f64(Var::sample_delay.vr()),
         })
@@ -288,7 +294,10 @@ impl Model for EstimatorFmu {
         // reuses it.
         let hold = point.dt.is_some() && point.inputs_held();
         let (acc, rate) = (v.f64(Var::acc_s.vr()), v.f64(Var::pitch_rate.vr()));
-        let x = self.vehicle.positions(elapsed);
+        // The speed comes with the sample (a measurement of the same time).
+        self.travel_trial = self.travel.step(dt, v.f64(Var::speed.vr()))?;
+        let x = self.vehicle.positions(&self.travel_trial);
+        let distance = self.travel_trial.x_front - self.travel.x_front;
         match &mut self.engine {
             Engine::Direct { inverse, trial } => {
                 **trial = match dt {
@@ -307,7 +316,9 @@ impl Model for EstimatorFmu {
                         estimator.initial()
                     }
                     Some(h) => {
-                        let t = estimator.trial(h, acc, rate).map_err(|e| e.to_string())?;
+                        let t = estimator
+                            .trial_over(h, distance, acc, rate)
+                            .map_err(|e| e.to_string())?;
                         let e = *t.estimate();
                         *trial = Some(Box::new(t));
                         e
@@ -327,6 +338,7 @@ impl Model for EstimatorFmu {
     }
 
     fn commit(&mut self) -> Result<(), String> {
+        self.travel = self.travel_trial;
         match &mut self.engine {
             Engine::Direct { inverse, trial } => inverse.commit(trial),
             Engine::Kalman { estimator, trial } => {
@@ -339,13 +351,21 @@ impl Model for EstimatorFmu {
     }
 
     fn save_state(&self) -> Vec<f64> {
-        match &self.engine {
+        let mut s = self.travel.to_array().to_vec();
+        s.extend(match &self.engine {
             Engine::Direct { inverse, .. } => inverse.state().to_array().to_vec(),
             Engine::Kalman { estimator, .. } => estimator.save_state(),
-        }
+        });
+        s
     }
 
     fn load_state(&mut self, state: &[f64]) -> Result<(), String> {
+        // Position and speed first, then the engine's state.
+        let travel = state
+            .get(..2)
+            .and_then(Travel::from_slice)
+            .ok_or("state must start with a finite position and speed")?;
+        let state = &state[2..];
         match &mut self.engine {
             Engine::Direct { inverse, .. } => {
                 let s = VehicleState::from_slice(state)
@@ -357,6 +377,8 @@ impl Model for EstimatorFmu {
                 *trial = None;
             }
         }
+        self.travel = travel;
+        self.travel_trial = travel;
         Ok(())
     }
 }

@@ -12,7 +12,7 @@
 use driveby_core::interface::{solve_contact, AffineMap};
 use driveby_core::{HalfCar, VehicleState};
 use fmu_export::{export_fmu, Model, ModelInfo, Point, Values, Variable};
-use fmu_shared::{Vehicle, VEHICLE};
+use fmu_shared::{Travel, Vehicle, VEHICLE};
 use nalgebra::{Matrix2, Vector2};
 
 // Every input: the outputs that depend on them depend on all.
@@ -26,6 +26,8 @@ const INPUTS: &[u32] = &[
     Var::F_1_ref.vr(),
     Var::F_2_ref.vr(),
 ];
+
+const SPEED: &[u32] = &[Var::speed.vr()];
 
 fmu_export::variables! {
     /// The variables, in value-reference order.
@@ -70,8 +72,8 @@ fmu_export::variables! {
         ),
         u_u1 = Variable::output("u_u1", "m", "Axle 1 displacement", INPUTS),
         u_u2 = Variable::output("u_u2", "m", "Axle 2 displacement", INPUTS),
-        x_1 = Variable::output("x_1", "m", "Position of axle 1 (leading)", &[]),
-        x_2 = Variable::output("x_2", "m", "Position of axle 2", &[]),
+        x_1 = Variable::output("x_1", "m", "Position of axle 1 (leading)", SPEED),
+        x_2 = Variable::output("x_2", "m", "Position of axle 2", SPEED),
         F_1 = Variable::output(
             "F_1",
             "N",
@@ -88,7 +90,7 @@ fmu_export::variables! {
             "axle_speed",
             "m/s",
             "Speed of the axles along the line (for the speed input of Road and Track)",
-            &[],
+            SPEED,
         ),
         t_outputs = Variable::output(
             "t_outputs",
@@ -142,6 +144,9 @@ pub struct HalfCarFmu {
     // Static wheel loads for the parameter g.
     loads: Vector2<f64>,
     trial: VehicleState,
+    // Where the car is: committed, and at the pending point.
+    travel: Travel,
+    travel_trial: Travel,
     // ∂F/∂y of the step size it was computed for (the step is
     // time-invariant, so it changes only with the step size).
     sensitivity: Option<(Option<f64>, Matrix2<f64>)>,
@@ -177,6 +182,8 @@ impl Model for HalfCarFmu {
         let car = HalfCar::new(vehicle.params, vehicle.gamma).map_err(|e| e.to_string())?;
         Ok(Self {
             trial: *car.state(),
+            travel: vehicle.start(),
+            travel_trial: vehicle.start(),
             car,
             loads: vehicle.params.static_wheel_loads(values.f64(Var::g.vr())),
             vehicle,
@@ -214,7 +221,8 @@ impl Model for HalfCarFmu {
         }
         .map_err(|e| e.to_string())?;
         let f = self.car.wheel_forces(&self.trial, y[0], y[1], &self.loads);
-        let x = self.vehicle.positions(point.elapsed);
+        self.travel_trial = self.travel.step(dt, v.f64(Var::speed.vr()))?;
+        let x = self.vehicle.positions(&self.travel_trial);
         let now = v.f64(0);
         // Held inputs: the body's outputs are those of the committed state
         // (the last doStep's point, h ago); the forces are the pending
@@ -231,7 +239,7 @@ impl Model for HalfCarFmu {
         v.set_f64s(
             Var::axle_speed.vr(),
             &[
-                self.vehicle.speed,
+                self.travel_trial.speed,
                 t_outputs,
                 jh[(0, 0)],
                 jh[(0, 1)],
@@ -246,17 +254,27 @@ impl Model for HalfCarFmu {
 
     fn commit(&mut self) -> Result<(), String> {
         self.car.commit(self.trial);
+        self.travel = self.travel_trial;
         Ok(())
     }
 
     fn save_state(&self) -> Vec<f64> {
-        self.car.state().to_array().to_vec()
+        let mut s = self.car.state().to_array().to_vec();
+        s.extend(self.travel.to_array());
+        s
     }
 
     fn load_state(&mut self, state: &[f64]) -> Result<(), String> {
-        let s = VehicleState::from_slice(state).ok_or("vehicle state must be 12 finite numbers")?;
+        let bad = "state must be 14 finite numbers (the vehicle's 12, position and speed)";
+        if state.len() != 14 {
+            return Err(bad.into());
+        }
+        let s = VehicleState::from_slice(&state[..12]).ok_or(bad)?;
+        let travel = Travel::from_slice(&state[12..]).ok_or(bad)?;
         self.car.set_state(s);
         self.trial = s;
+        self.travel = travel;
+        self.travel_trial = travel;
         Ok(())
     }
 }

@@ -69,7 +69,13 @@ pub const VEHICLE: [Variable; 15] = {
             Some("m"),
             "Axle 2 behind the centre of gravity",
         ),
-        Variable::parameter("speed", 20.0, Some("m/s"), "Vehicle speed"),
+        Variable::input(
+            "speed",
+            20.0,
+            "m/s",
+            "Vehicle speed along the line, linear over each step (positions are its exact \
+             integral); set once before initialisation, a constant speed",
+        ),
         Variable::parameter(
             "x_start",
             0.0,
@@ -114,9 +120,58 @@ impl Vehicle {
         })
     }
 
-    /// Axle positions after `elapsed` seconds; axle 1 leads.
-    pub fn positions(&self, elapsed: f64) -> [f64; 2] {
-        let x1 = self.x_start + self.speed * elapsed;
-        [x1, x1 - self.params.wheelbase()]
+    /// Where the vehicle is at the start.
+    pub fn start(&self) -> Travel {
+        Travel {
+            x_front: self.x_start,
+            speed: self.speed,
+        }
+    }
+
+    /// Axle positions of `travel`; axle 1 leads.
+    pub fn positions(&self, travel: &Travel) -> [f64; 2] {
+        [travel.x_front, travel.x_front - self.params.wheelbase()]
+    }
+}
+
+/// How far the vehicle has come: the front axle's position and the speed
+/// at a communication point. The position is the exact integral of a speed
+/// that is linear over each step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Travel {
+    /// Front-axle position, m.
+    pub x_front: f64,
+    /// Speed, m/s.
+    pub speed: f64,
+}
+
+impl Travel {
+    /// The point after a step of `dt` (None: the start, where it stays)
+    /// that ends at `speed`.
+    pub fn step(&self, dt: Option<f64>, speed: f64) -> Result<Travel, String> {
+        if !speed.is_finite() {
+            return Err(format!("speed = {speed} must be finite"));
+        }
+        let x_front = match dt {
+            None => self.x_front,
+            Some(h) => self.x_front + 0.5 * (self.speed + speed) * h,
+        };
+        Ok(Travel { x_front, speed })
+    }
+
+    /// As numbers, for the serialized state.
+    pub fn to_array(&self) -> [f64; 2] {
+        [self.x_front, self.speed]
+    }
+
+    /// From [`Self::to_array`]'s numbers, if finite.
+    pub fn from_slice(s: &[f64]) -> Option<Travel> {
+        match s {
+            [x, v] if x.is_finite() && v.is_finite() => Some(Travel {
+                x_front: *x,
+                speed: *v,
+            }),
+            _ => None,
+        }
     }
 }
