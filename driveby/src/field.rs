@@ -143,17 +143,11 @@ pub fn field(
     std::fs::create_dir_all(out).map_err(io(out))?;
     let pass_file = out.join("field.pass.csv");
     let mut csv = String::from("time,acc_s,pitch_rate,speed,position,y_1_true,y_2_true\n");
-    for k in 0..m.t.len() {
+    for (k, speed) in speeds.iter().enumerate() {
         let _ = writeln!(
             csv,
             "{},{},{},{},{},{},{}",
-            m.t[k],
-            m.acc_s[k],
-            m.pitch_rate[k],
-            speeds[k],
-            m.x_front[k],
-            m.y_true[k].0,
-            m.y_true[k].1
+            m.t[k], m.acc_s[k], m.pitch_rate[k], speed, m.x_front[k], m.y_true[k].0, m.y_true[k].1
         );
     }
     std::fs::write(&pass_file, csv).map_err(io(&pass_file))?;
