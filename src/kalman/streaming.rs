@@ -135,7 +135,8 @@ impl KalmanEstimator {
         acc_s: f64,
         pitch_rate: f64,
     ) -> Result<KalmanTrial, KalmanError> {
-        if !(distance.is_finite() && distance > 0.0) {
+        // (A bad dt is the Newmark step's error, below.)
+        if dt > 0.0 && !(distance.is_finite() && distance > 0.0) {
             return Err(KalmanError::Parameter {
                 name: "speed",
                 value: distance / dt,
