@@ -92,6 +92,32 @@ def test_fixed_lag_kalman_recovers_a_noisy_road(noisy):
         assert ratio <= 0.10
 
 
+def fixed_lag_band_errors(a, out):
+    """Band error of the 2 s fixed-lag outputs over the first 100 m, per axle, %."""
+    smooth = out[2000:, 2:4][:5001]
+    return [100 * rms(band(smooth[:, i] - a[:5001, 2 + i], 0.02)) / rms(band(a[:5001, 2 + i], 0.02))
+            for i in (0, 1)]
+
+
+def test_bias_states_absorb_a_sensor_bias(noisy):
+    a = noisy.copy()
+    a[1:, 4] += 0.05   # accelerometer bias, m/s2
+    a[1:, 5] += 5e-4   # gyroscope bias, rad/s
+    common = dict(noise_acc=0.01, noise_pitch_rate=1e-4, lag=2.0)
+    plain = fixed_lag_band_errors(a, estimate(a, 2, **common))
+    biased = fixed_lag_band_errors(
+        a, estimate(a, 2, bias_acc_std=0.1, bias_pitch_rate_std=1e-3, **common))
+    clean = fixed_lag_band_errors(noisy, estimate(noisy, 2, **common))
+    print(f"fixed-lag band error with bias: no bias states {plain[0]:.1f} / {plain[1]:.1f} %, "
+          f"with bias states {biased[0]:.2f} / {biased[1]:.2f} %, "
+          f"unbiased data {clean[0]:.2f} / {clean[1]:.2f} %")
+    # Measured 229 / 207 %, 36 / 32 %, 5.9 / 2.7 %: the fixed lag learns the
+    # bias over the pass (the offline smoothers reach the unbiased error).
+    for i in (0, 1):
+        assert plain[i] > 100
+        assert biased[i] < 0.25 * plain[i] and biased[i] < (72, 65)[i]
+
+
 def test_direct_method_fails_on_the_same_noise(noisy):
     a = noisy[:5001]
     out = estimate(a, 1, y_1_start=a[0, 2], y_2_start=a[0, 3])

@@ -94,8 +94,9 @@ def test_simulate_fmu_kalman_is_the_set_then_read_estimate_one_sample_late(monol
     # Row k + 1 of the recording holds the estimate of sample k.
     diff = np.max(np.abs(held[1:] - ours[:-1]))
     print(f"simulate_fmu, kalman: held estimate vs set-then-read one sample earlier: {diff:.1e} m")
-    # Measured 3.9e-15 m: fmpy interpolates the inputs at t_k, to the last bit.
-    assert diff <= 1e-14
+    # Measured 1.2e-14 m (3.9e-15 m before the filter carried bias states):
+    # fmpy interpolates the inputs at t_k, to the last bits.
+    assert diff <= 2.4e-14
     assert np.allclose(res["t_estimate"][1:], res["time"][:-1], atol=1e-12)
 
 

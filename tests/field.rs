@@ -85,6 +85,10 @@ fn kalman(noise: (f64, f64)) -> KalmanParams {
     }
 }
 
+fn with_bias(k: KalmanParams, bias: BiasPrior) -> KalmanParams {
+    KalmanParams { bias, ..k }
+}
+
 /// The joint smoother's band error on its own profile points (those under
 /// the front axle during the pass).
 fn joint(road: &Profile, m: &Measured, noise: (f64, f64), bias: BiasPrior) -> (f64, (f64, f64)) {
@@ -94,20 +98,18 @@ fn joint(road: &Profile, m: &Measured, noise: (f64, f64), bias: BiasPrior) -> (f
         acc_s: &m.acc_s,
         pitch_rate: &m.pitch_rate,
     };
-    let options = RigidOptions {
-        bias,
-        with_std: false,
-    };
-    let est = smooth_rigid_pass(PARAMS, 0.5, kalman(noise), &rp, 0.0, options).unwrap();
+    let options = RigidOptions { with_std: false };
+    let k = with_bias(kalman(noise), bias);
+    let est = smooth_rigid_pass(PARAMS, 0.5, k, &rp, 0.0, options).unwrap();
     let ys: Vec<f64> = est.axles.iter().map(|a| a.0).collect();
     (front_error(road, &m.x_front, &ys), est.bias)
 }
 
-fn per_axle(road: &Profile, m: &Measured, noise: (f64, f64)) -> f64 {
+fn per_axle(road: &Profile, m: &Measured, noise: (f64, f64), bias: BiasPrior) -> f64 {
     let est = smooth_profile_pass(
         PARAMS,
         0.5,
-        kalman(noise),
+        with_bias(kalman(noise), bias),
         &m.t,
         &m.x_front,
         &m.acc_s,
@@ -151,7 +153,7 @@ fn the_direct_method_fails_on_finer_truth_and_the_smoothers_do_not() {
     // Measured 12.9 %, 0.108 m: the sawtooth at half the sampling rate.
     assert!(d > 6.0 && dmax > 0.05, "{d} {dmax}");
     // Measured 0.047 % and 0.052 %; the target for the joint smoother 0.5 %.
-    let pa = per_axle(&road, &m, (0.0, 0.0));
+    let pa = per_axle(&road, &m, (0.0, 0.0), BiasPrior::default());
     report("per-axle smoother, noise-free, 20 m/s", pa, 0.1);
     assert!(pa < 0.1);
     let (j, _) = joint(&road, &m, (0.0, 0.0), BiasPrior::default());
@@ -177,7 +179,7 @@ fn variable_speed_noise_free_and_noisy() {
         0.75,
     );
     assert!(j < 0.75);
-    let pa = per_axle(&road, &m, noise);
+    let pa = per_axle(&road, &m, noise, BiasPrior::default());
     report("per-axle smoother, the same", pa, 1.7);
     assert!(pa < 1.7);
 }
@@ -237,11 +239,9 @@ fn the_posterior_standard_deviation_covers_the_error() {
         acc_s: &m.acc_s,
         pitch_rate: &m.pitch_rate,
     };
-    let options = RigidOptions {
-        bias: BIAS_PRIOR,
-        with_std: true,
-    };
-    let est = smooth_rigid_pass(PARAMS, 0.5, kalman(noise), &rp, 0.0, options).unwrap();
+    let options = RigidOptions { with_std: true };
+    let k = with_bias(kalman(noise), BIAS_PRIOR);
+    let est = smooth_rigid_pass(PARAMS, 0.5, k, &rp, 0.0, options).unwrap();
     assert_eq!(est.y_std.len(), est.y.len());
     let z: Vec<f64> = est
         .x
@@ -260,4 +260,59 @@ fn the_posterior_standard_deviation_covers_the_error() {
     // the prior's 1 cm on it dominates. The std covers the error (< 1) and
     // is not wildly pessimistic.
     assert!(rms > 0.17 && rms < 1.0, "{rms}");
+}
+
+#[test]
+fn per_axle_bias_states_absorb_the_bias_too() {
+    let road = road();
+    let noise = (0.01, 1e-4);
+    let m = pass(&road, false, sensors(noise, BIAS));
+    let plain = per_axle(&road, &m, noise, BiasPrior::default());
+    let biased = per_axle(&road, &m, noise, BIAS_PRIOR);
+    let clean = per_axle(
+        &road,
+        &pass(&road, false, sensors(noise, (0.0, 0.0))),
+        noise,
+        BiasPrior::default(),
+    );
+    // Measured 221 %, 4.93 % and 4.91 % (1.004 times).
+    report(
+        "per-axle smoother, noise and bias, no bias states",
+        plain,
+        100.0,
+    );
+    report("the same with bias states", biased, 9.8);
+    report("per-axle smoother, the same noise, no bias", clean, 9.8);
+    assert!(
+        plain > 100.0 && biased < 9.8 && clean < 9.8,
+        "{plain} {biased} {clean}"
+    );
+    assert!(biased < 1.5 * clean, "{biased} {clean}");
+}
+
+#[test]
+fn fixed_lag_bias_states_learn_the_bias_over_the_pass() {
+    // The streaming estimator (the FMU's) has only the data up to 2 s after
+    // each point: a bias, weakly observable on one axle, is learnt over the
+    // pass, so its outputs stay far from the offline smoother's.
+    use driveby_core::kalman::KalmanEstimator;
+    let road = road();
+    let noise = (0.01, 1e-4);
+    let m = pass(&road, false, sensors(noise, BIAS));
+    let fixed_lag = |bias: BiasPrior| -> f64 {
+        let k = with_bias(kalman(noise), bias);
+        let mut e = KalmanEstimator::new(PARAMS, 0.5, k, (0.0, 0.0), 2.0).unwrap();
+        let mut lagged = vec![f64::NAN; m.t.len()];
+        for i in 1..m.t.len() {
+            let est = e.step(DT, m.acc_s[i], m.pitch_rate[i]).unwrap();
+            lagged[(est.t_smooth / DT).round() as usize] = est.y_1_smooth;
+        }
+        let n = lagged.iter().take_while(|v| v.is_finite()).count();
+        front_error(&road, &m.x_front[..n], &lagged[..n])
+    };
+    let (plain, biased) = (fixed_lag(BiasPrior::default()), fixed_lag(BIAS_PRIOR));
+    // Measured 149 % and 26 % (the offline smoother: 221 % and 4.9 %).
+    report("fixed lag 2 s, noise and bias, no bias states", plain, 75.0);
+    report("the same with bias states", biased, 52.0);
+    assert!(plain > 75.0 && biased < 52.0 && biased < plain / 3.0);
 }

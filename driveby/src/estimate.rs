@@ -1,9 +1,9 @@
 //! `driveby estimate PASS.csv`: the profile of a recorded pass, on a
 //! uniform grid along the line, with its standard deviation, a JSON
 //! summary and a figure. Runs the core's estimators in-process (no FMU):
-//! on a road the joint rigid-road smoother with sensor-bias states, on a
-//! track the per-axle smoother (the two wheels' loaded profiles differ),
-//! or the paper's direct method.
+//! on a road the joint rigid-road smoother, on a track the per-axle
+//! smoother (the two wheels' loaded profiles differ), both with
+//! sensor-bias states; or the paper's direct method.
 
 use std::path::{Path, PathBuf};
 
@@ -65,7 +65,7 @@ pub struct EstimateOptions {
     pub noise_pitch_rate: Option<f64>,
     /// G_d(n0) of the profile prior, m³ (None: the surface's).
     pub prior_gd_n0: Option<f64>,
-    /// The sensor biases the road smoother models.
+    /// The sensor biases the Kalman smoothers model.
     pub bias: BiasPrior,
     /// Spacing of the output grid, m.
     pub grid: f64,
@@ -111,7 +111,7 @@ pub struct EstimateSummary {
     pub noise_acc: (f64, Source),
     /// Noise used, rad/s, and its source.
     pub noise_pitch_rate: (f64, Source),
-    /// The biases the road smoother found (accelerometer m/s², gyroscope rad/s).
+    /// The biases the joint road smoother found (accelerometer m/s², gyroscope rad/s).
     pub bias_estimate: Option<(f64, f64)>,
     /// The output grid's first and last x, m, and its points.
     pub grid_m: (f64, f64, usize),
@@ -217,6 +217,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         noise_pitch_rate: noise_rate.0,
         prior_gd_n0: o.prior_gd_n0.unwrap_or(o.surface.prior()),
         speed: mean_speed,
+        bias: o.bias,
         ..KalmanParams::default()
     };
     let wheelbase = o.params.wheelbase();
@@ -250,10 +251,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
                 acc_s: &pass.acc_s,
                 pitch_rate: &pass.pitch_rate,
             };
-            let options = RigidOptions {
-                bias: o.bias,
-                with_std: true,
-            };
+            let options = RigidOptions { with_std: true };
             let p = smooth_rigid_pass(
                 o.params,
                 KALMAN_GAMMA,

@@ -182,7 +182,7 @@ pub fn field(
             },
         ),
         (
-            "per-axle kalman",
+            "per-axle kalman (bias states)",
             EstimateOptions {
                 surface: Surface::Track,
                 ..base

@@ -83,7 +83,7 @@ fn field_case_with_biased_sensors() {
     // Measured 1.95 %, 65 %, 244 %, 8.5e3 %.
     assert!(percent(&r, "joint kalman (bias states)") < 4.0);
     assert!(percent(&r, "joint kalman, no bias states") > 30.0);
-    assert!(percent(&r, "per-axle kalman") > 100.0);
+    assert!(percent(&r, "per-axle kalman (bias states)") > 100.0);
     assert!(percent(&r, "direct") > 1000.0);
     let b = r.bias_found.unwrap();
     assert!(

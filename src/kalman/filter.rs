@@ -68,7 +68,11 @@ pub(super) fn filter_step(
     let q = model.kalman.increment_variance_per_metre() * distance;
     let x_p = tr.a * prev.x;
     let ap = tr.a * prev.p;
-    let p_p = symmetric(ap * tr.a.transpose() + tr.b * tr.b.transpose() * q);
+    let mut p_p = ap * tr.a.transpose() + tr.b * tr.b.transpose() * q;
+    let walk = model.bias_walk(dt);
+    p_p[(10, 10)] += walk.0;
+    p_p[(11, 11)] += walk.1;
+    let p_p = symmetric(p_p);
 
     let (h, r) = (&model.h, &model.r);
     let ph = p_p * h.transpose();
@@ -91,14 +95,19 @@ pub(super) fn filter_step(
 
     // Smoother gain G = P_f Aᵀ P_p⁻¹, by solving P_p Gᵀ = A P_f; P_p can
     // be near-singular (the level of the profile is unobservable), so a
-    // failed Cholesky falls back to a least-squares SVD solve.
-    let rhs = ap;
-    let g_t = match p_p.cholesky() {
-        Some(ch) => ch.solve(&rhs),
-        None => p_p
-            .svd(true, true)
-            .solve(&rhs, 1e-14 * p_p.norm())
-            .map_err(|_| overflow.clone())?,
+    // failed Cholesky falls back to a least-squares SVD solve. Without
+    // biases their rows and columns are zero: the solve is over the rest,
+    // and they stay 0.
+    let g_t = if model.kalman.bias.any() {
+        solve_gain(&p_p, &ap).ok_or(overflow.clone())?
+    } else {
+        let block = p_p.fixed_view::<UNBIASED, UNBIASED>(0, 0).into_owned();
+        let rhs = ap.fixed_view::<UNBIASED, STATE_SIZE>(0, 0).into_owned();
+        let part = solve_gain_unbiased(&block, &rhs).ok_or(overflow.clone())?;
+        let mut g_t = Cov::zeros();
+        g_t.fixed_view_mut::<UNBIASED, STATE_SIZE>(0, 0)
+            .copy_from(&part);
+        g_t
     };
     let g = g_t.transpose();
     let map = Affine {
@@ -110,6 +119,25 @@ pub(super) fn filter_step(
     }
     Ok((Filtered { x, p }, Some(map), p_p))
 }
+
+/// X with P X = R for a symmetric positive (semi)definite P: Cholesky, or
+/// a least-squares SVD solve where Cholesky fails. (nalgebra's SVD is not
+/// generic over a const size: one function per size.)
+macro_rules! solve_gain {
+    ($name:ident, $n:expr) => {
+        fn $name(
+            p: &SMatrix<f64, $n, $n>,
+            rhs: &SMatrix<f64, $n, STATE_SIZE>,
+        ) -> Option<SMatrix<f64, $n, STATE_SIZE>> {
+            match p.cholesky() {
+                Some(ch) => Some(ch.solve(rhs)),
+                None => p.svd(true, true).solve(rhs, 1e-14 * p.norm()).ok(),
+            }
+        }
+    };
+}
+solve_gain!(solve_gain, STATE_SIZE);
+solve_gain!(solve_gain_unbiased, UNBIASED);
 
 pub(super) fn symmetric(p: Cov) -> Cov {
     (p + p.transpose()) * 0.5

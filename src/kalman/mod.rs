@@ -7,14 +7,17 @@
 //! integrate measurement noise without bound. Here the forward model is
 //! used as the linear state-space model it is:
 //!
-//! - state x = {u, u̇, y} (the 4 displacements, the 4 velocities and the
-//!   profile under each axle). Newmark's acceleration is not a state: it is
-//!   fixed by the equation of motion M ü = T y − C u̇ − K u;
+//! - state x = {u, u̇, y, b} (the 4 displacements, the 4 velocities, the
+//!   profile under each axle and the two sensors' biases). Newmark's
+//!   acceleration is not a state: it is fixed by the equation of motion
+//!   M ü = T y − C u̇ − K u;
 //! - transition: one Newmark step with the profile advanced by a random
 //!   walk in space (an ISO 8608 road with waviness w = 2 is a Wiener process
 //!   with increment variance 2π² n0² G_d(n0) per metre);
-//! - measurements: ü_s = −(C u̇ + K u)_s / m_s and θ̇_s, with white noise of
-//!   the given standard deviations;
+//! - the biases: each a constant of unknown value plus a random walk
+//!   ([`BiasPrior`]; all zero by default, and then they stay 0);
+//! - measurements: ü_s = −(C u̇ + K u)_s / m_s + b_acc and θ̇_s + b_rate,
+//!   with white noise of the given standard deviations;
 //! - prior: the vehicle at rest in static equilibrium on an unknown initial
 //!   profile (mean `y_start`, standard deviation `initial_std`).
 //!
@@ -53,13 +56,16 @@ use lag::*;
 pub(crate) use model::Model;
 pub use offline::{smooth_profile, smooth_profile_pass, Smoothed};
 pub use rigid::{
-    smooth_rigid_pass, smooth_rigid_road, BiasPrior, RigidOptions, RigidPass, RigidProfile,
-    RIGID_NOISE_FLOOR,
+    smooth_rigid_pass, smooth_rigid_road, RigidOptions, RigidPass, RigidProfile, RIGID_NOISE_FLOOR,
 };
 pub use streaming::{KalmanEstimate, KalmanEstimator, KalmanTrial};
 
-/// Size of the filter state {u (4), u̇ (4), y (2)}.
-pub const STATE_SIZE: usize = 10;
+/// Size of the filter state {u (4), u̇ (4), y (2), b (2)}.
+pub const STATE_SIZE: usize = 12;
+
+/// The states without the biases: what the filter solves with when the
+/// biases are off (their covariance is then zero).
+const UNBIASED: usize = 10;
 
 type State = SVector<f64, STATE_SIZE>;
 type Cov = SMatrix<f64, STATE_SIZE, STATE_SIZE>;
@@ -130,6 +136,50 @@ pub struct KalmanParams {
     pub speed: f64,
     /// Standard deviation of the unknown initial profile, m.
     pub initial_std: f64,
+    /// The sensors' biases (none by default).
+    pub bias: BiasPrior,
+}
+
+/// The sensors' biases as the smoothers model them: each a constant of
+/// unknown value (prior standard deviation) plus a random walk (density
+/// per √s). All zero (the default): unbiased sensors.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BiasPrior {
+    /// Prior standard deviation of the accelerometer's bias, m/s².
+    pub acc_std: f64,
+    /// Prior standard deviation of the gyroscope's bias, rad/s.
+    pub pitch_rate_std: f64,
+    /// Random-walk density of the accelerometer's bias, m/s² per √s.
+    pub acc_walk: f64,
+    /// Random-walk density of the gyroscope's bias, rad/s per √s.
+    pub pitch_rate_walk: f64,
+}
+
+impl BiasPrior {
+    /// Every value finite and ≥ 0.
+    pub fn validate(&self) -> Result<(), KalmanError> {
+        for (name, value) in [
+            ("bias_acc_std", self.acc_std),
+            ("bias_pitch_rate_std", self.pitch_rate_std),
+            ("bias_acc_walk", self.acc_walk),
+            ("bias_pitch_rate_walk", self.pitch_rate_walk),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(KalmanError::Parameter {
+                    name,
+                    value,
+                    rule: "finite and >= 0",
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether any bias is modelled.
+    pub fn any(&self) -> bool {
+        *self != Self::default()
+    }
 }
 
 impl Default for KalmanParams {
@@ -141,13 +191,15 @@ impl Default for KalmanParams {
             n_0: 0.1,
             speed: 20.0,
             initial_std: 0.01,
+            bias: BiasPrior::default(),
         }
     }
 }
 
 impl KalmanParams {
-    /// Every value finite and > 0.
+    /// Every value finite and > 0 (the bias prior's ≥ 0).
     pub fn validate(&self) -> Result<(), KalmanError> {
+        self.bias.validate()?;
         for (name, value) in [
             ("noise_acc", self.noise_acc),
             ("noise_pitch_rate", self.noise_pitch_rate),

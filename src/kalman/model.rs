@@ -49,6 +49,9 @@ impl Model {
             h[(0, 4 + j)] = -c[(0, j)] / params.m_s;
         }
         h[(1, 5)] = 1.0;
+        // Each sensor reads its bias on top (0 while the biases are off).
+        h[(0, 10)] = 1.0;
+        h[(1, 11)] = 1.0;
         let r = Matrix2::from_diagonal(&Vector2::new(
             kalman.noise_acc.powi(2),
             kalman.noise_pitch_rate.powi(2),
@@ -119,6 +122,9 @@ impl Model {
             next.fixed_rows_mut::<4>(0).copy_from(&(u + du));
             next.fixed_rows_mut::<4>(4).copy_from(&v_new);
             next.fixed_rows_mut::<2>(8).copy_from(&y_new);
+            // The biases stay (their walk is process noise).
+            next[10] = x[10];
+            next[11] = x[11];
             next
         };
         let mut a = Cov::zeros();
@@ -134,7 +140,14 @@ impl Model {
         Ok(t)
     }
 
-    /// The prior: static equilibrium on the initial profile.
+    /// The biases' random-walk variance over a step of `dt`.
+    pub(super) fn bias_walk(&self, dt: f64) -> (f64, f64) {
+        let b = &self.kalman.bias;
+        (b.acc_walk.powi(2) * dt, b.pitch_rate_walk.powi(2) * dt)
+    }
+
+    /// The prior: static equilibrium on the initial profile, the biases
+    /// independent of it with mean 0.
     pub(super) fn prior(&self, y_start: (f64, f64)) -> Result<(State, Cov), KalmanError> {
         let car = HalfCar::new(self.params, self.newmark.gamma())?;
         let s = car.static_state(y_start.0, y_start.1)?;
@@ -149,7 +162,9 @@ impl Model {
             .copy_from(&car.static_influence());
         s_map[(8, 0)] = 1.0;
         s_map[(9, 1)] = 1.0;
-        let p = s_map * s_map.transpose() * self.kalman.initial_std.powi(2);
+        let mut p = s_map * s_map.transpose() * self.kalman.initial_std.powi(2);
+        p[(10, 10)] = self.kalman.bias.acc_std.powi(2);
+        p[(11, 11)] = self.kalman.bias.pitch_rate_std.powi(2);
         Ok((x, p))
     }
 }

@@ -17,49 +17,12 @@
 use nalgebra::{Matrix4, SMatrix, Vector2, Vector4};
 
 use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams};
-use crate::kalman::{KalmanError, KalmanParams, Model};
+use crate::kalman::{BiasPrior, KalmanError, KalmanParams, Model};
 use crate::newmark::{Constants, NewmarkError};
 
 /// The smallest noise standard deviations [`smooth_rigid_road`] works with:
 /// bounce acceleration m/s², pitch rate rad/s.
 pub const RIGID_NOISE_FLOOR: (f64, f64) = (1e-4, 1e-6);
-
-/// The sensors' biases as the smoother models them: each a constant of
-/// unknown value (prior standard deviation) plus a random walk (density
-/// per √s). All zero (the default): unbiased sensors.
-#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct BiasPrior {
-    /// Prior standard deviation of the accelerometer's bias, m/s².
-    pub acc_std: f64,
-    /// Prior standard deviation of the gyroscope's bias, rad/s.
-    pub pitch_rate_std: f64,
-    /// Random-walk density of the accelerometer's bias, m/s² per √s.
-    pub acc_walk: f64,
-    /// Random-walk density of the gyroscope's bias, rad/s per √s.
-    pub pitch_rate_walk: f64,
-}
-
-impl BiasPrior {
-    /// Every value finite and ≥ 0.
-    pub fn validate(&self) -> Result<(), KalmanError> {
-        for (name, value) in [
-            ("bias_acc_std", self.acc_std),
-            ("bias_pitch_rate_std", self.pitch_rate_std),
-            ("bias_acc_walk", self.acc_walk),
-            ("bias_pitch_rate_walk", self.pitch_rate_walk),
-        ] {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(KalmanError::Parameter {
-                    name,
-                    value,
-                    rule: "finite and >= 0",
-                });
-            }
-        }
-        Ok(())
-    }
-}
 
 /// A recorded pass on a rigid road: samples at uniform steps `dt`, with
 /// the front axle's position at each (strictly increasing: the speed may
@@ -126,11 +89,10 @@ pub fn smooth_rigid_road(
     Ok(smooth_rigid_pass(params, gamma, kalman, &pass, y_start, options)?.axles)
 }
 
-/// What [`smooth_rigid_pass`] models and returns beyond the profile.
+/// What [`smooth_rigid_pass`] returns beyond the profile (the biases it
+/// models are `kalman.bias`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct RigidOptions {
-    /// The sensors' biases.
-    pub bias: BiasPrior,
     /// Whether to compute the profile's posterior standard deviation
     /// (about doubles the cost).
     pub with_std: bool,
@@ -163,7 +125,6 @@ pub fn smooth_rigid_pass(
         }
     }
     kalman.validate()?;
-    options.bias.validate()?;
     let kalman = KalmanParams {
         noise_acc: kalman.noise_acc.max(RIGID_NOISE_FLOOR.0),
         noise_pitch_rate: kalman.noise_pitch_rate.max(RIGID_NOISE_FLOOR.1),
@@ -178,7 +139,7 @@ pub fn smooth_rigid_pass(
             bias: (0.0, 0.0),
         });
     }
-    let line = DelayLine::new(params, gamma, kalman, options.bias, pass)?;
+    let line = DelayLine::new(params, gamma, kalman, pass)?;
     let (mut x, mut p) = line.prior(y_start)?;
     let (x0, p0) = (x.clone(), p.clone());
     let mut record = Record::new(nt, line.n);
@@ -302,9 +263,9 @@ impl<'a> DelayLine<'a> {
         params: HalfCarParams,
         gamma: f64,
         kalman: KalmanParams,
-        bias: BiasPrior,
         pass: &RigidPass<'a>,
     ) -> Result<Self, KalmanError> {
+        let bias = kalman.bias;
         let model = Model::new(params, gamma, kalman)?;
         let consts = model.newmark.constants(pass.dt)?;
         let x_front = pass.x_front;

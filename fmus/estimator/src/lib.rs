@@ -10,7 +10,7 @@
 //! point gets that point's estimate (`t_estimate` = time).
 
 use driveby_core::inverse::{DirectInverse, Estimate};
-use driveby_core::kalman::{KalmanEstimate, KalmanEstimator, KalmanParams, KalmanTrial};
+use driveby_core::kalman::{BiasPrior, KalmanEstimate, KalmanEstimator, KalmanParams, KalmanTrial};
 use driveby_core::VehicleState;
 use fmu_export::{
     export_fmu, EnumerationType, Kind, Model, ModelInfo, Point, Start, Values, Variable,
@@ -170,6 +170,31 @@ fmu_export::variables! {
              master that reads outputs before it sets inputs, like Ecos; a logger's latency): \
              the estimate is of that earlier time, and t_estimate says so",
         ),
+        bias_acc_std = Variable::parameter(
+            "bias_acc_std",
+            0.0,
+            Some("m/s2"),
+            "kalman: prior standard deviation of the accelerometer's bias, a state of the \
+             filter (0 with bias_acc_walk 0: none)",
+        ),
+        bias_pitch_rate_std = Variable::parameter(
+            "bias_pitch_rate_std",
+            0.0,
+            Some("rad/s"),
+            "kalman: prior standard deviation of the gyroscope's bias",
+        ),
+        bias_acc_walk = Variable::parameter(
+            "bias_acc_walk",
+            0.0,
+            None,
+            "kalman: random-walk density of the accelerometer's bias, m/s2 per sqrt(s)",
+        ),
+        bias_pitch_rate_walk = Variable::parameter(
+            "bias_pitch_rate_walk",
+            0.0,
+            None,
+            "kalman: random-walk density of the gyroscope's bias, rad/s per sqrt(s)",
+        ),
     }
 }
 
@@ -205,6 +230,12 @@ fn kalman_params(values: &Values, speed: f64) -> KalmanParams {
         prior_gd_n0: values.f64(Var::prior_Gd_n0.vr()),
         initial_std: values.f64(Var::y_start_std.vr()),
         speed,
+        bias: BiasPrior {
+            acc_std: values.f64(Var::bias_acc_std.vr()),
+            pitch_rate_std: values.f64(Var::bias_pitch_rate_std.vr()),
+            acc_walk: values.f64(Var::bias_acc_walk.vr()),
+            pitch_rate_walk: values.f64(Var::bias_pitch_rate_walk.vr()),
+        },
         ..KalmanParams::default()
     }
 }
@@ -295,9 +326,11 @@ impl Model for EstimatorFmu {
         let hold = point.dt.is_some() && point.inputs_held();
         let (acc, rate) = (v.f64(Var::acc_s.vr()), v.f64(Var::pitch_rate.vr()));
         // The speed comes with the sample (a measurement of the same time).
-        self.travel_trial = self.travel.step(dt, v.f64(Var::speed.vr()))?;
-        let x = self.vehicle.positions(&self.travel_trial);
-        let distance = self.travel_trial.x_front - self.travel.x_front;
+        let speed = v.f64(Var::speed.vr());
+        self.travel_trial = self.travel.step(dt, speed, self.vehicle.speed)?;
+        let x = self.vehicle.positions(&self.travel_trial, elapsed);
+        // Over the step: the mean speed times its length.
+        let distance = dt.map_or(0.0, |h| 0.5 * (self.travel.speed + speed) * h);
         match &mut self.engine {
             Engine::Direct { inverse, trial } => {
                 **trial = match dt {
@@ -360,11 +393,11 @@ impl Model for EstimatorFmu {
     }
 
     fn load_state(&mut self, state: &[f64]) -> Result<(), String> {
-        // Position and speed first, then the engine's state.
+        // Distance and speed first, then the engine's state.
         let travel = state
             .get(..2)
             .and_then(Travel::from_slice)
-            .ok_or("state must start with a finite position and speed")?;
+            .ok_or("state must start with a finite distance and speed")?;
         let state = &state[2..];
         match &mut self.engine {
             Engine::Direct { inverse, .. } => {

@@ -221,8 +221,9 @@ impl Model for HalfCarFmu {
         }
         .map_err(|e| e.to_string())?;
         let f = self.car.wheel_forces(&self.trial, y[0], y[1], &self.loads);
-        self.travel_trial = self.travel.step(dt, v.f64(Var::speed.vr()))?;
-        let x = self.vehicle.positions(&self.travel_trial);
+        let speed = v.f64(Var::speed.vr());
+        self.travel_trial = self.travel.step(dt, speed, self.vehicle.speed)?;
+        let x = self.vehicle.positions(&self.travel_trial, point.elapsed);
         let now = v.f64(0);
         // Held inputs: the body's outputs are those of the committed state
         // (the last doStep's point, h ago); the forces are the pending
@@ -265,7 +266,7 @@ impl Model for HalfCarFmu {
     }
 
     fn load_state(&mut self, state: &[f64]) -> Result<(), String> {
-        let bad = "state must be 14 finite numbers (the vehicle's 12, position and speed)";
+        let bad = "state must be 14 finite numbers (the vehicle's 12, distance and speed)";
         if state.len() != 14 {
             return Err(bad.into());
         }

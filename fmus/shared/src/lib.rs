@@ -123,52 +123,57 @@ impl Vehicle {
     /// Where the vehicle is at the start.
     pub fn start(&self) -> Travel {
         Travel {
-            x_front: self.x_start,
+            excess: 0.0,
             speed: self.speed,
         }
     }
 
-    /// Axle positions of `travel`; axle 1 leads.
-    pub fn positions(&self, travel: &Travel) -> [f64; 2] {
-        [travel.x_front, travel.x_front - self.params.wheelbase()]
+    /// Axle positions `elapsed` seconds after the start, having come
+    /// `travel`; axle 1 leads.
+    pub fn positions(&self, travel: &Travel, elapsed: f64) -> [f64; 2] {
+        let x1 = self.x_start + self.speed * elapsed + travel.excess;
+        [x1, x1 - self.params.wheelbase()]
     }
 }
 
-/// How far the vehicle has come: the front axle's position and the speed
-/// at a communication point. The position is the exact integral of a speed
-/// that is linear over each step.
+/// How far the vehicle has come, as the distance beyond what the start
+/// speed would have covered, and the speed at a communication point. The
+/// position is the exact integral of a speed that is linear over each
+/// step; at a constant speed the excess stays exactly 0, so positions are
+/// x_start + speed · elapsed to the last bit, as the monolithic references
+/// compute them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Travel {
-    /// Front-axle position, m.
-    pub x_front: f64,
+    /// Distance beyond start speed × elapsed time, m.
+    pub excess: f64,
     /// Speed, m/s.
     pub speed: f64,
 }
 
 impl Travel {
     /// The point after a step of `dt` (None: the start, where it stays)
-    /// that ends at `speed`.
-    pub fn step(&self, dt: Option<f64>, speed: f64) -> Result<Travel, String> {
+    /// that ends at `speed`, for a vehicle that started at `start_speed`.
+    pub fn step(&self, dt: Option<f64>, speed: f64, start_speed: f64) -> Result<Travel, String> {
         if !speed.is_finite() {
             return Err(format!("speed = {speed} must be finite"));
         }
-        let x_front = match dt {
-            None => self.x_front,
-            Some(h) => self.x_front + 0.5 * (self.speed + speed) * h,
+        let excess = match dt {
+            None => self.excess,
+            Some(h) => self.excess + h * (0.5 * (self.speed + speed) - start_speed),
         };
-        Ok(Travel { x_front, speed })
+        Ok(Travel { excess, speed })
     }
 
     /// As numbers, for the serialized state.
     pub fn to_array(&self) -> [f64; 2] {
-        [self.x_front, self.speed]
+        [self.excess, self.speed]
     }
 
     /// From [`Self::to_array`]'s numbers, if finite.
     pub fn from_slice(s: &[f64]) -> Option<Travel> {
         match s {
             [x, v] if x.is_finite() && v.is_finite() => Some(Travel {
-                x_front: *x,
+                excess: *x,
                 speed: *v,
             }),
             _ => None,
