@@ -80,10 +80,10 @@ fn field_case_with_biased_sensors() {
     for m in &r.methods {
         eprintln!("field, bias: {} {:.3} %", m.method, m.band_error_percent);
     }
-    // Measured 1.95 %, 65 %, 244 %, 8.5e3 %.
+    // Measured 1.95 %, 65 %, 5.3 % (244 % before it had bias states), 8.5e3 %.
     assert!(percent(&r, "joint kalman (bias states)") < 4.0);
     assert!(percent(&r, "joint kalman, no bias states") > 30.0);
-    assert!(percent(&r, "per-axle kalman (bias states)") > 100.0);
+    assert!(percent(&r, "per-axle kalman (bias states)") < 10.6);
     assert!(percent(&r, "direct") > 1000.0);
     let b = r.bias_found.unwrap();
     assert!(
