@@ -12,7 +12,8 @@
 //! detection in calculated loaded profiles ([`damage`]), and the one-exchange
 //! coupling of a vehicle and a track through their interface Jacobians
 //! ([`interface`]), and field data that the estimators' own model did not
-//! make: a finer truth and a sensor model ([`sensors`]).
+//! make: a finer truth and a sensor model ([`sensors`]), and the indices
+//! owners act on: IRI, ISO 8608 class, EN 13848 bands ([`condition`]).
 //!
 //! Conventions: SI units, displacements upward positive, forces of a wheel
 //! on the surface downward positive.
@@ -23,6 +24,7 @@ pub mod band;
 pub mod banded;
 #[cfg(feature = "baseline")]
 pub mod baseline;
+pub mod condition;
 pub mod coupled;
 pub mod damage;
 pub mod halfcar;

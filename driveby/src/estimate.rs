@@ -18,7 +18,8 @@ use plotters::style::RGBColor;
 use serde::Serialize;
 
 use crate::estimation::{Method, KALMAN_GAMMA, KALMAN_Y_START, ROAD_PRIOR, TRACK_PRIOR};
-use crate::plot::{self, Figure, Panel, Series};
+use crate::output::write_together;
+use crate::plot::{Figure, Panel, Series};
 use crate::recorded::Pass;
 use crate::Error;
 
@@ -366,51 +367,29 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
 }
 
 /// Writes `<stem>.profile.csv`, `<stem>.json`, `<stem>.png` and `.svg` into
-/// `dir`: each first to a hidden temporary file, renamed when all are
-/// written, so a failure leaves nothing half-written.
+/// `dir`, all or nothing (see [`write_together`]).
 pub fn write(dir: &Path, stem: &str, e: &mut Estimated) -> Result<(), Error> {
-    let out_err = |path: &Path| {
-        let path = path.to_path_buf();
-        move |err: std::io::Error| Error::Output {
-            path,
-            message: err.to_string(),
-        }
-    };
-    std::fs::create_dir_all(dir).map_err(out_err(dir))?;
-    let finals = [
-        dir.join(format!("{stem}.profile.csv")),
-        dir.join(format!("{stem}.json")),
-        dir.join(format!("{stem}.png")),
-        dir.join(format!("{stem}.svg")),
-    ];
-    // plot::save writes <figure stem>.png and .svg.
-    let figure_stem = dir.join(format!(".{stem}.figure-tmp"));
-    let temps = [
-        dir.join(format!(".{stem}.profile.csv.tmp")),
-        dir.join(format!(".{stem}.json.tmp")),
-        figure_stem.with_extension("png"),
-        figure_stem.with_extension("svg"),
-    ];
-    e.summary.outputs = finals.to_vec();
-    let result = (|| {
-        std::fs::write(&temps[0], csv(e)).map_err(out_err(&finals[0]))?;
-        let json = serde_json::to_string_pretty(&e.summary).map_err(|err| Error::Output {
-            path: finals[1].clone(),
-            message: err.to_string(),
-        })?;
-        std::fs::write(&temps[1], json + "\n").map_err(out_err(&finals[1]))?;
-        plot::save(&figure(e), &figure_stem)?;
-        for (t, f) in temps.iter().zip(&finals) {
-            std::fs::rename(t, f).map_err(out_err(f))?;
-        }
-        Ok(())
-    })();
-    if result.is_err() {
-        for t in &temps {
-            let _ = std::fs::remove_file(t);
-        }
-    }
-    result
+    let (csv_name, json_name) = (format!("{stem}.profile.csv"), format!("{stem}.json"));
+    e.summary.outputs = [
+        csv_name.clone(),
+        json_name.clone(),
+        format!("{stem}.png"),
+        format!("{stem}.svg"),
+    ]
+    .iter()
+    .map(|f| dir.join(f))
+    .collect();
+    let json = serde_json::to_string_pretty(&e.summary).map_err(|err| Error::Output {
+        path: dir.join(&json_name),
+        message: err.to_string(),
+    })?;
+    write_together(
+        dir,
+        stem,
+        &[(csv_name, csv(e)), (json_name, json + "\n")],
+        &figure(e),
+    )?;
+    Ok(())
 }
 
 fn csv(e: &Estimated) -> String {

@@ -9,6 +9,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use driveby::cases::{self, DamageReport, TrackReport};
+use driveby::condition::{condition, ConditionOptions, Kind};
 use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
 use driveby::damage::Zone;
 use driveby::estimate::{EstimateOptions, Source, Surface};
@@ -156,6 +157,25 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Surface::Road)]
         vehicle: Surface,
     },
+    /// A condition report of a profile (CSV with columns x, y in m; `estimate`'s output
+    /// as it is): road IRI and ISO 8608 class per section, or rail longitudinal level in the
+    /// EN 13848 bands with alert flags. Writes OUT/<stem>.condition.csv, .json and .png.
+    Condition {
+        /// The profile.
+        profile: PathBuf,
+        /// Road or rail.
+        #[arg(long, value_enum)]
+        kind: Kind,
+        /// Section length, m [road 100; rail 200].
+        #[arg(long)]
+        section: Option<f64>,
+        /// Rail: alert limit on the D1 standard deviation per section, m.
+        #[arg(long)]
+        alert_sd_d1: Option<f64>,
+        /// Rail: alert limit on the largest |D1| level in a section, m.
+        #[arg(long)]
+        alert_max_d1: Option<f64>,
+    },
     /// Field data: the road case with a truth finer than the sensor
     /// (--truth-substeps), sensor noise and bias, constant speed or --speed-profile;
     /// every method on it, in-process.
@@ -286,6 +306,31 @@ fn run(cli: &Cli) -> Result<(), Error> {
     let command = cli.command.clone().unwrap_or(Command::All);
     if let Command::Estimate { pass, vehicle } = &command {
         return estimate(cli, pass, *vehicle);
+    }
+    if let Command::Condition {
+        profile,
+        kind,
+        section,
+        alert_sd_d1,
+        alert_max_d1,
+    } = &command
+    {
+        let o = ConditionOptions {
+            kind: *kind,
+            section: *section,
+            alert_sd_d1: *alert_sd_d1,
+            alert_max_d1: *alert_max_d1,
+        };
+        let r = condition(profile, &o, &cli.out)?;
+        if !cli.quiet {
+            println!(
+                "condition: {} sections of {} m -> {}",
+                r.sections.len(),
+                r.section_m,
+                r.outputs[0].display()
+            );
+        }
+        return Ok(());
     }
     let o = Options {
         fmu_dir: cli.fmu_dir.clone(),

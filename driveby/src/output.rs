@@ -104,3 +104,50 @@ impl RunSummary {
         }
     }
 }
+
+/// Writes the files of one report together: each text (CSV, JSON) and the
+/// figure (`<stem>.png` and `.svg` in `dir`) first to a hidden temporary
+/// file beside it, all renamed into place only when every one is written,
+/// so a failure leaves nothing half-written. Returns the files.
+pub fn write_together(
+    dir: &Path,
+    stem: &str,
+    texts: &[(String, String)],
+    figure: &crate::plot::Figure,
+) -> Result<Vec<std::path::PathBuf>, Error> {
+    let io = |path: &Path| {
+        let path = path.to_path_buf();
+        move |err: std::io::Error| Error::Output {
+            path,
+            message: err.to_string(),
+        }
+    };
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
+    let figure_stem = dir.join(format!(".{stem}.figure-tmp"));
+    let mut pairs: Vec<(std::path::PathBuf, std::path::PathBuf)> = texts
+        .iter()
+        .map(|(name, _)| (dir.join(format!(".{name}.tmp")), dir.join(name)))
+        .collect();
+    for ext in ["png", "svg"] {
+        pairs.push((
+            figure_stem.with_extension(ext),
+            dir.join(format!("{stem}.{ext}")),
+        ));
+    }
+    let result = (|| {
+        for ((tmp, fin), (_, text)) in pairs.iter().zip(texts) {
+            std::fs::write(tmp, text).map_err(io(fin))?;
+        }
+        crate::plot::save(figure, &figure_stem)?;
+        for (tmp, fin) in &pairs {
+            std::fs::rename(tmp, fin).map_err(io(fin))?;
+        }
+        Ok(())
+    })();
+    if result.is_err() {
+        for (tmp, _) in &pairs {
+            let _ = std::fs::remove_file(tmp);
+        }
+    }
+    result.map(|()| pairs.into_iter().map(|(_, f)| f).collect())
+}

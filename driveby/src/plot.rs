@@ -10,7 +10,7 @@ use crate::Error;
 
 /// One line of a panel.
 pub struct Series {
-    /// Legend text.
+    /// Legend text (empty: no legend entry).
     pub label: String,
     /// Colour.
     pub color: RGBColor,
@@ -107,7 +107,15 @@ fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, fig: &Figure) -> Resul
         }
         for s in &panel.series {
             let color = s.color;
-            if s.width == 0 {
+            if s.label.is_empty() {
+                // No legend entry (the sections of a condition map).
+                chart
+                    .draw_series(LineSeries::new(
+                        s.points.iter().copied(),
+                        color.stroke_width(s.width.max(1)),
+                    ))
+                    .map_err(e)?;
+            } else if s.width == 0 {
                 let marks = s
                     .points
                     .iter()
