@@ -13,6 +13,7 @@ use serde::Serialize;
 
 use crate::output::write_together;
 use crate::plot::{Figure, Panel, Series};
+use crate::table::Table;
 use crate::Error;
 
 /// What the profile is of.
@@ -75,61 +76,22 @@ pub struct ConditionReport {
 
 /// Reads columns `x` and `y` of a CSV with a header; every fault names its line.
 pub fn read_profile(path: &Path) -> Result<(Vec<f64>, Vec<f64>), Error> {
-    let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| Error::Input(format!("{name}: {e}")))?;
-    let bad = |line: usize, m: String| Error::Input(format!("{name}: line {line}: {m}"));
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty());
-    let (hl, header) = lines.next().ok_or_else(|| {
-        Error::Input(format!("{name}: the file is empty (expected a header row)"))
-    })?;
-    let columns: Vec<String> = header
-        .split(',')
-        .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
-        .collect();
-    let find = |c: &str| {
-        columns.iter().position(|h| h == c).ok_or_else(|| {
-            bad(
-                hl,
-                format!(
-                    "no column `{c}` in the header (columns: {})",
-                    columns.join(", ")
-                ),
-            )
-        })
-    };
-    let (cx, cy) = (find("x")?, find("y")?);
-    let (mut x, mut y) = (Vec::new(), Vec::new());
-    for (line, text) in lines {
-        let fields: Vec<&str> = text.split(',').map(str::trim).collect();
-        for (col, cname, out) in [(cx, "x", &mut x), (cy, "y", &mut y)] {
-            let f = fields
-                .get(col)
-                .ok_or_else(|| bad(line, format!("column `{cname}` is missing")))?;
-            let v: f64 = f
-                .parse()
-                .map_err(|_| bad(line, format!("column `{cname}`: {f:?} is not a number")))?;
-            if !v.is_finite() {
-                return Err(bad(line, format!("column `{cname}`: {v} is not finite")));
-            }
-            out.push(v);
-        }
-    }
-    // The grid check names the line: data line i is file line i + 2 at
-    // most (blank lines aside).
+    let table = Table::read(path)?;
+    let mut xy = table.numbers(&[(table.need("x")?, "x"), (table.need("y")?, "y")])?;
+    let (y, x) = (xy.pop().unwrap_or_default(), xy.pop().unwrap_or_default());
+    let lines = table.lines();
     if x.len() >= 2 {
         let dx = (x[x.len() - 1] - x[0]) / (x.len() - 1) as f64;
         for i in 1..x.len() {
             if !(dx > 0.0 && ((x[i] - x[i - 1]) / dx - 1.0).abs() <= 1e-3) {
-                return Err(Error::Input(format!(
-                    "{name}: data row {}: x = {} after {}: x must be a uniform increasing grid (mean step {dx} m)",
-                    i + 1,
-                    x[i],
-                    x[i - 1]
-                )));
+                return Err(table.error(
+                    lines[i],
+                    format!(
+                        "column `x`: {} after {}: x must be a uniform increasing grid (mean step {dx} m)",
+                        x[i],
+                        x[i - 1]
+                    ),
+                ));
             }
         }
     }

@@ -7,6 +7,7 @@ use std::path::Path;
 
 use driveby_core::sensors::{SensorError, SpeedProfile};
 
+use crate::table::Table;
 use crate::Error;
 
 /// The samples of a recorded pass, checked: uniform time steps, the front
@@ -43,36 +44,15 @@ pub fn read_pass(path: &Path, x_start: f64) -> Result<Pass, Error> {
 
 /// [`read_pass`] on the text of a file called `name` in the messages.
 pub fn parse_pass(text: &str, name: &str, x_start: f64) -> Result<Pass, Error> {
-    let bad = |line: usize, m: String| Error::Input(format!("{name}: line {line}: {m}"));
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty());
-    let (header_line, header) = lines.next().ok_or_else(|| {
-        Error::Input(format!("{name}: the file is empty (expected a header row)"))
-    })?;
-    let columns: Vec<String> = header
-        .split(',')
-        .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
-        .collect();
-    let find = |c: &str| columns.iter().position(|h| h == c);
-    let need = |c: &str| {
-        find(c).ok_or_else(|| {
-            bad(
-                header_line,
-                format!(
-                    "no column `{c}` in the header (columns: {})",
-                    columns.join(", ")
-                ),
-            )
-        })
-    };
-    let (time, acc, rate) = (need("time")?, need("acc_s")?, need("pitch_rate")?);
-    let (speed, position) = (find("speed"), find("position"));
+    let table = Table::parse(text, name)?;
+    let (time, acc, rate) = (
+        table.need("time")?,
+        table.need("acc_s")?,
+        table.need("pitch_rate")?,
+    );
+    let (speed, position) = (table.find("speed"), table.find("position"));
     if speed.is_none() && position.is_none() {
-        return Err(bad(
-            header_line,
+        return Err(table.header_error(
             "neither a `speed` nor a `position` column: one is needed to place the profile".into(),
         ));
     }
@@ -88,39 +68,21 @@ pub fn parse_pass(text: &str, name: &str, x_start: f64) -> Result<Pass, Error> {
     .into_iter()
     .flatten()
     .collect();
-    let mut rows: Vec<(usize, Vec<f64>)> = Vec::new();
-    for (line, text) in lines {
-        let fields: Vec<&str> = text.split(',').map(str::trim).collect();
-        let mut values = Vec::with_capacity(wanted.len());
-        for &(col, cname) in &wanted {
-            let field = fields.get(col).ok_or_else(|| {
-                bad(
-                    line,
-                    format!("column `{cname}` is missing ({} fields)", fields.len()),
-                )
-            })?;
-            let v: f64 = field
-                .parse()
-                .map_err(|_| bad(line, format!("column `{cname}`: {field:?} is not a number")))?;
-            if !v.is_finite() {
-                return Err(bad(line, format!("column `{cname}`: {v} is not finite")));
-            }
-            values.push(v);
-        }
-        rows.push((line, values));
-    }
-    if rows.len() < 8 {
-        return Err(Error::Input(format!(
-            "{name}: {} data rows after the header; a pass needs at least 8",
-            rows.len()
+    let columns = table.numbers(&wanted)?;
+    let lines = table.lines();
+    if lines.len() < 8 {
+        return Err(table.file_error(format!(
+            "{} data rows after the header; a pass needs at least 8",
+            lines.len()
         )));
     }
-    let col = |j: usize| -> Vec<f64> { rows.iter().map(|(_, v)| v[j]).collect() };
+    let bad = |i: usize, m: String| table.error(lines[i], m);
+    let col = |j: usize| -> Vec<f64> { columns[j].clone() };
     let t = col(0);
     for (i, w) in t.windows(2).enumerate() {
         if w[1] <= w[0] {
             return Err(bad(
-                rows[i + 1].0,
+                i + 1,
                 format!(
                     "column `time`: {} s does not increase (previous {} s)",
                     w[1], w[0]
@@ -133,7 +95,7 @@ pub fn parse_pass(text: &str, name: &str, x_start: f64) -> Result<Pass, Error> {
     for (i, w) in t.windows(2).enumerate() {
         if ((w[1] - w[0]) / dt - 1.0).abs() > STEP_TOLERANCE {
             return Err(bad(
-                rows[i + 1].0,
+                i + 1,
                 format!(
                     "column `time`: a step of {:.6e} s where the mean step is {dt:.6e} s: the sample rate must be uniform (within {} %)",
                     w[1] - w[0],
@@ -147,7 +109,7 @@ pub fn parse_pass(text: &str, name: &str, x_start: f64) -> Result<Pass, Error> {
         for (i, w) in third.windows(2).enumerate() {
             if w[1] <= w[0] {
                 return Err(bad(
-                    rows[i + 1].0,
+                    i + 1,
                     format!("column `position`: {} m does not increase (previous {} m): the vehicle must move forwards", w[1], w[0]),
                 ));
             }
@@ -163,7 +125,7 @@ pub fn parse_pass(text: &str, name: &str, x_start: f64) -> Result<Pass, Error> {
         for (i, &v) in third.iter().enumerate() {
             if v <= 0.0 {
                 return Err(bad(
-                    rows[i].0,
+                    i,
                     format!("column `speed`: {v} m/s; the speed must be > 0"),
                 ));
             }
@@ -196,48 +158,23 @@ pub fn read_speed_profile(path: &Path) -> Result<SpeedProfile, Error> {
 
 /// [`read_speed_profile`] on a file's text.
 pub fn parse_speed_profile(text: &str, name: &str) -> Result<SpeedProfile, Error> {
-    let bad = |line: usize, m: String| Error::Input(format!("{name}: line {line}: {m}"));
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty());
-    let (hl, header) = lines.next().ok_or_else(|| {
-        Error::Input(format!("{name}: the file is empty (expected a header row)"))
-    })?;
-    let columns: Vec<String> = header
-        .split(',')
-        .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
-        .collect();
-    let find = |c: &str| {
-        columns
-            .iter()
-            .position(|h| h == c)
-            .ok_or_else(|| bad(hl, format!("no column `{c}` in the header")))
-    };
-    let (ct, cv) = (find("time")?, find("speed")?);
-    let (mut t, mut v, mut at) = (Vec::new(), Vec::new(), Vec::new());
-    for (line, text) in lines {
-        let fields: Vec<&str> = text.split(',').map(str::trim).collect();
-        for (col, cname, out) in [(ct, "time", &mut t), (cv, "speed", &mut v)] {
-            let f = fields
-                .get(col)
-                .ok_or_else(|| bad(line, format!("column `{cname}` is missing")))?;
-            let x: f64 = f
-                .parse()
-                .map_err(|_| bad(line, format!("column `{cname}`: {f:?} is not a number")))?;
-            out.push(x);
-        }
-        at.push(line);
+    let table = Table::parse(text, name)?;
+    let wanted = [
+        (table.need("time")?, "time"),
+        (table.need("speed")?, "speed"),
+    ];
+    let mut columns = table.numbers(&wanted)?;
+    let lines = table.lines();
+    if lines.is_empty() {
+        return Err(table.file_error("no data rows after the header".into()));
     }
-    if t.is_empty() {
-        return Err(Error::Input(format!(
-            "{name}: no data rows after the header"
-        )));
-    }
+    let (v, t) = (
+        columns.pop().unwrap_or_default(),
+        columns.pop().unwrap_or_default(),
+    );
     SpeedProfile::new(t, v).map_err(|e| match e {
-        SensorError::Speed { index, message } => bad(at[index], message),
-        other => Error::Input(format!("{name}: {other}")),
+        SensorError::Speed { index, message } => table.error(lines[index], message),
+        other => table.file_error(other.to_string()),
     })
 }
 

@@ -1,0 +1,109 @@
+//! The numeric CSV tables that `driveby` reads (recorded passes, speed
+//! logs, profiles): a header row naming the columns, then rows of numbers.
+//! Every fault is one error naming the file, the line and the column.
+
+use std::path::Path;
+
+use crate::Error;
+
+/// A CSV file's header and rows, with the file's line numbers.
+#[derive(Debug, Clone)]
+pub struct Table {
+    name: String,
+    header_line: usize,
+    /// The column names, trimmed, unquoted and in lower case.
+    pub columns: Vec<String>,
+    rows: Vec<(usize, Vec<String>)>,
+}
+
+impl Table {
+    /// Reads `path`.
+    pub fn read(path: &Path) -> Result<Self, Error> {
+        let name = path.display().to_string();
+        let text =
+            std::fs::read_to_string(path).map_err(|e| Error::Input(format!("{name}: {e}")))?;
+        Self::parse(&text, &name)
+    }
+
+    /// The table in `text`, of a file called `name` in the messages; blank
+    /// lines are skipped.
+    pub fn parse(text: &str, name: &str) -> Result<Self, Error> {
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .map(|(i, l)| (i + 1, l.trim()))
+            .filter(|(_, l)| !l.is_empty());
+        let (header_line, header) = lines.next().ok_or_else(|| {
+            Error::Input(format!("{name}: the file is empty (expected a header row)"))
+        })?;
+        Ok(Self {
+            name: name.to_string(),
+            header_line,
+            columns: header
+                .split(',')
+                .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
+                .collect(),
+            rows: lines
+                .map(|(line, l)| (line, l.split(',').map(|f| f.trim().to_string()).collect()))
+                .collect(),
+        })
+    }
+
+    /// An error at file line `line`.
+    pub fn error(&self, line: usize, message: String) -> Error {
+        Error::Input(format!("{}: line {line}: {message}", self.name))
+    }
+
+    /// An error about the header.
+    pub fn header_error(&self, message: String) -> Error {
+        self.error(self.header_line, message)
+    }
+
+    /// An error about the file as a whole.
+    pub fn file_error(&self, message: String) -> Error {
+        Error::Input(format!("{}: {message}", self.name))
+    }
+
+    /// The index of column `c`, if there is one.
+    pub fn find(&self, c: &str) -> Option<usize> {
+        self.columns.iter().position(|h| h == c)
+    }
+
+    /// The index of column `c`, or an error naming the columns there are.
+    pub fn need(&self, c: &str) -> Result<usize, Error> {
+        self.find(c).ok_or_else(|| {
+            self.header_error(format!(
+                "no column `{c}` in the header (columns: {})",
+                self.columns.join(", ")
+            ))
+        })
+    }
+
+    /// The data rows' file line numbers.
+    pub fn lines(&self) -> Vec<usize> {
+        self.rows.iter().map(|(l, _)| *l).collect()
+    }
+
+    /// The given columns (index, name) of every row as finite numbers.
+    pub fn numbers(&self, columns: &[(usize, &str)]) -> Result<Vec<Vec<f64>>, Error> {
+        let mut out = vec![Vec::with_capacity(self.rows.len()); columns.len()];
+        for (line, fields) in &self.rows {
+            for (&(col, name), values) in columns.iter().zip(out.iter_mut()) {
+                let field = fields.get(col).ok_or_else(|| {
+                    self.error(
+                        *line,
+                        format!("column `{name}` is missing ({} fields)", fields.len()),
+                    )
+                })?;
+                let v: f64 = field.parse().map_err(|_| {
+                    self.error(*line, format!("column `{name}`: {field:?} is not a number"))
+                })?;
+                if !v.is_finite() {
+                    return Err(self.error(*line, format!("column `{name}`: {v} is not finite")));
+                }
+                values.push(v);
+            }
+        }
+        Ok(out)
+    }
+}
