@@ -149,9 +149,26 @@ fn the_direct_method_fails_on_finer_truth_and_the_smoothers_do_not() {
     let road = road();
     let m = pass(&road, false, sensors((0.0, 0.0), (0.0, 0.0)));
     let (d, dmax) = direct(&road, &m);
-    eprintln!("direct on finer truth: {d:.2} % of the band RMS, max error {dmax:.3} m");
-    // Measured 12.9 %, 0.108 m: the sawtooth at half the sampling rate.
-    assert!(d > 6.0 && dmax > 0.05, "{d} {dmax}");
+    // The error is a sawtooth at half the sampling rate, growing along the
+    // pass (the inverse's roots at -1 fed by the model mismatch): out of
+    // the band, but 60 times the profile's band RMS at the end of the
+    // record, where the band filter's mirror breaks its phase and leaks it
+    // into the band. The mean of neighbouring samples cancels it.
+    let est = estimate_profile(PARAMS, 0.5, &m.t, &m.acc_s, &m.pitch_rate, m.y_true[0]).unwrap();
+    let mid = |v: Vec<f64>| -> Vec<f64> { v.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect() };
+    let averaged = front_error(
+        &road,
+        &mid(m.x_front.clone()),
+        &mid(est.iter().map(|a| a.0).collect()),
+    );
+    eprintln!(
+        "direct on finer truth: max error {dmax:.3} m; band error {d:.2} % as it is (the sawtooth's leak), {averaged:.3} % after a two-sample mean"
+    );
+    // Measured 0.108 m, 12.8 %, 0.035 %.
+    assert!(
+        dmax > 0.05 && d > 6.0 && averaged < 0.07,
+        "{dmax} {d} {averaged}"
+    );
     // Measured 0.047 % and 0.052 %; the target for the joint smoother 0.5 %.
     let pa = per_axle(&road, &m, (0.0, 0.0), BiasPrior::default());
     report("per-axle smoother, noise-free, 20 m/s", pa, 0.1);
