@@ -284,13 +284,7 @@ impl<'a> DelayLine<'a> {
             kalman.speed * pass.dt
         };
         let wheelbase = params.wheelbase();
-        let position = |g: isize| -> f64 {
-            if g < 0 {
-                x_front[0] + g as f64 * spacing0
-            } else {
-                x_front[g as usize]
-            }
-        };
+        let position = |g: isize| point_position(x_front, spacing0, g);
         let mut rear = Vec::with_capacity(x_front.len());
         let mut np = 2;
         let mut left = -((wheelbase / spacing0).ceil() as isize) - 1;
@@ -352,11 +346,7 @@ impl<'a> DelayLine<'a> {
 
     /// The position of global profile point `g`, m.
     fn position(&self, g: isize) -> f64 {
-        if g < 0 {
-            self.x_front[0] + g as f64 * self.spacing0
-        } else {
-            self.x_front[g as usize]
-        }
+        point_position(self.x_front, self.spacing0, g)
     }
 
     /// The rear axle's profile at sample k as state entries (index, weight).
@@ -727,6 +717,16 @@ impl<'a> DelayLine<'a> {
                 (profile[k + self.np - 1], y2)
             })
             .collect()
+    }
+}
+
+/// Where global profile point `g` is: the front axle's position at sample
+/// g ≥ 0, and behind the start at the first step's spacing.
+fn point_position(x_front: &[f64], spacing0: f64, g: isize) -> f64 {
+    if g < 0 {
+        x_front[0] + g as f64 * spacing0
+    } else {
+        x_front[g as usize]
     }
 }
 
