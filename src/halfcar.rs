@@ -88,6 +88,20 @@ pub struct HalfCarParams {
     pub d_2: f64,
 }
 
+impl HalfCarError {
+    /// Checks that every series (name, length) has `expected` samples.
+    pub fn check_counts(expected: usize, series: &[(&'static str, usize)]) -> Result<(), Self> {
+        match series.iter().find(|(_, got)| *got != expected) {
+            Some(&(what, got)) => Err(Self::SampleCount {
+                what,
+                expected,
+                got,
+            }),
+            None => Ok(()),
+        }
+    }
+}
+
 impl HalfCarParams {
     /// Table 1, "Half-Car and track model" column.
     pub const TRACK: Self = Self {
@@ -517,15 +531,7 @@ pub fn simulate_rigid(
     y_1: &[f64],
     y_2: &[f64],
 ) -> Result<Vec<VehicleState>, HalfCarError> {
-    for (what, got) in [("y_1", y_1.len()), ("y_2", y_2.len())] {
-        if got != t.len() {
-            return Err(HalfCarError::SampleCount {
-                what,
-                expected: t.len(),
-                got,
-            });
-        }
-    }
+    HalfCarError::check_counts(t.len(), &[("y_1", y_1.len()), ("y_2", y_2.len())])?;
     let mut car = HalfCar::new(params, gamma)?;
     let mut out = Vec::with_capacity(t.len());
     if t.is_empty() {

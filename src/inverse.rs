@@ -199,16 +199,10 @@ pub fn estimate_profile(
     pitch_rate: &[f64],
     y_start: (f64, f64),
 ) -> Result<Vec<(f64, f64)>, InverseError> {
-    for (what, got) in [("acc_s", acc_s.len()), ("pitch_rate", pitch_rate.len())] {
-        if got != t.len() {
-            return Err(HalfCarError::SampleCount {
-                what,
-                expected: t.len(),
-                got,
-            }
-            .into());
-        }
-    }
+    HalfCarError::check_counts(
+        t.len(),
+        &[("acc_s", acc_s.len()), ("pitch_rate", pitch_rate.len())],
+    )?;
     let mut inv = DirectInverse::new(params, gamma, y_start.0, y_start.1)?;
     let mut out = Vec::with_capacity(t.len());
     if t.is_empty() {

@@ -115,6 +115,7 @@ fn per_axle(road: &Profile, m: &Measured, noise: (f64, f64), bias: BiasPrior) ->
         &m.acc_s,
         &m.pitch_rate,
         (0.0, 0.0),
+        false,
     )
     .unwrap();
     let ys: Vec<f64> = est.iter().map(|s| s.smoothed.0).collect();

@@ -280,11 +280,15 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
                 &pass.acc_s,
                 &pass.pitch_rate,
                 y0,
+                true,
             )
             .map_err(|e| fail("kalman smoother")(e.to_string()))?;
             let y1: Vec<f64> = s.iter().map(|s| s.smoothed.0).collect();
             let y2: Vec<f64> = s.iter().map(|s| s.smoothed.1).collect();
-            let sd: Vec<f64> = s.iter().map(|s| s.smoothed_std.0).collect();
+            let sd: Vec<f64> = s
+                .iter()
+                .map(|s| s.smoothed_std.map_or(f64::NAN, |sd| sd.0))
+                .collect();
             (
                 on_grid(&pass.x_front, &y1),
                 Some(on_grid(&pass.x_front, &sd)),

@@ -245,8 +245,18 @@ pub fn finish(
         let acc: Vec<f64> = run.samples.iter().map(|s| s.acc_s).collect();
         let rate: Vec<f64> = run.samples.iter().map(|s| s.pitch_rate).collect();
         let y0 = (KALMAN_Y_START[0], KALMAN_Y_START[1]);
-        let smoothed = smooth_profile_pass(params, KALMAN_GAMMA, k, &t, &x_front, &acc, &rate, y0)
-            .map_err(|err| Error::Input(format!("kalman smoother: {err}")))?;
+        let smoothed = smooth_profile_pass(
+            params,
+            KALMAN_GAMMA,
+            k,
+            &t,
+            &x_front,
+            &acc,
+            &rate,
+            y0,
+            false,
+        )
+        .map_err(|err| Error::Input(format!("kalman smoother: {err}")))?;
         for (s, p) in run.samples.iter_mut().zip(&smoothed) {
             s.y_est = [p.smoothed.0, p.smoothed.1];
         }

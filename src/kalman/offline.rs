@@ -9,10 +9,10 @@ pub struct Smoothed {
     pub filtered: (f64, f64),
     /// RTS-smoothed profile (y_1, y_2), m.
     pub smoothed: (f64, f64),
-    /// Posterior standard deviation of the smoothed profile (y_1, y_2), m:
-    /// the level of a profile is not observable, so the prior's freedom on
-    /// it dominates.
-    pub smoothed_std: (f64, f64),
+    /// Posterior standard deviation of the smoothed profile (y_1, y_2), m,
+    /// when asked for: the level of a profile is not observable, so the
+    /// prior's freedom on it dominates.
+    pub smoothed_std: Option<(f64, f64)>,
 }
 
 /// The Kalman filter and RTS smoother over whole sample series at time
@@ -29,12 +29,16 @@ pub fn smooth_profile(
 ) -> Result<Vec<Smoothed>, KalmanError> {
     kalman.validate()?;
     let x: Vec<f64> = t.iter().map(|t| t * kalman.speed).collect();
-    smooth_profile_pass(params, gamma, kalman, t, &x, acc_s, pitch_rate, y_start)
+    smooth_profile_pass(
+        params, gamma, kalman, t, &x, acc_s, pitch_rate, y_start, false,
+    )
 }
 
 /// [`smooth_profile`] at any speed: `x_front` is the front axle's position
 /// at each time point (strictly increasing); the profile's increment
-/// variance is per metre travelled between them.
+/// variance is per metre travelled between them. With `with_std`, also the
+/// smoothed covariance (about triples the cost: three more 12 × 12
+/// products a step, and two covariances a step kept).
 #[allow(clippy::too_many_arguments)]
 pub fn smooth_profile_pass(
     params: HalfCarParams,
@@ -45,21 +49,16 @@ pub fn smooth_profile_pass(
     acc_s: &[f64],
     pitch_rate: &[f64],
     y_start: (f64, f64),
+    with_std: bool,
 ) -> Result<Vec<Smoothed>, KalmanError> {
-    for (what, got) in [
-        ("acc_s", acc_s.len()),
-        ("pitch_rate", pitch_rate.len()),
-        ("x_front", x_front.len()),
-    ] {
-        if got != t.len() {
-            return Err(HalfCarError::SampleCount {
-                what,
-                expected: t.len(),
-                got,
-            }
-            .into());
-        }
-    }
+    HalfCarError::check_counts(
+        t.len(),
+        &[
+            ("acc_s", acc_s.len()),
+            ("pitch_rate", pitch_rate.len()),
+            ("x_front", x_front.len()),
+        ],
+    )?;
     let mut model = Model::new(params, gamma, kalman)?;
     if t.is_empty() {
         return Ok(Vec::new());
@@ -70,7 +69,10 @@ pub fn smooth_profile_pass(
     let mut maps = Vec::with_capacity(t.len());
     // P_f(k) and P_p(k + 1), for the smoothed covariance
     // P_s(k) = P_f(k) + G_k (P_s(k + 1) − P_p(k + 1)) G_kᵀ.
-    let mut covariances = vec![(current.p, Cov::zeros())];
+    let mut covariances = Vec::new();
+    if with_std {
+        covariances.push((current.p, Cov::zeros()));
+    }
     for k in 1..t.len() {
         let distance = x_front[k] - x_front[k - 1];
         if !(distance.is_finite() && distance > 0.0) {
@@ -90,8 +92,10 @@ pub fn smooth_profile_pass(
             true,
         )?;
         filtered.push((next.x[8], next.x[9]));
-        covariances[k - 1].1 = p_pred;
-        covariances.push((next.p, Cov::zeros()));
+        if with_std {
+            covariances[k - 1].1 = p_pred;
+            covariances.push((next.p, Cov::zeros()));
+        }
         maps.push(map.expect("filter_step makes the map when asked"));
         current = next;
     }
@@ -99,7 +103,7 @@ pub fn smooth_profile_pass(
         Smoothed {
             filtered: (0.0, 0.0),
             smoothed: (0.0, 0.0),
-            smoothed_std: (0.0, 0.0),
+            smoothed_std: None,
         };
         t.len()
     ];
@@ -108,14 +112,17 @@ pub fn smooth_profile_pass(
     for k in (0..t.len()).rev() {
         if k < t.len() - 1 {
             z = maps[k].apply(&z);
-            let (p_f, p_pred) = &covariances[k];
-            let g = &maps[k].g;
-            p_s = symmetric(p_f + g * (p_s - p_pred) * g.transpose());
+            if with_std {
+                let (p_f, p_pred) = &covariances[k];
+                let g = &maps[k].g;
+                p_s = symmetric(p_f + g * (p_s - p_pred) * g.transpose());
+            }
         }
         out[k] = Smoothed {
             filtered: filtered[k],
             smoothed: (z[8], z[9]),
-            smoothed_std: (p_s[(8, 8)].max(0.0).sqrt(), p_s[(9, 9)].max(0.0).sqrt()),
+            smoothed_std: with_std
+                .then(|| (p_s[(8, 8)].max(0.0).sqrt(), p_s[(9, 9)].max(0.0).sqrt())),
         };
     }
     Ok(out)

@@ -111,19 +111,13 @@ pub fn smooth_rigid_pass(
 ) -> Result<RigidProfile, KalmanError> {
     let (acc_s, pitch_rate) = (pass.acc_s, pass.pitch_rate);
     let nt = acc_s.len();
-    for (what, got) in [
-        ("pitch_rate", pitch_rate.len()),
-        ("x_front", pass.x_front.len()),
-    ] {
-        if got != nt {
-            return Err(HalfCarError::SampleCount {
-                what,
-                expected: nt,
-                got,
-            }
-            .into());
-        }
-    }
+    HalfCarError::check_counts(
+        nt,
+        &[
+            ("pitch_rate", pitch_rate.len()),
+            ("x_front", pass.x_front.len()),
+        ],
+    )?;
     kalman.validate()?;
     let kalman = KalmanParams {
         noise_acc: kalman.noise_acc.max(RIGID_NOISE_FLOOR.0),
