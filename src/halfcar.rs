@@ -240,6 +240,79 @@ impl HalfCarParams {
     }
 }
 
+/// How M_v, C_v, K_v and the interaction force change with one parameter:
+/// ∂/∂p of M ü + C u̇ + K u = diag(0, 0, K_t1, K_t2) {0, 0, y_1, y_2}.
+/// The matrices are linear in every mass, stiffness and damping, so these
+/// are exact; `D_1` moves the centre of gravity along a fixed wheelbase
+/// (D_2 = wheelbase − D_1: the axles' spacing places the rear profile).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParamDerivative {
+    /// ∂M_v/∂p.
+    pub m: Matrix4<f64>,
+    /// ∂C_v/∂p.
+    pub c: Matrix4<f64>,
+    /// ∂K_v/∂p.
+    pub k: Matrix4<f64>,
+    /// ∂{K_t1, K_t2}/∂p: the interaction force's change per unit profile.
+    pub kt: Vector2<f64>,
+}
+
+impl HalfCarParams {
+    /// The derivative of the model's matrices with respect to parameter
+    /// `index` of [`Self::named`]; `None` for `D_2` (the wheelbase is held,
+    /// so D_2 is not free beside D_1) and out-of-range indices.
+    pub fn derivative(&self, index: usize) -> Option<ParamDerivative> {
+        let zero = Matrix4::zeros();
+        let mut d = ParamDerivative {
+            m: zero,
+            c: zero,
+            k: zero,
+            kt: Vector2::zeros(),
+        };
+        let (d1, d2) = (self.d_1, self.d_2);
+        match index {
+            0..=3 => d.m[(index, index)] = 1.0,
+            4 => d.k = suspension_matrix(1.0, 0.0, d1, d2),
+            5 => d.k = suspension_matrix(0.0, 1.0, d1, d2),
+            6 => d.c = suspension_matrix(1.0, 0.0, d1, d2),
+            7 => d.c = suspension_matrix(0.0, 1.0, d1, d2),
+            8 | 9 => {
+                d.k[(index - 6, index - 6)] = 1.0;
+                d.kt[index - 8] = 1.0;
+            }
+            10 => {
+                d.k = suspension_d1_derivative(self.k_s1, self.k_s2, d1, d2);
+                d.c = suspension_d1_derivative(self.c_s1, self.c_s2, d1, d2);
+            }
+            _ => return None,
+        }
+        Some(d)
+    }
+}
+
+/// ∂/∂D_1 of [`suspension_matrix`] with D_1 + D_2 held.
+fn suspension_d1_derivative(s1: f64, s2: f64, d1: f64, d2: f64) -> Matrix4<f64> {
+    let c = s1 + s2;
+    Matrix4::new(
+        0.0,
+        c,
+        0.0,
+        0.0,
+        c,
+        2.0 * (d1 * s1 - d2 * s2),
+        -s1,
+        -s2,
+        0.0,
+        -s1,
+        0.0,
+        0.0,
+        0.0,
+        -s2,
+        0.0,
+        0.0,
+    )
+}
+
 /// The pattern shared by C_v and the suspension part of K_v (eqs 6–7).
 fn suspension_matrix(s1: f64, s2: f64, d1: f64, d2: f64) -> Matrix4<f64> {
     let c = d1 * s1 - d2 * s2;
@@ -460,6 +533,24 @@ impl HalfCar {
         let (c, free, influence) = self.step_response(dt)?;
         let du = free + influence * Vector2::new(y_1, y_2);
         Ok(self.state.advanced(&c, du))
+    }
+
+    /// The state at t + Δt under the external force `f` at t + Δt (in
+    /// place of the profile's K_t y), committed. The same Newmark step as
+    /// [`Self::step`]: the response of a parameter sensitivity or of an
+    /// initial condition runs through it.
+    pub fn step_forced(&mut self, dt: f64, f: Vector4<f64>) -> Result<VehicleState, HalfCarError> {
+        if let Some(i) = f.iter().position(|v| !v.is_finite()) {
+            return Err(HalfCarError::Input {
+                name: ["f_s", "f_theta", "f_u1", "f_u2"][i],
+                value: f[i],
+            });
+        }
+        let (c, free, _) = self.step_response(dt)?;
+        let s = self.system.as_ref().expect("ensured by step_response");
+        let du = free + s.k_eff_inv * f;
+        self.state = self.state.advanced(&c, du);
+        Ok(self.state)
     }
 
     /// ∂F/∂y: how the wheel forces of [`HalfCar::wheel_forces`] change with

@@ -26,6 +26,7 @@ pub mod band;
 pub mod banded;
 #[cfg(feature = "baseline")]
 pub mod baseline;
+pub mod calibrate;
 pub mod change;
 pub mod condition;
 pub mod coupled;
