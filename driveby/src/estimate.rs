@@ -11,7 +11,7 @@ use driveby_core::band::{band_pass, rms, BAND};
 use driveby_core::inverse::estimate_profile;
 use driveby_core::kalman::{
     smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidOptions, RigidPass,
-    RIGID_NOISE_FLOOR,
+    Start, RIGID_NOISE_FLOOR,
 };
 use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
@@ -72,6 +72,9 @@ pub struct EstimateOptions {
     pub grid: f64,
     /// γ of the damped direct method.
     pub damped_gamma: f64,
+    /// How the vehicle enters the pass, for the Kalman smoothers' prior (a
+    /// recorded pass: moving).
+    pub start: Start,
     /// The direct methods' profile at the start (a recorded pass does not
     /// know it: 0; a simulated one may give the truth).
     pub direct_y_start: (f64, f64),
@@ -219,6 +222,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         prior_gd_n0: o.prior_gd_n0.unwrap_or(o.surface.prior()),
         speed: mean_speed,
         bias: o.bias,
+        start: o.start,
         ..KalmanParams::default()
     };
     let wheelbase = o.params.wheelbase();

@@ -10,7 +10,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use driveby_core::band::{band_error, band_pass, BAND};
-use driveby_core::kalman::{BiasPrior, RIGID_NOISE_FLOOR};
+use driveby_core::kalman::{BiasPrior, Start, RIGID_NOISE_FLOOR};
 use driveby_core::road::{Profile, RoadSpec};
 use driveby_core::sensors::{Sensor, Sensors, SpeedProfile, Truth};
 use driveby_core::HalfCarParams;
@@ -171,6 +171,8 @@ pub fn field(
         grid: f.grid,
         damped_gamma: o.estimation.damped_gamma,
         direct_y_start: m.y_true[0],
+        // The simulation starts at rest, and knows it (as it knows y_start).
+        start: Start::Rest,
     };
     let runs = [
         ("joint kalman (bias states)", base),

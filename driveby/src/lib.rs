@@ -11,6 +11,7 @@
 
 #![forbid(unsafe_code)]
 
+pub mod calibrate;
 pub mod cases;
 pub mod change;
 pub mod condition;

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
+use driveby::calibrate::CalibrateInput;
 use driveby::cases::{self, DamageReport, TrackReport};
 use driveby::change::change;
 use driveby::condition::{condition, ConditionOptions, Kind};
@@ -23,7 +24,7 @@ use driveby::survey::{survey, SurveyOptions};
 use driveby::vehicle::load_overrides;
 use driveby::Error;
 use driveby_core::change::ChangeOptions;
-use driveby_core::kalman::BiasPrior;
+use driveby_core::kalman::{BiasPrior, Start};
 use driveby_core::survey::AlignOptions;
 use driveby_core::track::TrackParams;
 
@@ -118,6 +119,10 @@ struct Cli {
     /// Random-walk density of the gyroscope's bias, rad/s per sqrt(s) (estimate).
     #[arg(long, global = true, default_value_t = 0.0)]
     bias_pitch_rate_walk: f64,
+    /// The recorded pass starts with the vehicle at rest in static equilibrium (estimate,
+    /// survey; without it the Kalman smoothers' prior lets the vehicle enter moving).
+    #[arg(long, global = true)]
+    at_rest: bool,
     /// Lag of the estimator FMU's fixed-lag smoother, s (kalman).
     #[arg(long, global = true, default_value_t = 2.0)]
     lag: f64,
@@ -143,7 +148,8 @@ struct Cli {
     /// Constant bias of the field case's gyroscope, rad/s.
     #[arg(long, global = true, default_value_t = 0.0)]
     bias_pitch_rate: f64,
-    /// A measured road profile, CSV of x, y (m), instead of the ISO 8608 one.
+    /// A measured road profile, CSV of x, y (m), instead of the ISO 8608 one; for
+    /// calibrate, the surveyed section's.
     #[arg(long, global = true)]
     profile: Option<PathBuf>,
     /// No progress bar and no report on stdout (the files are still written).
@@ -268,6 +274,25 @@ enum Command {
         #[arg(long, default_value_t = 0.6)]
         sleeper_spacing: f64,
     },
+    /// The vehicle's parameters from a recorded pass (as for `estimate`) over a section whose
+    /// profile is known (--profile, CSV of x, y): maximum likelihood by Levenberg-Marquardt
+    /// on the forward model. Writes OUT/vehicle.toml (for --vehicle-params and the FMUs'
+    /// parameters), OUT/calibration.json (standard errors, what the pass determines),
+    /// OUT/calibration.csv and OUT/calibration.png.
+    Calibrate {
+        /// The pass.
+        pass: PathBuf,
+        /// The Table 1 column to start from (--vehicle-params overrides it).
+        #[arg(long, value_enum, default_value_t = Surface::Road)]
+        vehicle: Surface,
+        /// Hold a parameter, at its start value or at VALUE (NAME or NAME=VALUE; repeat)
+        /// [m_s: one mass, stiffness or damping must be held, they share a free scale].
+        #[arg(long = "fix")]
+        fix: Vec<String>,
+        /// Internal model steps per sample.
+        #[arg(long, default_value_t = 4)]
+        model_substeps: usize,
+    },
     /// Field data: the road case with a truth finer than the sensor
     /// (--truth-substeps), sensor noise and bias, constant speed or --speed-profile;
     /// every method on it, in-process.
@@ -362,6 +387,11 @@ fn estimate_options(cli: &Cli, surface: Surface) -> Result<EstimateOptions, Erro
         grid: cli.grid,
         damped_gamma: cli.damped_gamma,
         direct_y_start: (0.0, 0.0),
+        start: if cli.at_rest {
+            Start::Rest
+        } else {
+            Start::Moving
+        },
     })
 }
 
@@ -398,10 +428,78 @@ fn estimate(cli: &Cli, pass_file: &Path, surface: Surface) -> Result<(), Error> 
     Ok(())
 }
 
+fn calibrate(
+    cli: &Cli,
+    pass_file: &Path,
+    surface: Surface,
+    fix: &[String],
+    substeps: usize,
+) -> Result<(), Error> {
+    let profile = cli.profile.clone().ok_or_else(|| {
+        Error::Input("calibrate needs --profile KNOWN.csv: the surveyed section's x, y".into())
+    })?;
+    let noise = match (cli.noise_acc, cli.noise_pitch_rate) {
+        (Some(a), Some(r)) => Some((a, r)),
+        (None, None) => None,
+        _ => return Err(Error::Input(
+            "give both --noise-acc and --noise-pitch-rate, or neither (then they are estimated)"
+                .into(),
+        )),
+    };
+    let input = CalibrateInput {
+        pass: pass_file.to_path_buf(),
+        profile,
+        start: estimate_options(cli, surface)?.params,
+        fixed: fix.to_vec(),
+        noise,
+        substeps,
+    };
+    let pass = read_pass(pass_file, cli.x_start.unwrap_or(0.0))?;
+    let r = driveby::calibrate::run(&input, &pass, &cli.out)?;
+    if !cli.quiet {
+        let c = &r.calibration;
+        let changed: Vec<String> = c
+            .parameters
+            .iter()
+            .filter(|p| p.free && p.name != "D_2")
+            .map(|p| {
+                format!(
+                    "{} {:+.1} % (+- {:.1})",
+                    p.name,
+                    100.0 * (p.value / p.start - 1.0),
+                    100.0 * p.std_error / p.value
+                )
+            })
+            .collect();
+        println!(
+            "calibrate: {} samples, {} iterations; residual RMS {:.2e} m/s^2, {:.2e} rad/s; \
+             against the start: {}; least determined {:.1} % ({}) -> {}",
+            r.samples,
+            c.iterations,
+            c.residual_rms.0,
+            c.residual_rms.1,
+            changed.join(", "),
+            100.0 * c.combinations.first().map_or(0.0, |k| k.std),
+            c.combinations.first().map(|k| k.text()).unwrap_or_default(),
+            r.outputs[0].display()
+        );
+    }
+    Ok(())
+}
+
 fn run(cli: &Cli) -> Result<(), Error> {
     let command = cli.command.clone().unwrap_or(Command::All);
     if let Command::Estimate { pass, vehicle } = &command {
         return estimate(cli, pass, *vehicle);
+    }
+    if let Command::Calibrate {
+        pass,
+        vehicle,
+        fix,
+        model_substeps,
+    } = &command
+    {
+        return calibrate(cli, pass, *vehicle, fix, *model_substeps);
     }
     if let Command::Stiffness {
         profiles,

@@ -138,7 +138,29 @@ pub struct KalmanParams {
     pub initial_std: f64,
     /// The sensors' biases (none by default).
     pub bias: BiasPrior,
+    /// How the vehicle enters the first sample.
+    pub start: Start,
 }
+
+/// The vehicle's state at the first sample, as the prior has it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Start {
+    /// At rest in static equilibrium on the profile: a simulation's start.
+    #[default]
+    Rest,
+    /// Moving: displacements off equilibrium and velocities of
+    /// [`MOVING_ENTRY_STD`] beside the profile's own (a recorded pass cut
+    /// out of a ride). A rest prior on such a pass is wrong in its first
+    /// second, and a bias state then takes up the misfit.
+    Moving,
+}
+
+/// Prior standard deviations of a moving entry: u − u_static
+/// {u_s m, θ_s rad, u_u1 m, u_u2 m}, then u̇ (per s). Broad against a car's
+/// motion on ISO 8608 class A–C roads (body mm and cm/s, axles cm/s), so
+/// the first samples decide them.
+pub const MOVING_ENTRY_STD: [f64; 8] = [0.01, 0.01, 0.01, 0.01, 0.2, 0.1, 0.5, 0.5];
 
 /// The sensors' biases as the smoothers model them: each a constant of
 /// unknown value (prior standard deviation) plus a random walk (density
@@ -192,6 +214,7 @@ impl Default for KalmanParams {
             speed: 20.0,
             initial_std: 0.01,
             bias: BiasPrior::default(),
+            start: Start::Rest,
         }
     }
 }

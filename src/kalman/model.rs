@@ -163,6 +163,11 @@ impl Model {
         s_map[(8, 0)] = 1.0;
         s_map[(9, 1)] = 1.0;
         let mut p = s_map * s_map.transpose() * self.kalman.initial_std.powi(2);
+        if self.kalman.start == Start::Moving {
+            for (i, sd) in MOVING_ENTRY_STD.iter().enumerate() {
+                p[(i, i)] += sd * sd;
+            }
+        }
         p[(10, 10)] = self.kalman.bias.acc_std.powi(2);
         p[(11, 11)] = self.kalman.bias.pitch_rate_std.powi(2);
         Ok((x, p))

@@ -17,7 +17,7 @@
 use nalgebra::{Matrix4, SMatrix, Vector2, Vector4};
 
 use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams};
-use crate::kalman::{BiasPrior, KalmanError, KalmanParams, Model};
+use crate::kalman::{BiasPrior, KalmanError, KalmanParams, Model, Start, MOVING_ENTRY_STD};
 use crate::newmark::{Constants, NewmarkError};
 
 /// The smallest noise standard deviations [`smooth_rigid_road`] works with:
@@ -431,6 +431,11 @@ impl<'a> DelayLine<'a> {
                 p[r1 * n + r2] = (0..np)
                     .map(|c| g[r1 * np + c] * var[c] * g[r2 * np + c])
                     .sum();
+            }
+        }
+        if self.model.kalman.start == Start::Moving {
+            for (i, sd) in MOVING_ENTRY_STD.iter().enumerate() {
+                p[i * n + i] += sd * sd;
             }
         }
         p[self.bias_acc * n + self.bias_acc] = self.bias.acc_std.powi(2);
