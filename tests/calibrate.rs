@@ -9,7 +9,7 @@ use driveby_core::halfcar::HalfCarParams;
 use driveby_core::kalman::{smooth_rigid_pass, KalmanParams, RigidOptions, RigidPass};
 use driveby_core::road::{Profile, RoadSpec};
 use driveby_core::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
-use measured::record;
+use measured::{record, sci};
 
 const DT: f64 = 1e-3;
 const NOISE: (f64, f64) = (0.01, 1e-4);
@@ -221,7 +221,9 @@ fn the_model_steps_are_fine_enough() {
     };
     let (one, four) = (worst(1), worst(4));
     eprintln!("largest parameter error, noise-free: 1 substep {one:.2e}, 4 substeps {four:.2e}");
-    // Measured 5.9e-4 and 5.0e-5: Newmark's error falls with h².
+    record("calibrate_substeps_1", sci(one, 2));
+    record("calibrate_substeps_4", sci(four, 2));
+    // Measured 5.9e-4 and 4.5e-5: Newmark's error falls with h².
     assert!(
         one < 1.2e-3 && four < 1e-4 && four < one / 5.0,
         "{one} {four}"
@@ -338,6 +340,7 @@ fn one_held_parameter_sets_the_scale_and_nothing_else() {
         .iter()
         .fold((f64::MAX, f64::MIN), |(l, h), r| (l.min(*r), h.max(*r)));
     eprintln!("scale ratios {lo:.8}–{hi:.8}");
+    record("calibrate_scale_spread", sci(hi / lo - 1.0, 1));
     assert!(hi / lo - 1.0 < 1e-5, "{ratios:?}");
     assert!((by_mass.params.d_1 / by_tyre.params.d_1 - 1.0).abs() < 1e-6);
     let nothing = calibrate(

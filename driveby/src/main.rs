@@ -119,10 +119,11 @@ struct Cli {
     /// Random-walk density of the gyroscope's bias, rad/s per sqrt(s) (estimate).
     #[arg(long, global = true, default_value_t = 0.0)]
     bias_pitch_rate_walk: f64,
-    /// The recorded pass starts with the vehicle at rest in static equilibrium (estimate,
-    /// survey; without it the Kalman smoothers' prior lets the vehicle enter moving).
+    /// The recorded pass starts with the vehicle moving, cut out of a ride (estimate, survey):
+    /// the Kalman smoothers' prior leaves its entry state free [default: at rest in static
+    /// equilibrium, as a pass recorded from a standstill].
     #[arg(long, global = true)]
-    at_rest: bool,
+    moving_start: bool,
     /// Lag of the estimator FMU's fixed-lag smoother, s (kalman).
     #[arg(long, global = true, default_value_t = 2.0)]
     lag: f64,
@@ -387,10 +388,10 @@ fn estimate_options(cli: &Cli, surface: Surface) -> Result<EstimateOptions, Erro
         grid: cli.grid,
         damped_gamma: cli.damped_gamma,
         direct_y_start: (0.0, 0.0),
-        start: if cli.at_rest {
-            Start::Rest
-        } else {
+        start: if cli.moving_start {
             Start::Moving
+        } else {
+            Start::Rest
         },
     })
 }

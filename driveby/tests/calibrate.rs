@@ -212,10 +212,10 @@ fn a_calibrated_vehicle_file_serves_estimate_on_the_next_road() {
     let with_file = estimate_band_error(
         &next,
         &unknown,
-        &args(&[&"--vehicle-params", &toml.display()]),
+        &args(&[&"--vehicle-params", &toml.display(), &"--moving-start"]),
         &dir,
     );
-    let with_table1 = estimate_band_error(&next, &unknown, &[], &dir);
+    let with_table1 = estimate_band_error(&next, &unknown, &args(&[&"--moving-start"]), &dir);
     eprintln!("estimate on the next road: calibrated {with_file:.2} %, Table 1 {with_table1:.2} %");
     record("calibrate_cli_band_calibrated", format!("{with_file:.2} %"));
     record("calibrate_cli_band_table1", format!("{with_table1:.1} %"));
@@ -266,10 +266,11 @@ fn bad_calibrations_are_one_line_and_exit_1() {
 
 #[test]
 fn a_pass_cut_from_a_ride_is_estimated_as_entering_moving() {
-    // A recorded pass starts with the car in motion. A prior of rest in
-    // static equilibrium is wrong for its first second, and the bias
-    // states took up the misfit: 0.27 m of drift, biases of 0.017 m/s²
-    // and 1e-3 rad/s found on unbiased sensors.
+    // A pass cut out of a ride starts with the car in motion. The default
+    // prior of rest in static equilibrium is wrong for its first second,
+    // and the bias states take up the misfit: 0.27 m of drift, biases of
+    // 0.017 m/s² and 1e-3 rad/s found on unbiased sensors. --moving-start
+    // frees the entry state.
     let dir = out("moving");
     let unknown = road(4);
     let next = write_pass(&dir, "next.csv", &unknown, (15.0, 120.0), 41);
@@ -284,10 +285,10 @@ fn a_pass_cut_from_a_ride_is_estimated_as_entering_moving() {
     )
     .unwrap();
     let vehicle = args(&[&"--vehicle-params", &toml.display()]);
-    let moving = estimate_band_error(&next, &unknown, &vehicle, &dir);
-    let mut rest_args = vehicle.clone();
-    rest_args.push("--at-rest".into());
-    let rest = estimate_band_error(&next, &unknown, &rest_args, &dir);
+    let rest = estimate_band_error(&next, &unknown, &vehicle, &dir);
+    let mut moving_args = vehicle.clone();
+    moving_args.push("--moving-start".into());
+    let moving = estimate_band_error(&next, &unknown, &moving_args, &dir);
     eprintln!("a pass entered moving: {moving:.2} % with the moving prior, {rest:.1} % with rest");
     record("estimate_moving_entry", format!("{moving:.2} %"));
     record("estimate_rest_entry_on_moving", format!("{rest:.0} %"));

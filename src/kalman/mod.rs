@@ -152,7 +152,10 @@ pub enum Start {
     /// Moving: displacements off equilibrium and velocities of
     /// [`MOVING_ENTRY_STD`] beside the profile's own (a recorded pass cut
     /// out of a ride). A rest prior on such a pass is wrong in its first
-    /// second, and a bias state then takes up the misfit.
+    /// second, and a bias state then takes up the misfit. On a pass that
+    /// does start at rest this prior costs accuracy (band error 1.9 → 3.7 %
+    /// on the field pass): it is too broad, and a prior from the car's
+    /// stationary response to the profile prior would do better.
     Moving,
 }
 
