@@ -355,20 +355,7 @@ impl<'a> Problem<'a> {
                 });
             }
         }
-        let mut held = [false; 12];
-        held[11] = true;
-        for name in &options.fixed {
-            let i = NAMES
-                .iter()
-                .position(|n| n == name)
-                .ok_or_else(|| CalibrateError::UnknownParameter(name.clone()))?;
-            // Holding either distance holds both: the wheelbase is held.
-            held[if i == 11 { 10 } else { i }] = true;
-        }
-        if (0..10).all(|i| !held[i]) {
-            return Err(CalibrateError::ScaleFree);
-        }
-        let free: Vec<usize> = (0..11).filter(|&i| !held[i]).collect();
+        let free = free_parameters(&options.fixed)?;
         let need = (20 * (free.len() + NUISANCE)).max((1.0 / pass.dt).ceil() as usize);
         if n < need {
             return Err(CalibrateError::TooFewSamples { got: n, need });
@@ -422,14 +409,7 @@ impl<'a> Problem<'a> {
 
     /// The parameters of a point (D_2 follows D_1 along the wheelbase).
     fn params(&self, p: &Point) -> Result<HalfCarParams, HalfCarError> {
-        let mut v = self.start.named().map(|(_, v)| v);
-        for (j, &i) in self.free.iter().enumerate() {
-            v[i] = p.theta[j].exp();
-        }
-        v[11] = self.start.wheelbase() - v[10];
-        let params = HalfCarParams::from_array(v);
-        params.validate()?;
-        Ok(params)
+        params_at(self.start, &self.free, p.theta.as_slice())
     }
 
     fn nuisance(&self, p: &Point) -> (f64, f64, Vector4<f64>, Vector4<f64>) {
@@ -698,32 +678,7 @@ impl<'a> Problem<'a> {
         let Some(d_inv) = d.try_inverse() else {
             return Vec::new();
         };
-        let schur = a - b * d_inv * b.transpose();
-        let eig = SymmetricEigen::new(0.5 * (&schur + schur.transpose()));
-        let mut out: Vec<Combination> = (0..o)
-            .map(|j| {
-                let v = eig.eigenvectors.column(j);
-                let mut weights: Vec<(&'static str, f64)> = (0..o)
-                    .filter(|&i| v[i].abs() > 0.1)
-                    .map(|i| (NAMES[self.free[i]], v[i]))
-                    .collect();
-                weights.sort_by(|x, y| y.1.abs().total_cmp(&x.1.abs()));
-                if weights.first().is_some_and(|w| w.1 < 0.0) {
-                    weights.iter_mut().for_each(|w| w.1 = -w.1);
-                }
-                let lambda = eig.eigenvalues[j];
-                Combination {
-                    std: if lambda > 0.0 {
-                        lambda.sqrt().recip()
-                    } else {
-                        f64::INFINITY
-                    },
-                    weights,
-                }
-            })
-            .collect();
-        out.sort_by(|x, y| y.std.total_cmp(&x.std));
-        out
+        eigen_combinations(&(a - b * d_inv * b.transpose()), &self.free)
     }
 
     fn report(
@@ -812,6 +767,74 @@ impl<'a> Problem<'a> {
             residuals,
         })
     }
+}
+
+/// The fitted parameters' indices (in [`HalfCarParams::named`] order) when
+/// `fixed` are held: never D_2 (the wheelbase is held), and not all of the
+/// masses, stiffnesses and dampings (their common scale is free).
+pub(crate) fn free_parameters(fixed: &[String]) -> Result<Vec<usize>, CalibrateError> {
+    let mut held = [false; 12];
+    held[11] = true;
+    for name in fixed {
+        let i = NAMES
+            .iter()
+            .position(|n| n == name)
+            .ok_or_else(|| CalibrateError::UnknownParameter(name.clone()))?;
+        // Holding either distance holds both: the wheelbase is held.
+        held[if i == 11 { 10 } else { i }] = true;
+    }
+    if (0..10).all(|i| !held[i]) {
+        return Err(CalibrateError::ScaleFree);
+    }
+    Ok((0..11).filter(|&i| !held[i]).collect())
+}
+
+/// `start` with the `free` parameters at exp(`log_values`) (the first
+/// `free.len()` of them), D_2 following D_1 along the wheelbase.
+pub(crate) fn params_at(
+    start: HalfCarParams,
+    free: &[usize],
+    log_values: &[f64],
+) -> Result<HalfCarParams, HalfCarError> {
+    let mut v = start.named().map(|(_, v)| v);
+    for (j, &i) in free.iter().enumerate() {
+        v[i] = log_values[j].exp();
+    }
+    v[11] = start.wheelbase() - v[10];
+    let params = HalfCarParams::from_array(v);
+    params.validate()?;
+    Ok(params)
+}
+
+/// The eigen-combinations of an information matrix of the `free`
+/// parameters' logarithms, least determined first.
+pub(crate) fn eigen_combinations(info: &DMatrix<f64>, free: &[usize]) -> Vec<Combination> {
+    let o = free.len();
+    let eig = SymmetricEigen::new(0.5 * (info + info.transpose()));
+    let mut out: Vec<Combination> = (0..o)
+        .map(|j| {
+            let v = eig.eigenvectors.column(j);
+            let mut weights: Vec<(&'static str, f64)> = (0..o)
+                .filter(|&i| v[i].abs() > 0.1)
+                .map(|i| (NAMES[free[i]], v[i]))
+                .collect();
+            weights.sort_by(|x, y| y.1.abs().total_cmp(&x.1.abs()));
+            if weights.first().is_some_and(|w| w.1 < 0.0) {
+                weights.iter_mut().for_each(|w| w.1 = -w.1);
+            }
+            let lambda = eig.eigenvalues[j];
+            Combination {
+                std: if lambda > 0.0 {
+                    lambda.sqrt().recip()
+                } else {
+                    f64::INFINITY
+                },
+                weights,
+            }
+        })
+        .collect();
+    out.sort_by(|x, y| y.std.total_cmp(&x.std));
+    out
 }
 
 fn residual_rms(problem: &Problem, run: &Run) -> (f64, f64) {

@@ -29,6 +29,7 @@ pub mod baseline;
 pub mod calibrate;
 pub mod change;
 pub mod condition;
+pub mod consistency;
 pub mod coupled;
 pub mod damage;
 pub mod geometry;

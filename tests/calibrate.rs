@@ -4,7 +4,10 @@
 //! them is not Table 1's: it carries a payload and its parts are worn.
 
 use driveby_core::band::{band_error, BAND};
-use driveby_core::calibrate::{calibrate, CalibrateError, CalibrateOptions, Calibration};
+use driveby_core::calibrate::{
+    calibrate, CalibrateError, CalibrateOptions, Calibration, ParameterEstimate,
+};
+use driveby_core::consistency::{calibrate_without_survey, ConsistencyOptions};
 use driveby_core::halfcar::HalfCarParams;
 use driveby_core::kalman::{smooth_rigid_pass, KalmanParams, RigidOptions, RigidPass};
 use driveby_core::road::{Profile, RoadSpec};
@@ -433,4 +436,109 @@ fn bad_passes_get_typed_errors() {
         "{e}"
     );
     assert!(e.to_string().contains(" ln "), "{e}");
+}
+
+/// The errors of `ps` against `truth` scaled to Table 1's m_s, by name.
+fn errors_by_name(ps: &[ParameterEstimate], truth: HalfCarParams) -> Vec<(&'static str, f64)> {
+    let scale = HalfCarParams::ROAD.m_s / truth.m_s;
+    ps.iter()
+        .zip(truth.named())
+        .map(|(p, (name, t))| {
+            let expected = if name.starts_with('D') { t } else { t * scale };
+            (name, p.value / expected - 1.0)
+        })
+        .collect()
+}
+
+#[test]
+fn without_a_survey_the_axles_agreement_finds_the_body_not_the_wheels() {
+    // Issue 16 item 4, measured: one 110 m pass over a road nobody
+    // surveyed, the vehicle that makes the per-axle estimates agree a
+    // wheelbase apart.
+    let unknown = road(4, 130.0);
+    let m = pass(worn(), &unknown, 10.0, 120.0, 41);
+    let o = ConsistencyOptions {
+        kalman: KalmanParams {
+            noise_acc: NOISE.0,
+            noise_pitch_rate: NOISE.1,
+            ..KalmanParams::default()
+        },
+        ..ConsistencyOptions::default()
+    };
+    let c = calibrate_without_survey(HalfCarParams::ROAD, &m.t, &rigid(&m), &o).unwrap();
+    let errors = errors_by_name(&c.parameters, worn());
+    for (p, (_, e)) in c.parameters.iter().zip(&errors) {
+        eprintln!(
+            "{:5} {:12.5e}: {:+.2} % of the scaled truth",
+            p.name,
+            p.value,
+            100.0 * e
+        );
+    }
+    let scale = HalfCarParams::ROAD.m_s / worn().m_s;
+    let mut v = worn().named().map(|(_, v)| v);
+    v.iter_mut().take(10).for_each(|x| *x *= scale);
+    let at_truth = calibrate_without_survey(
+        HalfCarParams::from_array(v),
+        &m.t,
+        &rigid(&m),
+        &ConsistencyOptions {
+            max_iterations: 1,
+            ..o.clone()
+        },
+    )
+    .unwrap()
+    .mismatch_start;
+    let other = road(5, 130.0);
+    let next = pass(worn(), &other, 10.0, 120.0, 51);
+    let with_true = band_error_percent(&next, &other, worn());
+    let with_self = band_error_percent(&next, &other, c.params);
+    let with_t1 = band_error_percent(&next, &other, HalfCarParams::ROAD);
+    eprintln!(
+        "mismatch: Table 1 {:.3e} m, found {:.3e} m, the truth {at_truth:.3e} m; next road: true {with_true:.2} %, self {with_self:.2} %, Table 1 {with_t1:.1} %",
+        c.mismatch_start, c.mismatch
+    );
+    let pct = |name: &str| {
+        let e = errors.iter().find(|e| e.0 == name).unwrap().1;
+        format!("{:+.1} %", 100.0 * e)
+    };
+    record(
+        "self_body",
+        format!(
+            "I_s {}, K_s2 {}, D_1 {}",
+            pct("I_s"),
+            pct("K_s2"),
+            pct("D_1")
+        ),
+    );
+    record(
+        "self_wheels",
+        format!(
+            "m_u1 {}, K_t1 {}, C_s1 {}",
+            pct("m_u1"),
+            pct("K_t1"),
+            pct("C_s1")
+        ),
+    );
+    record("self_mismatch_found", sci(c.mismatch, 2));
+    record("self_mismatch_truth", sci(at_truth, 2));
+    record("self_band_true", format!("{with_true:.1} %"));
+    record("self_band_self", format!("{with_self:.1} %"));
+    record("self_band_table1", format!("{with_t1:.0} %"));
+    let err = |name: &str| errors.iter().find(|e| e.0 == name).unwrap().1.abs();
+    // The body: measured within 0.44 %.
+    assert!(
+        err("I_s") < 0.01 && err("K_s2") < 0.01 && err("D_1") < 0.01,
+        "{errors:?}"
+    );
+    // The wheels are not found (measured m_u1 −24 %, K_t1 −20 %): the
+    // criterion is biased, a wrong vehicle makes the estimates agree
+    // better than the true one does (measured 1.50e-4 against 1.74e-4 m).
+    assert!(c.mismatch < at_truth, "{} {at_truth}", c.mismatch);
+    // Still far better than Table 1 on the next road (measured 12.9 %
+    // against 48 %), and short of a survey's calibration (true 5.5 %).
+    assert!(
+        with_self < 0.5 * with_t1 && with_self > 1.25 * with_true,
+        "{with_self}"
+    );
 }

@@ -9,15 +9,17 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use driveby_core::calibrate::{calibrate, CalibrateOptions, Calibration};
+use driveby_core::calibrate::{calibrate, CalibrateOptions, Calibration, ParameterEstimate};
+use driveby_core::consistency::{calibrate_without_survey, Consistency, ConsistencyOptions};
 use driveby_core::kalman::RigidPass;
+use driveby_core::kalman::{KalmanParams, Start};
 use driveby_core::road::Profile;
 use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
 use serde::Serialize;
 
 use crate::estimate::noise_from_data;
-use crate::output::write_together;
+use crate::output::{write_texts_together, write_together};
 use crate::plot::{Figure, Panel, Series};
 use crate::recorded::Pass;
 use crate::Error;
@@ -27,8 +29,8 @@ use crate::Error;
 pub struct CalibrateInput {
     /// The pass file.
     pub pass: PathBuf,
-    /// The surveyed profile file (x, y).
-    pub profile: PathBuf,
+    /// The surveyed profile file (x, y); None: `--self`, no survey.
+    pub profile: Option<PathBuf>,
     /// The start vehicle (Table 1's column, with any `--vehicle-params`).
     pub start: HalfCarParams,
     /// `--fix NAME[=VALUE]`: held parameters, at VALUE if given.
@@ -105,12 +107,9 @@ fn held(start: HalfCarParams, fixed: &[String]) -> Result<(Vec<String>, HalfCarP
     Ok((names, p))
 }
 
-/// Runs the calibration into `dir`.
-pub fn run(input: &CalibrateInput, pass: &Pass, dir: &Path) -> Result<CalibrateReport, Error> {
-    let profile = Profile::from_csv_file(&input.profile)
-        .map_err(|e| Error::Input(format!("{}: {e}", input.profile.display())))?;
-    let (fixed, start) = held(input.start, &input.fixed)?;
-    let noise = match input.noise {
+/// The noise: given (checked), or the data's as starting weights.
+fn noise(input: &CalibrateInput, pass: &Pass) -> Result<(f64, f64), Error> {
+    Ok(match input.noise {
         Some((a, r)) if a.is_finite() && a > 0.0 && r.is_finite() && r > 0.0 => (a, r),
         Some((a, r)) => {
             return Err(Error::Input(format!(
@@ -122,7 +121,20 @@ pub fn run(input: &CalibrateInput, pass: &Pass, dir: &Path) -> Result<CalibrateR
             noise_from_data(&pass.acc_s).max(1e-6),
             noise_from_data(&pass.pitch_rate).max(1e-9),
         ),
+    })
+}
+
+/// Runs the calibration over a survey into `dir`.
+pub fn run(input: &CalibrateInput, pass: &Pass, dir: &Path) -> Result<CalibrateReport, Error> {
+    let Some(profile_file) = &input.profile else {
+        return Err(Error::Input(
+            "calibrate needs --profile KNOWN.csv (the surveyed section's x, y), or --self".into(),
+        ));
     };
+    let profile = Profile::from_csv_file(profile_file)
+        .map_err(|e| Error::Input(format!("{}: {e}", profile_file.display())))?;
+    let (fixed, start) = held(input.start, &input.fixed)?;
+    let noise = noise(input, pass)?;
     let options = CalibrateOptions {
         fixed,
         substeps: input.substeps,
@@ -149,7 +161,7 @@ pub fn run(input: &CalibrateInput, pass: &Pass, dir: &Path) -> Result<CalibrateR
     let n = pass.x_front.len();
     let report = CalibrateReport {
         pass: input.pass.clone(),
-        profile: input.profile.clone(),
+        profile: profile_file.clone(),
         samples: n,
         x_front_m: (pass.x_front[0], pass.x_front[n - 1]),
         options,
@@ -163,8 +175,11 @@ pub fn run(input: &CalibrateInput, pass: &Pass, dir: &Path) -> Result<CalibrateR
 }
 
 fn held_note(c: &Calibration) -> String {
-    let held: Vec<String> = c
-        .parameters
+    held_text(&c.parameters, c.params.wheelbase())
+}
+
+fn held_text(parameters: &[ParameterEstimate], wheelbase: f64) -> String {
+    let held: Vec<String> = parameters
         .iter()
         .filter(|p| !p.free && p.name != "D_2" && p.name != "D_1")
         .map(|p| format!("{} = {}", p.name, p.value))
@@ -175,25 +190,38 @@ fn held_note(c: &Calibration) -> String {
          that factor (fix a parameter whose true value you know, e.g. --fix m_s=VALUE from a \
          weighbridge). The profile estimators are invariant under the same factor.",
         held.join(", "),
-        c.params.wheelbase()
+        wheelbase
     )
 }
 
 fn toml(input: &CalibrateInput, c: &Calibration, note: &str) -> String {
-    let mut s = format!(
-        "# driveby calibrate {} --profile {}\n",
-        input.pass.display(),
-        input.profile.display()
-    );
-    for line in textwrap(note, 90) {
-        let _ = writeln!(s, "# {line}");
-    }
+    let mut s = header(input, note);
     let _ = writeln!(
         s,
         "# residual RMS {:.3e} m/s^2, {:.3e} rad/s; sensor biases {:.3e} +- {:.1e} m/s^2, {:.3e} +- {:.1e} rad/s",
         c.residual_rms.0, c.residual_rms.1, c.bias.0, c.bias_std.0, c.bias.1, c.bias_std.1
     );
-    for p in &c.parameters {
+    s + &values(&c.parameters)
+}
+
+fn header(input: &CalibrateInput, note: &str) -> String {
+    let mut s = match &input.profile {
+        Some(p) => format!(
+            "# driveby calibrate {} --profile {}\n",
+            input.pass.display(),
+            p.display()
+        ),
+        None => format!("# driveby calibrate {} --self\n", input.pass.display()),
+    };
+    for line in textwrap(note, 90) {
+        let _ = writeln!(s, "# {line}");
+    }
+    s
+}
+
+fn values(parameters: &[ParameterEstimate]) -> String {
+    let mut s = String::new();
+    for p in parameters {
         let comment = if p.free {
             format!("+- {:.3e} (start {})", p.std_error, p.start)
         } else {
@@ -298,4 +326,97 @@ fn figure(pass: &Pass, c: &Calibration) -> Figure {
         ],
         shade: None,
     }
+}
+
+/// The JSON summary of `--self`.
+#[derive(Debug, Clone, Serialize)]
+pub struct SelfReport {
+    /// The pass file.
+    pub pass: PathBuf,
+    /// Samples used.
+    pub samples: usize,
+    /// The front axle's first and last position, m.
+    pub x_front_m: (f64, f64),
+    /// The smoothers' noise (m/s², rad/s), and whether it was given.
+    pub noise: (f64, f64),
+    /// See `noise`.
+    pub noise_given: bool,
+    /// What the held parameters mean.
+    pub held_note: String,
+    /// What this finds and what it does not.
+    pub caution: &'static str,
+    /// The result.
+    pub consistency: Consistency,
+    /// The files written.
+    pub outputs: Vec<PathBuf>,
+}
+
+const SELF_CAUTION: &str = "without a survey only the axles' agreement a wheelbase apart \
+    informs the fit, and that criterion is biased: a wrong vehicle can make the two estimates \
+    agree better than the true one. Measured on one 110 m pass (tests/calibrate.rs): the body \
+    (I_s, K_s2, D_1) within 0.5 %, the unsprung masses and tyres 15-25 % off, the front damper \
+    not moved; the next road's band error 12.9 % against 48 % with Table 1 and 5.5 % with the \
+    true vehicle. The standard errors ignore that bias. Calibrate over a survey where you can.";
+
+/// `--self`: the vehicle whose front and rear estimates agree, into `dir`.
+pub fn run_self(input: &CalibrateInput, pass: &Pass, dir: &Path) -> Result<SelfReport, Error> {
+    let (fixed, start) = held(input.start, &input.fixed)?;
+    let noise = noise(input, pass)?;
+    let n = pass.x_front.len();
+    let mean_speed = (pass.x_front[n - 1] - pass.x_front[0]) / (pass.t[n - 1] - pass.t[0]);
+    let options = ConsistencyOptions {
+        fixed,
+        kalman: KalmanParams {
+            noise_acc: noise.0,
+            noise_pitch_rate: noise.1,
+            speed: mean_speed,
+            // A recorded pass is cut out of a ride.
+            start: Start::Moving,
+            ..KalmanParams::default()
+        },
+        ..ConsistencyOptions::default()
+    };
+    let rigid = RigidPass {
+        dt: pass.dt,
+        x_front: &pass.x_front,
+        acc_s: &pass.acc_s,
+        pitch_rate: &pass.pitch_rate,
+    };
+    let c = calibrate_without_survey(start, &pass.t, &rigid, &options)
+        .map_err(|e| Error::Input(format!("calibrate --self: {e}")))?;
+    let held_note = held_text(&c.parameters, c.params.wheelbase());
+    let mut toml = header(input, &held_note);
+    for line in textwrap(SELF_CAUTION, 90) {
+        let _ = writeln!(toml, "# {line}");
+    }
+    let _ = writeln!(
+        toml,
+        "# front - rear mismatch, 1-30 m band RMS: {:.3e} m with the start vehicle, {:.3e} m with this one",
+        c.mismatch_start, c.mismatch
+    );
+    toml += &values(&c.parameters);
+    let json = dir.join("calibration.json");
+    let mut report = SelfReport {
+        pass: input.pass.clone(),
+        samples: n,
+        x_front_m: (pass.x_front[0], pass.x_front[n - 1]),
+        noise,
+        noise_given: input.noise.is_some(),
+        held_note,
+        caution: SELF_CAUTION,
+        consistency: c,
+        outputs: vec![dir.join("vehicle.toml"), json.clone()],
+    };
+    let text = serde_json::to_string_pretty(&report).map_err(|e| Error::Output {
+        path: json.clone(),
+        message: e.to_string(),
+    })? + "\n";
+    report.outputs = write_texts_together(
+        dir,
+        &[
+            ("vehicle.toml".to_string(), toml),
+            ("calibration.json".to_string(), text),
+        ],
+    )?;
+    Ok(report)
 }

@@ -293,6 +293,10 @@ enum Command {
         /// Internal model steps per sample.
         #[arg(long, default_value_t = 4)]
         model_substeps: usize,
+        /// No survey: the vehicle whose front and rear profile estimates agree a wheelbase
+        /// apart (a rigid road). Finds the body, not the wheels: see the JSON's caution.
+        #[arg(long = "self", conflicts_with = "model_substeps")]
+        self_consistent: bool,
     },
     /// Field data: the road case with a truth finer than the sensor
     /// (--truth-substeps), sensor noise and bias, constant speed or --speed-profile;
@@ -435,10 +439,18 @@ fn calibrate(
     surface: Surface,
     fix: &[String],
     substeps: usize,
+    self_consistent: bool,
 ) -> Result<(), Error> {
-    let profile = cli.profile.clone().ok_or_else(|| {
-        Error::Input("calibrate needs --profile KNOWN.csv: the surveyed section's x, y".into())
-    })?;
+    if self_consistent && cli.profile.is_some() {
+        return Err(Error::Input(
+            "calibrate: --self calibrates without a survey; drop --profile, or --self".into(),
+        ));
+    }
+    if !self_consistent && cli.profile.is_none() {
+        return Err(Error::Input(
+            "calibrate needs --profile KNOWN.csv (the surveyed section's x, y), or --self".into(),
+        ));
+    }
     let noise = match (cli.noise_acc, cli.noise_pitch_rate) {
         (Some(a), Some(r)) => Some((a, r)),
         (None, None) => None,
@@ -449,13 +461,29 @@ fn calibrate(
     };
     let input = CalibrateInput {
         pass: pass_file.to_path_buf(),
-        profile,
+        profile: cli.profile.clone(),
         start: estimate_options(cli, surface)?.params,
         fixed: fix.to_vec(),
         noise,
         substeps,
     };
     let pass = read_pass(pass_file, cli.x_start.unwrap_or(0.0))?;
+    if self_consistent {
+        let r = driveby::calibrate::run_self(&input, &pass, &cli.out)?;
+        if !cli.quiet {
+            let c = &r.consistency;
+            println!(
+                "calibrate --self: {} samples, {} iterations; front - rear mismatch {:.2e} -> {:.2e} m (band RMS); \
+                 finds the body, not the wheels (see the caution in the JSON) -> {}",
+                r.samples,
+                c.iterations,
+                c.mismatch_start,
+                c.mismatch,
+                r.outputs[0].display()
+            );
+        }
+        return Ok(());
+    }
     let r = driveby::calibrate::run(&input, &pass, &cli.out)?;
     if !cli.quiet {
         let c = &r.calibration;
@@ -498,9 +526,10 @@ fn run(cli: &Cli) -> Result<(), Error> {
         vehicle,
         fix,
         model_substeps,
+        self_consistent,
     } = &command
     {
-        return calibrate(cli, pass, *vehicle, fix, *model_substeps);
+        return calibrate(cli, pass, *vehicle, fix, *model_substeps, *self_consistent);
     }
     if let Command::Stiffness {
         profiles,

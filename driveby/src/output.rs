@@ -115,6 +115,22 @@ pub fn write_together(
     texts: &[(String, String)],
     figure: &crate::plot::Figure,
 ) -> Result<Vec<std::path::PathBuf>, Error> {
+    write_all(dir, texts, Some((stem, figure)))
+}
+
+/// [`write_together`] for texts alone.
+pub fn write_texts_together(
+    dir: &Path,
+    texts: &[(String, String)],
+) -> Result<Vec<std::path::PathBuf>, Error> {
+    write_all(dir, texts, None)
+}
+
+fn write_all(
+    dir: &Path,
+    texts: &[(String, String)],
+    figure: Option<(&str, &crate::plot::Figure)>,
+) -> Result<Vec<std::path::PathBuf>, Error> {
     let io = |path: &Path| {
         let path = path.to_path_buf();
         move |err: std::io::Error| Error::Output {
@@ -123,22 +139,23 @@ pub fn write_together(
         }
     };
     std::fs::create_dir_all(dir).map_err(io(dir))?;
-    let figure_stem = dir.join(format!(".{stem}.figure-tmp"));
     let mut pairs: Vec<(std::path::PathBuf, std::path::PathBuf)> = texts
         .iter()
         .map(|(name, _)| (dir.join(format!(".{name}.tmp")), dir.join(name)))
         .collect();
-    for ext in ["png", "svg"] {
-        pairs.push((
-            figure_stem.with_extension(ext),
-            dir.join(format!("{stem}.{ext}")),
-        ));
+    let figure_stem = figure.map(|(stem, _)| dir.join(format!(".{stem}.figure-tmp")));
+    if let (Some((stem, _)), Some(tmp)) = (figure, &figure_stem) {
+        for ext in ["png", "svg"] {
+            pairs.push((tmp.with_extension(ext), dir.join(format!("{stem}.{ext}"))));
+        }
     }
     let result = (|| {
         for ((tmp, fin), (_, text)) in pairs.iter().zip(texts) {
             std::fs::write(tmp, text).map_err(io(fin))?;
         }
-        crate::plot::save(figure, &figure_stem)?;
+        if let (Some((_, f)), Some(tmp)) = (figure, &figure_stem) {
+            crate::plot::save(f, tmp)?;
+        }
         for (tmp, fin) in &pairs {
             std::fs::rename(tmp, fin).map_err(io(fin))?;
         }

@@ -295,3 +295,47 @@ fn a_pass_cut_from_a_ride_is_estimated_as_entering_moving() {
     // Measured 2.5 % and 95 %.
     assert!(moving < 5.0 && rest > 10.0 * moving, "{moving} {rest}");
 }
+
+#[test]
+fn calibrate_self_needs_no_survey_and_says_what_it_cannot_find() {
+    let dir = out("self");
+    let unknown = road(4);
+    let pass = write_pass(&dir, "ride.csv", &unknown, (15.0, 120.0), 41);
+    let o = driveby(&args(&[&"calibrate", &pass.display(), &"--self"]), &dir);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("calibration.json")).unwrap())
+            .unwrap();
+    let c = &json["consistency"];
+    let (before, after) = (
+        c["mismatch_start"].as_f64().unwrap(),
+        c["mismatch"].as_f64().unwrap(),
+    );
+    eprintln!("--self: mismatch {before:.3e} -> {after:.3e} m");
+    // Measured 5.5e-4 -> 1.5e-4 m in the core's test of the same road.
+    assert!(after < 0.5 * before, "{before} {after}");
+    assert!(json["caution"].as_str().unwrap().contains("biased"));
+    let v = load_overrides(HalfCarParams::ROAD, &dir.join("vehicle.toml")).unwrap();
+    let scale = HalfCarParams::ROAD.m_s / worn().m_s;
+    // The body is found (the core test measured I_s within 0.44 %).
+    assert!(
+        (v.i_s / (worn().i_s * scale) - 1.0).abs() < 0.02,
+        "{}",
+        v.i_s
+    );
+    let survey = write_survey(&dir, &unknown, (0.0, 130.0));
+    let o = driveby(
+        &args(&[
+            &"calibrate",
+            &pass.display(),
+            &"--self",
+            &"--profile",
+            &survey.display(),
+        ]),
+        &dir,
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("--self"), "{err}");
+}
