@@ -35,15 +35,10 @@ for line in "${fmus[@]}"; do
   mkdir -p "$stage/binaries/x86_64-linux" "$stage/documentation"
   cp "$so" "$stage/binaries/x86_64-linux/$id.so"
   cp "$xml" "$stage/modelDescription.xml"
-  cat > "$stage/documentation/index.html" <<HTML
-<!DOCTYPE html>
-<html><head><meta charset="utf-8"><title>$id</title></head>
-<body><h1>$id</h1>
-<p>FMI 3.0 Co-Simulation unit of the drive-by infrastructure monitoring project.
-Interface, units and communication-point semantics: see the project's README.md
-(section "FMU interfaces"); variables and units: modelDescription.xml.</p>
-</body></html>
-HTML
+  # Generated from the variable table and the README (fmu-checks: a test fails if it drifts).
+  doc=documentation/$id.html
+  [ -f "$doc" ] || die "$doc is missing (UPDATE_MODEL_DESCRIPTION=1 cargo test writes it)"
+  cp "$doc" "$stage/documentation/index.html"
   python3 - "$stage" "$out/$id.fmu" <<'PY' || die "zipping $id failed"
 import os, sys, zipfile
 stage, target = sys.argv[1], sys.argv[2]

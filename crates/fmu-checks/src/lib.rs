@@ -6,6 +6,33 @@
 
 use fmu_export::Model;
 
+pub mod documentation;
+
+/// Compares `documentation/<modelIdentifier>.html` with what
+/// [`documentation::page`] writes from the table and the README (the
+/// `assumptions` bullets); `UPDATE_MODEL_DESCRIPTION=1` rewrites it.
+pub fn check_documentation<M: Model>(assumptions: &[&str]) -> Result<(), String> {
+    let top = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let readme = std::fs::read_to_string(top.join("README.md")).map_err(|e| e.to_string())?;
+    let html = documentation::page::<M>(&readme, assumptions)?;
+    let path = top
+        .join("documentation")
+        .join(format!("{}.html", M::INFO.identifier));
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+        std::fs::create_dir_all(top.join("documentation")).map_err(|e| e.to_string())?;
+        return std::fs::write(&path, html).map_err(|e| format!("{}: {e}", path.display()));
+    }
+    let committed =
+        std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    if committed != html {
+        return Err(format!(
+            "{} differs from the table and README.md; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it",
+            path.display()
+        ));
+    }
+    Ok(())
+}
+
 /// Compares `modelDescription/<modelIdentifier>.xml` at the workspace top
 /// with what the table writes; with `UPDATE_MODEL_DESCRIPTION=1` in the
 /// environment it rewrites the file instead.

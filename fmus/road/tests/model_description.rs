@@ -9,3 +9,8 @@ fn committed_model_description_matches_the_table() {
 fn readme_interface_table_matches_the_table() {
     fmu_checks::check_readme::<road_fmu::RoadFmu>().unwrap();
 }
+
+#[test]
+fn documentation_page_matches_the_table_and_the_readme() {
+    fmu_checks::check_documentation::<road_fmu::RoadFmu>(&["Units and signs", "Road"]).unwrap();
+}

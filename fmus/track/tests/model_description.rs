@@ -9,3 +9,14 @@ fn committed_model_description_matches_the_table() {
 fn readme_interface_table_matches_the_table() {
     fmu_checks::check_readme::<track_fmu::TrackFmu>().unwrap();
 }
+
+#[test]
+fn documentation_page_matches_the_table_and_the_readme() {
+    fmu_checks::check_documentation::<track_fmu::TrackFmu>(&[
+        "Units and signs",
+        "Track",
+        "Window for long lines",
+        "Newmark",
+    ])
+    .unwrap();
+}

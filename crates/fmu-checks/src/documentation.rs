@@ -1,0 +1,192 @@
+//! `documentation/index.html` inside each FMU, generated so that it
+//! cannot drift: the interface table from the variable table (the same
+//! rows as the README's), the communication-point semantics and the
+//! model's assumptions from the README's own sections, and a minimal fmpy
+//! example from the table's inputs and outputs. Committed as
+//! `documentation/<modelIdentifier>.html`; build_fmu.sh packs it.
+
+use fmu_export::variables::Causality;
+use fmu_export::Model;
+
+/// The page of `M`, with the README bullets of "## Model and assumptions"
+/// whose bold lead is one of `assumptions` (`"Vehicle"`, `"Track"`, …).
+pub fn page<M: Model>(readme: &str, assumptions: &[&str]) -> Result<String, String> {
+    let info = M::INFO;
+    let mut html = format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <title>{name}</title>\n<style>body{{font-family:sans-serif;max-width:60em;margin:auto}}\
+         table{{border-collapse:collapse}}td,th{{border:1px solid #999;padding:2px 6px;\
+         vertical-align:top}}code,pre{{background:#f3f3f3}}</style></head>\n<body>\n\
+         <h1>{name}</h1>\n<p>{description}. FMI 3.0 Co-Simulation; modelIdentifier \
+         <code>{id}</code>; default step {step} s. Generated from the FMU's variable table \
+         and the project's README (do not edit).</p>\n",
+        name = escape(info.name),
+        description = escape(info.description),
+        id = escape(info.identifier),
+        step = info.default_step,
+    );
+    html += "<h2>Interface</h2>\n";
+    html += &markdown(&fmu_export::xml::interface_table::<M>());
+    html +=
+        "<h2>Units</h2>\n<table><tr><th>unit</th><th>quantity</th><th>kg, m, s, rad</th></tr>\n";
+    for u in info.units {
+        html += &format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{:?}</td></tr>\n",
+            escape(u.name),
+            escape(u.quantity),
+            u.base
+        );
+    }
+    html += "</table>\n<h2>Model and assumptions</h2>\n<ul>\n";
+    let section = section(readme, "## Model and assumptions")?;
+    for lead in assumptions {
+        let bullet = bullets(&section)
+            .into_iter()
+            .find(|b| b.starts_with(&format!("- **{lead}")))
+            .ok_or_else(|| format!("README's Model and assumptions has no bullet **{lead}**"))?;
+        html += &format!("<li>{}</li>\n", inline(bullet.trim_start_matches("- ")));
+    }
+    html += "</ul>\n<h2>Communication-point semantics</h2>\n";
+    html += &markdown(&section_body(readme, "## Communication-point semantics")?);
+    html += "<h2>A minimal example (fmpy)</h2>\n<pre><code>";
+    html += &escape(&example::<M>());
+    html += "</code></pre>\n</body></html>\n";
+    Ok(html)
+}
+
+/// A run of the FMU with fmpy at its start values: one second, the outputs.
+pub fn example<M: Model>() -> String {
+    let info = M::INFO;
+    let outputs: Vec<String> = M::VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| format!("'{}'", v.name))
+        .collect();
+    let inputs: Vec<&str> = M::VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.name)
+        .collect();
+    format!(
+        "from fmpy import simulate_fmu\n\n\
+         # Every parameter and input at its start value; inputs ({inputs}) may come\n\
+         # from another FMU or from `input=` (a structured array with a 'time' column).\n\
+         result = simulate_fmu('{id}.fmu', stop_time=1.0, output_interval={step},\n\
+         \x20                     output=[{outputs}])\n\
+         print(result[-1])\n",
+        id = info.identifier,
+        step = info.default_step,
+        inputs = if inputs.is_empty() {
+            "none".to_string()
+        } else {
+            inputs.join(", ")
+        },
+        outputs = outputs.join(", "),
+    )
+}
+
+/// The lines of README section `heading` (to the next heading of its level).
+fn section(readme: &str, heading: &str) -> Result<String, String> {
+    let start = readme
+        .find(heading)
+        .ok_or_else(|| format!("README.md has no section {heading}"))?;
+    let rest = &readme[start + heading.len()..];
+    let rest = &rest[rest.find('\n').map_or(rest.len(), |i| i + 1)..];
+    let level = heading.split(' ').next().unwrap_or("##");
+    let end = rest
+        .lines()
+        .scan(0usize, |at, l| {
+            let here = *at;
+            *at += l.len() + 1;
+            Some((here, l))
+        })
+        .find(|(_, l)| {
+            let hashes = l.split(' ').next().unwrap_or("");
+            !hashes.is_empty() && hashes.chars().all(|c| c == '#') && hashes.len() <= level.len()
+        })
+        .map_or(rest.len(), |(i, _)| i);
+    Ok(rest[..end].to_string())
+}
+
+/// The section's text before its first subsection.
+fn section_body(readme: &str, heading: &str) -> Result<String, String> {
+    let s = section(readme, heading)?;
+    let end = s.find("\n### ").map_or(s.len(), |i| i + 1);
+    Ok(s[..end].to_string())
+}
+
+/// The bullets of a Markdown list, each with its continuation lines joined.
+fn bullets(text: &str) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for line in text.lines() {
+        if line.starts_with("- ") {
+            out.push(line.to_string());
+        } else if line.starts_with("  ") && !out.is_empty() {
+            let last = out.last_mut().expect("checked");
+            last.push(' ');
+            last.push_str(line.trim());
+        }
+    }
+    out
+}
+
+/// The Markdown the README uses here, as HTML: paragraphs, tables, lists.
+fn markdown(text: &str) -> String {
+    let mut html = String::new();
+    for block in text.split("\n\n").map(str::trim).filter(|b| !b.is_empty()) {
+        if block.starts_with('|') {
+            html += "<table>\n";
+            for (i, row) in block.lines().enumerate() {
+                if i == 1 {
+                    continue; // the |---| line
+                }
+                let tag = if i == 0 { "th" } else { "td" };
+                let cells: Vec<&str> = row.trim().trim_matches('|').split(" | ").collect();
+                html += "<tr>";
+                for c in cells {
+                    html += &format!("<{tag}>{}</{tag}>", inline(c.trim()));
+                }
+                html += "</tr>\n";
+            }
+            html += "</table>\n";
+        } else if block.starts_with("- ") {
+            html += "<ul>\n";
+            for b in bullets(block) {
+                html += &format!("<li>{}</li>\n", inline(b.trim_start_matches("- ")));
+            }
+            html += "</ul>\n";
+        } else {
+            html += &format!("<p>{}</p>\n", inline(&block.replace('\n', " ")));
+        }
+    }
+    html
+}
+
+/// Inline Markdown: `code`, **bold**, [text](link) as text, escaped.
+fn inline(text: &str) -> String {
+    let mut out = String::new();
+    let (mut code, mut bold) = (false, false);
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '`' => {
+                out += if code { "</code>" } else { "<code>" };
+                code = !code;
+            }
+            '*' if !code && chars.peek() == Some(&'*') => {
+                chars.next();
+                out += if bold { "</strong>" } else { "<strong>" };
+                bold = !bold;
+            }
+            '\\' if chars.peek() == Some(&'|') => {}
+            _ => out += &escape(&c.to_string()),
+        }
+    }
+    out
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
