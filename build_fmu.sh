@@ -1,17 +1,61 @@
 #!/usr/bin/env bash
 # Builds the FMUs of fmus/manifest (profile dist: release with LTO) and packs them into one folder:
-#   ./build_fmu.sh [OUTPUT_DIR]      (default: target/fmu)
-# Each .fmu holds modelDescription.xml (from modelDescription/),
-# binaries/x86_64-linux/<modelIdentifier>.so and documentation/index.html;
-# beside them HalfCarRoad.ssp and HalfCarTrack.ssp (scripts/make_ssp.py).
+#   ./build_fmu.sh [--target TRIPLE]... [OUTPUT_DIR]      (default: this machine's triple; target/fmu)
+# Each .fmu holds modelDescription.xml (from modelDescription/), documentation/index.html
+# (from documentation/) and binaries/<platform>/<modelIdentifier>.<so|dll|dylib> for every
+# --target: several --target give one FMU with several platforms' binaries.
+# Beside them HalfCarRoad.ssp and HalfCarTrack.ssp (scripts/make_ssp.py).
+#   ./build_fmu.sh --platform TRIPLE      prints the FMI platform folder of a Rust triple
 set -euo pipefail
 top=$(cd "$(dirname "$0")" && pwd)
-out=${1:-$top/target/fmu}
 die() { echo "build_fmu.sh: $*" >&2; exit 1; }
+
+# The Rust target triples we map to FMI 3 platform tuples (FMI 3.0 section 2.5.1.4:
+# <arch>-<sys>, with the library extension of that system).
+platform_of() {
+  case "$1" in
+    x86_64-unknown-linux-gnu|x86_64-unknown-linux-musl) echo "x86_64-linux so" ;;
+    aarch64-unknown-linux-gnu|aarch64-unknown-linux-musl) echo "aarch64-linux so" ;;
+    i686-unknown-linux-gnu) echo "x86-linux so" ;;
+    x86_64-pc-windows-msvc|x86_64-pc-windows-gnu) echo "x86_64-windows dll" ;;
+    i686-pc-windows-msvc|i686-pc-windows-gnu) echo "x86-windows dll" ;;
+    aarch64-pc-windows-msvc) echo "aarch64-windows dll" ;;
+    x86_64-apple-darwin) echo "x86_64-darwin dylib" ;;
+    aarch64-apple-darwin) echo "aarch64-darwin dylib" ;;
+    *) return 1 ;;
+  esac
+}
+known="x86_64/aarch64-unknown-linux-gnu|musl, i686-unknown-linux-gnu, x86_64/i686-pc-windows-msvc|gnu, aarch64-pc-windows-msvc, x86_64/aarch64-apple-darwin"
+
+targets=()
+out=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --target)
+      [ $# -ge 2 ] || die "--target needs a Rust target triple ($known)"
+      platform_of "$2" >/dev/null || die "unknown target $2: expected one of $known"
+      targets+=("$2"); shift 2 ;;
+    --platform)
+      [ $# -ge 2 ] || die "--platform needs a Rust target triple"
+      p=$(platform_of "$2") || die "unknown target $2: expected one of $known"
+      echo "${p% *}"; exit 0 ;;
+    -*) die "unknown option $1 (options: --target TRIPLE, --platform TRIPLE)" ;;
+    *) [ -z "$out" ] || die "one output folder only (got $out and $1)"; out=$1; shift ;;
+  esac
+done
+out=${out:-$top/target/fmu}
 
 command -v cargo >/dev/null || die "cargo is not installed"
 command -v python3 >/dev/null || die "python3 is needed to zip the FMUs"
-[ "$(uname -sm)" = "Linux x86_64" ] || die "only x86_64-linux binaries are built here (this is $(uname -sm))"
+host=$(rustc -vV | sed -n 's/^host: //p')
+[ ${#targets[@]} -gt 0 ] || targets=("$host")
+for t in "${targets[@]}"; do
+  # A cross build needs the target's standard library (rustup target add) and a linker for it.
+  libdir=$(rustc --print target-libdir --target "$t" 2>/dev/null || true)
+  if [ "$t" != "$host" ] && ! ls "$libdir"/libstd-*.rlib >/dev/null 2>&1; then
+    die "this toolchain has no standard library for $t: run 'rustup target add $t' (and install its linker), or build on a $t machine and merge the binaries/ folders"
+  fi
+done
 
 cd "$top"
 # The FMUs: fmus/manifest, one "modelIdentifier folder library" per line.
@@ -22,18 +66,39 @@ for line in "${fmus[@]}"; do
   read -r _ folder _ <<< "$line"
   packages+=(-p "fmu-$folder")
 done
-cargo build --profile dist --quiet "${packages[@]}" || die "cargo build failed"
+for t in "${targets[@]}"; do
+  # The host's build stays in target/dist, where the tests and benchmarks find it.
+  if [ "$t" = "$host" ]; then
+    cargo build --profile dist --quiet "${packages[@]}" || die "cargo build failed"
+  else
+    cargo build --profile dist --quiet --target "$t" "${packages[@]}" || die "cargo build --target $t failed"
+  fi
+done
+
+# The library cargo writes for `lib` on target `t`, and its platform folder and extension.
+library() {
+  local t=$1 lib=$2 dir=target/dist
+  [ "$t" = "$host" ] || dir=target/$t/dist
+  read -r platform ext <<< "$(platform_of "$t")"
+  case "$ext" in
+    dll) echo "$dir/$lib.dll $platform $ext" ;;
+    *) echo "$dir/lib$lib.$ext $platform $ext" ;;
+  esac
+}
 
 mkdir -p "$out"
 for line in "${fmus[@]}"; do
   read -r id _ lib <<< "$line"
-  so=target/dist/lib$lib.so
   xml=modelDescription/$id.xml
-  [ -f "$so" ] || die "$so was not built"
   [ -f "$xml" ] || die "$xml is missing"
   stage=$(mktemp -d)
-  mkdir -p "$stage/binaries/x86_64-linux" "$stage/documentation"
-  cp "$so" "$stage/binaries/x86_64-linux/$id.so"
+  mkdir -p "$stage/documentation"
+  for t in "${targets[@]}"; do
+    read -r built platform ext <<< "$(library "$t" "$lib")"
+    [ -f "$built" ] || die "$built was not built"
+    mkdir -p "$stage/binaries/$platform"
+    cp "$built" "$stage/binaries/$platform/$id.$ext"
+  done
   cp "$xml" "$stage/modelDescription.xml"
   # Generated from the variable table and the README (fmu-checks: a test fails if it drifts).
   doc=documentation/$id.html
