@@ -2,7 +2,7 @@
 # Builds the FMUs of fmus/manifest (profile dist: release with LTO) and packs them into one folder:
 #   ./build_fmu.sh [--target TRIPLE]... [OUTPUT_DIR]      (default: this machine's triple; target/fmu)
 # Each .fmu holds modelDescription.xml (from modelDescription/), documentation/index.html
-# (from documentation/) and binaries/<platform>/<modelIdentifier>.<so|dll|dylib> for every
+# (from documentation/), terminalsAndIcons/ (terminalsAndIcons.xml, icon.png, icon.svg) and binaries/<platform>/<modelIdentifier>.<so|dll|dylib> for every
 # --target: several --target give one FMU with several platforms' binaries.
 # Beside them HalfCarRoad.ssp and HalfCarTrack.ssp (scripts/make_ssp.py).
 #   ./build_fmu.sh --platform TRIPLE      prints the FMI platform folder of a Rust triple
@@ -104,6 +104,16 @@ for line in "${fmus[@]}"; do
   doc=documentation/$id.html
   [ -f "$doc" ] || die "$doc is missing (UPDATE_MODEL_DESCRIPTION=1 cargo test writes it)"
   cp "$doc" "$stage/documentation/index.html"
+  # Terminals from the FMU's table (fmu-checks), icons from scripts/make_icons.py.
+  terminals=terminalsAndIcons/$id.xml
+  if [ -f "$terminals" ]; then
+    mkdir -p "$stage/terminalsAndIcons"
+    cp "$terminals" "$stage/terminalsAndIcons/terminalsAndIcons.xml"
+    for ext in png svg; do
+      [ -f "terminalsAndIcons/$id.$ext" ] || die "terminalsAndIcons/$id.$ext is missing (scripts/make_icons.py writes it)"
+      cp "terminalsAndIcons/$id.$ext" "$stage/terminalsAndIcons/icon.$ext"
+    done
+  fi
   python3 - "$stage" "$out/$id.fmu" <<'PY' || die "zipping $id failed"
 import os, sys, zipfile
 stage, target = sys.argv[1], sys.argv[2]

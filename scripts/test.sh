@@ -29,6 +29,8 @@ say "Formatting and lints"
 cargo fmt --all --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 cargo clippy -p driveby-core --features baseline --all-targets --quiet -- -D warnings
+# The committed icons are what scripts/make_icons.py draws.
+python3 scripts/make_icons.py --check
 
 say "Build the FMUs"
 fmu_dir=$(./build_fmu.sh)

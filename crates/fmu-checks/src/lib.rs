@@ -8,6 +8,32 @@ use fmu_export::Model;
 
 pub mod documentation;
 
+/// Compares `terminalsAndIcons/<modelIdentifier>.xml` with what the
+/// terminal table writes (and that every member names one variable of
+/// `M`'s); `UPDATE_MODEL_DESCRIPTION=1` rewrites it.
+pub fn check_terminals<M: Model>() -> Result<(), String> {
+    let Some(xml) = fmu_export::xml::terminals_and_icons::<M>() else {
+        return Err(format!("{} declares no terminals", M::INFO.name));
+    };
+    let top = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let path = top
+        .join("terminalsAndIcons")
+        .join(format!("{}.xml", M::INFO.identifier));
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+        std::fs::create_dir_all(top.join("terminalsAndIcons")).map_err(|e| e.to_string())?;
+        return std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()));
+    }
+    let committed =
+        std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    if committed != xml {
+        return Err(format!(
+            "{} differs from the terminal table; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it",
+            path.display()
+        ));
+    }
+    Ok(())
+}
+
 /// Compares `documentation/<modelIdentifier>.html` with what
 /// [`documentation::page`] writes from the table and the README (the
 /// `assumptions` bullets); `UPDATE_MODEL_DESCRIPTION=1` rewrites it.

@@ -114,6 +114,31 @@ pub struct ModelInfo {
     pub default_step: f64,
 }
 
+/// A terminal (FMI 3 terminalsAndIcons.xml): variables that a tool
+/// connects to another FMU's terminal of the same kind in one step, member
+/// by member name.
+#[derive(Debug, Clone, Copy)]
+pub struct Terminal {
+    /// The terminal's name.
+    pub name: &'static str,
+    /// terminalKind: terminals of one kind connect.
+    pub kind: &'static str,
+    /// A line on what it carries.
+    pub description: &'static str,
+    /// Its members.
+    pub members: &'static [TerminalMember],
+}
+
+/// One member of a [`Terminal`]: a member name shared across the FMUs of
+/// the kind, and the value reference of this FMU's variable.
+#[derive(Debug, Clone, Copy)]
+pub struct TerminalMember {
+    /// memberName: the other terminal's member of this name is its peer.
+    pub member: &'static str,
+    /// The variable's value reference.
+    pub vr: u32,
+}
+
 /// One unit of an FMU: its name, SI base-unit exponents and the quantity
 /// of the Float64Type that variables with this unit name in `declaredType`.
 #[derive(Debug, Clone, Copy)]
@@ -184,6 +209,9 @@ pub trait Model: Sized + Clone + Send + 'static {
     /// affine map's difference quotient is exact whatever the step, so the
     /// layer takes it over the scale, where rounding costs least.
     const AFFINE_INPUTS: &'static [(u32, f64)] = &[];
+
+    /// Its terminals (none by default): written to terminalsAndIcons.xml.
+    const TERMINALS: &'static [Terminal] = &[];
 
     /// Checks the parameter values without building anything, so a bad
     /// setter call can be refused at once. The message names the variable.

@@ -514,3 +514,43 @@ pub fn interface_table<M: Model>() -> String {
     }
     out
 }
+
+/// terminalsAndIcons.xml of `M` (None without terminals): every terminal,
+/// its members by variable name with
+/// variableKind `signal` and the `bus` rule (members match by name; a
+/// peer may lack some, as a road has no force). No GraphicalRepresentation
+/// (optional; the icon is terminalsAndIcons/icon.png and icon.svg):
+/// fmu-manipulation-toolbox 2.0 reads the root's first child as Terminals.
+pub fn terminals_and_icons<M: Model>() -> Option<String> {
+    if M::TERMINALS.is_empty() {
+        return None;
+    }
+    let esc = |s: &str| {
+        s.replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+            .replace('"', "&quot;")
+    };
+    let mut x = String::from(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiTerminalsAndIcons fmiVersion=\"3.0\">\n  <Terminals>\n",
+    );
+    for t in M::TERMINALS {
+        x += &format!(
+            "    <Terminal name=\"{}\" matchingRule=\"bus\" terminalKind=\"{}\" description=\"{}\">\n",
+            esc(t.name),
+            esc(t.kind),
+            esc(t.description)
+        );
+        for m in t.members {
+            let v = &M::VARIABLES[m.vr as usize];
+            x += &format!(
+                "      <TerminalMemberVariable variableName=\"{}\" memberName=\"{}\" variableKind=\"signal\"/>\n",
+                esc(v.name),
+                esc(m.member)
+            );
+        }
+        x += "    </Terminal>\n";
+    }
+    x += "  </Terminals>\n</fmiTerminalsAndIcons>\n";
+    Some(x)
+}

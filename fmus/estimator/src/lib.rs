@@ -13,7 +13,8 @@ use driveby_core::inverse::{DirectInverse, Estimate};
 use driveby_core::kalman::{BiasPrior, KalmanEstimate, KalmanEstimator, KalmanParams, KalmanTrial};
 use driveby_core::VehicleState;
 use fmu_export::{
-    export_fmu, EnumerationType, Kind, Model, ModelInfo, Point, Start, Values, Variable,
+    export_fmu, EnumerationType, Kind, Model, ModelInfo, Point, Start, Terminal, TerminalMember,
+    Values, Variable,
 };
 use fmu_shared::{Travel, Vehicle};
 
@@ -238,6 +239,33 @@ impl Model for EstimatorFmu {
         default_step: fmu_shared::DEFAULT_STEP,
     };
     const VARIABLES: &'static [Variable] = Var::TABLE;
+
+    const TERMINALS: &'static [Terminal] = &[
+        Terminal {
+            name: "sensors",
+            kind: fmu_shared::terminal::SENSORS,
+            description: "The measured body motion: connect to a HalfCar sensors",
+            members: &[
+                TerminalMember {
+                    member: "acc_s",
+                    vr: Var::acc_s.vr(),
+                },
+                TerminalMember {
+                    member: "pitch_rate",
+                    vr: Var::pitch_rate.vr(),
+                },
+            ],
+        },
+        Terminal {
+            name: "travel",
+            kind: fmu_shared::terminal::TRAVEL,
+            description: "The vehicle's speed",
+            members: &[TerminalMember {
+                member: "speed",
+                vr: Var::speed.vr(),
+            }],
+        },
+    ];
 
     fn validate(values: &Values) -> Result<(), String> {
         let code = values.i32(Var::method_code.vr());

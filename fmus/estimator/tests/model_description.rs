@@ -20,3 +20,8 @@ fn documentation_page_matches_the_table_and_the_readme() {
     ])
     .unwrap();
 }
+
+#[test]
+fn terminals_match_the_table() {
+    fmu_checks::check_terminals::<estimator_fmu::EstimatorFmu>().unwrap();
+}

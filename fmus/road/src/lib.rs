@@ -7,7 +7,9 @@
 use std::path::Path;
 
 use driveby_core::road::{Profile, RoadSpec};
-use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Values, Variable};
+use fmu_export::{
+    export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, TerminalMember, Values, Variable,
+};
 
 fmu_export::variables! {
     /// The variables, in value-reference order.
@@ -89,6 +91,48 @@ impl Model for RoadFmu {
         default_step: fmu_shared::DEFAULT_STEP,
     };
     const VARIABLES: &'static [Variable] = Var::TABLE;
+
+    const TERMINALS: &'static [Terminal] = &[
+        Terminal {
+            name: "contact_1",
+            kind: fmu_shared::terminal::CONTACT,
+            description: "The road under wheel 1: connect to a HalfCar contact_1",
+            members: &[
+                TerminalMember {
+                    member: "position",
+                    vr: Var::x_1.vr(),
+                },
+                TerminalMember {
+                    member: "surface",
+                    vr: Var::y_1.vr(),
+                },
+            ],
+        },
+        Terminal {
+            name: "contact_2",
+            kind: fmu_shared::terminal::CONTACT,
+            description: "The road under wheel 2: connect to a HalfCar contact_2",
+            members: &[
+                TerminalMember {
+                    member: "position",
+                    vr: Var::x_2.vr(),
+                },
+                TerminalMember {
+                    member: "surface",
+                    vr: Var::y_2.vr(),
+                },
+            ],
+        },
+        Terminal {
+            name: "travel",
+            kind: fmu_shared::terminal::TRAVEL,
+            description: "The wheels' speed along the road",
+            members: &[TerminalMember {
+                member: "speed",
+                vr: Var::speed.vr(),
+            }],
+        },
+    ];
 
     fn validate(values: &Values) -> Result<(), String> {
         if values.string(Var::profile_file.vr()).is_empty() {

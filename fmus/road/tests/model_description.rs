@@ -14,3 +14,8 @@ fn readme_interface_table_matches_the_table() {
 fn documentation_page_matches_the_table_and_the_readme() {
     fmu_checks::check_documentation::<road_fmu::RoadFmu>(&["Units and signs", "Road"]).unwrap();
 }
+
+#[test]
+fn terminals_match_the_table() {
+    fmu_checks::check_terminals::<road_fmu::RoadFmu>().unwrap();
+}

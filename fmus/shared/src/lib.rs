@@ -237,3 +237,18 @@ pub fn locate(file: &str, resources: Option<&Path>) -> PathBuf {
         _ => p,
     }
 }
+
+/// The terminal kinds the FMUs share (terminalsAndIcons.xml): a tool that
+/// connects terminals of one kind by member name couples a vehicle to a
+/// track or road, or the estimator to the vehicle, in one step.
+pub mod terminal {
+    /// One wheel's contact with the surface. Members: `position`, `force`,
+    /// `surface` (the profile or rail displacement under the wheel), and
+    /// the one-exchange coupling's `surface_ref`, `dF_dy_1`, `dF_dy_2`,
+    /// `force_ref`, `dw_dF_1`, `dw_dF_2`.
+    pub const CONTACT: &str = "org.driveby.wheel-contact";
+    /// The speed along the line: `speed`.
+    pub const TRAVEL: &str = "org.driveby.travel";
+    /// The body's measured motion: `acc_s`, `pitch_rate`.
+    pub const SENSORS: &str = "org.driveby.body-sensors";
+}

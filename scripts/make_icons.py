@@ -1,0 +1,106 @@
+#!/usr/bin/env python3
+"""Writes each FMU's icon, terminalsAndIcons/<modelIdentifier>.svg and .png
+(128 x 128), from the same few shapes; build_fmu.sh packs them as the FMU's
+terminalsAndIcons/icon.svg and icon.png. Standard library only: the PNG is
+drawn pixel by pixel and written with zlib.
+
+    scripts/make_icons.py            rewrite the icons
+    scripts/make_icons.py --check    fail if a committed icon differs
+"""
+import math
+import os
+import struct
+import sys
+import zlib
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+N = 128
+BACKGROUND = (245, 245, 240)
+
+# Shapes in the icon's 0..128 frame: ("rect", x0, y0, x1, y1, colour),
+# ("disc", cx, cy, r, colour), ("wave", y, amplitude, wavelength, half_width, colour).
+BODY, WHEEL, RAIL, SLEEPER, ROAD, PROFILE = (
+    (40, 90, 200), (40, 40, 40), (120, 120, 130), (140, 90, 50), (70, 70, 70), (30, 150, 60))
+ICONS = {
+    "HalfCar": [("rect", 14, 40, 114, 76, BODY), ("disc", 36, 86, 14, WHEEL), ("disc", 92, 86, 14, WHEEL),
+                ("wave", 112, 3, 64, 3, ROAD)],
+    "Track": [("rect", 10 + 24 * i, 70, 24 + 24 * i, 100, SLEEPER) for i in range(5)]
+             + [("rect", 4, 58, 124, 70, RAIL)],
+    "Road": [("wave", 72, 14, 80, 9, ROAD)],
+    "ProfileEstimator": [("wave", 70, 16, 70, 3, PROFILE), ("disc", 80, 50, 24, (250, 250, 250)),
+                         ("wave", 70, 16, 70, 4, PROFILE), ("rect", 96, 70, 104, 110, WHEEL)],
+}
+
+
+def inside(shape, x, y):
+    kind = shape[0]
+    if kind == "rect":
+        _, x0, y0, x1, y1, _ = shape
+        return x0 <= x < x1 and y0 <= y < y1
+    if kind == "disc":
+        _, cx, cy, r, _ = shape
+        return (x - cx) ** 2 + (y - cy) ** 2 <= r * r
+    _, y0, a, wavelength, half, _ = shape
+    return abs(y - (y0 + a * math.sin(2 * math.pi * x / wavelength))) <= half
+
+
+def png(shapes):
+    rows = []
+    for y in range(N):
+        row = bytearray([0])
+        for x in range(N):
+            colour = BACKGROUND
+            for s in shapes:
+                if inside(s, x + 0.5, y + 0.5):
+                    colour = s[-1]
+            row += bytes(colour)
+        rows.append(bytes(row))
+
+    def chunk(kind, data):
+        body = kind + data
+        return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
+
+    header = struct.pack(">IIBBBBB", N, N, 8, 2, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
+            + chunk(b"IDAT", zlib.compress(b"".join(rows), 9)) + chunk(b"IEND", b""))
+
+
+def svg(shapes):
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{N}" height="{N}" viewBox="0 0 {N} {N}">',
+           f'<rect width="{N}" height="{N}" fill="rgb{BACKGROUND}"/>']
+    for s in shapes:
+        colour = f"rgb{s[-1]}"
+        if s[0] == "rect":
+            _, x0, y0, x1, y1, _ = s
+            out.append(f'<rect x="{x0}" y="{y0}" width="{x1 - x0}" height="{y1 - y0}" fill="{colour}"/>')
+        elif s[0] == "disc":
+            _, cx, cy, r, _ = s
+            out.append(f'<circle cx="{cx}" cy="{cy}" r="{r}" fill="{colour}"/>')
+        else:
+            _, y0, a, wavelength, half, _ = s
+            points = " ".join(f"{x},{y0 + a * math.sin(2 * math.pi * x / wavelength):.2f}" for x in range(0, N + 1, 2))
+            out.append(f'<polyline points="{points}" fill="none" stroke="{colour}" stroke-width="{2 * half}"/>')
+    out.append("</svg>")
+    return ("\n".join(out) + "\n").encode()
+
+
+def main(argv):
+    check = "--check" in argv
+    folder = os.path.join(TOP, "terminalsAndIcons")
+    os.makedirs(folder, exist_ok=True)
+    stale = []
+    for name, shapes in ICONS.items():
+        for ext, data in (("png", png(shapes)), ("svg", svg(shapes))):
+            path = os.path.join(folder, f"{name}.{ext}")
+            if check:
+                if not os.path.exists(path) or open(path, "rb").read() != data:
+                    stale.append(path)
+            else:
+                with open(path, "wb") as f:
+                    f.write(data)
+    if stale:
+        sys.exit("make_icons.py: " + ", ".join(stale) + " differ: run scripts/make_icons.py")
+
+
+if __name__ == "__main__":
+    main(sys.argv)
