@@ -18,7 +18,7 @@ use plotters::style::RGBColor;
 use serde::Serialize;
 
 use crate::estimation::{Method, KALMAN_GAMMA, KALMAN_Y_START, ROAD_PRIOR, TRACK_PRIOR};
-use crate::output::write_together;
+use crate::output::{write_texts_together, write_together};
 use crate::plot::{Figure, Panel, Series};
 use crate::recorded::Pass;
 use crate::Error;
@@ -158,12 +158,20 @@ pub fn noise_from_data(signal: &[f64]) -> f64 {
     *median / 0.6745 / 6f64.sqrt()
 }
 
-/// Linear interpolation of (xs, ys) at x; None outside [xs₀, xs_last].
+/// Linear interpolation of (xs, ys) at x; None outside [xs₀, xs_last]
+/// beyond the grid's own tolerance ([`grid`] may place its end points up
+/// to 1e-9 of a step outside: positions integrated from a speed column
+/// land a round-off short of the grid point).
 fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Option<f64> {
     let n = xs.len();
-    if n == 0 || x < xs[0] || x > xs[n - 1] {
+    if n == 0 {
         return None;
     }
+    let tol = 1e-9 * (xs[n - 1] - xs[0]).abs().max(1.0);
+    if x < xs[0] - tol || x > xs[n - 1] + tol {
+        return None;
+    }
+    let x = x.clamp(xs[0], xs[n - 1]);
     let i = xs.partition_point(|&v| v <= x).clamp(1, n - 1);
     let (x0, x1) = (xs[i - 1], xs[i]);
     let s = if x1 > x0 { (x - x0) / (x1 - x0) } else { 0.0 };
@@ -377,26 +385,33 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
 /// Writes `<stem>.profile.csv`, `<stem>.json`, `<stem>.png` and `.svg` into
 /// `dir`, all or nothing (see [`write_together`]).
 pub fn write(dir: &Path, stem: &str, e: &mut Estimated) -> Result<(), Error> {
+    write_files(dir, stem, e, true)
+}
+
+/// [`write`], with or without the figure (a batch of passes skips it: a
+/// figure costs more than the estimate).
+pub fn write_files(
+    dir: &Path,
+    stem: &str,
+    e: &mut Estimated,
+    with_figure: bool,
+) -> Result<(), Error> {
     let (csv_name, json_name) = (format!("{stem}.profile.csv"), format!("{stem}.json"));
-    e.summary.outputs = [
-        csv_name.clone(),
-        json_name.clone(),
-        format!("{stem}.png"),
-        format!("{stem}.svg"),
-    ]
-    .iter()
-    .map(|f| dir.join(f))
-    .collect();
+    let mut names = vec![csv_name.clone(), json_name.clone()];
+    if with_figure {
+        names.extend([format!("{stem}.png"), format!("{stem}.svg")]);
+    }
+    e.summary.outputs = names.iter().map(|f| dir.join(f)).collect();
     let json = serde_json::to_string_pretty(&e.summary).map_err(|err| Error::Output {
         path: dir.join(&json_name),
         message: err.to_string(),
     })?;
-    write_together(
-        dir,
-        stem,
-        &[(csv_name, csv(e)), (json_name, json + "\n")],
-        &figure(e),
-    )?;
+    let texts = [(csv_name, csv(e)), (json_name, json + "\n")];
+    if with_figure {
+        write_together(dir, stem, &texts, &figure(e))?;
+    } else {
+        write_texts_together(dir, &texts)?;
+    }
     Ok(())
 }
 

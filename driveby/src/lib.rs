@@ -11,6 +11,7 @@
 
 #![forbid(unsafe_code)]
 
+pub mod batch;
 pub mod calibrate;
 pub mod cases;
 pub mod change;

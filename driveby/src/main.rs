@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
+use driveby::batch::{batch, BatchOptions};
 use driveby::calibrate::CalibrateInput;
 use driveby::cases::{self, DamageReport, TrackReport};
 use driveby::change::change;
@@ -177,6 +178,22 @@ enum Command {
         /// The surface ridden, and so the Table 1 preset (--vehicle-params overrides it).
         #[arg(long, value_enum, default_value_t = Surface::Road)]
         vehicle: Surface,
+    },
+    /// Every pass file (*.csv) in a folder, estimated as `estimate` does, several at once:
+    /// OUT/<stem>.profile.csv and OUT/<stem>.json for each, OUT/batch.json with every pass's
+    /// outcome. A failed pass does not stop the others; any failure ends with exit code 1.
+    Batch {
+        /// The folder of passes.
+        dir: PathBuf,
+        /// Passes estimated at once [the machine's cores].
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// The surface ridden (as for `estimate`).
+        #[arg(long, value_enum, default_value_t = Surface::Road)]
+        vehicle: Surface,
+        /// Write each pass's figure too (costs more than its estimate).
+        #[arg(long)]
+        figures: bool,
     },
     /// A condition report of a profile (CSV with columns x, y in m; `estimate`'s output
     /// as it is): road IRI and ISO 8608 class per section, or rail longitudinal level in the
@@ -520,6 +537,45 @@ fn run(cli: &Cli) -> Result<(), Error> {
     let command = cli.command.clone().unwrap_or(Command::All);
     if let Command::Estimate { pass, vehicle } = &command {
         return estimate(cli, pass, *vehicle);
+    }
+    if let Command::Batch {
+        dir,
+        jobs,
+        vehicle,
+        figures,
+    } = &command
+    {
+        let o = BatchOptions {
+            estimate: estimate_options(cli, *vehicle)?,
+            x_start: cli.x_start.unwrap_or(0.0),
+            jobs: jobs.unwrap_or_else(|| {
+                std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+            }),
+            figures: *figures,
+            progress: !cli.quiet,
+        };
+        let r = batch(dir, &cli.out, &o)?;
+        if r.failed > 0 {
+            let first = r.passes.iter().find(|p| p.error.is_some());
+            return Err(Error::Input(format!(
+                "batch: {} of {} passes failed (all in {}); the first: {}",
+                r.failed,
+                r.passes.len(),
+                cli.out.join("batch.json").display(),
+                first.and_then(|p| p.error.clone()).unwrap_or_default()
+            )));
+        }
+        if !cli.quiet {
+            println!(
+                "batch: {} passes with {} jobs in {:.2} s ({:.0} samples/s) -> {}",
+                r.passes.len(),
+                r.jobs,
+                r.seconds,
+                r.samples_per_second,
+                cli.out.join("batch.json").display()
+            );
+        }
+        return Ok(());
     }
     if let Command::Calibrate {
         pass,
