@@ -85,8 +85,17 @@ pub fn calibrate_without_survey(
     let n = pass.x_front.len();
     let span =
         pass.x_front.last().copied().unwrap_or(0.0) - pass.x_front.first().copied().unwrap_or(0.0);
-    if n < 1000 || span < wheelbase + 4.0 * BAND.1 / 3.0 {
+    if n < 1000 {
         return Err(CalibrateError::TooFewSamples { got: n, need: 1000 });
+    }
+    // The mismatch is band-passed: the stretch both axles rode must hold
+    // the band's longest wave with room for the filter's ends.
+    if span.is_nan() || span < wheelbase + 4.0 * BAND.1 / 3.0 {
+        return Err(CalibrateError::Option {
+            name: "pass length (m)",
+            value: span,
+            rule: "at least the wheelbase + 40 m, for the 1-30 m band",
+        });
     }
     let mismatch = |theta: &[f64]| -> Option<DVector<f64>> {
         let params = params_at(start, &free, theta).ok()?;
