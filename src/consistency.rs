@@ -11,7 +11,10 @@
 //! not worth their code here), finds the vehicle that makes the axles
 //! agree. What this determines is measured, not assumed: the result holds
 //! the eigen-combinations of the mismatch's curvature, and the tests
-//! compare the recovered parameters with the truth.
+//! compare the recovered parameters with the truth. They find the body's
+//! parameters and not the wheels': the criterion is biased, since a wrong
+//! vehicle can smooth the two estimates into closer agreement than the
+//! true one gives.
 //!
 //! The common scale of the masses, stiffnesses and dampings is free here
 //! as in [`crate::calibrate`]: one of them is held.

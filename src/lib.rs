@@ -15,7 +15,9 @@
 //! ([`interface`]), and field data that the estimators' own model did not
 //! make: a finer truth and a sensor model ([`sensors`]), and the indices
 //! owners act on: IRI, ISO 8608 class, EN 13848 bands ([`condition`]), over
-//! many passes aligned and fused ([`survey`]).
+//! many passes aligned and fused ([`survey`]), and the vehicle's parameters
+//! from a pass over a surveyed section ([`calibrate`]) or, in part, from the
+//! agreement of its two axles ([`consistency`]).
 //!
 //! Conventions: SI units, displacements upward positive, forces of a wheel
 //! on the surface downward positive.
