@@ -8,30 +8,38 @@ use fmu_export::Model;
 
 pub mod documentation;
 
-/// Compares `terminalsAndIcons/<modelIdentifier>.xml` with what the
-/// terminal table writes (and that every member names one variable of
-/// `M`'s); `UPDATE_MODEL_DESCRIPTION=1` rewrites it.
-pub fn check_terminals<M: Model>() -> Result<(), String> {
-    let Some(xml) = fmu_export::xml::terminals_and_icons::<M>() else {
-        return Err(format!("{} declares no terminals", M::INFO.name));
-    };
-    let top = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let path = top
-        .join("terminalsAndIcons")
-        .join(format!("{}.xml", M::INFO.identifier));
+/// Compares `<folder>/<name>` at the workspace top with `text`, written
+/// from `source`; with `UPDATE_MODEL_DESCRIPTION=1` in the environment it
+/// writes the file instead.
+fn check_file(folder: &str, name: &str, text: &str, source: &str) -> Result<(), String> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(folder);
+    let path = dir.join(name);
     if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
-        std::fs::create_dir_all(top.join("terminalsAndIcons")).map_err(|e| e.to_string())?;
-        return std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()));
+        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        return std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()));
     }
     let committed =
         std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    if committed != xml {
+    if committed != text {
         return Err(format!(
-            "{} differs from the terminal table; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it",
+            "{} differs from {source}; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it",
             path.display()
         ));
     }
     Ok(())
+}
+
+/// Compares `terminalsAndIcons/<modelIdentifier>.xml` with what the
+/// terminal table writes (its members are value references of `M`'s
+/// variables, so each names one); `UPDATE_MODEL_DESCRIPTION=1` rewrites it.
+pub fn check_terminals<M: Model>() -> Result<(), String> {
+    let Some(xml) = fmu_export::xml::terminals_and_icons::<M>() else {
+        return Err(format!("{} declares no terminals", M::INFO.name));
+    };
+    let name = format!("{}.xml", M::INFO.identifier);
+    check_file("terminalsAndIcons", &name, &xml, "the terminal table")
 }
 
 /// Compares `documentation/<modelIdentifier>.html` with what
@@ -41,22 +49,8 @@ pub fn check_documentation<M: Model>(assumptions: &[&str]) -> Result<(), String>
     let top = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let readme = std::fs::read_to_string(top.join("README.md")).map_err(|e| e.to_string())?;
     let html = documentation::page::<M>(&readme, assumptions)?;
-    let path = top
-        .join("documentation")
-        .join(format!("{}.html", M::INFO.identifier));
-    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
-        std::fs::create_dir_all(top.join("documentation")).map_err(|e| e.to_string())?;
-        return std::fs::write(&path, html).map_err(|e| format!("{}: {e}", path.display()));
-    }
-    let committed =
-        std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    if committed != html {
-        return Err(format!(
-            "{} differs from the table and README.md; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it",
-            path.display()
-        ));
-    }
-    Ok(())
+    let name = format!("{}.html", M::INFO.identifier);
+    check_file("documentation", &name, &html, "the table and README.md")
 }
 
 /// Compares `modelDescription/<modelIdentifier>.xml` at the workspace top
@@ -64,22 +58,9 @@ pub fn check_documentation<M: Model>(assumptions: &[&str]) -> Result<(), String>
 /// environment it rewrites the file instead.
 pub fn check_committed<M: Model>() -> Result<(), String> {
     fmu_export::xml::check_table::<M>()?;
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../modelDescription")
-        .join(format!("{}.xml", M::INFO.identifier));
     let xml = fmu_export::xml::model_description::<M>();
-    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
-        return std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()));
-    }
-    let committed =
-        std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    if committed != xml {
-        return Err(format!(
-            "{} differs from the variable table; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it",
-            path.display()
-        ));
-    }
-    Ok(())
+    let name = format!("{}.xml", M::INFO.identifier);
+    check_file("modelDescription", &name, &xml, "the variable table")
 }
 
 /// Checks that README.md at the workspace top shows `M`'s interface table
