@@ -11,7 +11,6 @@ use std::path::{Path, PathBuf};
 
 use driveby_core::calibrate::{calibrate, CalibrateOptions, Calibration, ParameterEstimate};
 use driveby_core::consistency::{calibrate_without_survey, Consistency, ConsistencyOptions};
-use driveby_core::kalman::RigidPass;
 use driveby_core::kalman::{KalmanParams, Start};
 use driveby_core::road::Profile;
 use driveby_core::HalfCarParams;
@@ -142,12 +141,7 @@ pub fn run(input: &CalibrateInput, pass: &Pass, dir: &Path) -> Result<CalibrateR
         estimate_noise: input.noise.is_none(),
         ..CalibrateOptions::default()
     };
-    let rigid = RigidPass {
-        dt: pass.dt,
-        x_front: &pass.x_front,
-        acc_s: &pass.acc_s,
-        pitch_rate: &pass.pitch_rate,
-    };
+    let rigid = pass.rigid();
     let c = calibrate(start, &rigid, &profile, &options)
         .map_err(|e| Error::Input(format!("calibrate: {e}")))?;
     let held_note = held_note(&c);
@@ -376,12 +370,7 @@ pub fn run_self(input: &CalibrateInput, pass: &Pass, dir: &Path) -> Result<SelfR
         },
         ..ConsistencyOptions::default()
     };
-    let rigid = RigidPass {
-        dt: pass.dt,
-        x_front: &pass.x_front,
-        acc_s: &pass.acc_s,
-        pitch_rate: &pass.pitch_rate,
-    };
+    let rigid = pass.rigid();
     let c = calibrate_without_survey(start, &pass.t, &rigid, &options)
         .map_err(|e| Error::Input(format!("calibrate --self: {e}")))?;
     let held_note = held_text(&c.parameters, c.params.wheelbase());

@@ -10,8 +10,8 @@ use std::path::{Path, PathBuf};
 use driveby_core::band::{band_pass, rms, BAND};
 use driveby_core::inverse::estimate_profile;
 use driveby_core::kalman::{
-    smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidOptions, RigidPass,
-    Start, RIGID_NOISE_FLOOR,
+    smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidOptions, Start,
+    RIGID_NOISE_FLOOR,
 };
 use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
@@ -258,12 +258,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
     };
     let (y, y_std, y_2, bias) = match (o.method, o.surface) {
         (Method::Kalman, Surface::Road) => {
-            let rp = RigidPass {
-                dt: pass.dt,
-                x_front: &pass.x_front,
-                acc_s: &pass.acc_s,
-                pitch_rate: &pass.pitch_rate,
-            };
+            let rp = pass.rigid();
             let options = RigidOptions { with_std: true };
             let p = smooth_rigid_pass(
                 o.params,

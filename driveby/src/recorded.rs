@@ -5,6 +5,7 @@
 
 use std::path::Path;
 
+use driveby_core::kalman::RigidPass;
 use driveby_core::sensors::{SensorError, SpeedProfile};
 
 use crate::table::Table;
@@ -28,6 +29,18 @@ pub struct Pass {
     pub pitch_rate: Vec<f64>,
     /// Whether the positions were integrated from the speed column.
     pub position_from_speed: bool,
+}
+
+impl Pass {
+    /// The samples as the core's estimators and calibration take them.
+    pub fn rigid(&self) -> RigidPass<'_> {
+        RigidPass {
+            dt: self.dt,
+            x_front: &self.x_front,
+            acc_s: &self.acc_s,
+            pitch_rate: &self.pitch_rate,
+        }
+    }
 }
 
 /// How far a time step may stray from the mean step, relative: a logger's
