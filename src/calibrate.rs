@@ -617,7 +617,8 @@ impl<'a> Problem<'a> {
                 let settled =
                     (rms.0 / noise.0 - 1.0).abs() < 1e-3 && (rms.1 / noise.1 - 1.0).abs() < 1e-3;
                 if !self.options.estimate_noise || settled {
-                    return self.report(point, noise, iterations);
+                    // The run and Jacobian of the converged point serve the report.
+                    return self.report(point, params, run, &jtj, noise, iterations);
                 }
                 noise = (rms.0.max(1e-12), rms.1.max(1e-15));
                 continue;
@@ -684,14 +685,13 @@ impl<'a> Problem<'a> {
     fn report(
         &self,
         point: Point,
+        params: HalfCarParams,
+        run: Run,
+        jtj: &DMatrix<f64>,
         noise: (f64, f64),
         iterations: usize,
     ) -> Result<Calibration, CalibrateError> {
-        let params = self.params(&point)?;
-        let run = self.run(params, &point)?;
-        let jac = self.jacobian(params, &run, noise)?;
-        let jtj = jac.transpose() * &jac;
-        let combinations = self.combinations(&jtj);
+        let combinations = self.combinations(jtj);
         if let Some(c) = combinations
             .first()
             .filter(|c| c.std.is_nan() || c.std > UNDETERMINED_STD)
