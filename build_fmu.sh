@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Builds the FMUs of fmus/manifest (profile dist: release with LTO) and packs them into one folder:
 #   ./build_fmu.sh [--target TRIPLE]... [OUTPUT_DIR]      (default: this machine's triple; target/fmu)
-# Each .fmu holds modelDescription.xml (from modelDescription/), documentation/index.html
+# Each .fmu (FMI 3) holds modelDescription.xml (from modelDescription/), documentation/index.html
 # (from documentation/), terminalsAndIcons/ (terminalsAndIcons.xml, icon.png, icon.svg) and binaries/<platform>/<modelIdentifier>.<so|dll|dylib> for every
 # --target: several --target give one FMU with several platforms' binaries.
+# In OUTPUT_DIR/fmi2/ the FMI 2.0 FMU of each, same file name: the same binary (it exports
+# the fmi2* functions too), modelDescription/fmi2/<id>.xml, documentation/index.html.
 # Beside them HalfCarRoad.ssp and HalfCarTrack.ssp (scripts/make_ssp.py).
 #   ./build_fmu.sh --platform TRIPLE      prints the FMI platform folder of a Rust triple
 set -euo pipefail
@@ -22,6 +24,18 @@ platform_of() {
     aarch64-pc-windows-msvc) echo "aarch64-windows dll" ;;
     x86_64-apple-darwin) echo "x86_64-darwin dylib" ;;
     aarch64-apple-darwin) echo "aarch64-darwin dylib" ;;
+    *) return 1 ;;
+  esac
+}
+# FMI 2.0 section 2.1 names only five platform folders; FMI 2 has none for
+# aarch64, so an FMI 2 FMU carries the other targets' binaries only.
+fmi2_platform_of() {
+  case "$1" in
+    x86_64-linux) echo linux64 ;;
+    x86-linux) echo linux32 ;;
+    x86_64-windows) echo win64 ;;
+    x86-windows) echo win32 ;;
+    x86_64-darwin) echo darwin64 ;;
     *) return 1 ;;
   esac
 }
@@ -86,25 +100,46 @@ library() {
   esac
 }
 
-mkdir -p "$out"
+zip_folder() {
+  python3 - "$1" "$2" <<'PY'
+import os, sys, zipfile
+stage, target = sys.argv[1], sys.argv[2]
+with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as z:
+    for root, _, files in os.walk(stage):
+        for f in sorted(files):
+            p = os.path.join(root, f)
+            z.write(p, os.path.relpath(p, stage))
+PY
+}
+
+mkdir -p "$out/fmi2"
 for line in "${fmus[@]}"; do
   read -r id _ lib <<< "$line"
   xml=modelDescription/$id.xml
+  xml2=modelDescription/fmi2/$id.xml
   [ -f "$xml" ] || die "$xml is missing"
+  [ -f "$xml2" ] || die "$xml2 is missing (UPDATE_MODEL_DESCRIPTION=1 cargo test writes it)"
+  # Generated from the variable table and the README (fmu-checks: a test fails if it drifts).
+  doc=documentation/$id.html
+  [ -f "$doc" ] || die "$doc is missing (UPDATE_MODEL_DESCRIPTION=1 cargo test writes it)"
   stage=$(mktemp -d)
-  mkdir -p "$stage/documentation"
+  stage2=$(mktemp -d)
+  mkdir -p "$stage/documentation" "$stage2/documentation"
   for t in "${targets[@]}"; do
     read -r built platform ext <<< "$(library "$t" "$lib")"
     [ -f "$built" ] || die "$built was not built"
     mkdir -p "$stage/binaries/$platform"
     cp "$built" "$stage/binaries/$platform/$id.$ext"
+    if platform2=$(fmi2_platform_of "$platform"); then
+      mkdir -p "$stage2/binaries/$platform2"
+      cp "$built" "$stage2/binaries/$platform2/$id.$ext"
+    fi
   done
   cp "$xml" "$stage/modelDescription.xml"
-  # Generated from the variable table and the README (fmu-checks: a test fails if it drifts).
-  doc=documentation/$id.html
-  [ -f "$doc" ] || die "$doc is missing (UPDATE_MODEL_DESCRIPTION=1 cargo test writes it)"
+  cp "$xml2" "$stage2/modelDescription.xml"
   cp "$doc" "$stage/documentation/index.html"
-  # Terminals from the FMU's table (fmu-checks), icons from scripts/make_icons.py.
+  cp "$doc" "$stage2/documentation/index.html"
+  # Terminals from the FMU's table (fmu-checks), icons from scripts/make_icons.py (FMI 3 only).
   terminals=terminalsAndIcons/$id.xml
   if [ -f "$terminals" ]; then
     mkdir -p "$stage/terminalsAndIcons"
@@ -114,16 +149,13 @@ for line in "${fmus[@]}"; do
       cp "terminalsAndIcons/$id.$ext" "$stage/terminalsAndIcons/icon.$ext"
     done
   fi
-  python3 - "$stage" "$out/$id.fmu" <<'PY' || die "zipping $id failed"
-import os, sys, zipfile
-stage, target = sys.argv[1], sys.argv[2]
-with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as z:
-    for root, _, files in os.walk(stage):
-        for f in sorted(files):
-            p = os.path.join(root, f)
-            z.write(p, os.path.relpath(p, stage))
-PY
-  rm -rf "$stage"
+  zip_folder "$stage" "$out/$id.fmu" || die "zipping $id failed"
+  if [ -d "$stage2/binaries" ]; then
+    zip_folder "$stage2" "$out/fmi2/$id.fmu" || die "zipping the FMI 2 $id failed"
+  else
+    echo "build_fmu.sh: no FMI 2 platform for ${targets[*]}: no FMI 2 $id.fmu" >&2
+  fi
+  rm -rf "$stage" "$stage2"
 done
 # The paper's systems around them, for SSP importers (Ecos).
 python3 scripts/make_ssp.py "$out" || die "writing the SSPs failed"

@@ -1,4 +1,5 @@
-"""Shared fixtures: the built FMUs and a small driver over fmpy's FMU3Slave."""
+"""Shared fixtures: the built FMUs and a small driver over fmpy's FMU3Slave
+(or FMU2Slave, for the FMI 2 variants in FMU_DIR/fmi2)."""
 import os
 import shutil
 import subprocess
@@ -8,6 +9,7 @@ import zipfile
 import numpy as np
 import pytest
 from fmpy import read_model_description
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.fmi3 import FMU3Slave
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -42,64 +44,92 @@ def sci(x, digits=2):
     return f"{mantissa}e{int(exponent)}"
 
 
-def fmu_path(name):
-    path = os.path.join(FMU_DIR, name + ".fmu")
+def fmu_path(name, version=3):
+    """The built FMU `name`: FMI 3, or (version 2) its FMI 2 variant."""
+    folder = FMU_DIR if version == 3 else os.path.join(FMU_DIR, "fmi2")
+    path = os.path.join(folder, name + ".fmu")
     if not os.path.exists(path):
         pytest.fail(f"{path} is missing: run ./build_fmu.sh first")
     return path
 
 
 class Unit:
-    """One FMU instance, addressed by variable names."""
+    """One FMU instance, addressed by variable names, through the FMI 3 API
+    or (version=2) the FMI 2 variant through the FMI 2 API: the same calls
+    either way, so a scenario runs unchanged on both."""
 
     _unzipped = {}
 
-    def __init__(self, name, instance_name=None, token=None, messages=None):
+    def __init__(self, name, instance_name=None, token=None, messages=None, version=3):
         name, ints, floats = VARIANTS.get(name, (name, {}, {}))
-        path = fmu_path(name)
-        if name not in Unit._unzipped:
+        path = fmu_path(name, version)
+        key = (name, version)
+        if key not in Unit._unzipped:
             d = tempfile.mkdtemp(prefix=name)
             with zipfile.ZipFile(path) as z:
                 z.extractall(d)
-            Unit._unzipped[name] = d
+            Unit._unzipped[key] = d
+        self.version = version
         self.md = read_model_description(path)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.messages = messages if messages is not None else []
-        self.fmu = FMU3Slave(
+        Slave = FMU3Slave if version == 3 else FMU2Slave
+        self.fmu = Slave(
             guid=token or self.md.guid,
-            unzipDirectory=Unit._unzipped[name],
+            unzipDirectory=Unit._unzipped[key],
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=instance_name or name,
         )
-        self.fmu.instantiate(logMessage=self._log)
+        if version == 3:
+            self.fmu.instantiate(logMessage=self._log)
+        else:
+            # Kept on the instance: ctypes must not free the callback.
+            self._callbacks = fmi2CallbackFunctions()
+            self._callbacks.logger = fmi2CallbackLoggerTYPE(self._log2)
+            self.fmu.instantiate(callbacks=self._callbacks)
         if ints:
             self.set_int64(**ints)
         if floats:
             self.set(**floats)
 
-    def set_int32(self, **values):
+    def _integers(self, values):
         names = list(values)
-        self.fmu.setInt32([self.vr[n] for n in names], [int(values[n]) for n in names])
+        vrs, ints = [self.vr[n] for n in names], [int(values[n]) for n in names]
+        return vrs, ints
+
+    def set_int32(self, **values):
+        vrs, ints = self._integers(values)
+        (self.fmu.setInt32 if self.version == 3 else self.fmu.setInteger)(vrs, ints)
 
     def set_int64(self, **values):
-        names = list(values)
-        self.fmu.setInt64([self.vr[n] for n in names], [int(values[n]) for n in names])
+        """Int64 and Enumeration values (FMI 2: Integer and Enumeration)."""
+        vrs, ints = self._integers(values)
+        (self.fmu.setInt64 if self.version == 3 else self.fmu.setInteger)(vrs, ints)
 
     def _log(self, env, status, category, message):
         self.messages.append((status, category.decode(), message.decode()))
 
+    def _log2(self, env, instance_name, status, category, message):
+        self._log(env, status, category, message)
+
     def set(self, **values):
         names = list(values)
-        self.fmu.setFloat64([self.vr[n] for n in names], [float(values[n]) for n in names])
+        vrs, floats = [self.vr[n] for n in names], [float(values[n]) for n in names]
+        (self.fmu.setFloat64 if self.version == 3 else self.fmu.setReal)(vrs, floats)
 
     def get(self, *names):
-        out = self.fmu.getFloat64([self.vr[n] for n in names])
+        vrs = [self.vr[n] for n in names]
+        out = (self.fmu.getFloat64 if self.version == 3 else self.fmu.getReal)(vrs)
         return out if len(names) > 1 else out[0]
 
     def init(self, start=0.0, **params):
         if params:
             self.set(**params)
-        self.fmu.enterInitializationMode(startTime=start)
+        if self.version == 3:
+            self.fmu.enterInitializationMode(startTime=start)
+        else:
+            self.fmu.setupExperiment(startTime=start)
+            self.fmu.enterInitializationMode()
 
     def free(self):
         self.fmu.terminate()

@@ -60,9 +60,12 @@ def test_estimator_alone_holds_its_initial_profile():
     assert np.max(np.abs(r["y_2"] + 2e-3)) < 1e-15
 
 
-def test_road_round_trip_halfcar_to_estimator():
+def road_round_trip(version=3, n=5000):
+    """Road -> HalfCar -> ProfileEstimator at every communication point, through
+    the FMI 3 or the FMI 2 variants; rows of x_1, the road under the axles and
+    the estimate."""
     x0 = 4.75 + 1.0
-    road, car, est = Unit("Road"), Unit("HalfCar"), Unit("ProfileEstimator")
+    road, car, est = (Unit(n_, version=version) for n_ in ("Road", "HalfCar", "ProfileEstimator"))
     car.init(x_start=x0, **ROAD_PRESET)
     road.init()
     x1, x2 = car.get("x_1", "x_2")
@@ -72,8 +75,7 @@ def test_road_round_trip_halfcar_to_estimator():
     est.init(x_start=x0, y_1_start=y[0], y_2_start=y[1], **ROAD_PRESET)
     for u in (road, car, est):
         u.fmu.exitInitializationMode()
-    err, rms = 0.0, 0.0
-    n = 5000
+    rows = []
     for k in range(1, n + 1):
         for u in (road, car, est):
             u.fmu.doStep((k - 1) * DT, DT)
@@ -83,19 +85,27 @@ def test_road_round_trip_halfcar_to_estimator():
         car.set(y_1=y[0], y_2=y[1])
         acc, rate = car.get("acc_s", "pitch_rate")
         est.set(acc_s=acc, pitch_rate=rate)
-        e = est.get("y_1", "y_2")
-        err = max(err, abs(e[0] - y[0]), abs(e[1] - y[1]))
-        rms += y[0] ** 2
-    assert math.isclose(x1, x0 + 100.0, abs_tol=1e-9)
-    assert 1e-3 < math.sqrt(rms / n) < 1e-2
+        rows.append((x1, *y, *est.get("y_1", "y_2")))
+    for u in (road, car, est):
+        u.free()
+    return np.array(rows)
+
+
+def test_road_round_trip_halfcar_to_estimator():
+    rows = road_round_trip()
+    err = np.max(np.abs(rows[:, 3:5] - rows[:, 1:3]))
+    assert math.isclose(rows[-1, 0], 4.75 + 1.0 + 100.0, abs_tol=1e-9)
+    assert 1e-3 < math.sqrt(np.mean(rows[:, 1] ** 2)) < 1e-2
     print(f"road round trip through fmpy: max error {err:.3e} m")
     record("roundtrip_fmpy", sci(err))
     assert err <= 4e-10
 
 
-def cosimulate_track(loss=0.0, coupling="iterate", estimate=True, steps=4500, geometry_class=0):
-    """HalfCar <-> Track at every communication point; returns arrays."""
-    car, track = Unit("HalfCar"), Unit("Track")
+def cosimulate_track(loss=0.0, coupling="iterate", estimate=True, steps=4500, geometry_class=0,
+                     version=3):
+    """HalfCar <-> Track at every communication point (FMI 3, or the FMI 2
+    variants); returns arrays."""
+    car, track = Unit("HalfCar", version=version), Unit("Track", version=version)
     car.init(x_start=20.0)
     if geometry_class:
         track.set_int32(geometry_class=geometry_class)
@@ -119,7 +129,7 @@ def cosimulate_track(loss=0.0, coupling="iterate", estimate=True, steps=4500, ge
     x, w, passes = couple()
     est = None
     if estimate:
-        est = Unit("ProfileEstimator")
+        est = Unit("ProfileEstimator", version=version)
         est.init(x_start=20.0, y_1_start=w[0], y_2_start=w[1])
         est.fmu.exitInitializationMode()
     car.fmu.exitInitializationMode()

@@ -53,14 +53,17 @@ pub fn check_documentation<M: Model>(assumptions: &[&str]) -> Result<(), String>
     check_file("documentation", &name, &html, "the table and README.md")
 }
 
-/// Compares `modelDescription/<modelIdentifier>.xml` at the workspace top
-/// with what the table writes; with `UPDATE_MODEL_DESCRIPTION=1` in the
+/// Compares `modelDescription/<modelIdentifier>.xml` (FMI 3) and
+/// `modelDescription/fmi2/<modelIdentifier>.xml` (FMI 2) at the workspace
+/// top with what the table writes; with `UPDATE_MODEL_DESCRIPTION=1` in the
 /// environment it rewrites the file instead.
 pub fn check_committed<M: Model>() -> Result<(), String> {
     fmu_export::xml::check_table::<M>()?;
     let xml = fmu_export::xml::model_description::<M>();
     let name = format!("{}.xml", M::INFO.identifier);
-    check_file("modelDescription", &name, &xml, "the variable table")
+    check_file("modelDescription", &name, &xml, "the variable table")?;
+    let xml = fmu_export::xml::fmi2::model_description::<M>();
+    check_file("modelDescription/fmi2", &name, &xml, "the variable table")
 }
 
 /// Checks that README.md at the workspace top shows `M`'s interface table

@@ -1,6 +1,8 @@
 //! modelDescription.xml written from the variable table (quick-xml + serde),
 //! so the table is the one source of truth for the interface.
 
+pub mod fmi2;
+
 use serde::Serialize;
 
 use crate::variables::{Causality, Kind, Start, Variability};

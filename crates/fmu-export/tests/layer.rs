@@ -174,7 +174,7 @@ impl Lagged {
         assert_eq!(l.init(0.0), ffi::OK);
         // SAFETY: our live instance.
         assert_eq!(
-            unsafe { api::exit_initialization_mode::<Lag>(l.inst) },
+            unsafe { api::exit_initialization_mode::<Lag>(l.inst, "exit_initialization_mode") },
             ffi::OK
         );
         l
@@ -182,7 +182,17 @@ impl Lagged {
 
     fn init(&self, start: f64) -> Status {
         // SAFETY: our live instance.
-        unsafe { api::enter_initialization_mode::<Lag>(self.inst, false, 0.0, start, true, 10.0) }
+        unsafe {
+            api::enter_initialization_mode::<Lag>(
+                self.inst,
+                "enter_initialization_mode",
+                false,
+                0.0,
+                start,
+                true,
+                10.0,
+            )
+        }
     }
 
     fn set(&self, vr: u32, x: f64) -> Status {
@@ -202,7 +212,7 @@ impl Lagged {
     fn step(&self, t: f64, h: f64) -> Status {
         let (mut a, mut b, mut c, mut d) = (false, false, false, 0.0);
         // SAFETY: four writable flags.
-        unsafe { api::do_step::<Lag>(self.inst, t, h, &mut a, &mut b, &mut c, &mut d) }
+        unsafe { api::do_step::<Lag>(self.inst, "do_step", t, h, &mut a, &mut b, &mut c, &mut d) }
     }
 
     fn last(&self) -> &str {
@@ -233,7 +243,7 @@ fn the_state_machine_allows_each_call_only_in_its_modes() {
     assert_eq!(l.get(X), Ok(2.0), "static equilibrium F/k");
     // SAFETY: our live instance.
     assert_eq!(
-        unsafe { api::exit_initialization_mode::<Lag>(l.inst) },
+        unsafe { api::exit_initialization_mode::<Lag>(l.inst, "exit_initialization_mode") },
         ffi::OK
     );
     assert_eq!(
@@ -244,7 +254,10 @@ fn the_state_machine_allows_each_call_only_in_its_modes() {
     assert!(l.last().contains("fixed parameter"), "{}", l.last());
     assert_eq!(l.step(0.0, 0.1), ffi::OK);
     // SAFETY: our live instance.
-    assert_eq!(unsafe { api::terminate::<Lag>(l.inst) }, ffi::OK);
+    assert_eq!(
+        unsafe { api::terminate::<Lag>(l.inst, "terminate") },
+        ffi::OK
+    );
     assert_eq!(l.set(F, 1.0), ffi::ERROR, "no setter after fmi3Terminate");
     assert_eq!(l.step(0.1, 0.1), ffi::ERROR);
     assert_eq!(
@@ -253,7 +266,7 @@ fn the_state_machine_allows_each_call_only_in_its_modes() {
         "getters stay allowed, the committed value"
     );
     // SAFETY: our live instance.
-    assert_eq!(unsafe { api::reset::<Lag>(l.inst) }, ffi::OK);
+    assert_eq!(unsafe { api::reset::<Lag>(l.inst, "reset") }, ffi::OK);
     assert_eq!(l.get(X), Err(ffi::ERROR), "back in Instantiated");
 }
 
@@ -313,10 +326,10 @@ fn every_argument_is_checked_and_a_refused_call_changes_nothing() {
     // A NULL or foreign handle is refused without touching anything.
     // SAFETY: NULL, and a pointer to a live object that is not an instance.
     unsafe {
-        assert_eq!(api::terminate::<Lag>(null_mut()), ffi::ERROR);
+        assert_eq!(api::terminate::<Lag>(null_mut(), "terminate"), ffi::ERROR);
         let mut not_an_instance = [0u64; 64];
         let p = not_an_instance.as_mut_ptr() as *mut c_void;
-        assert_eq!(api::terminate::<Lag>(p), ffi::ERROR);
+        assert_eq!(api::terminate::<Lag>(p, "terminate"), ffi::ERROR);
         api::free_instance::<Lag>(p);
     }
 }
@@ -352,21 +365,24 @@ fn a_snapshot_restores_everything_including_a_failed_calculation() {
     let mut state: *mut c_void = null_mut();
     // SAFETY: our instance and a writable handle slot.
     assert_eq!(
-        unsafe { api::get_fmu_state::<Lag>(l.inst, &mut state) },
+        unsafe { api::get_fmu_state::<Lag>(l.inst, "get_fmu_state", &mut state) },
         ffi::OK
     );
     let x = l.get(X).unwrap();
     assert_eq!(l.set(F, 5.0), ffi::OK);
     assert_eq!(l.step(0.1, 0.1), ffi::OK);
     // SAFETY: a live state of this FMU.
-    assert_eq!(unsafe { api::set_fmu_state::<Lag>(l.inst, state) }, ffi::OK);
+    assert_eq!(
+        unsafe { api::set_fmu_state::<Lag>(l.inst, "set_fmu_state", state) },
+        ffi::OK
+    );
     assert_eq!(l.get(X), Ok(x), "bit-identical after the restore");
     // A failed calculation (an output that overflows) restores as failed:
     // the getters refuse, in another instance too, after serialisation.
     assert_eq!(l.set(F, 1e308), ffi::OK);
     // SAFETY: our live instance.
     unsafe {
-        assert_eq!(api::terminate::<Lag>(l.inst), ffi::OK);
+        assert_eq!(api::terminate::<Lag>(l.inst, "terminate"), ffi::OK);
     }
     let fresh = Lagged::started();
     assert_eq!(fresh.set(F, 1e308), ffi::OK);
@@ -380,25 +396,31 @@ fn a_snapshot_restores_everything_including_a_failed_calculation() {
     );
     // SAFETY: our instance and a writable handle slot.
     unsafe {
-        assert_eq!(api::get_fmu_state::<Lag>(fresh.inst, &mut state), ffi::OK);
+        assert_eq!(
+            api::get_fmu_state::<Lag>(fresh.inst, "get_fmu_state", &mut state),
+            ffi::OK
+        );
         let mut size = 0;
         assert_eq!(
-            api::serialized_size::<Lag>(fresh.inst, state, &mut size),
+            api::serialized_size::<Lag>(fresh.inst, "serialized_size", state, &mut size),
             ffi::OK
         );
         let mut bytes = vec![0u8; size];
         assert_eq!(
-            api::serialize::<Lag>(fresh.inst, state, bytes.as_mut_ptr(), size),
+            api::serialize::<Lag>(fresh.inst, "serialize", state, bytes.as_mut_ptr(), size),
             ffi::OK
         );
         let other = Lagged::started();
         let mut copy: *mut c_void = null_mut();
         assert_eq!(
-            api::deserialize::<Lag>(other.inst, bytes.as_ptr(), size, &mut copy),
+            api::deserialize::<Lag>(other.inst, "deserialize", bytes.as_ptr(), size, &mut copy),
             ffi::OK
         );
-        assert_eq!(api::set_fmu_state::<Lag>(other.inst, copy), ffi::OK);
-        assert_eq!(api::terminate::<Lag>(other.inst), ffi::OK);
+        assert_eq!(
+            api::set_fmu_state::<Lag>(other.inst, "set_fmu_state", copy),
+            ffi::OK
+        );
+        assert_eq!(api::terminate::<Lag>(other.inst, "terminate"), ffi::OK);
         assert_eq!(
             other.get(X),
             Err(ffi::ERROR),
@@ -409,8 +431,14 @@ fn a_snapshot_restores_everything_including_a_failed_calculation() {
             "{}",
             other.last()
         );
-        assert_eq!(api::free_fmu_state::<Lag>(other.inst, &mut copy), ffi::OK);
-        assert_eq!(api::free_fmu_state::<Lag>(fresh.inst, &mut state), ffi::OK);
+        assert_eq!(
+            api::free_fmu_state::<Lag>(other.inst, "free_fmu_state", &mut copy),
+            ffi::OK
+        );
+        assert_eq!(
+            api::free_fmu_state::<Lag>(fresh.inst, "free_fmu_state", &mut state),
+            ffi::OK
+        );
         assert!(state.is_null());
     }
 }
@@ -420,19 +448,19 @@ fn a_refused_commit_fails_the_step_and_time_stays() {
     let l = Lagged::started();
     // The static state for F = -1 is the one the model refuses to commit.
     // SAFETY: our live instance, reset to set F in Initialization Mode.
-    unsafe { assert_eq!(api::reset::<Lag>(l.inst), ffi::OK) };
+    unsafe { assert_eq!(api::reset::<Lag>(l.inst, "reset"), ffi::OK) };
     assert_eq!(l.init(0.0), ffi::OK);
     assert_eq!(l.set(F, REFUSE_COMMIT), ffi::OK);
     // SAFETY: our live instance.
     assert_eq!(
-        unsafe { api::exit_initialization_mode::<Lag>(l.inst) },
+        unsafe { api::exit_initialization_mode::<Lag>(l.inst, "exit_initialization_mode") },
         ffi::ERROR
     );
     assert!(l.last().contains("refused on purpose"), "{}", l.last());
     assert_eq!(l.set(F, 0.0), ffi::OK);
     // SAFETY: our live instance.
     assert_eq!(
-        unsafe { api::exit_initialization_mode::<Lag>(l.inst) },
+        unsafe { api::exit_initialization_mode::<Lag>(l.inst, "exit_initialization_mode") },
         ffi::OK
     );
     assert_eq!(l.step(0.0, 0.1), ffi::OK);
@@ -445,7 +473,7 @@ fn a_panic_poisons_the_instance_until_reset_or_restore() {
     let mut state: *mut c_void = null_mut();
     // SAFETY: our instance and a writable handle slot.
     assert_eq!(
-        unsafe { api::get_fmu_state::<Lag>(l.inst, &mut state) },
+        unsafe { api::get_fmu_state::<Lag>(l.inst, "get_fmu_state", &mut state) },
         ffi::OK
     );
     assert_eq!(l.set(F, PANIC), ffi::OK);
@@ -459,15 +487,21 @@ fn a_panic_poisons_the_instance_until_reset_or_restore() {
     );
     assert_eq!(l.step(0.0, 0.1), ffi::ERROR);
     // SAFETY: a live state of this FMU.
-    assert_eq!(unsafe { api::set_fmu_state::<Lag>(l.inst, state) }, ffi::OK);
+    assert_eq!(
+        unsafe { api::set_fmu_state::<Lag>(l.inst, "set_fmu_state", state) },
+        ffi::OK
+    );
     assert_eq!(l.set(F, 1.0), ffi::OK);
     assert_eq!(l.step(0.0, 0.1), ffi::OK, "restored, it steps again");
     assert_eq!(l.set(F, PANIC), ffi::OK);
     assert_eq!(l.get(X), Err(ffi::ERROR));
     // SAFETY: our live instance; the state handle is freed once.
     unsafe {
-        assert_eq!(api::reset::<Lag>(l.inst), ffi::OK);
-        assert_eq!(api::free_fmu_state::<Lag>(l.inst, &mut state), ffi::OK);
+        assert_eq!(api::reset::<Lag>(l.inst, "reset"), ffi::OK);
+        assert_eq!(
+            api::free_fmu_state::<Lag>(l.inst, "free_fmu_state", &mut state),
+            ffi::OK
+        );
     }
     assert_eq!(l.init(0.0), ffi::OK, "reset, it starts again");
 }
@@ -480,8 +514,20 @@ fn directional_derivatives_of_the_affine_step() {
     let x_held = l.get(X).unwrap();
     let mut sens = 0.0;
     // SAFETY: one unknown, one known, one seed, one slot.
-    let status =
-        unsafe { api::directional_derivative::<Lag>(l.inst, &X, 1, &F, 1, &2.0, 1, &mut sens, 1) };
+    let status = unsafe {
+        api::directional_derivative::<Lag>(
+            l.inst,
+            "directional_derivative",
+            &X,
+            1,
+            &F,
+            1,
+            &2.0,
+            1,
+            &mut sens,
+            1,
+        )
+    };
     assert_eq!(status, ffi::OK);
     // dx/dF of one implicit Euler step of 0.1 s: (h / (k τ)) / (1 + h/τ).
     let expected = 2.0 * (0.1 / (2.0 * 0.5)) / (1.0 + 0.1 / 0.5);
@@ -492,8 +538,20 @@ fn directional_derivatives_of_the_affine_step() {
         "the instance's own outputs are untouched"
     );
     // SAFETY: as above.
-    let status =
-        unsafe { api::directional_derivative::<Lag>(l.inst, &X, 1, &K, 1, &1.0, 1, &mut sens, 1) };
+    let status = unsafe {
+        api::directional_derivative::<Lag>(
+            l.inst,
+            "directional_derivative",
+            &X,
+            1,
+            &K,
+            1,
+            &1.0,
+            1,
+            &mut sens,
+            1,
+        )
+    };
     assert_eq!(status, ffi::ERROR, "k is not an affine input");
     assert!(l.last().contains("derivatives for (F)"), "{}", l.last());
 }

@@ -67,6 +67,7 @@ pub unsafe fn set_scalars<M: Model, T: Scalar>(
 /// `vrs` and `out` must hold `nvr` and `nv` elements.
 pub unsafe fn get_strings<M: Model>(
     ptr: *mut c_void,
+    function: &str,
     vrs: *const ValueReference,
     nvr: usize,
     out: *mut *const c_char,
@@ -74,7 +75,7 @@ pub unsafe fn get_strings<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi3GetString", GETTABLE, |inst| {
+    run::<M>(inst, function, GETTABLE, |inst| {
         counts(nvr, nv)?;
         // SAFETY: lengths by the FMI contract.
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
@@ -100,6 +101,7 @@ pub unsafe fn get_strings<M: Model>(
 /// `vrs` and `values` must hold `nvr` and `nv` elements, each string NUL-terminated.
 pub unsafe fn set_strings<M: Model>(
     ptr: *mut c_void,
+    function: &str,
     vrs: *const ValueReference,
     nvr: usize,
     values: *const *const c_char,
@@ -107,7 +109,7 @@ pub unsafe fn set_strings<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi3SetString", SETTABLE, |inst| {
+    run::<M>(inst, function, SETTABLE, |inst| {
         counts(nvr, nv)?;
         // SAFETY: lengths by the FMI contract.
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };

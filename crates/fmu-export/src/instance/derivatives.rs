@@ -13,6 +13,7 @@ use super::*;
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn directional_derivative<M: Model>(
     ptr: *mut c_void,
+    function: &str,
     unknowns: *const ValueReference,
     nu: usize,
     knowns: *const ValueReference,
@@ -25,7 +26,7 @@ pub unsafe fn directional_derivative<M: Model>(
     let modes = &[Mode::Initialization, Mode::Step];
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi3GetDirectionalDerivative", modes, |inst| {
+    run::<M>(inst, function, modes, |inst| {
         if ns != nk || nsens != nu {
             return Err(format!(
                 "nSeed = {ns} must equal nKnowns = {nk} and nSensitivity = {nsens} nUnknowns = {nu}"

@@ -63,11 +63,16 @@ pub fn run<M: Model>(
         }
         Err(_) => {
             inst.core.mode = Mode::Poisoned;
+            let recovery = if inst.is_fmi2() {
+                "fmi2Reset, fmi2SetFMUstate and fmi2FreeInstance"
+            } else {
+                "fmi3Reset, fmi3SetFMUState and fmi3FreeInstance"
+            };
             inst.log(
                 ffi::ERROR,
                 &format!(
                     "{function}: internal error (panic); the instance is poisoned: only \
-                     fmi3Reset, fmi3SetFMUState and fmi3FreeInstance are allowed"
+                     {recovery} are allowed"
                 ),
             );
             ffi::ERROR

@@ -61,10 +61,14 @@ unsafe fn store<M: Model>(slot: *mut *mut c_void, snapshot: Snapshot<M>) -> Resu
 /// # Safety
 /// `ptr` as [`live`] requires.
 /// `state` must be NULL or writable.
-pub unsafe fn get_fmu_state<M: Model>(ptr: *mut c_void, state: *mut *mut c_void) -> Status {
+pub unsafe fn get_fmu_state<M: Model>(
+    ptr: *mut c_void,
+    function: &str,
+    state: *mut *mut c_void,
+) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi3GetFMUState", ALL, |inst| {
+    run::<M>(inst, function, ALL, |inst| {
         if state.is_null() {
             return Err("FMUState is NULL".into());
         }
@@ -79,10 +83,14 @@ pub unsafe fn get_fmu_state<M: Model>(ptr: *mut c_void, state: *mut *mut c_void)
 /// # Safety
 /// `ptr` as [`live`] requires.
 /// `state` must be a live handle of this FMU or NULL.
-pub unsafe fn set_fmu_state<M: Model>(ptr: *mut c_void, state: *mut c_void) -> Status {
+pub unsafe fn set_fmu_state<M: Model>(
+    ptr: *mut c_void,
+    function: &str,
+    state: *mut c_void,
+) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi3SetFMUState", RECOVERY, |inst| {
+    run::<M>(inst, function, RECOVERY, |inst| {
         // SAFETY: see snapshot_ref.
         let s = unsafe { snapshot_ref::<M>(state)? };
         inst.restore(s);
@@ -95,10 +103,14 @@ pub unsafe fn set_fmu_state<M: Model>(ptr: *mut c_void, state: *mut c_void) -> S
 /// # Safety
 /// `ptr` as [`live`] requires.
 /// `state` must be NULL or writable.
-pub unsafe fn free_fmu_state<M: Model>(ptr: *mut c_void, state: *mut *mut c_void) -> Status {
+pub unsafe fn free_fmu_state<M: Model>(
+    ptr: *mut c_void,
+    function: &str,
+    state: *mut *mut c_void,
+) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi3FreeFMUState", RECOVERY, |_| {
+    run::<M>(inst, function, RECOVERY, |_| {
         if state.is_null() {
             return Err("FMUState is NULL".into());
         }
@@ -126,12 +138,13 @@ pub unsafe fn free_fmu_state<M: Model>(ptr: *mut c_void, state: *mut *mut c_void
 /// `state` a live handle of this FMU; `size` writable.
 pub unsafe fn serialized_size<M: Model>(
     ptr: *mut c_void,
+    function: &str,
     state: *mut c_void,
     size: *mut usize,
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi3SerializedFMUStateSize", ALL, |_| {
+    run::<M>(inst, function, ALL, |_| {
         if size.is_null() {
             return Err("size is NULL".into());
         }
@@ -150,13 +163,14 @@ pub unsafe fn serialized_size<M: Model>(
 /// `state` a live handle of this FMU; `bytes` writable for `size` bytes.
 pub unsafe fn serialize<M: Model>(
     ptr: *mut c_void,
+    function: &str,
     state: *mut c_void,
     bytes: *mut u8,
     size: usize,
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi3SerializeFMUState", ALL, |_| {
+    run::<M>(inst, function, ALL, |_| {
         // SAFETY: see snapshot_ref.
         let s = unsafe { snapshot_ref::<M>(state)? };
         let data = s.to_bytes();
@@ -180,13 +194,14 @@ pub unsafe fn serialize<M: Model>(
 /// `bytes` readable for `size` bytes; `state` NULL or writable.
 pub unsafe fn deserialize<M: Model>(
     ptr: *mut c_void,
+    function: &str,
     bytes: *const u8,
     size: usize,
     state: *mut *mut c_void,
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi3DeserializeFMUState", ALL, |inst| {
+    run::<M>(inst, function, ALL, |inst| {
         if state.is_null() {
             return Err("FMUState is NULL".into());
         }

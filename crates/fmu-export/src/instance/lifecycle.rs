@@ -8,7 +8,6 @@ use super::*;
 ///
 /// # Safety
 /// String arguments must be NULL or NUL-terminated.
-#[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate<M: Model>(
     name: *const c_char,
     token: *const c_char,
@@ -17,37 +16,116 @@ pub unsafe fn instantiate<M: Model>(
     env: InstanceEnvironment,
     logger: LogMessageCallback,
 ) -> *mut c_void {
+    let logger = Logger::Fmi3 {
+        env,
+        callback: logger,
+    };
+    // SAFETY: the strings as this function's contract says.
+    unsafe {
+        instantiate_with::<M>(
+            "fmi3InstantiateCoSimulation",
+            logger,
+            logging_on,
+            name,
+            token,
+            resource_path,
+        )
+    }
+}
+
+/// The body of fmi3InstantiateCoSimulation and fmi2Instantiate: checks the
+/// name and the token (or GUID), keeps the resources folder.
+///
+/// # Safety
+/// String arguments must be NULL or NUL-terminated.
+pub(super) unsafe fn instantiate_with<M: Model>(
+    function: &str,
+    logger: Logger,
+    logging_on: bool,
+    name: *const c_char,
+    token: *const c_char,
+    resource_location: *const c_char,
+) -> *mut c_void {
     let made = catch_unwind(AssertUnwindSafe(|| {
-        let inst = Instance::<M>::new(env, logger, logging_on);
-        let fail = |msg: &str| {
-            inst.log(ffi::ERROR, &format!("fmi3InstantiateCoSimulation: {msg}"));
+        let mut inst = Instance::<M>::new(logger, logging_on);
+        let fail = |inst: &Instance<M>, msg: &str| {
+            inst.log(ffi::ERROR, &format!("{function}: {msg}"));
             std::ptr::null_mut()
         };
         if name.is_null() {
-            return fail("instanceName is NULL");
+            return fail(&inst, "instanceName is NULL");
         }
         if token.is_null() {
-            return fail("instantiationToken is NULL");
+            return fail(&inst, "instantiationToken is NULL");
         }
         // SAFETY: non-NULL, NUL-terminated by the FMI contract.
         let token = unsafe { CStr::from_ptr(token) };
         if token.to_bytes() != M::INFO.token.as_bytes() {
-            return fail(&format!(
-                "instantiationToken {:?} is not this FMU's {:?}",
-                token.to_string_lossy(),
-                M::INFO.token
-            ));
+            return fail(
+                &inst,
+                &format!(
+                    "instantiationToken {:?} is not this FMU's {:?}",
+                    token.to_string_lossy(),
+                    M::INFO.token
+                ),
+            );
         }
-        let mut inst = inst;
-        if !resource_path.is_null() {
+        if !resource_location.is_null() {
             // SAFETY: non-NULL, NUL-terminated by the FMI contract.
-            let path = unsafe { CStr::from_ptr(resource_path) }.to_string_lossy();
-            let path = path.strip_prefix("file://").unwrap_or(&path).to_string();
-            inst.resources = Some(PathBuf::from(path));
+            let location = unsafe { CStr::from_ptr(resource_location) }.to_string_lossy();
+            match resource_folder(&location) {
+                Ok(path) => inst.resources = Some(path),
+                Err(e) => return fail(&inst, &e),
+            }
         }
         Box::into_raw(Box::new(inst)) as *mut c_void
     }));
     made.unwrap_or(std::ptr::null_mut())
+}
+
+/// The resources folder from FMI 3's resourcePath (a path) or FMI 2's
+/// fmuResourceLocation (a `file:` URI, RFC 8089, percent-encoded).
+pub(super) fn resource_folder(location: &str) -> Result<PathBuf, String> {
+    let Some(rest) = location.strip_prefix("file:") else {
+        return Ok(PathBuf::from(location));
+    };
+    // file:///p, file://localhost/p and file:/p all name /p.
+    let path = match rest.strip_prefix("//") {
+        Some(authority) => {
+            let slash = authority.find('/').unwrap_or(authority.len());
+            let host = &authority[..slash];
+            if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
+                return Err(format!(
+                    "fmuResourceLocation {location:?} names another host ({host})"
+                ));
+            }
+            &authority[slash..]
+        }
+        None => rest,
+    };
+    let bytes = path.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            let hex = path
+                .get(i + 1..i + 3)
+                .and_then(|h| u8::from_str_radix(h, 16).ok())
+                .ok_or_else(|| format!("fmuResourceLocation {location:?}: bad %-escape"))?;
+            out.push(hex);
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    let mut path = String::from_utf8(out)
+        .map_err(|_| format!("fmuResourceLocation {location:?} is not UTF-8"))?;
+    // file:///C:/dir is C:/dir on Windows.
+    if path.len() > 2 && path.as_bytes()[2] == b':' && path.starts_with('/') {
+        path.remove(0);
+    }
+    Ok(PathBuf::from(path))
 }
 
 /// fmi3FreeInstance: NULL is a no-op.
@@ -90,13 +168,14 @@ pub unsafe fn unsupported<M: Model>(ptr: *mut c_void, function: &str, why: &str)
 /// `categories` must hold `n` NUL-terminated strings.
 pub unsafe fn set_debug_logging<M: Model>(
     ptr: *mut c_void,
+    function: &str,
     on: bool,
     n: usize,
     categories: *const *const c_char,
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi3SetDebugLogging", ALL, |inst| {
+    run::<M>(inst, function, ALL, |inst| {
         // SAFETY: n entries by the FMI contract.
         let cats = unsafe { slice(categories, n, "categories")? };
         for &c in cats {
@@ -120,6 +199,7 @@ pub unsafe fn set_debug_logging<M: Model>(
 /// `ptr` as [`live`] requires.
 pub unsafe fn enter_initialization_mode<M: Model>(
     ptr: *mut c_void,
+    function: &str,
     _tolerance_defined: bool,
     _tolerance: f64,
     start_time: f64,
@@ -128,60 +208,59 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(
-        inst,
-        "fmi3EnterInitializationMode",
-        &[Mode::Instantiated],
-        |inst| {
-            if !start_time.is_finite() {
-                return Err(format!("startTime = {start_time} is not finite"));
+    run::<M>(inst, function, &[Mode::Instantiated], |inst| {
+        inst.set_experiment(start_time, stop_time_defined.then_some(stop_time))?;
+        inst.core.mode = Mode::Initialization;
+        Ok(ffi::OK)
+    })
+}
+
+impl<M: Model> Instance<M> {
+    /// The start and stop time (fmi3EnterInitializationMode's, or
+    /// fmi2SetupExperiment's): checked, then kept.
+    pub(super) fn set_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
+        if !start.is_finite() {
+            return Err(format!("startTime = {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(format!("stopTime = {stop} is not finite and >= startTime"));
             }
-            if stop_time_defined && !(stop_time.is_finite() && stop_time >= start_time) {
-                return Err(format!(
-                    "stopTime = {stop_time} is not finite and >= startTime"
-                ));
-            }
-            inst.core.time = start_time;
-            inst.core.start_time = start_time;
-            inst.core.stop_time = stop_time_defined.then_some(stop_time);
-            inst.core.pending_dt = None;
-            inst.core.inputs_time = start_time;
-            inst.core.mode = Mode::Initialization;
-            Ok(ffi::OK)
-        },
-    )
+        }
+        self.core.time = start;
+        self.core.start_time = start;
+        self.core.stop_time = stop;
+        self.core.pending_dt = None;
+        self.core.inputs_time = start;
+        Ok(())
+    }
 }
 
 /// fmi3ExitInitializationMode: the static equilibrium becomes the committed state.
 ///
 /// # Safety
 /// `ptr` as [`live`] requires.
-pub unsafe fn exit_initialization_mode<M: Model>(ptr: *mut c_void) -> Status {
+pub unsafe fn exit_initialization_mode<M: Model>(ptr: *mut c_void, function: &str) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(
-        inst,
-        "fmi3ExitInitializationMode",
-        &[Mode::Initialization],
-        |inst| {
-            inst.refresh()?;
-            inst.commit()?;
-            inst.core.mode = Mode::Step;
-            Ok(ffi::OK)
-        },
-    )
+    run::<M>(inst, function, &[Mode::Initialization], |inst| {
+        inst.refresh()?;
+        inst.commit()?;
+        inst.core.mode = Mode::Step;
+        Ok(ffi::OK)
+    })
 }
 
 /// fmi3Terminate.
 ///
 /// # Safety
 /// `ptr` as [`live`] requires.
-pub unsafe fn terminate<M: Model>(ptr: *mut c_void) -> Status {
+pub unsafe fn terminate<M: Model>(ptr: *mut c_void, function: &str) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
     run::<M>(
         inst,
-        "fmi3Terminate",
+        function,
         &[Mode::Initialization, Mode::Step],
         |inst| {
             inst.core.mode = Mode::Terminated;
@@ -194,11 +273,11 @@ pub unsafe fn terminate<M: Model>(ptr: *mut c_void) -> Status {
 ///
 /// # Safety
 /// `ptr` as [`live`] requires.
-pub unsafe fn reset<M: Model>(ptr: *mut c_void) -> Status {
+pub unsafe fn reset<M: Model>(ptr: *mut c_void, function: &str) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi3Reset", RECOVERY, |inst| {
-        let fresh = Instance::<M>::new(inst.env, inst.logger, inst.logging_on);
+    run::<M>(inst, function, RECOVERY, |inst| {
+        let fresh = Instance::<M>::new(inst.logger.clone(), inst.logging_on);
         let resources = inst.resources.take();
         *inst = fresh;
         inst.resources = resources;
@@ -214,6 +293,7 @@ pub unsafe fn reset<M: Model>(ptr: *mut c_void) -> Status {
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn do_step<M: Model>(
     ptr: *mut c_void,
+    function: &str,
     current: f64,
     h: f64,
     event_handling_needed: *mut bool,
@@ -223,7 +303,7 @@ pub unsafe fn do_step<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi3DoStep", &[Mode::Step], |inst| {
+    run::<M>(inst, function, &[Mode::Step], |inst| {
         let nulls = [
             event_handling_needed.is_null(),
             terminate_simulation.is_null(),

@@ -39,14 +39,29 @@ const RECOVERY: &[Mode] = &[
 const GETTABLE: &[Mode] = &[Mode::Initialization, Mode::Step, Mode::Terminated];
 const SETTABLE: &[Mode] = &[Mode::Instantiated, Mode::Initialization, Mode::Step];
 
+/// The importer's logger, of the FMI version the instance was made by.
+#[derive(Clone)]
+pub(crate) enum Logger {
+    /// fmi3InstantiateCoSimulation's.
+    Fmi3 {
+        env: InstanceEnvironment,
+        callback: LogMessageCallback,
+    },
+    /// fmi2Instantiate's: the callback wants the instance name back.
+    Fmi2 {
+        env: ffi::fmi2::ComponentEnvironment,
+        callback: ffi::fmi2::CallbackLogger,
+        name: CString,
+    },
+}
+
 /// One FMU instance: a magic word first (`repr(C)`), so a handle can be
 /// checked through a raw read before any reference to it exists; the
 /// importer's context; and the [`Core`] that a state snapshot copies whole.
 #[repr(C)]
 pub struct Instance<M: Model> {
     magic: u64,
-    env: InstanceEnvironment,
-    logger: LogMessageCallback,
+    logger: Logger,
     logging_on: bool,
     resources: Option<PathBuf>,
     // Per value reference: the API kind code and whether it is a Float64
@@ -58,10 +73,9 @@ pub struct Instance<M: Model> {
 }
 
 impl<M: Model> Instance<M> {
-    fn new(env: InstanceEnvironment, logger: LogMessageCallback, logging_on: bool) -> Self {
+    fn new(logger: Logger, logging_on: bool) -> Self {
         Self {
             magic: magic::<M>(),
-            env,
             logger,
             logging_on,
             resources: None,
@@ -79,8 +93,12 @@ impl<M: Model> Instance<M> {
         self.core.mode
     }
 
+    /// Whether fmi2Instantiate made it (its messages name fmi2 calls).
+    fn is_fmi2(&self) -> bool {
+        matches!(self.logger, Logger::Fmi2 { .. })
+    }
+
     fn log(&self, status: Status, message: &str) {
-        let Some(cb) = self.logger else { return };
         let category = if status == ffi::ERROR {
             LOG_CATEGORIES[0].0
         } else if self.logging_on {
@@ -88,15 +106,37 @@ impl<M: Model> Instance<M> {
         } else {
             return;
         };
-        let (Ok(cat), Ok(msg)) = (
-            CString::new(category),
-            CString::new(message.replace('\0', " ")),
-        ) else {
-            return;
-        };
-        // SAFETY: the callback was given by the importer for this instance;
-        // both strings live until it returns.
-        unsafe { cb(self.env, status, cat.as_ptr(), msg.as_ptr()) };
+        let message = message.replace('\0', " ");
+        match &self.logger {
+            Logger::Fmi3 {
+                env,
+                callback: Some(cb),
+            } => {
+                let (Ok(cat), Ok(msg)) = (CString::new(category), CString::new(message)) else {
+                    return;
+                };
+                // SAFETY: the callback was given by the importer for this
+                // instance; both strings live until it returns.
+                unsafe { cb(*env, status, cat.as_ptr(), msg.as_ptr()) };
+            }
+            Logger::Fmi2 {
+                env,
+                callback: Some(cb),
+                name,
+            } => {
+                // The message is a printf format: a literal % is doubled.
+                let (Ok(cat), Ok(msg)) = (
+                    CString::new(category),
+                    CString::new(message.replace('%', "%%")),
+                ) else {
+                    return;
+                };
+                // SAFETY: as above; the format has no conversions left, so
+                // no variadic argument is read.
+                unsafe { cb(*env, name.as_ptr(), status, cat.as_ptr(), msg.as_ptr()) };
+            }
+            _ => {}
+        }
     }
 
     // Builds the model if parameters changed and recalculates the outputs
@@ -187,6 +227,12 @@ impl<M: Model> Instance<M> {
                 self.variable(vr, kind)?;
             }
         }
+        self.current()
+    }
+
+    // Brings the outputs up to date for a getter (after fmi3Terminate
+    // they are read as stored, unless the last calculation failed).
+    fn current(&mut self) -> Result<(), String> {
         if self.core.mode != Mode::Terminated {
             self.refresh()?;
         } else if self.core.failed {
@@ -196,8 +242,7 @@ impl<M: Model> Instance<M> {
     }
 
     // Sets all or nothing: every value is checked, and the parameters
-    // validated, before the instance changes. Only a parameter change
-    // copies the values (to validate them before they are kept).
+    // validated, before the instance changes.
     fn set<T: Copy>(
         &mut self,
         vrs: &[ValueReference],
@@ -206,7 +251,7 @@ impl<M: Model> Instance<M> {
         wrap: impl Fn(T) -> Value,
     ) -> Result<(), String> {
         // The common case, finite Float64 inputs, is checked from the
-        // per-instance table; anything else takes the full check below.
+        // per-instance table; anything else takes the full check.
         let plain_input = |(&vr, &value): (&ValueReference, &T)| {
             self.float_inputs.get(vr as usize) == Some(&true)
                 && matches!(wrap(value), Value::F64(x) if x.is_finite())
@@ -223,9 +268,19 @@ impl<M: Model> Instance<M> {
             }
             return Ok(());
         }
+        for &vr in vrs {
+            self.variable(vr, kind)?;
+        }
+        self.set_values(vrs, new.iter().map(|&x| wrap(x)).collect())
+    }
+
+    // The full check and store of `set`, for value references already
+    // known to be of the call's type. Only a parameter change copies the
+    // values (to validate them before they are kept).
+    fn set_values(&mut self, vrs: &[ValueReference], new: Vec<Value>) -> Result<(), String> {
         let (mut params, mut inputs) = (false, false);
-        for (&vr, &value) in vrs.iter().zip(new) {
-            let v = self.variable(vr, kind)?;
+        for (&vr, value) in vrs.iter().zip(&new) {
+            let v = &M::VARIABLES[vr as usize];
             match v.causality {
                 Causality::Independent => return Err(format!("{} cannot be set", v.name)),
                 Causality::Output => {
@@ -240,12 +295,12 @@ impl<M: Model> Instance<M> {
                 Causality::Parameter => params = true,
                 Causality::Input => inputs = true,
             }
-            match (wrap(value), v.kind) {
+            match (value, v.kind) {
                 (Value::F64(x), _) if !x.is_finite() => {
                     return Err(format!("{} = {x} is not finite", v.name));
                 }
                 (Value::I64(x), Kind::Enumeration(ty))
-                    if !ty.items.iter().any(|(_, item, _)| *item == x) =>
+                    if !ty.items.iter().any(|(_, item, _)| item == x) =>
                 {
                     return Err(format!(
                         "{} = {x} is not one of its items {}",
@@ -257,8 +312,8 @@ impl<M: Model> Instance<M> {
             }
         }
         let apply = |values: &mut Values| {
-            for (&vr, &value) in vrs.iter().zip(new) {
-                values.put(vr, wrap(value));
+            for (&vr, value) in vrs.iter().zip(new) {
+                values.put(vr, value);
             }
         };
         if params {
@@ -281,6 +336,7 @@ impl<M: Model> Instance<M> {
 mod access;
 mod derivatives;
 mod entry;
+pub mod fmi2;
 mod fmu_state;
 mod lifecycle;
 
