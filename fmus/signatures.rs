@@ -1,5 +1,5 @@
 // Binds every export of one FMU crate (imported as `fmu`) to fmi-sys's
-// function typedefs: a wrong signature does not compile. Included by each
+// function typedefs (FMI 3 and FMI 2): a wrong signature does not compile. Included by each
 // FMU crate's tests/signatures.rs.
 
 #[test]
@@ -85,4 +85,100 @@ fn every_export_has_the_fmi3_signature() {
     ];
     assert_eq!(bound.len(), 75);
     assert!(bound.iter().all(|b| *b));
+}
+
+// FMI 2: the same binding for every export but the two whose arguments are
+// structs (fmi2Instantiate, fmi2NewDiscreteStates): the crate's own struct
+// types are distinct from bindgen's, so for those two the signature is
+// checked with each side's struct, and the structs field by field (same
+// offsets, same size and alignment).
+#[test]
+fn every_export_has_the_fmi2_signature() {
+    use fmi_sys::fmi2 as c;
+    use fmu::fmi2_exports as e;
+    use fmu_export::ffi::fmi2 as ours;
+    use std::mem::{align_of, offset_of, size_of};
+    let bound = [
+        { let f: c::fmi2GetTypesPlatformTYPE = Some(e::fmi2GetTypesPlatform); f.is_some() },
+        { let f: c::fmi2GetVersionTYPE = Some(e::fmi2GetVersion); f.is_some() },
+        { let f: c::fmi2SetDebugLoggingTYPE = Some(e::fmi2SetDebugLogging); f.is_some() },
+        { let f: c::fmi2FreeInstanceTYPE = Some(e::fmi2FreeInstance); f.is_some() },
+        { let f: c::fmi2SetupExperimentTYPE = Some(e::fmi2SetupExperiment); f.is_some() },
+        { let f: c::fmi2EnterInitializationModeTYPE = Some(e::fmi2EnterInitializationMode); f.is_some() },
+        { let f: c::fmi2ExitInitializationModeTYPE = Some(e::fmi2ExitInitializationMode); f.is_some() },
+        { let f: c::fmi2TerminateTYPE = Some(e::fmi2Terminate); f.is_some() },
+        { let f: c::fmi2ResetTYPE = Some(e::fmi2Reset); f.is_some() },
+        { let f: c::fmi2GetRealTYPE = Some(e::fmi2GetReal); f.is_some() },
+        { let f: c::fmi2GetIntegerTYPE = Some(e::fmi2GetInteger); f.is_some() },
+        { let f: c::fmi2GetBooleanTYPE = Some(e::fmi2GetBoolean); f.is_some() },
+        { let f: c::fmi2GetStringTYPE = Some(e::fmi2GetString); f.is_some() },
+        { let f: c::fmi2SetRealTYPE = Some(e::fmi2SetReal); f.is_some() },
+        { let f: c::fmi2SetIntegerTYPE = Some(e::fmi2SetInteger); f.is_some() },
+        { let f: c::fmi2SetBooleanTYPE = Some(e::fmi2SetBoolean); f.is_some() },
+        { let f: c::fmi2SetStringTYPE = Some(e::fmi2SetString); f.is_some() },
+        { let f: c::fmi2GetFMUstateTYPE = Some(e::fmi2GetFMUstate); f.is_some() },
+        { let f: c::fmi2SetFMUstateTYPE = Some(e::fmi2SetFMUstate); f.is_some() },
+        { let f: c::fmi2FreeFMUstateTYPE = Some(e::fmi2FreeFMUstate); f.is_some() },
+        { let f: c::fmi2SerializedFMUstateSizeTYPE = Some(e::fmi2SerializedFMUstateSize); f.is_some() },
+        { let f: c::fmi2SerializeFMUstateTYPE = Some(e::fmi2SerializeFMUstate); f.is_some() },
+        { let f: c::fmi2DeSerializeFMUstateTYPE = Some(e::fmi2DeSerializeFMUstate); f.is_some() },
+        { let f: c::fmi2GetDirectionalDerivativeTYPE = Some(e::fmi2GetDirectionalDerivative); f.is_some() },
+        { let f: c::fmi2EnterEventModeTYPE = Some(e::fmi2EnterEventMode); f.is_some() },
+        { let f: c::fmi2EnterContinuousTimeModeTYPE = Some(e::fmi2EnterContinuousTimeMode); f.is_some() },
+        { let f: c::fmi2CompletedIntegratorStepTYPE = Some(e::fmi2CompletedIntegratorStep); f.is_some() },
+        { let f: c::fmi2SetTimeTYPE = Some(e::fmi2SetTime); f.is_some() },
+        { let f: c::fmi2SetContinuousStatesTYPE = Some(e::fmi2SetContinuousStates); f.is_some() },
+        { let f: c::fmi2GetDerivativesTYPE = Some(e::fmi2GetDerivatives); f.is_some() },
+        { let f: c::fmi2GetEventIndicatorsTYPE = Some(e::fmi2GetEventIndicators); f.is_some() },
+        { let f: c::fmi2GetContinuousStatesTYPE = Some(e::fmi2GetContinuousStates); f.is_some() },
+        { let f: c::fmi2GetNominalsOfContinuousStatesTYPE = Some(e::fmi2GetNominalsOfContinuousStates); f.is_some() },
+        { let f: c::fmi2SetRealInputDerivativesTYPE = Some(e::fmi2SetRealInputDerivatives); f.is_some() },
+        { let f: c::fmi2GetRealOutputDerivativesTYPE = Some(e::fmi2GetRealOutputDerivatives); f.is_some() },
+        { let f: c::fmi2DoStepTYPE = Some(e::fmi2DoStep); f.is_some() },
+        { let f: c::fmi2CancelStepTYPE = Some(e::fmi2CancelStep); f.is_some() },
+        { let f: c::fmi2GetStatusTYPE = Some(e::fmi2GetStatus); f.is_some() },
+        { let f: c::fmi2GetRealStatusTYPE = Some(e::fmi2GetRealStatus); f.is_some() },
+        { let f: c::fmi2GetIntegerStatusTYPE = Some(e::fmi2GetIntegerStatus); f.is_some() },
+        { let f: c::fmi2GetBooleanStatusTYPE = Some(e::fmi2GetBooleanStatus); f.is_some() },
+        { let f: c::fmi2GetStringStatusTYPE = Some(e::fmi2GetStringStatus); f.is_some() },
+    ];
+    assert!(bound.iter().all(|&b| b));
+
+    // The logger callback type is the same type.
+    let logger: ours::CallbackLogger = None;
+    let _: c::fmi2CallbackLogger = logger;
+    macro_rules! same_layout {
+        ($a:ty, $b:ty, $(($fa:ident, $fb:ident)),+) => {
+            assert_eq!((size_of::<$a>(), align_of::<$a>()), (size_of::<$b>(), align_of::<$b>()));
+            $(assert_eq!(offset_of!($a, $fa), offset_of!($b, $fb), stringify!($fb));)+
+        };
+    }
+    same_layout!(ours::CallbackFunctions, c::fmi2CallbackFunctions,
+        (logger, logger), (allocate_memory, allocateMemory), (free_memory, freeMemory),
+        (step_finished, stepFinished), (component_environment, componentEnvironment));
+    same_layout!(ours::EventInfo, c::fmi2EventInfo,
+        (new_discrete_states_needed, newDiscreteStatesNeeded),
+        (terminate_simulation, terminateSimulation),
+        (nominals_changed, nominalsOfContinuousStatesChanged),
+        (values_changed, valuesOfContinuousStatesChanged),
+        (next_event_time_defined, nextEventTimeDefined), (next_event_time, nextEventTime));
+    // Each of the two: our export has the signature S with our struct,
+    // fmi-sys's typedef is S with its struct, and the structs agree above.
+    macro_rules! same_but_struct {
+        ($ours:expr, $typedef:ty, ($($arg:ty),*) -> $ret:ty, $a:ty, $b:ty) => {{
+            let _: unsafe extern "C" fn($($arg,)* $a) -> $ret = $ours;
+            let _: $typedef = None::<unsafe extern "C" fn($($arg,)* $b) -> $ret>;
+        }};
+    }
+    let _: unsafe extern "C" fn(
+        c::fmi2String, c::fmi2Type, c::fmi2String, c::fmi2String,
+        *const ours::CallbackFunctions, c::fmi2Boolean, c::fmi2Boolean,
+    ) -> c::fmi2Component = e::fmi2Instantiate;
+    let _: c::fmi2InstantiateTYPE = None::<unsafe extern "C" fn(
+        c::fmi2String, c::fmi2Type, c::fmi2String, c::fmi2String,
+        *const c::fmi2CallbackFunctions, c::fmi2Boolean, c::fmi2Boolean,
+    ) -> c::fmi2Component>;
+    same_but_struct!(e::fmi2NewDiscreteStates, c::fmi2NewDiscreteStatesTYPE,
+        (c::fmi2Component) -> c::fmi2Status, *mut ours::EventInfo, *mut c::fmi2EventInfo);
+    assert_eq!(bound.len() + 2, 44);
 }

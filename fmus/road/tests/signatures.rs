@@ -1,4 +1,4 @@
-//! Every export bound to the FMI 3 typedefs of fmi-sys.
+//! Every export bound to the FMI 3 and FMI 2 typedefs of fmi-sys.
 
 use road_fmu as fmu;
 

@@ -354,3 +354,27 @@ pub unsafe fn do_step<M: Model>(
         Ok(ffi::OK)
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::resource_folder;
+    use std::path::PathBuf;
+
+    #[test]
+    fn resource_locations_become_folders() {
+        let cases = [
+            ("/tmp/fmu/resources", "/tmp/fmu/resources"),
+            ("file:///tmp/fmu/resources", "/tmp/fmu/resources"),
+            ("file://localhost/tmp/a%20b%25c/resources", "/tmp/a b%c/resources"),
+            ("file:/tmp/x", "/tmp/x"),
+            ("file:///C:/Users/x/resources", "C:/Users/x/resources"),
+            ("file:///tmp/%C3%A9t%C3%A9", "/tmp/été"),
+        ];
+        for (uri, path) in cases {
+            assert_eq!(resource_folder(uri), Ok(PathBuf::from(path)), "{uri}");
+        }
+        for bad in ["file://server/share", "file:///tmp/%zz", "file:///tmp/%4", "file:///%ff"] {
+            assert!(resource_folder(bad).is_err(), "{bad}");
+        }
+    }
+}
