@@ -5,7 +5,8 @@
 # (from documentation/), terminalsAndIcons/ (terminalsAndIcons.xml, icon.png, icon.svg) and binaries/<platform>/<modelIdentifier>.<so|dll|dylib> for every
 # --target: several --target give one FMU with several platforms' binaries.
 # In OUTPUT_DIR/fmi2/ the FMI 2.0 FMU of each, same file name: the same binary (it exports
-# the fmi2* functions too), modelDescription/fmi2/<id>.xml, documentation/index.html.
+# the fmi2* functions too), modelDescription/fmi2/<id>.xml, documentation/index.html, and
+# the SSPs around the FMI 2 FMUs.
 # Beside them HalfCarRoad.ssp and HalfCarTrack.ssp (scripts/make_ssp.py).
 #   ./build_fmu.sh --platform TRIPLE      prints the FMI platform folder of a Rust triple
 set -euo pipefail
@@ -157,6 +158,9 @@ for line in "${fmus[@]}"; do
   fi
   rm -rf "$stage" "$stage2"
 done
-# The paper's systems around them, for SSP importers (Ecos).
+# The paper's systems around them, for SSP importers (Ecos; libcosim with the FMI 2 ones).
 python3 scripts/make_ssp.py "$out" || die "writing the SSPs failed"
+if [ -f "$out/fmi2/HalfCar.fmu" ]; then
+  python3 scripts/make_ssp.py "$out/fmi2" || die "writing the FMI 2 SSPs failed"
+fi
 echo "$out"

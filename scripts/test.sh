@@ -8,9 +8,9 @@ say() { printf '\n== %s\n' "$*"; }
 say "System packages (scripts/system-packages.sh)"
 . scripts/system-packages.sh
 
-say "Python venv with the pinned fmpy, ecospy and fmutool (fmpy_tests/requirements.txt)"
+say "Python venv with the pinned fmpy, ecospy, libcosimpy and fmutool (fmpy_tests/requirements.txt)"
 # Re-made when a pinned package is missing (an older venv lacks the masters).
-if ! .venv/bin/python -c "import fmpy, pytest, numpy, ecospy, fmu_manipulation_toolbox" 2>/dev/null; then
+if ! .venv/bin/python -c "import fmpy, pytest, numpy, ecospy, libcosimpy, fmu_manipulation_toolbox" 2>/dev/null; then
   rm -rf .venv
   if ! python3 -m venv .venv 2>/dev/null; then
     # Debian's python3 needs its venv package; pyenv builds have it.
