@@ -555,3 +555,117 @@ fn directional_derivatives_of_the_affine_step() {
     assert_eq!(status, ffi::ERROR, "k is not an affine input");
     assert!(l.last().contains("derivatives for (F)"), "{}", l.last());
 }
+
+// The FMI 2 bodies on the same model (no logger: a variadic callback cannot
+// be written in stable Rust; the fmpy tests check FMI 2 logging).
+fn fmi2_instance(fmu_type: u32, guid: &CStr) -> *mut c_void {
+    let functions = ffi::fmi2::CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: null_mut(),
+    };
+    // SAFETY: NUL-terminated strings, a valid struct for the call.
+    unsafe {
+        api::fmi2::instantiate::<Lag>(
+            c"lag2".as_ptr(),
+            fmu_type,
+            guid.as_ptr(),
+            c"file:///tmp/lag%20resources".as_ptr(),
+            &functions,
+            0,
+        )
+    }
+}
+
+#[test]
+fn fmi2_calls_reach_the_same_model_and_state_machine() {
+    // Refused: Model Exchange, another GUID, no callback struct.
+    assert!(fmi2_instance(0, c"{lag-test-model}").is_null());
+    assert!(fmi2_instance(1, c"{another}").is_null());
+    // SAFETY: NULL functions is refused before anything is read.
+    let no_functions = unsafe {
+        api::fmi2::instantiate::<Lag>(
+            c"x".as_ptr(),
+            1,
+            c"{lag-test-model}".as_ptr(),
+            null(),
+            null(),
+            0,
+        )
+    };
+    assert!(no_functions.is_null());
+
+    let two = fmi2_instance(ffi::fmi2::CO_SIMULATION, c"{lag-test-model}");
+    assert!(!two.is_null());
+    let three = Lagged::new();
+    // SAFETY: `two` is our live instance until freed at the end; every
+    // pointer passed is to a local of the length given.
+    unsafe {
+        assert_eq!(
+            api::fmi2::setup_experiment::<Lag>(two, 1.0, 1, 2.0),
+            ffi::OK
+        );
+        assert_eq!(api::fmi2::enter_initialization_mode::<Lag>(two), ffi::OK);
+        assert_eq!(
+            api::fmi2::setup_experiment::<Lag>(two, 0.0, 0, 0.0),
+            ffi::ERROR
+        );
+        assert_eq!(three.init(1.0), ffi::OK);
+        let f = 3.0;
+        assert_eq!(
+            api::set_scalars::<Lag, f64>(two, "fmi2SetReal", &F, 1, &f, 1),
+            ffi::OK
+        );
+        assert_eq!(three.set(F, f), ffi::OK);
+        assert_eq!(api::exit_initialization_mode::<Lag>(two, "x"), ffi::OK);
+        assert_eq!(
+            api::exit_initialization_mode::<Lag>(three.inst, "x"),
+            ffi::OK
+        );
+        // Past the stop time of fmi2SetupExperiment: refused.
+        assert_eq!(api::fmi2::do_step::<Lag>(two, 1.0, 1.5), ffi::ERROR);
+        for k in 0..10 {
+            let t = 1.0 + 0.1 * f64::from(k);
+            assert_eq!(api::fmi2::do_step::<Lag>(two, t, 0.1), ffi::OK);
+            assert_eq!(three.step(t, 0.1), ffi::OK);
+            let mut x2 = 0.0;
+            assert_eq!(
+                api::get_scalars::<Lag, f64>(two, "fmi2GetReal", &X, 1, &mut x2, 1),
+                ffi::OK
+            );
+            assert_eq!(x2.to_bits(), three.get(X).unwrap().to_bits());
+        }
+        let mut t = 0.0;
+        assert_eq!(
+            api::fmi2::get_real_status::<Lag>(two, ffi::fmi2::LAST_SUCCESSFUL_TIME, &mut t),
+            ffi::OK
+        );
+        assert!((t - 2.0).abs() < 1e-12);
+        assert_eq!(
+            api::fmi2::get_real_status::<Lag>(two, 0, &mut t),
+            ffi::ERROR
+        );
+        let mut terminated = 1;
+        assert_eq!(
+            api::fmi2::get_boolean_status::<Lag>(two, ffi::fmi2::TERMINATED, &mut terminated),
+            ffi::OK
+        );
+        assert_eq!(terminated, 0);
+        // The model has no Integer: fmi2GetInteger and fmi2SetInteger refuse
+        // a Real's value reference, and an empty call succeeds.
+        let mut i = 0;
+        assert_eq!(
+            api::fmi2::get_integers::<Lag>(two, &X, 1, &mut i),
+            ffi::ERROR
+        );
+        assert_eq!(api::fmi2::set_integers::<Lag>(two, &K, 1, &1), ffi::ERROR);
+        assert_eq!(
+            api::fmi2::get_integers::<Lag>(two, null(), 0, null_mut()),
+            ffi::OK
+        );
+        assert_eq!(api::terminate::<Lag>(two, "fmi2Terminate"), ffi::OK);
+        api::free_instance::<Lag>(two);
+    }
+}

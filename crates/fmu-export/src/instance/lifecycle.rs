@@ -365,7 +365,10 @@ mod tests {
         let cases = [
             ("/tmp/fmu/resources", "/tmp/fmu/resources"),
             ("file:///tmp/fmu/resources", "/tmp/fmu/resources"),
-            ("file://localhost/tmp/a%20b%25c/resources", "/tmp/a b%c/resources"),
+            (
+                "file://localhost/tmp/a%20b%25c/resources",
+                "/tmp/a b%c/resources",
+            ),
             ("file:/tmp/x", "/tmp/x"),
             ("file:///C:/Users/x/resources", "C:/Users/x/resources"),
             ("file:///tmp/%C3%A9t%C3%A9", "/tmp/été"),
@@ -373,7 +376,12 @@ mod tests {
         for (uri, path) in cases {
             assert_eq!(resource_folder(uri), Ok(PathBuf::from(path)), "{uri}");
         }
-        for bad in ["file://server/share", "file:///tmp/%zz", "file:///tmp/%4", "file:///%ff"] {
+        for bad in [
+            "file://server/share",
+            "file:///tmp/%zz",
+            "file:///tmp/%4",
+            "file:///%ff",
+        ] {
             assert!(resource_folder(bad).is_err(), "{bad}");
         }
     }
