@@ -22,8 +22,12 @@ def test_documentation_names_every_variable_and_its_example_runs(name, tmp_path,
     missing = [n for n in names if n != "time" and n not in documented]
     assert not missing, missing
     for section in ("Interface", "Units", "Model and assumptions",
-                    "Communication-point semantics", "A minimal example (fmpy)"):
+                    "Communication-point semantics", "The FMI 2.0 variant",
+                    "A minimal example (fmpy)"):
         assert f"<h2>{section}</h2>" in page, section
+    # The FMI 2 variant carries the same page.
+    with zipfile.ZipFile(fmu_path(name, 2)) as z:
+        assert z.read("documentation/index.html").decode() == page
     code = html.unescape(re.search(r"<pre><code>(.*?)</code></pre>", page, re.S).group(1))
     assert f"'{name}.fmu'" in code
     # The example as a user runs it: beside the FMU.

@@ -44,6 +44,7 @@ def test_fmutool_finds_the_fmi2_variant_compliant(name):
     assert r.returncode == 0, out
     assert "compliant with FMI-2.0" in out, out
     assert "No semantic error against the FMI-2 standard" in out, out
+    record(f"fmutool2_{name}", name)
 
 
 @pytest.mark.parametrize("name", NAMES)

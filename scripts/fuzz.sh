@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Fuzzes the exported C API of every FMU that fmus/manifest lists (random
-# call sequences) and its fmi3DeserializeFMUState (random and edited bytes)
-# with libFuzzer:
-#   ./scripts/fuzz.sh [SECONDS_PER_TARGET]     (default 60; two targets per FMU)
-# The fuzz crate's Cargo.toml and its targets (api_<folder>, deserialize_<folder>)
-# are written here from the manifest, so a new FMU is fuzzed without an edit;
-# their bodies are fuzz/api.rs and fuzz/deserialize.rs.
+# call sequences through the fmi3 and through the fmi2 entry points) and its
+# fmi3DeserializeFMUState (random and edited bytes) with libFuzzer:
+#   ./scripts/fuzz.sh [SECONDS_PER_TARGET]     (default 60; three targets per FMU)
+# The fuzz crate's Cargo.toml and its targets (api_<folder>, api2_<folder>,
+# deserialize_<folder>) are written here from the manifest, so a new FMU is
+# fuzzed without an edit; their bodies are fuzz/api.rs, fuzz/api2.rs and
+# fuzz/deserialize.rs.
 # Needs cargo-fuzz (cargo install cargo-fuzz); the machine's stable rustc is
 # used with RUSTC_BOOTSTRAP=1 for the sanitizer flags. Crashes land in
 # fuzz/artifacts/<target>/ and make this script exit non-zero.
@@ -43,7 +44,7 @@ TOML
     echo "${f#*:} = { package = \"fmu-${f%%:*}\", path = \"../fmus/${f%%:*}\" }"
   done
   for f in $fmus; do
-    for kind in api deserialize; do
+    for kind in api api2 deserialize; do
       printf '\n[[bin]]\nname = "%s_%s"\npath = "fuzz_targets/%s_%s.rs"\ntest = false\ndoc = false\nbench = false\n' \
         "$kind" "${f%%:*}" "$kind" "${f%%:*}"
     done
@@ -51,16 +52,19 @@ TOML
 } >Cargo.toml
 rm -rf fuzz_targets && mkdir fuzz_targets
 for f in $fmus; do
-  for kind in api deserialize; do
-    printf '#![no_main]\n//! Written by scripts/fuzz.sh: %s of fuzz/%s.rs on the %s FMU.\nuse %s::fmi3_exports as e;\ntype M = e::Model;\ninclude!("../%s.rs");\n' \
-      "$kind" "$kind" "${f%%:*}" "${f#*:}" "$kind" >"fuzz_targets/${kind}_${f%%:*}.rs"
+  for kind in api api2 deserialize; do
+    # api2 drives the fmi2 exports; its logger is variadic (c_variadic).
+    exports=fmi3_exports feature=""
+    if [ "$kind" = api2 ]; then exports=fmi2_exports feature='#![feature(c_variadic)]\n'; fi
+    printf '#![no_main]\n%b//! Written by scripts/fuzz.sh: %s of fuzz/%s.rs on the %s FMU.\nuse %s::%s as e;\ntype M = e::Model;\ninclude!("../%s.rs");\n' \
+      "$feature" "$kind" "$kind" "${f%%:*}" "${f#*:}" "$exports" "$kind" >"fuzz_targets/${kind}_${f%%:*}.rs"
   done
 done
 
 export RUSTC_BOOTSTRAP=1
 status=0
 for f in $fmus; do
-  for kind in api deserialize; do
+  for kind in api api2 deserialize; do
     t=${kind}_${f%%:*}
     printf '%-22s ' "$t"
     if cargo fuzz run -O "$t" -- -max_total_time="$secs" -print_final_stats=1 >"/tmp/fuzz-$t.log" 2>&1; then

@@ -1,7 +1,8 @@
 //! `documentation/index.html` inside each FMU, generated so that it
 //! cannot drift: the interface table from the variable table (the same
-//! rows as the README's), the communication-point semantics and the
-//! model's assumptions from the README's own sections, and a minimal fmpy
+//! rows as the README's), the communication-point semantics, the FMI 2
+//! variant's differences and the model's assumptions from the README's
+//! own sections, and a minimal fmpy
 //! example from the table's inputs and outputs. Committed as
 //! `documentation/<modelIdentifier>.html`; build_fmu.sh packs it.
 
@@ -17,9 +18,10 @@ pub fn page<M: Model>(readme: &str, assumptions: &[&str]) -> Result<String, Stri
          <title>{name}</title>\n<style>body{{font-family:sans-serif;max-width:60em;margin:auto}}\
          table{{border-collapse:collapse}}td,th{{border:1px solid #999;padding:2px 6px;\
          vertical-align:top}}code,pre{{background:#f3f3f3}}</style></head>\n<body>\n\
-         <h1>{name}</h1>\n<p>{description}. FMI 3.0 Co-Simulation; modelIdentifier \
-         <code>{id}</code>; default step {step} s. Generated from the FMU's variable table \
-         and the project's README (do not edit).</p>\n",
+         <h1>{name}</h1>\n<p>{description}. FMI 3.0 Co-Simulation, and an FMI 2.0 variant \
+         with the same interface (below); modelIdentifier <code>{id}</code>; default step \
+         {step} s. Generated from the FMU's variable table and the project's README (do not \
+         edit).</p>\n",
         name = escape(info.name),
         description = escape(info.description),
         id = escape(info.identifier),
@@ -38,9 +40,9 @@ pub fn page<M: Model>(readme: &str, assumptions: &[&str]) -> Result<String, Stri
         );
     }
     html += "</table>\n<h2>Model and assumptions</h2>\n<ul>\n";
-    let section = section(readme, "## Model and assumptions")?;
+    let model_section = section(readme, "## Model and assumptions")?;
     for lead in assumptions {
-        let bullet = bullets(&section)
+        let bullet = bullets(&model_section)
             .into_iter()
             .find(|b| b.starts_with(&format!("- **{lead}")))
             .ok_or_else(|| format!("README's Model and assumptions has no bullet **{lead}**"))?;
@@ -48,7 +50,12 @@ pub fn page<M: Model>(readme: &str, assumptions: &[&str]) -> Result<String, Stri
     }
     html += "</ul>\n<h2>Communication-point semantics</h2>\n";
     html += &markdown(&section_body(readme, "## Communication-point semantics")?);
-    html += "<h2>A minimal example (fmpy)</h2>\n<pre><code>";
+    // The README's FMI 2 bullets (types, structure, calls): one page for both FMUs.
+    html += "<h2>The FMI 2.0 variant</h2>\n<ul>\n";
+    for bullet in bullets(&section(readme, "### FMI 2.0 variants")?) {
+        html += &format!("<li>{}</li>\n", inline(bullet.trim_start_matches("- ")));
+    }
+    html += "</ul>\n<h2>A minimal example (fmpy)</h2>\n<pre><code>";
     html += &escape(&example::<M>());
     html += "</code></pre>\n</body></html>\n";
     Ok(html)
