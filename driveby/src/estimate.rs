@@ -80,6 +80,40 @@ pub struct EstimateOptions {
     pub direct_y_start: (f64, f64),
 }
 
+/// The default spacing of the output grid, m (`--grid`).
+pub const DEFAULT_GRID: f64 = 0.02;
+/// The default γ of the damped direct method (`--damped-gamma`).
+pub const DEFAULT_DAMPED_GAMMA: f64 = 0.6;
+/// The default sensor-bias prior: constant biases of 0.1 m/s² and 1e-3
+/// rad/s standard deviation, no random walk (`--bias-*`).
+pub const DEFAULT_BIAS: BiasPrior = BiasPrior {
+    acc_std: 0.1,
+    pitch_rate_std: 1e-3,
+    acc_walk: 0.0,
+    pitch_rate_walk: 0.0,
+};
+
+impl EstimateOptions {
+    /// `driveby estimate`'s defaults on `surface`: its preset vehicle, the
+    /// Kalman smoother, noise from the data, the surface's prior, the
+    /// default bias prior and grid, a pass that starts at rest.
+    pub fn defaults(surface: Surface) -> Self {
+        Self {
+            surface,
+            params: surface.preset(),
+            method: Method::Kalman,
+            noise_acc: None,
+            noise_pitch_rate: None,
+            prior_gd_n0: None,
+            bias: DEFAULT_BIAS,
+            grid: DEFAULT_GRID,
+            damped_gamma: DEFAULT_DAMPED_GAMMA,
+            start: Start::Rest,
+            direct_y_start: (0.0, 0.0),
+        }
+    }
+}
+
 /// Where a noise level came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]

@@ -15,7 +15,9 @@ use driveby::change::change;
 use driveby::condition::{condition, ConditionOptions, Kind};
 use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
 use driveby::damage::Zone;
-use driveby::estimate::{EstimateOptions, Source, Surface};
+use driveby::estimate::{
+    EstimateOptions, Source, Surface, DEFAULT_BIAS, DEFAULT_DAMPED_GAMMA, DEFAULT_GRID,
+};
 use driveby::estimation::{Estimation, EstimationReport, Method};
 use driveby::field::{field, FieldOptions};
 use driveby::fmu::install_logger;
@@ -109,16 +111,16 @@ struct Cli {
     #[arg(long, global = true)]
     noise_pitch_rate: Option<f64>,
     /// Prior standard deviation of the accelerometer's bias in the road smoother, m/s^2 (estimate; 0: none).
-    #[arg(long, global = true, default_value_t = 0.1)]
+    #[arg(long, global = true, default_value_t = DEFAULT_BIAS.acc_std)]
     bias_acc_std: f64,
     /// Prior standard deviation of the gyroscope's bias in the road smoother, rad/s (estimate; 0: none).
-    #[arg(long, global = true, default_value_t = 1e-3)]
+    #[arg(long, global = true, default_value_t = DEFAULT_BIAS.pitch_rate_std)]
     bias_pitch_rate_std: f64,
     /// Random-walk density of the accelerometer's bias, m/s^2 per sqrt(s) (estimate).
-    #[arg(long, global = true, default_value_t = 0.0)]
+    #[arg(long, global = true, default_value_t = DEFAULT_BIAS.acc_walk)]
     bias_acc_walk: f64,
     /// Random-walk density of the gyroscope's bias, rad/s per sqrt(s) (estimate).
-    #[arg(long, global = true, default_value_t = 0.0)]
+    #[arg(long, global = true, default_value_t = DEFAULT_BIAS.pitch_rate_walk)]
     bias_pitch_rate_walk: f64,
     /// The recorded pass starts with the vehicle moving, cut out of a ride (estimate, survey):
     /// the Kalman smoothers' prior leaves its entry state free [default: at rest in static
@@ -132,10 +134,10 @@ struct Cli {
     #[arg(long, global = true)]
     prior_gd: Option<f64>,
     /// Newmark gamma of the damped direct method.
-    #[arg(long, global = true, default_value_t = 0.6)]
+    #[arg(long, global = true, default_value_t = DEFAULT_DAMPED_GAMMA)]
     damped_gamma: f64,
     /// Spacing of the estimated profile's grid along the line, m (estimate, field).
-    #[arg(long, global = true, default_value_t = 0.02)]
+    #[arg(long, global = true, default_value_t = DEFAULT_GRID)]
     grid: f64,
     /// Internal steps of the field case's truth per sensor period.
     #[arg(long, global = true, default_value_t = 20)]

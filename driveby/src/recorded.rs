@@ -83,82 +83,156 @@ pub fn parse_pass(text: &str, name: &str, x_start: f64) -> Result<Pass, Error> {
     .collect();
     let columns = table.numbers(&wanted)?;
     let lines = table.lines();
-    if lines.len() < 8 {
-        return Err(table.file_error(format!(
-            "{} data rows after the header; a pass needs at least 8",
-            lines.len()
-        )));
-    }
-    let bad = |i: usize, m: String| table.error(lines[i], m);
-    let col = |j: usize| -> Vec<f64> { columns[j].clone() };
-    let t = col(0);
-    for (i, w) in t.windows(2).enumerate() {
-        if w[1] <= w[0] {
-            return Err(bad(
-                i + 1,
-                format!(
-                    "column `time`: {} s does not increase (previous {} s)",
-                    w[1], w[0]
-                ),
-            ));
-        }
-    }
-    let n = t.len();
-    let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
-    for (i, w) in t.windows(2).enumerate() {
-        if ((w[1] - w[0]) / dt - 1.0).abs() > STEP_TOLERANCE {
-            return Err(bad(
-                i + 1,
-                format!(
-                    "column `time`: a step of {:.6e} s where the mean step is {dt:.6e} s: the sample rate must be uniform (within {} %)",
-                    w[1] - w[0],
-                    STEP_TOLERANCE * 100.0
-                ),
-            ));
-        }
-    }
-    let third = col(3);
-    let (x_front, speed_values) = if position.is_some() {
-        for (i, w) in third.windows(2).enumerate() {
-            if w[1] <= w[0] {
-                return Err(bad(
-                    i + 1,
-                    format!("column `position`: {} m does not increase (previous {} m): the vehicle must move forwards", w[1], w[0]),
-                ));
-            }
-        }
-        let mut v: Vec<f64> = third
-            .windows(2)
-            .zip(t.windows(2))
-            .map(|(x, t)| (x[1] - x[0]) / (t[1] - t[0]))
-            .collect();
-        v.insert(0, v[0]);
-        (third, v)
+    let mut columns = columns.into_iter();
+    let mut next = || columns.next().unwrap_or_default();
+    let (t, acc_s, pitch_rate, third) = (next(), next(), next(), next());
+    let placement = if position.is_some() {
+        Placement::Position(third)
     } else {
-        for (i, &v) in third.iter().enumerate() {
-            if v <= 0.0 {
-                return Err(bad(
-                    i,
-                    format!("column `speed`: {v} m/s; the speed must be > 0"),
+        Placement::Speed(third, x_start)
+    };
+    Pass::from_columns(t, acc_s, pitch_rate, placement).map_err(|e| match e.sample {
+        Some(i) => table.error(lines[i], e.message),
+        None => table.file_error(e.message),
+    })
+}
+
+/// Where the vehicle was at each sample.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Placement {
+    /// The front axle's measured positions, m.
+    Position(Vec<f64>),
+    /// The speed, m/s, and the front axle's position at the first sample, m:
+    /// the positions are its integral (trapezoidal rule: exact for a speed
+    /// linear over each step).
+    Speed(Vec<f64>, f64),
+}
+
+/// What is wrong with a pass's samples: the message, and the index of the
+/// sample it is about (None: the whole pass).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampleError {
+    /// The sample (row) index, from 0.
+    pub sample: Option<usize>,
+    /// The message (the CLI puts the file and line before it).
+    pub message: String,
+}
+
+impl Pass {
+    /// Checks the columns of a pass and makes it: at least 8 samples of
+    /// finite numbers, all columns as long, uniform time steps, the front
+    /// axle moving forwards. The CSV reader and the Python module both
+    /// come here, so they accept and refuse the same passes.
+    pub fn from_columns(
+        t: Vec<f64>,
+        acc_s: Vec<f64>,
+        pitch_rate: Vec<f64>,
+        placement: Placement,
+    ) -> Result<Pass, SampleError> {
+        let whole = |message: String| SampleError {
+            sample: None,
+            message,
+        };
+        let at = |i: usize, message: String| SampleError {
+            sample: Some(i),
+            message,
+        };
+        let (third, third_name) = match &placement {
+            Placement::Position(x) => (x, "position"),
+            Placement::Speed(v, _) => (v, "speed"),
+        };
+        let n = t.len();
+        for (name, column) in [("acc_s", &acc_s), ("pitch_rate", &pitch_rate), (third_name, third)] {
+            if column.len() != n {
+                return Err(whole(format!(
+                    "column `{name}` has {} samples, column `time` {n}",
+                    column.len()
+                )));
+            }
+        }
+        for (name, column) in [("time", &t), ("acc_s", &acc_s), ("pitch_rate", &pitch_rate), (third_name, third)] {
+            if let Some(i) = column.iter().position(|v| !v.is_finite()) {
+                return Err(at(i, format!("column `{name}`: {} is not finite", column[i])));
+            }
+        }
+        if n < 8 {
+            return Err(whole(format!(
+                "{n} data rows after the header; a pass needs at least 8"
+            )));
+        }
+        for (i, w) in t.windows(2).enumerate() {
+            if w[1] <= w[0] {
+                return Err(at(
+                    i + 1,
+                    format!(
+                        "column `time`: {} s does not increase (previous {} s)",
+                        w[1], w[0]
+                    ),
                 ));
             }
         }
-        let mut x = Vec::with_capacity(n);
-        x.push(x_start);
-        for k in 1..n {
-            x.push(x[k - 1] + 0.5 * (third[k] + third[k - 1]) * (t[k] - t[k - 1]));
+        let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
+        for (i, w) in t.windows(2).enumerate() {
+            if ((w[1] - w[0]) / dt - 1.0).abs() > STEP_TOLERANCE {
+                return Err(at(
+                    i + 1,
+                    format!(
+                        "column `time`: a step of {:.6e} s where the mean step is {dt:.6e} s: the sample rate must be uniform (within {} %)",
+                        w[1] - w[0],
+                        STEP_TOLERANCE * 100.0
+                    ),
+                ));
+            }
         }
-        (x, third)
-    };
-    Ok(Pass {
-        dt,
-        x_front,
-        speed: speed_values,
-        acc_s: col(1),
-        pitch_rate: col(2),
-        position_from_speed: position.is_none(),
-        t,
-    })
+        let position_from_speed = matches!(placement, Placement::Speed(..));
+        let (x_front, speed) = match placement {
+            Placement::Position(x) => {
+                for (i, w) in x.windows(2).enumerate() {
+                    if w[1] <= w[0] {
+                        return Err(at(
+                            i + 1,
+                            format!("column `position`: {} m does not increase (previous {} m): the vehicle must move forwards", w[1], w[0]),
+                        ));
+                    }
+                }
+                let mut v: Vec<f64> = x
+                    .windows(2)
+                    .zip(t.windows(2))
+                    .map(|(x, t)| (x[1] - x[0]) / (t[1] - t[0]))
+                    .collect();
+                v.insert(0, v[0]);
+                (x, v)
+            }
+            Placement::Speed(v, x_start) => {
+                if !x_start.is_finite() {
+                    return Err(whole(format!("the start position {x_start} m is not finite")));
+                }
+                for (i, &v) in v.iter().enumerate() {
+                    if v <= 0.0 {
+                        return Err(at(
+                            i,
+                            format!("column `speed`: {v} m/s; the speed must be > 0"),
+                        ));
+                    }
+                }
+                let mut x = Vec::with_capacity(n);
+                x.push(x_start);
+                for k in 1..n {
+                    x.push(x[k - 1] + 0.5 * (v[k] + v[k - 1]) * (t[k] - t[k - 1]));
+                }
+                (x, v)
+            }
+        };
+        Ok(Pass {
+            dt,
+            x_front,
+            speed,
+            acc_s,
+            pitch_rate,
+            position_from_speed,
+            t,
+        })
+    }
 }
 
 /// Reads a speed log: a CSV with a header naming `time` (s) and `speed`

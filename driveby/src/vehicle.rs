@@ -40,18 +40,27 @@ pub fn load_overrides(base: HalfCarParams, file: &Path) -> Result<HalfCarParams,
             })
             .collect::<Result<_, _>>()?
     };
+    apply_overrides(base, table).map_err(bad)
+}
+
+/// `base` with the named values (Table 1 names) replaced, checked; the
+/// message names an unknown name or the rule a value breaks.
+pub fn apply_overrides(
+    base: HalfCarParams,
+    table: impl IntoIterator<Item = (String, f64)>,
+) -> Result<HalfCarParams, String> {
     let mut values = base.named().map(|(_, v)| v);
     let names = base.named().map(|(n, _)| n);
     for (k, x) in table {
         let i = names.iter().position(|n| *n == k).ok_or_else(|| {
-            bad(format!(
+            format!(
                 "unknown vehicle parameter {k} (expected one of {})",
                 names.join(", ")
-            ))
+            )
         })?;
         values[i] = x;
     }
     let p = HalfCarParams::from_array(values);
-    p.validate().map_err(|e| bad(e.to_string()))?;
+    p.validate().map_err(|e| e.to_string())?;
     Ok(p)
 }
