@@ -76,6 +76,62 @@ fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
     }
 }
 
+/// A simulated recorded pass: the field case's truth (the half-car at
+/// `substeps` internal steps per sensor period, from rest in static
+/// equilibrium) sampled by `sensors`, and the true profile under each axle
+/// at every sample.
+#[derive(Debug, Clone)]
+pub struct Simulated {
+    /// What the estimators see (positions measured, not integrated).
+    pub pass: Pass,
+    /// The true profile under the front and the rear axle, m.
+    pub y_true: Vec<(f64, f64)>,
+}
+
+/// Simulates the pass of `params` over `profile` from `x.0` to `x.1` (front
+/// axle, m) at `speed`, sampled every `dt` s. The `field` case and the
+/// Python module both make their passes here.
+pub fn simulate_pass(
+    params: HalfCarParams,
+    profile: &Profile,
+    speed: &SpeedProfile,
+    x: (f64, f64),
+    dt: f64,
+    substeps: usize,
+    sensors: &Sensors,
+) -> Result<Simulated, Error> {
+    let (x_start, x_end) = x;
+    let duration = (time_to(speed, x_end - x_start) / dt).floor() * dt;
+    let truth = Truth {
+        params,
+        profile,
+        speed,
+        x_start,
+        duration,
+        dt,
+        substeps,
+    }
+    .run()
+    .map_err(|e| Error::Input(format!("field truth: {e}")))?;
+    let m = sensors
+        .measure(&truth, dt)
+        .map_err(|e| Error::Input(format!("field sensors: {e}")))?;
+    let speeds: Vec<f64> = m.t.iter().map(|t| speed.speed(*t)).collect();
+    let pass = Pass {
+        dt,
+        t: m.t,
+        x_front: m.x_front,
+        speed: speeds,
+        acc_s: m.acc_s,
+        pitch_rate: m.pitch_rate,
+        position_from_speed: false,
+    };
+    Ok(Simulated {
+        pass,
+        y_true: m.y_true,
+    })
+}
+
 /// Runs the field case into `out`.
 pub fn field(
     o: &Options,
@@ -110,18 +166,6 @@ pub fn field(
         .generate()
         .map_err(|e| Error::Input(format!("road: {e}")))?,
     };
-    let duration = (time_to(&speed, x_end - x_start) / o.dt).floor() * o.dt;
-    let truth = Truth {
-        params,
-        profile: &profile,
-        speed: &speed,
-        x_start,
-        duration,
-        dt: o.dt,
-        substeps: f.truth_substeps,
-    }
-    .run()
-    .map_err(|e| Error::Input(format!("field truth: {e}")))?;
     let noise = (o.estimation.noise_acc, o.estimation.noise_pitch_rate);
     let sensors = Sensors {
         acc: Sensor {
@@ -136,30 +180,32 @@ pub fn field(
         },
         seed: o.estimation.seed,
     };
-    let m = sensors
-        .measure(&truth, o.dt)
-        .map_err(|e| Error::Input(format!("field sensors: {e}")))?;
-    let speeds: Vec<f64> = m.t.iter().map(|t| speed.speed(*t)).collect();
+    let Simulated { pass, y_true } = simulate_pass(
+        params,
+        &profile,
+        &speed,
+        (x_start, x_end),
+        o.dt,
+        f.truth_substeps,
+        &sensors,
+    )?;
     std::fs::create_dir_all(out).map_err(io(out))?;
     let pass_file = out.join("field.pass.csv");
     let mut csv = String::from("time,acc_s,pitch_rate,speed,position,y_1_true,y_2_true\n");
-    for (k, speed) in speeds.iter().enumerate() {
+    for (k, speed) in pass.speed.iter().enumerate() {
         let _ = writeln!(
             csv,
             "{},{},{},{},{},{},{}",
-            m.t[k], m.acc_s[k], m.pitch_rate[k], speed, m.x_front[k], m.y_true[k].0, m.y_true[k].1
+            pass.t[k],
+            pass.acc_s[k],
+            pass.pitch_rate[k],
+            speed,
+            pass.x_front[k],
+            y_true[k].0,
+            y_true[k].1
         );
     }
     std::fs::write(&pass_file, csv).map_err(io(&pass_file))?;
-    let pass = Pass {
-        dt: o.dt,
-        t: m.t.clone(),
-        x_front: m.x_front.clone(),
-        speed: speeds.clone(),
-        acc_s: m.acc_s.clone(),
-        pitch_rate: m.pitch_rate.clone(),
-        position_from_speed: false,
-    };
     let base = EstimateOptions {
         surface: Surface::Road,
         params,
@@ -170,7 +216,7 @@ pub fn field(
         bias: f.bias_prior,
         grid: f.grid,
         damped_gamma: o.estimation.damped_gamma,
-        direct_y_start: m.y_true[0],
+        direct_y_start: y_true[0],
         // The simulation starts at rest, and knows it (as it knows y_start).
         start: Start::Rest,
     };
@@ -274,10 +320,10 @@ pub fn field(
         options: f.clone(),
         noise,
         speed_min_max: (
-            speeds.iter().copied().fold(f64::MAX, f64::min),
-            speeds.iter().copied().fold(f64::MIN, f64::max),
+            pass.speed.iter().copied().fold(f64::MAX, f64::min),
+            pass.speed.iter().copied().fold(f64::MIN, f64::max),
         ),
-        x_front_m: (m.x_front[0], m.x_front[m.x_front.len() - 1]),
+        x_front_m: (pass.x_front[0], pass.x_front[pass.x_front.len() - 1]),
         band_rms_m: band_rms,
         methods,
         bias_found,

@@ -142,7 +142,11 @@ impl Pass {
             Placement::Speed(v, _) => (v, "speed"),
         };
         let n = t.len();
-        for (name, column) in [("acc_s", &acc_s), ("pitch_rate", &pitch_rate), (third_name, third)] {
+        for (name, column) in [
+            ("acc_s", &acc_s),
+            ("pitch_rate", &pitch_rate),
+            (third_name, third),
+        ] {
             if column.len() != n {
                 return Err(whole(format!(
                     "column `{name}` has {} samples, column `time` {n}",
@@ -150,9 +154,17 @@ impl Pass {
                 )));
             }
         }
-        for (name, column) in [("time", &t), ("acc_s", &acc_s), ("pitch_rate", &pitch_rate), (third_name, third)] {
+        for (name, column) in [
+            ("time", &t),
+            ("acc_s", &acc_s),
+            ("pitch_rate", &pitch_rate),
+            (third_name, third),
+        ] {
             if let Some(i) = column.iter().position(|v| !v.is_finite()) {
-                return Err(at(i, format!("column `{name}`: {} is not finite", column[i])));
+                return Err(at(
+                    i,
+                    format!("column `{name}`: {} is not finite", column[i]),
+                ));
             }
         }
         if n < 8 {
@@ -205,7 +217,9 @@ impl Pass {
             }
             Placement::Speed(v, x_start) => {
                 if !x_start.is_finite() {
-                    return Err(whole(format!("the start position {x_start} m is not finite")));
+                    return Err(whole(format!(
+                        "the start position {x_start} m is not finite"
+                    )));
                 }
                 for (i, &v) in v.iter().enumerate() {
                     if v <= 0.0 {
