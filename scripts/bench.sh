@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 . scripts/system-packages.sh
 fmu_dir=$(./build_fmu.sh)
 [ -x .venv/bin/python ] || { python3 -m venv .venv && .venv/bin/pip install -q -r fmpy_tests/requirements.txt; }
+./scripts/build_wheel.sh
 cargo bench --bench core --quiet >/dev/null 2>&1
 FMU_DIR="$fmu_dir" cargo bench -p driveby --bench fmi_overhead --quiet >/dev/null 2>&1
 cargo build --profile dist --quiet -p driveby
@@ -30,6 +31,7 @@ for m in direct damped kalman; do
 done
 target/dist/driveby track --quiet --fmu-dir "$fmu_dir" --out "$work/long" \
   --track-length 10000 --x-start 20 --x-end 9970 --window 30
+.venv/bin/python benchmarks/fleet.py "$work/fleet" > "$work/fleet.json" 2>/dev/null
 for i in 1 2 3 4 5; do
   /usr/bin/env python3 -c 'import time,subprocess,sys; t=time.perf_counter(); subprocess.run(sys.argv[1:],check=True); print(time.perf_counter()-t)' \
     target/dist/driveby all --quiet --fmu-dir "$fmu_dir" --out "$work/all" >> "$work/walls.txt"
@@ -189,6 +191,27 @@ L += [
     f"{k['per_axle_band_error_percent'][0]:.2f} / {k['per_axle_band_error_percent'][1]:.2f} %, and the FMU's 2 s fixed-lag outputs differ from it by "
     f"{k['fixed_lag_vs_offline_percent'][0]:.2f} / {k['fixed_lag_vs_offline_percent'][1]:.2f} % of the band RMS.",
 ]
+fl = json.load(open(f"{work}/fleet.json"))
+L += [
+    "",
+    "## 6. Fleet throughput (`benchmarks/fleet.py`: the driveby wheel, `examples/fleet_dask.py`, `driveby batch`)",
+    "",
+    f"Cost per sample of each estimator through the wheel, one 100 m pass at 1 kHz ({fl['samples_one_pass']} samples), one core:",
+    "",
+    "| estimator | per sample | CPU-hours for 3e10 samples (1000 vehicles x 8 h x 1 kHz) |",
+    "|---|---|---|",
+]
+for label, us in fl["per_sample_us"].items():
+    L.append(f"| {label} | {us:.1f} us | {us * 1e-6 * 3e10 / 3600:.0f} |")
+L += [
+    "",
+    f"{fl['passes']} passes of 30 m ({fl['samples']} samples; the joint road smoother) on this machine ({fl['cpus']} cores):",
+    "",
+    "| run | wall | passes/s | samples/s |",
+    "|---|---|---|---|",
+]
+for label, wall in fl["walls_s"].items():
+    L.append(f"| {label} | {wall:.1f} s | {fl['passes'] / wall:.2f} | {fl['samples'] / wall:.0f} |")
 L.append("")
 open("docs/benchmarks.md", "w").write("\n".join(L))
 print("\n".join(L))

@@ -8,9 +8,9 @@ say() { printf '\n== %s\n' "$*"; }
 say "System packages (scripts/system-packages.sh)"
 . scripts/system-packages.sh
 
-say "Python venv with the pinned fmpy, ecospy, libcosimpy, fmutool and maturin (fmpy_tests/requirements.txt)"
+say "Python venv with the pinned fmpy, ecospy, libcosimpy, fmutool, maturin and dask (fmpy_tests/requirements.txt)"
 # Re-made when a pinned package is missing (an older venv lacks the masters).
-if ! .venv/bin/python -c "import fmpy, pytest, numpy, ecospy, libcosimpy, fmu_manipulation_toolbox, maturin" 2>/dev/null; then
+if ! .venv/bin/python -c "import fmpy, pytest, numpy, ecospy, libcosimpy, fmu_manipulation_toolbox, maturin, distributed" 2>/dev/null; then
   rm -rf .venv
   if ! python3 -m venv .venv 2>/dev/null; then
     # Debian's python3 needs its venv package; pyenv builds have it.
@@ -37,9 +37,7 @@ fmu_dir=$(./build_fmu.sh)
 echo "FMUs in $fmu_dir"
 
 say "The Python wheel of the core (python/: PyO3 + maturin) into .venv"
-rm -rf target/wheels
-.venv/bin/maturin build --release --quiet -m python/Cargo.toml -o target/wheels -i .venv/bin/python
-.venv/bin/pip install --quiet --disable-pip-version-check --force-reinstall --no-deps target/wheels/driveby-*.whl
+./scripts/build_wheel.sh
 
 say "Rust tests (core physics, model descriptions, signatures, the fmi importer and driveby on the built FMUs)"
 FMU_DIR="$fmu_dir" cargo test --workspace --release --quiet

@@ -6,12 +6,12 @@
 
 #![forbid(unsafe_code)]
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-use driveby::estimate::{estimate as estimate_pass, EstimateOptions, Surface};
+use driveby::estimate::{estimate as estimate_pass, EstimateOptions, Estimated, Surface};
 use driveby::estimation::Method;
 use driveby::field::{simulate_pass as simulate, Simulated};
-use driveby::recorded::{Pass, Placement};
+use driveby::recorded::{read_pass, Pass, Placement};
 use driveby::vehicle::{apply_overrides, load_overrides};
 use driveby_core::condition::{rail_condition, road_condition};
 use driveby_core::kalman::Start;
@@ -85,6 +85,50 @@ fn method(name: &str) -> PyResult<Method> {
     }
 }
 
+/// `driveby estimate`'s options from the keyword arguments.
+#[allow(clippy::too_many_arguments)]
+fn estimate_options(
+    vehicle: &str,
+    method: &str,
+    noise_acc: Option<f64>,
+    noise_pitch_rate: Option<f64>,
+    vehicle_params: Option<&Bound<'_, PyAny>>,
+    grid: Option<f64>,
+    moving_start: bool,
+) -> PyResult<EstimateOptions> {
+    let surface = surface(vehicle)?;
+    let mut options = EstimateOptions::defaults(surface);
+    options.params = self::vehicle(surface.preset(), vehicle_params)?;
+    options.method = self::method(method)?;
+    options.noise_acc = noise_acc;
+    options.noise_pitch_rate = noise_pitch_rate;
+    options.grid = grid.unwrap_or(options.grid);
+    if moving_start {
+        options.start = Start::Moving;
+    }
+    Ok(options)
+}
+
+/// An estimate as the dict `estimate` returns.
+fn estimate_dict<'py>(py: Python<'py>, e: Estimated) -> PyResult<Bound<'py, PyDict>> {
+    let out = PyDict::new(py);
+    let n = e.x.len();
+    let y_std = e.y_std.unwrap_or_else(|| vec![f64::NAN; n]);
+    let y_2: Vec<f64> = match &e.y_2 {
+        Some(y2) => y2.iter().map(|v| v.unwrap_or(f64::NAN)).collect(),
+        None => e.y.clone(),
+    };
+    let summary = serde_json::to_string(&e.summary).map_err(error)?;
+    out.set_item("x", array(py, e.x))?;
+    out.set_item("y_1", array(py, e.y.clone()))?;
+    out.set_item("y", array(py, e.y))?;
+    out.set_item("y_std", array(py, y_std))?;
+    out.set_item("y_2", array(py, y_2))?;
+    let json = py.import("json")?;
+    out.set_item("summary", json.call_method1("loads", (summary,))?)?;
+    Ok(out)
+}
+
 /// The profile of a recorded pass, as `driveby estimate` gives it.
 ///
 /// time, acc_s, pitch_rate: the samples (s, m/s², rad/s); speed (m/s) or
@@ -117,16 +161,15 @@ fn estimate<'py>(
     moving_start: bool,
     name: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let surface = surface(vehicle)?;
-    let mut options = EstimateOptions::defaults(surface);
-    options.params = self::vehicle(surface.preset(), vehicle_params)?;
-    options.method = self::method(method)?;
-    options.noise_acc = noise_acc;
-    options.noise_pitch_rate = noise_pitch_rate;
-    options.grid = grid.unwrap_or(options.grid);
-    if moving_start {
-        options.start = Start::Moving;
-    }
+    let options = estimate_options(
+        vehicle,
+        method,
+        noise_acc,
+        noise_pitch_rate,
+        vehicle_params,
+        grid,
+        moving_start,
+    )?;
     let placement = match (position, speed) {
         (Some(x), _) => Placement::Position(x.as_slice()?.to_vec()),
         (None, Some(v)) => Placement::Speed(v.as_slice()?.to_vec(), x_start),
@@ -151,22 +194,46 @@ fn estimate<'py>(
             estimate_pass(&pass, Path::new(&name), &options).map_err(|e| e.to_string())
         })
         .map_err(error)?;
-    let out = PyDict::new(py);
-    let n = e.x.len();
-    let y_std = e.y_std.clone().unwrap_or_else(|| vec![f64::NAN; n]);
-    let y_2: Vec<f64> = match &e.y_2 {
-        Some(y2) => y2.iter().map(|v| v.unwrap_or(f64::NAN)).collect(),
-        None => e.y.clone(),
-    };
-    out.set_item("x", array(py, e.x.clone()))?;
-    out.set_item("y_1", array(py, e.y.clone()))?;
-    out.set_item("y", array(py, e.y.clone()))?;
-    out.set_item("y_std", array(py, y_std))?;
-    out.set_item("y_2", array(py, y_2))?;
-    let summary = serde_json::to_string(&e.summary).map_err(error)?;
-    let json = py.import("json")?;
-    out.set_item("summary", json.call_method1("loads", (summary,))?)?;
-    Ok(out)
+    estimate_dict(py, e)
+}
+
+/// `driveby estimate PATH` without the files: the pass CSV read by the
+/// CLI's reader (the same checks and messages, by file and line), then
+/// [`estimate`]'s dict.
+#[pyfunction]
+#[pyo3(signature = (
+    path, vehicle="road", method="kalman", noise_acc=None, noise_pitch_rate=None,
+    vehicle_params=None, *, x_start=0.0, grid=None, moving_start=false
+))]
+#[allow(clippy::too_many_arguments)]
+fn estimate_file<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    vehicle: &str,
+    method: &str,
+    noise_acc: Option<f64>,
+    noise_pitch_rate: Option<f64>,
+    vehicle_params: Option<&Bound<'py, PyAny>>,
+    x_start: f64,
+    grid: Option<f64>,
+    moving_start: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    let options = estimate_options(
+        vehicle,
+        method,
+        noise_acc,
+        noise_pitch_rate,
+        vehicle_params,
+        grid,
+        moving_start,
+    )?;
+    let e = py
+        .allow_threads(|| {
+            let pass = read_pass(&path, x_start)?;
+            estimate_pass(&pass, &path, &options)
+        })
+        .map_err(error)?;
+    estimate_dict(py, e)
 }
 
 /// The condition report of a profile, as `driveby condition` gives it.
@@ -335,6 +402,7 @@ fn simulate_pass<'py>(
 fn _driveby(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("DrivebyError", m.py().get_type::<DrivebyError>())?;
     m.add_function(wrap_pyfunction!(estimate, m)?)?;
+    m.add_function(wrap_pyfunction!(estimate_file, m)?)?;
     m.add_function(wrap_pyfunction!(condition, m)?)?;
     m.add_function(wrap_pyfunction!(simulate_pass, m)?)?;
     Ok(())

@@ -4,6 +4,7 @@ The functions run the same code as the ``driveby`` command line (compiled
 Rust, the GIL released while they compute):
 
 - :func:`estimate`: the profile of a recorded pass (``driveby estimate``);
+- :func:`estimate_file`: the same on a pass CSV, read by the CLI's reader;
 - :func:`condition`: the condition report of a profile (``driveby condition``);
 - :func:`simulate_pass`: a pass made by the ``field`` case's truth and sensors.
 
@@ -18,9 +19,9 @@ Bad input raises :class:`DrivebyError` (a ``ValueError``) with the CLI's message
 import numpy as _np
 
 from . import _driveby
-from ._driveby import DrivebyError, simulate_pass
+from ._driveby import DrivebyError, estimate_file, simulate_pass
 
-__all__ = ["DrivebyError", "condition", "estimate", "simulate_pass"]
+__all__ = ["DrivebyError", "condition", "estimate", "estimate_file", "simulate_pass"]
 
 
 def _floats(a):

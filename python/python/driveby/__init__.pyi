@@ -47,6 +47,21 @@ def estimate(
     both axles) and the CLI's JSON summary.
     """
 
+def estimate_file(
+    path: str | PathLike[str],
+    vehicle: Literal["road", "track"] = "road",
+    method: Literal["kalman", "direct", "damped"] = "kalman",
+    noise_acc: float | None = None,
+    noise_pitch_rate: float | None = None,
+    vehicle_params: Mapping[str, float] | str | PathLike[str] | None = None,
+    *,
+    x_start: float = 0.0,
+    grid: float | None = None,
+    moving_start: bool = False,
+) -> Estimate:
+    """`driveby estimate PATH` without the files: the pass CSV read by the CLI's
+    reader (same checks, messages by file and line), then estimate's dict."""
+
 def condition(
     x: ArrayLike,
     y: ArrayLike,
