@@ -74,6 +74,18 @@ pub enum Causality {
     Output,
 }
 
+impl Causality {
+    /// The attribute value, as both model descriptions write it.
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Causality::Independent => "independent",
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
 /// variability.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Variability {
@@ -81,6 +93,16 @@ pub enum Variability {
     Fixed,
     /// Changes at any time.
     Continuous,
+}
+
+impl Variability {
+    /// The attribute value, as both model descriptions write it.
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Continuous => "continuous",
+        }
+    }
 }
 
 /// The start value of a variable (outputs have none: they are calculated).

@@ -5,7 +5,7 @@ pub mod fmi2;
 
 use serde::Serialize;
 
-use crate::variables::{Causality, Kind, Start, Variability};
+use crate::variables::{Causality, Kind, Start};
 use crate::{Model, LOG_CATEGORIES};
 
 // Variables refer to their unit's Float64Type by declaredType rather than
@@ -251,16 +251,8 @@ pub fn model_description<M: Model>() -> String {
     let mut enumerations = Vec::new();
     for (vr, v) in M::VARIABLES.iter().enumerate() {
         let vr = vr as u32;
-        let causality = match v.causality {
-            Causality::Independent => "independent",
-            Causality::Parameter => "parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-        };
-        let variability = match v.variability {
-            Variability::Fixed => "fixed",
-            Variability::Continuous => "continuous",
-        };
+        let causality = v.causality.as_str();
+        let variability = v.variability.as_str();
         let start = match v.start {
             Start::None => None,
             Start::F64(x) => Some(number(x)),
@@ -478,12 +470,7 @@ pub fn interface_table<M: Model>() -> String {
         "| vr | name | causality | type | unit | start | description |\n|---|---|---|---|---|---|---|\n",
     );
     for (vr, v) in M::VARIABLES.iter().enumerate().skip(1) {
-        let causality = match v.causality {
-            Causality::Independent => "independent",
-            Causality::Parameter => "parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-        };
+        let causality = v.causality.as_str();
         let kind = match v.kind {
             Kind::Float64 => "Float64".to_string(),
             Kind::Int32 => "Int32".to_string(),

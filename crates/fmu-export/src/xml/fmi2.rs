@@ -6,7 +6,7 @@
 //! reference + 1 because the table is in value-reference order.
 
 use super::{number, type_of};
-use crate::variables::{Causality, Kind, Start, Variability};
+use crate::variables::{Causality, Kind, Start};
 use crate::{Model, LOG_CATEGORIES};
 
 fn esc(s: &str) -> String {
@@ -119,16 +119,8 @@ pub fn model_description<M: Model>() -> String {
         number(info.default_step)
     );
     for (vr, v) in vars.iter().enumerate() {
-        let causality = match v.causality {
-            Causality::Independent => "independent",
-            Causality::Parameter => "parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-        };
-        let variability = match v.variability {
-            Variability::Fixed => "fixed",
-            Variability::Continuous => "continuous",
-        };
+        let causality = v.causality.as_str();
+        let variability = v.variability.as_str();
         // Parameters are exact; outputs calculated (the default for both,
         // written out for readers that do not apply defaults).
         let initial = match v.causality {
