@@ -205,7 +205,8 @@ for label, us in fl["per_sample_us"].items():
     L.append(f"| {label} | {us:.1f} us | {us * 1e-6 * 3e10 / 3600:.0f} |")
 L += [
     "",
-    f"{fl['passes']} passes of 30 m ({fl['samples']} samples; the joint road smoother) on this machine ({fl['cpus']} cores):",
+    f"{fl['passes']} passes of 30 m ({fl['samples']} samples; the joint road smoother) on this machine ({fl['cpus']} cores);",
+    "the Dask walls include starting and closing the LocalCluster's worker processes:",
     "",
     "| run | wall | passes/s | samples/s |",
     "|---|---|---|---|",
