@@ -9,7 +9,10 @@ use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use driveby_core::coupled::{Coupled, CoupledParams};
 use driveby_core::halfcar::{simulate_rigid, HalfCar, HalfCarParams};
 use driveby_core::inverse::DirectInverse;
-use driveby_core::kalman::{smooth_profile, smooth_rigid_road, KalmanEstimator, KalmanParams};
+use driveby_core::kalman::{
+    smooth_profile, smooth_rigid_pass, smooth_rigid_road, BiasPrior, KalmanEstimator, KalmanParams,
+    RigidFilter, RigidOptions, RigidPass,
+};
 use driveby_core::road::RoadSpec;
 use driveby_core::track::{Track, TrackParams};
 
@@ -75,6 +78,51 @@ fn benches(c: &mut Criterion) {
             )
         })
     });
+    // The same pass through the covariance filter, and through the
+    // invariant one with `driveby estimate`'s bias prior (rank 6, not 4).
+    let x: Vec<f64> = (0..N).map(|k| 0.02 * k as f64).collect();
+    let pass = RigidPass {
+        dt: 1e-3,
+        x_front: &x,
+        acc_s: &acc,
+        pitch_rate: &rate,
+    };
+    let covariance = RigidOptions {
+        covariance: true,
+        ..RigidOptions::default()
+    };
+    let biased = KalmanParams {
+        bias: BiasPrior {
+            acc_std: 0.1,
+            pitch_rate_std: 1e-3,
+            acc_walk: 0.0,
+            pitch_rate_walk: 0.0,
+        },
+        ..KalmanParams::default()
+    };
+    for (name, kalman, options, rank) in [
+        (
+            "kalman_rigid_road_covariance_5000_samples",
+            KalmanParams::default(),
+            covariance,
+            None,
+        ),
+        (
+            "kalman_rigid_road_biased_5000_samples",
+            biased,
+            RigidOptions::default(),
+            Some(6),
+        ),
+    ] {
+        let run = || smooth_rigid_pass(p, 0.5, kalman, &pass, 0.0, options).unwrap();
+        assert_eq!(
+            run().filter,
+            rank.map_or(RigidFilter::Covariance, |rank| RigidFilter::Invariant {
+                rank
+            })
+        );
+        c.bench_function(name, |b| b.iter(|| black_box(run())));
+    }
     c.bench_function("forward_rigid_5000_steps", |b| {
         b.iter(|| {
             let mut car = HalfCar::new(p, 0.5).unwrap();

@@ -65,9 +65,14 @@ rows = [
     ("Kalman filter (lag 0), per sample", med("kalman_lag_0s_5000_samples") / 4999, 14000, ""),
     ("Kalman filter + fixed-lag smoother (2 s), per sample", med("kalman_lag_2s_5000_samples") / 4999, 20000, ""),
     ("Kalman filter + offline RTS smoother, per sample", med("kalman_offline_smoother_5000_samples") / 4999, 14200, ""),
-    # The delay-line smoother, n = 247 states: predict 2 n (8·13 + n), two
-    # scalar Joseph updates about 4 n² each, the backward pass about 6 n.
-    ("Joint rigid-road smoother (247 states), per sample", med("kalman_rigid_road_5000_samples") / 4999, 2 * 247 * (104 + 247) + 8 * 247 * 247 + 6 * 247, ""),
+    # The delay-line smoother, n = 257 states (247 line points). Covariance
+    # filter: predict 2 n (8·13 + n), two scalar Joseph updates about 4 n²
+    # each, the backward pass about 6 n. Invariant filter of rank a: per
+    # column of Y 10 n (P Hᵀ, front row, L Y) and 208 (A's vehicle rows);
+    # gain 6 n, mean 4 n + 208, backward 7 n: 17 n + 10 n a + 208 (a + 1).
+    ("Joint rigid-road smoother, covariance filter (n = 257), per sample", med("kalman_rigid_road_covariance_5000_samples") / 4999, 2 * 257 * (104 + 257) + 8 * 257 * 257 + 6 * 257, ""),
+    ("Joint rigid-road smoother, invariant filter (rank 4, no biases), per sample", med("kalman_rigid_road_5000_samples") / 4999, 17 * 257 + 10 * 257 * 4 + 208 * 5, "<= 20 us"),
+    ("Joint rigid-road smoother, invariant filter (rank 6, biases), per sample", med("kalman_rigid_road_biased_5000_samples") / 4999, 17 * 257 + 10 * 257 * 6 + 208 * 7, "<= 20 us"),
     ("FE track 140 m (234 elements), per step", med("track_234_elements_1000_steps") / 1000, 84 * dofs(234), "<= 10 us"),
     ("FE track 1 km (1667 elements), whole line", med("track_1km_whole_100_steps") / 100, 84 * dofs(1667), ""),
     ("FE track 10 km (16667 elements), whole line", med("track_10km_whole_10_steps") / 10, 84 * dofs(16667), ""),

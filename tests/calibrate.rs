@@ -119,7 +119,7 @@ fn band_error_percent(m: &Measured, road: &Profile, assumed: HalfCarParams) -> f
         kalman,
         &rigid(m),
         0.0,
-        RigidOptions { with_std: false },
+        RigidOptions::default(),
     )
     .unwrap();
     let y: Vec<f64> = e.axles.iter().map(|a| a.0).collect();

@@ -99,7 +99,7 @@ fn joint(road: &Profile, m: &Measured, noise: (f64, f64), bias: BiasPrior) -> (f
         acc_s: &m.acc_s,
         pitch_rate: &m.pitch_rate,
     };
-    let options = RigidOptions { with_std: false };
+    let options = RigidOptions::default();
     let k = with_bias(kalman(noise), bias);
     let est = smooth_rigid_pass(PARAMS, 0.5, k, &rp, 0.0, options).unwrap();
     let ys: Vec<f64> = est.axles.iter().map(|a| a.0).collect();
@@ -303,7 +303,10 @@ fn the_posterior_standard_deviation_covers_the_error() {
         acc_s: &m.acc_s,
         pitch_rate: &m.pitch_rate,
     };
-    let options = RigidOptions { with_std: true };
+    let options = RigidOptions {
+        with_std: true,
+        ..RigidOptions::default()
+    };
     let k = with_bias(kalman(noise), BIAS_PRIOR);
     let est = smooth_rigid_pass(PARAMS, 0.5, k, &rp, 0.0, options).unwrap();
     assert_eq!(est.y_std.len(), est.y.len());

@@ -293,7 +293,10 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
     let (y, y_std, y_2, bias) = match (o.method, o.surface) {
         (Method::Kalman, Surface::Road) => {
             let rp = pass.rigid();
-            let options = RigidOptions { with_std: true };
+            let options = RigidOptions {
+                with_std: true,
+                ..RigidOptions::default()
+            };
             let p = smooth_rigid_pass(
                 o.params,
                 KALMAN_GAMMA,

@@ -149,15 +149,8 @@ pub fn band_error_percent(
                 acc_s: &m.acc_s,
                 pitch_rate: &m.pitch_rate,
             };
-            let e = smooth_rigid_pass(
-                assumed,
-                0.5,
-                kalman,
-                &rp,
-                0.0,
-                RigidOptions { with_std: false },
-            )
-            .map_err(|e| fail(e.to_string()))?;
+            let e = smooth_rigid_pass(assumed, 0.5, kalman, &rp, 0.0, RigidOptions::default())
+                .map_err(|e| fail(e.to_string()))?;
             (m.x_front.clone(), e.axles.iter().map(|a| a.0).collect())
         }
     };

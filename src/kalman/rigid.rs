@@ -5,9 +5,12 @@
 //! road case at constant speed), and the two sensors' biases. The rear
 //! axle's input is interpolated in the line where the rear axle is, so the
 //! speed may vary from sample to sample (the delay is then variable, and
-//! the line as long as the wheelbase at the slowest speed). The filter
-//! costs O(n²) per sample through the structure of the transition (a shift
-//! and eight sparse vehicle rows). Smoothing is the Bryson–Frazier
+//! the line as long as the wheelbase at the slowest speed). The
+//! covariance filter costs O(n²) per sample through the structure of the
+//! transition (a shift and eight sparse vehicle rows). At constant speed
+//! the model is time-invariant and, without the variance, the
+//! Chandrasekhar recursions give the same gains in O(n α), α the rank of
+//! the covariance's change (4–12): see `invariant`. Smoothing is the Bryson–Frazier
 //! (adjoint) form of the RTS smoother, x_s(k) = x_p(k) + P_p(k) λ_k with
 //! λ_k = Hᵀ S_k⁻¹ ν_k + (I − K_k H)ᵀ Aᵀ λ_(k+1): it needs no inverse of a
 //! covariance and, since each profile point is read once, only one row of
@@ -19,6 +22,8 @@ use nalgebra::{Matrix4, SMatrix, Vector2, Vector4};
 use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams};
 use crate::kalman::{BiasPrior, KalmanError, KalmanParams, Model, Start, MOVING_ENTRY_STD};
 use crate::newmark::{Constants, NewmarkError};
+
+mod invariant;
 
 /// The smallest noise standard deviations [`smooth_rigid_road`] works with:
 /// bounce acceleration m/s², pitch rate rad/s.
@@ -55,6 +60,8 @@ pub struct RigidProfile {
     pub axles: Vec<(f64, f64)>,
     /// The smoothed biases at the start (accelerometer m/s², gyroscope rad/s).
     pub bias: (f64, f64),
+    /// The filter that ran.
+    pub filter: RigidFilter,
 }
 
 /// One profile under both axles of a vehicle on a rigid road at constant
@@ -90,12 +97,31 @@ pub fn smooth_rigid_road(
 }
 
 /// What [`smooth_rigid_pass`] returns beyond the profile (the biases it
-/// models are `kalman.bias`).
+/// models are `kalman.bias`), and how.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct RigidOptions {
     /// Whether to compute the profile's posterior standard deviation
-    /// (about doubles the cost).
+    /// (about doubles the cost, and needs the covariance filter).
     pub with_std: bool,
+    /// Use the covariance filter even where the invariant one applies
+    /// (to compare the two, or to time the covariance filter).
+    pub covariance: bool,
+}
+
+/// Which filter [`smooth_rigid_pass`] ran.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum RigidFilter {
+    /// The covariance filter, O(n²) a sample (n = 10 + the delay line's
+    /// points): any pass, and the variance.
+    #[default]
+    Covariance,
+    /// The Chandrasekhar recursions on a pass at constant speed without
+    /// the variance, O(n · rank) a sample: the rank of the covariance's
+    /// change at the start (4–12).
+    Invariant {
+        /// The rank.
+        rank: usize,
+    },
 }
 
 /// The joint rigid-road smoother over a pass at any (positive) speed:
@@ -131,34 +157,38 @@ pub fn smooth_rigid_pass(
             y_std: Vec::new(),
             axles: Vec::new(),
             bias: (0.0, 0.0),
+            filter: RigidFilter::Covariance,
         });
     }
-    let line = DelayLine::new(params, gamma, kalman, pass)?;
-    let (mut x, mut p) = line.prior(y_start)?;
-    let (x0, p0) = (x.clone(), p.clone());
-    let mut record = Record::new(nt, line.n);
-    let mut scratch = vec![0.0; line.n * line.n];
     for k in 1..nt {
         for (name, value) in [("acc_s", acc_s[k]), ("pitch_rate", pitch_rate[k])] {
             if !value.is_finite() {
                 return Err(KalmanError::Sample { name, value });
             }
         }
-        let overflow = KalmanError::Overflow {
-            acc_s: acc_s[k],
-            pitch_rate: pitch_rate[k],
-        };
-        line.predict(k - 1, &mut x, &mut p, &mut scratch);
-        record.front_pred[k] = x[line.front];
-        record.front_rows[k * line.n..(k + 1) * line.n]
-            .copy_from_slice(&p[line.front * line.n..(line.front + 1) * line.n]);
-        line.update(k, [acc_s[k], pitch_rate[k]], &mut x, &mut p, &mut record)
-            .ok_or(overflow.clone())?;
-        if !(x.iter().all(|v| v.is_finite()) && p[line.front * line.n + line.front].is_finite()) {
-            return Err(overflow);
-        }
     }
-    let smoothed = line.smooth(&record, &x0, &p0, options.with_std);
+    let line = DelayLine::new(params, gamma, kalman, pass)?;
+    let (x0, p0) = line.prior(y_start)?;
+    // A time-invariant pass goes the fast way (the same numbers to
+    // round-off); should its recursions fail, the covariance filter decides.
+    let fast = (!options.with_std && !options.covariance && line.invariant())
+        .then(|| line.forward_invariant(acc_s, pitch_rate, &x0, &p0))
+        .flatten()
+        .map(|forward| (forward.rank, line.smooth_invariant(&forward, &x0, &p0)));
+    let (smoothed, filter) = match fast {
+        Some((rank, (y, bias))) => (
+            Backward {
+                y,
+                var: Vec::new(),
+                bias,
+            },
+            RigidFilter::Invariant { rank },
+        ),
+        None => (
+            line.filter_and_smooth(acc_s, pitch_rate, &x0, &p0, options.with_std)?,
+            RigidFilter::Covariance,
+        ),
+    };
     if !(smoothed.y.iter().all(|v| v.is_finite()) && smoothed.var.iter().all(|v| v.is_finite())) {
         return Err(KalmanError::Overflow {
             acc_s: f64::NAN,
@@ -173,6 +203,7 @@ pub fn smooth_rigid_pass(
         y: smoothed.y,
         y_std: smoothed.var.iter().map(|v| v.max(0.0).sqrt()).collect(),
         bias: smoothed.bias,
+        filter,
     })
 }
 
@@ -338,6 +369,38 @@ impl<'a> DelayLine<'a> {
         })
     }
 
+    /// The covariance filter over the pass from the prior (x0, P0), then
+    /// the backward pass: O(n²) a sample, for any pass.
+    fn filter_and_smooth(
+        &self,
+        acc_s: &[f64],
+        pitch_rate: &[f64],
+        x0: &[f64],
+        p0: &[f64],
+        with_std: bool,
+    ) -> Result<Backward, KalmanError> {
+        let (n, nt) = (self.n, acc_s.len());
+        let (mut x, mut p) = (x0.to_vec(), p0.to_vec());
+        let mut record = Record::new(nt, n);
+        let mut scratch = vec![0.0; n * n];
+        for k in 1..nt {
+            let overflow = KalmanError::Overflow {
+                acc_s: acc_s[k],
+                pitch_rate: pitch_rate[k],
+            };
+            self.predict(k - 1, &mut x, &mut p, &mut scratch);
+            record.front_pred[k] = x[self.front];
+            record.front_rows[k * n..(k + 1) * n]
+                .copy_from_slice(&p[self.front * n..(self.front + 1) * n]);
+            self.update(k, [acc_s[k], pitch_rate[k]], &mut x, &mut p, &mut record)
+                .ok_or(overflow.clone())?;
+            if !(x.iter().all(|v| v.is_finite()) && p[self.front * n + self.front].is_finite()) {
+                return Err(overflow);
+            }
+        }
+        Ok(self.smooth(&record, x0, p0, with_std))
+    }
+
     /// The position of global profile point `g`, m.
     fn position(&self, g: isize) -> f64 {
         point_position(self.x_front, self.spacing0, g)
@@ -405,32 +468,38 @@ impl<'a> DelayLine<'a> {
         let (n, np, front) = (self.n, self.np, self.front);
         let car = HalfCar::new(self.params, self.gamma)?;
         let s_inf = car.static_influence();
-        // state = G z, z = (y_front, w_1, …): point i is y_front plus the
-        // increments ahead of it; the vehicle follows statically.
-        let mut g = vec![0.0; n * np];
+        // Point i is y_front plus the np − 1 − i increments ahead of it:
+        // cov(y_i, y_j) = initial + q0 (np − 1 − max(i, j)). The vehicle
+        // follows statically, u = S (y_front, y_rear): its rows are those
+        // combinations of the profile's. O(n²).
+        let initial = self.model.kalman.initial_std.powi(2);
+        let q0 = self.q_per_metre * self.spacing0;
+        let mut p = vec![0.0; n * n];
         for i in 0..np {
-            g[(8 + i) * np] = 1.0;
-            for j in (i + 1)..np {
-                g[(8 + i) * np + (np - j)] = 1.0;
+            for j in 0..np {
+                p[(8 + i) * n + 8 + j] = initial + q0 * (np - 1 - i.max(j)) as f64;
             }
         }
         let rear = self.rear_weights(0);
-        for c in 0..np {
-            let y2 = rear.iter().map(|&(i, w)| w * g[i * np + c]).sum::<f64>();
-            let u = s_inf * Vector2::new(g[front * np + c], y2);
-            for r in 0..4 {
-                g[r * np + c] = u[r];
+        let weights: Vec<[(usize, f64); 3]> = (0..4)
+            .map(|r| {
+                [
+                    (front, s_inf[(r, 0)]),
+                    (rear[0].0, s_inf[(r, 1)] * rear[0].1),
+                    (rear[1].0, s_inf[(r, 1)] * rear[1].1),
+                ]
+            })
+            .collect();
+        for (r, w) in weights.iter().enumerate() {
+            for j in 8..8 + np {
+                let v: f64 = w.iter().map(|&(i, a)| a * p[i * n + j]).sum();
+                p[r * n + j] = v;
+                p[j * n + r] = v;
             }
         }
-        let initial = self.model.kalman.initial_std.powi(2);
-        let q0 = self.q_per_metre * self.spacing0;
-        let var: Vec<f64> = (0..np).map(|c| if c == 0 { initial } else { q0 }).collect();
-        let mut p = vec![0.0; n * n];
-        for r1 in 0..8 + np {
-            for r2 in 0..8 + np {
-                p[r1 * n + r2] = (0..np)
-                    .map(|c| g[r1 * np + c] * var[c] * g[r2 * np + c])
-                    .sum();
+        for (r1, w) in weights.iter().enumerate() {
+            for r2 in 0..4 {
+                p[r1 * n + r2] = w.iter().map(|&(i, a)| a * p[i * n + r2]).sum();
             }
         }
         if self.model.kalman.start == Start::Moving {
@@ -449,13 +518,14 @@ impl<'a> DelayLine<'a> {
         Ok((x, p))
     }
 
-    /// The mean's step from sample k to k + 1.
-    fn step_mean(&self, rows: &StepRows, x: &[f64]) -> Vec<f64> {
-        let mut next: Vec<f64> = (0..self.n).map(|r| x[self.src(r)]).collect();
-        for (r, row) in rows.vehicle.iter().enumerate() {
-            next[r] = row.iter().map(|&(c, a)| a * x[c]).sum();
+    /// out = A x for the step of `rows`.
+    fn apply(&self, rows: &StepRows, x: &[f64], out: &mut [f64]) {
+        for (r, o) in out.iter_mut().enumerate() {
+            *o = x[self.src(r)];
         }
-        next
+        for (r, row) in rows.vehicle.iter().enumerate() {
+            out[r] = row.iter().map(|&(c, a)| a * x[c]).sum();
+        }
     }
 
     /// x = A x; P = A P Aᵀ + q b bᵀ (+ the biases' walks), through the
@@ -463,7 +533,9 @@ impl<'a> DelayLine<'a> {
     fn predict(&self, k: usize, x: &mut Vec<f64>, p: &mut [f64], t: &mut [f64]) {
         let n = self.n;
         let rows = self.step_rows(k);
-        *x = self.step_mean(&rows, x);
+        let mut next = vec![0.0; n];
+        self.apply(&rows, x, &mut next);
+        *x = next;
         for r in 0..n {
             let row = &mut t[r * n..(r + 1) * n];
             if r < 8 {
@@ -623,27 +695,14 @@ impl<'a> DelayLine<'a> {
                 u.fill(0.0);
             }
             if k == 0 {
-                // No measurement at the start.
-                for i in 0..np {
-                    let row = &p0[(8 + i) * n..(9 + i) * n];
-                    y[i] = x0[8 + i] + row.iter().zip(&u).map(|(a, b)| a * b).sum::<f64>();
-                    if with_std {
-                        var[i] = p0[(8 + i) * n + 8 + i] - quad(&big, row);
+                let bias = self.at_start(&u, x0, p0, &mut y);
+                if with_std {
+                    for (i, v) in var[..np].iter_mut().enumerate() {
+                        let row = &p0[(8 + i) * n..(9 + i) * n];
+                        *v = p0[(8 + i) * n + 8 + i] - quad(&big, row);
                     }
                 }
-                let bias = |b: usize| {
-                    x0[b]
-                        + p0[b * n..(b + 1) * n]
-                            .iter()
-                            .zip(&u)
-                            .map(|(a, c)| a * c)
-                            .sum::<f64>()
-                };
-                return Backward {
-                    y,
-                    var,
-                    bias: (bias(self.bias_acc), bias(self.bias_rate)),
-                };
+                return Backward { y, var, bias };
             }
             // Through the two scalar updates, the last one first.
             for m in [1, 0] {
@@ -667,6 +726,25 @@ impl<'a> DelayLine<'a> {
             }
         }
         unreachable!("the loop returns at k = 0")
+    }
+
+    /// The points behind the front at the start and the biases, from
+    /// x_s(0) = x_0 + P_0 u with u = Aᵀ λ_1 (there is no measurement at
+    /// sample 0): fills y[..np], returns the biases.
+    fn at_start(&self, u: &[f64], x0: &[f64], p0: &[f64], y: &mut [f64]) -> (f64, f64) {
+        let n = self.n;
+        let smoothed = |i: usize| {
+            x0[i]
+                + p0[i * n..(i + 1) * n]
+                    .iter()
+                    .zip(u)
+                    .map(|(a, b)| a * b)
+                    .sum::<f64>()
+        };
+        for (i, yi) in y[..self.np].iter_mut().enumerate() {
+            *yi = smoothed(8 + i);
+        }
+        (smoothed(self.bias_acc), smoothed(self.bias_rate))
     }
 
     /// Λ ← Aᵀ Λ A through the structure (`t` is n × n scratch).

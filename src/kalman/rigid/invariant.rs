@@ -1,0 +1,509 @@
+//! The joint smoother's filter on a time-invariant pass (uniform spacing:
+//! constant speed) by the Chandrasekhar recursions of Morf, Sidhu and
+//! Kailath: the gain without the covariance.
+//!
+//! With A, H, Q and R the same at every sample, the change of the
+//! predicted covariance δ_k = P_(k+1) − P_k obeys
+//! δ_(k+1) = A L_k (δ_k − δ_k Hᵀ S_(k+1)⁻¹ H δ_k) L_kᵀ Aᵀ, L_k = I − K_k H,
+//! so its rank never grows. The prior (the car at rest on a random walk
+//! that shifts along the line) is nearly shift-invariant: δ has a rank α
+//! of 4–12 (more with a moving start and the biases), and δ = Y M Yᵀ
+//! (Y n × α, M α × α) carries P Hᵀ, S and the front row of P from sample
+//! to sample in O(n α) where the covariance costs O(n²).
+//!
+//! The gain does not settle: the constant biases' variances fall as 1/k,
+//! and the profile's level is not observable (its variance grows). So
+//! every sample's gain is kept, as the covariance filter keeps its.
+
+use nalgebra::{DMatrix, Matrix2, Vector2};
+
+use super::{DelayLine, StepRows};
+
+/// Relative size below which a part of δ is round-off.
+const NEGLIGIBLE: f64 = 1e-14;
+
+/// Entries of Y below this are set to zero: the parts of δ that decay
+/// would otherwise go on to subnormal numbers, which are slow. Their
+/// contribution to δ, y² M, is then below 1e-300 of M.
+const UNDERFLOW: f64 = 1e-150;
+
+/// What the invariant filter hands the backward pass, per sample k ≥ 1.
+pub(super) struct Forward {
+    // The gain K_k (its two columns, n each) and row `front` of P_p(k).
+    gains: Vec<f64>,
+    front_rows: Vec<f64>,
+    // S_k⁻¹ ν_k and x_p(k)[front] at every sample.
+    scaled_innovation: Vec<[f64; 2]>,
+    front_pred: Vec<f64>,
+    /// The rank of δ at the start.
+    pub(super) rank: usize,
+}
+
+impl Forward {
+    /// Where sample k ≥ 1's gain and front row are stored.
+    fn at(&self, k: usize) -> usize {
+        k - 1
+    }
+}
+
+impl DelayLine<'_> {
+    /// Whether the transition is the same at every sample: the spacing
+    /// uniform and the rear axle at the same place within the line, both
+    /// to 1e-6 of a spacing.
+    pub(super) fn invariant(&self) -> bool {
+        let nt = self.x_front.len();
+        if nt < 3 {
+            return false;
+        }
+        let s0 = self.spacing0;
+        let uniform = self
+            .x_front
+            .windows(2)
+            .all(|w| ((w[1] - w[0]) - s0).abs() <= 1e-6 * s0);
+        let first = self.rear_weights(0);
+        uniform
+            && (0..nt).all(|k| {
+                let w = self.rear_weights(k);
+                w[0].0 == first[0].0 && (w[1].1 - first[1].1).abs() <= 1e-6
+            })
+    }
+
+    /// The filter over a time-invariant pass from the prior (x0, P0):
+    /// P_1 and P_2 densely, then the recursions. None if an innovation
+    /// variance is not positive or a value not finite.
+    pub(super) fn forward_invariant(
+        &self,
+        acc_s: &[f64],
+        pitch_rate: &[f64],
+        x0: &[f64],
+        p0: &[f64],
+    ) -> Option<Forward> {
+        let (n, nt, f) = (self.n, acc_s.len(), self.front);
+        let rows = self.step_rows(0);
+        let h = [self.h_row(0), self.h_row(1)];
+        let r = Matrix2::new(self.model.r[(0, 0)], 0.0, 0.0, self.model.r[(1, 1)]);
+        let mut x = x0.to_vec();
+        let mut p = p0.to_vec();
+        let mut scratch = vec![0.0; n * n];
+        self.predict(0, &mut x, &mut p, &mut scratch);
+        // P_1 Hᵀ and S_1; then δ_1 = P_2 − P_1 from P_1⁺ densely.
+        let mut ph = [vec![0.0; n], vec![0.0; n]];
+        for (m, col) in ph.iter_mut().enumerate() {
+            for (i, c) in col.iter_mut().enumerate() {
+                *c = h[m].iter().map(|&(j, v)| p[i * n + j] * v).sum();
+            }
+        }
+        let mut s = innovation_variance(&h, &ph, r);
+        let s_inv = s.try_inverse()?;
+        let mut delta = p.clone();
+        for i in 0..n {
+            let a = s_inv * Vector2::new(ph[0][i], ph[1][i]);
+            for j in 0..n {
+                delta[i * n + j] -= a[0] * ph[0][j] + a[1] * ph[1][j];
+            }
+        }
+        let mut dummy = vec![0.0; n];
+        self.predict(1, &mut dummy, &mut delta, &mut scratch);
+        for (d, p) in delta.iter_mut().zip(&p) {
+            *d -= p;
+        }
+        // δ is a difference of covariances: below this it is their round-off.
+        let floor = 64.0 * f64::EPSILON * p.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        let mut factor = Factor::new(&delta, n, floor);
+        let rank = factor.alpha;
+        drop(delta);
+        drop(scratch);
+        let mut row = p[f * n..(f + 1) * n].to_vec();
+        drop(p);
+
+        let mut out = Forward {
+            gains: Vec::with_capacity(2 * n * nt),
+            front_rows: Vec::with_capacity(n * nt),
+            scaled_innovation: vec![[0.0; 2]; nt],
+            front_pred: vec![0.0; nt],
+            rank,
+        };
+        let mut gain = [vec![0.0; n], vec![0.0; n]];
+        let mut next = vec![0.0; n];
+        for k in 1..nt {
+            let s_inv = s.try_inverse()?;
+            let [gain0, gain1] = &mut gain;
+            for ((g0, g1), (p0, p1)) in gain0
+                .iter_mut()
+                .zip(gain1.iter_mut())
+                .zip(ph[0].iter().zip(&ph[1]))
+            {
+                *g0 = s_inv[(0, 0)] * p0 + s_inv[(0, 1)] * p1;
+                *g1 = s_inv[(1, 0)] * p0 + s_inv[(1, 1)] * p1;
+            }
+            out.gains.extend_from_slice(&gain[0]);
+            out.gains.extend_from_slice(&gain[1]);
+            out.front_rows.extend_from_slice(&row);
+            let hx = Vector2::new(dot_sparse(&h[0], &x), dot_sparse(&h[1], &x));
+            let nu = Vector2::new(acc_s[k], pitch_rate[k]) - hx;
+            let s_nu = s_inv * nu;
+            out.scaled_innovation[k] = [s_nu[0], s_nu[1]];
+            out.front_pred[k] = x[f];
+            for (i, xi) in x.iter_mut().enumerate() {
+                *xi += gain[0][i] * nu[0] + gain[1][i] * nu[1];
+            }
+            if !x.iter().all(|v| v.is_finite()) {
+                return None;
+            }
+            if k + 1 == nt {
+                break;
+            }
+            self.apply(&rows, &x, &mut next);
+            std::mem::swap(&mut x, &mut next);
+            factor.step(self, &rows, &h, &gain, &mut s, &mut ph, &mut row)?;
+        }
+        Some(out)
+    }
+
+    /// The backward pass over an invariant filter's record: as
+    /// [`DelayLine::smooth`] without the variance, with the joint update.
+    pub(super) fn smooth_invariant(
+        &self,
+        forward: &Forward,
+        x0: &[f64],
+        p0: &[f64],
+    ) -> (Vec<f64>, (f64, f64)) {
+        let (n, np) = (self.n, self.np);
+        let nt = forward.front_pred.len();
+        let rows = self.step_rows(0);
+        let h = [self.h_row(0), self.h_row(1)];
+        let mut y = vec![0.0; nt + np - 1];
+        let mut lambda = vec![0.0; n];
+        let mut u = vec![0.0; n];
+        for k in (1..nt).rev() {
+            if k + 1 < nt {
+                self.transpose_apply(&rows, &lambda, &mut u);
+            } else {
+                u.fill(0.0);
+            }
+            let at = forward.at(k);
+            let g = &forward.gains[at * 2 * n..(at + 1) * 2 * n];
+            let si = forward.scaled_innovation[k];
+            // λ = u + Hᵀ (S⁻¹ν − Kᵀ u).
+            let d: [f64; 2] = std::array::from_fn(|m| {
+                si[m]
+                    - g[m * n..(m + 1) * n]
+                        .iter()
+                        .zip(&u)
+                        .map(|(a, b)| a * b)
+                        .sum::<f64>()
+            });
+            lambda.copy_from_slice(&u);
+            for (m, hm) in h.iter().enumerate() {
+                for &(c, hc) in hm {
+                    lambda[c] += hc * d[m];
+                }
+            }
+            let row = &forward.front_rows[at * n..(at + 1) * n];
+            y[k + np - 1] =
+                forward.front_pred[k] + row.iter().zip(&lambda).map(|(a, b)| a * b).sum::<f64>();
+        }
+        self.transpose_apply(&rows, &lambda, &mut u);
+        let bias = self.at_start(&u, x0, p0, &mut y);
+        (y, bias)
+    }
+}
+
+fn dot_sparse(row: &[(usize, f64)], x: &[f64]) -> f64 {
+    row.iter().map(|&(c, v)| v * x[c]).sum()
+}
+
+/// H P Hᵀ + R from the two columns of P Hᵀ.
+fn innovation_variance(
+    h: &[Vec<(usize, f64)>; 2],
+    ph: &[Vec<f64>; 2],
+    r: Matrix2<f64>,
+) -> Matrix2<f64> {
+    let mut s = r;
+    for a in 0..2 {
+        for b in 0..2 {
+            s[(a, b)] += dot_sparse(&h[a], &ph[b]);
+        }
+    }
+    0.5 * (s + s.transpose())
+}
+
+/// δ_k = Y M Yᵀ: Y n × α column by column, M α × α.
+struct Factor {
+    y: Vec<f64>,
+    m: DMatrix<f64>,
+    alpha: usize,
+}
+
+impl Factor {
+    /// The factor of a symmetric n × n matrix of low rank: pivoted
+    /// Gram–Schmidt on its columns spans its range, the eigenvalues of
+    /// its compression give M; parts below [`NEGLIGIBLE`] of the largest
+    /// are dropped.
+    fn new(d: &[f64], n: usize, floor: f64) -> Self {
+        let column = |j: usize| -> Vec<f64> { (0..n).map(|i| d[i * n + j]).collect() };
+        let norm2 = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>();
+        let mut residual: Vec<f64> = (0..n).map(|j| norm2(&column(j))).collect();
+        let scale = residual.iter().cloned().fold(0.0, f64::max).sqrt();
+        let mut basis: Vec<Vec<f64>> = Vec::new();
+        let mut images: Vec<Vec<f64>> = Vec::new();
+        let project_out = |basis: &[Vec<f64>], v: &mut Vec<f64>| {
+            for _ in 0..2 {
+                for q in basis {
+                    let c: f64 = q.iter().zip(v.iter()).map(|(a, b)| a * b).sum();
+                    for (vi, qi) in v.iter_mut().zip(q) {
+                        *vi -= c * qi;
+                    }
+                }
+            }
+        };
+        let mut exact = false;
+        while basis.len() < n {
+            let (j, _) = residual
+                .iter()
+                .enumerate()
+                .max_by(|a, b| a.1.total_cmp(b.1))
+                .expect("n > 0");
+            let mut v = column(j);
+            project_out(&basis, &mut v);
+            let norm = norm2(&v).sqrt();
+            if norm.is_nan() || norm <= floor.max(NEGLIGIBLE * scale) {
+                // The downdated norms lose their digits as they fall:
+                // recompute them once before deciding the range is spanned.
+                if exact {
+                    break;
+                }
+                for (jj, r) in residual.iter_mut().enumerate() {
+                    let mut c = column(jj);
+                    project_out(&basis, &mut c);
+                    *r = norm2(&c);
+                }
+                exact = true;
+                continue;
+            }
+            exact = false;
+            v.iter_mut().for_each(|x| *x /= norm);
+            let image: Vec<f64> = (0..n)
+                .map(|i| {
+                    d[i * n..(i + 1) * n]
+                        .iter()
+                        .zip(&v)
+                        .map(|(a, b)| a * b)
+                        .sum()
+                })
+                .collect();
+            for (rj, dj) in residual.iter_mut().zip(&image) {
+                *rj -= dj * dj;
+            }
+            residual[j] = 0.0;
+            basis.push(v);
+            images.push(image);
+        }
+        let r = basis.len();
+        let b = DMatrix::from_fn(r, r, |a, c| {
+            let x: f64 = basis[a].iter().zip(&images[c]).map(|(p, q)| p * q).sum();
+            let y: f64 = basis[c].iter().zip(&images[a]).map(|(p, q)| p * q).sum();
+            0.5 * (x + y)
+        });
+        let eig = b.symmetric_eigen();
+        let largest = eig.eigenvalues.abs().max();
+        let kept: Vec<usize> = (0..r)
+            .filter(|&i| eig.eigenvalues[i].abs() > floor.max(NEGLIGIBLE * largest))
+            .collect();
+        let alpha = kept.len();
+        let mut y = vec![0.0; n * alpha];
+        for (e, &col) in kept.iter().enumerate() {
+            for (a, q) in basis.iter().enumerate() {
+                let w = eig.eigenvectors[(a, col)];
+                for (yi, qi) in y[e * n..(e + 1) * n].iter_mut().zip(q) {
+                    *yi += w * qi;
+                }
+            }
+        }
+        let m = DMatrix::from_fn(alpha, alpha, |a, c| {
+            if a == c {
+                eig.eigenvalues[kept[a]]
+            } else {
+                0.0
+            }
+        });
+        Self { y, m, alpha }
+    }
+
+    /// From δ_k to δ_(k+1): S, P Hᵀ and the front row of P become sample
+    /// k + 1's; `gain` is K_k. None if S stops being positive definite.
+    #[allow(clippy::too_many_arguments)]
+    fn step(
+        &mut self,
+        line: &DelayLine,
+        rows: &StepRows,
+        h: &[Vec<(usize, f64)>; 2],
+        gain: &[Vec<f64>; 2],
+        s: &mut Matrix2<f64>,
+        ph: &mut [Vec<f64>; 2],
+        row: &mut [f64],
+    ) -> Option<()> {
+        let (n, alpha, f) = (line.n, self.alpha, line.front);
+        let y = &mut self.y;
+        // H Y (2 × α), then M (HY)ᵀ (α × 2) and the front row's weights.
+        let hy = DMatrix::from_fn(2, alpha, |m, a| {
+            h[m].iter().map(|&(c, v)| v * y[a * n + c]).sum()
+        });
+        let my = &self.m * hy.transpose();
+        let w = &self.m * DMatrix::from_fn(alpha, 1, |a, _| y[a * n + f]);
+        let ds = &hy * &my;
+        // P Hᵀ += Y (M (HY)ᵀ), row += Y (M Y[f]ᵀ), then Y ← Y − K (HY):
+        // axpys over whole columns.
+        let [ph0, ph1] = ph;
+        for (a, col) in y.chunks_exact_mut(n).enumerate() {
+            let (c0, c1, cw) = (my[(a, 0)], my[(a, 1)], w[a]);
+            let (b0, b1) = (hy[(0, a)], hy[(1, a)]);
+            for ((((v, p0), p1), r), (g0, g1)) in col
+                .iter_mut()
+                .zip(ph0.iter_mut())
+                .zip(ph1.iter_mut())
+                .zip(row.iter_mut())
+                .zip(gain[0].iter().zip(&gain[1]))
+            {
+                *p0 += *v * c0;
+                *p1 += *v * c1;
+                *r += *v * cw;
+                let next = *v - (g0 * b0 + g1 * b1);
+                *v = if next.abs() < UNDERFLOW { 0.0 } else { next };
+            }
+        }
+        // Y ← A (L_k Y): each column's vehicle rows from its old rows,
+        // then the shift.
+        for col in y.chunks_exact_mut(n) {
+            let mut vehicle = [0.0; 8];
+            for (o, entries) in vehicle.iter_mut().zip(&rows.vehicle) {
+                *o = entries.iter().map(|&(c, a)| a * col[c]).sum();
+            }
+            col.copy_within(9..=f, 8);
+            col[..8].copy_from_slice(&vehicle);
+        }
+        *s += Matrix2::new(ds[(0, 0)], ds[(0, 1)], ds[(1, 0)], ds[(1, 1)]);
+        *s = 0.5 * (*s + s.transpose());
+        if !(s[(0, 0)] > 0.0 && s.determinant() > 0.0) {
+            return None;
+        }
+        // M ← M − M (HY)ᵀ S_(k+1)⁻¹ (HY) M.
+        let s_inv = s.try_inverse()?;
+        let s_inv = DMatrix::from_fn(2, 2, |i, j| s_inv[(i, j)]);
+        self.m -= &my * s_inv * my.transpose();
+        self.m = 0.5 * (&self.m + self.m.transpose());
+        Some(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::*;
+    use crate::band::{band_error, BAND};
+    use crate::halfcar::simulate_rigid;
+    use crate::road::{white_noise, RoadSpec};
+
+    /// The road case at 20 m/s, 1 kHz (n = 257), sensors with noise of
+    /// 0.01 m/s² and 1e-4 rad/s and an accelerometer bias of 0.02 m/s²:
+    /// positions, acc_s, pitch rate, the profile under the front axle.
+    fn pass(samples: usize) -> [Vec<f64>; 4] {
+        let p = HalfCarParams::ROAD;
+        let road = RoadSpec {
+            length: 0.02 * samples as f64 + 10.0,
+            ..RoadSpec::default()
+        }
+        .generate()
+        .unwrap();
+        let x0 = p.wheelbase() + 1.0;
+        let x: Vec<f64> = (0..samples).map(|k| x0 + 0.02 * k as f64).collect();
+        let y1: Vec<f64> = x.iter().map(|x| road.elevation(*x).unwrap()).collect();
+        let y2: Vec<f64> = x
+            .iter()
+            .map(|x| road.elevation(x - p.wheelbase()).unwrap())
+            .collect();
+        let t: Vec<f64> = (0..samples).map(|k| k as f64 * 1e-3).collect();
+        let states = simulate_rigid(p, 0.5, &t, &y1, &y2).unwrap();
+        let na = white_noise(3, 0.01, samples);
+        let nr = white_noise(4, 1e-4, samples);
+        let acc = states
+            .iter()
+            .zip(&na)
+            .map(|(s, e)| s.acc_s() + 0.02 + e)
+            .collect();
+        let rate = states
+            .iter()
+            .zip(&nr)
+            .map(|(s, e)| s.pitch_rate() + e)
+            .collect();
+        [x, acc, rate, y1]
+    }
+
+    /// Both filters on one pass: the band errors (fast, covariance) and
+    /// of their difference over the band RMS of the truth, and the rank.
+    fn both(kalman: KalmanParams, samples: usize) -> ([f64; 3], usize) {
+        let [x, acc, rate, truth] = pass(samples);
+        let pass = RigidPass {
+            dt: 1e-3,
+            x_front: &x,
+            acc_s: &acc,
+            pitch_rate: &rate,
+        };
+        let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass).unwrap();
+        assert!(line.invariant());
+        let (x0, p0) = line.prior(0.0).unwrap();
+        let forward = line.forward_invariant(&acc, &rate, &x0, &p0).unwrap();
+        let (fast, _) = line.smooth_invariant(&forward, &x0, &p0);
+        let dense = line
+            .filter_and_smooth(&acc, &rate, &x0, &p0, false)
+            .unwrap();
+        let front = |y: &[f64]| y[line.np - 1..].to_vec();
+        let (fast_err, rms) = band_error(&x, &front(&fast), &truth, 0.02, BAND).unwrap();
+        let (dense_err, _) = band_error(&x, &front(&dense.y), &truth, 0.02, BAND).unwrap();
+        let diff: Vec<f64> = fast.iter().zip(&dense.y).map(|(a, b)| a - b).collect();
+        let zero = vec![0.0; x.len()];
+        let (diff_err, _) = band_error(&x, &front(&diff), &zero, 0.02, BAND).unwrap();
+        (
+            [fast_err / rms, dense_err / rms, diff_err / rms],
+            forward.rank,
+        )
+    }
+
+    #[test]
+    fn invariant_filter_gives_the_covariance_filters_profile() {
+        let bias = BiasPrior {
+            acc_std: 0.1,
+            pitch_rate_std: 1e-3,
+            acc_walk: 0.0,
+            pitch_rate_walk: 0.0,
+        };
+        let walk = BiasPrior {
+            acc_walk: 1e-3,
+            pitch_rate_walk: 1e-5,
+            ..bias
+        };
+        // (start, bias, measured band difference / band RMS, rank).
+        for (start, bias, measured, rank) in [
+            (Start::Rest, BiasPrior::default(), 1.6e-5, 4),
+            (Start::Rest, bias, 1.0e-5, 6),
+            (Start::Moving, bias, 1.0e-3, 12),
+            (Start::Rest, walk, 2.7e-6, 6),
+        ] {
+            let kalman = KalmanParams {
+                noise_acc: 0.01,
+                noise_pitch_rate: 1e-4,
+                speed: 20.0,
+                bias,
+                start,
+                ..KalmanParams::default()
+            };
+            let ([fast, dense, diff], got) = both(kalman, 5000);
+            eprintln!(
+                "{start:?}, {bias:?}: band error {:.4} % (covariance filter {:.4} %), difference {diff:.2e}, rank {got}",
+                100.0 * fast,
+                100.0 * dense
+            );
+            assert_eq!(got, rank);
+            assert!(diff <= 2.0 * measured, "{diff:e}");
+        }
+    }
+}
