@@ -506,4 +506,50 @@ mod tests {
             assert!(diff <= 2.0 * measured, "{diff:e}");
         }
     }
+
+    #[test]
+    fn the_covariance_filter_takes_what_the_invariant_one_cannot() {
+        let [x, acc, rate, _] = pass(600);
+        let kalman = KalmanParams {
+            noise_acc: 0.01,
+            noise_pitch_rate: 1e-4,
+            speed: 20.0,
+            ..KalmanParams::default()
+        };
+        let run = |x: &[f64], options: RigidOptions| {
+            let pass = RigidPass {
+                dt: 1e-3,
+                x_front: x,
+                acc_s: &acc,
+                pitch_rate: &rate,
+            };
+            smooth_rigid_pass(HalfCarParams::ROAD, 0.5, kalman, &pass, 0.0, options)
+                .unwrap()
+                .filter
+        };
+        let std = RigidOptions {
+            with_std: true,
+            ..RigidOptions::default()
+        };
+        let forced = RigidOptions {
+            covariance: true,
+            ..RigidOptions::default()
+        };
+        assert_eq!(
+            run(&x, RigidOptions::default()),
+            RigidFilter::Invariant { rank: 4 }
+        );
+        assert_eq!(run(&x, std), RigidFilter::Covariance);
+        assert_eq!(run(&x, forced), RigidFilter::Covariance);
+        // A speed 1 % higher over the second half.
+        let varying: Vec<f64> = x
+            .iter()
+            .enumerate()
+            .map(|(k, &x)| x + 0.0002 * k.saturating_sub(300) as f64)
+            .collect();
+        assert_eq!(
+            run(&varying, RigidOptions::default()),
+            RigidFilter::Covariance
+        );
+    }
 }
