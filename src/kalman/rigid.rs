@@ -518,24 +518,23 @@ impl<'a> DelayLine<'a> {
         Ok((x, p))
     }
 
-    /// out = A x for the step of `rows`.
-    fn apply(&self, rows: &StepRows, x: &[f64], out: &mut [f64]) {
-        for (r, o) in out.iter_mut().enumerate() {
-            *o = x[self.src(r)];
+    /// x ← A x for the step of `rows`: the vehicle rows from the old x,
+    /// then the line's shift (see [`DelayLine::src`]).
+    fn apply(&self, rows: &StepRows, x: &mut [f64]) {
+        let mut vehicle = [0.0; 8];
+        for (o, row) in vehicle.iter_mut().zip(&rows.vehicle) {
+            *o = row.iter().map(|&(c, a)| a * x[c]).sum();
         }
-        for (r, row) in rows.vehicle.iter().enumerate() {
-            out[r] = row.iter().map(|&(c, a)| a * x[c]).sum();
-        }
+        x.copy_within(9..=self.front, 8);
+        x[..8].copy_from_slice(&vehicle);
     }
 
     /// x = A x; P = A P Aᵀ + q b bᵀ (+ the biases' walks), through the
     /// structure (`t` is n × n scratch), from sample k to k + 1.
-    fn predict(&self, k: usize, x: &mut Vec<f64>, p: &mut [f64], t: &mut [f64]) {
+    fn predict(&self, k: usize, x: &mut [f64], p: &mut [f64], t: &mut [f64]) {
         let n = self.n;
         let rows = self.step_rows(k);
-        let mut next = vec![0.0; n];
-        self.apply(&rows, x, &mut next);
-        *x = next;
+        self.apply(&rows, x);
         for r in 0..n {
             let row = &mut t[r * n..(r + 1) * n];
             if r < 8 {

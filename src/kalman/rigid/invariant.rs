@@ -29,7 +29,8 @@ const UNDERFLOW: f64 = 1e-150;
 
 /// What the invariant filter hands the backward pass, per sample k ≥ 1.
 pub(super) struct Forward {
-    // The gain K_k (its two columns, n each) and row `front` of P_p(k).
+    // The gain K_k (its two columns, n each) and row `front` of P_p(k),
+    // from sample 1 on.
     gains: Vec<f64>,
     front_rows: Vec<f64>,
     // S_k⁻¹ ν_k and x_p(k)[front] at every sample.
@@ -37,13 +38,6 @@ pub(super) struct Forward {
     front_pred: Vec<f64>,
     /// The rank of δ at the start.
     pub(super) rank: usize,
-}
-
-impl Forward {
-    /// Where sample k ≥ 1's gain and front row are stored.
-    fn at(&self, k: usize) -> usize {
-        k - 1
-    }
 }
 
 impl DelayLine<'_> {
@@ -124,7 +118,6 @@ impl DelayLine<'_> {
             rank,
         };
         let mut gain = [vec![0.0; n], vec![0.0; n]];
-        let mut next = vec![0.0; n];
         for k in 1..nt {
             let s_inv = s.try_inverse()?;
             let [gain0, gain1] = &mut gain;
@@ -153,8 +146,7 @@ impl DelayLine<'_> {
             if k + 1 == nt {
                 break;
             }
-            self.apply(&rows, &x, &mut next);
-            std::mem::swap(&mut x, &mut next);
+            self.apply(&rows, &mut x);
             factor.step(self, &rows, &h, &gain, &mut s, &mut ph, &mut row)?;
         }
         Some(out)
@@ -181,7 +173,7 @@ impl DelayLine<'_> {
             } else {
                 u.fill(0.0);
             }
-            let at = forward.at(k);
+            let at = k - 1;
             let g = &forward.gains[at * 2 * n..(at + 1) * 2 * n];
             let si = forward.scaled_innovation[k];
             // λ = u + Hᵀ (S⁻¹ν − Kᵀ u).
@@ -238,8 +230,8 @@ struct Factor {
 impl Factor {
     /// The factor of a symmetric n × n matrix of low rank: pivoted
     /// Gram–Schmidt on its columns spans its range, the eigenvalues of
-    /// its compression give M; parts below [`NEGLIGIBLE`] of the largest
-    /// are dropped.
+    /// its compression give M; parts below [`NEGLIGIBLE`] of the largest,
+    /// or below `floor` (the round-off of the matrix), are dropped.
     fn new(d: &[f64], n: usize, floor: f64) -> Self {
         let column = |j: usize| -> Vec<f64> { (0..n).map(|i| d[i * n + j]).collect() };
         let norm2 = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>();
@@ -372,15 +364,9 @@ impl Factor {
                 *v = if next.abs() < UNDERFLOW { 0.0 } else { next };
             }
         }
-        // Y ← A (L_k Y): each column's vehicle rows from its old rows,
-        // then the shift.
+        // Y ← A (L_k Y), column by column.
         for col in y.chunks_exact_mut(n) {
-            let mut vehicle = [0.0; 8];
-            for (o, entries) in vehicle.iter_mut().zip(&rows.vehicle) {
-                *o = entries.iter().map(|&(c, a)| a * col[c]).sum();
-            }
-            col.copy_within(9..=f, 8);
-            col[..8].copy_from_slice(&vehicle);
+            line.apply(rows, col);
         }
         *s += Matrix2::new(ds[(0, 0)], ds[(0, 1)], ds[(1, 0)], ds[(1, 1)]);
         *s = 0.5 * (*s + s.transpose());
