@@ -91,6 +91,10 @@ fn benches(c: &mut Criterion) {
         covariance: true,
         ..RigidOptions::default()
     };
+    let with_std = RigidOptions {
+        with_std: true,
+        ..RigidOptions::default()
+    };
     let biased = KalmanParams {
         bias: BiasPrior {
             acc_std: 0.1,
@@ -112,6 +116,21 @@ fn benches(c: &mut Criterion) {
             biased,
             RigidOptions::default(),
             Some(6),
+        ),
+        (
+            "kalman_rigid_road_biased_std_5000_samples",
+            biased,
+            with_std,
+            Some(6),
+        ),
+        (
+            "kalman_rigid_road_covariance_std_5000_samples",
+            biased,
+            RigidOptions {
+                covariance: true,
+                ..with_std
+            },
+            None,
         ),
     ] {
         let run = || smooth_rigid_pass(p, 0.5, kalman, &pass, 0.0, options).unwrap();

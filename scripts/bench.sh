@@ -73,6 +73,12 @@ rows = [
     ("Joint rigid-road smoother, covariance filter (n = 257), per sample", med("kalman_rigid_road_covariance_5000_samples") / 4999, 2 * 257 * (104 + 257) + 8 * 257 * 257 + 6 * 257, ""),
     ("Joint rigid-road smoother, invariant filter (rank 4, no biases), per sample", med("kalman_rigid_road_5000_samples") / 4999, 17 * 257 + 10 * 257 * 4 + 208 * 5, "<= 20 us"),
     ("Joint rigid-road smoother, invariant filter (rank 6, biases), per sample", med("kalman_rigid_road_biased_5000_samples") / 4999, 17 * 257 + 10 * 257 * 6 + 208 * 7, "<= 20 us"),
+    # With y_std, the backward pass's Λ (n × n) per sample: one pass of
+    # three dot products a row (Λ K, Λ L r) 6 n², X = Λ V 2 n · 104; the
+    # line's shift is a copy. The covariance filter's two scalar updates
+    # and the quadratic form cost the same 6 n².
+    ("Joint rigid-road smoother with y_std, invariant filter (rank 6, biases), per sample", med("kalman_rigid_road_biased_std_5000_samples") / 4999, 17 * 257 + 10 * 257 * 6 + 208 * 7 + 6 * 257 * 257 + 208 * 257, ""),
+    ("Joint rigid-road smoother with y_std, covariance filter (biases), per sample", med("kalman_rigid_road_covariance_std_5000_samples") / 4999, 2 * 257 * (104 + 257) + 8 * 257 * 257 + 6 * 257 + 6 * 257 * 257 + 208 * 257, ""),
     ("FE track 140 m (234 elements), per step", med("track_234_elements_1000_steps") / 1000, 84 * dofs(234), "<= 10 us"),
     ("FE track 1 km (1667 elements), whole line", med("track_1km_whole_100_steps") / 100, 84 * dofs(1667), ""),
     ("FE track 10 km (16667 elements), whole line", med("track_10km_whole_10_steps") / 10, 84 * dofs(16667), ""),

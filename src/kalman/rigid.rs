@@ -8,9 +8,9 @@
 //! the line as long as the wheelbase at the slowest speed). The
 //! covariance filter costs O(n²) per sample through the structure of the
 //! transition (a shift and eight sparse vehicle rows). At constant speed
-//! the model is time-invariant and, without the variance, the
-//! Chandrasekhar recursions give the same gains in O(n α), α the rank of
-//! the covariance's change (4–12): see `invariant`. Smoothing is the Bryson–Frazier
+//! the model is time-invariant and the Chandrasekhar recursions give the
+//! same gains in O(n α), α the rank of the covariance's change (4–12): see
+//! `invariant`. Smoothing is the Bryson–Frazier
 //! (adjoint) form of the RTS smoother, x_s(k) = x_p(k) + P_p(k) λ_k with
 //! λ_k = Hᵀ S_k⁻¹ ν_k + (I − K_k H)ᵀ Aᵀ λ_(k+1): it needs no inverse of a
 //! covariance and, since each profile point is read once, only one row of
@@ -101,7 +101,8 @@ pub fn smooth_rigid_road(
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct RigidOptions {
     /// Whether to compute the profile's posterior standard deviation
-    /// (about doubles the cost, and needs the covariance filter).
+    /// (its Λ costs O(n²) a sample in the backward pass, whichever filter
+    /// runs).
     pub with_std: bool,
     /// Use the covariance filter even where the invariant one applies
     /// (to compare the two, or to time the covariance filter).
@@ -112,12 +113,12 @@ pub struct RigidOptions {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum RigidFilter {
     /// The covariance filter, O(n²) a sample (n = 10 + the delay line's
-    /// points): any pass, and the variance.
+    /// points): any pass.
     #[default]
     Covariance,
-    /// The Chandrasekhar recursions on a pass at constant speed without
-    /// the variance, O(n · rank) a sample: the rank of the covariance's
-    /// change at the start (4–12).
+    /// The Chandrasekhar recursions on a pass at constant speed, O(n ·
+    /// rank) a sample: the rank of the covariance's change at the start
+    /// (4–12).
     Invariant {
         /// The rank.
         rank: usize,
@@ -171,19 +172,15 @@ pub fn smooth_rigid_pass(
     let (x0, p0) = line.prior(y_start)?;
     // A time-invariant pass goes the fast way (the same numbers to
     // round-off); should its recursions fail, the covariance filter decides.
-    let fast = (!options.with_std && !options.covariance && line.invariant())
+    let fast = (!options.covariance && line.invariant())
         .then(|| line.forward_invariant(acc_s, pitch_rate, &x0, &p0))
         .flatten()
-        .map(|forward| (forward.rank, line.smooth_invariant(&forward, &x0, &p0)));
+        .map(|forward| {
+            let smoothed = line.smooth_invariant(&forward, &x0, &p0, options.with_std);
+            (forward.rank, smoothed)
+        });
     let (smoothed, filter) = match fast {
-        Some((rank, (y, bias))) => (
-            Backward {
-                y,
-                var: Vec::new(),
-                bias,
-            },
-            RigidFilter::Invariant { rank },
-        ),
+        Some((rank, smoothed)) => (smoothed, RigidFilter::Invariant { rank }),
         None => (
             line.filter_and_smooth(acc_s, pitch_rate, &x0, &p0, options.with_std)?,
             RigidFilter::Covariance,
@@ -670,18 +667,6 @@ impl<'a> DelayLine<'a> {
         } else {
             (Vec::new(), Vec::new())
         };
-        let quad = |m: &[f64], row: &[f64]| -> f64 {
-            (0..n)
-                .map(|i| {
-                    row[i]
-                        * m[i * n..(i + 1) * n]
-                            .iter()
-                            .zip(row)
-                            .map(|(a, b)| a * b)
-                            .sum::<f64>()
-                })
-                .sum()
-        };
         for k in (0..nt).rev() {
             // u = Aᵀ λ_(k+1) and Λ ← Aᵀ Λ_(k+1) A (zero past the end).
             if k + 1 < nt {
@@ -698,7 +683,7 @@ impl<'a> DelayLine<'a> {
                 if with_std {
                     for (i, v) in var[..np].iter_mut().enumerate() {
                         let row = &p0[(8 + i) * n..(9 + i) * n];
-                        *v = p0[(8 + i) * n + 8 + i] - quad(&big, row);
+                        *v = p0[(8 + i) * n + 8 + i] - quadratic_form(&big, row);
                     }
                 }
                 return Backward { y, var, bias };
@@ -721,7 +706,7 @@ impl<'a> DelayLine<'a> {
             y[k + np - 1] =
                 record.front_pred[k] + row.iter().zip(&lambda).map(|(a, b)| a * b).sum::<f64>();
             if with_std {
-                var[k + np - 1] = row[self.front] - quad(&big, row);
+                var[k + np - 1] = row[self.front] - quadratic_form(&big, row);
             }
         }
         unreachable!("the loop returns at k = 0")
@@ -746,38 +731,104 @@ impl<'a> DelayLine<'a> {
         (smoothed(self.bias_acc), smoothed(self.bias_rate))
     }
 
-    /// Λ ← Aᵀ Λ A through the structure (`t` is n × n scratch).
-    fn congruence(&self, rows: &StepRows, big: &mut [f64], t: &mut [f64]) {
-        let n = self.n;
-        // t = Λ A, row by row: (Λ A)[i][c] = Σ_r Λ[i][r] A[r][c].
-        for i in 0..n {
-            let li = &big[i * n..(i + 1) * n];
-            let ti = &mut t[i * n..(i + 1) * n];
-            ti.fill(0.0);
-            for (r, row) in rows.vehicle.iter().enumerate() {
-                for &(c, a) in row {
-                    ti[c] += li[r] * a;
-                }
-            }
-            for r in 8..n {
-                ti[self.src(r)] += li[r];
-            }
-        }
-        // Λ = Aᵀ t: (Aᵀ t)[c][j] = Σ_r A[r][c] t[r][j].
-        big.fill(0.0);
+    /// Λ ← Aᵀ Λ A through the structure (`t` is n × n scratch). With A =
+    /// S + V, S the line's shift (rows 8…) and V the eight vehicle rows,
+    /// Aᵀ Λ A = Sᵀ Λ S + Sᵀ X + Xᵀ S + Vᵀ X[..8], X = Λ V: a shifted copy
+    /// and O(n) per column V reads. Bitwise symmetric if Λ is.
+    fn congruence(&self, rows: &StepRows, big: &mut Vec<f64>, t: &mut Vec<f64>) {
+        let (n, f) = (self.n, self.front);
+        // V densely on the columns it reads.
+        let mut cols: Vec<usize> = rows.vehicle.iter().flatten().map(|&(c, _)| c).collect();
+        cols.sort_unstable();
+        cols.dedup();
+        let nd = cols.len();
+        let mut v = vec![0.0; 8 * nd];
         for (r, row) in rows.vehicle.iter().enumerate() {
             for &(c, a) in row {
-                for j in 0..n {
-                    big[c * n + j] += a * t[r * n + j];
+                let d = cols.binary_search(&c).expect("listed");
+                v[r * nd + d] += a;
+            }
+        }
+        // X = Λ V (n × nd).
+        let mut x = vec![0.0; n * nd];
+        for (xi, li) in x.chunks_exact_mut(nd).zip(big.chunks_exact(n)) {
+            for (r, vr) in v.chunks_exact(nd).enumerate() {
+                let l = li[r];
+                for (xd, a) in xi.iter_mut().zip(vr) {
+                    *xd += l * a;
                 }
             }
         }
-        for r in 8..n {
-            let c = self.src(r);
-            for j in 0..n {
-                big[c * n + j] += t[r * n + j];
+        // Sᵀ Λ S: target row or column u reads u − 1 on the line, the
+        // front also itself, the biases themselves; the vehicle and the
+        // oldest point nothing.
+        let shift = |src: &[f64], dst: &mut [f64]| {
+            dst[..=8].fill(0.0);
+            dst[9..f].copy_from_slice(&src[8..f - 1]);
+            dst[f] = src[f - 1] + src[f];
+            dst[f + 1..].copy_from_slice(&src[f + 1..]);
+        };
+        let mut folded = vec![0.0; n];
+        for u in 0..n {
+            let (lo, hi) = (u * n, (u + 1) * n);
+            if u <= 8 {
+                t[lo..hi].fill(0.0);
+            } else if u < f {
+                shift(&big[(u - 1) * n..u * n], &mut t[lo..hi]);
+            } else if u == f {
+                for ((o, a), b) in folded
+                    .iter_mut()
+                    .zip(&big[(f - 1) * n..f * n])
+                    .zip(&big[f * n..(f + 1) * n])
+                {
+                    *o = a + b;
+                }
+                shift(&folded, &mut t[lo..hi]);
+            } else {
+                shift(&big[lo..hi], &mut t[lo..hi]);
             }
         }
+        // Sᵀ X (n × nd), the rows of X moved as S moves them.
+        let mut sx = vec![0.0; n * nd];
+        for u in 9..n {
+            let dst = &mut sx[u * nd..(u + 1) * nd];
+            if u < f {
+                dst.copy_from_slice(&x[(u - 1) * nd..u * nd]);
+            } else if u == f {
+                for (d, o) in dst.iter_mut().enumerate() {
+                    *o = x[(f - 1) * nd + d] + x[f * nd + d];
+                }
+            } else {
+                dst.copy_from_slice(&x[u * nd..(u + 1) * nd]);
+            }
+        }
+        // Vᵀ X[..8] (nd × nd), made symmetric.
+        let mut vx = vec![0.0; nd * nd];
+        for (r, vr) in v.chunks_exact(nd).enumerate() {
+            for (c, a) in vr.iter().enumerate() {
+                for d in 0..nd {
+                    vx[c * nd + d] += a * x[r * nd + d];
+                }
+            }
+        }
+        for c in 0..nd {
+            for d in 0..c {
+                let m = 0.5 * (vx[c * nd + d] + vx[d * nd + c]);
+                vx[c * nd + d] = m;
+                vx[d * nd + c] = m;
+            }
+        }
+        for (d, &cd) in cols.iter().enumerate() {
+            for u in 0..n {
+                let a = sx[u * nd + d];
+                t[u * n + cd] += a;
+                t[cd * n + u] += a;
+            }
+            for (e, &ce) in cols.iter().enumerate() {
+                t[cd * n + ce] += vx[d * nd + e];
+            }
+        }
+        std::mem::swap(big, t);
     }
 
     /// (y_1, y_2) at every sample: the front axle at sample k is global
@@ -858,6 +909,33 @@ fn through_update(
             big[c1 * n + c2] += h1 * h2 * (gwg + 1.0 / s);
         }
     }
+}
+
+/// vᵀ M v, M n × n row-major.
+fn quadratic_form(m: &[f64], v: &[f64]) -> f64 {
+    m.chunks_exact(v.len())
+        .zip(v)
+        .map(|(row, vi)| vi * dot(row, v))
+        .sum()
+}
+
+/// a · b in four independent sums: one running sum waits on each add's
+/// latency, which made the variance's n² products 3× slower.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut sums = [0.0; 4];
+    let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = a4
+        .remainder()
+        .iter()
+        .zip(b4.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in a4.zip(b4) {
+        for l in 0..4 {
+            sums[l] += x[l] * y[l];
+        }
+    }
+    (sums[0] + sums[1]) + (sums[2] + sums[3]) + tail
 }
 
 fn symmetrise(p: &mut [f64], n: usize) {

@@ -17,7 +17,7 @@
 
 use nalgebra::{DMatrix, Matrix2, Vector2};
 
-use super::{DelayLine, StepRows};
+use super::{dot, quadratic_form, Backward, DelayLine, StepRows};
 
 /// Relative size below which a part of δ is round-off.
 const NEGLIGIBLE: f64 = 1e-14;
@@ -33,8 +33,9 @@ pub(super) struct Forward {
     // from sample 1 on.
     gains: Vec<f64>,
     front_rows: Vec<f64>,
-    // S_k⁻¹ ν_k and x_p(k)[front] at every sample.
+    // S_k⁻¹ ν_k, S_k⁻¹ (for the variance) and x_p(k)[front] at every sample.
     scaled_innovation: Vec<[f64; 2]>,
+    s_inv: Vec<Matrix2<f64>>,
     front_pred: Vec<f64>,
     /// The rank of δ at the start.
     pub(super) rank: usize,
@@ -114,6 +115,7 @@ impl DelayLine<'_> {
             gains: Vec::with_capacity(2 * n * nt),
             front_rows: Vec::with_capacity(n * nt),
             scaled_innovation: vec![[0.0; 2]; nt],
+            s_inv: vec![Matrix2::zeros(); nt],
             front_pred: vec![0.0; nt],
             rank,
         };
@@ -136,6 +138,7 @@ impl DelayLine<'_> {
             let nu = Vector2::new(acc_s[k], pitch_rate[k]) - hx;
             let s_nu = s_inv * nu;
             out.scaled_innovation[k] = [s_nu[0], s_nu[1]];
+            out.s_inv[k] = s_inv;
             out.front_pred[k] = x[f];
             for (i, xi) in x.iter_mut().enumerate() {
                 *xi += gain[0][i] * nu[0] + gain[1][i] * nu[1];
@@ -153,23 +156,40 @@ impl DelayLine<'_> {
     }
 
     /// The backward pass over an invariant filter's record: as
-    /// [`DelayLine::smooth`] without the variance, with the joint update.
+    /// [`DelayLine::smooth`], with the joint update. The variance (with
+    /// `with_std`) keeps the covariance filter's O(n²) Λ: the adjoint's
+    /// covariance has no low-rank change (the gains vary).
     pub(super) fn smooth_invariant(
         &self,
         forward: &Forward,
         x0: &[f64],
         p0: &[f64],
-    ) -> (Vec<f64>, (f64, f64)) {
+        with_std: bool,
+    ) -> Backward {
         let (n, np) = (self.n, self.np);
         let nt = forward.front_pred.len();
         let rows = self.step_rows(0);
         let h = [self.h_row(0), self.h_row(1)];
         let mut y = vec![0.0; nt + np - 1];
+        let mut var = if with_std {
+            vec![0.0; nt + np - 1]
+        } else {
+            Vec::new()
+        };
         let mut lambda = vec![0.0; n];
         let mut u = vec![0.0; n];
+        // Λ, n × n scratch and Λ K (n × 2), only with_std.
+        let (mut big, mut t) = if with_std {
+            (vec![0.0; n * n], vec![0.0; n * n])
+        } else {
+            (Vec::new(), Vec::new())
+        };
         for k in (1..nt).rev() {
             if k + 1 < nt {
                 self.transpose_apply(&rows, &lambda, &mut u);
+                if with_std {
+                    self.congruence(&rows, &mut big, &mut t);
+                }
             } else {
                 u.fill(0.0);
             }
@@ -194,11 +214,90 @@ impl DelayLine<'_> {
             let row = &forward.front_rows[at * n..(at + 1) * n];
             y[k + np - 1] =
                 forward.front_pred[k] + row.iter().zip(&lambda).map(|(a, b)| a * b).sum::<f64>();
+            if with_std {
+                let (gain0, gain1) = g.split_at(n);
+                let quad = through_joint_update(
+                    &mut big,
+                    &mut t,
+                    [gain0, gain1],
+                    &h,
+                    forward.s_inv[k],
+                    row,
+                );
+                var[k + np - 1] = row[self.front] - quad;
+            }
         }
         self.transpose_apply(&rows, &lambda, &mut u);
         let bias = self.at_start(&u, x0, p0, &mut y);
-        (y, bias)
+        if with_std {
+            self.congruence(&rows, &mut big, &mut t);
+            for (i, v) in var[..np].iter_mut().enumerate() {
+                let row = &p0[(8 + i) * n..(9 + i) * n];
+                *v = p0[(8 + i) * n + 8 + i] - quadratic_form(&big, row);
+            }
+        }
+        Backward { y, var, bias }
     }
+}
+
+/// Λ ← Lᵀ Λ L + Hᵀ S⁻¹ H for the joint update, L = I − K H, H sparse:
+/// Lᵀ Λ L = Λ − Hᵀ (Λ K)ᵀ − (Λ K) H + Hᵀ (Kᵀ Λ K) H (`scratch` holds
+/// Λ K and L v, 3n). Returns vᵀ Λ v after the update, from the same pass
+/// over Λ: (L v)ᵀ Λ (L v) + (H v)ᵀ S⁻¹ (H v).
+fn through_joint_update(
+    big: &mut [f64],
+    scratch: &mut [f64],
+    gain: [&[f64]; 2],
+    h: &[Vec<(usize, f64)>; 2],
+    s_inv: Matrix2<f64>,
+    v: &[f64],
+) -> f64 {
+    let n = gain[0].len();
+    let (w, lv) = scratch[..3 * n].split_at_mut(2 * n);
+    let hv = Vector2::new(dot_sparse(&h[0], v), dot_sparse(&h[1], v));
+    for (i, l) in lv.iter_mut().enumerate() {
+        *l = v[i] - gain[0][i] * hv[0] - gain[1][i] * hv[1];
+    }
+    let (w0, w1) = w.split_at_mut(n);
+    let mut quad = hv.dot(&(s_inv * hv));
+    for (i, (a, b)) in w0.iter_mut().zip(w1.iter_mut()).enumerate() {
+        let li = &big[i * n..(i + 1) * n];
+        *a = dot(li, gain[0]);
+        *b = dot(li, gain[1]);
+        quad += lv[i] * dot(li, lv);
+    }
+    let w = [&*w0, &*w1];
+    let kwk = Matrix2::from_fn(|a, b| gain[a].iter().zip(w[b]).map(|(x, y)| x * y).sum());
+    for (m, hm) in h.iter().enumerate() {
+        for &(c, hc) in hm {
+            for (j, wj) in w[m].iter().enumerate() {
+                big[c * n + j] -= hc * wj;
+                big[j * n + c] -= wj * hc;
+            }
+        }
+    }
+    let centre = kwk + s_inv;
+    for (m1, h1) in h.iter().enumerate() {
+        for (m2, h2) in h.iter().enumerate() {
+            for &(c1, a) in h1 {
+                for &(c2, b) in h2 {
+                    big[c1 * n + c2] += a * b * centre[(m1, m2)];
+                }
+            }
+        }
+    }
+    // The update takes Λ symmetric: an antisymmetric round-off part would
+    // grow under it, about 6 % a sample here. Only this block's sums may
+    // come out in another order on the two sides.
+    let support: Vec<usize> = h.iter().flatten().map(|&(c, _)| c).collect();
+    for &c1 in &support {
+        for &c2 in &support {
+            let m = 0.5 * (big[c1 * n + c2] + big[c2 * n + c1]);
+            big[c1 * n + c2] = m;
+            big[c2 * n + c1] = m;
+        }
+    }
+    quad
 }
 
 fn dot_sparse(row: &[(usize, f64)], x: &[f64]) -> f64 {
@@ -385,6 +484,7 @@ impl Factor {
 #[cfg(test)]
 mod tests {
     use super::super::*;
+    use super::{dot_sparse, through_joint_update};
     use crate::band::{band_error, BAND};
     use crate::halfcar::simulate_rigid;
     use crate::road::{white_noise, RoadSpec};
@@ -438,7 +538,7 @@ mod tests {
         assert!(line.invariant());
         let (x0, p0) = line.prior(0.0).unwrap();
         let forward = line.forward_invariant(&acc, &rate, &x0, &p0).unwrap();
-        let (fast, _) = line.smooth_invariant(&forward, &x0, &p0);
+        let fast = line.smooth_invariant(&forward, &x0, &p0, false).y;
         let dense = line
             .filter_and_smooth(&acc, &rate, &x0, &p0, false)
             .unwrap();
@@ -493,6 +593,146 @@ mod tests {
         }
     }
 
+    /// The joint update of Λ against its definition on one quadratic
+    /// form: vᵀ Λ⁺ v = (L v)ᵀ Λ (L v) + (H v)ᵀ S⁻¹ (H v).
+    #[test]
+    fn joint_update_is_the_congruence_by_l_plus_the_information() {
+        use nalgebra::{Matrix2, Vector2};
+        let n = 7;
+        let value = |i: usize| ((i * 7919 % 101) as f64 / 101.0) - 0.5;
+        let a: Vec<f64> = (0..n * n).map(value).collect();
+        // Λ = A Aᵀ, symmetric.
+        let mut big: Vec<f64> = (0..n * n)
+            .map(|ij| (0..n).map(|k| a[ij / n * n + k] * a[ij % n * n + k]).sum())
+            .collect();
+        let before = big.clone();
+        let g0: Vec<f64> = (0..n).map(|i| value(i + 50)).collect();
+        let g1: Vec<f64> = (0..n).map(|i| value(i + 60)).collect();
+        let v: Vec<f64> = (0..n).map(|i| value(i + 70)).collect();
+        let h = [
+            vec![(1, 0.7), (3, -1.2)],
+            vec![(2, 0.4), (3, 0.5), (6, 1.0)],
+        ];
+        let s_inv = Matrix2::new(2.0, 0.3, 0.3, 1.5);
+        let hv = Vector2::new(dot_sparse(&h[0], &v), dot_sparse(&h[1], &v));
+        let lv: Vec<f64> = (0..n)
+            .map(|i| v[i] - g0[i] * hv[0] - g1[i] * hv[1])
+            .collect();
+        let expected = quadratic_form(&before, &lv) + hv.dot(&(s_inv * hv));
+        let mut scratch = vec![0.0; 3 * n];
+        let returned = through_joint_update(&mut big, &mut scratch, [&g0, &g1], &h, s_inv, &v);
+        let got = quadratic_form(&big, &v);
+        assert!(
+            (got - expected).abs() <= 1e-14 * expected.abs(),
+            "{got} {expected}"
+        );
+        assert!(
+            (returned - expected).abs() <= 1e-14 * expected.abs(),
+            "{returned}"
+        );
+    }
+
+    /// The structured Aᵀ Λ A against the product with A built densely
+    /// from its action on unit vectors, and bitwise symmetric.
+    #[test]
+    fn congruence_is_the_dense_product() {
+        let [x, acc, rate, _] = pass(400);
+        let kalman = KalmanParams {
+            speed: 20.0,
+            ..KalmanParams::default()
+        };
+        let pass = RigidPass {
+            dt: 1e-3,
+            x_front: &x,
+            acc_s: &acc,
+            pitch_rate: &rate,
+        };
+        let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass).unwrap();
+        let n = line.n;
+        let rows = line.step_rows(0);
+        let mut a = vec![0.0; n * n];
+        for j in 0..n {
+            let mut e = vec![0.0; n];
+            e[j] = 1.0;
+            line.apply(&rows, &mut e);
+            for i in 0..n {
+                a[i * n + j] = e[i];
+            }
+        }
+        let value = |i: usize| ((i * 7919 % 1009) as f64 / 1009.0) - 0.5;
+        let mut big: Vec<f64> = (0..n * n)
+            .map(|ij| value(ij / n + ij % n) + value((ij / n) * (ij % n)))
+            .collect();
+        let before = big.clone();
+        let mut t = vec![0.0; n * n];
+        line.congruence(&rows, &mut big, &mut t);
+        let mut worst = 0.0f64;
+        for c in 0..n {
+            for d in 0..n {
+                let dense: f64 = (0..n)
+                    .flat_map(|r| (0..n).map(move |s| (r, s)))
+                    .filter(|&(r, s)| a[r * n + c] != 0.0 && a[s * n + d] != 0.0)
+                    .map(|(r, s)| a[r * n + c] * before[r * n + s] * a[s * n + d])
+                    .sum();
+                worst = worst.max((big[c * n + d] - dense).abs());
+                assert_eq!(big[c * n + d].to_bits(), big[d * n + c].to_bits());
+            }
+        }
+        assert!(worst <= 1e-12, "{worst:e}");
+    }
+
+    #[test]
+    fn invariant_filter_gives_the_covariance_filters_variance() {
+        let [x, acc, rate, _] = pass(3000);
+        let bias = BiasPrior {
+            acc_std: 0.1,
+            pitch_rate_std: 1e-3,
+            acc_walk: 0.0,
+            pitch_rate_walk: 0.0,
+        };
+        // (bias, measured largest |Δσ| / σ).
+        for (bias, measured) in [(BiasPrior::default(), 7.1e-8), (bias, 4.0e-6)] {
+            let kalman = KalmanParams {
+                noise_acc: 0.01,
+                noise_pitch_rate: 1e-4,
+                speed: 20.0,
+                bias,
+                ..KalmanParams::default()
+            };
+            let run = |covariance: bool| {
+                let pass = RigidPass {
+                    dt: 1e-3,
+                    x_front: &x,
+                    acc_s: &acc,
+                    pitch_rate: &rate,
+                };
+                let options = RigidOptions {
+                    with_std: true,
+                    covariance,
+                };
+                smooth_rigid_pass(HalfCarParams::ROAD, 0.5, kalman, &pass, 0.0, options).unwrap()
+            };
+            let (fast, dense) = (run(false), run(true));
+            assert!(matches!(fast.filter, RigidFilter::Invariant { .. }));
+            assert_eq!(dense.filter, RigidFilter::Covariance);
+            assert_eq!(fast.y_std.len(), dense.y_std.len());
+            let worst = fast
+                .y_std
+                .iter()
+                .zip(&dense.y_std)
+                .map(|(a, b)| (a - b).abs() / b)
+                .fold(0.0, f64::max);
+            let (lo, hi) = dense
+                .y_std
+                .iter()
+                .fold((f64::MAX, 0.0f64), |(l, h), v| (l.min(*v), h.max(*v)));
+            eprintln!(
+                "{bias:?}: sigma {lo:.4e} .. {hi:.4e} m, largest relative difference {worst:.2e}"
+            );
+            assert!(worst <= 2.0 * measured, "{worst:e}");
+        }
+    }
+
     #[test]
     fn the_covariance_filter_takes_what_the_invariant_one_cannot() {
         let [x, acc, rate, _] = pass(600);
@@ -525,7 +765,7 @@ mod tests {
             run(&x, RigidOptions::default()),
             RigidFilter::Invariant { rank: 4 }
         );
-        assert_eq!(run(&x, std), RigidFilter::Covariance);
+        assert_eq!(run(&x, std), RigidFilter::Invariant { rank: 4 });
         assert_eq!(run(&x, forced), RigidFilter::Covariance);
         // A speed 1 % higher over the second half.
         let varying: Vec<f64> = x
