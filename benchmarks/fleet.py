@@ -40,11 +40,14 @@ def main(work):
     one = driveby.simulate_pass(length=100.0)
     n = len(one["time"])
     per_sample = {}
-    for vehicle, method, label in [("road", "direct", "direct (road)"),
-                                   ("track", "kalman", "per-axle Kalman smoother (track)"),
-                                   ("road", "kalman", "joint rigid-road Kalman smoother (road)")]:
+    for vehicle, method, std, label in [
+            ("road", "direct", True, "direct (road)"),
+            ("track", "kalman", True, "per-axle Kalman smoother (track)"),
+            ("road", "kalman", True, "joint rigid-road Kalman smoother (road)"),
+            ("road", "kalman", False, "joint rigid-road Kalman smoother (road), with_std=False")]:
         wall = timed(lambda: driveby.estimate(one["time"], one["acc_s"], one["pitch_rate"],
-                                              one["speed"], vehicle=vehicle, method=method))
+                                              one["speed"], vehicle=vehicle, method=method,
+                                              with_std=std))
         per_sample[label] = wall / n * 1e6
     folder = os.path.join(work, "passes")
     os.makedirs(folder, exist_ok=True)

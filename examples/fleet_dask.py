@@ -4,7 +4,7 @@ driveby wheel, one task per pass:
 
     python examples/fleet_dask.py PASSES OUT [--workers N | --scheduler ADDRESS]
                                   [--vehicle road|track] [--method kalman|direct|damped]
-                                  [--serial]
+                                  [--no-std] [--serial]
 
 PASSES holds pass CSVs (the format of `driveby estimate`: time, acc_s,
 pitch_rate, speed or position). Each task reads one with the CLI's reader
@@ -17,7 +17,9 @@ processes (one thread each: the core releases the GIL, but one process per
 core keeps the workers independent); with --scheduler tcp://host:8786 the
 same code runs on an existing cluster, whose workers need the driveby wheel
 and must see PASSES and OUT at the same paths (a shared file system).
---serial runs the same tasks in this process, for comparison.
+--no-std leaves y_std out (the column stays, empty): the joint road
+smoother is then about 20x cheaper at constant speed. --serial runs the
+same tasks in this process, for comparison.
 """
 import argparse
 import json
@@ -34,7 +36,7 @@ def write_profile(path, e):
             f.write(f"{x!r},{y!r},{'' if s != s else repr(s)}\n")
 
 
-def estimate_one(path, out, vehicle="road", method="kalman"):
+def estimate_one(path, out, vehicle="road", method="kalman", with_std=True):
     """One task: estimate the pass at `path`, write its profile into `out`,
     return its summary (or its error)."""
     import driveby
@@ -42,7 +44,7 @@ def estimate_one(path, out, vehicle="road", method="kalman"):
     stem = os.path.splitext(os.path.basename(path))[0]
     started = time.perf_counter()
     try:
-        e = driveby.estimate_file(path, vehicle=vehicle, method=method)
+        e = driveby.estimate_file(path, vehicle=vehicle, method=method, with_std=with_std)
     except driveby.DrivebyError as err:
         return {"pass": stem, "error": str(err)}
     target = os.path.join(out, stem + ".profile.csv")
@@ -64,12 +66,13 @@ def passes(folder):
     return [os.path.join(folder, f) for f in files]
 
 
-def run(folder, out, vehicle="road", method="kalman", workers=2, scheduler=None, serial=False):
+def run(folder, out, vehicle="road", method="kalman", workers=2, scheduler=None, serial=False,
+        with_std=True):
     """Every pass of `folder`; returns the summaries in file order."""
     os.makedirs(out, exist_ok=True)
     paths = passes(folder)
     if serial:
-        return [estimate_one(p, out, vehicle, method) for p in paths]
+        return [estimate_one(p, out, vehicle, method, with_std) for p in paths]
     from dask.distributed import Client, LocalCluster, as_completed
 
     cluster = None
@@ -79,7 +82,7 @@ def run(folder, out, vehicle="road", method="kalman", workers=2, scheduler=None,
     client = Client(scheduler or cluster)
     try:
         futures = client.map(estimate_one, paths, out=out, vehicle=vehicle, method=method,
-                             pure=False)
+                             with_std=with_std, pure=False)
         index = {f.key: i for i, f in enumerate(futures)}
         results = [None] * len(paths)
         for done, future in enumerate(as_completed(futures), 1):
@@ -101,12 +104,14 @@ def main():
     ap.add_argument("--scheduler")
     ap.add_argument("--vehicle", default="road", choices=["road", "track"])
     ap.add_argument("--method", default="kalman", choices=["kalman", "direct", "damped"])
+    ap.add_argument("--no-std", action="store_true")
     ap.add_argument("--serial", action="store_true")
     a = ap.parse_args()
     if not os.path.isdir(a.passes):
         sys.exit(f"fleet_dask.py: {a.passes} is not a folder")
     started = time.perf_counter()
-    results = run(a.passes, a.out, a.vehicle, a.method, a.workers, a.scheduler, a.serial)
+    results = run(a.passes, a.out, a.vehicle, a.method, a.workers, a.scheduler, a.serial,
+                  not a.no_std)
     wall = time.perf_counter() - started
     failed = [r for r in results if "error" in r]
     samples = sum(r.get("samples", 0) for r in results)

@@ -10,8 +10,8 @@ use std::path::{Path, PathBuf};
 use driveby_core::band::{band_pass, rms, BAND};
 use driveby_core::inverse::estimate_profile;
 use driveby_core::kalman::{
-    smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidOptions, Start,
-    RIGID_NOISE_FLOOR,
+    smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidFilter, RigidOptions,
+    Start, RIGID_NOISE_FLOOR,
 };
 use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
@@ -78,6 +78,10 @@ pub struct EstimateOptions {
     /// The direct methods' profile at the start (a recorded pass does not
     /// know it: 0; a simulated one may give the truth).
     pub direct_y_start: (f64, f64),
+    /// Whether the Kalman smoothers compute y_std (`--no-std` turns it
+    /// off): the joint road smoother's variance costs about 20× its
+    /// profile at constant speed.
+    pub with_std: bool,
 }
 
 /// The default spacing of the output grid, m (`--grid`).
@@ -110,6 +114,7 @@ impl EstimateOptions {
             damped_gamma: DEFAULT_DAMPED_GAMMA,
             start: Start::Rest,
             direct_y_start: (0.0, 0.0),
+            with_std: true,
         }
     }
 }
@@ -151,6 +156,9 @@ pub struct EstimateSummary {
     pub noise_pitch_rate: (f64, Source),
     /// The biases the joint road smoother found (accelerometer m/s², gyroscope rad/s).
     pub bias_estimate: Option<(f64, f64)>,
+    /// The joint road smoother's filter: "invariant (rank α)" at constant
+    /// speed (O(n α) a sample), "covariance" otherwise (O(n²)).
+    pub joint_filter: Option<String>,
     /// The output grid's first and last x, m, and its points.
     pub grid_m: (f64, f64, usize),
     /// RMS of the estimated profile in the 1–30 m band (front axle, and
@@ -290,11 +298,12 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
     let rear_on_grid = |ys: &[f64]| -> Vec<Option<f64>> {
         x.iter().map(|&x| interpolate(&rear_x, ys, x)).collect()
     };
+    let mut joint_filter = None;
     let (y, y_std, y_2, bias) = match (o.method, o.surface) {
         (Method::Kalman, Surface::Road) => {
             let rp = pass.rigid();
             let options = RigidOptions {
-                with_std: true,
+                with_std: o.with_std,
                 ..RigidOptions::default()
             };
             let p = smooth_rigid_pass(
@@ -306,9 +315,13 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
                 options,
             )
             .map_err(|e| fail("kalman rigid-road smoother")(e.to_string()))?;
+            joint_filter = Some(match p.filter {
+                RigidFilter::Invariant { rank } => format!("invariant (rank {rank})"),
+                RigidFilter::Covariance => "covariance".to_string(),
+            });
             (
                 on_grid(&p.x, &p.y),
-                Some(on_grid(&p.x, &p.y_std)),
+                o.with_std.then(|| on_grid(&p.x, &p.y_std)),
                 None,
                 Some(p.bias),
             )
@@ -324,18 +337,15 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
                 &pass.acc_s,
                 &pass.pitch_rate,
                 y0,
-                true,
+                o.with_std,
             )
             .map_err(|e| fail("kalman smoother")(e.to_string()))?;
             let y1: Vec<f64> = s.iter().map(|s| s.smoothed.0).collect();
             let y2: Vec<f64> = s.iter().map(|s| s.smoothed.1).collect();
-            let sd: Vec<f64> = s
-                .iter()
-                .map(|s| s.smoothed_std.map_or(f64::NAN, |sd| sd.0))
-                .collect();
+            let sd: Option<Vec<f64>> = s.iter().map(|s| s.smoothed_std.map(|sd| sd.0)).collect();
             (
                 on_grid(&pass.x_front, &y1),
-                Some(on_grid(&pass.x_front, &sd)),
+                sd.map(|sd| on_grid(&pass.x_front, &sd)),
                 Some(rear_on_grid(&y2)),
                 None,
             )
@@ -400,6 +410,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         noise_acc,
         noise_pitch_rate: noise_rate,
         bias_estimate: bias,
+        joint_filter,
         grid_m: (x[0], x[x.len() - 1], x.len()),
         band_rms_m: band_rms,
         y_std_note: "posterior standard deviation of the profile itself: it includes the unobservable level (the prior's 1 cm), so it is far above the error within the 1-30 m band",

@@ -219,6 +219,7 @@ pub fn field(
         direct_y_start: y_true[0],
         // The simulation starts at rest, and knows it (as it knows y_start).
         start: Start::Rest,
+        with_std: true,
     };
     let runs = [
         ("joint kalman (bias states)", base),

@@ -127,6 +127,10 @@ struct Cli {
     /// equilibrium, as a pass recorded from a standstill].
     #[arg(long, global = true)]
     moving_start: bool,
+    /// Leave y_std out (estimate, batch): the joint road smoother then costs about 20 us a
+    /// sample at constant speed instead of about 0.4 ms; the CSV's y_std column stays, empty.
+    #[arg(long, global = true)]
+    no_std: bool,
     /// Lag of the estimator FMU's fixed-lag smoother, s (kalman).
     #[arg(long, global = true, default_value_t = 2.0)]
     lag: f64,
@@ -416,6 +420,7 @@ fn estimate_options(cli: &Cli, surface: Surface) -> Result<EstimateOptions, Erro
         } else {
             Start::Rest
         },
+        with_std: !cli.no_std,
     })
 }
 

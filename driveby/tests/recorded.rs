@@ -218,6 +218,21 @@ fn estimate_a_recorded_pass() {
     assert_eq!(json["noise_acc"][1], "estimated_from_the_data");
     assert!((noise / 0.01 - 1.0).abs() < 0.1, "{noise}");
     assert!(est.join("field.pass.png").is_file() && est.join("field.pass.svg").is_file());
+    // The field pass is at constant speed: the invariant filter, with the
+    // two bias states.
+    assert_eq!(json["joint_filter"], "invariant (rank 6)");
+    // --no-std: the same profile (the same filter and adjoint, bit for
+    // bit), y_std left empty.
+    let lean = dir.join("lean");
+    let o = driveby(&["estimate", pass.to_str().unwrap(), "--no-std"], &lean);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (header, lean_rows) = read_csv(&lean.join("field.pass.profile.csv"));
+    assert_eq!(header, ["x", "y", "y_std"]);
+    assert_eq!(lean_rows.len(), rows.len());
+    for (a, b) in lean_rows.iter().zip(&rows) {
+        assert_eq!((a[0], a[1]), (b[0], b[1]));
+        assert!(a[2].is_nan());
+    }
 }
 
 #[test]

@@ -95,6 +95,7 @@ fn estimate_options(
     vehicle_params: Option<&Bound<'_, PyAny>>,
     grid: Option<f64>,
     moving_start: bool,
+    with_std: bool,
 ) -> PyResult<EstimateOptions> {
     let surface = surface(vehicle)?;
     let mut options = EstimateOptions::defaults(surface);
@@ -106,6 +107,7 @@ fn estimate_options(
     if moving_start {
         options.start = Start::Moving;
     }
+    options.with_std = with_std;
     Ok(options)
 }
 
@@ -134,14 +136,15 @@ fn estimate_dict<'py>(py: Python<'py>, e: Estimated) -> PyResult<Bound<'py, PyDi
 /// time, acc_s, pitch_rate: the samples (s, m/s², rad/s); speed (m/s) or
 /// position (m, the front axle's; wins when both are given). Returns a dict
 /// of NumPy arrays on the output grid: x, y, y_std (NaN for the direct
-/// methods), y_1 (= y) and y_2 (the rear axle's profile at the same x: NaN
+/// methods and with `with_std=False`, which makes the joint road smoother
+/// about 20× cheaper at constant speed), y_1 (= y) and y_2 (the rear axle's profile at the same x: NaN
 /// where it did not pass; on a road, one profile under both axles, so y),
 /// and "summary" (the CLI's JSON summary as a dict).
 #[pyfunction]
 #[pyo3(signature = (
     time, acc_s, pitch_rate, speed=None, vehicle="road", method="kalman",
     noise_acc=None, noise_pitch_rate=None, vehicle_params=None, *, position=None,
-    x_start=0.0, grid=None, moving_start=false, name="pass"
+    x_start=0.0, grid=None, moving_start=false, with_std=true, name="pass"
 ))]
 #[allow(clippy::too_many_arguments)]
 fn estimate<'py>(
@@ -159,6 +162,7 @@ fn estimate<'py>(
     x_start: f64,
     grid: Option<f64>,
     moving_start: bool,
+    with_std: bool,
     name: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let options = estimate_options(
@@ -169,6 +173,7 @@ fn estimate<'py>(
         vehicle_params,
         grid,
         moving_start,
+        with_std,
     )?;
     let placement = match (position, speed) {
         (Some(x), _) => Placement::Position(x.as_slice()?.to_vec()),
@@ -203,7 +208,7 @@ fn estimate<'py>(
 #[pyfunction]
 #[pyo3(signature = (
     path, vehicle="road", method="kalman", noise_acc=None, noise_pitch_rate=None,
-    vehicle_params=None, *, x_start=0.0, grid=None, moving_start=false
+    vehicle_params=None, *, x_start=0.0, grid=None, moving_start=false, with_std=true
 ))]
 #[allow(clippy::too_many_arguments)]
 fn estimate_file<'py>(
@@ -217,6 +222,7 @@ fn estimate_file<'py>(
     x_start: f64,
     grid: Option<f64>,
     moving_start: bool,
+    with_std: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let options = estimate_options(
         vehicle,
@@ -226,6 +232,7 @@ fn estimate_file<'py>(
         vehicle_params,
         grid,
         moving_start,
+        with_std,
     )?;
     let e = py
         .allow_threads(|| {

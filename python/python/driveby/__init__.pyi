@@ -34,6 +34,7 @@ def estimate(
     x_start: float = 0.0,
     grid: float | None = None,
     moving_start: bool = False,
+    with_std: bool = True,
     name: str = "pass",
 ) -> Estimate:
     """The profile of a recorded pass on a uniform grid, as `driveby estimate` gives it.
@@ -42,7 +43,8 @@ def estimate(
     integrated from x_start) or position (the front axle's, m; wins when both
     are given), float64 arrays of one length, at least 8 uniform samples.
     Noise is estimated from the data when not given. Returns x, y, y_std
-    (NaN for the direct methods), y_1 (= y), y_2 (the rear axle's profile at
+    (NaN for the direct methods, and with with_std=False, which makes the
+    joint road smoother about 20x cheaper at constant speed), y_1 (= y), y_2 (the rear axle's profile at
     the same x, NaN where it did not pass; on a road the one profile under
     both axles) and the CLI's JSON summary.
     """
@@ -58,6 +60,7 @@ def estimate_file(
     x_start: float = 0.0,
     grid: float | None = None,
     moving_start: bool = False,
+    with_std: bool = True,
 ) -> Estimate:
     """`driveby estimate PATH` without the files: the pass CSV read by the CLI's
     reader (same checks, messages by file and line), then estimate's dict."""
