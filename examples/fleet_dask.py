@@ -18,7 +18,7 @@ core keeps the workers independent); with --scheduler tcp://host:8786 the
 same code runs on an existing cluster, whose workers need the driveby wheel
 and must see PASSES and OUT at the same paths (a shared file system).
 --no-std leaves y_std out (the column stays, empty): the joint road
-smoother is then about 20x cheaper at constant speed. --serial runs the
+smoother is then 10-20x cheaper at constant speed. --serial runs the
 same tasks in this process, for comparison.
 """
 import argparse

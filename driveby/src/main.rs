@@ -127,8 +127,8 @@ struct Cli {
     /// equilibrium, as a pass recorded from a standstill].
     #[arg(long, global = true)]
     moving_start: bool,
-    /// Leave y_std out (estimate, batch): the joint road smoother then costs about 20 us a
-    /// sample at constant speed instead of about 0.4 ms; the CSV's y_std column stays, empty.
+    /// Leave y_std out (estimate, batch, survey): the joint road smoother is then 10-20x
+    /// cheaper at constant speed (docs/benchmarks.md); the CSV's y_std column stays, empty.
     #[arg(long, global = true)]
     no_std: bool,
     /// Lag of the estimator FMU's fixed-lag smoother, s (kalman).
