@@ -79,8 +79,8 @@ pub struct EstimateOptions {
     /// know it: 0; a simulated one may give the truth).
     pub direct_y_start: (f64, f64),
     /// Whether the Kalman smoothers compute y_std (`--no-std` turns it
-    /// off): the joint road smoother's variance costs about 20× its
-    /// profile at constant speed.
+    /// off): the joint road smoother's variance costs 10–20× its profile
+    /// at constant speed.
     pub with_std: bool,
 }
 

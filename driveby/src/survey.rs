@@ -79,11 +79,21 @@ const METHOD: &str =
     each pass's level is matched over the overlap; then aligned again to the fused profile and \
     fused again";
 
-/// A profile file's x, y and, if it has the column, y_std.
+/// A profile file's x, y and, if it has the column with values, y_std (an
+/// empty column, as the direct methods and `--no-std` write it, is none:
+/// the passes are then fused unweighted).
 fn read_profile_with_std(path: &Path) -> Result<GridProfile, Error> {
     let (x, y) = read_profile(path)?;
     let table = Table::read(path)?;
     let y_std = match table.find("y_std") {
+        Some(c)
+            if table
+                .blank_or_numbers(c, "y_std")?
+                .iter()
+                .all(|v| v.is_nan()) =>
+        {
+            None
+        }
         Some(c) => Some(table.numbers(&[(c, "y_std")])?.remove(0)),
         None => None,
     };
@@ -332,5 +342,42 @@ fn figure(
             series,
         }],
         shade: None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An empty y_std column is no y_std; a partly empty one is an error.
+    #[test]
+    fn an_empty_y_std_column_is_none() {
+        let dir = std::env::temp_dir().join(format!("driveby-survey-std-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let rows = |std: &dyn Fn(usize) -> String| {
+            let mut s = String::from("x,y,y_std\n");
+            for i in 0..100 {
+                s += &format!("{},{},{}\n", i as f64 * 0.02, 1e-3 * i as f64, std(i));
+            }
+            s
+        };
+        let empty = dir.join("empty.csv");
+        std::fs::write(&empty, rows(&|_| String::new())).unwrap();
+        assert!(read_profile_with_std(&empty).unwrap().y_std.is_none());
+        let partial = dir.join("partial.csv");
+        std::fs::write(
+            &partial,
+            rows(&|i| if i == 5 { String::new() } else { "0.01".into() }),
+        )
+        .unwrap();
+        let e = read_profile_with_std(&partial).unwrap_err().to_string();
+        assert!(e.contains("line 7") && e.contains("y_std"), "{e}");
+        let full = dir.join("full.csv");
+        std::fs::write(&full, rows(&|_| "0.01".into())).unwrap();
+        assert_eq!(
+            read_profile_with_std(&full).unwrap().y_std.unwrap().len(),
+            100
+        );
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -137,8 +137,9 @@ fn estimate_dict<'py>(py: Python<'py>, e: Estimated) -> PyResult<Bound<'py, PyDi
 /// position (m, the front axle's; wins when both are given). Returns a dict
 /// of NumPy arrays on the output grid: x, y, y_std (NaN for the direct
 /// methods and with `with_std=False`, which makes the joint road smoother
-/// 10-20x cheaper at constant speed), y_1 (= y) and y_2 (the rear axle's profile at the same x: NaN
-/// where it did not pass; on a road, one profile under both axles, so y),
+/// 10-20x cheaper at constant speed), y_1 (= y) and y_2 (the rear axle's
+/// profile at the same x: NaN where it did not pass; on a road, one
+/// profile under both axles, so y),
 /// and "summary" (the CLI's JSON summary as a dict).
 #[pyfunction]
 #[pyo3(signature = (

@@ -44,9 +44,9 @@ def estimate(
     are given), float64 arrays of one length, at least 8 uniform samples.
     Noise is estimated from the data when not given. Returns x, y, y_std
     (NaN for the direct methods, and with with_std=False, which makes the
-    joint road smoother 10-20x cheaper at constant speed), y_1 (= y), y_2 (the rear axle's profile at
-    the same x, NaN where it did not pass; on a road the one profile under
-    both axles) and the CLI's JSON summary.
+    joint road smoother 10-20x cheaper at constant speed), y_1 (= y), y_2
+    (the rear axle's profile at the same x, NaN where it did not pass; on a
+    road the one profile under both axles) and the CLI's JSON summary.
     """
 
 def estimate_file(
