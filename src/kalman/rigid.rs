@@ -170,9 +170,13 @@ pub fn smooth_rigid_pass(
     }
     let line = DelayLine::new(params, gamma, kalman, pass)?;
     let (x0, p0) = line.prior(y_start)?;
-    // A time-invariant pass goes the fast way (the same numbers to
-    // round-off); should its recursions fail, the covariance filter decides.
-    let fast = (!options.covariance && line.invariant())
+    // A time-invariant pass from rest goes the fast way (the same numbers
+    // to round-off); should its recursions fail, the covariance filter
+    // decides. A moving start keeps the covariance filter: its δ (rank 12)
+    // is truncated where the prior's velocities dominate P, and on a pass
+    // with a wrong vehicle (large innovations) that moved the profile by
+    // 16 % of the band RMS.
+    let fast = (!options.covariance && kalman.start == Start::Rest && line.invariant())
         .then(|| line.forward_invariant(acc_s, pitch_rate, &x0, &p0))
         .flatten()
         .map(|forward| {

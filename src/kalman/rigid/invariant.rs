@@ -767,6 +767,19 @@ mod tests {
         );
         assert_eq!(run(&x, std), RigidFilter::Invariant { rank: 4 });
         assert_eq!(run(&x, forced), RigidFilter::Covariance);
+        let moving = KalmanParams {
+            start: Start::Moving,
+            ..kalman
+        };
+        let pass = RigidPass {
+            dt: 1e-3,
+            x_front: &x,
+            acc_s: &acc,
+            pitch_rate: &rate,
+        };
+        let options = RigidOptions::default();
+        let p = smooth_rigid_pass(HalfCarParams::ROAD, 0.5, moving, &pass, 0.0, options).unwrap();
+        assert_eq!(p.filter, RigidFilter::Covariance);
         // A speed 1 % higher over the second half.
         let varying: Vec<f64> = x
             .iter()
