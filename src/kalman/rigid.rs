@@ -324,10 +324,18 @@ impl<'a> DelayLine<'a> {
                 left -= 1;
             }
             let (x0, x1) = (position(left), position(left + 1));
-            rear.push(Bracket {
-                left,
-                frac: (r - x0) / (x1 - x0),
-            });
+            let mut frac = (r - x0) / (x1 - x0);
+            // A rear axle on a point (the wheelbase a whole number of
+            // spacings) lands by round-off just before it on some samples
+            // and on it on others: one bracket for both keeps a pass at
+            // constant speed time-invariant.
+            if 1.0 - frac <= 1e-9 {
+                left += 1;
+                frac = 0.0;
+            } else if frac <= 1e-9 {
+                frac = 0.0;
+            }
+            rear.push(Bracket { left, frac });
             let span = k as isize - left + 1;
             if span > 100_000 {
                 return Err(KalmanError::Parameter {

@@ -767,6 +767,19 @@ mod tests {
         );
         assert_eq!(run(&x, std), RigidFilter::Invariant { rank: 4 });
         assert_eq!(run(&x, forced), RigidFilter::Covariance);
+        // The track vehicle's wheelbase, 8.26 m, is 413 spacings at 20 m/s
+        // and 1 kHz: the rear axle sits on a point, just before it by
+        // round-off on some samples.
+        let on_points: Vec<f64> = (0..x.len()).map(|k| 20.0 + k as f64 * 0.02).collect();
+        let track = RigidPass {
+            dt: 1e-3,
+            x_front: &on_points,
+            acc_s: &acc,
+            pitch_rate: &rate,
+        };
+        let line = DelayLine::new(HalfCarParams::TRACK, 0.5, kalman, &track).unwrap();
+        assert!(line.rear.iter().all(|b| b.frac == 0.0));
+        assert!(line.invariant());
         let moving = KalmanParams {
             start: Start::Moving,
             ..kalman
