@@ -1,15 +1,18 @@
 //! Stiffness separated from geometry on passes the estimator never saw the
 //! inside of: the monolithic vehicle–track solver rides an FRA geometry
-//! over a soft zone, noisy sensors record it, the Kalman smoother
-//! estimates each pass, and `stiffness::separate` splits the loaded
-//! profiles of a light and a heavy wagon into geometry and support stiffness.
+//! over a soft zone, noisy sensors record it, a Kalman smoother estimates
+//! each pass (each wheel's own loaded profile, or one under both axles),
+//! and `stiffness::separate` splits the loaded profiles of a light and a
+//! heavy wagon into geometry and support stiffness.
 
 use driveby_core::band::{band_pass, rms};
 use driveby_core::condition::D1;
-use driveby_core::coupled::{Coupled, CoupledParams};
+use driveby_core::coupled::{Coupled, CoupledParams, CoupledSample};
 use driveby_core::geometry::GeometrySpec;
 use driveby_core::halfcar::HalfCarParams;
-use driveby_core::kalman::{smooth_profile_pass, KalmanParams};
+use driveby_core::kalman::{
+    smooth_profile_pass, smooth_rigid_pass, KalmanParams, RigidFilter, RigidOptions, RigidPass,
+};
 use driveby_core::road::{white_noise, Profile};
 use driveby_core::stiffness::{
     separate, ComplianceCurve, LoadedProfile, SeparateOptions, SoftZone, StiffnessMap,
@@ -42,15 +45,19 @@ fn track(loss: f64) -> TrackParams {
     }
 }
 
-/// One pass of the wagon: its two axles' estimated loaded profiles, each
-/// with its static load; sensors 0.01 m/s² and 1e-4 rad/s.
-/// With `seed` None the true loaded profiles, not estimated.
-fn pass(
-    vehicle: HalfCarParams,
-    geometry: &Profile,
-    loss: f64,
-    seed: Option<u64>,
-) -> [LoadedProfile; 2] {
+/// How a pass's loaded profiles are estimated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Estimator {
+    /// Each wheel's own (the per-axle smoother): two profiles, each at its
+    /// wheel's static load.
+    PerWheel,
+    /// One under both axles (the joint smoother, `--joint-axles`), at their
+    /// mean load.
+    Joint,
+}
+
+/// The monolithic solver's run of one wagon over the geometry.
+fn ride(vehicle: HalfCarParams, geometry: &Profile, loss: f64) -> Vec<CoupledSample> {
     let params = CoupledParams {
         vehicle,
         track: track(loss),
@@ -61,15 +68,31 @@ fn pass(
     for _ in 0..STEPS {
         run.push(sim.step(DT).unwrap());
     }
+    run
+}
+
+/// One pass of the wagon: its estimated loaded profiles, each with its
+/// static load; sensors 0.01 m/s² and 1e-4 rad/s. With `seed` None the
+/// two wheels' true loaded profiles, not estimated.
+fn pass(
+    vehicle: HalfCarParams,
+    geometry: &Profile,
+    loss: f64,
+    seed: Option<u64>,
+    estimator: Estimator,
+) -> Vec<LoadedProfile> {
+    let run = ride(vehicle, geometry, loss);
     let kalman = KalmanParams::default();
     let n = run.len();
     let Some(seed) = seed else {
         let w = vehicle.static_wheel_loads(G);
-        return [0, 1].map(|i| LoadedProfile {
-            x: run.iter().map(|s| s.x[i]).collect(),
-            y: run.iter().map(|s| s.profile()[i]).collect(),
-            load: w[i],
-        });
+        return [0, 1]
+            .map(|i| LoadedProfile {
+                x: run.iter().map(|s| s.x[i]).collect(),
+                y: run.iter().map(|s| s.profile()[i]).collect(),
+                load: w[i],
+            })
+            .into();
     };
     let na = white_noise(seed, kalman.noise_acc, n);
     let np = white_noise(seed + 1000, kalman.noise_pitch_rate, n);
@@ -85,6 +108,26 @@ fn pass(
         .zip(&np)
         .map(|(s, e)| s.vehicle.pitch_rate() + e)
         .collect();
+    let w = vehicle.static_wheel_loads(G);
+    if estimator == Estimator::Joint {
+        let pass = RigidPass {
+            dt: DT,
+            x_front: &x1,
+            acc_s: &acc,
+            pitch_rate: &rate,
+        };
+        let p =
+            smooth_rigid_pass(vehicle, 0.5, kalman, &pass, 0.0, RigidOptions::default()).unwrap();
+        assert!(matches!(p.filter, RigidFilter::Invariant { .. }));
+        // From the front axle's start, as `estimate` writes it: the points
+        // under the car at the start only the rear axle has seen.
+        let k0 = p.x.partition_point(|x| *x < x1[0]);
+        return vec![LoadedProfile {
+            x: p.x[k0..].to_vec(),
+            y: p.y[k0..].to_vec(),
+            load: 0.5 * (w[0] + w[1]),
+        }];
+    }
     // The level of the line is unknown to a field pass: start from 0.
     let est = smooth_profile_pass(
         vehicle,
@@ -98,7 +141,6 @@ fn pass(
         false,
     )
     .unwrap();
-    let w = vehicle.static_wheel_loads(G);
     let axle = |i: usize| LoadedProfile {
         x: run.iter().map(|s| s.x[i]).collect(),
         y: est
@@ -107,7 +149,7 @@ fn pass(
             .collect(),
         load: w[i],
     };
-    [axle(0), axle(1)]
+    vec![axle(0), axle(1)]
 }
 
 struct Outcome {
@@ -118,13 +160,15 @@ struct Outcome {
     naive_d1: f64,
 }
 
-/// Two passes, 60 and 120 kN, over the geometry of `class`; noise seeds from `seed`.
-fn run_case(class: u8, loss: f64, seed: Option<u64>) -> Outcome {
-    run_passes(class, loss, seed, 1)
-}
-
-/// `per_load` passes of each wagon (each its own noise).
-fn run_passes(class: u8, loss: f64, seed: Option<u64>, per_load: u64) -> Outcome {
+/// `per_load` passes of each wagon, 60 and 120 kN, over the geometry of
+/// `class` (each its own noise, seeds from `seed`; None: the true profiles).
+fn run_passes(
+    class: u8,
+    loss: f64,
+    seed: Option<u64>,
+    per_load: u64,
+    estimator: Estimator,
+) -> Outcome {
     let geometry = GeometrySpec {
         class,
         ..GeometrySpec::default()
@@ -135,8 +179,14 @@ fn run_passes(class: u8, loss: f64, seed: Option<u64>, per_load: u64) -> Outcome
     for k in 0..per_load {
         // Pass k of a draw takes seeds no other draw's pass takes.
         let s = seed.map(|s| 2 * s + 11 + 1000 * k);
-        profiles.extend(pass(wagon(60e3), &geometry, loss, s));
-        profiles.extend(pass(wagon(120e3), &geometry, loss, s.map(|s| s + 1)));
+        profiles.extend(pass(wagon(60e3), &geometry, loss, s, estimator));
+        profiles.extend(pass(
+            wagon(120e3),
+            &geometry,
+            loss,
+            s.map(|s| s + 1),
+            estimator,
+        ));
     }
     let naive = profiles[0].clone();
     let curve = ComplianceCurve::for_track(&track(0.0)).unwrap();
@@ -200,11 +250,8 @@ struct Tally {
     naive_d1: f64,
 }
 
-fn tally(class: u8, draws: u64) -> Tally {
-    tally_passes(class, draws, 1)
-}
-
-fn tally_passes(class: u8, draws: u64, per_load: u64) -> Tally {
+fn tally(class: u8, per_load: u64, estimator: Estimator) -> Tally {
+    let draws = 8;
     let mut t = Tally {
         located: 0,
         found: 0,
@@ -214,7 +261,7 @@ fn tally_passes(class: u8, draws: u64, per_load: u64) -> Tally {
         naive_d1: 0.0,
     };
     for seed in 0..draws {
-        let o = run_passes(class, 0.3, Some(seed), per_load);
+        let o = run_passes(class, 0.3, Some(seed), per_load, estimator);
         describe(class, &o);
         let (hit, away): (Vec<&SoftZone>, Vec<&SoftZone>) = o
             .map
@@ -233,7 +280,7 @@ fn tally_passes(class: u8, draws: u64, per_load: u64) -> Tally {
         t.naive_d1 = t.naive_d1.max(o.naive_d1);
     }
     eprintln!(
-        "class {class}: located {}/{draws}, found {}/{draws}, false zones {}, loss error {:.3}, geometry D1 {:.2} % (loaded profile {:.2} %)",
+        "{estimator:?}, class {class}: located {}/{draws}, found {}/{draws}, false zones {}, loss error {:.3}, geometry D1 {:.2} % (loaded profile {:.2} %)",
         t.located,
         t.found,
         t.false_zones,
@@ -248,7 +295,7 @@ fn tally_passes(class: u8, draws: u64, per_load: u64) -> Tally {
 fn true_loaded_profiles_give_the_zone_and_its_loss() {
     // The method's own error, without the estimator and its noise: the
     // dynamic wheel loads taken as static, the rail's dynamics.
-    let o = run_case(6, 0.3, None);
+    let o = run_passes(6, 0.3, None, 1, Estimator::PerWheel);
     describe(6, &o);
     assert_eq!(o.map.zones.len(), 1, "{:?}", o.map.zones);
     let z = o.map.zones[0];
@@ -270,7 +317,8 @@ fn true_loaded_profiles_give_the_zone_and_its_loss() {
 
 #[test]
 fn two_noisy_passes_find_a_30_percent_loss_under_class_6_geometry() {
-    let t = tally(6, 8);
+    // One profile under both axles of each wagon.
+    let t = tally(6, 1, Estimator::Joint);
     record("stiffness_6_located", format!("{}/8", t.located));
     record("stiffness_6_found", format!("{}/8", t.found));
     record("stiffness_6_false", t.false_zones.to_string());
@@ -280,44 +328,96 @@ fn two_noisy_passes_find_a_30_percent_loss_under_class_6_geometry() {
         format!("{:.1} %", 100.0 * t.geometry_d1),
     );
     record("stiffness_6_naive", format!("{:.1} %", 100.0 * t.naive_d1));
-    // Measured: located 4/8, found 6/8, no false zone, loss within 0.072,
-    // geometry D1 within 2.8 % (the loaded profile as it is: 3.3 %). The
-    // issue's target (located every time) is not met: a draw's compliance
-    // scatter is 6-16 % of the nominal, the zone's signal 31 %.
+    // Measured: located 6/8, found 8/8, no false zone, loss within 0.040,
+    // geometry D1 within 2.8 % (the loaded profile as it is: 2.2 %). On
+    // 16 more draws (seeds 100-107, 200-207): located 13/16, found 16/16.
+    // The target (located every time) is not met: the starts
+    // come out 0.1-0.5 m early (the true profiles' own: 0.3 m).
+    assert!(t.located >= 5, "{}", t.located);
+    assert!(t.found >= 7, "{}", t.found);
+    assert_eq!(t.false_zones, 0);
+    assert!(t.loss_error < 0.08, "{}", t.loss_error);
+    assert!(t.geometry_d1 < 0.05, "{}", t.geometry_d1);
+}
+
+#[test]
+fn each_wheels_own_profile_is_noisier_on_a_smooth_line() {
+    let t = tally(6, 1, Estimator::PerWheel);
+    record("stiffness_6_wheel_located", format!("{}/8", t.located));
+    record("stiffness_6_wheel_found", format!("{}/8", t.found));
+    record("stiffness_6_wheel_false", t.false_zones.to_string());
+    // Measured: located 4/8, found 6/8, no false zone (16 more draws:
+    // 9/16, 13/16): each wheel's profile drifts on its own.
     assert!(t.located >= 3, "{}", t.located);
     assert!(t.found >= 5, "{}", t.found);
     assert_eq!(t.false_zones, 0);
-    assert!(t.loss_error < 0.15, "{}", t.loss_error);
-    assert!(t.geometry_d1 < 0.05, "{}", t.geometry_d1);
 }
 
 #[test]
 fn detection_degrades_on_rougher_geometry() {
     for class in [5u8, 4] {
-        let t = tally(class, 8);
+        for (name, estimator) in [("joint", Estimator::Joint), ("wheel", Estimator::PerWheel)] {
+            let t = tally(class, 1, estimator);
+            let key = |what: &str| format!("stiffness_{class}_{name}_{what}");
+            record(&key("located"), format!("{}/8", t.located));
+            record(&key("found"), format!("{}/8", t.found));
+            record(&key("false"), t.false_zones.to_string());
+            assert_eq!(t.false_zones, 0);
+            // Measured: the joint smoother finds 1/8 (class 5), 0/8
+            // (class 4): the axles' loaded profiles part (next test);
+            // each wheel's own finds 6/8 on both.
+            match estimator {
+                Estimator::Joint => assert!(t.found <= 3, "{}", t.found),
+                Estimator::PerWheel => assert!(t.found >= 4, "{}", t.found),
+            }
+        }
+    }
+}
+
+#[test]
+fn the_axles_loaded_profiles_part_on_rougher_geometry() {
+    // Why one profile under both axles fails there: the dynamic wheel
+    // loads, larger on rougher geometry, deflect the rail differently
+    // under the two axles at one point.
+    let mut last = 0.0;
+    for class in [6u8, 5, 4] {
+        let geometry = GeometrySpec {
+            class,
+            ..GeometrySpec::default()
+        }
+        .generate()
+        .unwrap();
+        let run = ride(wagon(60e3), &geometry, 0.3);
+        let rear_x: Vec<f64> = run.iter().map(|s| s.x[1]).collect();
+        let rear_y: Vec<f64> = run.iter().map(|s| s.profile()[1]).collect();
+        let diff: Vec<f64> = run
+            .iter()
+            .filter(|s| s.x[0] > rear_x[0] + 10.0 && s.x[0] < rear_x[rear_x.len() - 1])
+            .map(|s| {
+                let i = rear_x.partition_point(|x| *x < s.x[0]);
+                let t = (s.x[0] - rear_x[i - 1]) / (rear_x[i] - rear_x[i - 1]);
+                s.profile()[0] - (rear_y[i - 1] + t * (rear_y[i] - rear_y[i - 1]))
+            })
+            .collect();
+        let mean = diff.iter().sum::<f64>() / diff.len() as f64;
+        let centred: Vec<f64> = diff.iter().map(|d| d - mean).collect();
+        let spread = rms(&centred);
         record(
-            &format!("stiffness_{class}_located"),
-            format!("{}/8", t.located),
+            &format!("stiffness_{class}_axle_difference"),
+            format!("{spread:.1e} m"),
         );
-        record(
-            &format!("stiffness_{class}_found"),
-            format!("{}/8", t.found),
-        );
-        record(
-            &format!("stiffness_{class}_false"),
-            t.false_zones.to_string(),
-        );
-        record(
-            &format!("stiffness_{class}_geometry"),
-            format!("{:.1} %", 100.0 * t.geometry_d1),
-        );
+        // Measured: 1.2e-5, 2.9e-5, 4.7e-5 m (the zone's 30 % in a 60 kN
+        // wheel's deflection: 1.1e-4 m).
+        assert!(spread > 1.3 * last, "class {class}: {spread:.2e}");
+        assert!(spread < 1e-4, "class {class}: {spread:.2e}");
+        last = spread;
     }
 }
 
 #[test]
 fn four_passes_locate_it_more_often() {
     // Two passes of each wagon: the compliance's noise falls by √2.
-    let t = tally_passes(6, 8, 2);
+    let t = tally(6, 2, Estimator::PerWheel);
     record("stiffness_6x2_located", format!("{}/8", t.located));
     record("stiffness_6x2_found", format!("{}/8", t.found));
     record("stiffness_6x2_false", t.false_zones.to_string());
@@ -325,4 +425,15 @@ fn four_passes_locate_it_more_often() {
     assert!(t.located >= 5, "{}", t.located);
     assert!(t.found >= 7, "{}", t.found);
     assert_eq!(t.false_zones, 0);
+    let joint = tally(6, 2, Estimator::Joint);
+    record(
+        "stiffness_6x2_joint_located",
+        format!("{}/8", joint.located),
+    );
+    record("stiffness_6x2_joint_found", format!("{}/8", joint.found));
+    // Measured: located 5/8, found 8/8: its early starts, not its noise,
+    // limit it (two passes: 6/8, 8/8).
+    assert!(joint.located >= 3, "{}", joint.located);
+    assert!(joint.found >= 7, "{}", joint.found);
+    assert_eq!(joint.false_zones, 0);
 }

@@ -2,8 +2,9 @@
 //! uniform grid along the line, with its standard deviation, a JSON
 //! summary and a figure. Runs the core's estimators in-process (no FMU):
 //! on a road the joint rigid-road smoother, on a track the per-axle
-//! smoother (the two wheels' loaded profiles differ), both with
-//! sensor-bias states; or the paper's direct method.
+//! smoother (the two wheels' loaded profiles differ) or, asked for, the
+//! joint one at the axles' mean load, all with sensor-bias states; or the
+//! paper's direct method.
 
 use std::path::{Path, PathBuf};
 
@@ -82,6 +83,14 @@ pub struct EstimateOptions {
     /// off): the joint road smoother's variance costs 10–20× its profile
     /// at constant speed.
     pub with_std: bool,
+    /// On a track, one loaded profile under both axles (the joint
+    /// smoother, as on a road) instead of each wheel's own
+    /// (`--joint-axles`). Its profile is at the axles' mean load: on a
+    /// smooth line it is the quieter input to `stiffness` (the axles'
+    /// loaded profiles then differ by 1e-5 m rms), on a rough one the
+    /// dynamic loads part them (3–6e-5 m on FRA classes 5–4) and the
+    /// per-wheel profiles do better.
+    pub joint_axles: bool,
 }
 
 /// The default spacing of the output grid, m (`--grid`).
@@ -115,6 +124,7 @@ impl EstimateOptions {
             start: Start::Rest,
             direct_y_start: (0.0, 0.0),
             with_std: true,
+            joint_axles: false,
         }
     }
 }
@@ -299,8 +309,9 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         x.iter().map(|&x| interpolate(&rear_x, ys, x)).collect()
     };
     let mut joint_filter = None;
-    let (y, y_std, y_2, bias) = match (o.method, o.surface) {
-        (Method::Kalman, Surface::Road) => {
+    let one_profile = o.surface == Surface::Road || o.joint_axles;
+    let (y, y_std, y_2, bias) = match (o.method, one_profile) {
+        (Method::Kalman, true) => {
             let rp = pass.rigid();
             let options = RigidOptions {
                 with_std: o.with_std,
@@ -326,7 +337,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
                 Some(p.bias),
             )
         }
-        (Method::Kalman, Surface::Track) => {
+        (Method::Kalman, false) => {
             let y0 = (KALMAN_Y_START[0], KALMAN_Y_START[1]);
             let s = smooth_profile_pass(
                 o.params,

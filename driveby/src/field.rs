@@ -220,6 +220,7 @@ pub fn field(
         // The simulation starts at rest, and knows it (as it knows y_start).
         start: Start::Rest,
         with_std: true,
+        joint_axles: false,
     };
     let runs = [
         ("joint kalman (bias states)", base),

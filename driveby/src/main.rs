@@ -131,6 +131,11 @@ struct Cli {
     /// cheaper at constant speed (docs/benchmarks.md); the CSV's y_std column stays, empty.
     #[arg(long, global = true)]
     no_std: bool,
+    /// On a track, one loaded profile under both axles, at their mean load (estimate, batch):
+    /// the joint smoother, the quieter input to `stiffness` on a smooth line (FRA class 6); on
+    /// rougher lines the wheels' own profiles do better (README, stiffness).
+    #[arg(long, global = true)]
+    joint_axles: bool,
     /// Lag of the estimator FMU's fixed-lag smoother, s (kalman).
     #[arg(long, global = true, default_value_t = 2.0)]
     lag: f64,
@@ -421,6 +426,7 @@ fn estimate_options(cli: &Cli, surface: Surface) -> Result<EstimateOptions, Erro
             Start::Rest
         },
         with_std: !cli.no_std,
+        joint_axles: cli.joint_axles,
     })
 }
 

@@ -265,6 +265,28 @@ fn estimate_on_a_track_gives_both_wheels() {
         (covered as f64 * 0.02 - (40.0 - 8.26)).abs() < 0.1,
         "{covered}"
     );
+    // --joint-axles: one profile under both, by the fast filter (the
+    // wheelbase is 413 spacings: the rear axle on a point at every sample).
+    let joint = dir.join("joint");
+    let o = driveby(
+        &[
+            "estimate",
+            pass.to_str().unwrap(),
+            "--vehicle",
+            "track",
+            "--joint-axles",
+            "--quiet",
+        ],
+        &joint,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (header, rows) = read_csv(&joint.join("p.profile.csv"));
+    assert_eq!(header, ["x", "y", "y_std"]);
+    assert!(rows.iter().all(|r| r[1].abs() < 1e-9 && r[2] > 0.0));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(joint.join("p.json")).unwrap()).unwrap();
+    let filter = summary["joint_filter"].as_str().unwrap();
+    assert!(filter.starts_with("invariant"), "{filter}");
 }
 
 #[test]
