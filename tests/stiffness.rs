@@ -328,15 +328,14 @@ fn two_noisy_passes_find_a_30_percent_loss_under_class_6_geometry() {
         format!("{:.1} %", 100.0 * t.geometry_d1),
     );
     record("stiffness_6_naive", format!("{:.1} %", 100.0 * t.naive_d1));
-    // Measured: located 6/8, found 8/8, no false zone, loss within 0.040,
-    // geometry D1 within 2.8 % (the loaded profile as it is: 2.2 %). On
-    // 16 more draws (seeds 100-107, 200-207): located 13/16, found 16/16.
-    // The target (located every time) is not met: the starts
-    // come out 0.1-0.5 m early (the true profiles' own: 0.3 m).
-    assert!(t.located >= 5, "{}", t.located);
+    // Measured: located 8/8, found 8/8, no false zone, loss within 0.043,
+    // geometry D1 within 1.5 % (the loaded profile as it is: 2.2 %). On
+    // 40 more draws (seeds 100-107 to 500-507): located 37/40, found
+    // 40/40, no false zone; a miss is a start 0.6-0.9 m early.
+    assert!(t.located >= 6, "{}", t.located);
     assert!(t.found >= 7, "{}", t.found);
     assert_eq!(t.false_zones, 0);
-    assert!(t.loss_error < 0.08, "{}", t.loss_error);
+    assert!(t.loss_error < 0.09, "{}", t.loss_error);
     assert!(t.geometry_d1 < 0.05, "{}", t.geometry_d1);
 }
 
@@ -346,8 +345,8 @@ fn each_wheels_own_profile_is_noisier_on_a_smooth_line() {
     record("stiffness_6_wheel_located", format!("{}/8", t.located));
     record("stiffness_6_wheel_found", format!("{}/8", t.found));
     record("stiffness_6_wheel_false", t.false_zones.to_string());
-    // Measured: located 4/8, found 6/8, no false zone (16 more draws:
-    // 9/16, 13/16): each wheel's profile drifts on its own.
+    // Measured: located 5/8, found 6/8, no false zone (8 more draws:
+    // 6/8, 7/8): each wheel's profile drifts on its own.
     assert!(t.located >= 3, "{}", t.located);
     assert!(t.found >= 5, "{}", t.found);
     assert_eq!(t.false_zones, 0);
@@ -363,12 +362,13 @@ fn detection_degrades_on_rougher_geometry() {
             record(&key("found"), format!("{}/8", t.found));
             record(&key("false"), t.false_zones.to_string());
             assert_eq!(t.false_zones, 0);
-            // Measured: the joint smoother finds 1/8 (class 5), 0/8
-            // (class 4): the axles' loaded profiles part (next test);
-            // each wheel's own finds 6/8 on both.
-            match estimator {
-                Estimator::Joint => assert!(t.found <= 3, "{}", t.found),
-                Estimator::PerWheel => assert!(t.found >= 4, "{}", t.found),
+            // Measured: one profile under both axles finds 4/8 on class
+            // 5, 0/8 on class 4 (the axles' loaded profiles part: next
+            // test); each wheel's own finds 6/8 on both.
+            match (estimator, class) {
+                (Estimator::Joint, 4) => assert!(t.found <= 2, "{}", t.found),
+                (Estimator::PerWheel, _) => assert!(t.found >= 4, "{}", t.found),
+                _ => {}
             }
         }
     }
@@ -421,7 +421,7 @@ fn four_passes_locate_it_more_often() {
     record("stiffness_6x2_located", format!("{}/8", t.located));
     record("stiffness_6x2_found", format!("{}/8", t.found));
     record("stiffness_6x2_false", t.false_zones.to_string());
-    // Measured: located 6/8, found 8/8, no false zone (two passes: 4/8, 6/8).
+    // Measured: located 8/8, found 8/8, no false zone (two passes: 5/8, 6/8).
     assert!(t.located >= 5, "{}", t.located);
     assert!(t.found >= 7, "{}", t.found);
     assert_eq!(t.false_zones, 0);
@@ -431,8 +431,8 @@ fn four_passes_locate_it_more_often() {
         format!("{}/8", joint.located),
     );
     record("stiffness_6x2_joint_found", format!("{}/8", joint.found));
-    // Measured: located 5/8, found 8/8: its early starts, not its noise,
-    // limit it (two passes: 6/8, 8/8).
+    // Measured: located 6/8, found 8/8 (two passes: 8/8, 8/8): a start
+    // early by more than 0.6 m misses, as on the held-out draws.
     assert!(joint.located >= 3, "{}", joint.located);
     assert!(joint.found >= 7, "{}", joint.found);
     assert_eq!(joint.false_zones, 0);

@@ -54,7 +54,7 @@ pub struct StiffnessReport {
 
 const METHOD: &str = "per point, least squares of y_j = g - L_j c over every profile j of \
     load L_j; the compliance c detrended by a 20 m running mean that leaves zone candidates \
-    out, waves under 2 m cut, one window dropped at each end; a bay's stiffness ratio from \
+    out, waves under 1.25 m cut, one window dropped at each end; a bay's stiffness ratio from \
     the track model's static compliance over a long zone of lost support; a soft zone is a \
     run of bays lost by 15 % or more, 3 times the scatter of its mean";
 
