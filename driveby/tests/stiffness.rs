@@ -1,15 +1,18 @@
 //! `driveby stiffness`: the command around the core's separation (whose
-//! numbers on noisy estimates are `tests/stiffness.rs`'s), on the true
-//! loaded profiles of a light and a heavy wagon over a 30 % soft zone at
-//! 60–65 m under class 6 geometry, written as `estimate` writes profiles.
+//! numbers on noisy estimates are `tests/stiffness.rs`'s), on the loaded
+//! profiles of a light and a heavy wagon over a 30 % soft zone at 60–65 m
+//! under class 6 geometry: the true ones written as `estimate` writes
+//! profiles, and recorded passes through `estimate --joint-axles`.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use driveby_core::coupled::{Coupled, CoupledParams};
+use driveby_core::coupled::{Coupled, CoupledParams, CoupledSample};
 use driveby_core::geometry::GeometrySpec;
 use driveby_core::halfcar::HalfCarParams;
+use driveby_core::road::white_noise;
 use driveby_core::track::TrackParams;
+use measured::record;
 
 fn out(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("driveby-stiffness-{}-{name}", std::process::id()));
@@ -18,17 +21,22 @@ fn out(name: &str) -> PathBuf {
     d
 }
 
-/// The loaded profiles of a wagon of mean axle load `load` N: front as
-/// `y`, rear as `y_2` on the same x where it has been. Returns the file
-/// and the two static wheel loads.
-fn write_pass(dir: &Path, name: &str, load: f64) -> (PathBuf, [f64; 2]) {
+/// The paper's track vehicle with its body mass set for a mean axle load
+/// of `load` N (its inertia scaled alike): an empty or a loaded wagon.
+fn wagon(load: f64) -> HalfCarParams {
     let base = HalfCarParams::TRACK;
     let m_s = 2.0 * (load / 9.81 - 0.5 * (base.m_u1 + base.m_u2));
-    let vehicle = HalfCarParams {
+    HalfCarParams {
         m_s,
         i_s: base.i_s * m_s / base.m_s,
         ..base
-    };
+    }
+}
+
+/// The monolithic solver's run of a wagon of mean axle load `load` N,
+/// and its two static wheel loads.
+fn ride(load: f64) -> (Vec<CoupledSample>, [f64; 2]) {
+    let vehicle = wagon(load);
     let params = CoupledParams {
         vehicle,
         track: TrackParams {
@@ -43,6 +51,15 @@ fn write_pass(dir: &Path, name: &str, load: f64) -> (PathBuf, [f64; 2]) {
     for _ in 0..4500 {
         run.push(sim.step(1e-3).unwrap());
     }
+    let w = vehicle.static_wheel_loads(9.81);
+    (run, [w[0], w[1]])
+}
+
+/// The loaded profiles of a wagon of mean axle load `load` N: front as
+/// `y`, rear as `y_2` on the same x where it has been. Returns the file
+/// and the two static wheel loads.
+fn write_pass(dir: &Path, name: &str, load: f64) -> (PathBuf, [f64; 2]) {
+    let (run, w) = ride(load);
     // The rear axle, a wheelbase behind, on the front axle's grid.
     let rear = |x: f64| {
         let i = run.partition_point(|s| s.x[1] < x);
@@ -59,8 +76,29 @@ fn write_pass(dir: &Path, name: &str, load: f64) -> (PathBuf, [f64; 2]) {
     }
     let path = dir.join(name);
     std::fs::write(&path, s).unwrap();
-    let w = vehicle.static_wheel_loads(9.81);
-    (path, [w[0], w[1]])
+    (path, w)
+}
+
+/// A recorded pass of the wagon (sensors 0.01 m/s² and 1e-4 rad/s, noise
+/// from `seed`) as `estimate` reads it. Returns the file and the wagon's
+/// mean axle load.
+fn write_recorded(dir: &Path, name: &str, load: f64, seed: u64) -> (PathBuf, f64) {
+    let (run, w) = ride(load);
+    let na = white_noise(seed, 0.01, run.len());
+    let np = white_noise(seed + 1000, 1e-4, run.len());
+    let mut s = String::from("time,acc_s,pitch_rate,position\n");
+    for (k, r) in run.iter().enumerate() {
+        s += &format!(
+            "{},{},{},{}\n",
+            r.t,
+            r.vehicle.acc_s() + na[k],
+            r.vehicle.pitch_rate() + np[k],
+            r.x[0]
+        );
+    }
+    let path = dir.join(name);
+    std::fs::write(&path, s).unwrap();
+    (path, 0.5 * (w[0] + w[1]))
 }
 
 fn driveby(args: &[String], out: &Path) -> std::process::Output {
@@ -160,4 +198,71 @@ fn one_load_or_a_missing_load_is_one_line_and_exit_1() {
         assert!(err.contains(says), "{err}");
         assert!(!report.join("stiffness.json").exists());
     }
+}
+
+#[test]
+fn recorded_passes_through_estimate_joint_axles_give_the_zone() {
+    // The user's path: two recorded passes, `estimate --vehicle track
+    // --joint-axles` (its default bias states and track prior), then
+    // `stiffness` at the wagons' mean axle loads.
+    let dir = out("recorded");
+    let mut args: Vec<String> = vec!["stiffness".into()];
+    let mut loads = Vec::new();
+    for (name, load, seed) in [("light", 60e3, 31), ("heavy", 120e3, 32)] {
+        let (pass, mean) = write_recorded(&dir, &format!("{name}.csv"), load, seed);
+        // The wagon's own body mass and inertia, as its operator knows them.
+        let params = dir.join(format!("{name}.toml"));
+        let v = wagon(load);
+        std::fs::write(&params, format!("m_s = {}\nI_s = {}\n", v.m_s, v.i_s)).unwrap();
+        let est = dir.join(name);
+        let o = driveby(
+            &[
+                "estimate".into(),
+                pass.display().to_string(),
+                "--vehicle".into(),
+                "track".into(),
+                "--joint-axles".into(),
+                "--vehicle-params".into(),
+                params.display().to_string(),
+                "--no-std".into(),
+                "--noise-acc".into(),
+                "0.01".into(),
+                "--noise-pitch-rate".into(),
+                "1e-4".into(),
+            ],
+            &est,
+        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        args.push(
+            est.join(format!("{name}.profile.csv"))
+                .display()
+                .to_string(),
+        );
+        loads.extend(["--load".to_string(), mean.to_string()]);
+    }
+    args.extend(loads);
+    let report = dir.join("report");
+    let o = driveby(&args, &report);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(report.join("stiffness.json")).unwrap())
+            .unwrap();
+    let zones = json["zones"].as_array().unwrap();
+    eprintln!("zones {zones:?}, scatter {}", json["relative_scatter"]);
+    assert_eq!(zones.len(), 1, "{zones:?}");
+    let z = &zones[0];
+    let (start, end, loss) = (
+        z["start"].as_f64().unwrap(),
+        z["end"].as_f64().unwrap(),
+        z["loss"].as_f64().unwrap(),
+    );
+    let ends = (start - 60.0).abs().max((end - 65.0).abs());
+    record("stiffness_cli_ends", format!("{ends:.2} m"));
+    record("stiffness_cli_loss", format!("{:.1} %", 100.0 * loss));
+    // Measured on this draw and four more (seeds 41 to 72): ends within
+    // 0.42 m (the ends 0.2-0.4 m early), losses 24-29 %, scatter 7-9 % of
+    // the nominal compliance. The core's test (no bias states, a rougher
+    // prior) gives 30 %: the track prior here smooths the zone a little.
+    assert!(ends < 0.6, "{z:?}");
+    assert!((loss - 0.3).abs() < 0.12, "{z:?}");
 }
