@@ -44,16 +44,18 @@ def read_csv(path):
     return np.genfromtxt(path, delimiter=",", names=True)
 
 
-@pytest.mark.parametrize("vehicle,method", [("road", "kalman"), ("track", "kalman"), ("road", "direct")])
-def test_estimate_gives_the_clis_numbers(simulated, tmp_path, vehicle, method):
+@pytest.mark.parametrize("vehicle,method,joint", [
+    ("road", "kalman", False), ("track", "kalman", False), ("road", "direct", False),
+    ("track", "kalman", True)])
+def test_estimate_gives_the_clis_numbers(simulated, tmp_path, vehicle, method, joint):
     p = simulated
     write_pass(tmp_path / "pass.csv", p)
     r = cli("estimate", str(tmp_path / "pass.csv"), "--vehicle", vehicle, "--method", method,
-            "--out", str(tmp_path), "--quiet")
+            *(["--joint-axles"] if joint else []), "--out", str(tmp_path), "--quiet")
     assert r.returncode == 0, r.stderr
     ref = read_csv(tmp_path / "pass.profile.csv")
     e = driveby.estimate(p["time"], p["acc_s"], p["pitch_rate"], p["speed"], vehicle=vehicle,
-                         method=method)
+                         method=method, joint_axles=joint)
     assert np.array_equal(e["x"], ref["x"])
     diff = np.max(np.abs(e["y"] - ref["y"]))
     if method == "kalman":
@@ -67,8 +69,9 @@ def test_estimate_gives_the_clis_numbers(simulated, tmp_path, vehicle, method):
     else:
         assert np.array_equal(e["y_2"], e["y"])  # one profile under both axles
     assert np.array_equal(e["y_1"], e["y"])
-    print(f"driveby.estimate vs the CLI, {vehicle} {method}: {diff:.1e} m")
-    record(f"python_vs_cli_{vehicle}_{method}", sci(diff) if diff else "0")
+    name = f"{vehicle}_{'joint' if joint else method}"
+    print(f"driveby.estimate vs the CLI, {name}: {diff:.1e} m")
+    record(f"python_vs_cli_{name}", sci(diff) if diff else "0")
     assert diff <= 1e-12
     assert e["summary"]["samples"] == len(p["time"])
 

@@ -96,6 +96,7 @@ fn estimate_options(
     grid: Option<f64>,
     moving_start: bool,
     with_std: bool,
+    joint_axles: bool,
 ) -> PyResult<EstimateOptions> {
     let surface = surface(vehicle)?;
     let mut options = EstimateOptions::defaults(surface);
@@ -108,6 +109,7 @@ fn estimate_options(
         options.start = Start::Moving;
     }
     options.with_std = with_std;
+    options.joint_axles = joint_axles;
     Ok(options)
 }
 
@@ -139,13 +141,14 @@ fn estimate_dict<'py>(py: Python<'py>, e: Estimated) -> PyResult<Bound<'py, PyDi
 /// methods and with `with_std=False`, which makes the joint road smoother
 /// 10-20x cheaper at constant speed), y_1 (= y) and y_2 (the rear axle's
 /// profile at the same x: NaN where it did not pass; on a road, one
-/// profile under both axles, so y),
-/// and "summary" (the CLI's JSON summary as a dict).
+/// profile under both axles, so y; on a track with `joint_axles=True`
+/// likewise, at the axles' mean load), and "summary" (the CLI's JSON
+/// summary as a dict).
 #[pyfunction]
 #[pyo3(signature = (
     time, acc_s, pitch_rate, speed=None, vehicle="road", method="kalman",
     noise_acc=None, noise_pitch_rate=None, vehicle_params=None, *, position=None,
-    x_start=0.0, grid=None, moving_start=false, with_std=true, name="pass"
+    x_start=0.0, grid=None, moving_start=false, with_std=true, joint_axles=false, name="pass"
 ))]
 #[allow(clippy::too_many_arguments)]
 fn estimate<'py>(
@@ -164,6 +167,7 @@ fn estimate<'py>(
     grid: Option<f64>,
     moving_start: bool,
     with_std: bool,
+    joint_axles: bool,
     name: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let options = estimate_options(
@@ -175,6 +179,7 @@ fn estimate<'py>(
         grid,
         moving_start,
         with_std,
+        joint_axles,
     )?;
     let placement = match (position, speed) {
         (Some(x), _) => Placement::Position(x.as_slice()?.to_vec()),
@@ -209,7 +214,8 @@ fn estimate<'py>(
 #[pyfunction]
 #[pyo3(signature = (
     path, vehicle="road", method="kalman", noise_acc=None, noise_pitch_rate=None,
-    vehicle_params=None, *, x_start=0.0, grid=None, moving_start=false, with_std=true
+    vehicle_params=None, *, x_start=0.0, grid=None, moving_start=false, with_std=true,
+    joint_axles=false
 ))]
 #[allow(clippy::too_many_arguments)]
 fn estimate_file<'py>(
@@ -224,6 +230,7 @@ fn estimate_file<'py>(
     grid: Option<f64>,
     moving_start: bool,
     with_std: bool,
+    joint_axles: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let options = estimate_options(
         vehicle,
@@ -234,6 +241,7 @@ fn estimate_file<'py>(
         grid,
         moving_start,
         with_std,
+        joint_axles,
     )?;
     let e = py
         .allow_threads(|| {

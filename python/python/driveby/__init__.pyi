@@ -35,6 +35,7 @@ def estimate(
     grid: float | None = None,
     moving_start: bool = False,
     with_std: bool = True,
+    joint_axles: bool = False,
     name: str = "pass",
 ) -> Estimate:
     """The profile of a recorded pass on a uniform grid, as `driveby estimate` gives it.
@@ -47,6 +48,9 @@ def estimate(
     joint road smoother 10-20x cheaper at constant speed), y_1 (= y), y_2
     (the rear axle's profile at the same x, NaN where it did not pass; on a
     road the one profile under both axles) and the CLI's JSON summary.
+    On a track, joint_axles=True gives one profile under both axles at
+    their mean load (the joint smoother, `--joint-axles`): the better input
+    to the stiffness separation on a smooth line.
     """
 
 def estimate_file(
@@ -61,6 +65,7 @@ def estimate_file(
     grid: float | None = None,
     moving_start: bool = False,
     with_std: bool = True,
+    joint_axles: bool = False,
 ) -> Estimate:
     """`driveby estimate PATH` without the files: the pass CSV read by the CLI's
     reader (same checks, messages by file and line), then estimate's dict."""
