@@ -524,16 +524,21 @@ mod tests {
         [x, acc, rate, y1]
     }
 
+    /// A pass sampled at 1 kHz.
+    fn at_1khz<'a>(x: &'a [f64], acc: &'a [f64], rate: &'a [f64]) -> RigidPass<'a> {
+        RigidPass {
+            dt: 1e-3,
+            x_front: x,
+            acc_s: acc,
+            pitch_rate: rate,
+        }
+    }
+
     /// Both filters on one pass: the band errors (fast, covariance) and
     /// of their difference over the band RMS of the truth, and the rank.
     fn both(kalman: KalmanParams, samples: usize) -> ([f64; 3], usize) {
         let [x, acc, rate, truth] = pass(samples);
-        let pass = RigidPass {
-            dt: 1e-3,
-            x_front: &x,
-            acc_s: &acc,
-            pitch_rate: &rate,
-        };
+        let pass = at_1khz(&x, &acc, &rate);
         let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass).unwrap();
         assert!(line.invariant());
         let (x0, p0) = line.prior(0.0).unwrap();
@@ -641,12 +646,7 @@ mod tests {
             speed: 20.0,
             ..KalmanParams::default()
         };
-        let pass = RigidPass {
-            dt: 1e-3,
-            x_front: &x,
-            acc_s: &acc,
-            pitch_rate: &rate,
-        };
+        let pass = at_1khz(&x, &acc, &rate);
         let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass).unwrap();
         let n = line.n;
         let rows = line.step_rows(0);
@@ -700,12 +700,7 @@ mod tests {
                 ..KalmanParams::default()
             };
             let run = |covariance: bool| {
-                let pass = RigidPass {
-                    dt: 1e-3,
-                    x_front: &x,
-                    acc_s: &acc,
-                    pitch_rate: &rate,
-                };
+                let pass = at_1khz(&x, &acc, &rate);
                 let options = RigidOptions {
                     with_std: true,
                     covariance,
@@ -743,12 +738,7 @@ mod tests {
             ..KalmanParams::default()
         };
         let run = |x: &[f64], options: RigidOptions| {
-            let pass = RigidPass {
-                dt: 1e-3,
-                x_front: x,
-                acc_s: &acc,
-                pitch_rate: &rate,
-            };
+            let pass = at_1khz(x, &acc, &rate);
             smooth_rigid_pass(HalfCarParams::ROAD, 0.5, kalman, &pass, 0.0, options)
                 .unwrap()
                 .filter
@@ -771,12 +761,7 @@ mod tests {
         // and 1 kHz: the rear axle sits on a point, just before it by
         // round-off on some samples.
         let on_points: Vec<f64> = (0..x.len()).map(|k| 20.0 + k as f64 * 0.02).collect();
-        let track = RigidPass {
-            dt: 1e-3,
-            x_front: &on_points,
-            acc_s: &acc,
-            pitch_rate: &rate,
-        };
+        let track = at_1khz(&on_points, &acc, &rate);
         let line = DelayLine::new(HalfCarParams::TRACK, 0.5, kalman, &track).unwrap();
         assert!(line.rear.iter().all(|b| b.frac == 0.0));
         assert!(line.invariant());
@@ -784,12 +769,7 @@ mod tests {
             start: Start::Moving,
             ..kalman
         };
-        let pass = RigidPass {
-            dt: 1e-3,
-            x_front: &x,
-            acc_s: &acc,
-            pitch_rate: &rate,
-        };
+        let pass = at_1khz(&x, &acc, &rate);
         let options = RigidOptions::default();
         let p = smooth_rigid_pass(HalfCarParams::ROAD, 0.5, moving, &pass, 0.0, options).unwrap();
         assert_eq!(p.filter, RigidFilter::Covariance);
