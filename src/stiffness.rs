@@ -366,8 +366,9 @@ pub fn separate(
     // The estimates' noise lives at the short waves, where the vehicle
     // barely feels the rail; the zero-phase cut keeps a zone's edges
     // where they are. 1.25 m (about two bays) located a 5 m zone more
-    // often than 2 m did (tests/stiffness.rs: 45/48 noise draws against
-    // 34/48); 1 m as often, with larger loss errors.
+    // often than 2 m did (tests/stiffness.rs' case, 48 noise draws, one
+    // profile under both axles: 48/48 against 40/48); 1 m as often, with
+    // larger loss errors.
     let short = band_pass(&raw_c, o.dx, 2.0 * o.dx, o.min_wavelength)?;
     let smooth_c: Vec<f64> = raw_c.iter().zip(&short).map(|(c, s)| c - s).collect();
     let excess = masked_detrend(&smooth_c, (o.detrend_window / o.dx).round() as usize);

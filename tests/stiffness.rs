@@ -11,7 +11,8 @@ use driveby_core::coupled::{Coupled, CoupledParams, CoupledSample};
 use driveby_core::geometry::GeometrySpec;
 use driveby_core::halfcar::HalfCarParams;
 use driveby_core::kalman::{
-    smooth_profile_pass, smooth_rigid_pass, KalmanParams, RigidFilter, RigidOptions, RigidPass,
+    smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidFilter, RigidOptions,
+    RigidPass,
 };
 use driveby_core::road::{white_noise, Profile};
 use driveby_core::stiffness::{
@@ -56,6 +57,31 @@ enum Estimator {
     Joint,
 }
 
+impl Estimator {
+    /// Each as `driveby estimate --vehicle track` runs it (sensors 0.01
+    /// m/s² and 1e-4 rad/s, a start at rest): one profile under both axles
+    /// with the CLI's defaults (its track prior, 3e-8 m³, and sensor-bias
+    /// states of 0.1 m/s² and 1e-3 rad/s); each wheel's own with
+    /// `--prior-gd 8e-6` and no bias states. The track prior suits one
+    /// profile under two axles (48/48 located against 45/48 with 8e-6) but
+    /// not each wheel's own: it cannot follow class-6 geometry (0/8 found).
+    fn kalman(self) -> KalmanParams {
+        match self {
+            Estimator::Joint => KalmanParams {
+                prior_gd_n0: 3e-8,
+                bias: BiasPrior {
+                    acc_std: 0.1,
+                    pitch_rate_std: 1e-3,
+                    acc_walk: 0.0,
+                    pitch_rate_walk: 0.0,
+                },
+                ..KalmanParams::default()
+            },
+            Estimator::PerWheel => KalmanParams::default(),
+        }
+    }
+}
+
 /// The monolithic solver's run of one wagon over the geometry.
 fn ride(vehicle: HalfCarParams, geometry: &Profile, loss: f64) -> Vec<CoupledSample> {
     let params = CoupledParams {
@@ -82,7 +108,7 @@ fn pass(
     estimator: Estimator,
 ) -> Vec<LoadedProfile> {
     let run = ride(vehicle, geometry, loss);
-    let kalman = KalmanParams::default();
+    let kalman = estimator.kalman();
     let n = run.len();
     let Some(seed) = seed else {
         let w = vehicle.static_wheel_loads(G);
@@ -328,15 +354,16 @@ fn two_noisy_passes_find_a_30_percent_loss_under_class_6_geometry() {
         format!("{:.1} %", 100.0 * t.geometry_d1),
     );
     record("stiffness_6_naive", format!("{:.1} %", 100.0 * t.naive_d1));
-    // Measured: located 8/8, found 8/8, no false zone, loss within 0.043,
-    // geometry D1 within 1.5 % (the loaded profile as it is: 2.2 %). On
-    // 40 more draws (seeds 100-107 to 500-507): located 37/40, found
-    // 40/40, no false zone; a miss is a start 0.6-0.9 m early.
-    assert!(t.located >= 6, "{}", t.located);
+    // Measured: located 8/8, found 8/8, no false zone, loss within 0.086,
+    // geometry D1 within 3.2 % (the loaded profile as it is: 3.6 %). On
+    // 40 more draws (seeds 100-107 to 500-507): located 40/40, found
+    // 40/40, no false zone (with no bias states and a rougher prior,
+    // 8e-6: 37/40, a miss a start 0.6-0.9 m early).
+    assert!(t.located >= 7, "{}", t.located);
     assert!(t.found >= 7, "{}", t.found);
     assert_eq!(t.false_zones, 0);
-    assert!(t.loss_error < 0.09, "{}", t.loss_error);
-    assert!(t.geometry_d1 < 0.05, "{}", t.geometry_d1);
+    assert!(t.loss_error < 0.17, "{}", t.loss_error);
+    assert!(t.geometry_d1 < 0.07, "{}", t.geometry_d1);
 }
 
 #[test]
@@ -362,7 +389,7 @@ fn detection_degrades_on_rougher_geometry() {
             record(&key("found"), format!("{}/8", t.found));
             record(&key("false"), t.false_zones.to_string());
             assert_eq!(t.false_zones, 0);
-            // Measured: one profile under both axles finds 4/8 on class
+            // Measured: one profile under both axles finds 2/8 on class
             // 5, 0/8 on class 4 (the axles' loaded profiles part: next
             // test); each wheel's own finds 6/8 on both.
             match (estimator, class) {
@@ -431,8 +458,7 @@ fn four_passes_locate_it_more_often() {
         format!("{}/8", joint.located),
     );
     record("stiffness_6x2_joint_found", format!("{}/8", joint.found));
-    // Measured: located 6/8, found 8/8 (two passes: 8/8, 8/8): a start
-    // early by more than 0.6 m misses, as on the held-out draws.
+    // Measured: located 8/8, found 8/8 (two passes: 8/8, 8/8).
     assert!(joint.located >= 3, "{}", joint.located);
     assert!(joint.found >= 7, "{}", joint.found);
     assert_eq!(joint.false_zones, 0);

@@ -261,8 +261,7 @@ fn recorded_passes_through_estimate_joint_axles_give_the_zone() {
     record("stiffness_cli_loss", format!("{:.1} %", 100.0 * loss));
     // Measured on this draw and four more (seeds 41 to 72): ends within
     // 0.42 m (the ends 0.2-0.4 m early), losses 24-29 %, scatter 7-9 % of
-    // the nominal compliance. The core's test (no bias states, a rougher
-    // prior) gives 30 %: the track prior here smooths the zone a little.
+    // the nominal compliance.
     assert!(ends < 0.6, "{z:?}");
     assert!((loss - 0.3).abs() < 0.12, "{z:?}");
 }
