@@ -111,6 +111,21 @@ fn driveby(args: &[String], out: &Path) -> std::process::Output {
         .unwrap()
 }
 
+/// Runs `stiffness` with `args` into `report`; its one soft zone's
+/// (start, end, loss).
+fn only_zone(args: &[String], report: &Path) -> (f64, f64, f64) {
+    let o = driveby(args, report);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(report.join("stiffness.json")).unwrap())
+            .unwrap();
+    let zones = json["zones"].as_array().unwrap();
+    eprintln!("zones {zones:?}, scatter {}", json["relative_scatter"]);
+    assert_eq!(zones.len(), 1, "{zones:?}");
+    let number = |k: &str| zones[0][k].as_f64().unwrap();
+    (number("start"), number("end"), number("loss"))
+}
+
 #[test]
 fn two_wagons_give_the_soft_zone_and_write_their_files() {
     let dir = out("zone");
@@ -130,26 +145,13 @@ fn two_wagons_give_the_soft_zone_and_write_their_files() {
         "--rear-load".into(),
         wh[1].to_string(),
     ];
-    let o = driveby(&args, &report);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(report.join("stiffness.json")).unwrap())
-            .unwrap();
-    let zones = json["zones"].as_array().unwrap();
-    eprintln!("zones {zones:?}, scatter {}", json["relative_scatter"]);
-    assert_eq!(zones.len(), 1, "{zones:?}");
-    let z = &zones[0];
-    let (start, end, loss) = (
-        z["start"].as_f64().unwrap(),
-        z["end"].as_f64().unwrap(),
-        z["loss"].as_f64().unwrap(),
-    );
+    let (start, end, loss) = only_zone(&args, &report);
     // The core's test on the same profiles: ends within 0.30 m, 30.1 %.
     assert!(
         (start - 60.0).abs() < 0.6 && (end - 65.0).abs() < 0.6,
-        "{z:?}"
+        "{start} {end}"
     );
-    assert!((loss - 0.3).abs() < 0.02, "{z:?}");
+    assert!((loss - 0.3).abs() < 0.02, "{loss}");
     for f in [
         "stiffness.csv",
         "stiffness.bays.csv",
@@ -242,26 +244,13 @@ fn recorded_passes_through_estimate_joint_axles_give_the_zone() {
     }
     args.extend(loads);
     let report = dir.join("report");
-    let o = driveby(&args, &report);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(report.join("stiffness.json")).unwrap())
-            .unwrap();
-    let zones = json["zones"].as_array().unwrap();
-    eprintln!("zones {zones:?}, scatter {}", json["relative_scatter"]);
-    assert_eq!(zones.len(), 1, "{zones:?}");
-    let z = &zones[0];
-    let (start, end, loss) = (
-        z["start"].as_f64().unwrap(),
-        z["end"].as_f64().unwrap(),
-        z["loss"].as_f64().unwrap(),
-    );
+    let (start, end, loss) = only_zone(&args, &report);
     let ends = (start - 60.0).abs().max((end - 65.0).abs());
     record("stiffness_cli_ends", format!("{ends:.2} m"));
     record("stiffness_cli_loss", format!("{:.1} %", 100.0 * loss));
     // Measured on this draw and four more (seeds 41 to 72): ends within
     // 0.42 m (the ends 0.2-0.4 m early), losses 24-29 %, scatter 7-9 % of
     // the nominal compliance.
-    assert!(ends < 0.6, "{z:?}");
-    assert!((loss - 0.3).abs() < 0.12, "{z:?}");
+    assert!(ends < 0.6, "{start} {end}");
+    assert!((loss - 0.3).abs() < 0.12, "{loss}");
 }
