@@ -391,13 +391,12 @@ impl<'a> DelayLine<'a> {
         let (n, nt) = (self.n, acc_s.len());
         let (mut x, mut p) = (x0.to_vec(), p0.to_vec());
         let mut record = Record::new(nt, n);
-        let mut scratch = vec![0.0; n * n];
         for k in 1..nt {
             let overflow = KalmanError::Overflow {
                 acc_s: acc_s[k],
                 pitch_rate: pitch_rate[k],
             };
-            self.predict(k - 1, &mut x, &mut p, &mut scratch);
+            self.predict(k - 1, &mut x, &mut p);
             record.front_pred[k] = x[self.front];
             record.front_rows[k * n..(k + 1) * n]
                 .copy_from_slice(&p[self.front * n..(self.front + 1) * n]);
@@ -518,6 +517,9 @@ impl<'a> DelayLine<'a> {
         }
         p[self.bias_acc * n + self.bias_acc] = self.bias.acc_std.powi(2);
         p[self.bias_rate * n + self.bias_rate] = self.bias.pitch_rate_std.powi(2);
+        // The vehicle block's two halves are summed in different orders;
+        // the prediction keeps the symmetry it is given.
+        symmetrise(&mut p, n);
         let mut x = vec![0.0; n];
         let s0 = car.static_state(y_start, y_start)?;
         x[..4].copy_from_slice(s0.u.as_slice());
@@ -539,43 +541,59 @@ impl<'a> DelayLine<'a> {
     }
 
     /// x = A x; P = A P Aᵀ + q b bᵀ (+ the biases' walks), through the
-    /// structure (`t` is n × n scratch), from sample k to k + 1.
-    fn predict(&self, k: usize, x: &mut [f64], p: &mut [f64], t: &mut [f64]) {
-        let n = self.n;
+    /// structure, from sample k to k + 1.
+    fn predict(&self, k: usize, x: &mut [f64], p: &mut [f64]) {
+        let (n, front) = (self.n, self.front);
         let rows = self.step_rows(k);
         self.apply(&rows, x);
-        for r in 0..n {
-            let row = &mut t[r * n..(r + 1) * n];
-            if r < 8 {
-                row.fill(0.0);
-                for &(c, a) in &rows.vehicle[r] {
-                    for (tj, pj) in row.iter_mut().zip(&p[c * n..(c + 1) * n]) {
-                        *tj += a * pj;
-                    }
+        // A P Aᵀ by A's structure: the line's rows shift (a copy of P's
+        // line block, one column and row on), the eight vehicle rows mix
+        // O(13) rows each. Built symmetric entry by entry, so no pass
+        // symmetrises it.
+        // W = V P, the vehicle rows of A P (8 × n), from the old P.
+        let mut w = vec![0.0; 8 * n];
+        for (r, wr) in w.chunks_exact_mut(n).enumerate() {
+            for &(c, a) in &rows.vehicle[r] {
+                for (wj, pj) in wr.iter_mut().zip(&p[c * n..(c + 1) * n]) {
+                    *wj += a * pj;
                 }
-            } else {
-                row.copy_from_slice(&p[self.src(r) * n..(self.src(r) + 1) * n]);
             }
         }
-        for i in 0..n {
-            let ti = &t[i * n..(i + 1) * n];
-            let pi = &mut p[i * n..(i + 1) * n];
-            for r in 0..n {
-                pi[r] = if r < 8 {
-                    rows.vehicle[r].iter().map(|&(c, a)| a * ti[c]).sum::<f64>()
-                } else {
-                    ti[self.src(r)]
-                };
+        // The vehicle block V P Vᵀ: its two halves, summed in different
+        // orders, averaged.
+        let mut vv = [[0.0; 8]; 8];
+        for (r, wr) in w.chunks_exact(n).enumerate() {
+            for (s, row) in rows.vehicle.iter().enumerate() {
+                vv[r][s] = row.iter().map(|&(c, a)| a * wr[c]).sum();
             }
+        }
+        for (r, s) in (0..8).flat_map(|r| (r + 1..8).map(move |s| (r, s))) {
+            let m = 0.5 * (vv[r][s] + vv[s][r]);
+            (vv[r][s], vv[s][r]) = (m, m);
+        }
+        // The line block: P[i][j] ← P[src i][src j], in place. Sources
+        // lie at or after their targets (src i ≥ i), so a forward sweep
+        // reads each before it is overwritten.
+        for i in 8..n {
+            let s = self.src(i);
+            p.copy_within(s * n + 9..s * n + front + 1, i * n + 8);
+            p.copy_within(s * n + front..(s + 1) * n, i * n + front);
+        }
+        for r in 0..8 {
+            for j in 8..n {
+                let v = w[r * n + self.src(j)];
+                p[r * n + j] = v;
+                p[j * n + r] = v;
+            }
+            p[r * n..r * n + 8].copy_from_slice(&vv[r]);
         }
         for &(i, bi) in &rows.b {
             for &(j, bj) in &rows.b {
-                p[i * n + j] += rows.q * bi * bj;
+                p[i * n + j] += rows.q * (bi * bj);
             }
         }
         p[self.bias_acc * n + self.bias_acc] += self.bias.acc_walk.powi(2) * self.dt;
         p[self.bias_rate * n + self.bias_rate] += self.bias.pitch_rate_walk.powi(2) * self.dt;
-        symmetrise(p, n);
     }
 
     /// Measurement m's row of H, sparse: the vehicle's part and the bias.
@@ -624,20 +642,15 @@ impl<'a> DelayLine<'a> {
             for (xi, g) in x.iter_mut().zip(&gain) {
                 *xi += g * nu;
             }
-            // (I − k h) P (I − k h)ᵀ + r k kᵀ: LP = P − k (h P), then
-            // LP − (LP hᵀ) kᵀ, then + r k kᵀ.
-            for i in 0..n {
-                for j in 0..n {
-                    p[i * n + j] -= gain[i] * ph[j];
+            // (I − k h) P (I − k h)ᵀ + r k kᵀ in one pass: with
+            // (P hᵀ)ᵢ = phᵢ and h P hᵀ = s − r it is P − k phᵀ − ph kᵀ
+            // + s k kᵀ, symmetric entry by entry as written.
+            for (i, row) in p.chunks_exact_mut(n).enumerate() {
+                let (gi, phi) = (gain[i], ph[i]);
+                for ((pij, gj), phj) in row.iter_mut().zip(&gain).zip(&ph) {
+                    *pij -= gi * phj + phi * gj - s_m * (gi * gj);
                 }
             }
-            let lph: Vec<f64> = (0..n).map(|i| row_h(p, i)).collect();
-            for i in 0..n {
-                for j in 0..n {
-                    p[i * n + j] += -lph[i] * gain[j] + r_m * gain[i] * gain[j];
-                }
-            }
-            symmetrise(p, n);
             record.gains[(k * 2 + m) * n..(k * 2 + m + 1) * n].copy_from_slice(&gain);
             record.scaled_innovation[k * 2 + m] = nu / s_m;
             record.variance[k * 2 + m] = s_m;

@@ -17,7 +17,7 @@
 
 use nalgebra::{DMatrix, Matrix2, Vector2};
 
-use super::{dot, quadratic_form, Backward, DelayLine, StepRows};
+use super::{dot, quadratic_form, symmetrise, Backward, DelayLine, StepRows};
 
 /// Relative size below which a part of δ is round-off.
 const NEGLIGIBLE: f64 = 1e-14;
@@ -79,8 +79,7 @@ impl DelayLine<'_> {
         let r = Matrix2::new(self.model.r[(0, 0)], 0.0, 0.0, self.model.r[(1, 1)]);
         let mut x = x0.to_vec();
         let mut p = p0.to_vec();
-        let mut scratch = vec![0.0; n * n];
-        self.predict(0, &mut x, &mut p, &mut scratch);
+        self.predict(0, &mut x, &mut p);
         // P_1 Hᵀ and S_1; then δ_1 = P_2 − P_1 from P_1⁺ densely.
         let mut ph = [vec![0.0; n], vec![0.0; n]];
         for (m, col) in ph.iter_mut().enumerate() {
@@ -98,7 +97,9 @@ impl DelayLine<'_> {
             }
         }
         let mut dummy = vec![0.0; n];
-        self.predict(1, &mut dummy, &mut delta, &mut scratch);
+        // The prediction keeps the symmetry it is given.
+        symmetrise(&mut delta, n);
+        self.predict(1, &mut dummy, &mut delta);
         for (d, p) in delta.iter_mut().zip(&p) {
             *d -= p;
         }
@@ -107,7 +108,6 @@ impl DelayLine<'_> {
         let mut factor = Factor::new(&delta, n, floor);
         let rank = factor.alpha;
         drop(delta);
-        drop(scratch);
         let mut row = p[f * n..(f + 1) * n].to_vec();
         drop(p);
 
@@ -572,12 +572,16 @@ mod tests {
             pitch_rate_walk: 1e-5,
             ..bias
         };
-        // (start, bias, measured band difference / band RMS, rank).
+        // (start, bias, measured band difference / band RMS, rank). The
+        // difference is round-off's: summing the prediction's vehicle
+        // block in another order moved these between 1.6e-5 and 2.3e-4,
+        // 3.4e-6 and 1.0e-5, 1.0e-3 and 2.1e-3, 1.7e-6 and 1.1e-5 (the
+        // truncated δ's tail sits at its floor); measured here, the last.
         for (start, bias, measured, rank) in [
-            (Start::Rest, BiasPrior::default(), 1.6e-5, 4),
-            (Start::Rest, bias, 1.0e-5, 6),
-            (Start::Moving, bias, 1.0e-3, 12),
-            (Start::Rest, walk, 2.7e-6, 6),
+            (Start::Rest, BiasPrior::default(), 2.3e-4, 4),
+            (Start::Rest, bias, 3.4e-6, 6),
+            (Start::Moving, bias, 2.1e-3, 12),
+            (Start::Rest, walk, 1.1e-5, 6),
         ] {
             let kalman = KalmanParams {
                 noise_acc: 0.01,
@@ -682,6 +686,101 @@ mod tests {
     }
 
     #[test]
+    fn prediction_and_update_are_the_dense_formulas() {
+        let [x, acc, rate, _] = pass(400);
+        let kalman = KalmanParams {
+            speed: 20.0,
+            bias: BiasPrior {
+                acc_std: 0.1,
+                pitch_rate_std: 1e-3,
+                acc_walk: 1e-3,
+                pitch_rate_walk: 1e-5,
+            },
+            ..KalmanParams::default()
+        };
+        let pass = at_1khz(&x, &acc, &rate);
+        let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass).unwrap();
+        let n = line.n;
+        let rows = line.step_rows(0);
+        let mut a = vec![0.0; n * n];
+        for j in 0..n {
+            let mut e = vec![0.0; n];
+            e[j] = 1.0;
+            line.apply(&rows, &mut e);
+            for i in 0..n {
+                a[i * n + j] = e[i];
+            }
+        }
+        // A symmetric, positive P: B Bᵀ of a fixed B.
+        let value = |i: usize| ((i * 7919 % 1009) as f64 / 1009.0) - 0.5;
+        let b: Vec<f64> = (0..n * n).map(value).collect();
+        let mut p: Vec<f64> = (0..n * n)
+            .map(|ij| (0..n).map(|k| b[ij / n * n + k] * b[ij % n * n + k]).sum())
+            .collect();
+        let before = p.clone();
+        let mut state = vec![0.0; n];
+        line.predict(0, &mut state, &mut p);
+        let mut q = vec![0.0; n * n];
+        for &(i, bi) in &rows.b {
+            for &(j, bj) in &rows.b {
+                q[i * n + j] += rows.q * bi * bj;
+            }
+        }
+        q[line.bias_acc * n + line.bias_acc] += 1e-6 * 1e-3;
+        q[line.bias_rate * n + line.bias_rate] += 1e-10 * 1e-3;
+        let product = |l: &[f64], r: &[f64]| -> Vec<f64> {
+            (0..n * n)
+                .map(|ij| (0..n).map(|k| l[ij / n * n + k] * r[k * n + ij % n]).sum())
+                .collect()
+        };
+        let transpose =
+            |m: &[f64]| -> Vec<f64> { (0..n * n).map(|ij| m[ij % n * n + ij / n]).collect() };
+        let dense: Vec<f64> = product(&product(&a, &before), &transpose(&a))
+            .iter()
+            .zip(&q)
+            .map(|(apa, q)| apa + q)
+            .collect();
+        let scale = dense.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let worst = |got: &[f64], want: &[f64]| {
+            got.iter()
+                .zip(want)
+                .fold(0.0f64, |m, (g, w)| m.max((g - w).abs()))
+                / scale
+        };
+        let symmetric =
+            |m: &[f64]| (0..n * n).all(|ij| m[ij].to_bits() == m[ij % n * n + ij / n].to_bits());
+        // Measured: 3.5e-16 of P's largest entry; the update 1.7e-16.
+        assert!(worst(&p, &dense) <= 1e-15, "{:e}", worst(&p, &dense));
+        assert!(symmetric(&p));
+        // The two scalar updates against Joseph's form, densely.
+        let mut want = p.clone();
+        for m in 0..2 {
+            let mut h = vec![0.0; n];
+            for (c, v) in line.h_row(m) {
+                h[c] = v;
+            }
+            let ph: Vec<f64> = (0..n)
+                .map(|i| (0..n).map(|j| want[i * n + j] * h[j]).sum())
+                .collect();
+            let r = line.model.r[(m, m)];
+            let s = h.iter().zip(&ph).map(|(h, p)| h * p).sum::<f64>() + r;
+            let g: Vec<f64> = ph.iter().map(|v| v / s).collect();
+            let l: Vec<f64> = (0..n * n)
+                .map(|ij| f64::from(u8::from(ij / n == ij % n)) - g[ij / n] * h[ij % n])
+                .collect();
+            want = product(&product(&l, &want), &transpose(&l));
+            for (ij, w) in want.iter_mut().enumerate() {
+                *w += r * g[ij / n] * g[ij % n];
+            }
+        }
+        let mut record = Record::new(2, n);
+        line.update(1, [0.1, 0.01], &mut state, &mut p, &mut record)
+            .unwrap();
+        assert!(worst(&p, &want) <= 1e-15, "{:e}", worst(&p, &want));
+        assert!(symmetric(&p));
+    }
+
+    #[test]
     fn invariant_filter_gives_the_covariance_filters_variance() {
         let [x, acc, rate, _] = pass(3000);
         let bias = BiasPrior {
@@ -690,8 +789,9 @@ mod tests {
             acc_walk: 0.0,
             pitch_rate_walk: 0.0,
         };
-        // (bias, measured largest |Δσ| / σ).
-        for (bias, measured) in [(BiasPrior::default(), 7.1e-8), (bias, 4.0e-6)] {
+        // (bias, measured largest |Δσ| / σ), round-off's as for the
+        // profile (7.1e-8 to 1.0e-6, 1.4e-6 to 4.0e-6).
+        for (bias, measured) in [(BiasPrior::default(), 1.0e-6), (bias, 1.4e-6)] {
             let kalman = KalmanParams {
                 noise_acc: 0.01,
                 noise_pitch_rate: 1e-4,
