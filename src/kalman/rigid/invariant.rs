@@ -749,8 +749,8 @@ mod tests {
         };
         let symmetric =
             |m: &[f64]| (0..n * n).all(|ij| m[ij].to_bits() == m[ij % n * n + ij / n].to_bits());
-        // Measured: 3.5e-16 of P's largest entry; the update 1.7e-16.
-        assert!(worst(&p, &dense) <= 1e-15, "{:e}", worst(&p, &dense));
+        // Measured: 1.7e-16 of P's largest entry, the update likewise.
+        assert!(worst(&p, &dense) <= 4e-16, "{:e}", worst(&p, &dense));
         assert!(symmetric(&p));
         // The two scalar updates against Joseph's form, densely.
         let mut want = p.clone();
@@ -776,7 +776,7 @@ mod tests {
         let mut record = Record::new(2, n);
         line.update(1, [0.1, 0.01], &mut state, &mut p, &mut record)
             .unwrap();
-        assert!(worst(&p, &want) <= 1e-15, "{:e}", worst(&p, &want));
+        assert!(worst(&p, &want) <= 4e-16, "{:e}", worst(&p, &want));
         assert!(symmetric(&p));
     }
 
