@@ -524,6 +524,26 @@ mod tests {
         [x, acc, rate, y1]
     }
 
+    /// A of the step `rows`, n × n row-major, from its action on unit vectors.
+    fn dense_transition(line: &DelayLine, rows: &StepRows) -> Vec<f64> {
+        let n = line.n;
+        let mut a = vec![0.0; n * n];
+        for j in 0..n {
+            let mut e = vec![0.0; n];
+            e[j] = 1.0;
+            line.apply(rows, &mut e);
+            for i in 0..n {
+                a[i * n + j] = e[i];
+            }
+        }
+        a
+    }
+
+    /// Fixed pseudo-random entries in [−0.5, 0.5).
+    fn value(i: usize) -> f64 {
+        ((i * 7919 % 1009) as f64 / 1009.0) - 0.5
+    }
+
     /// A pass sampled at 1 kHz.
     fn at_1khz<'a>(x: &'a [f64], acc: &'a [f64], rate: &'a [f64]) -> RigidPass<'a> {
         RigidPass {
@@ -654,16 +674,7 @@ mod tests {
         let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass).unwrap();
         let n = line.n;
         let rows = line.step_rows(0);
-        let mut a = vec![0.0; n * n];
-        for j in 0..n {
-            let mut e = vec![0.0; n];
-            e[j] = 1.0;
-            line.apply(&rows, &mut e);
-            for i in 0..n {
-                a[i * n + j] = e[i];
-            }
-        }
-        let value = |i: usize| ((i * 7919 % 1009) as f64 / 1009.0) - 0.5;
+        let a = dense_transition(&line, &rows);
         let mut big: Vec<f64> = (0..n * n)
             .map(|ij| value(ij / n + ij % n) + value((ij / n) * (ij % n)))
             .collect();
@@ -702,17 +713,8 @@ mod tests {
         let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass).unwrap();
         let n = line.n;
         let rows = line.step_rows(0);
-        let mut a = vec![0.0; n * n];
-        for j in 0..n {
-            let mut e = vec![0.0; n];
-            e[j] = 1.0;
-            line.apply(&rows, &mut e);
-            for i in 0..n {
-                a[i * n + j] = e[i];
-            }
-        }
+        let a = dense_transition(&line, &rows);
         // A symmetric, positive P: B Bᵀ of a fixed B.
-        let value = |i: usize| ((i * 7919 % 1009) as f64 / 1009.0) - 0.5;
         let b: Vec<f64> = (0..n * n).map(value).collect();
         let mut p: Vec<f64> = (0..n * n)
             .map(|ij| (0..n).map(|k| b[ij / n * n + k] * b[ij % n * n + k]).sum())
