@@ -4,7 +4,8 @@
 //! wavelength bands D1 (3–25 m) and D2 (25–70 m).
 //!
 //! The IRI runs the Golden Car (a reference quarter car at 80 km/h) over
-//! the profile smoothed by a 250 mm moving average, discretised exactly
+//! the profile smoothed as ASTM E1926 smooths it (a moving average of
+//! k = max(1, round(0.25 m / Δx)) samples), discretised exactly
 //! (the matrix exponential of its state equations, with the profile's slope
 //! constant over each interval: linear interpolation of the elevation), and
 //! averages its rectified suspension stroke rate over each section. The
@@ -143,48 +144,73 @@ pub fn grid_step(x: &[f64], y: &[f64]) -> Result<f64, ConditionError> {
     Ok(dx)
 }
 
-/// The centred moving average over `window` m of a profile on a grid of `dx`.
-fn moving_average(y: &[f64], dx: f64, window: f64) -> Vec<f64> {
-    let half = (window / dx / 2.0).round() as usize;
-    if half == 0 {
-        return y.to_vec();
-    }
-    let n = y.len();
-    let mut prefix = vec![0.0; n + 1];
-    for i in 0..n {
-        prefix[i + 1] = prefix[i] + y[i];
-    }
-    (0..n)
-        .map(|i| {
-            let (a, b) = (i.saturating_sub(half), (i + half + 1).min(n));
-            (prefix[b] - prefix[a]) / (b - a) as f64
-        })
-        .collect()
+/// The samples ASTM E1926's moving average spans at spacing `dx`:
+/// k = max(1, round(0.25 m / dx)), so 10 at 25 mm, 5 at 50 mm, 3 at
+/// 0.1 m and none (k = 1) at 0.25 m or 1 ft. The standard averages k
+/// samples, not a centred window of 0.25 m: at 0.25 m a centred window of
+/// three points smoothed 0.75 m and read 8 % low on a real record.
+pub fn iri_smoothing_samples(dx: f64) -> usize {
+    ((IRI_SMOOTHING / dx).round() as usize).max(1)
 }
 
-/// The Golden Car's rectified stroke rate over V (m/m) at each interval of
-/// the profile (uniform grid `dx`): IRI / 1000 averaged over a distance.
-pub fn iri_rates(y: &[f64], dx: f64) -> Result<Vec<f64>, ConditionError> {
+/// The Golden Car's rectified stroke rate over V (m/m) along a profile:
+/// `rates[m]` belongs to the profile's interval `first + m` (between
+/// points `first + m` and `first + m + 1`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct IriRates {
+    /// The interval of the first rate.
+    pub first: usize,
+    /// One rate per smoothed slope: n − k of them.
+    pub rates: Vec<f64>,
+}
+
+/// The Golden Car run over a profile on a uniform grid `dx` as ASTM
+/// E1926 runs it: the slope of the k-sample moving average
+/// (Y[i + k] − Y[i]) / (k dx) as its input, held over each interval,
+/// started in steady motion on the mean slope of the first 11 m. The rate
+/// of smoothed slope i is placed on the interval at the middle of its
+/// base, i + (k − 1) / 2 (a half interval early for an even k).
+pub fn iri_rates(y: &[f64], dx: f64) -> Result<IriRates, ConditionError> {
     let car = GOLDEN_CAR;
     let n = y.len();
-    let smooth = moving_average(y, dx, IRI_SMOOTHING);
-    // Started on the mean slope of the first 11 m, in steady motion on it.
+    let k = iri_smoothing_samples(dx);
+    if n <= k {
+        return Err(ConditionError::Profile(format!(
+            "{n} points: the 0.25 m moving average at {dx} m spans {k}"
+        )));
+    }
     let k0 = ((IRI_INITIALISATION / dx).round() as usize).clamp(1, n - 1);
-    let slope0 = (smooth[k0] - smooth[0]) / (k0 as f64 * dx);
+    let slope0 = (y[k0] - y[0]) / (k0 as f64 * dx);
     let mut q = Vector4::new(0.0, car.speed * slope0, 0.0, car.speed * slope0);
     let (phi, gamma) = car.step(dx);
-    let mut rates = Vec::with_capacity(n - 1);
-    for k in 1..n {
-        let vertical_speed = car.speed * (smooth[k] - smooth[k - 1]) / dx;
-        q = phi * q + gamma * vertical_speed;
-        rates.push((q[1] - q[3]).abs() / car.speed);
-    }
+    let rates: Vec<f64> = (0..n - k)
+        .map(|i| {
+            let vertical_speed = car.speed * (y[i + k] - y[i]) / (k as f64 * dx);
+            q = phi * q + gamma * vertical_speed;
+            (q[1] - q[3]).abs() / car.speed
+        })
+        .collect();
     if !rates.iter().all(|r| r.is_finite()) {
         return Err(ConditionError::Profile(
             "the profile drives the Golden Car out of range".into(),
         ));
     }
-    Ok(rates)
+    Ok(IriRates {
+        first: (k - 1) / 2,
+        rates,
+    })
+}
+
+impl IriRates {
+    /// The IRI (m/km) over the intervals a..b: the mean of the rates that
+    /// fall there (none within k / 2 samples of a profile's ends). None if
+    /// none does.
+    pub fn iri(&self, a: usize, b: usize) -> Option<f64> {
+        let lo = a.saturating_sub(self.first).min(self.rates.len());
+        let hi = b.saturating_sub(self.first).min(self.rates.len());
+        let r = &self.rates[lo..hi.max(lo)];
+        (!r.is_empty()).then(|| 1000.0 * r.iter().sum::<f64>() / r.len() as f64)
+    }
 }
 
 /// The ISO 8608 classes A–H: class k spans G_d(n0) in
@@ -300,12 +326,17 @@ pub fn road_condition(
     sections(x, length)?
         .into_iter()
         .map(|(a, b)| {
-            let r = &rates[a..b];
             let gd = fit_gd_n0(&y[a..=b], dx)?;
+            let iri = rates.iri(a, b).ok_or_else(|| {
+                ConditionError::Profile(format!(
+                    "section {}-{} m is shorter than the IRI's 0.25 m moving average",
+                    x[a], x[b]
+                ))
+            })?;
             Ok(RoadSection {
                 start: x[a],
                 end: x[b],
-                iri: 1000.0 * r.iter().sum::<f64>() / r.len() as f64,
+                iri,
                 gd_n0: gd,
                 iso_class: iso_class(gd),
             })
@@ -389,36 +420,149 @@ mod tests {
         (x, y)
     }
 
+    /// The gain of a k-sample moving average on a sinusoid of `lambda`.
+    fn average_gain(k: usize, dx: f64, lambda: f64) -> f64 {
+        let pi = std::f64::consts::PI;
+        ((pi * k as f64 * dx / lambda).sin() / (k as f64 * (pi * dx / lambda).sin())).abs()
+    }
+
+    #[test]
+    fn the_moving_average_spans_what_astm_e1926_says() {
+        // 25 mm, 50 mm, 0.1 m, 0.25 m, 1 ft.
+        let ks: Vec<usize> = [0.025, 0.05, 0.1, 0.25, 0.3048]
+            .iter()
+            .map(|&dx| iri_smoothing_samples(dx))
+            .collect();
+        assert_eq!(ks, [10, 5, 3, 1, 1]);
+    }
+
     #[test]
     fn iri_of_sinusoids_is_the_golden_cars_frequency_response() {
         // Steady state: |stroke rate| = A_s |H| |sin|, its mean 2/π A_s |H|;
-        // A_s the amplitude after the 250 mm average (a sinc).
-        let dx = 0.01;
+        // A_s the amplitude after the k-sample average and the linear
+        // interpolation between samples (sinc², the car's input held over
+        // each interval), at every spacing profilers record, for waves of
+        // 16 samples or more (shorter ones alias).
         let mut worst: f64 = 0.0;
-        for lambda in [1.0, 2.0, 5.0, 10.0, 20.0, 50.0] {
-            let (x, y) = sine(lambda, 0.005, 2000.0, dx);
-            let s = road_condition(&x, &y, 2000.0).unwrap();
-            let arg = std::f64::consts::PI * (2.0 * (IRI_SMOOTHING / dx / 2.0).round() + 1.0) * dx
-                / lambda;
-            // The discrete centred average over 2 half + 1 points.
-            let half = (IRI_SMOOTHING / dx / 2.0).round();
-            let avg =
-                (arg).sin() / ((2.0 * half + 1.0) * (std::f64::consts::PI * dx / lambda).sin());
-            let exact = 1000.0 * 2.0 / std::f64::consts::PI
-                * 0.005
-                * avg.abs()
-                * GOLDEN_CAR.stroke_rate_gain(lambda)
-                / GOLDEN_CAR.speed;
-            let rel = s[0].iri / exact - 1.0;
-            eprintln!(
-                "IRI of a 5 mm sinusoid of {lambda} m: {:.4} m/km, exact {exact:.4} ({rel:+.2e})",
-                s[0].iri
-            );
-            worst = worst.max(rel.abs());
+        for dx in [0.025, 0.05, 0.1, 0.25, 0.3048] {
+            let k = iri_smoothing_samples(dx);
+            for lambda in [1.0, 2.0, 5.0, 10.0, 20.0, 50.0] {
+                if lambda < 16.0 * dx {
+                    continue;
+                }
+                let (x, y) = sine(lambda, 0.005, 2000.0, dx);
+                let s = road_condition(&x, &y, 2000.0).unwrap();
+                let arg = std::f64::consts::PI * dx / lambda;
+                let exact = 1000.0 * 2.0 / std::f64::consts::PI
+                    * 0.005
+                    * average_gain(k, dx, lambda)
+                    * (arg.sin() / arg).powi(2)
+                    * GOLDEN_CAR.stroke_rate_gain(lambda)
+                    / GOLDEN_CAR.speed;
+                let rel = s[0].iri / exact - 1.0;
+                eprintln!(
+                    "IRI of a 5 mm sinusoid of {lambda} m at {dx} m: {:.4} m/km, exact {exact:.4} ({rel:+.2e})",
+                    s[0].iri
+                );
+                worst = worst.max(rel.abs());
+            }
         }
         measured::record("iri_sinusoids", measured::sci(worst, 2));
-        // Measured within 6e-3 (the 50 m wave, whose IRI is tiny).
+        // Measured within 6e-3 (the 50 m wave, whose IRI is tiny: the
+        // start on the first 11 m's slope leaves a transient).
         assert!(worst < 0.012, "{worst}");
+    }
+
+    /// The 0.25 m real record of tests/data (544 m).
+    fn real_record() -> (Vec<f64>, Vec<f64>) {
+        let text = include_str!("../tests/data/profile_1.y");
+        let y: Vec<f64> = text.lines().map(|l| l.trim().parse().unwrap()).collect();
+        let x = (0..y.len()).map(|i| 478.0 + 0.25 * i as f64).collect();
+        (x, y)
+    }
+
+    /// Sayers' state transition ST and particular response PR of the
+    /// Golden Car for 0.25 m, as ASTM E1926 and Sayers (1995) print them
+    /// (7 digits). Their state is the slope form of the car's
+    /// {z_s, ż_s, z_u, ż_u}, their input the profile's slope.
+    const SAYERS_ST: [[f64; 4]; 4] = [
+        [0.9966071, 0.01091514, -0.002083274, 0.0003190145],
+        [-0.5563044, 0.9438768, -0.8324718, 0.05064701],
+        [0.02153176, 0.002126763, 0.7508714, 0.008221888],
+        [3.335013, 0.3376467, -39.12762, 0.4347564],
+    ];
+    const SAYERS_PR: [f64; 4] = [0.005476107, 1.388776, 0.2275968, 35.79262];
+
+    #[test]
+    fn the_golden_cars_step_is_the_standards_at_a_quarter_metre() {
+        let (phi, _) = GOLDEN_CAR.step(0.25);
+        let (a, _) = GOLDEN_CAR.system();
+        // Sayers' input enters the unsprung row as k1/μ times the slope.
+        let b = Vector4::new(0.0, 0.0, 0.0, GOLDEN_CAR.k1 / GOLDEN_CAR.mu);
+        let pr = a.lu().solve(&((phi - Matrix4::identity()) * b)).unwrap();
+        // Each entry against its row's scale: the printed values carry 7
+        // digits of single precision, and PR[0] = 1 − ST00 − ST02 lost two
+        // of them to cancellation (printed 0.005476107, the printed ST's
+        // own 0.005476174, ours 0.005476206).
+        let mut worst: f64 = 0.0;
+        for i in 0..4 {
+            let scale = SAYERS_ST[i]
+                .iter()
+                .fold(SAYERS_PR[i].abs(), |m, v| m.max(v.abs()));
+            for j in 0..4 {
+                worst = worst.max((phi[(i, j)] - SAYERS_ST[i][j]).abs() / scale);
+            }
+            worst = worst.max((pr[i] - SAYERS_PR[i]).abs() / scale);
+        }
+        eprintln!(
+            "Golden Car at 0.25 m against the published ST, PR: {worst:.1e} of each row's largest"
+        );
+        // Measured 4.3e-7: within a unit of the 7th digit.
+        assert!(worst < 1e-6, "{worst}");
+    }
+
+    #[test]
+    fn iri_of_a_real_record_is_sayers_recursion_with_the_published_coefficients() {
+        // The standard's own recursion, in its own state (slopes), with its
+        // printed coefficients: at 0.25 m no moving average (k = 1), the
+        // car started on the first 11 m's slope.
+        let (x, y) = real_record();
+        let dx = 0.25;
+        let s0 = (y[44] - y[0]) / 11.0;
+        let mut z = [s0, 0.0, s0, 0.0];
+        let rates: Vec<f64> = (1..y.len())
+            .map(|i| {
+                let slope = (y[i] - y[i - 1]) / dx;
+                let old = z;
+                for (r, zr) in z.iter_mut().enumerate() {
+                    *zr = (0..4).map(|c| SAYERS_ST[r][c] * old[c]).sum::<f64>()
+                        + SAYERS_PR[r] * slope;
+                }
+                (z[0] - z[2]).abs()
+            })
+            .collect();
+        let ours = road_condition(&x, &y, 20.0).unwrap();
+        let mut worst: f64 = 0.0;
+        for (i, sec) in ours.iter().enumerate() {
+            let r = &rates[i * 80..(i * 80 + 80).min(rates.len())];
+            let sayers = 1000.0 * r.iter().sum::<f64>() / r.len() as f64;
+            worst = worst.max((sec.iri / sayers - 1.0).abs());
+            if i < 3 {
+                eprintln!(
+                    "real record {}-{} m: IRI {:.4} m/km, Sayers {sayers:.4}",
+                    sec.start, sec.end, sec.iri
+                );
+            }
+        }
+        let whole = road_condition(&x, &y, 544.0).unwrap()[0].iri;
+        eprintln!(
+            "real record: {} sections of 20 m within {worst:.1e} of Sayers; whole record {whole:.3} m/km",
+            ours.len()
+        );
+        measured::record("iri_real_sayers", measured::sci(worst, 1));
+        measured::record("iri_real_whole", format!("{whole:.3} m/km"));
+        // The printed coefficients' 7 digits; measured 4.4e-7.
+        assert!(worst < 1e-6, "{worst}");
     }
 
     #[test]
@@ -456,14 +600,13 @@ mod tests {
                 ..RoadSpec::default()
             };
             let dn = spec.frequency_step();
-            let half = (IRI_SMOOTHING / 0.05 / 2.0).round();
+            let k = iri_smoothing_samples(0.05);
             let var: f64 = (1..=(5.0 / dn).round() as usize)
                 .map(|k| k as f64 * dn)
                 .filter(|n| *n >= spec.n_min)
                 .map(|n| {
                     let lambda = 1.0 / n;
-                    let avg = (std::f64::consts::PI * (2.0 * half + 1.0) * 0.05 / lambda).sin()
-                        / ((2.0 * half + 1.0) * (std::f64::consts::PI * 0.05 / lambda).sin());
+                    let avg = average_gain(k, 0.05, lambda);
                     spec.psd(n) * dn * (GOLDEN_CAR.stroke_rate_gain(lambda) * avg).powi(2)
                 })
                 .sum();
