@@ -21,7 +21,7 @@ use serde::Serialize;
 use crate::estimation::{Method, KALMAN_GAMMA, KALMAN_Y_START, ROAD_PRIOR, TRACK_PRIOR};
 use crate::output::{write_texts_together, write_together};
 use crate::plot::{Figure, Panel, Series};
-use crate::recorded::Pass;
+use crate::recorded::{Pass, Timing};
 use crate::Error;
 
 /// Which surface the vehicle rode: the Table 1 preset and the profile model.
@@ -49,6 +49,46 @@ impl Surface {
             Surface::Track => TRACK_PRIOR,
         }
     }
+
+    /// The Kalman smoothers' entry prior when none is asked for: on a road
+    /// the car's stationary response to the profile prior, right whether
+    /// the recorder started at a standstill or while driving (a pass cut
+    /// out of a ride over a real road: 17.7 % band error at rest, 0.55 %
+    /// with it; from rest 0.37 → 0.40 %, `tests/real_road.rs`). On a track
+    /// the per-axle smoother keeps the rest prior: with its bias states a
+    /// free entry trades the gyroscope's bias against the start at varying
+    /// speed (measured 3.1 → 9.8 % on the road case), so it is asked for
+    /// (`--start`).
+    pub fn default_start(self) -> Start {
+        match self {
+            Surface::Road => Start::Detect,
+            Surface::Track => Start::Rest,
+        }
+    }
+}
+
+/// How a recorded pass enters its first sample (`--start`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum EntryStart {
+    /// At rest in static equilibrium: the recorder started at a standstill.
+    Rest,
+    /// Moving, with a broad prior on the entry state.
+    Moving,
+    /// The car's stationary response to the profile prior: either.
+    Stationary,
+    /// Rest or stationary, whichever makes the first 2 s the more likely.
+    Detect,
+}
+
+impl From<EntryStart> for Start {
+    fn from(e: EntryStart) -> Self {
+        match e {
+            EntryStart::Rest => Start::Rest,
+            EntryStart::Moving => Start::Moving,
+            EntryStart::Stationary => Start::Stationary,
+            EntryStart::Detect => Start::Detect,
+        }
+    }
 }
 
 /// The estimation of a recorded pass.
@@ -73,8 +113,8 @@ pub struct EstimateOptions {
     pub grid: f64,
     /// γ of the damped direct method.
     pub damped_gamma: f64,
-    /// How the vehicle enters the pass, for the Kalman smoothers' prior (a
-    /// recorded pass: moving).
+    /// How the vehicle enters the pass, for the Kalman smoothers' prior
+    /// ([`Surface::default_start`] unless asked).
     pub start: Start,
     /// The direct methods' profile at the start (a recorded pass does not
     /// know it: 0; a simulated one may give the truth).
@@ -109,7 +149,7 @@ pub const DEFAULT_BIAS: BiasPrior = BiasPrior {
 impl EstimateOptions {
     /// `driveby estimate`'s defaults on `surface`: its preset vehicle, the
     /// Kalman smoother, noise from the data, the surface's prior, the
-    /// default bias prior and grid, a pass that starts at rest.
+    /// default bias prior and grid, the surface's entry prior.
     pub fn defaults(surface: Surface) -> Self {
         Self {
             surface,
@@ -121,7 +161,7 @@ impl EstimateOptions {
             bias: DEFAULT_BIAS,
             grid: DEFAULT_GRID,
             damped_gamma: DEFAULT_DAMPED_GAMMA,
-            start: Start::Rest,
+            start: surface.default_start(),
             direct_y_start: (0.0, 0.0),
             with_std: true,
             joint_axles: false,
@@ -156,6 +196,9 @@ pub struct EstimateSummary {
     pub x_front_m: (f64, f64),
     /// Whether positions were integrated from the speed column.
     pub position_from_speed: bool,
+    /// What the reader did to the logger's samples (resampling onto a
+    /// uniform grid, missing samples, fixes interpolated between).
+    pub timing: Timing,
     /// Speed range and mean, m/s.
     pub speed_min_max_mean: (f64, f64, f64),
     /// The options.
@@ -169,6 +212,10 @@ pub struct EstimateSummary {
     /// The joint road smoother's filter: "invariant (rank α)" at constant
     /// speed (O(n α) a sample), "covariance" otherwise (O(n²)).
     pub joint_filter: Option<String>,
+    /// The Kalman smoothers' entry prior as used ("rest", "stationary",
+    /// "moving"; with `--start detect`, its choice). None for the direct
+    /// methods.
+    pub entry: Option<Start>,
     /// The output grid's first and last x, m, and its points.
     pub grid_m: (f64, f64, usize),
     /// RMS of the estimated profile in the 1–30 m band (front axle, and
@@ -286,6 +333,19 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         ..KalmanParams::default()
     };
     let wheelbase = o.params.wheelbase();
+    // Missing samples are filled by interpolation: honest while the gap is
+    // shorter than the wheelbase's travel (the rear axle then still reads
+    // the profile the front one recorded around it).
+    if let Some(g) = pass.timing.gaps.iter().find(|g| g.travel_m >= wheelbase) {
+        return Err(Error::Input(format!(
+            "{}: sample {} (from 0): {} samples missing at {:.3} s, {:.2} m of travel: more than the wheelbase ({wheelbase:.2} m) cannot be filled honestly; split the pass there",
+            input.display(),
+            g.row,
+            g.missing,
+            g.t_s,
+            g.travel_m
+        )));
+    }
     let fail = |what: &str| {
         let what = what.to_string();
         move |e: String| Error::Input(format!("{}: {what}: {e}", input.display()))
@@ -309,6 +369,11 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         x.iter().map(|&x| interpolate(&rear_x, ys, x)).collect()
     };
     let mut joint_filter = None;
+    // The Kalman smoothers' entry prior as used (Detect says its choice).
+    let mut entry = (o.method == Method::Kalman).then_some(match o.start {
+        Start::Detect => Start::Rest,
+        s => s,
+    });
     let one_profile = o.surface == Surface::Road || o.joint_axles;
     let (y, y_std, y_2, bias) = match (o.method, one_profile) {
         (Method::Kalman, true) => {
@@ -326,6 +391,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
                 options,
             )
             .map_err(|e| fail("kalman rigid-road smoother")(e.to_string()))?;
+            entry = Some(p.start);
             joint_filter = Some(match p.filter {
                 RigidFilter::Invariant { rank } => format!("invariant (rank {rank})"),
                 RigidFilter::Covariance => "covariance".to_string(),
@@ -412,6 +478,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         duration_s: pass.t[n - 1] - pass.t[0],
         x_front_m: (pass.x_front[0], pass.x_front[n - 1]),
         position_from_speed: pass.position_from_speed,
+        timing: pass.timing.clone(),
         speed_min_max_mean: (
             speeds.iter().copied().fold(f64::MAX, f64::min),
             speeds.iter().copied().fold(f64::MIN, f64::max),
@@ -422,6 +489,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         noise_pitch_rate: noise_rate,
         bias_estimate: bias,
         joint_filter,
+        entry,
         grid_m: (x[0], x[x.len() - 1], x.len()),
         band_rms_m: band_rms,
         y_std_note: "posterior standard deviation of the profile itself: it includes the unobservable level (the prior's 1 cm), so it is far above the error within the 1-30 m band",

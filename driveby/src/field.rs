@@ -125,6 +125,7 @@ pub fn simulate_pass(
         acc_s: m.acc_s,
         pitch_rate: m.pitch_rate,
         position_from_speed: false,
+        timing: Default::default(),
     };
     Ok(Simulated {
         pass,

@@ -16,7 +16,7 @@ use driveby::condition::{condition, ConditionOptions, Kind};
 use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
 use driveby::damage::Zone;
 use driveby::estimate::{
-    EstimateOptions, Source, Surface, DEFAULT_BIAS, DEFAULT_DAMPED_GAMMA, DEFAULT_GRID,
+    EntryStart, EstimateOptions, Source, Surface, DEFAULT_BIAS, DEFAULT_DAMPED_GAMMA, DEFAULT_GRID,
 };
 use driveby::estimation::{Estimation, EstimationReport, Method};
 use driveby::field::{field, FieldOptions};
@@ -122,10 +122,13 @@ struct Cli {
     /// Random-walk density of the gyroscope's bias, rad/s per sqrt(s) (estimate).
     #[arg(long, global = true, default_value_t = DEFAULT_BIAS.pitch_rate_walk)]
     bias_pitch_rate_walk: f64,
-    /// The recorded pass starts with the vehicle moving, cut out of a ride (estimate, survey):
-    /// the Kalman smoothers' prior leaves its entry state free [default: at rest in static
-    /// equilibrium, as a pass recorded from a standstill].
-    #[arg(long, global = true)]
+    /// How a recorded pass enters its first sample, for the Kalman smoothers' prior (estimate,
+    /// batch, survey) [default: road: stationary, the car's stationary response to the profile
+    /// prior, right for passes from a standstill and cut out of rides alike; track: rest].
+    #[arg(long, global = true, value_enum)]
+    start: Option<EntryStart>,
+    /// The same as --start moving.
+    #[arg(long, global = true, conflicts_with = "start")]
     moving_start: bool,
     /// Leave y_std out (estimate, batch, survey): the joint road smoother is then 10-20x
     /// cheaper at constant speed (docs/benchmarks.md); the CSV's y_std column stays, empty.
@@ -420,10 +423,10 @@ fn estimate_options(cli: &Cli, surface: Surface) -> Result<EstimateOptions, Erro
         grid: cli.grid,
         damped_gamma: cli.damped_gamma,
         direct_y_start: (0.0, 0.0),
-        start: if cli.moving_start {
-            Start::Moving
-        } else {
-            Start::Rest
+        start: match (cli.start, cli.moving_start) {
+            (Some(s), _) => s.into(),
+            (None, true) => Start::Moving,
+            (None, false) => surface.default_start(),
         },
         with_std: !cli.no_std,
         joint_axles: cli.joint_axles,

@@ -29,6 +29,40 @@ pub struct Pass {
     pub pitch_rate: Vec<f64>,
     /// Whether the positions were integrated from the speed column.
     pub position_from_speed: bool,
+    /// What was done to put a logger's samples on a uniform grid.
+    pub timing: Timing,
+}
+
+/// What the reader did to a logger's samples: resampled them onto a
+/// uniform grid (jitter, missing samples), filled a position or speed
+/// column between its fixes (a GPS at 1–10 Hz beside the inertial
+/// samples). Written into the estimate's JSON.
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
+pub struct Timing {
+    /// Whether the samples were resampled onto t₀ + k·dt (linear
+    /// interpolation in time): done when a step strays more than
+    /// [`STEP_TOLERANCE`] from the period.
+    pub resampled: bool,
+    /// The largest step's deviation from the period, as a fraction of it.
+    pub max_jitter: f64,
+    /// Runs of missing samples, filled by the resampling.
+    pub gaps: Vec<Gap>,
+    /// When the position (or speed) column had blank cells: the rows that
+    /// had a value (the fixes), interpolated between.
+    pub fixes: Option<usize>,
+}
+
+/// A run of missing samples: a step of about m periods, m − 1 missing.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Gap {
+    /// The input row (from 0) after the gap.
+    pub row: usize,
+    /// Samples missing.
+    pub missing: usize,
+    /// Time at the gap's start, s.
+    pub t_s: f64,
+    /// The front axle's travel over the gap, m.
+    pub travel_m: f64,
 }
 
 impl Pass {
@@ -43,9 +77,20 @@ impl Pass {
     }
 }
 
-/// How far a time step may stray from the mean step, relative: a logger's
-/// jitter, not a gap or a change of rate.
+/// How far a time step may stray from the sample period, relative, and the
+/// samples be taken as they are (no resampling).
 pub const STEP_TOLERANCE: f64 = 1e-3;
+
+/// How far a time step may stray from the sample period (the median step),
+/// relative, and still be a logger's jitter; a step of 2 − this periods or
+/// more is a gap of m − 1 missing samples (m the step in periods, to the
+/// nearest). Anything between is refused: a change of rate, or a clock
+/// that cannot be trusted.
+pub const JITTER_TOLERANCE: f64 = 0.25;
+
+/// The fastest a vehicle may seem to move between two position fixes, m/s:
+/// above it a fix has jumped.
+pub const MAX_SPEED: f64 = 100.0;
 
 /// Reads and checks a pass. Positions integrated from a speed column start
 /// at `x_start` (trapezoidal rule: exact for a speed linear over each step).
@@ -71,21 +116,18 @@ pub fn parse_pass(text: &str, name: &str, x_start: f64) -> Result<Pass, Error> {
     }
     // A position column is the measurement of where the car was; a speed
     // column only its derivative: position wins when both are there.
-    let wanted: Vec<(usize, &str)> = [
-        Some((time, "time")),
-        Some((acc, "acc_s")),
-        Some((rate, "pitch_rate")),
-        position.map(|p| (p, "position")),
-        speed.filter(|_| position.is_none()).map(|s| (s, "speed")),
-    ]
-    .into_iter()
-    .flatten()
-    .collect();
+    let wanted = [(time, "time"), (acc, "acc_s"), (rate, "pitch_rate")];
     let columns = table.numbers(&wanted)?;
     let lines = table.lines();
     let mut columns = columns.into_iter();
     let mut next = || columns.next().unwrap_or_default();
-    let (t, acc_s, pitch_rate, third) = (next(), next(), next(), next());
+    let (t, acc_s, pitch_rate) = (next(), next(), next());
+    // Blank cells in the position or speed column are samples between a
+    // GPS's fixes.
+    let third = match position {
+        Some(p) => table.blank_or_numbers(p, "position")?,
+        None => table.blank_or_numbers(speed.unwrap_or_default(), "speed")?,
+    };
     let placement = if position.is_some() {
         Placement::Position(third)
     } else {
@@ -154,18 +196,20 @@ impl Pass {
                 )));
             }
         }
-        for (name, column) in [
-            ("time", &t),
-            ("acc_s", &acc_s),
-            ("pitch_rate", &pitch_rate),
-            (third_name, third),
-        ] {
+        for (name, column) in [("time", &t), ("acc_s", &acc_s), ("pitch_rate", &pitch_rate)] {
             if let Some(i) = column.iter().position(|v| !v.is_finite()) {
                 return Err(at(
                     i,
                     format!("column `{name}`: {} is not finite", column[i]),
                 ));
             }
+        }
+        // NaN in the position or speed column is a blank: no fix there.
+        if let Some(i) = third.iter().position(|v| v.is_infinite()) {
+            return Err(at(
+                i,
+                format!("column `{third_name}`: {} is not finite", third[i]),
+            ));
         }
         if n < 8 {
             return Err(whole(format!(
@@ -183,22 +227,65 @@ impl Pass {
                 ));
             }
         }
-        let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
+        let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+        let mean_dt = (t[n - 1] - t[0]) / (n - 1) as f64;
+        let uniform = steps
+            .iter()
+            .all(|h| (h / mean_dt - 1.0).abs() <= STEP_TOLERANCE);
+        let dt = if uniform {
+            mean_dt
+        } else {
+            // The median step, refined: the whole span over the periods it
+            // holds (a gap of m periods counts m), so that a long gap's
+            // count does not take the median's error m times.
+            let mid = steps.len() / 2;
+            let median = *steps.select_nth_unstable_by(mid, f64::total_cmp).1;
+            let periods: f64 = t
+                .windows(2)
+                .map(|w| ((w[1] - w[0]) / median).round().max(1.0))
+                .sum();
+            (t[n - 1] - t[0]) / periods
+        };
+        let mut timing = Timing::default();
         for (i, w) in t.windows(2).enumerate() {
-            if ((w[1] - w[0]) / dt - 1.0).abs() > STEP_TOLERANCE {
+            let r = (w[1] - w[0]) / dt;
+            let m = r.round().max(1.0);
+            // A step of two periods or more (less the jitter) is a gap, its
+            // count to the nearest sample (the grid is the period's anyway).
+            let off = if m >= 2.0 && r >= 2.0 - JITTER_TOLERANCE {
+                0.0
+            } else {
+                (r - 1.0).abs()
+            };
+            if uniform {
+                continue;
+            }
+            if off > JITTER_TOLERANCE {
                 return Err(at(
                     i + 1,
                     format!(
-                        "column `time`: a step of {:.6e} s where the mean step is {dt:.6e} s: the sample rate must be uniform (within {} %)",
+                        "column `time`: a step of {:.6e} s where the sample period is {dt:.6e} s: neither a logger's jitter (within {} %) nor whole samples missing",
                         w[1] - w[0],
-                        STEP_TOLERANCE * 100.0
+                        JITTER_TOLERANCE * 100.0
                     ),
                 ));
+            }
+            timing.max_jitter = timing.max_jitter.max(off);
+            if m >= 2.0 {
+                timing.gaps.push(Gap {
+                    row: i + 1,
+                    missing: m as usize - 1,
+                    t_s: w[0],
+                    travel_m: 0.0,
+                });
             }
         }
         let position_from_speed = matches!(placement, Placement::Speed(..));
         let (x_front, speed) = match placement {
-            Placement::Position(x) => {
+            Placement::Position(mut x) => {
+                if x.iter().any(|v| v.is_nan()) {
+                    timing.fixes = Some(fill_positions(&t, &mut x).map_err(|(i, m)| at(i, m))?);
+                }
                 for (i, w) in x.windows(2).enumerate() {
                     if w[1] <= w[0] {
                         return Err(at(
@@ -215,11 +302,14 @@ impl Pass {
                 v.insert(0, v[0]);
                 (x, v)
             }
-            Placement::Speed(v, x_start) => {
+            Placement::Speed(mut v, x_start) => {
                 if !x_start.is_finite() {
                     return Err(whole(format!(
                         "the start position {x_start} m is not finite"
                     )));
+                }
+                if v.iter().any(|v| v.is_nan()) {
+                    timing.fixes = Some(fill_speeds(&t, &mut v).map_err(|(i, m)| at(i, m))?);
                 }
                 for (i, &v) in v.iter().enumerate() {
                     if v <= 0.0 {
@@ -237,6 +327,19 @@ impl Pass {
                 (x, v)
             }
         };
+        for g in &mut timing.gaps {
+            g.travel_m = x_front[g.row] - x_front[g.row - 1];
+        }
+        if !uniform {
+            timing.resampled = true;
+            return Ok(resampled(
+                &t,
+                dt,
+                [&x_front, &speed, &acc_s, &pitch_rate],
+                position_from_speed,
+                timing,
+            ));
+        }
         Ok(Pass {
             dt,
             x_front,
@@ -244,9 +347,174 @@ impl Pass {
             acc_s,
             pitch_rate,
             position_from_speed,
+            timing,
             t,
         })
     }
+}
+
+/// The columns (position, speed, acc_s, pitch_rate) at times `t` put on
+/// the grid t₀ + k·dt by linear interpolation in time.
+fn resampled(
+    t: &[f64],
+    dt: f64,
+    columns: [&[f64]; 4],
+    position_from_speed: bool,
+    timing: Timing,
+) -> Pass {
+    let n = t.len();
+    let count = ((t[n - 1] - t[0]) / dt + 1e-9).floor() as usize + 1;
+    let grid: Vec<f64> = (0..count).map(|k| t[0] + k as f64 * dt).collect();
+    let mut j = 0;
+    let mut out: [Vec<f64>; 4] = std::array::from_fn(|_| Vec::with_capacity(count));
+    for &tk in &grid {
+        while j + 2 < n && t[j + 1] < tk {
+            j += 1;
+        }
+        let s = ((tk - t[j]) / (t[j + 1] - t[j])).clamp(0.0, 1.0);
+        for (o, c) in out.iter_mut().zip(columns) {
+            o.push(c[j] + s * (c[j + 1] - c[j]));
+        }
+    }
+    let [x_front, speed, acc_s, pitch_rate] = out;
+    Pass {
+        t: grid,
+        dt,
+        x_front,
+        speed,
+        acc_s,
+        pitch_rate,
+        position_from_speed,
+        timing,
+    }
+}
+
+/// Fills the blank (NaN) positions between fixes with the monotone cubic
+/// through them (Fritsch–Carlson: C¹, so the speed is continuous, and
+/// increasing where the fixes increase), and linearly with the end
+/// slopes for at most one fix interval before the first fix and after the
+/// last. Checks the fixes: increasing, no faster than [`MAX_SPEED`].
+/// Returns how many fixes there were; an error names the sample.
+fn fill_positions(t: &[f64], x: &mut [f64]) -> Result<usize, (usize, String)> {
+    let fixes: Vec<usize> = (0..x.len()).filter(|&i| !x[i].is_nan()).collect();
+    if fixes.len() < 2 {
+        return Err((
+            0,
+            format!(
+                "column `position` has {} values: at least 2 fixes are needed to interpolate between",
+                fixes.len()
+            ),
+        ));
+    }
+    let slopes: Vec<f64> = fixes
+        .windows(2)
+        .map(|w| (x[w[1]] - x[w[0]]) / (t[w[1]] - t[w[0]]))
+        .collect();
+    for (w, &v) in fixes.windows(2).zip(&slopes) {
+        if v <= 0.0 {
+            return Err((
+                w[1],
+                format!("column `position`: the fix {} m does not increase from the one before ({} m): the vehicle must move forwards", x[w[1]], x[w[0]]),
+            ));
+        }
+        if v > MAX_SPEED {
+            return Err((
+                w[1],
+                format!("column `position`: the fix {} m is {v:.1} m/s from the one before: faster than {MAX_SPEED} m/s, a fix has jumped", x[w[1]]),
+            ));
+        }
+    }
+    // Fritsch–Carlson derivatives at the fixes.
+    let m = fixes.len();
+    let h: Vec<f64> = fixes.windows(2).map(|w| t[w[1]] - t[w[0]]).collect();
+    let mut d = vec![0.0; m];
+    d[0] = slopes[0];
+    d[m - 1] = slopes[m - 2];
+    for i in 1..m - 1 {
+        let (w1, w2) = (2.0 * h[i] + h[i - 1], h[i] + 2.0 * h[i - 1]);
+        d[i] = (w1 + w2) / (w1 / slopes[i - 1] + w2 / slopes[i]);
+    }
+    let mut spans = h.clone();
+    let mid = spans.len() / 2;
+    let interval = *spans.select_nth_unstable_by(mid, f64::total_cmp).1;
+    let (first, last) = (fixes[0], fixes[m - 1]);
+    for (edge, end, slope) in [(0, first, d[0]), (t.len() - 1, last, d[m - 1])] {
+        if (t[edge] - t[end]).abs() > interval * (1.0 + JITTER_TOLERANCE) {
+            return Err((
+                edge,
+                format!(
+                    "column `position`: {:.3} s of samples beyond the {} fix, more than a fix interval ({interval:.3} s)",
+                    (t[edge] - t[end]).abs(),
+                    if end == first { "first" } else { "last" }
+                ),
+            ));
+        }
+        let x_end = x[end];
+        let range = if end == first {
+            0..first
+        } else {
+            last + 1..t.len()
+        };
+        for i in range {
+            x[i] = x_end + slope * (t[i] - t[end]);
+        }
+    }
+    for (k, w) in fixes.windows(2).enumerate() {
+        let (a, b) = (w[0], w[1]);
+        let (xa, xb) = (x[a], x[b]);
+        for i in a + 1..b {
+            let s = (t[i] - t[a]) / h[k];
+            let (s2, s3) = (s * s, s * s * s);
+            x[i] = (2.0 * s3 - 3.0 * s2 + 1.0) * xa
+                + (s3 - 2.0 * s2 + s) * h[k] * d[k]
+                + (-2.0 * s3 + 3.0 * s2) * xb
+                + (s3 - s2) * h[k] * d[k + 1];
+        }
+    }
+    Ok(m)
+}
+
+/// Fills the blank (NaN) speeds linearly between the known ones, and with
+/// the nearest for at most one interval before the first and after the
+/// last. Returns how many speeds were known.
+fn fill_speeds(t: &[f64], v: &mut [f64]) -> Result<usize, (usize, String)> {
+    let known: Vec<usize> = (0..v.len()).filter(|&i| !v[i].is_nan()).collect();
+    if known.len() < 2 {
+        return Err((
+            0,
+            format!(
+                "column `speed` has {} values: at least 2 are needed to interpolate between",
+                known.len()
+            ),
+        ));
+    }
+    let mut spans: Vec<f64> = known.windows(2).map(|w| t[w[1]] - t[w[0]]).collect();
+    let mid = spans.len() / 2;
+    let interval = *spans.select_nth_unstable_by(mid, f64::total_cmp).1;
+    let (first, last) = (known[0], known[known.len() - 1]);
+    for (edge, end) in [(0, first), (t.len() - 1, last)] {
+        if (t[edge] - t[end]).abs() > interval * (1.0 + JITTER_TOLERANCE) {
+            return Err((
+                edge,
+                format!(
+                    "column `speed`: {:.3} s of samples beyond the {} value, more than an interval ({interval:.3} s)",
+                    (t[edge] - t[end]).abs(),
+                    if end == first { "first" } else { "last" }
+                ),
+            ));
+        }
+    }
+    let (vf, vl) = (v[first], v[last]);
+    v[..first].fill(vf);
+    v[last + 1..].fill(vl);
+    for w in known.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        for i in a + 1..b {
+            let s = (t[i] - t[a]) / (t[b] - t[a]);
+            v[i] = v[a] + s * (v[b] - v[a]);
+        }
+    }
+    Ok(known.len())
 }
 
 /// Reads a speed log: a CSV with a header naming `time` (s) and `speed`
@@ -345,8 +613,8 @@ mod tests {
             e.contains("line 6") && e.contains("does not increase"),
             "{e}"
         );
-        let e = error(&with(4, "0.0405,0.1,0.01,20"));
-        assert!(e.contains("line 6") && e.contains("uniform"), "{e}");
+        let e = error(&with(4, "0.035,0.1,0.01,20"));
+        assert!(e.contains("line 6") && e.contains("jitter"), "{e}");
         let e = error(&with(5, "0.05,0.1,0.01,0"));
         assert!(
             e.contains("line 7") && e.contains("`speed`") && e.contains("> 0"),
@@ -377,5 +645,99 @@ mod tests {
             "0.07,0,0,7",
         ]));
         assert!(e.contains("line 3") && e.contains("`position`"), "{e}");
+    }
+
+    /// A pass at 1 kHz of 400 samples: x = 5 + 20 t + t² (where `fix`
+    /// gives it, offset by what it gives), acc = t, rate = 2 t.
+    fn logger_rows(
+        time: impl Fn(usize) -> f64,
+        keep: impl Fn(usize) -> bool,
+        fix: impl Fn(usize) -> Option<f64>,
+    ) -> String {
+        let mut s = vec!["time,acc_s,pitch_rate,position".to_string()];
+        for k in (0..400).filter(|&k| keep(k)) {
+            let t = time(k);
+            let x = fix(k)
+                .map(|dx| format!("{}", 5.0 + 20.0 * t + t * t + dx))
+                .unwrap_or_default();
+            s.push(format!("{t},{t},{},{x}", 2.0 * t));
+        }
+        s.join("\n")
+    }
+
+    fn refused(text: &str) -> String {
+        match parse_pass(text, "p.csv", 0.0) {
+            Ok(_) => panic!("accepted"),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    #[test]
+    fn a_loggers_jitter_and_missing_samples_are_resampled() {
+        // Time stamps ±10 % of the period off the grid, deterministic.
+        let jitter = |k: usize| 1e-3 * (k as f64 + 0.1 * (((k * 7919) % 11) as f64 / 5.0 - 1.0));
+        let text = logger_rows(jitter, |k| !(100..150).contains(&k), |_| Some(0.0));
+        let p = parse_pass(&text, "p.csv", 0.0).unwrap();
+        assert!(p.timing.resampled);
+        assert!(
+            p.timing.max_jitter > 0.05 && p.timing.max_jitter < 0.21,
+            "{}",
+            p.timing.max_jitter
+        );
+        assert_eq!(p.timing.gaps.len(), 1);
+        assert_eq!(p.timing.gaps[0].missing, 50);
+        assert!((p.timing.gaps[0].travel_m - 20.2 * 0.051).abs() < 0.05);
+        // A uniform grid again, every sample back; the linear columns exact.
+        assert!((p.dt - 1e-3).abs() < 1e-4);
+        assert!(p
+            .t
+            .windows(2)
+            .all(|w| ((w[1] - w[0]) / p.dt - 1.0).abs() < 1e-9));
+        assert!(p.t.len() >= 398);
+        for (k, &t) in p.t.iter().enumerate() {
+            assert!((p.acc_s[k] - t).abs() < 1e-12 && (p.pitch_rate[k] - 2.0 * t).abs() < 1e-12);
+        }
+        // A step neither jitter nor whole samples is refused with its line.
+        let half = |k: usize| {
+            if k < 200 {
+                k as f64 * 1e-3
+            } else {
+                (k as f64 + 0.5) * 1e-3
+            }
+        };
+        let e = refused(&logger_rows(half, |_| true, |_| Some(0.0)));
+        assert!(e.contains("line 202") && e.contains("jitter"), "{e}");
+    }
+
+    #[test]
+    fn a_gps_at_10_hz_beside_1_khz_samples_is_interpolated_smoothly() {
+        let uniform = |k: usize| k as f64 * 1e-3;
+        let at_10_hz = |k: usize| k.is_multiple_of(100).then_some(0.0);
+        let p = parse_pass(&logger_rows(uniform, |_| true, at_10_hz), "p.csv", 0.0).unwrap();
+        assert_eq!(p.timing.fixes, Some(4));
+        assert!(!p.timing.resampled);
+        // The monotone cubic through fixes of x = 5 + 20 t + t²: within
+        // 3e-3 m inside (measured 1.5e-3: the harmonic-mean slopes are
+        // not a quadratic's), the last 0.1 s extrapolated on the end slope.
+        let worst =
+            p.t.iter()
+                .zip(&p.x_front)
+                .take(301)
+                .map(|(t, x)| (x - (5.0 + 20.0 * t + t * t)).abs())
+                .fold(0.0, f64::max);
+        assert!(worst < 3e-3, "{worst}");
+        assert!(p.speed.iter().all(|v| (v - 20.4).abs() < 0.5));
+        // A fix that jumps, one that goes back, too few fixes, samples far
+        // before the first fix: refused, with the line.
+        let off = |dx: f64| move |k: usize| at_10_hz(k).map(|_| if k == 200 { dx } else { 0.0 });
+        let e = refused(&logger_rows(uniform, |_| true, off(30.0)));
+        assert!(e.contains("line 202") && e.contains("jumped"), "{e}");
+        let e = refused(&logger_rows(uniform, |_| true, off(-3.0)));
+        assert!(e.contains("line 202") && e.contains("forwards"), "{e}");
+        let e = refused(&logger_rows(uniform, |_| true, |k| (k == 0).then_some(0.0)));
+        assert!(e.contains("2 fixes"), "{e}");
+        let late = |k: usize| (k == 250 || k == 300).then_some(0.0);
+        let e = refused(&logger_rows(uniform, |_| true, late));
+        assert!(e.contains("line 2") && e.contains("first fix"), "{e}");
     }
 }

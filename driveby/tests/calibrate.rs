@@ -265,12 +265,13 @@ fn bad_calibrations_are_one_line_and_exit_1() {
 }
 
 #[test]
-fn a_pass_cut_from_a_ride_is_estimated_as_entering_moving() {
-    // A pass cut out of a ride starts with the car in motion. The default
-    // prior of rest in static equilibrium is wrong for its first second,
-    // and the bias states take up the misfit: 0.27 m of drift, biases of
-    // 0.017 m/s² and 1e-3 rad/s found on unbiased sensors. --moving-start
-    // frees the entry state.
+fn a_pass_cut_from_a_ride_is_estimated_right_by_default() {
+    // A pass cut out of a ride starts with the car in motion. A prior of
+    // rest in static equilibrium (--start rest) is wrong for its first
+    // second, and the bias states take up the misfit: 0.27 m of drift,
+    // biases of 0.017 m/s² and 1e-3 rad/s found on unbiased sensors. The
+    // default entry prior on a road, the car's stationary response to the
+    // profile prior, and --moving-start's broad one both free it.
     let dir = out("moving");
     let unknown = road(4);
     let next = write_pass(&dir, "next.csv", &unknown, (15.0, 120.0), 41);
@@ -285,15 +286,23 @@ fn a_pass_cut_from_a_ride_is_estimated_as_entering_moving() {
     )
     .unwrap();
     let vehicle = args(&[&"--vehicle-params", &toml.display()]);
-    let rest = estimate_band_error(&next, &unknown, &vehicle, &dir);
-    let mut moving_args = vehicle.clone();
-    moving_args.push("--moving-start".into());
-    let moving = estimate_band_error(&next, &unknown, &moving_args, &dir);
-    eprintln!("a pass entered moving: {moving:.2} % with the moving prior, {rest:.1} % with rest");
+    let with = |extra: &str| {
+        let mut a = vehicle.clone();
+        a.extend(extra.split_whitespace().map(String::from));
+        estimate_band_error(&next, &unknown, &a, &dir)
+    };
+    let default = with("");
+    let rest = with("--start rest");
+    let moving = with("--moving-start");
+    eprintln!(
+        "a pass entered moving: {default:.2} % by default (stationary), {moving:.2} % with the moving prior, {rest:.1} % with rest"
+    );
+    record("estimate_default_entry", format!("{default:.2} %"));
     record("estimate_moving_entry", format!("{moving:.2} %"));
     record("estimate_rest_entry_on_moving", format!("{rest:.0} %"));
-    // Measured 2.5 % and 95 %.
-    assert!(moving < 5.0 && rest > 10.0 * moving, "{moving} {rest}");
+    // Measured 2.5 % (moving) and 95 % (rest).
+    assert!(default < 5.0 && moving < 5.0, "{default} {moving}");
+    assert!(rest > 10.0 * default, "{default} {rest}");
 }
 
 #[test]

@@ -221,6 +221,8 @@ fn estimate_a_recorded_pass() {
     // The field pass is at constant speed: the invariant filter, with the
     // two bias states.
     assert_eq!(json["joint_filter"], "invariant (rank 6)");
+    // The default entry prior found the simulation's start at rest.
+    assert_eq!(json["entry"], "rest");
     // --no-std: the same profile (the same filter and adjoint, bit for
     // bit), y_std left empty.
     let lean = dir.join("lean");
@@ -233,6 +235,118 @@ fn estimate_a_recorded_pass() {
         assert_eq!((a[0], a[1]), (b[0], b[1]));
         assert!(a[2].is_nan());
     }
+}
+
+/// The band error (% of the truth's) of an estimate's profile CSV against
+/// the true profile in a field pass file (position column 4, truth 5).
+fn field_band_error(profile: &Path, pass: &Path) -> f64 {
+    let (_, rows) = read_csv(profile);
+    let x: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+    let y: Vec<f64> = rows.iter().map(|r| r[1]).collect();
+    let (_, p) = read_csv(pass);
+    let (px, py): (Vec<f64>, Vec<f64>) = p.iter().map(|r| (r[4], r[5])).unzip();
+    let truth: Vec<f64> = x
+        .iter()
+        .map(|&x| {
+            let i = px.partition_point(|&v| v <= x).clamp(1, px.len() - 1);
+            let s = (x - px[i - 1]) / (px[i] - px[i - 1]);
+            py[i - 1] + s * (py[i] - py[i - 1])
+        })
+        .collect();
+    let (e, t) = band_error(&x, &y, &truth, 0.02, BAND).unwrap();
+    100.0 * e / t
+}
+
+#[test]
+fn a_real_loggers_pass_is_resampled_and_estimated() {
+    // The field pass as a real logger gives it: time stamps jittered by up
+    // to 10 % of the period (the samples taken then), 40 samples lost
+    // (0.8 m at 20 m/s, under the wheelbase), and the position from a
+    // 10 Hz GPS (blank between fixes), no speed column.
+    let dir = out("logger");
+    let o = driveby(
+        &[
+            "field",
+            "--quiet",
+            "--noise-acc",
+            "0.01",
+            "--noise-pitch-rate",
+            "1e-4",
+            "--bias-acc",
+            "0.05",
+            "--bias-pitch-rate",
+            "5e-4",
+        ],
+        &dir,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let pass = dir.join("field.pass.csv");
+    let (_, rows) = read_csv(&pass);
+    let at = |c: usize, t: f64| {
+        let k = ((t / 1e-3).floor() as usize).min(rows.len() - 2);
+        let s = t / 1e-3 - k as f64;
+        rows[k][c] + s * (rows[k + 1][c] - rows[k][c])
+    };
+    let mut csv = String::from("time,acc_s,pitch_rate,position\n");
+    for k in 0..rows.len() - 1 {
+        if (2000..2040).contains(&k) {
+            continue;
+        }
+        let t = 1e-3 * (k as f64 + 0.1 * (((k * 7919) % 11) as f64 / 5.0 - 1.0)).max(0.0);
+        let x = if k.is_multiple_of(100) {
+            format!("{}", at(4, t))
+        } else {
+            String::new()
+        };
+        csv.push_str(&format!("{t},{},{},{x}\n", at(1, t), at(2, t)));
+    }
+    let logger = dir.join("logger.csv");
+    std::fs::write(&logger, csv).unwrap();
+    let est = dir.join("est");
+    let o = driveby(&["estimate", logger.to_str().unwrap(), "--quiet"], &est);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(est.join("logger.json")).unwrap()).unwrap();
+    let timing = &json["timing"];
+    assert_eq!(timing["resampled"], true);
+    assert_eq!(timing["gaps"][0]["missing"], 40);
+    // 50 fixes at 10 Hz, one lost in the gap.
+    assert_eq!(timing["fixes"], 49);
+    let logged = field_band_error(&est.join("logger.profile.csv"), &pass);
+    let clean_dir = dir.join("clean");
+    let o = driveby(&["estimate", pass.to_str().unwrap(), "--quiet"], &clean_dir);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let clean = field_band_error(&clean_dir.join("field.pass.profile.csv"), &pass);
+    eprintln!("a real logger's pass: band error {logged:.2} % (the clean pass {clean:.2} %)");
+    record("logger_band", format!("{logged:.2} %"));
+    record("logger_clean_band", format!("{clean:.2} %"));
+    // Measured 3.0 % against 1.9 % clean.
+    assert!(
+        logged < 6.1 && logged < 2.0 * clean.max(1.0),
+        "{logged} {clean}"
+    );
+    // A gap longer than the wheelbase's travel (6 m against 4.75 m) is
+    // refused, naming the sample.
+    let text = std::fs::read_to_string(&logger).unwrap();
+    let cut: Vec<&str> = text
+        .lines()
+        .enumerate()
+        .filter(|(i, _)| !(3000..3300).contains(i))
+        .map(|(_, l)| l)
+        .collect();
+    let long = dir.join("long_gap.csv");
+    std::fs::write(&long, cut.join("\n")).unwrap();
+    let o = driveby(
+        &["estimate", long.to_str().unwrap(), "--quiet"],
+        &dir.join("long"),
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("samples missing") && err.contains("wheelbase"),
+        "{err}"
+    );
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
 }
 
 #[test]
@@ -322,10 +436,7 @@ fn bad_pass_files_are_one_line_and_write_nothing() {
             file("time.csv", with(10, "0.009,0.1,0.01,20")),
             "line 12: column `time`",
         ),
-        (
-            file("uneven.csv", with(10, "0.0105,0.1,0.01,20")),
-            "uniform",
-        ),
+        (file("uneven.csv", with(10, "0.0105,0.1,0.01,20")), "jitter"),
         (
             file("stop.csv", with(10, "0.010,0.1,0.01,0")),
             "line 12: column `speed`",

@@ -95,6 +95,7 @@ fn estimate_options(
     vehicle_params: Option<&Bound<'_, PyAny>>,
     grid: Option<f64>,
     moving_start: bool,
+    start: Option<&str>,
     with_std: bool,
     joint_axles: bool,
 ) -> PyResult<EstimateOptions> {
@@ -107,6 +108,18 @@ fn estimate_options(
     options.grid = grid.unwrap_or(options.grid);
     if moving_start {
         options.start = Start::Moving;
+    }
+    if let Some(s) = start {
+        options.start = match s {
+            "rest" => Start::Rest,
+            "moving" => Start::Moving,
+            "stationary" => Start::Stationary,
+            other => {
+                return Err(DrivebyError::new_err(format!(
+                    "start {other:?}: must be \"rest\", \"moving\" or \"stationary\""
+                )))
+            }
+        };
     }
     options.with_std = with_std;
     options.joint_axles = joint_axles;
@@ -148,7 +161,8 @@ fn estimate_dict<'py>(py: Python<'py>, e: Estimated) -> PyResult<Bound<'py, PyDi
 #[pyo3(signature = (
     time, acc_s, pitch_rate, speed=None, vehicle="road", method="kalman",
     noise_acc=None, noise_pitch_rate=None, vehicle_params=None, *, position=None,
-    x_start=0.0, grid=None, moving_start=false, with_std=true, joint_axles=false, name="pass"
+    x_start=0.0, grid=None, moving_start=false, start=None, with_std=true, joint_axles=false,
+    name="pass"
 ))]
 #[allow(clippy::too_many_arguments)]
 fn estimate<'py>(
@@ -166,6 +180,7 @@ fn estimate<'py>(
     x_start: f64,
     grid: Option<f64>,
     moving_start: bool,
+    start: Option<&str>,
     with_std: bool,
     joint_axles: bool,
     name: &str,
@@ -178,6 +193,7 @@ fn estimate<'py>(
         vehicle_params,
         grid,
         moving_start,
+        start,
         with_std,
         joint_axles,
     )?;
@@ -214,8 +230,8 @@ fn estimate<'py>(
 #[pyfunction]
 #[pyo3(signature = (
     path, vehicle="road", method="kalman", noise_acc=None, noise_pitch_rate=None,
-    vehicle_params=None, *, x_start=0.0, grid=None, moving_start=false, with_std=true,
-    joint_axles=false
+    vehicle_params=None, *, x_start=0.0, grid=None, moving_start=false, start=None,
+    with_std=true, joint_axles=false
 ))]
 #[allow(clippy::too_many_arguments)]
 fn estimate_file<'py>(
@@ -229,6 +245,7 @@ fn estimate_file<'py>(
     x_start: f64,
     grid: Option<f64>,
     moving_start: bool,
+    start: Option<&str>,
     with_std: bool,
     joint_axles: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
@@ -240,6 +257,7 @@ fn estimate_file<'py>(
         vehicle_params,
         grid,
         moving_start,
+        start,
         with_std,
         joint_axles,
     )?;

@@ -155,9 +155,80 @@ pub enum Start {
     /// out of a ride). A rest prior on such a pass is wrong in its first
     /// second, and a bias state then takes up the misfit. On a pass that
     /// does start at rest this prior costs accuracy (band error 1.9 → 3.7 %
-    /// on the field pass): it is too broad, and a prior from the car's
-    /// stationary response to the profile prior would do better.
+    /// on the field pass): it is too broad.
     Moving,
+    /// Either: the car's stationary response to the profile prior at the
+    /// first sample's speed ([`stationary_deviation`]). A car in motion on
+    /// a road of the prior's roughness is a sample of it, and so is one at
+    /// rest in equilibrium (its mean), so it suits passes cut out of rides
+    /// and passes from rest alike.
+    Stationary,
+    /// Decided from the data: the joint rigid-road smoother filters the
+    /// first [`DETECT_SECONDS`] of the pass from [`Start::Rest`] and from
+    /// [`Start::Stationary`] and keeps the prior under which those samples
+    /// are the more likely (the marginal likelihood of the innovations).
+    /// A pass from rest then keeps the rest prior's accuracy (and, at
+    /// constant speed, its fast filter), a pass cut out of a ride gets the
+    /// stationary one. The per-axle smoothers and the fixed-lag filter take
+    /// it as [`Start::Rest`].
+    Detect,
+}
+
+/// How much of a pass [`Start::Detect`] filters twice to decide, s: the
+/// body's entry transient has decayed well within it.
+pub const DETECT_SECONDS: f64 = 2.0;
+
+/// The covariance of the car's state off static equilibrium,
+/// z = {u − S y, u̇} (S the static influence of the profile under the
+/// axles), in steady motion at `speed` over two profiles that are
+/// independent Wiener processes in space of increment variance
+/// `q_per_metre` (an ISO 8608 road of waviness 2): in time ẏ is white of
+/// intensity q V under each axle, and ż = F z + G ẏ with
+/// F = [[0, I], [−M⁻¹K, −M⁻¹C]], G = [−S; 0]. Σ solves the Lyapunov
+/// equation F Σ + Σ Fᵀ + q V G Gᵀ = 0 (the 64 × 64 Kronecker system; the
+/// car's damping makes F stable).
+pub fn stationary_deviation(
+    params: &HalfCarParams,
+    q_per_metre: f64,
+    speed: f64,
+) -> Result<SMatrix<f64, 8, 8>, KalmanError> {
+    let car = HalfCar::new(*params, 0.5)?;
+    let (m, c, k) = (
+        params.mass_matrix(),
+        params.damping_matrix(),
+        params.stiffness_matrix(),
+    );
+    let m_inv = Matrix4::from_diagonal(&m.diagonal().map(|x| 1.0 / x));
+    let mut f = SMatrix::<f64, 8, 8>::zeros();
+    f.fixed_view_mut::<4, 4>(0, 4)
+        .copy_from(&Matrix4::identity());
+    f.fixed_view_mut::<4, 4>(4, 0).copy_from(&(-m_inv * k));
+    f.fixed_view_mut::<4, 4>(4, 4).copy_from(&(-m_inv * c));
+    let mut g = SMatrix::<f64, 8, 2>::zeros();
+    g.fixed_view_mut::<4, 2>(0, 0)
+        .copy_from(&(-car.static_influence()));
+    let rhs = g * g.transpose() * (-q_per_metre * speed);
+    // vec(F Σ + Σ Fᵀ) = (I ⊗ F + F ⊗ I) vec(Σ), column-major vec.
+    let eye = SMatrix::<f64, 8, 8>::identity();
+    let mut big = nalgebra::DMatrix::<f64>::zeros(64, 64);
+    for a in 0..8 {
+        for b in 0..8 {
+            for i in 0..8 {
+                for j in 0..8 {
+                    big[(a * 8 + i, b * 8 + j)] +=
+                        eye[(a, b)] * f[(i, j)] + f[(a, b)] * eye[(i, j)];
+                }
+            }
+        }
+    }
+    let v = nalgebra::DVector::from_column_slice(rhs.as_slice());
+    let sol = big.lu().solve(&v).ok_or(KalmanError::Parameter {
+        name: "speed",
+        value: speed,
+        rule: "one at which the car's stationary response exists",
+    })?;
+    let sigma = SMatrix::<f64, 8, 8>::from_column_slice(sol.as_slice());
+    Ok((sigma + sigma.transpose()) * 0.5)
 }
 
 /// Prior standard deviations of a moving entry: u − u_static

@@ -146,9 +146,14 @@ impl Model {
         (b.acc_walk.powi(2) * dt, b.pitch_rate_walk.powi(2) * dt)
     }
 
-    /// The prior: static equilibrium on the initial profile, the biases
-    /// independent of it with mean 0.
-    pub(super) fn prior(&self, y_start: (f64, f64)) -> Result<(State, Cov), KalmanError> {
+    /// The prior: static equilibrium on the initial profile (plus the
+    /// entry's deviation from it, see [`Start`], at `speed`, m/s), the
+    /// biases independent of it with mean 0.
+    pub(super) fn prior(
+        &self,
+        y_start: (f64, f64),
+        speed: f64,
+    ) -> Result<(State, Cov), KalmanError> {
         let car = HalfCar::new(self.params, self.newmark.gamma())?;
         let s = car.static_state(y_start.0, y_start.1)?;
         let mut x = State::zeros();
@@ -163,9 +168,21 @@ impl Model {
         s_map[(8, 0)] = 1.0;
         s_map[(9, 1)] = 1.0;
         let mut p = s_map * s_map.transpose() * self.kalman.initial_std.powi(2);
-        if self.kalman.start == Start::Moving {
-            for (i, sd) in MOVING_ENTRY_STD.iter().enumerate() {
-                p[(i, i)] += sd * sd;
+        match self.kalman.start {
+            Start::Rest | Start::Detect => {}
+            Start::Moving => {
+                for (i, sd) in MOVING_ENTRY_STD.iter().enumerate() {
+                    p[(i, i)] += sd * sd;
+                }
+            }
+            Start::Stationary => {
+                let sigma = stationary_deviation(
+                    &self.params,
+                    self.kalman.increment_variance_per_metre(),
+                    speed,
+                )?;
+                let mut block = p.fixed_view_mut::<8, 8>(0, 0);
+                block += sigma;
             }
         }
         p[(10, 10)] = self.kalman.bias.acc_std.powi(2);

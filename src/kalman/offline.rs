@@ -63,7 +63,13 @@ pub fn smooth_profile_pass(
     if t.is_empty() {
         return Ok(Vec::new());
     }
-    let (x, p) = model.prior(y_start)?;
+    // The entry's speed: of the first step (the constant speed's for one sample).
+    let speed0 = if t.len() > 1 && t[1] > t[0] {
+        (x_front[1] - x_front[0]) / (t[1] - t[0])
+    } else {
+        kalman.speed
+    };
+    let (x, p) = model.prior(y_start, speed0)?;
     let mut current = Filtered { x, p };
     let mut filtered = vec![(x[8], x[9])];
     let mut maps = Vec::with_capacity(t.len());

@@ -20,7 +20,10 @@
 use nalgebra::{Matrix4, SMatrix, Vector2, Vector4};
 
 use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams};
-use crate::kalman::{BiasPrior, KalmanError, KalmanParams, Model, Start, MOVING_ENTRY_STD};
+use crate::kalman::{
+    stationary_deviation, BiasPrior, KalmanError, KalmanParams, Model, Start, DETECT_SECONDS,
+    MOVING_ENTRY_STD,
+};
 use crate::newmark::{Constants, NewmarkError};
 
 mod invariant;
@@ -62,6 +65,8 @@ pub struct RigidProfile {
     pub bias: (f64, f64),
     /// The filter that ran.
     pub filter: RigidFilter,
+    /// The entry prior used ([`Start::Detect`] says which it chose).
+    pub start: Start,
 }
 
 /// One profile under both axles of a vehicle on a rigid road at constant
@@ -151,6 +156,14 @@ pub fn smooth_rigid_pass(
         noise_pitch_rate: kalman.noise_pitch_rate.max(RIGID_NOISE_FLOOR.1),
         ..kalman
     };
+    let kalman = if kalman.start == Start::Detect {
+        KalmanParams {
+            start: detect_start(params, gamma, kalman, pass, y_start)?,
+            ..kalman
+        }
+    } else {
+        kalman
+    };
     if nt == 0 {
         return Ok(RigidProfile {
             x: Vec::new(),
@@ -159,6 +172,7 @@ pub fn smooth_rigid_pass(
             axles: Vec::new(),
             bias: (0.0, 0.0),
             filter: RigidFilter::Covariance,
+            start: kalman.start,
         });
     }
     for k in 1..nt {
@@ -205,6 +219,50 @@ pub fn smooth_rigid_pass(
         y_std: smoothed.var.iter().map(|v| v.max(0.0).sqrt()).collect(),
         bias: smoothed.bias,
         filter,
+        start: kalman.start,
+    })
+}
+
+/// [`Start::Detect`]'s choice: the covariance filter over the first
+/// [`DETECT_SECONDS`] from rest and from the stationary prior; the one
+/// whose innovations are the more likely, −½ Σ (ln s + ν²/s) over the
+/// scalar updates. Rest on a tie (and on a pass too short to tell).
+fn detect_start(
+    params: HalfCarParams,
+    gamma: f64,
+    kalman: KalmanParams,
+    pass: &RigidPass,
+    y_start: f64,
+) -> Result<Start, KalmanError> {
+    let nt = ((DETECT_SECONDS / pass.dt).round() as usize).min(pass.acc_s.len());
+    if nt < 2 {
+        return Ok(Start::Rest);
+    }
+    let head = RigidPass {
+        dt: pass.dt,
+        x_front: &pass.x_front[..nt],
+        acc_s: &pass.acc_s[..nt],
+        pitch_rate: &pass.pitch_rate[..nt],
+    };
+    let likelihood = |start: Start| -> Result<f64, KalmanError> {
+        let kalman = KalmanParams { start, ..kalman };
+        let line = DelayLine::new(params, gamma, kalman, &head)?;
+        let (x0, p0) = line.prior(y_start)?;
+        let record = line.forward(head.acc_s, head.pitch_rate, &x0, &p0)?;
+        Ok(-0.5
+            * record
+                .variance
+                .iter()
+                .zip(&record.scaled_innovation)
+                .skip(2)
+                .map(|(s, q)| s.ln() + q * q * s)
+                .sum::<f64>())
+    };
+    let (rest, stationary) = (likelihood(Start::Rest)?, likelihood(Start::Stationary)?);
+    Ok(if stationary > rest {
+        Start::Stationary
+    } else {
+        Start::Rest
     })
 }
 
@@ -388,6 +446,18 @@ impl<'a> DelayLine<'a> {
         p0: &[f64],
         with_std: bool,
     ) -> Result<Backward, KalmanError> {
+        let record = self.forward(acc_s, pitch_rate, x0, p0)?;
+        Ok(self.smooth(&record, x0, p0, with_std))
+    }
+
+    /// The covariance filter's forward pass: its record for the smoother.
+    fn forward(
+        &self,
+        acc_s: &[f64],
+        pitch_rate: &[f64],
+        x0: &[f64],
+        p0: &[f64],
+    ) -> Result<Record, KalmanError> {
         let (n, nt) = (self.n, acc_s.len());
         let (mut x, mut p) = (x0.to_vec(), p0.to_vec());
         let mut record = Record::new(nt, n);
@@ -406,7 +476,7 @@ impl<'a> DelayLine<'a> {
                 return Err(overflow);
             }
         }
-        Ok(self.smooth(&record, x0, p0, with_std))
+        Ok(record)
     }
 
     /// The position of global profile point `g`, m.
@@ -510,9 +580,21 @@ impl<'a> DelayLine<'a> {
                 p[r1 * n + r2] = w.iter().map(|&(i, a)| a * p[i * n + r2]).sum();
             }
         }
-        if self.model.kalman.start == Start::Moving {
-            for (i, sd) in MOVING_ENTRY_STD.iter().enumerate() {
-                p[i * n + i] += sd * sd;
+        match self.model.kalman.start {
+            Start::Rest | Start::Detect => {}
+            Start::Moving => {
+                for (i, sd) in MOVING_ENTRY_STD.iter().enumerate() {
+                    p[i * n + i] += sd * sd;
+                }
+            }
+            Start::Stationary => {
+                let sigma =
+                    stationary_deviation(&self.params, self.q_per_metre, self.spacing0 / self.dt)?;
+                for i in 0..8 {
+                    for j in 0..8 {
+                        p[i * n + j] += sigma[(i, j)];
+                    }
+                }
             }
         }
         p[self.bias_acc * n + self.bias_acc] = self.bias.acc_std.powi(2);

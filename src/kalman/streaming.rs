@@ -70,7 +70,7 @@ impl KalmanEstimator {
             });
         }
         let model = Model::new(params, gamma, kalman)?;
-        let (x, p) = model.prior(y_start)?;
+        let (x, p) = model.prior(y_start, kalman.speed)?;
         Ok(Self {
             model,
             lag,

@@ -34,6 +34,7 @@ def estimate(
     x_start: float = 0.0,
     grid: float | None = None,
     moving_start: bool = False,
+    start: Literal["rest", "moving", "stationary"] | None = None,
     with_std: bool = True,
     joint_axles: bool = False,
     name: str = "pass",
@@ -50,7 +51,10 @@ def estimate(
     road the one profile under both axles) and the CLI's JSON summary.
     On a track, joint_axles=True gives one profile under both axles at
     their mean load (the joint smoother, `--joint-axles`): the better input
-    to the stiffness separation on a smooth line.
+    to the stiffness separation on a smooth line. start is the Kalman
+    smoothers' entry prior (`--start`): None gives the surface's (road:
+    "stationary", right for passes from a standstill and cut out of rides
+    alike; track: "rest"); moving_start=True is start="moving".
     """
 
 def estimate_file(
@@ -64,6 +68,8 @@ def estimate_file(
     x_start: float = 0.0,
     grid: float | None = None,
     moving_start: bool = False,
+    start: Literal["rest", "moving", "stationary"] | None = None,
+    start: Literal["rest", "moving", "stationary"] | None = None,
     with_std: bool = True,
     joint_axles: bool = False,
 ) -> Estimate:

@@ -1,0 +1,330 @@
+//! Passes over a real road the way fleets record them: the half-car rides
+//! a public 544 m profiler record (tests/data/profile_1.y) with 20
+//! internal steps per 1 ms sensor period, and the recorder starts while it
+//! is driving (the first seconds of the ride are cut off), at constant and
+//! varying speed, with noisy biased sensors. Errors are the 1–30 m band
+//! RMS of the estimate's error against the true profile, in % of the true
+//! profile's band RMS, over the whole pass and per 50 m window; a cubic is
+//! removed from the error first (a constant bias is a vertical curve, a
+//! parabola of profile: unobservable).
+
+use driveby_core::band::{band_pass, resample, rms, BAND};
+use driveby_core::condition::road_condition;
+use driveby_core::halfcar::HalfCarParams;
+use driveby_core::kalman::{
+    smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidOptions, RigidPass, Start,
+};
+use driveby_core::road::Profile;
+use driveby_core::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
+use measured::record;
+
+const DT: f64 = 1e-3;
+const SUBSTEPS: usize = 20;
+const PARAMS: HalfCarParams = HalfCarParams::ROAD;
+const GRID: f64 = 0.02;
+const BIAS_PRIOR: BiasPrior = BiasPrior {
+    acc_std: 0.1,
+    pitch_rate_std: 1e-3,
+    acc_walk: 0.0,
+    pitch_rate_walk: 0.0,
+};
+
+/// The real record, from x = 0, its first elevation subtracted.
+fn real_road() -> Profile {
+    let text = include_str!("data/profile_1.y");
+    let y: Vec<f64> = text.lines().map(|l| l.trim().parse().unwrap()).collect();
+    let x = (0..y.len()).map(|i| 0.25 * i as f64).collect();
+    let y0 = y[0];
+    Profile::new(x, y.iter().map(|v| v - y0).collect()).unwrap()
+}
+
+/// A ride from rest at wheelbase + 1 m; `cut` s of it dropped at the start.
+fn ride(road: &Profile, speed: &SpeedProfile, duration: f64, cut: f64) -> Measured {
+    let truth = Truth {
+        params: PARAMS,
+        profile: road,
+        speed,
+        x_start: PARAMS.wheelbase() + 1.0,
+        duration,
+        dt: DT,
+        substeps: SUBSTEPS,
+    }
+    .run()
+    .unwrap();
+    let sensors = Sensors {
+        acc: Sensor {
+            noise: 0.01,
+            bias: 0.05,
+            ..Sensor::default()
+        },
+        pitch_rate: Sensor {
+            noise: 1e-4,
+            bias: 5e-4,
+            ..Sensor::default()
+        },
+        seed: 5,
+    };
+    let m = sensors.measure(&truth, DT).unwrap();
+    let k0 = (cut / DT).round() as usize;
+    let t0 = m.t[k0];
+    Measured {
+        t: m.t[k0..].iter().map(|t| t - t0).collect(),
+        x_front: m.x_front[k0..].to_vec(),
+        acc_s: m.acc_s[k0..].to_vec(),
+        pitch_rate: m.pitch_rate[k0..].to_vec(),
+        y_true: m.y_true[k0..].to_vec(),
+    }
+}
+
+fn kalman(start: Start) -> KalmanParams {
+    KalmanParams {
+        noise_acc: 0.01,
+        noise_pitch_rate: 1e-4,
+        bias: BIAS_PRIOR,
+        start,
+        ..KalmanParams::default()
+    }
+}
+
+/// The front axle's profile of the joint (rigid-road) smoother, and the
+/// entry prior it used.
+fn joint(m: &Measured, start: Start) -> (Vec<f64>, Start) {
+    let pass = RigidPass {
+        dt: DT,
+        x_front: &m.x_front,
+        acc_s: &m.acc_s,
+        pitch_rate: &m.pitch_rate,
+    };
+    let est = smooth_rigid_pass(
+        PARAMS,
+        0.5,
+        kalman(start),
+        &pass,
+        0.0,
+        RigidOptions::default(),
+    )
+    .unwrap();
+    (est.axles.iter().map(|a| a.0).collect(), est.start)
+}
+
+/// The front axle's profile of the per-axle smoother.
+fn per_axle(m: &Measured, start: Start) -> Vec<f64> {
+    smooth_profile_pass(
+        PARAMS,
+        0.5,
+        kalman(start),
+        &m.t,
+        &m.x_front,
+        &m.acc_s,
+        &m.pitch_rate,
+        (0.0, 0.0),
+        false,
+    )
+    .unwrap()
+    .iter()
+    .map(|s| s.smoothed.0)
+    .collect()
+}
+
+/// Removes the least-squares cubic in the index.
+fn remove_cubic(e: &[f64]) -> Vec<f64> {
+    let n = e.len();
+    let s = |i: usize| 2.0 * i as f64 / (n - 1) as f64 - 1.0;
+    let mut a = nalgebra::Matrix4::<f64>::zeros();
+    let mut b = nalgebra::Vector4::<f64>::zeros();
+    for (i, v) in e.iter().enumerate() {
+        let p = nalgebra::Vector4::new(1.0, s(i), s(i).powi(2), s(i).powi(3));
+        a += p * p.transpose();
+        b += p * *v;
+    }
+    let c = a.lu().solve(&b).unwrap();
+    e.iter()
+        .enumerate()
+        .map(|(i, v)| v - (c[0] + c[1] * s(i) + c[2] * s(i).powi(2) + c[3] * s(i).powi(3)))
+        .collect()
+}
+
+/// Band error (%) over the whole pass and per 50 m window.
+fn errors(road: &Profile, m: &Measured, est: &[f64]) -> (f64, Vec<f64>) {
+    let truth: Vec<f64> = m
+        .x_front
+        .iter()
+        .map(|x| road.elevation(*x).unwrap())
+        .collect();
+    let err: Vec<f64> = est.iter().zip(&truth).map(|(e, t)| e - t).collect();
+    let e = band_pass(
+        &remove_cubic(&resample(&m.x_front, &err, GRID).unwrap()),
+        GRID,
+        BAND.0,
+        BAND.1,
+    )
+    .unwrap();
+    let t = band_pass(
+        &resample(&m.x_front, &truth, GRID).unwrap(),
+        GRID,
+        BAND.0,
+        BAND.1,
+    )
+    .unwrap();
+    let per = (50.0 / GRID).round() as usize;
+    let windows = (0..e.len() / per)
+        .map(|w| {
+            let r = w * per..(w + 1) * per;
+            100.0 * rms(&e[r.clone()]) / rms(&t[r])
+        })
+        .collect();
+    (100.0 * rms(&e) / rms(&t), windows)
+}
+
+/// The IRI of each 100 m section of the estimate and of the truth, on
+/// the output grid: the largest relative difference.
+fn iri_error(road: &Profile, m: &Measured, est: &[f64]) -> f64 {
+    let grid: Vec<f64> = {
+        let (a, b) = (m.x_front[0], m.x_front[m.x_front.len() - 1]);
+        let n = ((b - a) / GRID).floor() as usize + 1;
+        (0..n).map(|i| a + i as f64 * GRID).collect()
+    };
+    let e = resample(&m.x_front, est, GRID).unwrap();
+    let t: Vec<f64> = grid.iter().map(|x| road.elevation(*x).unwrap()).collect();
+    let ours = road_condition(&grid, &e, 100.0).unwrap();
+    let truth = road_condition(&grid, &t, 100.0).unwrap();
+    ours.iter()
+        .zip(&truth)
+        .map(|(a, b)| (a.iri / b.iri - 1.0).abs())
+        .fold(0.0, f64::max)
+}
+
+/// One pass through the joint smoother with `start`: the whole pass's
+/// band error, its first 50 m window's, the largest interior window's
+/// (neither end), and the worst 100 m section's IRI error (all %).
+fn judged(road: &Profile, m: &Measured, start: Start, name: &str) -> [f64; 4] {
+    judged_as(road, m, start, name).0
+}
+
+/// [`judged`], and the entry prior the smoother used.
+fn judged_as(road: &Profile, m: &Measured, start: Start, name: &str) -> ([f64; 4], Start) {
+    let (est, used) = joint(m, start);
+    let (all, w) = errors(road, m, &est);
+    let interior = w[1..w.len() - 1].iter().copied().fold(0.0, f64::max);
+    let iri = 100.0 * iri_error(road, m, &est);
+    eprintln!(
+        "{name}, joint smoother, {start:?} ({used:?}): whole {all:.2} %, first 50 m {:.2} %, interior up to {interior:.2} %, 100 m IRI within {iri:.2} %; windows {:?}",
+        w[0],
+        w.iter().map(|v| format!("{v:.1}")).collect::<Vec<_>>()
+    );
+    ([all, w[0], interior, iri], used)
+}
+
+fn constant() -> SpeedProfile {
+    SpeedProfile::constant(20.0).unwrap()
+}
+
+/// 12 → 24 → 15 m/s over 25 s (470 m).
+fn varying() -> SpeedProfile {
+    SpeedProfile::new(vec![0.0, 12.0, 25.0], vec![12.0, 24.0, 15.0]).unwrap()
+}
+
+#[test]
+fn a_pass_from_rest_keeps_its_accuracy_under_the_detected_prior() {
+    let road = real_road();
+    let m = ride(&road, &constant(), 25.0, 0.0);
+    let rest = judged(&road, &m, Start::Rest, "from rest, 20 m/s");
+    let stationary = judged(&road, &m, Start::Stationary, "from rest, 20 m/s");
+    // The record starts on a 1.4 % grade, which the rest prior's random
+    // walk explains worse than the stationary prior's free entry: the
+    // first 2 s are the more likely under the latter (the CLI's field
+    // pass, on a generated road, keeps rest: `driveby/tests/recorded.rs`).
+    let (detected, chose) = judged_as(&road, &m, Start::Detect, "from rest, 20 m/s");
+    assert_eq!(chose, Start::Stationary);
+    assert_eq!(detected, stationary);
+    record("real_rest_rest", format!("{:.2} %", rest[0]));
+    record("real_rest_stationary", format!("{:.2} %", stationary[0]));
+    record(
+        "real_rest_stationary_iri",
+        format!("{:.2} %", stationary[3]),
+    );
+    // Measured 0.37 % at rest, 0.40 % stationary; first 50 m 0.18 %.
+    assert!(stationary[0] < 0.8 && stationary[1] < 0.4, "{stationary:?}");
+    assert!(stationary[0] < 1.2 * rest[0], "{stationary:?} {rest:?}");
+    // 100 m IRI within 0.17 % either way.
+    assert!(stationary[3] < 0.4, "{stationary:?}");
+}
+
+#[test]
+fn a_pass_cut_out_of_a_ride_is_detected_and_gets_the_stationary_prior() {
+    let road = real_road();
+    let m = ride(&road, &constant(), 25.0, 5.0);
+    let rest = judged(&road, &m, Start::Rest, "cut out of a ride, 20 m/s");
+    let stationary = judged(&road, &m, Start::Stationary, "cut out of a ride, 20 m/s");
+    record(
+        "real_cut_rest",
+        format!("{:.1} % (first 50 m {:.0} %)", rest[0], rest[1]),
+    );
+    record(
+        "real_cut_stationary",
+        format!("{:.2} % (first 50 m {:.2} %)", stationary[0], stationary[1]),
+    );
+    record("real_cut_stationary_iri", format!("{:.2} %", stationary[3]));
+    // Measured: rest 17.7 % (45 % in the first 50 m), stationary 0.55 %
+    // (0.44 %, interior up to 0.77 %).
+    assert!(rest[1] > 20.0, "the rest prior is wrong here: {rest:?}");
+    assert!(stationary[0] < 1.1 && stationary[1] < 0.9, "{stationary:?}");
+    assert!(stationary[1] < 2.0 * stationary[2], "{stationary:?}");
+    // 100 m IRI within 0.17 % (38 % at rest).
+    assert!(stationary[3] < 0.4, "{stationary:?}");
+}
+
+#[test]
+fn a_pass_cut_out_of_a_ride_at_varying_speed() {
+    let road = real_road();
+    let m = ride(&road, &varying(), 25.0, 5.0);
+    let rest = judged(&road, &m, Start::Rest, "cut out of a ride, 12-24-15 m/s");
+    let stationary = judged(
+        &road,
+        &m,
+        Start::Stationary,
+        "cut out of a ride, 12-24-15 m/s",
+    );
+    record(
+        "real_vary_rest",
+        format!("{:.1} % (first 50 m {:.1} %)", rest[0], rest[1]),
+    );
+    record(
+        "real_vary_stationary",
+        format!(
+            "{:.2} % (first 50 m {:.1} %, interior up to {:.1} %)",
+            stationary[0], stationary[1], stationary[2]
+        ),
+    );
+    record(
+        "real_vary_stationary_iri",
+        format!("{:.2} %", stationary[3]),
+    );
+    // Measured: rest 3.8 % (8.7 % first), stationary 2.2 % (4.3 % first,
+    // interior up to 2.2 %).
+    assert!(stationary[0] < 4.4 && stationary[1] < 8.6, "{stationary:?}");
+    assert!(stationary[1] < rest[1], "{stationary:?} {rest:?}");
+    // 100 m IRI within 0.25 % (5.3 % at rest).
+    assert!(stationary[3] < 0.5, "{stationary:?}");
+}
+
+#[test]
+fn the_per_axle_smoother_at_varying_speed_keeps_the_rest_prior() {
+    // Why a track (the per-axle smoother) keeps the rest prior by default:
+    // with bias states, a free entry trades the biases against the start
+    // at varying speed, on the whole pass.
+    let road = real_road();
+    let m = ride(&road, &varying(), 25.0, 5.0);
+    let mut out = Vec::new();
+    for start in [Start::Rest, Start::Stationary] {
+        let (all, w) = errors(&road, &m, &per_axle(&m, start));
+        eprintln!("cut out of a ride, 12-24-15 m/s, per-axle smoother, {start:?}: whole {all:.2} %, first 50 m {:.2} %", w[0]);
+        out.push(all);
+    }
+    record(
+        "real_vary_per_axle",
+        format!("{:.1} % / {:.1} %", out[0], out[1]),
+    );
+    // Measured 3.1 % at rest, 9.8 % stationary.
+    assert!(out[0] < 6.2 && out[1] > 1.5 * out[0], "{out:?}");
+}
