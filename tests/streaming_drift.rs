@@ -1,0 +1,180 @@
+//! The fixed-lag estimator (the ProfileEstimator FMU's Kalman mode) and the
+//! offline per-axle smoother along a 1 km pass of the finer truth over an
+//! ISO 8608 class A road, in 50 m windows. Errors are the 1–30 m band RMS
+//! of the error in each window (a cubic removed) over the truth's there,
+//! in %. With noisy sensors the fixed lag loses accuracy along the pass
+//! where the offline smoother does not (recorded, not yet mended: see the
+//! README's ProfileEstimator section).
+
+use driveby_core::band::{band_pass, resample, rms, BAND};
+use driveby_core::halfcar::HalfCarParams;
+use driveby_core::kalman::{smooth_profile_pass, KalmanEstimator, KalmanParams};
+use driveby_core::road::RoadSpec;
+use driveby_core::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
+use measured::record;
+
+const PARAMS: HalfCarParams = HalfCarParams::ROAD;
+const DT: f64 = 1e-3;
+const LAG: f64 = 2.0;
+
+fn windows(x: &[f64], est: &[f64], truth: &[f64]) -> Vec<f64> {
+    let grid = 0.02;
+    let e: Vec<f64> = est.iter().zip(truth).map(|(a, b)| a - b).collect();
+    let e = resample(x, &e, grid).unwrap();
+    let t = resample(x, truth, grid).unwrap();
+    let per = (50.0 / grid) as usize;
+    (0..e.len() / per)
+        .map(|w| {
+            let r = w * per..(w + 1) * per;
+            let eb = band_pass(&remove_cubic(&e[r.clone()]), grid, BAND.0, BAND.1).unwrap();
+            let tb = band_pass(&t[r], grid, BAND.0, BAND.1).unwrap();
+            100.0 * rms(&eb) / rms(&tb)
+        })
+        .collect()
+}
+
+/// Removes the least-squares cubic in the index.
+fn remove_cubic(e: &[f64]) -> Vec<f64> {
+    let n = e.len();
+    let s = |i: usize| 2.0 * i as f64 / (n - 1) as f64 - 1.0;
+    let mut a = nalgebra::Matrix4::<f64>::zeros();
+    let mut b = nalgebra::Vector4::<f64>::zeros();
+    for (i, v) in e.iter().enumerate() {
+        let p = nalgebra::Vector4::new(1.0, s(i), s(i).powi(2), s(i).powi(3));
+        a += p * p.transpose();
+        b += p * *v;
+    }
+    let c = a.lu().solve(&b).unwrap();
+    e.iter()
+        .enumerate()
+        .map(|(i, v)| v - (c[0] + c[1] * s(i) + c[2] * s(i).powi(2) + c[3] * s(i).powi(3)))
+        .collect()
+}
+
+fn pass(noise: (f64, f64), bias: (f64, f64)) -> Measured {
+    let road = RoadSpec {
+        length: 1100.0,
+        ..RoadSpec::default()
+    }
+    .generate()
+    .unwrap();
+    let speed = SpeedProfile::constant(20.0).unwrap();
+    let truth = Truth {
+        params: PARAMS,
+        profile: &road,
+        speed: &speed,
+        x_start: PARAMS.wheelbase() + 1.0,
+        duration: 52.0,
+        dt: DT,
+        substeps: 20,
+    }
+    .run()
+    .unwrap();
+    let sensor = |noise, bias| Sensor {
+        noise,
+        bias,
+        ..Sensor::default()
+    };
+    Sensors {
+        acc: sensor(noise.0, bias.0),
+        pitch_rate: sensor(noise.1, bias.1),
+        seed: 3,
+    }
+    .measure(&truth, DT)
+    .unwrap()
+}
+
+/// Windows of the fixed-lag and of the lag-free output, the largest
+/// difference of the lag-free output from the offline filter's, and the
+/// offline smoother's windows.
+fn stream(m: &Measured, kalman: KalmanParams) -> (Vec<f64>, Vec<f64>, f64, Vec<f64>) {
+    let lag = LAG;
+    let y_true: Vec<f64> = m.y_true.iter().map(|y| y.0).collect();
+    let mut est = KalmanEstimator::new(PARAMS, 0.5, kalman, (0.0, 0.0), lag).unwrap();
+    let (mut lagged, mut filtered) = (vec![0.0; m.t.len()], vec![0.0; m.t.len()]);
+    for k in 1..m.t.len() {
+        let e = est
+            .step(m.t[k] - m.t[k - 1], m.acc_s[k], m.pitch_rate[k])
+            .unwrap();
+        filtered[k] = e.y_1;
+        lagged[(e.t_smooth / DT).round() as usize] = e.y_1_smooth;
+    }
+    let offline = smooth_profile_pass(
+        PARAMS,
+        0.5,
+        kalman,
+        &m.t,
+        &m.x_front,
+        &m.acc_s,
+        &m.pitch_rate,
+        (0.0, 0.0),
+        false,
+    )
+    .unwrap();
+    let smoothed: Vec<f64> = offline.iter().map(|s| s.smoothed.0).collect();
+    let apart = offline
+        .iter()
+        .zip(&filtered)
+        .skip(1)
+        .map(|(o, f)| (o.filtered.0 - f).abs())
+        .fold(0.0, f64::max);
+    // The last lag's points have no smoothed value yet.
+    let n = m.t.len() - (lag / DT) as usize - 1;
+    (
+        windows(&m.x_front[..n], &lagged[..n], &y_true[..n]),
+        windows(&m.x_front, &filtered, &y_true),
+        apart,
+        windows(&m.x_front, &smoothed, &y_true),
+    )
+}
+
+fn shown(w: &[f64]) -> Vec<String> {
+    w.iter().map(|v| format!("{v:.2}")).collect()
+}
+
+#[test]
+fn along_a_kilometre() {
+    let kalman = KalmanParams {
+        noise_acc: 0.01,
+        noise_pitch_rate: 1e-4,
+        speed: 20.0,
+        ..KalmanParams::default()
+    };
+    let worst = |w: &[f64]| w.iter().copied().fold(0.0, f64::max);
+    // Noise-free sensors: the fixed lag is the offline smoother's
+    // accuracy in every window (its maps do not drift).
+    let clean = pass((0.0, 0.0), (0.0, 0.0));
+    let (lagged, _, apart, _) = stream(
+        &clean,
+        KalmanParams {
+            noise_acc: 1e-4,
+            noise_pitch_rate: 1e-6,
+            ..kalman
+        },
+    );
+    eprintln!("noise-free, fixed lag: {:?}", shown(&lagged));
+    assert!(worst(&lagged) < 0.5, "{lagged:?}");
+    assert!(apart < 1e-9, "{apart}");
+    // Noisy sensors: the offline smoother holds its accuracy over the
+    // kilometre; the lag-free output is the offline filter's recursion.
+    let noisy = pass((0.01, 1e-4), (0.0, 0.0));
+    let (lagged, filtered, apart, rts) = stream(&noisy, kalman);
+    eprintln!("noisy, offline smoother: {:?}", shown(&rts));
+    eprintln!("noisy, fixed lag: {:?}", shown(&lagged));
+    eprintln!("noisy, lag-free: {:?}", shown(&filtered));
+    record(
+        "stream_km",
+        format!(
+            "offline smoother {:.1}–{:.1} %; fixed lag {:.1} % in the first 50 m, up to {:.0} % later; lag-free {:.0} → up to {:.0} %",
+            rts.iter().copied().fold(f64::MAX, f64::min),
+            worst(&rts),
+            lagged[0],
+            worst(&lagged),
+            filtered[0],
+            worst(&filtered)
+        ),
+    );
+    // Measured 2.9–7.7 %.
+    assert!(worst(&rts) < 2.0 * rts[0], "{rts:?}");
+    assert!(apart < 1e-9, "{apart}");
+}
