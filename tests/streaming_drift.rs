@@ -91,12 +91,13 @@ fn stream(m: &Measured, kalman: KalmanParams) -> (Vec<f64>, Vec<f64>, f64, Vec<f
     let lag = LAG;
     let y_true: Vec<f64> = m.y_true.iter().map(|y| y.0).collect();
     let mut est = KalmanEstimator::new(PARAMS, 0.5, kalman, (0.0, 0.0), lag).unwrap();
-    let (mut lagged, mut filtered) = (vec![0.0; m.t.len()], vec![0.0; m.t.len()]);
+    let mut lagged = vec![0.0; m.t.len()];
+    let mut filtered = vec![0.0];
     for k in 1..m.t.len() {
         let e = est
             .step(m.t[k] - m.t[k - 1], m.acc_s[k], m.pitch_rate[k])
             .unwrap();
-        filtered[k] = e.y_1;
+        filtered.push(e.y_1);
         lagged[(e.t_smooth / DT).round() as usize] = e.y_1_smooth;
     }
     let offline = smooth_profile_pass(
