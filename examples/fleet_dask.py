@@ -31,9 +31,10 @@ import time
 def write_profile(path, e):
     """The profile as `driveby estimate` writes OUT/<stem>.profile.csv."""
     with open(path, "w") as f:
-        f.write("x,y,y_std\n")
-        for x, y, s in zip(e["x"].tolist(), e["y"].tolist(), e["y_std"].tolist()):
-            f.write(f"{x!r},{y!r},{'' if s != s else repr(s)}\n")
+        f.write("x,y,y_std,y_hp\n")
+        for x, y, s, h in zip(e["x"].tolist(), e["y"].tolist(), e["y_std"].tolist(),
+                              e["y_hp"].tolist()):
+            f.write(f"{x!r},{y!r},{'' if s != s else repr(s)},{h!r}\n")
 
 
 def estimate_one(path, out, vehicle="road", method="kalman", with_std=True):

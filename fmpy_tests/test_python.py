@@ -57,7 +57,7 @@ def test_estimate_gives_the_clis_numbers(simulated, tmp_path, vehicle, method, j
     e = driveby.estimate(p["time"], p["acc_s"], p["pitch_rate"], p["speed"], vehicle=vehicle,
                          method=method, joint_axles=joint)
     assert np.array_equal(e["x"], ref["x"])
-    diff = np.max(np.abs(e["y"] - ref["y"]))
+    diff = max(np.max(np.abs(e["y"] - ref["y"])), np.max(np.abs(e["y_hp"] - ref["y_hp"])))
     if method == "kalman":
         diff = max(diff, np.max(np.abs(e["y_std"] - ref["y_std"])))
     else:

@@ -77,6 +77,48 @@ pub fn band_pass(
     Ok(buf[..n].iter().map(|c| c.re / len as f64).collect())
 }
 
+/// The longest wave an estimated profile keeps in its observable part
+/// ([`observable`]), m: accelerations carry nothing of a profile's level,
+/// grade or vertical curve (a constant sensor bias is exactly a parabola),
+/// and little of waves much longer than the vehicle's travel in its
+/// slowest mode's period.
+pub const OBSERVABLE_CUT: f64 = 100.0;
+
+/// The part of `y` (uniformly spaced by `dx`) with waves shorter than
+/// `lambda_max`: its least-squares parabola removed (a bias's vertical
+/// curve, which would leak into the band through the mirror's kink), then
+/// the ideal filter of [`band_pass`] from 2 dx up.
+pub fn observable(y: &[f64], dx: f64, lambda_max: f64) -> Result<Vec<f64>, BandError> {
+    let n = y.len();
+    if n < 4 || !y.iter().all(|v| v.is_finite()) {
+        return Err(BandError::Samples);
+    }
+    // The parabola in a centred, scaled index (well conditioned).
+    let s = |i: usize| 2.0 * i as f64 / (n - 1) as f64 - 1.0;
+    let mut m = [[0.0f64; 3]; 3];
+    let mut r = [0.0f64; 3];
+    for (i, v) in y.iter().enumerate() {
+        let p = [1.0, s(i), s(i) * s(i)];
+        for a in 0..3 {
+            for b in 0..3 {
+                m[a][b] += p[a] * p[b];
+            }
+            r[a] += p[a] * v;
+        }
+    }
+    let m = nalgebra::Matrix3::from_fn(|a, b| m[a][b]);
+    let c = m
+        .lu()
+        .solve(&nalgebra::Vector3::from(r))
+        .ok_or(BandError::Samples)?;
+    let rest: Vec<f64> = y
+        .iter()
+        .enumerate()
+        .map(|(i, v)| v - c[0] - c[1] * s(i) - c[2] * s(i) * s(i))
+        .collect();
+    band_pass(&rest, dx, 2.0 * dx, lambda_max)
+}
+
 /// `y` minus its least-squares line over the sample index.
 fn detrend(y: &[f64]) -> Vec<f64> {
     let n = y.len() as f64;
@@ -176,6 +218,32 @@ mod tests {
             let p = passed(lambda);
             assert!(p < leak, "{lambda} m: {p}");
         }
+    }
+
+    #[test]
+    fn the_observable_part_drops_a_vertical_curve_and_keeps_the_short_waves() {
+        let (dx, n) = (0.02, 25_000);
+        let wave = |x: f64| 0.003 * (2.0 * std::f64::consts::PI * x / 7.0).sin();
+        let y: Vec<f64> = (0..n)
+            .map(|i| {
+                let x = i as f64 * dx;
+                wave(x) + 0.02 + 1e-3 * x + 2e-5 * x * x
+            })
+            .collect();
+        let o = observable(&y, dx, OBSERVABLE_CUT).unwrap();
+        let worst = |r: std::ops::Range<usize>| {
+            r.map(|i| (o[i] - wave(i as f64 * dx)).abs())
+                .fold(0.0, f64::max)
+        };
+        let edge = (OBSERVABLE_CUT / dx) as usize;
+        let (inside, ends) = (worst(edge..n - edge), worst(0..n));
+        eprintln!("observable part of a 7 m wave on a vertical curve: {inside:.1e} m inside, {ends:.1e} m with the ends");
+        // The 7 m wave over 500 m, the parabola gone: more than a cut's
+        // length from the ends within 1.6e-5 m (0.5 % of the wave: its own
+        // projection on the fitted parabola); the ideal filter rings at
+        // the ends (1.3e-4 m).
+        assert!(inside < 3.2e-5, "{inside}");
+        assert!(ends < 3e-4, "{ends}");
     }
 
     #[test]

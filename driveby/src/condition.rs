@@ -74,14 +74,21 @@ pub struct ConditionReport {
     pub outputs: Vec<PathBuf>,
 }
 
-/// Reads columns `x` and `y` of a CSV with a header; every fault names its line.
+/// Reads columns `x` and `y_hp` (or `y`) of a CSV with a header; every
+/// fault names its line.
 pub fn read_profile(path: &Path) -> Result<(Vec<f64>, Vec<f64>), Error> {
     profile_columns(&Table::read(path)?)
 }
 
-/// Columns `x` (a uniform increasing grid) and `y` of a table already read.
+/// Columns `x` (a uniform increasing grid) and the profile of a table
+/// already read: `y_hp` where the file has it (`driveby estimate` writes
+/// it: the profile without its unobservable long waves), else `y`.
 pub fn profile_columns(table: &Table) -> Result<(Vec<f64>, Vec<f64>), Error> {
-    let mut xy = table.numbers(&[(table.need("x")?, "x"), (table.need("y")?, "y")])?;
+    let profile = match table.find("y_hp") {
+        Some(c) => (c, "y_hp"),
+        None => (table.need("y")?, "y"),
+    };
+    let mut xy = table.numbers(&[(table.need("x")?, "x"), profile])?;
     let (y, x) = (xy.pop().unwrap_or_default(), xy.pop().unwrap_or_default());
     let lines = table.lines();
     if x.len() >= 2 {

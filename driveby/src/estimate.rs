@@ -8,7 +8,7 @@
 
 use std::path::{Path, PathBuf};
 
-use driveby_core::band::{band_pass, rms, BAND};
+use driveby_core::band::{band_pass, observable, rms, BAND, OBSERVABLE_CUT};
 use driveby_core::inverse::estimate_profile;
 use driveby_core::kalman::{
     smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidFilter, RigidOptions,
@@ -223,6 +223,9 @@ pub struct EstimateSummary {
     pub band_rms_m: Vec<f64>,
     /// What y_std means.
     pub y_std_note: &'static str,
+    /// The CSV's `y_hp`: the profile without its waves longer than this,
+    /// m ([`OBSERVABLE_CUT`]), nor its parabola.
+    pub high_pass_m: f64,
     /// The files written.
     pub outputs: Vec<PathBuf>,
 }
@@ -492,6 +495,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         entry,
         grid_m: (x[0], x[x.len() - 1], x.len()),
         band_rms_m: band_rms,
+        high_pass_m: OBSERVABLE_CUT,
         y_std_note: "posterior standard deviation of the profile itself: it includes the unobservable level (the prior's 1 cm), so it is far above the error within the 1-30 m band",
         outputs: Vec::new(),
     };
@@ -537,13 +541,21 @@ pub fn write_files(
     Ok(())
 }
 
+/// The profile's observable part ([`observable`] below
+/// [`OBSERVABLE_CUT`]): the CSV's `y_hp`, the wheel's, the figure's top
+/// panel.
+pub fn observable_part(e: &Estimated) -> Vec<f64> {
+    observable(&e.y, e.summary.options.grid, OBSERVABLE_CUT).unwrap_or_else(|_| e.y.clone())
+}
+
 fn csv(e: &Estimated) -> String {
     use std::fmt::Write as _;
+    let y_hp = observable_part(e);
     let mut s = String::from("x,y,y_std");
     if e.y_2.is_some() {
         s += ",y_2";
     }
-    s += "\n";
+    s += ",y_hp\n";
     for i in 0..e.x.len() {
         let _ = write!(s, "{},{}", e.x[i], e.y[i]);
         let _ = match &e.y_std {
@@ -556,6 +568,7 @@ fn csv(e: &Estimated) -> String {
                 None => write!(s, ","),
             };
         }
+        let _ = write!(s, ",{}", y_hp[i]);
         s += "\n";
     }
     s
@@ -577,25 +590,45 @@ fn figure(e: &Estimated) -> Figure {
             .filter_map(|(x, y)| y.map(|y| (*x, y)))
             .unzip()
     });
+    // The ideal band filter rings within half its longest wave of the
+    // ends: those stretches are left out of the band panel.
+    let (x_lo, x_hi) = (
+        e.x.first().copied().unwrap_or(0.0) + 0.5 * BAND.1,
+        e.x.last().copied().unwrap_or(0.0) - 0.5 * BAND.1,
+    );
+    let inner = |points: Vec<(f64, f64)>| -> Vec<(f64, f64)> {
+        let kept: Vec<(f64, f64)> = points
+            .iter()
+            .copied()
+            .filter(|(x, _)| (x_lo..=x_hi).contains(x))
+            .collect();
+        if kept.len() >= 2 {
+            kept
+        } else {
+            points
+        }
+    };
     let mut raw = vec![Series {
         label: "front axle".into(),
         color: FRONT,
         width: 2,
-        points: mm(&e.y),
+        points: mm(&observable_part(e)),
     }];
     let mut band = vec![Series {
         label: "front axle".into(),
         color: FRONT,
         width: 2,
-        points: mm(&banded(&e.y)),
+        points: inner(mm(&banded(&e.y))),
     }];
     if let Some((xs, ys)) = &rear {
         if ys.len() >= 8 {
+            let hp = observable(ys, e.summary.options.grid, OBSERVABLE_CUT)
+                .unwrap_or_else(|_| ys.clone());
             raw.push(Series {
                 label: "rear axle".into(),
                 color: REAR,
                 width: 1,
-                points: xs.iter().zip(ys).map(|(x, y)| (*x, y * 1e3)).collect(),
+                points: xs.iter().zip(&hp).map(|(x, y)| (*x, y * 1e3)).collect(),
             });
             let b = band_pass(ys, e.summary.options.grid, BAND.0, BAND.1)
                 .unwrap_or_else(|_| ys.clone());
@@ -603,7 +636,7 @@ fn figure(e: &Estimated) -> Figure {
                 label: "rear axle".into(),
                 color: REAR,
                 width: 1,
-                points: xs.iter().zip(&b).map(|(x, y)| (*x, y * 1e3)).collect(),
+                points: inner(xs.iter().zip(&b).map(|(x, y)| (*x, y * 1e3)).collect()),
             });
         }
     }
@@ -623,14 +656,15 @@ fn figure(e: &Estimated) -> Figure {
         panels: vec![
             Panel {
                 caption: format!(
-                    "{name}: profile as estimated ({method}; its level is not observable)"
+                    "{name}: profile as estimated ({method}), without its waves over {OBSERVABLE_CUT:.0} m and its vertical curve (not observable)"
                 ),
                 series: raw,
             },
             Panel {
                 caption: format!(
-                    "in the 1-30 m band: RMS {:.2} mm (front axle)",
-                    e.summary.band_rms_m[0] * 1e3
+                    "in the 1-30 m band: RMS {:.2} mm (front axle); {:.0} m at each end left out (the filter rings there)",
+                    e.summary.band_rms_m[0] * 1e3,
+                    0.5 * BAND.1
                 ),
                 series: band,
             },

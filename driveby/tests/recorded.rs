@@ -185,7 +185,7 @@ fn estimate_a_recorded_pass() {
     let said = String::from_utf8_lossy(&o.stdout);
     assert!(said.contains("estimated from the data"), "{said}");
     let (header, rows) = read_csv(&est.join("field.pass.profile.csv"));
-    assert_eq!(header, ["x", "y", "y_std"]);
+    assert_eq!(header, ["x", "y", "y_std", "y_hp"]);
     let x: Vec<f64> = rows.iter().map(|r| r[0]).collect();
     let y: Vec<f64> = rows.iter().map(|r| r[1]).collect();
     assert!(rows.iter().all(|r| r.iter().all(|v| v.is_finite())));
@@ -229,7 +229,7 @@ fn estimate_a_recorded_pass() {
     let o = driveby(&["estimate", pass.to_str().unwrap(), "--no-std"], &lean);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (header, lean_rows) = read_csv(&lean.join("field.pass.profile.csv"));
-    assert_eq!(header, ["x", "y", "y_std"]);
+    assert_eq!(header, ["x", "y", "y_std", "y_hp"]);
     assert_eq!(lean_rows.len(), rows.len());
     for (a, b) in lean_rows.iter().zip(&rows) {
         assert_eq!((a[0], a[1]), (b[0], b[1]));
@@ -371,7 +371,7 @@ fn estimate_on_a_track_gives_both_wheels() {
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (header, rows) = read_csv(&dir.join("p.profile.csv"));
-    assert_eq!(header, ["x", "y", "y_std", "y_2"]);
+    assert_eq!(header, ["x", "y", "y_std", "y_2", "y_hp"]);
     assert!(rows.iter().all(|r| r[1].abs() < 1e-9 && r[2] > 0.0));
     // The rear wheel (8.26 m behind) covers the first 40 - 8.26 m only.
     let covered = rows.iter().filter(|r| r[3].is_finite()).count();
@@ -395,7 +395,7 @@ fn estimate_on_a_track_gives_both_wheels() {
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (header, rows) = read_csv(&joint.join("p.profile.csv"));
-    assert_eq!(header, ["x", "y", "y_std"]);
+    assert_eq!(header, ["x", "y", "y_std", "y_hp"]);
     assert!(rows.iter().all(|r| r[1].abs() < 1e-9 && r[2] > 0.0));
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(joint.join("p.json")).unwrap()).unwrap();

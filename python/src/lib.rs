@@ -8,7 +8,9 @@
 
 use std::path::{Path, PathBuf};
 
-use driveby::estimate::{estimate as estimate_pass, EstimateOptions, Estimated, Surface};
+use driveby::estimate::{
+    estimate as estimate_pass, observable_part, EstimateOptions, Estimated, Surface,
+};
 use driveby::estimation::Method;
 use driveby::field::{simulate_pass as simulate, Simulated};
 use driveby::recorded::{read_pass, Pass, Placement};
@@ -130,6 +132,7 @@ fn estimate_options(
 fn estimate_dict<'py>(py: Python<'py>, e: Estimated) -> PyResult<Bound<'py, PyDict>> {
     let out = PyDict::new(py);
     let n = e.x.len();
+    out.set_item("y_hp", array(py, observable_part(&e)))?;
     let y_std = e.y_std.unwrap_or_else(|| vec![f64::NAN; n]);
     let y_2: Vec<f64> = match &e.y_2 {
         Some(y2) => y2.iter().map(|v| v.unwrap_or(f64::NAN)).collect(),

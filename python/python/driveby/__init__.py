@@ -14,7 +14,7 @@ Bad input raises :class:`DrivebyError` (a ``ValueError``) with the CLI's message
 >>> p = driveby.simulate_pass(length=60.0)
 >>> e = driveby.estimate(p["time"], p["acc_s"], p["pitch_rate"], position=p["position"])
 >>> sorted(k for k in e if k != "summary")
-['x', 'y', 'y_1', 'y_2', 'y_std']
+['x', 'y', 'y_1', 'y_2', 'y_hp', 'y_std']
 """
 import numpy as _np
 

@@ -15,6 +15,7 @@ class Estimate(TypedDict):
     x: Array
     y: Array
     y_std: Array
+    y_hp: Array
     y_1: Array
     y_2: Array
     summary: dict[str, Any]
@@ -44,7 +45,9 @@ def estimate(
     time (s), acc_s (m/s²), pitch_rate (rad/s) and speed (m/s, positions
     integrated from x_start) or position (the front axle's, m; wins when both
     are given), float64 arrays of one length, at least 8 uniform samples.
-    Noise is estimated from the data when not given. Returns x, y, y_std
+    Noise is estimated from the data when not given. Returns x, y, y_hp (y
+    without its waves over 100 m and its vertical curve: what accelerations
+    observe), y_std
     (NaN for the direct methods, and with with_std=False, which makes the
     joint road smoother 10-20x cheaper at constant speed), y_1 (= y), y_2
     (the rear axle's profile at the same x, NaN where it did not pass; on a
