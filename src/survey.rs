@@ -350,8 +350,9 @@ pub struct Fused {
 pub struct Survey {
     /// Per pass, onto the fused profile's frame (the first pass's).
     pub alignments: Vec<Alignment>,
-    /// Per pass, the level subtracted before fusing, m.
-    pub levels: Vec<f64>,
+    /// Per pass, the level (and, over a long overlap, grade and vertical
+    /// curve) subtracted before fusing.
+    pub levels: Vec<Curve>,
     /// The fused profile.
     pub fused: Fused,
 }
@@ -421,14 +422,81 @@ pub fn survey(passes: &[GridProfile], o: &AlignOptions) -> Result<Survey, Survey
     })
 }
 
+/// What a pass's estimate differs from the reference by outside the band:
+/// its level and, over a long overlap, its grade and vertical curve (a
+/// constant sensor bias is exactly a parabola of profile): c₀ + c₁ s + c₂ s²
+/// in s = (x − mid) / half, fitted by least squares over the overlap. A
+/// grade is fitted over an overlap of [`CURVE_FROM`] / 2 or more, a curve
+/// over [`CURVE_FROM`] or more: over less it would take the band's longest
+/// waves with it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Curve {
+    /// Middle of the overlap, m.
+    pub mid: f64,
+    /// Half its length, m.
+    pub half: f64,
+    /// c₀, c₁, c₂, m.
+    pub c: [f64; 3],
+}
+
+/// The overlap over which [`Curve`] fits a vertical curve, m.
+pub const CURVE_FROM: f64 = 200.0;
+
+impl Curve {
+    fn fit(d: &[(f64, f64)]) -> Curve {
+        let none = Curve {
+            mid: 0.0,
+            half: 1.0,
+            c: [0.0; 3],
+        };
+        if d.is_empty() {
+            return none;
+        }
+        let (lo, hi) = (d[0].0, d[d.len() - 1].0);
+        let (mid, half) = (0.5 * (lo + hi), (0.5 * (hi - lo)).max(1e-9));
+        let terms = match hi - lo {
+            l if l >= CURVE_FROM && d.len() >= 3 => 3,
+            l if l >= 0.5 * CURVE_FROM && d.len() >= 2 => 2,
+            _ => 1,
+        };
+        let mut m = nalgebra::Matrix3::<f64>::zeros();
+        let mut r = nalgebra::Vector3::<f64>::zeros();
+        for &(g, v) in d {
+            let s = (g - mid) / half;
+            let p = nalgebra::Vector3::new(1.0, s, s * s);
+            for i in 0..terms {
+                for j in 0..terms {
+                    m[(i, j)] += p[i] * p[j];
+                }
+                r[i] += p[i] * v;
+            }
+        }
+        for i in terms..3 {
+            m[(i, i)] = 1.0;
+        }
+        let c = m.lu().solve(&r).unwrap_or_else(nalgebra::Vector3::zeros);
+        Curve {
+            mid,
+            half,
+            c: [c[0], c[1], c[2]],
+        }
+    }
+
+    /// The curve at `x`, m.
+    pub fn at(&self, x: f64) -> f64 {
+        let s = (x - self.mid) / self.half;
+        self.c[0] + s * (self.c[1] + s * self.c[2])
+    }
+}
+
 /// The weighted mean of the aligned passes on a grid of their common step
-/// covering all of them; each pass's level first matched to `level`'s over
-/// their overlap. Returns the fused profile and the levels subtracted.
+/// covering all of them; each pass's [`Curve`] off `level` first removed.
+/// Returns the fused profile and the curves subtracted.
 fn fuse(
     passes: &[GridProfile],
     alignments: &[Alignment],
     level: &GridProfile,
-) -> Result<(Fused, Vec<f64>), SurveyError> {
+) -> Result<(Fused, Vec<Curve>), SurveyError> {
     let dx = passes[0].dx;
     let mapped = |p: &GridProfile, a: &Alignment| {
         let ends = [a.offset + a.scale * p.x0, a.offset + a.scale * p.end()];
@@ -451,21 +519,20 @@ fn fuse(
         };
         Some((y, s))
     };
-    let levels: Vec<f64> = passes
+    let levels: Vec<Curve> = passes
         .iter()
         .zip(alignments)
         .map(|(p, a)| {
-            let (sum, n) = x.iter().fold((0.0, 0usize), |(sum, n), &g| {
-                match (at(p, a, g), sample(&level.y, level.x0, level.dx, g)) {
-                    (Some((y, _)), Some((r, _))) => (sum + y - r, n + 1),
-                    _ => (sum, n),
-                }
-            });
-            if n > 0 {
-                sum / n as f64
-            } else {
-                0.0
-            }
+            let d: Vec<(f64, f64)> = x
+                .iter()
+                .filter_map(
+                    |&g| match (at(p, a, g), sample(&level.y, level.x0, level.dx, g)) {
+                        (Some((y, _)), Some((r, _))) => Some((g, y - r)),
+                        _ => None,
+                    },
+                )
+                .collect();
+            Curve::fit(&d)
         })
         .collect();
     let mut fused = Fused {
@@ -479,7 +546,7 @@ fn fuse(
         let (mut wy, mut w, mut n) = (0.0, 0.0, 0);
         for ((p, a), l) in passes.iter().zip(alignments).zip(&levels) {
             if let Some((y, s)) = at(p, a, g) {
-                wy += (y - l) / (s * s);
+                wy += (y - l.at(g)) / (s * s);
                 w += 1.0 / (s * s);
                 n += 1;
             }
@@ -512,7 +579,7 @@ fn fuse(
 fn spread(
     passes: &[GridProfile],
     alignments: &[Alignment],
-    levels: &[f64],
+    levels: &[Curve],
     fused: &Fused,
     band: (f64, f64),
 ) -> Result<Vec<f64>, SurveyError> {
@@ -523,7 +590,7 @@ fn spread(
         let on: Vec<(usize, f64)> = (0..n)
             .filter_map(|k| {
                 let xp = (fused.x[k] - a.offset) / a.scale;
-                sample(&p.y, p.x0, p.dx, xp).map(|(y, _)| (k, y - l - fused.y[k]))
+                sample(&p.y, p.x0, p.dx, xp).map(|(y, _)| (k, y - l.at(fused.x[k]) - fused.y[k]))
             })
             .collect();
         if on.len() < 4 {

@@ -327,4 +327,17 @@ fn the_per_axle_smoother_at_varying_speed_keeps_the_rest_prior() {
     );
     // Measured 3.1 % at rest, 9.8 % stationary.
     assert!(out[0] < 6.2 && out[1] > 1.5 * out[0], "{out:?}");
+    // At constant speed the stationary entry helps it (when asked for).
+    let m = ride(&road, &constant(), 25.0, 5.0);
+    let (rest, _) = errors(&road, &m, &per_axle(&m, Start::Rest));
+    let (stationary, _) = errors(&road, &m, &per_axle(&m, Start::Stationary));
+    eprintln!(
+        "cut out of a ride, 20 m/s, per-axle smoother: rest {rest:.2} %, stationary {stationary:.2} %"
+    );
+    record(
+        "real_cut_per_axle",
+        format!("{rest:.1} → {stationary:.1} %"),
+    );
+    // Measured 3.0 → 2.3 %.
+    assert!(stationary < rest && stationary < 4.6, "{rest} {stationary}");
 }

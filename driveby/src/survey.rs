@@ -49,8 +49,12 @@ pub struct PassReport {
     pub correlation: f64,
     /// Overlap with the fused profile used for the fit, m.
     pub overlap_m: f64,
-    /// Level subtracted before fusing (not observable), m.
+    /// Level subtracted before fusing (not observable), m: at the middle
+    /// of the pass's overlap with the reference.
     pub level_m: f64,
+    /// The curve subtracted, c₀ + c₁ s + c₂ s² over the overlap scaled to
+    /// s in [−1, 1] (grade and vertical curve over long overlaps), m.
+    pub curve_m: [f64; 3],
     /// Band RMS of the pass less the fused profile (its own error, mostly), m.
     pub band_misfit_m: f64,
 }
@@ -76,7 +80,8 @@ const METHOD: &str =
     "each pass's positions mapped onto the first pass's by x = offset + scale x_pass: \
     a coarse offset by cross-correlation of the band-passed profiles, then offset and scale by \
     Gauss-Newton on the band-passed difference; fused as the mean weighted by 1/y_std^2 after \
-    each pass's level is matched over the overlap; then aligned again to the fused profile and \
+    each pass's level (over an overlap of 100 m or more also its grade, of 200 m or more its \
+    vertical curve) is matched over the overlap; then aligned again to the fused profile and \
     fused again";
 
 /// A profile file's x, y and, if it has the column with values, y_std (an
@@ -228,7 +233,8 @@ pub fn survey(inputs: &[PathBuf], o: &SurveyOptions, dir: &Path) -> Result<Surve
             scale: a.scale,
             correlation: a.correlation,
             overlap_m: a.overlap,
-            level_m: s.levels[i],
+            level_m: s.levels[i].at(s.levels[i].mid),
+            curve_m: s.levels[i].c,
             band_misfit_m,
         });
     }

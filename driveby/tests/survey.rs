@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use driveby_core::band::{band_error, BAND};
+use driveby_core::band::{band_error, band_pass, rms, BAND};
 use driveby_core::road::{Profile, RoadSpec};
 use driveby_core::sensors::{Sensor, Sensors, SpeedProfile, Truth};
 use driveby_core::HalfCarParams;
@@ -238,6 +238,195 @@ fn eight_passes_with_odometer_errors_align_and_fuse() {
     ] {
         assert!(report.join(f).is_file(), "{f}");
     }
+}
+
+/// The real 544 m profiler record of tests/data, from x = 0.
+fn real_road() -> Profile {
+    let text = include_str!("../../tests/data/profile_1.y");
+    let y: Vec<f64> = text.lines().map(|l| l.trim().parse().unwrap()).collect();
+    let y0 = y[0];
+    Profile::new(
+        (0..y.len()).map(|i| 0.25 * i as f64).collect(),
+        y.iter().map(|v| v - y0).collect(),
+    )
+    .unwrap()
+}
+
+/// A ride over `road` from rest at 5.75 m at `speed` for `duration` s, its
+/// first `cut` seconds dropped (the recorder started while driving), its
+/// positions off by `gps` m (a GPS's offset), with biased noisy sensors.
+fn write_ride(
+    road: &Profile,
+    name: &str,
+    (speed, cut, duration, gps): (f64, f64, f64, f64),
+    seed: u64,
+    dir: &Path,
+) -> PathBuf {
+    let params = HalfCarParams::ROAD;
+    let speed = SpeedProfile::constant(speed).unwrap();
+    let truth = Truth {
+        params,
+        profile: road,
+        speed: &speed,
+        x_start: params.wheelbase() + 1.0,
+        duration,
+        dt: DT,
+        substeps: 20,
+    }
+    .run()
+    .unwrap();
+    let sensor = |noise, bias| Sensor {
+        noise,
+        bias,
+        ..Sensor::default()
+    };
+    let m = Sensors {
+        acc: sensor(NOISE.0, 0.05),
+        pitch_rate: sensor(NOISE.1, 5e-4),
+        seed,
+    }
+    .measure(&truth, DT)
+    .unwrap();
+    let k0 = (cut / DT).round() as usize;
+    let mut s = String::from("time,acc_s,pitch_rate,position\n");
+    for k in k0..m.t.len() {
+        s += &format!(
+            "{},{},{},{}\n",
+            m.t[k] - m.t[k0],
+            m.acc_s[k],
+            m.pitch_rate[k],
+            m.x_front[k] + gps
+        );
+    }
+    let path = dir.join(name);
+    std::fs::write(&path, s).unwrap();
+    path
+}
+
+/// [`error_in`] with a cubic removed from the error first: over a long
+/// span a constant bias's vertical curve would leak into the band through
+/// the mirror's kink, and it is not observable.
+fn long_error_in(road: &Profile, x: &[f64], y: &[f64], (lo, hi): (f64, f64)) -> f64 {
+    let (xs, ys): (Vec<f64>, Vec<f64>) = x
+        .iter()
+        .zip(y)
+        .filter(|(x, y)| **x >= lo && **x <= hi && y.is_finite())
+        .map(|(x, y)| (*x, *y))
+        .unzip();
+    let truth: Vec<f64> = xs.iter().map(|x| road.elevation(*x).unwrap()).collect();
+    let n = xs.len();
+    let s = |i: usize| 2.0 * i as f64 / (n - 1) as f64 - 1.0;
+    let err: Vec<f64> = ys.iter().zip(&truth).map(|(a, b)| a - b).collect();
+    let mut a = nalgebra::Matrix4::<f64>::zeros();
+    let mut b = nalgebra::Vector4::<f64>::zeros();
+    for (i, v) in err.iter().enumerate() {
+        let p = nalgebra::Vector4::new(1.0, s(i), s(i).powi(2), s(i).powi(3));
+        a += p * p.transpose();
+        b += p * *v;
+    }
+    let c = a.lu().solve(&b).unwrap();
+    let rest: Vec<f64> = err
+        .iter()
+        .enumerate()
+        .map(|(i, v)| v - (c[0] + c[1] * s(i) + c[2] * s(i).powi(2) + c[3] * s(i).powi(3)))
+        .collect();
+    let dx = (xs[n - 1] - xs[0]) / (n - 1) as f64;
+    let e = band_pass(&rest, dx, BAND.0, BAND.1).unwrap();
+    let t = band_pass(&truth, dx, BAND.0, BAND.1).unwrap();
+    100.0 * rms(&e) / rms(&t)
+}
+
+#[test]
+fn a_survey_of_rides_cut_out_where_the_recorders_started() {
+    // Four rides of one line over a real road, each recorder started while
+    // driving at another place, 18-22 m/s, GPS positions off by up to 4 m:
+    // `survey` with its defaults.
+    let dir = out("rides");
+    let road = real_road();
+    // (speed m/s, cut s, duration s, GPS offset m): the first is the reference.
+    let rides = [
+        (20.0, 2.0, 25.0, 0.0),
+        (18.0, 5.0, 28.0, 3.0),
+        (22.0, 3.5, 23.0, -4.0),
+        (19.0, 8.0, 27.0, 2.0),
+    ];
+    let passes: Vec<PathBuf> = rides
+        .iter()
+        .enumerate()
+        .map(|(i, &ride)| {
+            write_ride(
+                &road,
+                &format!("ride{}.csv", i + 1),
+                ride,
+                40 + i as u64,
+                &dir,
+            )
+        })
+        .collect();
+    let report = dir.join("report");
+    let mut args: Vec<&str> = vec!["survey", "--quiet"];
+    args.extend(passes.iter().map(|p| p.to_str().unwrap()));
+    let o = driveby(&args, &report);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(report.join("survey.json")).unwrap())
+            .unwrap();
+    let mut worst_offset: f64 = 0.0;
+    for (i, p) in json["passes"].as_array().unwrap().iter().enumerate() {
+        let offset = p["offset_m"].as_f64().unwrap();
+        // Recorded x = true + gps; the survey maps onto the first pass's.
+        let truth = -rides[i].3;
+        eprintln!("ride {}: offset {offset:+.3} m (true {truth:+.1})", i + 1);
+        worst_offset = worst_offset.max((offset - truth).abs());
+    }
+    let fused = columns(&report.join("survey.profile.csv"), &["x", "y", "passes"]);
+    let all = |n: f64| -> (f64, f64) {
+        let xs: Vec<f64> = fused[0]
+            .iter()
+            .zip(&fused[2])
+            .filter(|(_, c)| **c >= n)
+            .map(|(x, _)| *x)
+            .collect();
+        (xs[0], xs[xs.len() - 1])
+    };
+    let span = all(4.0);
+    let whole = all(1.0);
+    let fused_error = long_error_in(&road, &fused[0], &fused[1], span);
+    let fused_whole = long_error_in(&road, &fused[0], &fused[1], whole);
+    let fused_first = long_error_in(&road, &fused[0], &fused[1], (whole.0, whole.0 + 50.0));
+    let single: Vec<f64> = passes
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let stem = p.file_stem().unwrap().to_str().unwrap();
+            let e = columns(&report.join(format!("{stem}.profile.csv")), &["x", "y"]);
+            let x: Vec<f64> = e[0].iter().map(|x| x - rides[i].3).collect();
+            long_error_in(&road, &x, &e[1], span)
+        })
+        .collect();
+    let mean_single = single.iter().sum::<f64>() / single.len() as f64;
+    eprintln!(
+        "survey of rides over {:.1}-{:.1} m (all four), {:.1}-{:.1} m (any): offsets within {worst_offset:.3} m; \
+         fused {fused_error:.2} % where all four are, {fused_whole:.2} % over all, first 50 m {fused_first:.2} %; \
+         each ride alone {single:.2?} % (mean {mean_single:.2} %)",
+        span.0, span.1, whole.0, whole.1
+    );
+    record("rides_offsets", format!("{worst_offset:.3} m"));
+    record("rides_fused", format!("{fused_error:.2} %"));
+    record(
+        "rides_fused_whole",
+        format!("{fused_whole:.2} % (first 50 m {fused_first:.2} %)"),
+    );
+    record("rides_single", format!("{mean_single:.2} %"));
+    // Measured: offsets within 0.028 m; fused 0.43 % where all four are,
+    // 0.87 % over all, 2.0 % in the first 50 m (one pass there, entering
+    // after its cut); each ride alone 0.31-0.49 %.
+    assert!(worst_offset < 0.06, "{worst_offset}");
+    assert!(fused_error < 0.9, "{fused_error}");
+    assert!(
+        fused_whole < 1.8 && fused_first < 4.1,
+        "{fused_whole} {fused_first}"
+    );
 }
 
 #[test]
