@@ -89,34 +89,48 @@ pub const OBSERVABLE_CUT: f64 = 100.0;
 /// curve, which would leak into the band through the mirror's kink), then
 /// the ideal filter of [`band_pass`] from 2 dx up.
 pub fn observable(y: &[f64], dx: f64, lambda_max: f64) -> Result<Vec<f64>, BandError> {
-    let n = y.len();
-    if n < 4 || !y.iter().all(|v| v.is_finite()) {
+    if y.len() < 4 || !y.iter().all(|v| v.is_finite()) {
         return Err(BandError::Samples);
     }
-    // The parabola in a centred, scaled index (well conditioned).
+    let rest = remove_polynomial(y, 2);
+    band_pass(&rest, dx, 2.0 * dx, lambda_max)
+}
+
+/// `y` minus its least-squares polynomial of `degree` (at most 3) in the
+/// sample index (centred and scaled to [−1, 1], so well conditioned). For
+/// errors of long passes before a band-pass: a constant sensor bias is a
+/// parabola of profile, unobservable, and through the mirror's kink it
+/// would leak into the band.
+pub fn remove_polynomial(y: &[f64], degree: usize) -> Vec<f64> {
+    let (n, terms) = (y.len(), degree.min(3) + 1);
+    if n <= terms {
+        return vec![0.0; n];
+    }
     let s = |i: usize| 2.0 * i as f64 / (n - 1) as f64 - 1.0;
-    let mut m = [[0.0f64; 3]; 3];
-    let mut r = [0.0f64; 3];
+    let powers = |i: usize| nalgebra::Vector4::new(1.0, s(i), s(i).powi(2), s(i).powi(3));
+    let mut m = nalgebra::Matrix4::<f64>::zeros();
+    let mut r = nalgebra::Vector4::<f64>::zeros();
     for (i, v) in y.iter().enumerate() {
-        let p = [1.0, s(i), s(i) * s(i)];
-        for a in 0..3 {
-            for b in 0..3 {
-                m[a][b] += p[a] * p[b];
+        let p = powers(i);
+        m += p * p.transpose();
+        r += p * *v;
+    }
+    // The unused powers: an identity block, so their coefficients are 0.
+    for a in 0..4 {
+        for b in 0..4 {
+            if a >= terms || b >= terms {
+                m[(a, b)] = if a == b { 1.0 } else { 0.0 };
             }
-            r[a] += p[a] * v;
+        }
+        if a >= terms {
+            r[a] = 0.0;
         }
     }
-    let m = nalgebra::Matrix3::from_fn(|a, b| m[a][b]);
-    let c = m
-        .lu()
-        .solve(&nalgebra::Vector3::from(r))
-        .ok_or(BandError::Samples)?;
-    let rest: Vec<f64> = y
-        .iter()
+    let c = m.lu().solve(&r).unwrap_or_else(nalgebra::Vector4::zeros);
+    y.iter()
         .enumerate()
-        .map(|(i, v)| v - c[0] - c[1] * s(i) - c[2] * s(i) * s(i))
-        .collect();
-    band_pass(&rest, dx, 2.0 * dx, lambda_max)
+        .map(|(i, v)| v - c.dot(&powers(i)))
+        .collect()
 }
 
 /// `y` minus its least-squares line over the sample index.
@@ -244,6 +258,23 @@ mod tests {
         // the ends (1.3e-4 m).
         assert!(inside < 3.2e-5, "{inside}");
         assert!(ends < 3e-4, "{ends}");
+    }
+
+    #[test]
+    fn a_polynomial_of_the_degree_is_removed_to_round_off() {
+        let n = 1000;
+        let s = |i: usize| 2.0 * i as f64 / (n - 1) as f64 - 1.0;
+        let cubic: Vec<f64> = (0..n)
+            .map(|i| 1.0 + 2.0 * s(i) + 3.0 * s(i).powi(2) + 4.0 * s(i).powi(3))
+            .collect();
+        let worst = |v: Vec<f64>| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        // Round-off of sums over n points of values up to 10.
+        let bound = 64.0 * f64::EPSILON * 10.0 * n as f64;
+        assert!(worst(remove_polynomial(&cubic, 3)) < bound);
+        let line: Vec<f64> = (0..n).map(|i| 0.5 - 3.0 * s(i)).collect();
+        assert!(worst(remove_polynomial(&line, 1)) < bound);
+        // A lower degree leaves the cubic's higher terms.
+        assert!(worst(remove_polynomial(&cubic, 2)) > 0.5);
     }
 
     #[test]

@@ -8,7 +8,7 @@
 //! removed from the error first (a constant bias is a vertical curve, a
 //! parabola of profile: unobservable).
 
-use driveby_core::band::{band_pass, resample, rms, BAND};
+use driveby_core::band::{band_pass, remove_polynomial, resample, rms, BAND};
 use driveby_core::condition::road_condition;
 use driveby_core::halfcar::HalfCarParams;
 use driveby_core::kalman::{
@@ -126,24 +126,6 @@ fn per_axle(m: &Measured, start: Start) -> Vec<f64> {
     .collect()
 }
 
-/// Removes the least-squares cubic in the index.
-fn remove_cubic(e: &[f64]) -> Vec<f64> {
-    let n = e.len();
-    let s = |i: usize| 2.0 * i as f64 / (n - 1) as f64 - 1.0;
-    let mut a = nalgebra::Matrix4::<f64>::zeros();
-    let mut b = nalgebra::Vector4::<f64>::zeros();
-    for (i, v) in e.iter().enumerate() {
-        let p = nalgebra::Vector4::new(1.0, s(i), s(i).powi(2), s(i).powi(3));
-        a += p * p.transpose();
-        b += p * *v;
-    }
-    let c = a.lu().solve(&b).unwrap();
-    e.iter()
-        .enumerate()
-        .map(|(i, v)| v - (c[0] + c[1] * s(i) + c[2] * s(i).powi(2) + c[3] * s(i).powi(3)))
-        .collect()
-}
-
 /// Band error (%) over the whole pass and per 50 m window.
 fn errors(road: &Profile, m: &Measured, est: &[f64]) -> (f64, Vec<f64>) {
     let truth: Vec<f64> = m
@@ -153,7 +135,7 @@ fn errors(road: &Profile, m: &Measured, est: &[f64]) -> (f64, Vec<f64>) {
         .collect();
     let err: Vec<f64> = est.iter().zip(&truth).map(|(e, t)| e - t).collect();
     let e = band_pass(
-        &remove_cubic(&resample(&m.x_front, &err, GRID).unwrap()),
+        &remove_polynomial(&resample(&m.x_front, &err, GRID).unwrap(), 3),
         GRID,
         BAND.0,
         BAND.1,

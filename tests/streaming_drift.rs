@@ -6,7 +6,7 @@
 //! where the offline smoother does not (recorded, not yet mended: see the
 //! README's ProfileEstimator section).
 
-use driveby_core::band::{band_pass, resample, rms, BAND};
+use driveby_core::band::{band_pass, remove_polynomial, resample, rms, BAND};
 use driveby_core::halfcar::HalfCarParams;
 use driveby_core::kalman::{smooth_profile_pass, KalmanEstimator, KalmanParams};
 use driveby_core::road::RoadSpec;
@@ -26,28 +26,10 @@ fn windows(x: &[f64], est: &[f64], truth: &[f64]) -> Vec<f64> {
     (0..e.len() / per)
         .map(|w| {
             let r = w * per..(w + 1) * per;
-            let eb = band_pass(&remove_cubic(&e[r.clone()]), grid, BAND.0, BAND.1).unwrap();
+            let eb = band_pass(&remove_polynomial(&e[r.clone()], 3), grid, BAND.0, BAND.1).unwrap();
             let tb = band_pass(&t[r], grid, BAND.0, BAND.1).unwrap();
             100.0 * rms(&eb) / rms(&tb)
         })
-        .collect()
-}
-
-/// Removes the least-squares cubic in the index.
-fn remove_cubic(e: &[f64]) -> Vec<f64> {
-    let n = e.len();
-    let s = |i: usize| 2.0 * i as f64 / (n - 1) as f64 - 1.0;
-    let mut a = nalgebra::Matrix4::<f64>::zeros();
-    let mut b = nalgebra::Vector4::<f64>::zeros();
-    for (i, v) in e.iter().enumerate() {
-        let p = nalgebra::Vector4::new(1.0, s(i), s(i).powi(2), s(i).powi(3));
-        a += p * p.transpose();
-        b += p * *v;
-    }
-    let c = a.lu().solve(&b).unwrap();
-    e.iter()
-        .enumerate()
-        .map(|(i, v)| v - (c[0] + c[1] * s(i) + c[2] * s(i).powi(2) + c[3] * s(i).powi(3)))
         .collect()
 }
 

@@ -389,6 +389,39 @@ fn resampled(
     }
 }
 
+/// The rows of `column` that have a value (the fixes), at least 2, and
+/// the median interval between them; the samples before the first and
+/// after the last may lie at most one interval (and the jitter) away.
+/// An error names the sample.
+fn fixes_of(t: &[f64], values: &[f64], column: &str) -> Result<(Vec<usize>, f64), (usize, String)> {
+    let known: Vec<usize> = (0..values.len()).filter(|&i| !values[i].is_nan()).collect();
+    if known.len() < 2 {
+        return Err((
+            0,
+            format!(
+                "column `{column}` has {} values: at least 2 fixes are needed to interpolate between",
+                known.len()
+            ),
+        ));
+    }
+    let mut spans: Vec<f64> = known.windows(2).map(|w| t[w[1]] - t[w[0]]).collect();
+    let mid = spans.len() / 2;
+    let interval = *spans.select_nth_unstable_by(mid, f64::total_cmp).1;
+    let (first, last) = (known[0], known[known.len() - 1]);
+    for (edge, end, which) in [(0, first, "first"), (t.len() - 1, last, "last")] {
+        if (t[edge] - t[end]).abs() > interval * (1.0 + JITTER_TOLERANCE) {
+            return Err((
+                edge,
+                format!(
+                    "column `{column}`: {:.3} s of samples beyond the {which} fix, more than a fix interval ({interval:.3} s)",
+                    (t[edge] - t[end]).abs()
+                ),
+            ));
+        }
+    }
+    Ok((known, interval))
+}
+
 /// Fills the blank (NaN) positions between fixes with the monotone cubic
 /// through them (Fritsch–Carlson: C¹, so the speed is continuous, and
 /// increasing where the fixes increase), and linearly with the end
@@ -396,16 +429,7 @@ fn resampled(
 /// last. Checks the fixes: increasing, no faster than [`MAX_SPEED`].
 /// Returns how many fixes there were; an error names the sample.
 fn fill_positions(t: &[f64], x: &mut [f64]) -> Result<usize, (usize, String)> {
-    let fixes: Vec<usize> = (0..x.len()).filter(|&i| !x[i].is_nan()).collect();
-    if fixes.len() < 2 {
-        return Err((
-            0,
-            format!(
-                "column `position` has {} values: at least 2 fixes are needed to interpolate between",
-                fixes.len()
-            ),
-        ));
-    }
+    let (fixes, _) = fixes_of(t, x, "position")?;
     let slopes: Vec<f64> = fixes
         .windows(2)
         .map(|w| (x[w[1]] - x[w[0]]) / (t[w[1]] - t[w[0]]))
@@ -434,30 +458,13 @@ fn fill_positions(t: &[f64], x: &mut [f64]) -> Result<usize, (usize, String)> {
         let (w1, w2) = (2.0 * h[i] + h[i - 1], h[i] + 2.0 * h[i - 1]);
         d[i] = (w1 + w2) / (w1 / slopes[i - 1] + w2 / slopes[i]);
     }
-    let mut spans = h.clone();
-    let mid = spans.len() / 2;
-    let interval = *spans.select_nth_unstable_by(mid, f64::total_cmp).1;
     let (first, last) = (fixes[0], fixes[m - 1]);
-    for (edge, end, slope) in [(0, first, d[0]), (t.len() - 1, last, d[m - 1])] {
-        if (t[edge] - t[end]).abs() > interval * (1.0 + JITTER_TOLERANCE) {
-            return Err((
-                edge,
-                format!(
-                    "column `position`: {:.3} s of samples beyond the {} fix, more than a fix interval ({interval:.3} s)",
-                    (t[edge] - t[end]).abs(),
-                    if end == first { "first" } else { "last" }
-                ),
-            ));
-        }
-        let x_end = x[end];
-        let range = if end == first {
-            0..first
-        } else {
-            last + 1..t.len()
-        };
-        for i in range {
-            x[i] = x_end + slope * (t[i] - t[end]);
-        }
+    let (x_first, x_last) = (x[first], x[last]);
+    for i in 0..first {
+        x[i] = x_first + d[0] * (t[i] - t[first]);
+    }
+    for i in last + 1..t.len() {
+        x[i] = x_last + d[m - 1] * (t[i] - t[last]);
     }
     for (k, w) in fixes.windows(2).enumerate() {
         let (a, b) = (w[0], w[1]);
@@ -478,32 +485,8 @@ fn fill_positions(t: &[f64], x: &mut [f64]) -> Result<usize, (usize, String)> {
 /// the nearest for at most one interval before the first and after the
 /// last. Returns how many speeds were known.
 fn fill_speeds(t: &[f64], v: &mut [f64]) -> Result<usize, (usize, String)> {
-    let known: Vec<usize> = (0..v.len()).filter(|&i| !v[i].is_nan()).collect();
-    if known.len() < 2 {
-        return Err((
-            0,
-            format!(
-                "column `speed` has {} values: at least 2 are needed to interpolate between",
-                known.len()
-            ),
-        ));
-    }
-    let mut spans: Vec<f64> = known.windows(2).map(|w| t[w[1]] - t[w[0]]).collect();
-    let mid = spans.len() / 2;
-    let interval = *spans.select_nth_unstable_by(mid, f64::total_cmp).1;
+    let (known, _) = fixes_of(t, v, "speed")?;
     let (first, last) = (known[0], known[known.len() - 1]);
-    for (edge, end) in [(0, first), (t.len() - 1, last)] {
-        if (t[edge] - t[end]).abs() > interval * (1.0 + JITTER_TOLERANCE) {
-            return Err((
-                edge,
-                format!(
-                    "column `speed`: {:.3} s of samples beyond the {} value, more than an interval ({interval:.3} s)",
-                    (t[edge] - t[end]).abs(),
-                    if end == first { "first" } else { "last" }
-                ),
-            ));
-        }
-    }
     let (vf, vl) = (v[first], v[last]);
     v[..first].fill(vf);
     v[last + 1..].fill(vl);

@@ -158,9 +158,8 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     (header, rows)
 }
 
-#[test]
-fn estimate_a_recorded_pass() {
-    let dir = out("estimate");
+/// `driveby field`'s pass (biased noisy sensors) written into `dir`.
+fn field_pass(dir: &Path) -> PathBuf {
     let o = driveby(
         &[
             "field",
@@ -174,10 +173,16 @@ fn estimate_a_recorded_pass() {
             "--bias-pitch-rate",
             "5e-4",
         ],
-        &dir,
+        dir,
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let pass = dir.join("field.pass.csv");
+    dir.join("field.pass.csv")
+}
+
+#[test]
+fn estimate_a_recorded_pass() {
+    let dir = out("estimate");
+    let pass = field_pass(&dir);
     let est = dir.join("est");
     // No --noise-*: the noise comes from the data.
     let o = driveby(&["estimate", pass.to_str().unwrap()], &est);
@@ -264,23 +269,7 @@ fn a_real_loggers_pass_is_resampled_and_estimated() {
     // (0.8 m at 20 m/s, under the wheelbase), and the position from a
     // 10 Hz GPS (blank between fixes), no speed column.
     let dir = out("logger");
-    let o = driveby(
-        &[
-            "field",
-            "--quiet",
-            "--noise-acc",
-            "0.01",
-            "--noise-pitch-rate",
-            "1e-4",
-            "--bias-acc",
-            "0.05",
-            "--bias-pitch-rate",
-            "5e-4",
-        ],
-        &dir,
-    );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let pass = dir.join("field.pass.csv");
+    let pass = field_pass(&dir);
     let (_, rows) = read_csv(&pass);
     let at = |c: usize, t: f64| {
         let k = ((t / 1e-3).floor() as usize).min(rows.len() - 2);

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use driveby_core::band::{band_error, band_pass, rms, BAND};
+use driveby_core::band::{band_error, band_pass, remove_polynomial, rms, BAND};
 use driveby_core::road::{Profile, RoadSpec};
 use driveby_core::sensors::{Sensor, Sensors, SpeedProfile, Truth};
 use driveby_core::HalfCarParams;
@@ -315,21 +315,8 @@ fn long_error_in(road: &Profile, x: &[f64], y: &[f64], (lo, hi): (f64, f64)) -> 
         .unzip();
     let truth: Vec<f64> = xs.iter().map(|x| road.elevation(*x).unwrap()).collect();
     let n = xs.len();
-    let s = |i: usize| 2.0 * i as f64 / (n - 1) as f64 - 1.0;
     let err: Vec<f64> = ys.iter().zip(&truth).map(|(a, b)| a - b).collect();
-    let mut a = nalgebra::Matrix4::<f64>::zeros();
-    let mut b = nalgebra::Vector4::<f64>::zeros();
-    for (i, v) in err.iter().enumerate() {
-        let p = nalgebra::Vector4::new(1.0, s(i), s(i).powi(2), s(i).powi(3));
-        a += p * p.transpose();
-        b += p * *v;
-    }
-    let c = a.lu().solve(&b).unwrap();
-    let rest: Vec<f64> = err
-        .iter()
-        .enumerate()
-        .map(|(i, v)| v - (c[0] + c[1] * s(i) + c[2] * s(i).powi(2) + c[3] * s(i).powi(3)))
-        .collect();
+    let rest = remove_polynomial(&err, 3);
     let dx = (xs[n - 1] - xs[0]) / (n - 1) as f64;
     let e = band_pass(&rest, dx, BAND.0, BAND.1).unwrap();
     let t = band_pass(&truth, dx, BAND.0, BAND.1).unwrap();
