@@ -106,3 +106,81 @@ fn bad_parameters_and_samples_are_typed_errors() {
     ));
     assert_eq!(e.save_state(), before);
 }
+
+#[test]
+fn the_stationary_entry_is_the_cars_spread_over_a_road_of_the_prior() {
+    // The half-car run 200 s over a generated ISO 8608 road of the prior's
+    // G_d (waviness 2, no tyre-patch smoothing): the sample covariance of
+    // its state off static equilibrium against the Lyapunov solution.
+    use crate::halfcar::simulate_rigid;
+    use crate::road::RoadSpec;
+    let params = HalfCarParams::ROAD;
+    let kalman = KalmanParams::default();
+    let (speed, dt, n) = (20.0, 1e-3, 200_000);
+    let road = RoadSpec {
+        gd_n0: kalman.prior_gd_n0,
+        length: speed * n as f64 * dt + 20.0,
+        smoothing_length: 0.0,
+        dx: 0.04,
+        n_max: 5.0,
+        seed: 11,
+        ..RoadSpec::default()
+    }
+    .generate()
+    .unwrap();
+    let x0 = params.wheelbase() + 1.0;
+    let t: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
+    let y1: Vec<f64> = t
+        .iter()
+        .map(|t| road.elevation(x0 + speed * t).unwrap())
+        .collect();
+    let y2: Vec<f64> = t
+        .iter()
+        .map(|t| road.elevation(x0 + speed * t - params.wheelbase()).unwrap())
+        .collect();
+    let states = simulate_rigid(params, 0.5, &t, &y1, &y2).unwrap();
+    let s_inf = HalfCar::new(params, 0.5).unwrap().static_influence();
+    // Past the start's transient (20 s).
+    let z: Vec<SVector<f64, 8>> = states
+        .iter()
+        .enumerate()
+        .skip(20_000)
+        .map(|(k, st)| {
+            let d = st.u - s_inf * Vector2::new(y1[k], y2[k]);
+            SVector::<f64, 8>::from_iterator(d.iter().chain(st.v.iter()).copied())
+        })
+        .collect();
+    let mean = z.iter().fold(SVector::<f64, 8>::zeros(), |a, b| a + b) / z.len() as f64;
+    let cov = z.iter().fold(SMatrix::<f64, 8, 8>::zeros(), |a, v| {
+        a + (v - mean) * (v - mean).transpose()
+    }) / z.len() as f64;
+    let sigma =
+        stationary_deviation(&params, kalman.increment_variance_per_metre(), speed).unwrap();
+    let ratios: Vec<f64> = (0..8)
+        .map(|i| (cov[(i, i)] / sigma[(i, i)]).sqrt())
+        .collect();
+    eprintln!("simulated / stationary standard deviations: {ratios:.3?}");
+    // The Lyapunov equation's residual, to round-off of its terms.
+    let mut f = SMatrix::<f64, 8, 8>::zeros();
+    let m_inv = Matrix4::from_diagonal(&params.mass_matrix().diagonal().map(|x| 1.0 / x));
+    f.fixed_view_mut::<4, 4>(0, 4)
+        .copy_from(&Matrix4::identity());
+    f.fixed_view_mut::<4, 4>(4, 0)
+        .copy_from(&(-m_inv * params.stiffness_matrix()));
+    f.fixed_view_mut::<4, 4>(4, 4)
+        .copy_from(&(-m_inv * params.damping_matrix()));
+    let mut g = SMatrix::<f64, 8, 2>::zeros();
+    g.fixed_view_mut::<4, 2>(0, 0).copy_from(&(-s_inf));
+    let q = kalman.increment_variance_per_metre() * speed;
+    let residual = f * sigma + sigma * f.transpose() + g * g.transpose() * q;
+    let scale = (f * sigma).abs().max();
+    assert!(
+        residual.abs().max() < 1e3 * f64::EPSILON * scale,
+        "{residual}"
+    );
+    // Measured within 18 % (the road's waves stop at 5 cycles/m and
+    // 100 m, the prior's do not; 180 s is a finite sample).
+    for r in &ratios {
+        assert!((r - 1.0).abs() < 0.35, "{ratios:?}");
+    }
+}
