@@ -76,6 +76,23 @@ def test_estimate_gives_the_clis_numbers(simulated, tmp_path, vehicle, method, j
     assert e["summary"]["samples"] == len(p["time"])
 
 
+def test_the_sensor_offset_and_the_entry_are_the_clis(simulated, tmp_path):
+    """sensor_offset= and start= give what --sensor-offset and --start give."""
+    p = simulated
+    write_pass(tmp_path / "pass.csv", p)
+    r = cli("estimate", str(tmp_path / "pass.csv"), "--sensor-offset", "0.5", "--start",
+            "stationary", "--out", str(tmp_path), "--quiet")
+    assert r.returncode == 0, r.stderr
+    ref = read_csv(tmp_path / "pass.profile.csv")
+    e = driveby.estimate(p["time"], p["acc_s"], p["pitch_rate"], p["speed"],
+                         sensor_offset=0.5, start="stationary")
+    assert np.max(np.abs(e["y"] - ref["y"])) <= 1e-12
+    assert e["summary"]["entry"] == "stationary"
+    assert e["summary"]["options"]["sensor_offset"] == 0.5
+    with pytest.raises(driveby.DrivebyError, match="start"):
+        driveby.estimate(p["time"], p["acc_s"], p["pitch_rate"], p["speed"], start="parked")
+
+
 def test_estimate_recovers_the_simulated_road(simulated):
     """The simulated truth rides along: the estimate of the field pass in
     the 1–30 m band (an FFT band-pass here, the core's is the same ideal one)."""

@@ -15,7 +15,7 @@ use driveby_core::kalman::{
     smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidOptions, RigidPass, Start,
 };
 use driveby_core::road::Profile;
-use driveby_core::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::sensors::{FinePass, Measured, Sensor, Sensors, SpeedProfile, Truth};
 use measured::record;
 
 const DT: f64 = 1e-3;
@@ -40,6 +40,19 @@ fn real_road() -> Profile {
 
 /// A ride from rest at wheelbase + 1 m; `cut` s of it dropped at the start.
 fn ride(road: &Profile, speed: &SpeedProfile, duration: f64, cut: f64) -> Measured {
+    ride_with_offset(road, speed, duration, cut, 0.0)
+}
+
+/// [`ride`] with the accelerometer `offset` m ahead of the centre of
+/// gravity: it reads ü_s + e θ̈_s (θ̈ by central differences of the fine
+/// truth's pitch rate, 20 steps a sample).
+fn ride_with_offset(
+    road: &Profile,
+    speed: &SpeedProfile,
+    duration: f64,
+    cut: f64,
+    offset: f64,
+) -> Measured {
     let truth = Truth {
         params: PARAMS,
         profile: road,
@@ -51,6 +64,18 @@ fn ride(road: &Profile, speed: &SpeedProfile, duration: f64, cut: f64) -> Measur
     }
     .run()
     .unwrap();
+    let h = DT / SUBSTEPS as f64;
+    let n = truth.pitch_rate.len();
+    let truth = FinePass {
+        acc_s: (0..n)
+            .map(|k| {
+                let (a, b) = (k.saturating_sub(1), (k + 1).min(n - 1));
+                let pitch_acc = (truth.pitch_rate[b] - truth.pitch_rate[a]) / ((b - a) as f64 * h);
+                truth.acc_s[k] + offset * pitch_acc
+            })
+            .collect(),
+        ..truth
+    };
     let sensors = Sensors {
         acc: Sensor {
             noise: 0.01,
@@ -77,7 +102,12 @@ fn ride(road: &Profile, speed: &SpeedProfile, duration: f64, cut: f64) -> Measur
 }
 
 fn kalman(start: Start) -> KalmanParams {
+    kalman_at(start, 0.0)
+}
+
+fn kalman_at(start: Start, sensor_offset: f64) -> KalmanParams {
     KalmanParams {
+        sensor_offset,
         noise_acc: 0.01,
         noise_pitch_rate: 1e-4,
         bias: BIAS_PRIOR,
@@ -89,21 +119,17 @@ fn kalman(start: Start) -> KalmanParams {
 /// The front axle's profile of the joint (rigid-road) smoother, and the
 /// entry prior it used.
 fn joint(m: &Measured, start: Start) -> (Vec<f64>, Start) {
+    joint_with(m, kalman(start))
+}
+
+fn joint_with(m: &Measured, kalman: KalmanParams) -> (Vec<f64>, Start) {
     let pass = RigidPass {
         dt: DT,
         x_front: &m.x_front,
         acc_s: &m.acc_s,
         pitch_rate: &m.pitch_rate,
     };
-    let est = smooth_rigid_pass(
-        PARAMS,
-        0.5,
-        kalman(start),
-        &pass,
-        0.0,
-        RigidOptions::default(),
-    )
-    .unwrap();
+    let est = smooth_rigid_pass(PARAMS, 0.5, kalman, &pass, 0.0, RigidOptions::default()).unwrap();
     (est.axles.iter().map(|a| a.0).collect(), est.start)
 }
 
@@ -322,4 +348,26 @@ fn the_per_axle_smoother_at_varying_speed_keeps_the_rest_prior() {
     );
     // Measured 3.0 → 2.3 %.
     assert!(stationary < rest && stationary < 4.6, "{rest} {stationary}");
+}
+
+#[test]
+fn an_accelerometer_away_from_the_centre_of_gravity() {
+    // 1.2 m ahead of it (a floor-mounted logger), a pass cut out of a ride.
+    let road = real_road();
+    let m = ride_with_offset(&road, &constant(), 25.0, 5.0, 1.2);
+    let mut out = Vec::new();
+    for assumed in [1.2, 0.0] {
+        let (est, _) = joint_with(&m, kalman_at(Start::Detect, assumed));
+        let (all, w) = errors(&road, &m, &est);
+        eprintln!(
+            "accelerometer 1.2 m ahead, taken at {assumed} m: whole {all:.2} %, first 50 m {:.2} %",
+            w[0]
+        );
+        out.push(all);
+    }
+    record("real_offset", format!("{:.2} % / {:.0} %", out[0], out[1]));
+    // Measured 0.69 % taken where it is (0.55 % for one at the centre of
+    // gravity), 11 % taken at the centre.
+    assert!(out[0] < 1.4, "{out:?}");
+    assert!(out[1] > 5.0 * out[0], "{out:?}");
 }

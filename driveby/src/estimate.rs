@@ -123,6 +123,10 @@ pub struct EstimateOptions {
     /// off): the joint road smoother's variance costs 10–20× its profile
     /// at constant speed.
     pub with_std: bool,
+    /// Where the accelerometer sits, m from the centre of gravity towards
+    /// the front axle (`--sensor-offset`): the Kalman smoothers' model
+    /// reads ü_s + e θ̈_s.
+    pub sensor_offset: f64,
     /// On a track, one loaded profile under both axles (the joint
     /// smoother, as on a road) instead of each wheel's own
     /// (`--joint-axles`). Its profile is at the axles' mean load: on a
@@ -162,6 +166,7 @@ impl EstimateOptions {
             grid: DEFAULT_GRID,
             damped_gamma: DEFAULT_DAMPED_GAMMA,
             start: surface.default_start(),
+            sensor_offset: 0.0,
             direct_y_start: (0.0, 0.0),
             with_std: true,
             joint_axles: false,
@@ -333,6 +338,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         speed: mean_speed,
         bias: o.bias,
         start: o.start,
+        sensor_offset: o.sensor_offset,
         ..KalmanParams::default()
     };
     let wheelbase = o.params.wheelbase();

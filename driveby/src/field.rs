@@ -220,6 +220,7 @@ pub fn field(
         direct_y_start: y_true[0],
         // The simulation starts at rest, and knows it (as it knows y_start).
         start: Start::Rest,
+        sensor_offset: 0.0,
         with_std: true,
         joint_axles: false,
     };

@@ -130,6 +130,11 @@ struct Cli {
     /// The same as --start moving.
     #[arg(long, global = true, conflicts_with = "start")]
     moving_start: bool,
+    /// Where the accelerometer sits on the body, m from the centre of gravity towards the front
+    /// axle (estimate, batch, survey): the Kalman smoothers read it as bounce plus offset times
+    /// pitch acceleration.
+    #[arg(long, global = true, default_value_t = 0.0, allow_hyphen_values = true)]
+    sensor_offset: f64,
     /// Leave y_std out (estimate, batch, survey): the joint road smoother is then 10-20x
     /// cheaper at constant speed (docs/benchmarks.md); the CSV's y_std column stays, empty.
     #[arg(long, global = true)]
@@ -430,6 +435,7 @@ fn estimate_options(cli: &Cli, surface: Surface) -> Result<EstimateOptions, Erro
         },
         with_std: !cli.no_std,
         joint_axles: cli.joint_axles,
+        sensor_offset: cli.sensor_offset,
     })
 }
 

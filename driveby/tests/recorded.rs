@@ -339,6 +339,46 @@ fn a_real_loggers_pass_is_resampled_and_estimated() {
 }
 
 #[test]
+fn the_sensor_offset_enters_the_model_and_a_bad_one_is_refused() {
+    let dir = out("offset");
+    let pass = field_pass(&dir);
+    let run = |offset: &str, name: &str| {
+        driveby(
+            &[
+                "estimate",
+                pass.to_str().unwrap(),
+                "--quiet",
+                "--sensor-offset",
+                offset,
+            ],
+            &dir.join(name),
+        )
+    };
+    let o = run("-0.8", "behind");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("behind/field.pass.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["options"]["sensor_offset"], -0.8);
+    // The field pass's accelerometer is at the centre of gravity: taken
+    // 0.8 m behind it, the profile is off.
+    let centre = run("0", "centre");
+    assert!(centre.status.success());
+    let off = field_band_error(&dir.join("behind/field.pass.profile.csv"), &pass);
+    let right = field_band_error(&dir.join("centre/field.pass.profile.csv"), &pass);
+    eprintln!("sensor offset -0.8 m on a pass measured at the centre of gravity: {off:.1} % (at 0: {right:.2} %)");
+    assert!(off > 2.0 * right, "{off} {right}");
+    let o = run("nan", "bad");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("sensor_offset") && err.trim().lines().count() == 1,
+        "{err}"
+    );
+    assert!(!dir.join("bad/field.pass.json").exists());
+}
+
+#[test]
 fn estimate_on_a_track_gives_both_wheels() {
     let dir = out("estimate-track");
     let pass = dir.join("p.csv");

@@ -98,6 +98,7 @@ fn estimate_options(
     grid: Option<f64>,
     moving_start: bool,
     start: Option<&str>,
+    sensor_offset: f64,
     with_std: bool,
     joint_axles: bool,
 ) -> PyResult<EstimateOptions> {
@@ -116,13 +117,15 @@ fn estimate_options(
             "rest" => Start::Rest,
             "moving" => Start::Moving,
             "stationary" => Start::Stationary,
+            "detect" => Start::Detect,
             other => {
                 return Err(DrivebyError::new_err(format!(
-                    "start {other:?}: must be \"rest\", \"moving\" or \"stationary\""
+                    "start {other:?}: must be \"rest\", \"moving\", \"stationary\" or \"detect\""
                 )))
             }
         };
     }
+    options.sensor_offset = sensor_offset;
     options.with_std = with_std;
     options.joint_axles = joint_axles;
     Ok(options)
@@ -164,8 +167,8 @@ fn estimate_dict<'py>(py: Python<'py>, e: Estimated) -> PyResult<Bound<'py, PyDi
 #[pyo3(signature = (
     time, acc_s, pitch_rate, speed=None, vehicle="road", method="kalman",
     noise_acc=None, noise_pitch_rate=None, vehicle_params=None, *, position=None,
-    x_start=0.0, grid=None, moving_start=false, start=None, with_std=true, joint_axles=false,
-    name="pass"
+    x_start=0.0, grid=None, moving_start=false, start=None, sensor_offset=0.0, with_std=true,
+    joint_axles=false, name="pass"
 ))]
 #[allow(clippy::too_many_arguments)]
 fn estimate<'py>(
@@ -184,6 +187,7 @@ fn estimate<'py>(
     grid: Option<f64>,
     moving_start: bool,
     start: Option<&str>,
+    sensor_offset: f64,
     with_std: bool,
     joint_axles: bool,
     name: &str,
@@ -197,6 +201,7 @@ fn estimate<'py>(
         grid,
         moving_start,
         start,
+        sensor_offset,
         with_std,
         joint_axles,
     )?;
@@ -234,7 +239,7 @@ fn estimate<'py>(
 #[pyo3(signature = (
     path, vehicle="road", method="kalman", noise_acc=None, noise_pitch_rate=None,
     vehicle_params=None, *, x_start=0.0, grid=None, moving_start=false, start=None,
-    with_std=true, joint_axles=false
+    sensor_offset=0.0, with_std=true, joint_axles=false
 ))]
 #[allow(clippy::too_many_arguments)]
 fn estimate_file<'py>(
@@ -249,6 +254,7 @@ fn estimate_file<'py>(
     grid: Option<f64>,
     moving_start: bool,
     start: Option<&str>,
+    sensor_offset: f64,
     with_std: bool,
     joint_axles: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
@@ -261,6 +267,7 @@ fn estimate_file<'py>(
         grid,
         moving_start,
         start,
+        sensor_offset,
         with_std,
         joint_axles,
     )?;

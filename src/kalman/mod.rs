@@ -16,7 +16,9 @@
 //!   with increment variance 2π² n0² G_d(n0) per metre);
 //! - the biases: each a constant of unknown value plus a random walk
 //!   ([`BiasPrior`]; all zero by default, and then they stay 0);
-//! - measurements: ü_s = −(C u̇ + K u)_s / m_s + b_acc and θ̇_s + b_rate,
+//! - measurements: ü_s + e θ̈_s + b_acc (the accelerometer e m ahead of
+//!   the centre of gravity, M ü = −(C u̇ + K u) on the body's rows) and
+//!   θ̇_s + b_rate,
 //!   with white noise of the given standard deviations;
 //! - prior: the vehicle at rest in static equilibrium on an unknown initial
 //!   profile (mean `y_start`, standard deviation `initial_std`).
@@ -141,6 +143,10 @@ pub struct KalmanParams {
     pub bias: BiasPrior,
     /// How the vehicle enters the first sample.
     pub start: Start,
+    /// Where the accelerometer sits on the body, m from the centre of
+    /// gravity towards the front axle: it reads ü_s + e θ̈_s (0: at the
+    /// centre of gravity).
+    pub sensor_offset: f64,
 }
 
 /// The vehicle's state at the first sample, as the prior has it.
@@ -290,6 +296,7 @@ impl Default for KalmanParams {
             initial_std: 0.01,
             bias: BiasPrior::default(),
             start: Start::Rest,
+            sensor_offset: 0.0,
         }
     }
 }
@@ -298,6 +305,13 @@ impl KalmanParams {
     /// Every value finite and > 0 (the bias prior's ≥ 0).
     pub fn validate(&self) -> Result<(), KalmanError> {
         self.bias.validate()?;
+        if !self.sensor_offset.is_finite() {
+            return Err(KalmanError::Parameter {
+                name: "sensor_offset",
+                value: self.sensor_offset,
+                rule: "finite",
+            });
+        }
         for (name, value) in [
             ("noise_acc", self.noise_acc),
             ("noise_pitch_rate", self.noise_pitch_rate),

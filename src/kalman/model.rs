@@ -44,9 +44,12 @@ impl Model {
         );
         let m_inv = Matrix4::from_diagonal(&m.diagonal().map(|x| 1.0 / x));
         let mut h = Observation::zeros();
+        // ü_s + e θ̈_s: the body's rows of M⁻¹ (−C u̇ − K u); the profile's
+        // force acts on the axles only.
+        let e = kalman.sensor_offset;
         for j in 0..4 {
-            h[(0, j)] = -k[(0, j)] / params.m_s;
-            h[(0, 4 + j)] = -c[(0, j)] / params.m_s;
+            h[(0, j)] = -k[(0, j)] / params.m_s - e * k[(1, j)] / params.i_s;
+            h[(0, 4 + j)] = -c[(0, j)] / params.m_s - e * c[(1, j)] / params.i_s;
         }
         h[(1, 5)] = 1.0;
         // Each sensor reads its bias on top (0 while the biases are off).

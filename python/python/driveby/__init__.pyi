@@ -35,7 +35,8 @@ def estimate(
     x_start: float = 0.0,
     grid: float | None = None,
     moving_start: bool = False,
-    start: Literal["rest", "moving", "stationary"] | None = None,
+    start: Literal["rest", "moving", "stationary", "detect"] | None = None,
+    sensor_offset: float = 0.0,
     with_std: bool = True,
     joint_axles: bool = False,
     name: str = "pass",
@@ -56,8 +57,10 @@ def estimate(
     their mean load (the joint smoother, `--joint-axles`): the better input
     to the stiffness separation on a smooth line. start is the Kalman
     smoothers' entry prior (`--start`): None gives the surface's (road:
-    "stationary", right for passes from a standstill and cut out of rides
+    "detect", right for passes from a standstill and cut out of rides
     alike; track: "rest"); moving_start=True is start="moving".
+    sensor_offset (m, `--sensor-offset`) is where the accelerometer sits,
+    from the centre of gravity towards the front axle.
     """
 
 def estimate_file(
@@ -71,8 +74,10 @@ def estimate_file(
     x_start: float = 0.0,
     grid: float | None = None,
     moving_start: bool = False,
-    start: Literal["rest", "moving", "stationary"] | None = None,
-    start: Literal["rest", "moving", "stationary"] | None = None,
+    start: Literal["rest", "moving", "stationary", "detect"] | None = None,
+    sensor_offset: float = 0.0,
+    start: Literal["rest", "moving", "stationary", "detect"] | None = None,
+    sensor_offset: float = 0.0,
     with_std: bool = True,
     joint_axles: bool = False,
 ) -> Estimate:
