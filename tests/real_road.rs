@@ -371,3 +371,76 @@ fn an_accelerometer_away_from_the_centre_of_gravity() {
     assert!(out[0] < 1.4, "{out:?}");
     assert!(out[1] > 5.0 * out[0], "{out:?}");
 }
+
+#[test]
+fn sample_rates_from_100_hz_to_2_khz() {
+    // A pass cut out of a ride at 20 m/s, recorded at each rate (the truth
+    // at 50 µs steps, the joint smoother with the default entry).
+    let road = real_road();
+    let speed = constant();
+    let (mut shown, mut errs) = (Vec::new(), Vec::new());
+    for rate in [100.0, 500.0, 1000.0, 2000.0] {
+        let dt = 1.0 / rate;
+        let truth = Truth {
+            params: PARAMS,
+            profile: &road,
+            speed: &speed,
+            x_start: PARAMS.wheelbase() + 1.0,
+            duration: 25.0,
+            dt,
+            substeps: (dt / 5e-5).round() as usize,
+        }
+        .run()
+        .unwrap();
+        let sensor = |noise, bias| Sensor {
+            noise,
+            bias,
+            ..Sensor::default()
+        };
+        let m = Sensors {
+            acc: sensor(0.01, 0.05),
+            pitch_rate: sensor(1e-4, 5e-4),
+            seed: 5,
+        }
+        .measure(&truth, dt)
+        .unwrap();
+        let k0 = (5.0 / dt).round() as usize;
+        let m = Measured {
+            t: m.t[k0..].to_vec(),
+            x_front: m.x_front[k0..].to_vec(),
+            acc_s: m.acc_s[k0..].to_vec(),
+            pitch_rate: m.pitch_rate[k0..].to_vec(),
+            y_true: m.y_true[k0..].to_vec(),
+        };
+        let pass = RigidPass {
+            dt,
+            x_front: &m.x_front,
+            acc_s: &m.acc_s,
+            pitch_rate: &m.pitch_rate,
+        };
+        let est = smooth_rigid_pass(
+            PARAMS,
+            0.5,
+            kalman(Start::Detect),
+            &pass,
+            0.0,
+            RigidOptions::default(),
+        )
+        .unwrap();
+        let y: Vec<f64> = est.axles.iter().map(|a| a.0).collect();
+        let (all, w) = errors(&road, &m, &y);
+        eprintln!(
+            "{rate} Hz: whole {all:.2} %, first 50 m {:.2} % ({:?})",
+            w[0], est.start
+        );
+        shown.push(format!("{rate:.0} Hz {all:.2} %"));
+        errs.push(all);
+    }
+    record("real_rates", shown.join(", "));
+    // Measured 3.45, 0.76, 0.55, 0.35 %: at 100 Hz the 0.2 m spacing holds
+    // the band's 1 m waves in 5 samples, and the model's 10 ms Newmark step
+    // is coarse against the wheel hop.
+    for (e, bar) in errs.iter().zip([6.9, 1.5, 1.1, 0.7]) {
+        assert!(*e < bar, "{errs:?}");
+    }
+}

@@ -192,34 +192,21 @@ fn estimate_a_recorded_pass() {
     let (header, rows) = read_csv(&est.join("field.pass.profile.csv"));
     assert_eq!(header, ["x", "y", "y_std", "y_hp"]);
     let x: Vec<f64> = rows.iter().map(|r| r[0]).collect();
-    let y: Vec<f64> = rows.iter().map(|r| r[1]).collect();
     assert!(rows.iter().all(|r| r.iter().all(|v| v.is_finite())));
     assert!(x.windows(2).all(|w| ((w[1] - w[0]) - 0.02).abs() < 1e-9));
-    // The truth, from the pass file, on the grid.
-    let (_, p) = read_csv(&pass);
-    let (px, py): (Vec<f64>, Vec<f64>) = p.iter().map(|r| (r[4], r[5])).unzip();
-    let truth: Vec<f64> = x
-        .iter()
-        .map(|&x| {
-            let i = px.partition_point(|&v| v <= x).clamp(1, px.len() - 1);
-            let s = (x - px[i - 1]) / (px[i] - px[i - 1]);
-            py[i - 1] + s * (py[i] - py[i - 1])
-        })
-        .collect();
-    let (e, t) = band_error(&x, &y, &truth, 0.02, BAND).unwrap();
+    let band = field_band_error(&est.join("field.pass.profile.csv"), &pass);
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(est.join("field.pass.json")).unwrap())
             .unwrap();
     let noise = json["noise_acc"][0].as_f64().unwrap();
     eprintln!(
-        "estimate: band error {:.3} %, noise_acc from the data {noise:.4e} (true 0.01), biases {}",
-        100.0 * e / t,
+        "estimate: band error {band:.3} %, noise_acc from the data {noise:.4e} (true 0.01), biases {}",
         json["bias_estimate"]
     );
-    record("estimate_band", format!("{:.1} %", 100.0 * e / t));
+    record("estimate_band", format!("{band:.1} %"));
     record("estimate_noise", format!("{noise:.4} m/s²"));
     // Measured 1.9 %; the noise 0.0095.
-    assert!(100.0 * e / t < 4.0);
+    assert!(band < 4.0);
     assert_eq!(json["noise_acc"][1], "estimated_from_the_data");
     assert!((noise / 0.01 - 1.0).abs() < 0.1, "{noise}");
     assert!(est.join("field.pass.png").is_file() && est.join("field.pass.svg").is_file());
