@@ -40,31 +40,34 @@ fn real_road() -> Profile {
 
 /// A ride from rest at wheelbase + 1 m; `cut` s of it dropped at the start.
 fn ride(road: &Profile, speed: &SpeedProfile, duration: f64, cut: f64) -> Measured {
-    ride_with_offset(road, speed, duration, cut, 0.0)
+    recorded_ride(road, speed, duration, cut, 0.0, DT)
 }
 
 /// [`ride`] with the accelerometer `offset` m ahead of the centre of
 /// gravity: it reads ü_s + e θ̈_s (θ̈ by central differences of the fine
-/// truth's pitch rate, 20 steps a sample).
-fn ride_with_offset(
+/// truth's pitch rate), sampled every `dt` s (the truth at 50 µs steps:
+/// 20 a sample at 1 kHz).
+fn recorded_ride(
     road: &Profile,
     speed: &SpeedProfile,
     duration: f64,
     cut: f64,
     offset: f64,
+    dt: f64,
 ) -> Measured {
+    let substeps = (dt / DT * SUBSTEPS as f64).round() as usize;
     let truth = Truth {
         params: PARAMS,
         profile: road,
         speed,
         x_start: PARAMS.wheelbase() + 1.0,
         duration,
-        dt: DT,
-        substeps: SUBSTEPS,
+        dt,
+        substeps,
     }
     .run()
     .unwrap();
-    let h = DT / SUBSTEPS as f64;
+    let h = dt / substeps as f64;
     let n = truth.pitch_rate.len();
     let truth = FinePass {
         acc_s: (0..n)
@@ -89,8 +92,8 @@ fn ride_with_offset(
         },
         seed: 5,
     };
-    let m = sensors.measure(&truth, DT).unwrap();
-    let k0 = (cut / DT).round() as usize;
+    let m = sensors.measure(&truth, dt).unwrap();
+    let k0 = (cut / dt).round() as usize;
     let t0 = m.t[k0];
     Measured {
         t: m.t[k0..].iter().map(|t| t - t0).collect(),
@@ -123,8 +126,9 @@ fn joint(m: &Measured, start: Start) -> (Vec<f64>, Start) {
 }
 
 fn joint_with(m: &Measured, kalman: KalmanParams) -> (Vec<f64>, Start) {
+    // The sample period (the recorded times are its multiples).
     let pass = RigidPass {
-        dt: DT,
+        dt: m.t[1] - m.t[0],
         x_front: &m.x_front,
         acc_s: &m.acc_s,
         pitch_rate: &m.pitch_rate,
@@ -354,7 +358,7 @@ fn the_per_axle_smoother_at_varying_speed_keeps_the_rest_prior() {
 fn an_accelerometer_away_from_the_centre_of_gravity() {
     // 1.2 m ahead of it (a floor-mounted logger), a pass cut out of a ride.
     let road = real_road();
-    let m = ride_with_offset(&road, &constant(), 25.0, 5.0, 1.2);
+    let m = recorded_ride(&road, &constant(), 25.0, 5.0, 1.2, DT);
     let mut out = Vec::new();
     for assumed in [1.2, 0.0] {
         let (est, _) = joint_with(&m, kalman_at(Start::Detect, assumed));
@@ -380,58 +384,12 @@ fn sample_rates_from_100_hz_to_2_khz() {
     let speed = constant();
     let (mut shown, mut errs) = (Vec::new(), Vec::new());
     for rate in [100.0, 500.0, 1000.0, 2000.0] {
-        let dt = 1.0 / rate;
-        let truth = Truth {
-            params: PARAMS,
-            profile: &road,
-            speed: &speed,
-            x_start: PARAMS.wheelbase() + 1.0,
-            duration: 25.0,
-            dt,
-            substeps: (dt / 5e-5).round() as usize,
-        }
-        .run()
-        .unwrap();
-        let sensor = |noise, bias| Sensor {
-            noise,
-            bias,
-            ..Sensor::default()
-        };
-        let m = Sensors {
-            acc: sensor(0.01, 0.05),
-            pitch_rate: sensor(1e-4, 5e-4),
-            seed: 5,
-        }
-        .measure(&truth, dt)
-        .unwrap();
-        let k0 = (5.0 / dt).round() as usize;
-        let m = Measured {
-            t: m.t[k0..].to_vec(),
-            x_front: m.x_front[k0..].to_vec(),
-            acc_s: m.acc_s[k0..].to_vec(),
-            pitch_rate: m.pitch_rate[k0..].to_vec(),
-            y_true: m.y_true[k0..].to_vec(),
-        };
-        let pass = RigidPass {
-            dt,
-            x_front: &m.x_front,
-            acc_s: &m.acc_s,
-            pitch_rate: &m.pitch_rate,
-        };
-        let est = smooth_rigid_pass(
-            PARAMS,
-            0.5,
-            kalman(Start::Detect),
-            &pass,
-            0.0,
-            RigidOptions::default(),
-        )
-        .unwrap();
-        let y: Vec<f64> = est.axles.iter().map(|a| a.0).collect();
+        let m = recorded_ride(&road, &speed, 25.0, 5.0, 0.0, 1.0 / rate);
+        let (y, start) = joint(&m, Start::Detect);
         let (all, w) = errors(&road, &m, &y);
         eprintln!(
-            "{rate} Hz: whole {all:.2} %, first 50 m {:.2} % ({:?})",
-            w[0], est.start
+            "{rate} Hz: whole {all:.2} %, first 50 m {:.2} % ({start:?})",
+            w[0]
         );
         shown.push(format!("{rate:.0} Hz {all:.2} %"));
         errs.push(all);

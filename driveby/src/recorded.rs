@@ -330,16 +330,13 @@ impl Pass {
         for g in &mut timing.gaps {
             g.travel_m = x_front[g.row] - x_front[g.row - 1];
         }
-        if !uniform {
+        // A logger's samples onto t₀ + k·dt; uniform ones as they are.
+        let (t, [x_front, speed, acc_s, pitch_rate]) = if uniform {
+            (t, [x_front, speed, acc_s, pitch_rate])
+        } else {
             timing.resampled = true;
-            return Ok(resampled(
-                &t,
-                dt,
-                [&x_front, &speed, &acc_s, &pitch_rate],
-                position_from_speed,
-                timing,
-            ));
-        }
+            resampled(&t, dt, [&x_front, &speed, &acc_s, &pitch_rate])
+        };
         Ok(Pass {
             dt,
             x_front,
@@ -353,15 +350,9 @@ impl Pass {
     }
 }
 
-/// The columns (position, speed, acc_s, pitch_rate) at times `t` put on
-/// the grid t₀ + k·dt by linear interpolation in time.
-fn resampled(
-    t: &[f64],
-    dt: f64,
-    columns: [&[f64]; 4],
-    position_from_speed: bool,
-    timing: Timing,
-) -> Pass {
+/// The grid t₀ + k·dt over `t`, and the columns at times `t` on it by
+/// linear interpolation in time.
+fn resampled(t: &[f64], dt: f64, columns: [&[f64]; 4]) -> (Vec<f64>, [Vec<f64>; 4]) {
     let n = t.len();
     let count = ((t[n - 1] - t[0]) / dt + 1e-9).floor() as usize + 1;
     let grid: Vec<f64> = (0..count).map(|k| t[0] + k as f64 * dt).collect();
@@ -376,17 +367,7 @@ fn resampled(
             o.push(c[j] + s * (c[j + 1] - c[j]));
         }
     }
-    let [x_front, speed, acc_s, pitch_rate] = out;
-    Pass {
-        t: grid,
-        dt,
-        x_front,
-        speed,
-        acc_s,
-        pitch_rate,
-        position_from_speed,
-        timing,
-    }
+    (grid, out)
 }
 
 /// The rows of `column` that have a value (the fixes), at least 2, and
