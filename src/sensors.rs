@@ -59,8 +59,8 @@ impl SpeedProfile {
         Self::new(vec![0.0], vec![speed])
     }
 
-    /// Speeds `v` (m/s, finite and > 0) at times `t` (s, strictly
-    /// increasing).
+    /// Speeds `v` (m/s, finite and ≥ 0: the car may stand) at times `t`
+    /// (s, strictly increasing).
     pub fn new(t: Vec<f64>, v: Vec<f64>) -> Result<Self, SensorError> {
         if t.is_empty() || t.len() != v.len() {
             return Err(SensorError::Speed {
@@ -73,11 +73,11 @@ impl SpeedProfile {
             });
         }
         for i in 0..t.len() {
-            if !(t[i].is_finite() && v[i].is_finite() && v[i] > 0.0) {
+            if !(t[i].is_finite() && v[i].is_finite() && v[i] >= 0.0) {
                 return Err(SensorError::Speed {
                     index: i,
                     message: format!(
-                        "time {} s, speed {} m/s: need finite values and a speed > 0",
+                        "time {} s, speed {} m/s: need finite values and a speed ≥ 0",
                         t[i], v[i]
                     ),
                 });
@@ -403,7 +403,12 @@ mod tests {
         assert_eq!(v.distance(5.0), 30.0 + 60.0);
         assert_eq!(v.speed(3.0), 20.0);
         assert!(SpeedProfile::new(vec![0.0, 0.0], vec![1.0, 1.0]).is_err());
-        assert!(SpeedProfile::new(vec![0.0], vec![0.0]).is_err());
+        assert!(SpeedProfile::new(vec![0.0], vec![-1.0]).is_err());
+        assert!(SpeedProfile::new(vec![0.0], vec![f64::NAN]).is_err());
+        // A stop: the distance stands still while the speed is 0.
+        let stop = SpeedProfile::new(vec![0.0, 1.0, 3.0, 4.0], vec![2.0, 0.0, 0.0, 2.0]).unwrap();
+        assert_eq!(stop.distance(1.0), stop.distance(3.0));
+        assert_eq!(stop.distance(4.0), 2.0);
         assert!(SpeedProfile::new(vec![0.0, 1.0], vec![1.0]).is_err());
     }
 

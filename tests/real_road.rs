@@ -402,3 +402,105 @@ fn sample_rates_from_100_hz_to_2_khz() {
         assert!(*e < bar, "{errs:?}");
     }
 }
+
+/// A bus's ride: 20 m/s, braking at 5 m/s² to a standstill, 8 s
+/// standing, pulling away at 3 m/s² to 15 m/s (427 m in 37 s).
+fn with_a_stop() -> SpeedProfile {
+    SpeedProfile::new(
+        vec![0.0, 10.0, 14.0, 22.0, 27.0],
+        vec![20.0, 20.0, 0.0, 0.0, 15.0],
+    )
+    .unwrap()
+}
+
+/// The samples of `m` (and of an estimate on them) where the car has
+/// moved on since the previous one: the profile as a function of x.
+fn moving(m: &Measured, est: &[f64]) -> (Measured, Vec<f64>) {
+    let keep: Vec<usize> = (0..m.t.len())
+        .filter(|&k| k == 0 || m.x_front[k] > m.x_front[k - 1])
+        .collect();
+    let pick = |v: &[f64]| keep.iter().map(|&k| v[k]).collect::<Vec<f64>>();
+    (
+        Measured {
+            t: pick(&m.t),
+            x_front: pick(&m.x_front),
+            acc_s: pick(&m.acc_s),
+            pitch_rate: pick(&m.pitch_rate),
+            y_true: keep.iter().map(|&k| m.y_true[k]).collect(),
+        },
+        pick(est),
+    )
+}
+
+#[test]
+fn a_ride_that_stops_and_pulls_away() {
+    let road = real_road();
+    let m = ride(&road, &with_a_stop(), 37.0, 5.0);
+    let standing = m.x_front.windows(2).filter(|w| w[1] == w[0]).count();
+    assert!(standing > 7000, "{standing} samples standing");
+    let mut out = Vec::new();
+    for (name, est) in [
+        ("joint smoother, default entry", joint(&m, Start::Detect).0),
+        ("per-axle smoother", per_axle(&m, Start::Rest)),
+    ] {
+        // Under a standing car the profile does not move on: exactly in
+        // the joint smoother (its line keeps the point); in the per-axle
+        // one (its state is the profile under the axle) to the round-off
+        // of its RTS gain P_f Aᵀ P_p⁻¹, which is A⁻¹ only up to the
+        // predicted covariance's conditioning: measured 2.1e-10 m over the
+        // 8000 samples, against a band RMS of millimetres.
+        let stop = m.x_front.windows(2).position(|w| w[1] == w[0]).unwrap();
+        let still = (stop..stop + standing)
+            .map(|k| (est[k] - est[stop]).abs())
+            .fold(0.0, f64::max);
+        assert!(still <= 1e-9, "{name}: {still:e}");
+        let (mm, e) = moving(&m, &est);
+        let (all, w) = errors(&road, &mm, &e);
+        let iri = 100.0 * iri_error(&road, &mm, &e);
+        eprintln!(
+            "a stop of 8 s at {:.0} m, {name}: whole {all:.2} %, 100 m IRI within {iri:.2} %; windows {:?}",
+            m.x_front[stop],
+            w.iter().map(|v| format!("{v:.1}")).collect::<Vec<_>>()
+        );
+        out.push((all, w, iri));
+    }
+    let (joint_all, joint_w, joint_iri) = &out[0];
+    let worst = joint_w.iter().copied().fold(0.0, f64::max);
+    // A crawl instead: 8 s at 2 m/s (a queue), the line thinned to a
+    // point every half median step.
+    let crawl = SpeedProfile::new(
+        vec![0.0, 10.0, 14.0, 22.0, 27.0],
+        vec![20.0, 20.0, 2.0, 2.0, 15.0],
+    )
+    .unwrap();
+    let c = ride(&road, &crawl, 30.0, 5.0);
+    let (crawl_all, crawl_w) = errors(&road, &c, &joint(&c, Start::Detect).0);
+    eprintln!(
+        "a crawl of 8 s at 2 m/s, joint smoother: whole {crawl_all:.2} %; windows {:?}",
+        crawl_w
+            .iter()
+            .map(|v| format!("{v:.1}"))
+            .collect::<Vec<_>>()
+    );
+    record(
+        "real_stop",
+        format!("{joint_all:.2} % (no 50 m window over {worst:.1} %), 100 m IRI within {joint_iri:.2} %"),
+    );
+    record("real_crawl", format!("{crawl_all:.2} %"));
+    record("real_stop_per_axle", format!("{:.0} %", out[1].0));
+    // Measured: joint 0.44 % (no 50 m window over 0.6 %), 100 m IRI within
+    // 0.05 %; the crawl 2.43 % (windows up to 0.9 %). The targets of a
+    // pass: whole ≤ 3 %, every 100 m IRI within 2 %.
+    assert!(*joint_all < 0.9 && worst < 1.2, "{joint_all} {joint_w:?}");
+    assert!(*joint_iri < 0.1, "{joint_iri}");
+    assert!(
+        crawl_all < 4.9 && crawl_w.iter().all(|w| *w < 1.8),
+        "{crawl_w:?}"
+    );
+    // A known limit, in the README: the per-axle smoother (the track's
+    // default) does not hold through braking at 5 m/s², stop or not
+    // (measured 52 % with the stop; braking to 8 m/s 30 %, to a 2 m/s
+    // crawl 231 %; the stationary entry 8.6, 11, 35 %). Its bar only
+    // catches it getting worse.
+    assert!(out[1].0 < 104.0, "{:?}", out[1]);
+}

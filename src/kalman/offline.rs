@@ -35,7 +35,8 @@ pub fn smooth_profile(
 }
 
 /// [`smooth_profile`] at any speed: `x_front` is the front axle's position
-/// at each time point (strictly increasing); the profile's increment
+/// at each time point (non-decreasing: where the car stands, the profile
+/// under it takes no increment while the ride goes on); the profile's increment
 /// variance is per metre travelled between them. With `with_std`, also the
 /// smoothed covariance (about triples the cost: three more 12 × 12
 /// products a step, and two covariances a step kept).
@@ -81,7 +82,7 @@ pub fn smooth_profile_pass(
     }
     for k in 1..t.len() {
         let distance = x_front[k] - x_front[k - 1];
-        if !(distance.is_finite() && distance > 0.0) {
+        if !(distance.is_finite() && distance >= 0.0) {
             return Err(KalmanError::Position {
                 index: k,
                 value: x_front[k],

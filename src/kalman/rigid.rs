@@ -33,8 +33,8 @@ mod invariant;
 pub const RIGID_NOISE_FLOOR: (f64, f64) = (1e-4, 1e-6);
 
 /// A recorded pass on a rigid road: samples at uniform steps `dt`, with
-/// the front axle's position at each (strictly increasing: the speed may
-/// vary, it may not stop).
+/// the front axle's position at each (non-decreasing: the speed may vary
+/// and fall to 0; the car must move at some time).
 #[derive(Debug, Clone, Copy)]
 pub struct RigidPass<'a> {
     /// Sample period, s.
@@ -130,9 +130,12 @@ pub enum RigidFilter {
     },
 }
 
-/// The joint rigid-road smoother over a pass at any (positive) speed:
-/// the profile increments' variance is per metre travelled between
-/// samples (`kalman.speed` is not used). See [`smooth_rigid_road`].
+/// The joint rigid-road smoother over a pass at any speed, stops
+/// included: the profile increments' variance is per metre travelled
+/// between samples (`kalman.speed` is not used). Where the car crawls or
+/// stands the line keeps its points (fewer of them, [`profile_points`])
+/// and the samples still inform the car's state and the biases. See
+/// [`smooth_rigid_road`].
 pub fn smooth_rigid_pass(
     params: HalfCarParams,
     gamma: f64,
@@ -275,10 +278,14 @@ struct Bracket {
 }
 
 /// The linear model over the delay line: at sample k, line point i = 0
-/// (oldest) … np − 1 (the front axle) is global profile point
-/// k − (np − 1) + i; global point g ≥ 0 is the front axle's at sample g,
-/// points g < 0 lie behind the start at the first step's spacing. The
-/// state is {u (4), u̇ (4), line (np), bias_acc, bias_pitch_rate}.
+/// (oldest) … np − 1 (the newest, at or just ahead of the front axle) is
+/// global profile point head(k) − (np − 1) + i. Global points g ≥ 0 are
+/// front-axle positions (every sample's while the car moves, fewer where
+/// it crawls or stands: [`profile_points`]), points g < 0 lie behind the
+/// start at the first points' spacing. Both axles read the line by
+/// interpolation; a step shifts it by one point (a new point ahead) or
+/// not at all. The state is {u (4), u̇ (4), line (np), bias_acc,
+/// bias_pitch_rate}.
 struct DelayLine<'a> {
     model: Model,
     params: HalfCarParams,
@@ -286,9 +293,14 @@ struct DelayLine<'a> {
     bias: BiasPrior,
     dt: f64,
     x_front: &'a [f64],
+    // Where the global points g ≥ 0 are (see [`profile_points`]).
+    points: Vec<f64>,
     // Spacing of the points behind the start.
     spacing0: f64,
-    // The rear axle at every sample.
+    // The front point (global) at every sample: the line's newest.
+    head: Vec<usize>,
+    // The front and the rear axle at every sample.
+    front_at: Vec<Bracket>,
     rear: Vec<Bracket>,
     np: usize,
     n: usize,
@@ -303,8 +315,10 @@ struct DelayLine<'a> {
 }
 
 /// The rows of the transition of one step that are not a shift: the eight
-/// vehicle rows (sparse), and the response b to the front point's increment.
+/// vehicle rows (sparse), and the response b to the front point's
+/// increment (of variance q; none when the line does not shift).
 struct StepRows {
+    shift: bool,
     vehicle: [Vec<(usize, f64)>; 8],
     b: Vec<(usize, f64)>,
     q: f64,
@@ -354,7 +368,7 @@ impl<'a> DelayLine<'a> {
         let consts = model.newmark.constants(pass.dt)?;
         let x_front = pass.x_front;
         for (i, w) in x_front.windows(2).enumerate() {
-            if !(w[0].is_finite() && w[1].is_finite() && w[1] > w[0]) {
+            if !(w[0].is_finite() && w[1].is_finite() && w[1] >= w[0]) {
                 return Err(KalmanError::Position {
                     index: i + 1,
                     value: w[1],
@@ -362,17 +376,39 @@ impl<'a> DelayLine<'a> {
                 });
             }
         }
-        let spacing0 = if x_front.len() > 1 {
-            x_front[1] - x_front[0]
+        let points = profile_points(x_front);
+        if x_front.len() > 1 && points.len() < 2 {
+            return Err(KalmanError::Parameter {
+                name: "travel",
+                value: x_front[x_front.len() - 1] - x_front[0],
+                rule: "> 0: the vehicle must move during the pass",
+            });
+        }
+        let spacing0 = if points.len() > 1 {
+            points[1] - points[0]
         } else {
             kalman.speed * pass.dt
         };
         let wheelbase = params.wheelbase();
-        let position = |g: isize| point_position(x_front, spacing0, g);
+        let position = |g: isize| point_position(&points, spacing0, g);
+        let mut head = Vec::with_capacity(x_front.len());
+        let mut front_at = Vec::with_capacity(x_front.len());
         let mut rear = Vec::with_capacity(x_front.len());
         let mut np = 2;
+        let mut h = 0;
         let mut left = -((wheelbase / spacing0).ceil() as isize) - 1;
         for (k, &xf) in x_front.iter().enumerate() {
+            // The front point: the first at or ahead of the axle (points
+            // are copies of positions, so "at" is exact).
+            while points[h] < xf {
+                h += 1;
+            }
+            head.push(h);
+            let g = h as isize;
+            front_at.push(Bracket {
+                left: g - 1,
+                frac: (xf - position(g - 1)) / (position(g) - position(g - 1)),
+            });
             let r = xf - wheelbase;
             // The rear axle only moves on: walk the bracket forwards.
             while position(left + 1) <= r {
@@ -394,7 +430,7 @@ impl<'a> DelayLine<'a> {
                 frac = 0.0;
             }
             rear.push(Bracket { left, frac });
-            let span = k as isize - left + 1;
+            let span = g - left + 1;
             if span > 100_000 {
                 return Err(KalmanError::Parameter {
                     name: "speed",
@@ -425,7 +461,10 @@ impl<'a> DelayLine<'a> {
             bias,
             dt: pass.dt,
             x_front,
+            points,
             spacing0,
+            head,
+            front_at,
             rear,
             np,
             n,
@@ -481,21 +520,35 @@ impl<'a> DelayLine<'a> {
 
     /// The position of global profile point `g`, m.
     fn position(&self, g: isize) -> f64 {
-        point_position(self.x_front, self.spacing0, g)
+        point_position(&self.points, self.spacing0, g)
+    }
+
+    /// Whether the line shifts from sample k to k + 1.
+    fn shifts(&self, k: usize) -> bool {
+        self.head[k + 1] > self.head[k]
+    }
+
+    /// An axle's profile at sample k as state entries (index, weight).
+    fn weights(&self, k: usize, b: Bracket) -> [(usize, f64); 2] {
+        // Line index of global point g at sample k.
+        let i = (b.left - (self.head[k] as isize - (self.np as isize - 1))) as usize;
+        [(8 + i, 1.0 - b.frac), (8 + i + 1, b.frac)]
     }
 
     /// The rear axle's profile at sample k as state entries (index, weight).
     fn rear_weights(&self, k: usize) -> [(usize, f64); 2] {
-        let b = self.rear[k];
-        // Line index of global point g at sample k.
-        let i = (b.left - (k as isize - (self.np as isize - 1))) as usize;
-        [(8 + i, 1.0 - b.frac), (8 + i + 1, b.frac)]
+        self.weights(k, self.rear[k])
     }
 
-    /// The profile row that row r of A reads (the line shifts by one; the
-    /// front point and the biases stay).
-    fn src(&self, r: usize) -> usize {
-        if r < self.front {
+    /// The front axle's profile at sample k as state entries.
+    fn front_weights(&self, k: usize) -> [(usize, f64); 2] {
+        self.weights(k, self.front_at[k])
+    }
+
+    /// The state entry that row r of A reads: with a shift the line moves
+    /// by one (the front point stays, to be incremented); the biases stay.
+    fn src(&self, r: usize, shift: bool) -> usize {
+        if shift && r >= 8 && r < self.front {
             r + 1
         } else {
             r
@@ -505,11 +558,18 @@ impl<'a> DelayLine<'a> {
     /// The transition from sample k to k + 1 where it is not a shift.
     fn step_rows(&self, k: usize) -> StepRows {
         let d = &self.response;
-        let now = self.rear_weights(k);
-        // The rear at k + 1, in line indices at k + 1: line point i at
-        // k + 1 is line point i + 1 at k, except the new front point, which
-        // is the old front plus the increment.
-        let next = self.rear_weights(k + 1);
+        let shift = self.shifts(k);
+        // The axles at k + 1, in line indices at k + 1: with a shift, line
+        // point i at k + 1 is line point i + 1 at k, except the new front
+        // point, which is the old front plus the increment.
+        let front = [
+            (8, self.front_weights(k), false),
+            (10, self.front_weights(k + 1), true),
+        ];
+        let rear = [
+            (9, self.rear_weights(k), false),
+            (11, self.rear_weights(k + 1), true),
+        ];
         let mut vehicle: [Vec<(usize, f64)>; 8] = Default::default();
         let mut b = Vec::with_capacity(9);
         for (r, row) in vehicle.iter_mut().enumerate() {
@@ -518,24 +578,46 @@ impl<'a> DelayLine<'a> {
                     row.push((c, d[(r, c)]));
                 }
             }
-            row.push((self.front, d[(r, 8)] + d[(r, 10)]));
-            for (i, w) in now {
-                row.push((i, w * d[(r, 9)]));
-            }
-            let mut b_r = d[(r, 10)];
-            for (i, w) in next {
-                row.push((self.src(i), w * d[(r, 11)]));
-                if i == self.front {
-                    b_r += w * d[(r, 11)];
+            let mut b_r = 0.0;
+            // The front axle's entries merged by state index (it reads
+            // the front point now and next: one entry, as the rows of a
+            // pass at constant speed have always had), the rear's as they
+            // come. The invariant filter's truncated δ is sensitive to the
+            // order of these sums at its round-off floor.
+            for (merge, inputs) in [(true, front), (false, rear)] {
+                for (column, weights, next) in inputs {
+                    for (i, w) in weights {
+                        if merge && w == 0.0 {
+                            continue;
+                        }
+                        let a = w * d[(r, column)];
+                        let j = if next { self.src(i, shift) } else { i };
+                        match row.iter_mut().find(|(c, _)| merge && *c == j) {
+                            Some((_, v)) => *v += a,
+                            None => row.push((j, a)),
+                        }
+                        if next && shift && i == self.front {
+                            b_r += a;
+                        }
+                    }
                 }
             }
-            b.push((r, b_r));
+            if shift {
+                b.push((r, b_r));
+            }
         }
-        b.push((self.front, 1.0));
+        let q = if shift {
+            b.push((self.front, 1.0));
+            let g = self.head[k] as isize;
+            self.q_per_metre * (self.position(g + 1) - self.position(g))
+        } else {
+            0.0
+        };
         StepRows {
+            shift,
             vehicle,
             b,
-            q: self.q_per_metre * (self.position(k as isize + 1) - self.position(k as isize)),
+            q,
         }
     }
 
@@ -588,8 +670,12 @@ impl<'a> DelayLine<'a> {
                 }
             }
             Start::Stationary => {
-                let sigma =
-                    stationary_deviation(&self.params, self.q_per_metre, self.spacing0 / self.dt)?;
+                // At the first step's speed (none for a car that stands).
+                let speed = match self.x_front {
+                    [x0, x1, ..] => (x1 - x0) / self.dt,
+                    _ => self.spacing0 / self.dt,
+                };
+                let sigma = stationary_deviation(&self.params, self.q_per_metre, speed)?;
                 for i in 0..8 {
                     for j in 0..8 {
                         p[i * n + j] += sigma[(i, j)];
@@ -618,7 +704,9 @@ impl<'a> DelayLine<'a> {
         for (o, row) in vehicle.iter_mut().zip(&rows.vehicle) {
             *o = row.iter().map(|&(c, a)| a * x[c]).sum();
         }
-        x.copy_within(9..=self.front, 8);
+        if rows.shift {
+            x.copy_within(9..=self.front, 8);
+        }
         x[..8].copy_from_slice(&vehicle);
     }
 
@@ -653,17 +741,21 @@ impl<'a> DelayLine<'a> {
             let m = 0.5 * (vv[r][s] + vv[s][r]);
             (vv[r][s], vv[s][r]) = (m, m);
         }
-        // The line block: P[i][j] ← P[src i][src j], in place. Sources
-        // lie at or after their targets (src i ≥ i), so a forward sweep
-        // reads each before it is overwritten.
-        for i in 8..n {
-            let s = self.src(i);
-            p.copy_within(s * n + 9..s * n + front + 1, i * n + 8);
-            p.copy_within(s * n + front..(s + 1) * n, i * n + front);
+        // The line block: P[i][j] ← P[src i][src j], in place (without a
+        // shift it stays). Sources lie at or after their targets
+        // (src i ≥ i), so a forward sweep reads each before it is
+        // overwritten.
+        let shift = rows.shift;
+        if shift {
+            for i in 8..n {
+                let s = self.src(i, shift);
+                p.copy_within(s * n + 9..s * n + front + 1, i * n + 8);
+                p.copy_within(s * n + front..(s + 1) * n, i * n + front);
+            }
         }
         for r in 0..8 {
             for j in 8..n {
-                let v = w[r * n + self.src(j)];
+                let v = w[r * n + self.src(j, shift)];
                 p[r * n + j] = v;
                 p[j * n + r] = v;
             }
@@ -749,7 +841,7 @@ impl<'a> DelayLine<'a> {
             }
         }
         for r in 8..self.n {
-            u[self.src(r)] += v[r];
+            u[self.src(r, rows.shift)] += v[r];
         }
     }
 
@@ -760,9 +852,10 @@ impl<'a> DelayLine<'a> {
     fn smooth(&self, record: &Record, x0: &[f64], p0: &[f64], with_std: bool) -> Backward {
         let (n, np) = (self.n, self.np);
         let nt = record.front_pred.len();
-        let mut y = vec![0.0; nt + np - 1];
+        let points = self.global_points();
+        let mut y = vec![0.0; points];
         let mut var = if with_std {
-            vec![0.0; nt + np - 1]
+            vec![0.0; points]
         } else {
             Vec::new()
         };
@@ -809,11 +902,16 @@ impl<'a> DelayLine<'a> {
                 }
             }
             std::mem::swap(&mut lambda, &mut u);
-            let row = &record.front_rows[k * n..(k + 1) * n];
-            y[k + np - 1] =
-                record.front_pred[k] + row.iter().zip(&lambda).map(|(a, b)| a * b).sum::<f64>();
-            if with_std {
-                var[k + np - 1] = row[self.front] - quadratic_form(&big, row);
+            // A point is smoothed at the sample it entered the line (it
+            // does not change while the car stands).
+            if self.shifts(k - 1) {
+                let row = &record.front_rows[k * n..(k + 1) * n];
+                let g = self.head[k] + np - 1;
+                y[g] =
+                    record.front_pred[k] + row.iter().zip(&lambda).map(|(a, b)| a * b).sum::<f64>();
+                if with_std {
+                    var[g] = row[self.front] - quadratic_form(&big, row);
+                }
             }
         }
         unreachable!("the loop returns at k = 0")
@@ -869,7 +967,15 @@ impl<'a> DelayLine<'a> {
         // Sᵀ Λ S: target row or column u reads u − 1 on the line, the
         // front also itself, the biases themselves; the vehicle and the
         // oldest point nothing.
+        // Without a shift S is the identity on the line: Sᵀ Λ S is Λ with
+        // the vehicle's rows and columns zero.
+        let shifted = rows.shift;
         let shift = |src: &[f64], dst: &mut [f64]| {
+            if !shifted {
+                dst[..8].fill(0.0);
+                dst[8..].copy_from_slice(&src[8..]);
+                return;
+            }
             dst[..=8].fill(0.0);
             dst[9..f].copy_from_slice(&src[8..f - 1]);
             dst[f] = src[f - 1] + src[f];
@@ -878,7 +984,13 @@ impl<'a> DelayLine<'a> {
         let mut folded = vec![0.0; n];
         for u in 0..n {
             let (lo, hi) = (u * n, (u + 1) * n);
-            if u <= 8 {
+            if !shifted {
+                if u < 8 {
+                    t[lo..hi].fill(0.0);
+                } else {
+                    shift(&big[lo..hi], &mut t[lo..hi]);
+                }
+            } else if u <= 8 {
                 t[lo..hi].fill(0.0);
             } else if u < f {
                 shift(&big[(u - 1) * n..u * n], &mut t[lo..hi]);
@@ -897,9 +1009,11 @@ impl<'a> DelayLine<'a> {
         }
         // Sᵀ X (n × nd), the rows of X moved as S moves them.
         let mut sx = vec![0.0; n * nd];
-        for u in 9..n {
+        for u in (if shifted { 9 } else { 8 })..n {
             let dst = &mut sx[u * nd..(u + 1) * nd];
-            if u < f {
+            if !shifted {
+                dst.copy_from_slice(&x[u * nd..(u + 1) * nd]);
+            } else if u < f {
                 dst.copy_from_slice(&x[(u - 1) * nd..u * nd]);
             } else if u == f {
                 for (d, o) in dst.iter_mut().enumerate() {
@@ -938,29 +1052,69 @@ impl<'a> DelayLine<'a> {
         std::mem::swap(big, t);
     }
 
-    /// (y_1, y_2) at every sample: the front axle at sample k is global
-    /// point k, the rear one interpolated at its bracket.
+    /// The number of global points the pass reads: −(np − 1) … the last
+    /// sample's front point.
+    fn global_points(&self) -> usize {
+        self.head.last().map_or(self.np, |h| h + self.np)
+    }
+
+    /// (y_1, y_2) at every sample, each axle interpolated at its bracket.
     fn axles(&self, profile: &[f64]) -> Vec<(f64, f64)> {
         let offset = self.np as isize - 1;
-        self.rear
+        let at = |b: &Bracket| {
+            let i = (b.left + offset) as usize;
+            if b.frac == 0.0 {
+                profile[i]
+            } else {
+                (1.0 - b.frac) * profile[i] + b.frac * profile[i + 1]
+            }
+        };
+        self.front_at
             .iter()
-            .enumerate()
-            .map(|(k, b)| {
-                let i = (b.left + offset) as usize;
-                let y2 = (1.0 - b.frac) * profile[i] + b.frac * profile[i + 1];
-                (profile[k + self.np - 1], y2)
-            })
+            .zip(&self.rear)
+            .map(|(f, r)| (at(f), at(r)))
             .collect()
     }
 }
 
-/// Where global profile point `g` is: the front axle's position at sample
-/// g ≥ 0, and behind the start at the first step's spacing.
-fn point_position(x_front: &[f64], spacing0: f64, g: isize) -> f64 {
-    if g < 0 {
-        x_front[0] + g as f64 * spacing0
+/// The front-axle positions that are profile points: all while the car
+/// moves at least half its median step a sample, so a pass at any
+/// positive speed keeps every sample's; where it crawls or stands, one
+/// every half median step (the line then spans at most twice the
+/// wheelbase's usual points), and the last position.
+fn profile_points(x_front: &[f64]) -> Vec<f64> {
+    let Some(&first) = x_front.first() else {
+        return Vec::new();
+    };
+    let mut steps: Vec<f64> = x_front
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .filter(|d| *d > 0.0)
+        .collect();
+    let min_spacing = if steps.is_empty() {
+        0.0
     } else {
-        x_front[g as usize]
+        let mid = steps.len() / 2;
+        0.5 * *steps.select_nth_unstable_by(mid, f64::total_cmp).1
+    };
+    let mut points = vec![first];
+    let last = x_front.len() - 1;
+    for (k, &x) in x_front.iter().enumerate().skip(1) {
+        let previous = points[points.len() - 1];
+        if x - previous >= min_spacing && x > previous || (k == last && x > previous) {
+            points.push(x);
+        }
+    }
+    points
+}
+
+/// Where global profile point `g` is: `points[g]` for g ≥ 0, and behind
+/// the start at the first points' spacing.
+fn point_position(points: &[f64], spacing0: f64, g: isize) -> f64 {
+    if g < 0 {
+        points[0] + g as f64 * spacing0
+    } else {
+        points[g as usize]
     }
 }
 

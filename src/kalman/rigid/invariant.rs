@@ -47,7 +47,8 @@ impl DelayLine<'_> {
     /// to 1e-6 of a spacing.
     pub(super) fn invariant(&self) -> bool {
         let nt = self.x_front.len();
-        if nt < 3 {
+        // Every sample a point: the line shifts at every step.
+        if nt < 3 || self.points.len() != nt {
             return false;
         }
         let s0 = self.spacing0;
