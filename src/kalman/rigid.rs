@@ -1101,7 +1101,7 @@ fn profile_points(x_front: &[f64]) -> Vec<f64> {
     let last = x_front.len() - 1;
     for (k, &x) in x_front.iter().enumerate().skip(1) {
         let previous = points[points.len() - 1];
-        if x - previous >= min_spacing && x > previous || (k == last && x > previous) {
+        if x > previous && (x - previous >= min_spacing || k == last) {
             points.push(x);
         }
     }
