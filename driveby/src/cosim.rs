@@ -184,15 +184,21 @@ fn steps(o: &Options, x_start: f64, x_end: f64) -> Result<usize, Error> {
     }
     Ok(match &o.speed_profile {
         None => ((x_end - x_start) / (o.speed * o.dt)).round() as usize,
-        Some(p) => (time_to(p, x_end - x_start) / o.dt).round() as usize,
+        Some(p) => (time_to(p, x_end - x_start)? / o.dt).round() as usize,
     })
 }
 
-/// The time at which a vehicle at speed `speed` has travelled `distance`.
-pub fn time_to(speed: &SpeedProfile, distance: f64) -> f64 {
+/// The time at which a vehicle at speed `speed` has travelled `distance`;
+/// an error if it never does (a speed profile that ends standing).
+pub fn time_to(speed: &SpeedProfile, distance: f64) -> Result<f64, Error> {
     let mut hi = 1.0;
     while speed.distance(hi) < distance {
         hi *= 2.0;
+        if hi > 1e9 {
+            return Err(Error::Input(format!(
+                "--speed-profile: the vehicle never travels the case's {distance} m (it ends standing)"
+            )));
+        }
     }
     let mut lo = 0.0;
     for _ in 0..100 {
@@ -203,7 +209,7 @@ pub fn time_to(speed: &SpeedProfile, distance: f64) -> f64 {
             hi = mid;
         }
     }
-    hi
+    Ok(hi)
 }
 
 /// Refuses a speed profile in the cases that take a constant speed.

@@ -21,7 +21,7 @@ use serde::Serialize;
 use crate::estimation::{Method, KALMAN_GAMMA, KALMAN_Y_START, ROAD_PRIOR, TRACK_PRIOR};
 use crate::output::{write_texts_together, write_together};
 use crate::plot::{Figure, Panel, Series};
-use crate::recorded::{Pass, Timing};
+use crate::recorded::{Pass, Stop, Timing};
 use crate::Error;
 
 /// Which surface the vehicle rode: the Table 1 preset and the profile model.
@@ -204,6 +204,9 @@ pub struct EstimateSummary {
     /// What the reader did to the logger's samples (resampling onto a
     /// uniform grid, missing samples, fixes interpolated between).
     pub timing: Timing,
+    /// Where the vehicle stood (the profile under it is not updated while
+    /// it stands; the ride goes on).
+    pub stops: Vec<Stop>,
     /// Speed range and mean, m/s.
     pub speed_min_max_mean: (f64, f64, f64),
     /// The options.
@@ -488,6 +491,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         x_front_m: (pass.x_front[0], pass.x_front[n - 1]),
         position_from_speed: pass.position_from_speed,
         timing: pass.timing.clone(),
+        stops: pass.stops(),
         speed_min_max_mean: (
             speeds.iter().copied().fold(f64::MAX, f64::min),
             speeds.iter().copied().fold(f64::MIN, f64::max),

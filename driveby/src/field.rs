@@ -101,7 +101,7 @@ pub fn simulate_pass(
     sensors: &Sensors,
 ) -> Result<Simulated, Error> {
     let (x_start, x_end) = x;
-    let duration = (time_to(speed, x_end - x_start) / dt).floor() * dt;
+    let duration = (time_to(speed, x_end - x_start)? / dt).floor() * dt;
     let truth = Truth {
         params,
         profile,

@@ -287,10 +287,10 @@ impl Pass {
                     timing.fixes = Some(fill_positions(&t, &mut x).map_err(|(i, m)| at(i, m))?);
                 }
                 for (i, w) in x.windows(2).enumerate() {
-                    if w[1] <= w[0] {
+                    if w[1] < w[0] {
                         return Err(at(
                             i + 1,
-                            format!("column `position`: {} m does not increase (previous {} m): the vehicle must move forwards", w[1], w[0]),
+                            format!("column `position`: {} m is behind the previous {} m: the vehicle may stop but not reverse", w[1], w[0]),
                         ));
                     }
                 }
@@ -312,10 +312,10 @@ impl Pass {
                     timing.fixes = Some(fill_speeds(&t, &mut v).map_err(|(i, m)| at(i, m))?);
                 }
                 for (i, &v) in v.iter().enumerate() {
-                    if v <= 0.0 {
+                    if v < 0.0 {
                         return Err(at(
                             i,
-                            format!("column `speed`: {v} m/s; the speed must be > 0"),
+                            format!("column `speed`: {v} m/s; the speed must be ≥ 0 (the vehicle may stop but not reverse)"),
                         ));
                     }
                 }
@@ -416,10 +416,10 @@ fn fill_positions(t: &[f64], x: &mut [f64]) -> Result<usize, (usize, String)> {
         .map(|w| (x[w[1]] - x[w[0]]) / (t[w[1]] - t[w[0]]))
         .collect();
     for (w, &v) in fixes.windows(2).zip(&slopes) {
-        if v <= 0.0 {
+        if v < 0.0 {
             return Err((
                 w[1],
-                format!("column `position`: the fix {} m does not increase from the one before ({} m): the vehicle must move forwards", x[w[1]], x[w[0]]),
+                format!("column `position`: the fix {} m is behind the one before ({} m): the vehicle may stop but not reverse", x[w[1]], x[w[0]]),
             ));
         }
         if v > MAX_SPEED {
@@ -436,6 +436,11 @@ fn fill_positions(t: &[f64], x: &mut [f64]) -> Result<usize, (usize, String)> {
     d[0] = slopes[0];
     d[m - 1] = slopes[m - 2];
     for i in 1..m - 1 {
+        // Beside a stop (a slope of 0) the speed is 0 at the fix: the
+        // cubic then stays monotone, standing still over the stop.
+        if slopes[i - 1] == 0.0 || slopes[i] == 0.0 {
+            continue;
+        }
         let (w1, w2) = (2.0 * h[i] + h[i - 1], h[i] + 2.0 * h[i - 1]);
         d[i] = (w1 + w2) / (w1 / slopes[i - 1] + w2 / slopes[i]);
     }
@@ -460,6 +465,53 @@ fn fill_positions(t: &[f64], x: &mut [f64]) -> Result<usize, (usize, String)> {
         }
     }
     Ok(m)
+}
+
+/// Below this speed (m/s) for at least [`STOP_SECONDS`], the vehicle is
+/// standing: a stop in the estimate's JSON.
+pub const STOP_SPEED: f64 = 0.1;
+
+/// See [`STOP_SPEED`], s.
+pub const STOP_SECONDS: f64 = 1.0;
+
+/// Where the vehicle stood during a pass.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Stop {
+    /// Time it stopped, s.
+    pub t_s: f64,
+    /// How long it stood, s.
+    pub duration_s: f64,
+    /// The front axle's position, m.
+    pub x_m: f64,
+}
+
+impl Pass {
+    /// The stops: runs of samples slower than [`STOP_SPEED`] lasting at
+    /// least [`STOP_SECONDS`].
+    pub fn stops(&self) -> Vec<Stop> {
+        let mut stops = Vec::new();
+        let n = self.t.len();
+        let mut k = 0;
+        while k < n {
+            if self.speed[k] >= STOP_SPEED {
+                k += 1;
+                continue;
+            }
+            let start = k;
+            while k < n && self.speed[k] < STOP_SPEED {
+                k += 1;
+            }
+            let duration = self.t[k - 1] - self.t[start];
+            if duration >= STOP_SECONDS {
+                stops.push(Stop {
+                    t_s: self.t[start],
+                    duration_s: duration,
+                    x_m: self.x_front[start],
+                });
+            }
+        }
+        stops
+    }
 }
 
 /// Fills the blank (NaN) speeds linearly between the known ones, and with

@@ -454,8 +454,8 @@ fn bad_pass_files_are_one_line_and_write_nothing() {
         ),
         (file("uneven.csv", with(10, "0.0105,0.1,0.01,20")), "jitter"),
         (
-            file("stop.csv", with(10, "0.010,0.1,0.01,0")),
-            "line 12: column `speed`",
+            file("reverse.csv", with(10, "0.010,0.1,0.01,-1")),
+            "line 12: column `speed`: -1 m/s; the speed must be ≥ 0",
         ),
     ];
     let est = dir.join("out");
@@ -471,4 +471,59 @@ fn bad_pass_files_are_one_line_and_write_nothing() {
         );
     }
     record("estimate_bad_kinds", cases.len());
+}
+
+#[test]
+fn a_pass_with_a_stop_is_estimated_and_lists_the_stop() {
+    // The field case's car brakes at 10 m/s² from 20 m/s to a standstill,
+    // stands 8 s and pulls away at 5 m/s² to 15 m/s (biased noisy sensors,
+    // the finer truth).
+    let dir = out("stop");
+    let speed = dir.join("speed.csv");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(&speed, "time,speed\n0,20\n2,20\n4,0\n12,0\n15,15\n").unwrap();
+    let o = driveby(
+        &[
+            "field",
+            "--quiet",
+            "--speed-profile",
+            speed.to_str().unwrap(),
+            "--noise-acc",
+            "0.01",
+            "--noise-pitch-rate",
+            "1e-4",
+            "--bias-acc",
+            "0.05",
+            "--bias-pitch-rate",
+            "5e-4",
+        ],
+        &dir,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let pass = dir.join("field.pass.csv");
+    let est = dir.join("est");
+    let o = driveby(&["estimate", pass.to_str().unwrap(), "--quiet"], &est);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(est.join("field.pass.json")).unwrap())
+            .unwrap();
+    let stops = json["stops"].as_array().unwrap();
+    assert_eq!(stops.len(), 1, "{stops:?}");
+    let (t, duration, x) = (
+        stops[0]["t_s"].as_f64().unwrap(),
+        stops[0]["duration_s"].as_f64().unwrap(),
+        stops[0]["x_m"].as_f64().unwrap(),
+    );
+    // Below 0.1 m/s from 3.99 s to 12.02 s, at 60 m from the start.
+    assert!(
+        (t - 3.99).abs() < 0.01 && (duration - 8.03).abs() < 0.01,
+        "{t} {duration}"
+    );
+    let x_start = json["x_front_m"][0].as_f64().unwrap();
+    assert!((x - x_start - 60.0).abs() < 0.01, "{x}");
+    let band = field_band_error(&est.join("field.pass.profile.csv"), &pass);
+    eprintln!("a pass with an 8 s stop: band error {band:.2} %, {stops:?}");
+    record("stop_band", format!("{band:.2} %"));
+    // Measured below; the field pass without the stop 1.9 %.
+    assert!(band < 4.0, "{band}");
 }

@@ -1078,10 +1078,12 @@ impl<'a> DelayLine<'a> {
 }
 
 /// The front-axle positions that are profile points: all while the car
-/// moves at least half its median step a sample, so a pass at any
-/// positive speed keeps every sample's; where it crawls or stands, one
-/// every half median step (the line then spans at most twice the
-/// wheelbase's usual points), and the last position.
+/// moves at least half its cruising step a sample (the 90th percentile of
+/// its steps), so a pass at constant speed or within a factor 2 of its
+/// cruise keeps every sample's; slower, one every half cruising step (the
+/// line then holds at most twice the points it holds at cruise, where
+/// every sample's would make it grow without bound towards a stop), and
+/// the last position.
 fn profile_points(x_front: &[f64]) -> Vec<f64> {
     let Some(&first) = x_front.first() else {
         return Vec::new();
@@ -1094,8 +1096,8 @@ fn profile_points(x_front: &[f64]) -> Vec<f64> {
     let min_spacing = if steps.is_empty() {
         0.0
     } else {
-        let mid = steps.len() / 2;
-        0.5 * *steps.select_nth_unstable_by(mid, f64::total_cmp).1
+        let at = steps.len() * 9 / 10;
+        0.5 * *steps.select_nth_unstable_by(at, f64::total_cmp).1
     };
     let mut points = vec![first];
     let last = x_front.len() - 1;
