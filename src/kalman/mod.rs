@@ -59,7 +59,7 @@ pub(crate) use model::Model;
 pub use offline::{smooth_profile, smooth_profile_pass, Smoothed};
 pub use rigid::{
     smooth_rigid_pass, smooth_rigid_road, RigidFilter, RigidOptions, RigidPass, RigidProfile,
-    RIGID_NOISE_FLOOR,
+    LINE_SPACING, RIGID_NOISE_FLOOR,
 };
 pub use streaming::{KalmanEstimate, KalmanEstimator, KalmanTrial};
 

@@ -101,9 +101,16 @@ pub fn smooth_rigid_road(
     Ok(smooth_rigid_pass(params, gamma, kalman, &pass, y_start, options)?.axles)
 }
 
+/// The least spacing of the joint smoother's profile points by default,
+/// m: 20 points on the band's shortest wave (1 m). Every sample's point
+/// (2 cm at 20 m/s and 1 kHz) gave the same band errors to 0.01 % on the
+/// real record and on generated roads, at (2 cm / 6 cm)² of the cost; 10
+/// cm began to show on noise-free passes (0.052 → 0.064 %).
+pub const LINE_SPACING: f64 = 0.05;
+
 /// What [`smooth_rigid_pass`] returns beyond the profile (the biases it
 /// models are `kalman.bias`), and how.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RigidOptions {
     /// Whether to compute the profile's posterior standard deviation
     /// (its Λ costs O(n²) a sample in the backward pass, whichever filter
@@ -112,6 +119,20 @@ pub struct RigidOptions {
     /// Use the covariance filter even where the invariant one applies
     /// (to compare the two, or to time the covariance filter).
     pub covariance: bool,
+    /// The least spacing of the profile points, m ([`LINE_SPACING`]; 0
+    /// keeps every sample's while the car moves, which the invariant
+    /// filter needs: it runs only where every sample is a point).
+    pub line_spacing: f64,
+}
+
+impl Default for RigidOptions {
+    fn default() -> Self {
+        Self {
+            with_std: false,
+            covariance: false,
+            line_spacing: LINE_SPACING,
+        }
+    }
 }
 
 /// Which filter [`smooth_rigid_pass`] ran.
@@ -159,9 +180,17 @@ pub fn smooth_rigid_pass(
         noise_pitch_rate: kalman.noise_pitch_rate.max(RIGID_NOISE_FLOOR.1),
         ..kalman
     };
+    let spacing = options.line_spacing;
+    if !(spacing.is_finite() && spacing >= 0.0) {
+        return Err(KalmanError::Parameter {
+            name: "line_spacing",
+            value: spacing,
+            rule: "finite and >= 0",
+        });
+    }
     let kalman = if kalman.start == Start::Detect {
         KalmanParams {
-            start: detect_start(params, gamma, kalman, pass, y_start)?,
+            start: detect_start(params, gamma, kalman, pass, y_start, spacing)?,
             ..kalman
         }
     } else {
@@ -185,7 +214,7 @@ pub fn smooth_rigid_pass(
             }
         }
     }
-    let line = DelayLine::new(params, gamma, kalman, pass)?;
+    let line = DelayLine::new(params, gamma, kalman, pass, spacing)?;
     let (x0, p0) = line.prior(y_start)?;
     // A time-invariant pass from rest goes the fast way (the same numbers
     // to round-off); should its recursions fail, the covariance filter
@@ -236,6 +265,7 @@ fn detect_start(
     kalman: KalmanParams,
     pass: &RigidPass,
     y_start: f64,
+    line_spacing: f64,
 ) -> Result<Start, KalmanError> {
     let nt = ((DETECT_SECONDS / pass.dt).round() as usize).min(pass.acc_s.len());
     if nt < 2 {
@@ -249,7 +279,7 @@ fn detect_start(
     };
     let likelihood = |start: Start| -> Result<f64, KalmanError> {
         let kalman = KalmanParams { start, ..kalman };
-        let line = DelayLine::new(params, gamma, kalman, &head)?;
+        let line = DelayLine::new(params, gamma, kalman, &head, line_spacing)?;
         let (x0, p0) = line.prior(y_start)?;
         let record = line.forward(head.acc_s, head.pitch_rate, &x0, &p0)?;
         Ok(-0.5
@@ -362,6 +392,7 @@ impl<'a> DelayLine<'a> {
         gamma: f64,
         kalman: KalmanParams,
         pass: &RigidPass<'a>,
+        line_spacing: f64,
     ) -> Result<Self, KalmanError> {
         let bias = kalman.bias;
         let model = Model::new(params, gamma, kalman)?;
@@ -376,7 +407,7 @@ impl<'a> DelayLine<'a> {
                 });
             }
         }
-        let points = profile_points(x_front);
+        let points = profile_points(x_front, line_spacing);
         if x_front.len() > 1 && points.len() < 2 {
             return Err(KalmanError::Parameter {
                 name: "travel",
@@ -1077,14 +1108,14 @@ impl<'a> DelayLine<'a> {
     }
 }
 
-/// The front-axle positions that are profile points: all while the car
-/// moves at least half its cruising step a sample (the 90th percentile of
-/// its steps), so a pass at constant speed or within a factor 2 of its
-/// cruise keeps every sample's; slower, one every half cruising step (the
-/// line then holds at most twice the points it holds at cruise, where
-/// every sample's would make it grow without bound towards a stop), and
-/// the last position.
-fn profile_points(x_front: &[f64]) -> Vec<f64> {
+/// The front-axle positions that are profile points, at least `floor`
+/// apart, and at least half the cruising step (the 90th percentile of the
+/// steps): with `floor` 0 every sample's on a pass at constant speed or
+/// within a factor 2 of its cruise; slower, one every half cruising step,
+/// so the line holds at most twice the points it holds at cruise (every
+/// sample's would make it grow without bound towards a stop). The last
+/// position is a point.
+fn profile_points(x_front: &[f64], floor: f64) -> Vec<f64> {
     let Some(&first) = x_front.first() else {
         return Vec::new();
     };
@@ -1099,6 +1130,7 @@ fn profile_points(x_front: &[f64]) -> Vec<f64> {
         let at = steps.len() * 9 / 10;
         0.5 * *steps.select_nth_unstable_by(at, f64::total_cmp).1
     };
+    let min_spacing = min_spacing.max(floor);
     let mut points = vec![first];
     let last = x_front.len() - 1;
     for (k, &x) in x_front.iter().enumerate().skip(1) {

@@ -560,7 +560,7 @@ mod tests {
     fn both(kalman: KalmanParams, samples: usize) -> ([f64; 3], usize) {
         let [x, acc, rate, truth] = pass(samples);
         let pass = at_1khz(&x, &acc, &rate);
-        let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass).unwrap();
+        let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass, 0.0).unwrap();
         assert!(line.invariant());
         let (x0, p0) = line.prior(0.0).unwrap();
         let forward = line.forward_invariant(&acc, &rate, &x0, &p0).unwrap();
@@ -672,7 +672,7 @@ mod tests {
             ..KalmanParams::default()
         };
         let pass = at_1khz(&x, &acc, &rate);
-        let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass).unwrap();
+        let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass, 0.0).unwrap();
         let n = line.n;
         let rows = line.step_rows(0);
         let a = dense_transition(&line, &rows);
@@ -711,7 +711,7 @@ mod tests {
             ..KalmanParams::default()
         };
         let pass = at_1khz(&x, &acc, &rate);
-        let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass).unwrap();
+        let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass, 0.0).unwrap();
         let n = line.n;
         let rows = line.step_rows(0);
         let a = dense_transition(&line, &rows);
@@ -807,6 +807,7 @@ mod tests {
                 let options = RigidOptions {
                     with_std: true,
                     covariance,
+                    line_spacing: 0.0,
                 };
                 smooth_rigid_pass(HalfCarParams::ROAD, 0.5, kalman, &pass, 0.0, options).unwrap()
             };
@@ -846,26 +847,30 @@ mod tests {
                 .unwrap()
                 .filter
         };
+        let every_sample = RigidOptions {
+            line_spacing: 0.0,
+            ..RigidOptions::default()
+        };
         let std = RigidOptions {
             with_std: true,
-            ..RigidOptions::default()
+            ..every_sample
         };
         let forced = RigidOptions {
             covariance: true,
-            ..RigidOptions::default()
+            ..every_sample
         };
-        assert_eq!(
-            run(&x, RigidOptions::default()),
-            RigidFilter::Invariant { rank: 4 }
-        );
+        assert_eq!(run(&x, every_sample), RigidFilter::Invariant { rank: 4 });
         assert_eq!(run(&x, std), RigidFilter::Invariant { rank: 4 });
+        // The default line (a point every 6 cm here, not every sample's) is
+        // not the time-invariant model.
+        assert_eq!(run(&x, RigidOptions::default()), RigidFilter::Covariance);
         assert_eq!(run(&x, forced), RigidFilter::Covariance);
         // The track vehicle's wheelbase, 8.26 m, is 413 spacings at 20 m/s
         // and 1 kHz: the rear axle sits on a point, just before it by
         // round-off on some samples.
         let on_points: Vec<f64> = (0..x.len()).map(|k| 20.0 + k as f64 * 0.02).collect();
         let track = at_1khz(&on_points, &acc, &rate);
-        let line = DelayLine::new(HalfCarParams::TRACK, 0.5, kalman, &track).unwrap();
+        let line = DelayLine::new(HalfCarParams::TRACK, 0.5, kalman, &track, 0.0).unwrap();
         assert!(line.rear.iter().all(|b| b.frac == 0.0));
         assert!(line.invariant());
         let moving = KalmanParams {
@@ -882,9 +887,6 @@ mod tests {
             .enumerate()
             .map(|(k, &x)| x + 0.0002 * k.saturating_sub(300) as f64)
             .collect();
-        assert_eq!(
-            run(&varying, RigidOptions::default()),
-            RigidFilter::Covariance
-        );
+        assert_eq!(run(&varying, every_sample), RigidFilter::Covariance);
     }
 }
