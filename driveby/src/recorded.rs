@@ -458,10 +458,13 @@ fn fill_positions(t: &[f64], x: &mut [f64]) -> Result<usize, (usize, String)> {
         for i in a + 1..b {
             let s = (t[i] - t[a]) / h[k];
             let (s2, s3) = (s * s, s * s * s);
-            x[i] = (2.0 * s3 - 3.0 * s2 + 1.0) * xa
+            let cubic = (2.0 * s3 - 3.0 * s2 + 1.0) * xa
                 + (s3 - 2.0 * s2 + s) * h[k] * d[k]
                 + (-2.0 * s3 + 3.0 * s2) * xb
                 + (s3 - s2) * h[k] * d[k + 1];
+            // Monotone in exact arithmetic; round-off must not step back
+            // (over a stop, xa = xb, it would by an ulp).
+            x[i] = cubic.clamp(x[i - 1], xb);
         }
     }
     Ok(m)
@@ -631,17 +634,20 @@ mod tests {
         );
         let e = error(&with(4, "0.035,0.1,0.01,20"));
         assert!(e.contains("line 6") && e.contains("jitter"), "{e}");
-        let e = error(&with(5, "0.05,0.1,0.01,0"));
+        let e = error(&with(5, "0.05,0.1,0.01,-0.5"));
         assert!(
-            e.contains("line 7") && e.contains("`speed`") && e.contains("> 0"),
+            e.contains("line 7") && e.contains("`speed`") && e.contains("≥ 0"),
             "{e}"
         );
+        // A speed of 0 is a stop, not a fault.
+        let stop = parse_pass(&with(5, "0.05,0.1,0.01,0"), "p.csv", 0.0).unwrap();
+        assert_eq!(stop.speed[5], 0.0);
         let e = error(&with(5, "0.05,0.1"));
         assert!(e.contains("line 7") && e.contains("missing"), "{e}");
-        let e = parse_speed_profile("time,speed\n0,10\n1,0", "v.csv")
+        let e = parse_speed_profile("time,speed\n0,10\n1,-1", "v.csv")
             .unwrap_err()
             .to_string();
-        assert!(e.contains("line 3") && e.contains("speed > 0"), "{e}");
+        assert!(e.contains("line 3") && e.contains("speed ≥ 0"), "{e}");
         let e = parse_speed_profile("time,speed\n0,10\n0,12", "v.csv")
             .unwrap_err()
             .to_string();
@@ -652,7 +658,7 @@ mod tests {
         let e = error(&csv(&[
             "time,acc_s,pitch_rate,position",
             "0,0,0,1",
-            "0.01,0,0,1",
+            "0.01,0,0,0.5",
             "0.02,0,0,2",
             "0.03,0,0,3",
             "0.04,0,0,4",
@@ -749,7 +755,22 @@ mod tests {
         let e = refused(&logger_rows(uniform, |_| true, off(30.0)));
         assert!(e.contains("line 202") && e.contains("jumped"), "{e}");
         let e = refused(&logger_rows(uniform, |_| true, off(-3.0)));
-        assert!(e.contains("line 202") && e.contains("forwards"), "{e}");
+        assert!(e.contains("line 202") && e.contains("not reverse"), "{e}");
+        // Fixes that stand still (a stop) keep the cubic standing between
+        // them: positions never decrease.
+        let mut rows = vec!["time,acc_s,pitch_rate,position".to_string()];
+        for k in 0..400 {
+            let fix = match k {
+                0 => "5",
+                100 | 200 => "7",
+                300 => "9",
+                _ => "",
+            };
+            rows.push(format!("{},0.1,0.01,{fix}", k as f64 * 1e-3));
+        }
+        let p = parse_pass(&rows.join("\n"), "p.csv", 0.0).unwrap();
+        assert!(p.x_front.windows(2).all(|w| w[1] >= w[0]));
+        assert!(p.x_front[100..=200].iter().all(|x| *x == 7.0));
         let e = refused(&logger_rows(uniform, |_| true, |k| (k == 0).then_some(0.0)));
         assert!(e.contains("2 fixes"), "{e}");
         let late = |k: usize| (k == 250 || k == 300).then_some(0.0);

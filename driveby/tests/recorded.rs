@@ -210,9 +210,9 @@ fn estimate_a_recorded_pass() {
     assert_eq!(json["noise_acc"][1], "estimated_from_the_data");
     assert!((noise / 0.01 - 1.0).abs() < 0.1, "{noise}");
     assert!(est.join("field.pass.png").is_file() && est.join("field.pass.svg").is_file());
-    // The field pass is at constant speed: the invariant filter, with the
-    // two bias states.
-    assert_eq!(json["joint_filter"], "invariant (rank 6)");
+    // The default line (a point every 6 cm at 20 m/s and 1 kHz, not every
+    // sample's) takes the covariance filter, with the two bias states.
+    assert_eq!(json["joint_filter"], "covariance");
     // The default entry prior found the simulation's start at rest.
     assert_eq!(json["entry"], "rest");
     // --no-std: the same profile (the same filter and adjoint, bit for
@@ -415,8 +415,7 @@ fn estimate_on_a_track_gives_both_wheels() {
     assert!(rows.iter().all(|r| r[1].abs() < 1e-9 && r[2] > 0.0));
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(joint.join("p.json")).unwrap()).unwrap();
-    let filter = summary["joint_filter"].as_str().unwrap();
-    assert!(filter.starts_with("invariant"), "{filter}");
+    assert_eq!(summary["joint_filter"], "covariance");
 }
 
 #[test]

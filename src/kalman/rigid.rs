@@ -222,7 +222,8 @@ pub fn smooth_rigid_pass(
     // is truncated where the prior's velocities dominate P, and on a pass
     // with a wrong vehicle (large innovations) that moved the profile by
     // 16 % of the band RMS.
-    let fast = (!options.covariance && kalman.start == Start::Rest && line.invariant())
+    let fits = 3 * line.n * nt * std::mem::size_of::<f64>() <= INVARIANT_RECORDS;
+    let fast = (!options.covariance && kalman.start == Start::Rest && fits && line.invariant())
         .then(|| line.forward_invariant(acc_s, pitch_rate, &x0, &p0))
         .flatten()
         .map(|forward| {
@@ -287,7 +288,6 @@ fn detect_start(
                 .variance
                 .iter()
                 .zip(&record.scaled_innovation)
-                .skip(2)
                 .map(|(s, q)| s.ln() + q * q * s)
                 .sum::<f64>())
     };
@@ -354,8 +354,23 @@ struct StepRows {
     q: f64,
 }
 
-/// What the backward pass needs of each sample.
+/// Samples per block of the covariance filter's backward pass. The
+/// forward pass keeps the filter's state at each block's start (n²
+/// numbers) and nothing per sample; the backward pass filters each block
+/// again from its state for its records (3n numbers a sample). So the
+/// memory is a block's whatever the pass's length (13 MB at n = 53, 50 MB
+/// at n = 257), for a second forward pass over all but the last block;
+/// the numbers are the same, bit for bit.
+const BLOCK: usize = 16_384;
+
+/// The most the invariant filter's records (3n numbers a sample, kept for
+/// the whole pass) may take, bytes; longer passes take the covariance
+/// filter in blocks.
+const INVARIANT_RECORDS: usize = 1 << 28;
+
+/// What the backward pass needs of each sample from `first` on.
 struct Record {
+    first: usize,
     // The gain of each of the two scalar updates, n each.
     gains: Vec<f64>,
     // Their innovations over their variances, and the variances.
@@ -367,8 +382,11 @@ struct Record {
 }
 
 impl Record {
-    fn new(nt: usize, n: usize) -> Self {
+    /// Room for samples first..end.
+    fn new(first: usize, end: usize, n: usize) -> Self {
+        let nt = end.saturating_sub(first);
         Self {
+            first,
             gains: vec![0.0; nt * 2 * n],
             scaled_innovation: vec![0.0; nt * 2],
             variance: vec![0.0; nt * 2],
@@ -507,7 +525,8 @@ impl<'a> DelayLine<'a> {
     }
 
     /// The covariance filter over the pass from the prior (x0, P0), then
-    /// the backward pass: O(n²) a sample, for any pass.
+    /// the backward pass: O(n²) a sample, for any pass, in blocks of
+    /// [`BLOCK`] samples.
     fn filter_and_smooth(
         &self,
         acc_s: &[f64],
@@ -516,11 +535,66 @@ impl<'a> DelayLine<'a> {
         p0: &[f64],
         with_std: bool,
     ) -> Result<Backward, KalmanError> {
-        let record = self.forward(acc_s, pitch_rate, x0, p0)?;
-        Ok(self.smooth(&record, x0, p0, with_std))
+        self.filter_and_smooth_in(acc_s, pitch_rate, x0, p0, with_std, BLOCK)
     }
 
-    /// The covariance filter's forward pass: its record for the smoother.
+    /// [`DelayLine::filter_and_smooth`] in blocks of `block` samples.
+    fn filter_and_smooth_in(
+        &self,
+        acc_s: &[f64],
+        pitch_rate: &[f64],
+        x0: &[f64],
+        p0: &[f64],
+        with_std: bool,
+        block: usize,
+    ) -> Result<Backward, KalmanError> {
+        let nt = acc_s.len();
+        let starts: Vec<usize> = (1..nt.max(1)).step_by(block).collect();
+        let end = |a: usize| (a + block).min(nt);
+        let (mut x, mut p) = (x0.to_vec(), p0.to_vec());
+        let mut states = Vec::with_capacity(starts.len());
+        let mut last = None;
+        for (j, &a) in starts.iter().enumerate() {
+            if j + 1 == starts.len() {
+                let mut record = Record::new(a, end(a), self.n);
+                self.filter_range(
+                    acc_s,
+                    pitch_rate,
+                    a,
+                    end(a),
+                    &mut x,
+                    &mut p,
+                    Some(&mut record),
+                )?;
+                last = Some(record);
+            } else {
+                states.push((a, x.clone(), p.clone()));
+                self.filter_range(acc_s, pitch_rate, a, end(a), &mut x, &mut p, None)?;
+            }
+        }
+        // The blocks newest first: the last one as filtered, the others
+        // filtered again from their states.
+        let next = || -> Result<Record, KalmanError> {
+            if let Some(record) = last.take() {
+                return Ok(record);
+            }
+            let (a, mut x, mut p) = states.pop().expect("a block per sample");
+            let mut record = Record::new(a, end(a), self.n);
+            self.filter_range(
+                acc_s,
+                pitch_rate,
+                a,
+                end(a),
+                &mut x,
+                &mut p,
+                Some(&mut record),
+            )?;
+            Ok(record)
+        };
+        self.smooth(nt, next, x0, p0, with_std)
+    }
+
+    /// The covariance filter's forward pass with every sample's record.
     fn forward(
         &self,
         acc_s: &[f64],
@@ -528,25 +602,46 @@ impl<'a> DelayLine<'a> {
         x0: &[f64],
         p0: &[f64],
     ) -> Result<Record, KalmanError> {
-        let (n, nt) = (self.n, acc_s.len());
+        let nt = acc_s.len();
         let (mut x, mut p) = (x0.to_vec(), p0.to_vec());
-        let mut record = Record::new(nt, n);
-        for k in 1..nt {
+        let mut record = Record::new(1, nt, self.n);
+        self.filter_range(acc_s, pitch_rate, 1, nt, &mut x, &mut p, Some(&mut record))?;
+        Ok(record)
+    }
+
+    /// The covariance filter over samples first..end from (x, P), the
+    /// state after sample first − 1, in place; their records if asked.
+    #[allow(clippy::too_many_arguments)]
+    fn filter_range(
+        &self,
+        acc_s: &[f64],
+        pitch_rate: &[f64],
+        first: usize,
+        end: usize,
+        x: &mut [f64],
+        p: &mut [f64],
+        mut record: Option<&mut Record>,
+    ) -> Result<(), KalmanError> {
+        let n = self.n;
+        for k in first..end {
             let overflow = KalmanError::Overflow {
                 acc_s: acc_s[k],
                 pitch_rate: pitch_rate[k],
             };
-            self.predict(k - 1, &mut x, &mut p);
-            record.front_pred[k] = x[self.front];
-            record.front_rows[k * n..(k + 1) * n]
-                .copy_from_slice(&p[self.front * n..(self.front + 1) * n]);
-            self.update(k, [acc_s[k], pitch_rate[k]], &mut x, &mut p, &mut record)
+            self.predict(k - 1, x, p);
+            if let Some(r) = record.as_deref_mut() {
+                let i = k - r.first;
+                r.front_pred[i] = x[self.front];
+                r.front_rows[i * n..(i + 1) * n]
+                    .copy_from_slice(&p[self.front * n..(self.front + 1) * n]);
+            }
+            self.update(k, [acc_s[k], pitch_rate[k]], x, p, record.as_deref_mut())
                 .ok_or(overflow.clone())?;
             if !(x.iter().all(|v| v.is_finite()) && p[self.front * n + self.front].is_finite()) {
                 return Err(overflow);
             }
         }
-        Ok(record)
+        Ok(())
     }
 
     /// The position of global profile point `g`, m.
@@ -829,7 +924,7 @@ impl<'a> DelayLine<'a> {
         z: [f64; 2],
         x: &mut [f64],
         p: &mut [f64],
-        record: &mut Record,
+        mut record: Option<&mut Record>,
     ) -> Option<()> {
         let n = self.n;
         for (m, z) in z.into_iter().enumerate() {
@@ -856,9 +951,12 @@ impl<'a> DelayLine<'a> {
                     *pij -= gi * phj + phi * gj - s_m * (gi * gj);
                 }
             }
-            record.gains[(k * 2 + m) * n..(k * 2 + m + 1) * n].copy_from_slice(&gain);
-            record.scaled_innovation[k * 2 + m] = nu / s_m;
-            record.variance[k * 2 + m] = s_m;
+            if let Some(r) = record.as_deref_mut() {
+                let i = (k - r.first) * 2 + m;
+                r.gains[i * n..(i + 1) * n].copy_from_slice(&gain);
+                r.scaled_innovation[i] = nu / s_m;
+                r.variance[i] = s_m;
+            }
         }
         Some(())
     }
@@ -876,13 +974,21 @@ impl<'a> DelayLine<'a> {
         }
     }
 
-    /// The backward pass: the adjoint λ and the smoothed front point of
-    /// every sample; the points behind the front at the start come from
-    /// x_s(0) = x_0 + P_0 λ_0. Global points −(np − 1) … nt − 1. With
-    /// `with_std`, Λ too, for the variance P_p − P_p Λ P_p of each point.
-    fn smooth(&self, record: &Record, x0: &[f64], p0: &[f64], with_std: bool) -> Backward {
+    /// The backward pass over `nt` samples, the records coming from
+    /// `next` block by block, newest first: the adjoint λ and the smoothed
+    /// front point of every sample; the points behind the front at the
+    /// start come from x_s(0) = x_0 + P_0 λ_0. With `with_std`, Λ too, for
+    /// the variance P_p − P_p Λ P_p of each point.
+    fn smooth(
+        &self,
+        nt: usize,
+        mut next: impl FnMut() -> Result<Record, KalmanError>,
+        x0: &[f64],
+        p0: &[f64],
+        with_std: bool,
+    ) -> Result<Backward, KalmanError> {
         let (n, np) = (self.n, self.np);
-        let nt = record.front_pred.len();
+        let mut record: Option<Record> = None;
         let points = self.global_points();
         let mut y = vec![0.0; points];
         let mut var = if with_std {
@@ -917,29 +1023,34 @@ impl<'a> DelayLine<'a> {
                         *v = p0[(8 + i) * n + 8 + i] - quadratic_form(&big, row);
                     }
                 }
-                return Backward { y, var, bias };
+                return Ok(Backward { y, var, bias });
             }
+            if record.as_ref().is_none_or(|r| k < r.first) {
+                record = Some(next()?);
+            }
+            let r = record.as_ref().expect("just fetched");
+            let i = k - r.first;
             // Through the two scalar updates, the last one first.
             for m in [1, 0] {
-                let g = &record.gains[(k * 2 + m) * n..(k * 2 + m + 1) * n];
+                let j = i * 2 + m;
+                let g = &r.gains[j * n..(j + 1) * n];
                 let hm = self.h_row(m);
                 let kt: f64 = g.iter().zip(&u).map(|(a, b)| a * b).sum();
-                let d = record.scaled_innovation[k * 2 + m] - kt;
+                let d = r.scaled_innovation[j] - kt;
                 for &(c, h) in &hm {
                     u[c] += h * d;
                 }
                 if with_std {
-                    through_update(&mut big, &mut t[..n], n, g, &hm, record.variance[k * 2 + m]);
+                    through_update(&mut big, &mut t[..n], n, g, &hm, r.variance[j]);
                 }
             }
             std::mem::swap(&mut lambda, &mut u);
             // A point is smoothed at the sample it entered the line (it
             // does not change while the car stands).
             if self.shifts(k - 1) {
-                let row = &record.front_rows[k * n..(k + 1) * n];
+                let row = &r.front_rows[i * n..(i + 1) * n];
                 let g = self.head[k] + np - 1;
-                y[g] =
-                    record.front_pred[k] + row.iter().zip(&lambda).map(|(a, b)| a * b).sum::<f64>();
+                y[g] = r.front_pred[i] + row.iter().zip(&lambda).map(|(a, b)| a * b).sum::<f64>();
                 if with_std {
                     var[g] = row[self.front] - quadratic_form(&big, row);
                 }

@@ -776,8 +776,8 @@ mod tests {
                 *w += r * g[ij / n] * g[ij % n];
             }
         }
-        let mut record = Record::new(2, n);
-        line.update(1, [0.1, 0.01], &mut state, &mut p, &mut record)
+        let mut record = Record::new(1, 2, n);
+        line.update(1, [0.1, 0.01], &mut state, &mut p, Some(&mut record))
             .unwrap();
         assert!(worst(&p, &want) <= 4e-16, "{:e}", worst(&p, &want));
         assert!(symmetric(&p));
@@ -888,5 +888,39 @@ mod tests {
             .map(|(k, &x)| x + 0.0002 * k.saturating_sub(300) as f64)
             .collect();
         assert_eq!(run(&varying, every_sample), RigidFilter::Covariance);
+    }
+
+    #[test]
+    fn the_backward_pass_in_blocks_is_the_whole_passs_bit_for_bit() {
+        // A pass at varying speed with biases and y_std, in blocks of 700
+        // samples (the last one short) and in one.
+        let [x, acc, rate, _] = pass(3000);
+        let varying: Vec<f64> = x
+            .iter()
+            .enumerate()
+            .map(|(k, &x)| x + 1e-6 * (k * k) as f64 / 3000.0)
+            .collect();
+        let kalman = KalmanParams {
+            noise_acc: 0.01,
+            noise_pitch_rate: 1e-4,
+            bias: BiasPrior {
+                acc_std: 0.1,
+                pitch_rate_std: 1e-3,
+                acc_walk: 1e-3,
+                pitch_rate_walk: 0.0,
+            },
+            ..KalmanParams::default()
+        };
+        let pass = at_1khz(&varying, &acc, &rate);
+        let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass, 0.05).unwrap();
+        let (x0, p0) = line.prior(0.0).unwrap();
+        let run = |block| {
+            line.filter_and_smooth_in(&acc, &rate, &x0, &p0, true, block)
+                .unwrap()
+        };
+        let (whole, blocks) = (run(usize::MAX / 2), run(700));
+        assert_eq!(whole.y, blocks.y);
+        assert_eq!(whole.var, blocks.var);
+        assert_eq!(whole.bias, blocks.bias);
     }
 }
