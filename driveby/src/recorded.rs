@@ -95,14 +95,16 @@ pub const MAX_SPEED: f64 = 100.0;
 /// Reads and checks a pass. Positions integrated from a speed column start
 /// at `x_start` (trapezoidal rule: exact for a speed linear over each step).
 pub fn read_pass(path: &Path, x_start: f64) -> Result<Pass, Error> {
-    let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| Error::Input(format!("{name}: {e}")))?;
-    parse_pass(&text, &name, x_start)
+    pass_of(Table::read(path)?, x_start)
 }
 
 /// [`read_pass`] on the text of a file called `name` in the messages.
 pub fn parse_pass(text: &str, name: &str, x_start: f64) -> Result<Pass, Error> {
-    let table = Table::parse(text, name)?;
+    pass_of(Table::parse(text, name)?, x_start)
+}
+
+/// The pass in `table` (dropped, with its text, once read).
+fn pass_of(table: Table, x_start: f64) -> Result<Pass, Error> {
     let (time, acc, rate) = (
         table.need("time")?,
         table.need("acc_s")?,

@@ -6,14 +6,19 @@ use std::path::Path;
 
 use crate::Error;
 
-/// A CSV file's header and rows, with the file's line numbers.
+/// A CSV file's header and rows, with the file's line numbers. The text
+/// is kept as it is and each row is where it lies in it (a field is split
+/// out when read): a string per field cost 270 bytes a row, 0.8 GB on an
+/// hour at 1 kHz.
 #[derive(Debug, Clone)]
 pub struct Table {
     name: String,
     header_line: usize,
     /// The column names, trimmed, unquoted and in lower case.
     pub columns: Vec<String>,
-    rows: Vec<(usize, Vec<String>)>,
+    text: String,
+    // (file line, byte range of the trimmed row in `text`).
+    rows: Vec<(usize, std::ops::Range<usize>)>,
 }
 
 impl Table {
@@ -22,12 +27,18 @@ impl Table {
         let name = path.display().to_string();
         let text =
             std::fs::read_to_string(path).map_err(|e| Error::Input(format!("{name}: {e}")))?;
-        Self::parse(&text, &name)
+        Self::new(text, &name)
     }
 
     /// The table in `text`, of a file called `name` in the messages; blank
     /// lines are skipped.
     pub fn parse(text: &str, name: &str) -> Result<Self, Error> {
+        Self::new(text.to_string(), name)
+    }
+
+    /// [`Table::parse`], keeping `text`.
+    pub fn new(text: String, name: &str) -> Result<Self, Error> {
+        let base = text.as_ptr() as usize;
         let mut lines = text
             .lines()
             .enumerate()
@@ -36,17 +47,29 @@ impl Table {
         let (header_line, header) = lines.next().ok_or_else(|| {
             Error::Input(format!("{name}: the file is empty (expected a header row)"))
         })?;
+        let columns = header
+            .split(',')
+            .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
+            .collect();
+        // Each row's place in the text, from the slice's address.
+        let rows = lines
+            .map(|(line, l)| {
+                let start = l.as_ptr() as usize - base;
+                (line, start..start + l.len())
+            })
+            .collect();
         Ok(Self {
             name: name.to_string(),
             header_line,
-            columns: header
-                .split(',')
-                .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
-                .collect(),
-            rows: lines
-                .map(|(line, l)| (line, l.split(',').map(|f| f.trim().to_string()).collect()))
-                .collect(),
+            columns,
+            rows,
+            text,
         })
+    }
+
+    /// The fields of row `range`, trimmed.
+    fn fields(&self, range: &std::ops::Range<usize>) -> impl Iterator<Item = &str> {
+        self.text[range.clone()].split(',').map(str::trim)
     }
 
     /// An error at file line `line`.
@@ -87,7 +110,10 @@ impl Table {
     /// The given columns (index, name) of every row as finite numbers.
     pub fn numbers(&self, columns: &[(usize, &str)]) -> Result<Vec<Vec<f64>>, Error> {
         let mut out = vec![Vec::with_capacity(self.rows.len()); columns.len()];
-        for (line, fields) in &self.rows {
+        let mut fields = Vec::new();
+        for (line, range) in &self.rows {
+            fields.clear();
+            fields.extend(self.fields(range));
             for (&(col, name), values) in columns.iter().zip(out.iter_mut()) {
                 let field = fields.get(col).ok_or_else(|| {
                     self.error(
@@ -112,7 +138,7 @@ impl Table {
     pub fn blank_or_numbers(&self, col: usize, name: &str) -> Result<Vec<f64>, Error> {
         self.rows
             .iter()
-            .map(|(line, fields)| match fields.get(col).map(String::as_str) {
+            .map(|(line, range)| match self.fields(range).nth(col) {
                 None | Some("") => Ok(f64::NAN),
                 Some(field) => match field.parse::<f64>() {
                     Ok(v) if v.is_finite() => Ok(v),

@@ -222,7 +222,7 @@ pub fn smooth_rigid_pass(
     // is truncated where the prior's velocities dominate P, and on a pass
     // with a wrong vehicle (large innovations) that moved the profile by
     // 16 % of the band RMS.
-    let fits = 3 * line.n * nt * std::mem::size_of::<f64>() <= INVARIANT_RECORDS;
+    let fits = 3 * line.n * nt * std::mem::size_of::<f64>() <= RECORDS;
     let fast = (!options.covariance && kalman.start == Start::Rest && fits && line.invariant())
         .then(|| line.forward_invariant(acc_s, pitch_rate, &x0, &p0))
         .flatten()
@@ -349,24 +349,68 @@ struct DelayLine<'a> {
 /// increment (of variance q; none when the line does not shift).
 struct StepRows {
     shift: bool,
-    vehicle: [Vec<(usize, f64)>; 8],
-    b: Vec<(usize, f64)>,
+    vehicle: [Sparse; 8],
+    b: Sparse,
     q: f64,
 }
 
-/// Samples per block of the covariance filter's backward pass. The
-/// forward pass keeps the filter's state at each block's start (n²
-/// numbers) and nothing per sample; the backward pass filters each block
-/// again from its state for its records (3n numbers a sample). So the
-/// memory is a block's whatever the pass's length (13 MB at n = 53, 50 MB
-/// at n = 257), for a second forward pass over all but the last block;
-/// the numbers are the same, bit for bit.
-const BLOCK: usize = 16_384;
+/// A sparse row of a step's transition, in place (the filter builds three
+/// a sample: on the heap they cost 12 % of it): the eight vehicle columns
+/// and two profile points for each axle now and next.
+#[derive(Clone, Copy)]
+struct Sparse {
+    len: usize,
+    entries: [(usize, f64); 16],
+}
 
-/// The most the invariant filter's records (3n numbers a sample, kept for
-/// the whole pass) may take, bytes; longer passes take the covariance
-/// filter in blocks.
-const INVARIANT_RECORDS: usize = 1 << 28;
+impl Default for Sparse {
+    fn default() -> Self {
+        Self {
+            len: 0,
+            entries: [(0, 0.0); 16],
+        }
+    }
+}
+
+impl Sparse {
+    fn push(&mut self, entry: (usize, f64)) {
+        self.entries[self.len] = entry;
+        self.len += 1;
+    }
+}
+
+impl std::ops::Deref for Sparse {
+    type Target = [(usize, f64)];
+    fn deref(&self) -> &Self::Target {
+        &self.entries[..self.len]
+    }
+}
+
+impl std::ops::DerefMut for Sparse {
+    fn deref_mut(&mut self) -> &mut Self::Target {
+        &mut self.entries[..self.len]
+    }
+}
+
+impl<'a> IntoIterator for &'a Sparse {
+    type Item = &'a (usize, f64);
+    type IntoIter = std::slice::Iter<'a, (usize, f64)>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
+    }
+}
+
+/// The most the records of the backward pass (3n numbers a sample) may
+/// take, bytes. The covariance filter's pass goes in blocks that fit: the
+/// forward pass keeps the filter's state at each block's start (n²
+/// numbers) and nothing per sample, and the backward pass filters each
+/// block but the last again from its state for its records. So the
+/// memory is bounded whatever the pass's length (a block is 100 000
+/// samples at n = 53), for a second forward pass over all but the last
+/// block; the numbers are the same, bit for bit. The invariant filter
+/// keeps its records for the whole pass: longer passes take the
+/// covariance filter.
+const RECORDS: usize = 1 << 27;
 
 /// What the backward pass needs of each sample from `first` on.
 struct Record {
@@ -525,8 +569,8 @@ impl<'a> DelayLine<'a> {
     }
 
     /// The covariance filter over the pass from the prior (x0, P0), then
-    /// the backward pass: O(n²) a sample, for any pass, in blocks of
-    /// [`BLOCK`] samples.
+    /// the backward pass: O(n²) a sample, for any pass, in blocks whose
+    /// records fit [`RECORDS`].
     fn filter_and_smooth(
         &self,
         acc_s: &[f64],
@@ -535,7 +579,8 @@ impl<'a> DelayLine<'a> {
         p0: &[f64],
         with_std: bool,
     ) -> Result<Backward, KalmanError> {
-        self.filter_and_smooth_in(acc_s, pitch_rate, x0, p0, with_std, BLOCK)
+        let block = RECORDS / (3 * self.n * std::mem::size_of::<f64>());
+        self.filter_and_smooth_in(acc_s, pitch_rate, x0, p0, with_std, block.max(1))
     }
 
     /// [`DelayLine::filter_and_smooth`] in blocks of `block` samples.
@@ -696,8 +741,8 @@ impl<'a> DelayLine<'a> {
             (9, self.rear_weights(k), false),
             (11, self.rear_weights(k + 1), true),
         ];
-        let mut vehicle: [Vec<(usize, f64)>; 8] = Default::default();
-        let mut b = Vec::with_capacity(9);
+        let mut vehicle = [Sparse::default(); 8];
+        let mut b = Sparse::default();
         for (r, row) in vehicle.iter_mut().enumerate() {
             for c in 0..8 {
                 if d[(r, c)] != 0.0 {
@@ -914,10 +959,9 @@ impl<'a> DelayLine<'a> {
     }
 
     /// The two measurements of sample k one after the other (R is
-    /// diagonal, so this is the joint update), each in Joseph form through
-    /// its rank-1 structure: scalar innovation variances stay positive
-    /// where a 2×2 one loses definiteness to round-off. None if one does
-    /// not.
+    /// diagonal, so this is the joint update), each a rank-1 downdate:
+    /// scalar innovation variances stay positive where a 2×2 one loses
+    /// definiteness to round-off. None if one does not.
     fn update(
         &self,
         k: usize,
@@ -929,9 +973,13 @@ impl<'a> DelayLine<'a> {
         let n = self.n;
         for (m, z) in z.into_iter().enumerate() {
             let hm = self.h_row(m);
-            let row_h =
-                |p: &[f64], i: usize| -> f64 { hm.iter().map(|&(c, h)| p[i * n + c] * h).sum() };
-            let ph: Vec<f64> = (0..n).map(|i| row_h(p, i)).collect();
+            // P hᵀ from P's rows c (P is symmetric bitwise): contiguous.
+            let mut ph = vec![0.0; n];
+            for &(c, h) in &hm {
+                for (o, pc) in ph.iter_mut().zip(&p[c * n..(c + 1) * n]) {
+                    *o += pc * h;
+                }
+            }
             let r_m = self.model.r[(m, m)];
             let s_m = hm.iter().map(|&(c, h)| h * ph[c]).sum::<f64>() + r_m;
             if !(s_m.is_finite() && s_m > 0.0) {
@@ -942,13 +990,15 @@ impl<'a> DelayLine<'a> {
             for (xi, g) in x.iter_mut().zip(&gain) {
                 *xi += g * nu;
             }
-            // (I − k h) P (I − k h)ᵀ + r k kᵀ in one pass: with
-            // (P hᵀ)ᵢ = phᵢ and h P hᵀ = s − r it is P − k phᵀ − ph kᵀ
-            // + s k kᵀ, symmetric entry by entry as written.
-            for (i, row) in p.chunks_exact_mut(n).enumerate() {
-                let (gi, phi) = (gain[i], ph[i]);
-                for ((pij, gj), phj) in row.iter_mut().zip(&gain).zip(&ph) {
-                    *pij -= gi * phj + phi * gj - s_m * (gi * gj);
+            // (I − k h) P (I − k h)ᵀ + r k kᵀ with the optimal gain
+            // k = ph / s (ph = P hᵀ) is P − ph phᵀ / s: written so, each
+            // entry is symmetric bitwise ((phᵢ phⱼ) / s), at 3 flops where
+            // the expanded Joseph form took 5 (and mirroring half of it
+            // cost more than the flops it saved: strided stores).
+            let inv_s = 1.0 / s_m;
+            for (row, &phi) in p.chunks_exact_mut(n).zip(&ph) {
+                for (pij, &phj) in row.iter_mut().zip(&ph) {
+                    *pij -= (phi * phj) * inv_s;
                 }
             }
             if let Some(r) = record.as_deref_mut() {
@@ -1026,6 +1076,8 @@ impl<'a> DelayLine<'a> {
                 return Ok(Backward { y, var, bias });
             }
             if record.as_ref().is_none_or(|r| k < r.first) {
+                // One block's records at a time.
+                drop(record.take());
                 record = Some(next()?);
             }
             let r = record.as_ref().expect("just fetched");
