@@ -144,7 +144,7 @@ fn pass(
         };
         let p =
             smooth_rigid_pass(vehicle, 0.5, kalman, &pass, 0.0, RigidOptions::default()).unwrap();
-        // The default line, a point every 6 cm: the covariance filter.
+        // The default line, a point every 8 cm: the covariance filter.
         assert_eq!(p.filter, RigidFilter::Covariance);
         // From the front axle's start, as `estimate` writes it: the points
         // under the car at the start only the rear axle has seen.

@@ -127,8 +127,9 @@ pub struct RawRun {
     pub estimator: Vec<[f64; 5]>,
 }
 
-/// Shows a bar only once a run has lasted a second, and never when quiet.
-struct Progress {
+/// Shows a bar only once a run has lasted a second, never when quiet, and
+/// never on a stderr that is not a terminal (indicatif's stderr target).
+pub(crate) struct Progress {
     bar: ProgressBar,
     enabled: bool,
     shown: bool,
@@ -136,11 +137,19 @@ struct Progress {
 }
 
 impl Progress {
-    fn new(total: usize, enabled: bool, label: &str) -> Self {
+    pub(crate) fn new(total: usize, enabled: bool, label: &str) -> Self {
+        Self::with_template(
+            total,
+            enabled,
+            label,
+            "{msg:>8} [{bar:40}] {pos}/{len} steps ({eta})",
+        )
+    }
+
+    /// A bar of `total` units drawn with indicatif's `template`.
+    pub(crate) fn with_template(total: usize, enabled: bool, label: &str, template: &str) -> Self {
         let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::hidden());
-        if let Ok(style) =
-            ProgressStyle::with_template("{msg:>8} [{bar:40}] {pos}/{len} steps ({eta})")
-        {
+        if let Ok(style) = ProgressStyle::with_template(template) {
             bar.set_style(style.progress_chars("=> "));
         }
         bar.set_message(label.to_string());
@@ -156,6 +165,11 @@ impl Progress {
         if !k.is_multiple_of(128) {
             return;
         }
+        self.set(k);
+    }
+
+    /// Position `k` of the total.
+    pub(crate) fn set(&mut self, k: usize) {
         if self.enabled && !self.shown && self.start.elapsed() > Duration::from_secs(1) {
             self.bar.set_draw_target(ProgressDrawTarget::stderr());
             self.shown = true;
@@ -163,7 +177,7 @@ impl Progress {
         self.bar.set_position(k as u64);
     }
 
-    fn finish(self) {
+    pub(crate) fn finish(self) {
         self.bar.finish_and_clear();
     }
 }

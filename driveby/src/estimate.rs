@@ -11,13 +11,14 @@ use std::path::{Path, PathBuf};
 use driveby_core::band::{band_pass, observable, rms, BAND, OBSERVABLE_CUT};
 use driveby_core::inverse::estimate_profile;
 use driveby_core::kalman::{
-    smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidFilter, RigidOptions,
-    Start, RIGID_NOISE_FLOOR,
+    smooth_profile_pass, smooth_rigid_pass_reporting, BiasPrior, KalmanParams, RigidFilter,
+    RigidOptions, Start, RIGID_NOISE_FLOOR,
 };
 use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
 use serde::Serialize;
 
+use crate::cosim::Progress;
 use crate::estimation::{Method, KALMAN_GAMMA, KALMAN_Y_START, ROAD_PRIOR, TRACK_PRIOR};
 use crate::output::{write_texts_together, write_together};
 use crate::plot::{Figure, Panel, Series};
@@ -135,6 +136,10 @@ pub struct EstimateOptions {
     /// dynamic loads part them (3–6e-5 m on FRA classes 5–4) and the
     /// per-wheel profiles do better.
     pub joint_axles: bool,
+    /// A progress bar on a terminal's stderr for a pass that takes more
+    /// than a second (not with `--quiet`, nor when stderr is piped).
+    #[serde(skip)]
+    pub progress: bool,
 }
 
 /// The default spacing of the output grid, m (`--grid`).
@@ -170,6 +175,7 @@ impl EstimateOptions {
             direct_y_start: (0.0, 0.0),
             with_std: true,
             joint_axles: false,
+            progress: false,
         }
     }
 }
@@ -394,15 +400,23 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
                 with_std: o.with_std,
                 ..RigidOptions::default()
             };
-            let p = smooth_rigid_pass(
+            let mut bar = Progress::with_template(
+                1000,
+                o.progress,
+                "estimate",
+                "{msg} [{bar:40}] {percent} % ({eta})",
+            );
+            let p = smooth_rigid_pass_reporting(
                 o.params,
                 KALMAN_GAMMA,
                 kalman,
                 &rp,
                 KALMAN_Y_START[0],
                 options,
+                &mut |f| bar.set((f * 1000.0) as usize),
             )
             .map_err(|e| fail("kalman rigid-road smoother")(e.to_string()))?;
+            bar.finish();
             entry = Some(p.start);
             joint_filter = Some(match p.filter {
                 RigidFilter::Invariant { rank } => format!("invariant (rank {rank})"),

@@ -223,6 +223,7 @@ pub fn field(
         sensor_offset: 0.0,
         with_std: true,
         joint_axles: false,
+        progress: false,
     };
     let runs = [
         ("joint kalman (bias states)", base),

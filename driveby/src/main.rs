@@ -436,6 +436,7 @@ fn estimate_options(cli: &Cli, surface: Surface) -> Result<EstimateOptions, Erro
         with_std: !cli.no_std,
         joint_axles: cli.joint_axles,
         sensor_offset: cli.sensor_offset,
+        progress: !cli.quiet,
     })
 }
 

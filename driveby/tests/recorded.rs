@@ -210,7 +210,7 @@ fn estimate_a_recorded_pass() {
     assert_eq!(json["noise_acc"][1], "estimated_from_the_data");
     assert!((noise / 0.01 - 1.0).abs() < 0.1, "{noise}");
     assert!(est.join("field.pass.png").is_file() && est.join("field.pass.svg").is_file());
-    // The default line (a point every 6 cm at 20 m/s and 1 kHz, not every
+    // The default line (a point every 8 cm at 20 m/s and 1 kHz, not every
     // sample's) takes the covariance filter, with the two bias states.
     assert_eq!(json["joint_filter"], "covariance");
     // The default entry prior found the simulation's start at rest.

@@ -58,8 +58,8 @@ use lag::*;
 pub(crate) use model::Model;
 pub use offline::{smooth_profile, smooth_profile_pass, Smoothed};
 pub use rigid::{
-    smooth_rigid_pass, smooth_rigid_road, RigidFilter, RigidOptions, RigidPass, RigidProfile,
-    LINE_SPACING, RIGID_NOISE_FLOOR,
+    smooth_rigid_pass, smooth_rigid_pass_reporting, smooth_rigid_road, RigidFilter, RigidOptions,
+    RigidPass, RigidProfile, LINE_SPACING, RIGID_NOISE_FLOOR,
 };
 pub use streaming::{KalmanEstimate, KalmanEstimator, KalmanTrial};
 

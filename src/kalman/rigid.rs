@@ -102,11 +102,15 @@ pub fn smooth_rigid_road(
 }
 
 /// The least spacing of the joint smoother's profile points by default,
-/// m: 20 points on the band's shortest wave (1 m). Every sample's point
+/// m: 12 points on the band's shortest wave (1 m). Every sample's point
 /// (2 cm at 20 m/s and 1 kHz) gave the same band errors to 0.01 % on the
-/// real record and on generated roads, at (2 cm / 6 cm)² of the cost; 10
-/// cm began to show on noise-free passes (0.052 → 0.064 %).
-pub const LINE_SPACING: f64 = 0.05;
+/// real record's seven passes (at 5, 8, 10 and 25 cm alike) and on the
+/// generated roads of `tests/field.rs` with noise; noise-free, 0.052 %
+/// every sample's, 0.051 % at 5 cm, 0.055 % at 8 cm, 0.064 % at 10 cm.
+/// At 20 m/s and 1 kHz a point every 4 samples: the road car's line is
+/// 33 points where every sample's is 125, the filter about a tenth of the
+/// cost (O(n²), n = 10 + the line).
+pub const LINE_SPACING: f64 = 0.08;
 
 /// What [`smooth_rigid_pass`] returns beyond the profile (the biases it
 /// models are `kalman.bias`), and how.
@@ -164,6 +168,20 @@ pub fn smooth_rigid_pass(
     pass: &RigidPass,
     y_start: f64,
     options: RigidOptions,
+) -> Result<RigidProfile, KalmanError> {
+    smooth_rigid_pass_reporting(params, gamma, kalman, pass, y_start, options, &mut |_| {})
+}
+
+/// [`smooth_rigid_pass`], telling `progress` the fraction of the work done
+/// (0 to 1, a few hundred times over a long pass: a terminal's bar).
+pub fn smooth_rigid_pass_reporting(
+    params: HalfCarParams,
+    gamma: f64,
+    kalman: KalmanParams,
+    pass: &RigidPass,
+    y_start: f64,
+    options: RigidOptions,
+    progress: &mut dyn FnMut(f64),
 ) -> Result<RigidProfile, KalmanError> {
     let (acc_s, pitch_rate) = (pass.acc_s, pass.pitch_rate);
     let nt = acc_s.len();
@@ -233,7 +251,7 @@ pub fn smooth_rigid_pass(
     let (smoothed, filter) = match fast {
         Some((rank, smoothed)) => (smoothed, RigidFilter::Invariant { rank }),
         None => (
-            line.filter_and_smooth(acc_s, pitch_rate, &x0, &p0, options.with_std)?,
+            line.filter_and_smooth(acc_s, pitch_rate, &x0, &p0, options.with_std, progress)?,
             RigidFilter::Covariance,
         ),
     };
@@ -578,12 +596,14 @@ impl<'a> DelayLine<'a> {
         x0: &[f64],
         p0: &[f64],
         with_std: bool,
+        progress: &mut dyn FnMut(f64),
     ) -> Result<Backward, KalmanError> {
         let block = RECORDS / (3 * self.n * std::mem::size_of::<f64>());
-        self.filter_and_smooth_in(acc_s, pitch_rate, x0, p0, with_std, block.max(1))
+        self.filter_and_smooth_in(acc_s, pitch_rate, x0, p0, with_std, block.max(1), progress)
     }
 
     /// [`DelayLine::filter_and_smooth`] in blocks of `block` samples.
+    #[allow(clippy::too_many_arguments)]
     fn filter_and_smooth_in(
         &self,
         acc_s: &[f64],
@@ -592,10 +612,21 @@ impl<'a> DelayLine<'a> {
         p0: &[f64],
         with_std: bool,
         block: usize,
+        progress: &mut dyn FnMut(f64),
     ) -> Result<Backward, KalmanError> {
         let nt = acc_s.len();
         let starts: Vec<usize> = (1..nt.max(1)).step_by(block).collect();
         let end = |a: usize| (a + block).min(nt);
+        // Work in samples: the forward pass, the blocks filtered again, the
+        // backward pass.
+        let again = starts.last().map_or(0, |&a| a.saturating_sub(1));
+        let work = (2 * nt + again).max(1) as f64;
+        let done = std::cell::Cell::new(0usize);
+        let progress = std::cell::RefCell::new(progress);
+        let tell = |samples: usize| {
+            done.set(done.get() + samples);
+            (progress.borrow_mut())(done.get() as f64 / work);
+        };
         let (mut x, mut p) = (x0.to_vec(), p0.to_vec());
         let mut states = Vec::with_capacity(starts.len());
         let mut last = None;
@@ -616,6 +647,7 @@ impl<'a> DelayLine<'a> {
                 states.push((a, x.clone(), p.clone()));
                 self.filter_range(acc_s, pitch_rate, a, end(a), &mut x, &mut p, None)?;
             }
+            tell(end(a) - a);
         }
         // The blocks newest first: the last one as filtered, the others
         // filtered again from their states.
@@ -624,6 +656,7 @@ impl<'a> DelayLine<'a> {
                 return Ok(record);
             }
             let (a, mut x, mut p) = states.pop().expect("a block per sample");
+            tell(end(a) - a);
             let mut record = Record::new(a, end(a), self.n);
             self.filter_range(
                 acc_s,
@@ -636,7 +669,9 @@ impl<'a> DelayLine<'a> {
             )?;
             Ok(record)
         };
-        self.smooth(nt, next, x0, p0, with_std)
+        let smoothed = self.smooth(nt, next, x0, p0, with_std, &tell);
+        (progress.borrow_mut())(1.0);
+        smoothed
     }
 
     /// The covariance filter's forward pass with every sample's record.
@@ -1036,6 +1071,7 @@ impl<'a> DelayLine<'a> {
         x0: &[f64],
         p0: &[f64],
         with_std: bool,
+        tell: &dyn Fn(usize),
     ) -> Result<Backward, KalmanError> {
         let (n, np) = (self.n, self.np);
         let mut record: Option<Record> = None;
@@ -1074,6 +1110,9 @@ impl<'a> DelayLine<'a> {
                     }
                 }
                 return Ok(Backward { y, var, bias });
+            }
+            if k.is_multiple_of(8192) {
+                tell(8192);
             }
             if record.as_ref().is_none_or(|r| k < r.first) {
                 // One block's records at a time.

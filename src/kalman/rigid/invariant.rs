@@ -566,7 +566,7 @@ mod tests {
         let forward = line.forward_invariant(&acc, &rate, &x0, &p0).unwrap();
         let fast = line.smooth_invariant(&forward, &x0, &p0, false).y;
         let dense = line
-            .filter_and_smooth(&acc, &rate, &x0, &p0, false)
+            .filter_and_smooth(&acc, &rate, &x0, &p0, false, &mut |_| {})
             .unwrap();
         let front = |y: &[f64]| y[line.np - 1..].to_vec();
         let (fast_err, rms) = band_error(&x, &front(&fast), &truth, 0.02, BAND).unwrap();
@@ -861,7 +861,7 @@ mod tests {
         };
         assert_eq!(run(&x, every_sample), RigidFilter::Invariant { rank: 4 });
         assert_eq!(run(&x, std), RigidFilter::Invariant { rank: 4 });
-        // The default line (a point every 6 cm here, not every sample's) is
+        // The default line (a point every 8 cm here, not every sample's) is
         // not the time-invariant model.
         assert_eq!(run(&x, RigidOptions::default()), RigidFilter::Covariance);
         assert_eq!(run(&x, forced), RigidFilter::Covariance);
@@ -915,7 +915,7 @@ mod tests {
         let line = DelayLine::new(HalfCarParams::ROAD, 0.5, kalman, &pass, 0.05).unwrap();
         let (x0, p0) = line.prior(0.0).unwrap();
         let run = |block| {
-            line.filter_and_smooth_in(&acc, &rate, &x0, &p0, true, block)
+            line.filter_and_smooth_in(&acc, &rate, &x0, &p0, true, block, &mut |_| {})
                 .unwrap()
         };
         let (whole, blocks) = (run(usize::MAX / 2), run(700));
