@@ -10,8 +10,8 @@ use driveby_core::coupled::{Coupled, CoupledParams};
 use driveby_core::halfcar::{simulate_rigid, HalfCar, HalfCarParams};
 use driveby_core::inverse::DirectInverse;
 use driveby_core::kalman::{
-    smooth_profile, smooth_rigid_pass, smooth_rigid_road, BiasPrior, KalmanEstimator, KalmanParams,
-    RigidFilter, RigidOptions, RigidPass,
+    smooth_profile, smooth_rigid_pass, BiasPrior, KalmanEstimator, KalmanParams, RigidFilter,
+    RigidOptions, RigidPass,
 };
 use driveby_core::road::RoadSpec;
 use driveby_core::track::{Track, TrackParams};
@@ -71,15 +71,10 @@ fn benches(c: &mut Criterion) {
             )
         })
     });
-    c.bench_function("kalman_rigid_road_5000_samples", |b| {
-        b.iter(|| {
-            black_box(
-                smooth_rigid_road(p, 0.5, KalmanParams::default(), 1e-3, &acc, &rate, 0.0).unwrap(),
-            )
-        })
-    });
     // The same pass through the covariance filter, and through the
-    // invariant one with `driveby estimate`'s bias prior (rank 6, not 4).
+    // invariant one with `driveby estimate`'s bias prior (rank 6, not 4),
+    // on the line of every sample's point (n = 257); and on the default
+    // line, a point every 8 cm (the covariance filter, n = 72).
     let x: Vec<f64> = (0..N).map(|k| 0.02 * k as f64).collect();
     let pass = RigidPass {
         dt: 1e-3,
@@ -87,13 +82,17 @@ fn benches(c: &mut Criterion) {
         acc_s: &acc,
         pitch_rate: &rate,
     };
+    let every_sample = RigidOptions {
+        line_spacing: 0.0,
+        ..RigidOptions::default()
+    };
     let covariance = RigidOptions {
         covariance: true,
-        ..RigidOptions::default()
+        ..every_sample
     };
     let with_std = RigidOptions {
         with_std: true,
-        ..RigidOptions::default()
+        ..every_sample
     };
     let biased = KalmanParams {
         bias: BiasPrior {
@@ -106,6 +105,12 @@ fn benches(c: &mut Criterion) {
     };
     for (name, kalman, options, rank) in [
         (
+            "kalman_rigid_road_5000_samples",
+            KalmanParams::default(),
+            every_sample,
+            Some(4),
+        ),
+        (
             "kalman_rigid_road_covariance_5000_samples",
             KalmanParams::default(),
             covariance,
@@ -114,8 +119,23 @@ fn benches(c: &mut Criterion) {
         (
             "kalman_rigid_road_biased_5000_samples",
             biased,
-            RigidOptions::default(),
+            every_sample,
             Some(6),
+        ),
+        (
+            "kalman_rigid_road_default_line_5000_samples",
+            biased,
+            RigidOptions::default(),
+            None,
+        ),
+        (
+            "kalman_rigid_road_default_line_std_5000_samples",
+            biased,
+            RigidOptions {
+                with_std: true,
+                ..RigidOptions::default()
+            },
+            None,
         ),
         (
             "kalman_rigid_road_biased_std_5000_samples",

@@ -15,6 +15,7 @@ cargo build --profile dist --quiet -p driveby
 cargo build --profile dist --quiet --features baseline --example baseline
 cargo build --profile dist --quiet --example long_line
 cargo build --profile dist --quiet -p fmu-halfcar --example prof_api
+cargo build --profile dist --quiet --example bus_ride
 work=$(mktemp -d)
 target/dist/examples/baseline 5 plain > "$work/baseline_plain.json"
 target/dist/examples/baseline 100 > "$work/baseline.json"
@@ -32,6 +33,17 @@ done
 target/dist/driveby track --quiet --fmu-dir "$fmu_dir" --out "$work/long" \
   --track-length 10000 --x-start 20 --x-end 9970 --window 30
 .venv/bin/python benchmarks/fleet.py "$work/fleet" > "$work/fleet.json" 2>/dev/null
+# Real rides: a bus's 5 km and 50 km at 1 kHz (a stop every kilometre, the
+# recorder started in motion) through `driveby estimate`, user CPU and
+# peak memory of each run (one Python parent per run: its children's rusage).
+for km in 5 50; do
+  target/dist/examples/bus_ride "$km" "$work/ride$km.csv" > "$work/ride$km.json"
+  for std in no-std std; do
+    flag=$([ "$std" = no-std ] && echo --no-std || true)
+    python3 -c 'import json,resource,subprocess,sys; subprocess.run(sys.argv[1:],check=True); r=resource.getrusage(resource.RUSAGE_CHILDREN); print(json.dumps({"user_s": r.ru_utime, "max_rss_kb": r.ru_maxrss}))' \
+      target/dist/driveby estimate "$work/ride$km.csv" --quiet $flag --out "$work/ride$km-$std" > "$work/ride$km-$std.run.json"
+  done
+done
 for i in 1 2 3 4 5; do
   /usr/bin/env python3 -c 'import time,subprocess,sys; t=time.perf_counter(); subprocess.run(sys.argv[1:],check=True); print(time.perf_counter()-t)' \
     target/dist/driveby all --quiet --fmu-dir "$fmu_dir" --out "$work/all" >> "$work/walls.txt"
@@ -73,6 +85,10 @@ rows = [
     ("Joint rigid-road smoother, covariance filter (n = 257), per sample", med("kalman_rigid_road_covariance_5000_samples") / 4999, 2 * 257 * (104 + 257) + 8 * 257 * 257 + 6 * 257, ""),
     ("Joint rigid-road smoother, invariant filter (rank 4, no biases), per sample", med("kalman_rigid_road_5000_samples") / 4999, 17 * 257 + 10 * 257 * 4 + 208 * 5, "<= 20 us"),
     ("Joint rigid-road smoother, invariant filter (rank 6, biases), per sample", med("kalman_rigid_road_biased_5000_samples") / 4999, 17 * 257 + 10 * 257 * 6 + 208 * 7, "<= 20 us"),
+    # The default line: a point every 8 cm, n = 8 + 62 + 2 (the covariance
+    # filter's predict 2n(8·13) + n², its two downdates 2·3n², the backward pass 6n).
+    ("Joint rigid-road smoother, default line (8 cm, n = 72, biases), covariance filter, per sample", med("kalman_rigid_road_default_line_5000_samples") / 4999, 2 * 72 * 104 + 72 * 72 + 6 * 72 * 72 + 6 * 72, "<= 20 us"),
+    ("Joint rigid-road smoother with y_std, default line (8 cm, n = 72, biases), per sample", med("kalman_rigid_road_default_line_std_5000_samples") / 4999, 2 * 72 * 104 + 72 * 72 + 6 * 72 * 72 + 6 * 72 + 6 * 72 * 72 + 208 * 72, ""),
     # With y_std, the backward pass's Λ (n × n) per sample: one pass of
     # three dot products a row (Λ K, Λ L r) 6 n², X = Λ V 2 n · 104; the
     # line's shift is a copy. The covariance filter's two scalar updates
@@ -224,6 +240,33 @@ L += [
 ]
 for label, wall in fl["walls_s"].items():
     L.append(f"| {label} | {wall:.1f} s | {fl['passes'] / wall:.2f} | {fl['samples'] / wall:.0f} |")
+L += [
+    "",
+    "## 7. Real rides through `driveby estimate` (`examples/bus_ride.rs`)",
+    "",
+    "A bus's ride as fleets record it: the road half-car at 1 kHz over an ISO 8608 class A road, 20 m/s,",
+    "a stop every kilometre (braking at 5 m/s², 8 s standing, pulling away at 3 m/s²), the recorder",
+    "started in motion, noisy biased sensors; the default options (the joint smoother, the stationary",
+    "entry detected, the line a point every 8 cm). User CPU of the whole run (reading, estimating, writing",
+    "the CSV, the JSON and the figures), one core, and its peak memory:",
+    "",
+    "| ride | samples | stops | options | user CPU | per sample | CPU-hours for 3e10 samples | peak memory |",
+    "|---|---|---|---|---|---|---|---|",
+]
+os.makedirs("docs/bench-records", exist_ok=True)
+for km in (5, 50):
+    ride = json.load(open(f"{work}/ride{km}.json"))
+    for std, label in (("no-std", "`--no-std`"), ("std", "default (with `y_std`)")):
+        run = json.load(open(f"{work}/ride{km}-{std}.run.json"))
+        est = json.load(open(f"{work}/ride{km}-{std}/ride{km}.json"))
+        us = run["user_s"] / ride["samples"] * 1e6
+        hours = us * 1e-6 * 3e10 / 3600
+        mb = run["max_rss_kb"] / 1024
+        L.append(f"| {ride['km']:.1f} km | {ride['samples']} | {len(est['stops'])} | {label} | {run['user_s']:.1f} s | {us:.1f} us | {hours:.0f} | {mb:.0f} MB |")
+        # The README's fleet figures, from here (scripts/tables.py reads them).
+        for key, v in ((f"bench_ride{km}_{std}_us", f"{us:.1f} us"), (f"bench_ride{km}_{std}_hours", f"{hours:.0f}"),
+                       (f"bench_ride{km}_{std}_mb", f"{mb:.0f} MB")):
+            open(f"docs/bench-records/{key}", "w").write(v + "\n")
 L.append("")
 open("docs/benchmarks.md", "w").write("\n".join(L))
 print("\n".join(L))

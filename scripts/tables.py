@@ -6,7 +6,7 @@
 
 DIR holds one file per measured value, written by the tests (Rust: the
 `measured` crate; pytest: conftest's `record`) when DRIVEBY_MEASURED names
-it. docs/tables.toml lists the tables: each row's cells may name records as
+it; docs/bench-records holds the benchmarks' (scripts/bench.sh). docs/tables.toml lists the tables: each row's cells may name records as
 {key}. A table stands in the README between `<!-- table:NAME -->` and
 `<!-- /table:NAME -->`; a figure in the prose between `<!-- value:KEY -->` and
 `<!-- /value -->`. A missing record, or a README that differs from what the
@@ -46,9 +46,14 @@ def main():
         sys.exit(__doc__.strip().splitlines()[2].strip())
     folder, write = sys.argv[1], len(sys.argv) == 3
     records = {}
-    if os.path.isdir(folder):
-        for name in os.listdir(folder):
-            with open(os.path.join(folder, name)) as f:
+    # The benchmarks' figures (scripts/bench.sh writes them with
+    # docs/benchmarks.md), beside the tests'.
+    bench = os.path.join(TOP, "docs", "bench-records")
+    for base in (bench, folder):
+        if not os.path.isdir(base):
+            continue
+        for name in os.listdir(base):
+            with open(os.path.join(base, name)) as f:
                 records[name] = f.read().strip()
     with open(os.path.join(TOP, "docs", "tables.toml"), "rb") as f:
         tables = tomllib.load(f)["table"]

@@ -4,7 +4,9 @@
 use driveby_core::band::{band_error, BAND};
 use driveby_core::halfcar::{simulate_rigid, HalfCarParams};
 use driveby_core::inverse::estimate_profile;
-use driveby_core::kalman::{smooth_profile, smooth_rigid_road, KalmanEstimator, KalmanParams};
+use driveby_core::kalman::{
+    smooth_profile, smooth_rigid_pass, KalmanEstimator, KalmanParams, RigidOptions, RigidPass,
+};
 use driveby_core::road::{white_noise, RoadSpec};
 
 use measured::{record, sci};
@@ -225,7 +227,28 @@ fn joint_rigid_road_smoother_beats_the_per_axle_one() {
             (noisy(&case.acc, na, 11), noisy(&case.rate, nr, 12))
         };
         let k = kalman(na, nr);
-        let joint = smooth_rigid_road(HalfCarParams::ROAD, 0.5, k, DT, &acc, &rate, 0.0).unwrap();
+        // Noise-free, the model's own data: every sample a point of the
+        // line, so the model is exact (the default line, a point every
+        // 8 cm, interpolates the profile between them: 1.2e-6 m here).
+        let options = RigidOptions {
+            line_spacing: if noise_free {
+                0.0
+            } else {
+                RigidOptions::default().line_spacing
+            },
+            ..RigidOptions::default()
+        };
+        let x: Vec<f64> = (0..acc.len()).map(|i| i as f64 * SPEED * DT).collect();
+        let pass = RigidPass {
+            dt: DT,
+            x_front: &x,
+            acc_s: &acc,
+            pitch_rate: &rate,
+        };
+        let joint: Vec<(f64, f64)> =
+            smooth_rigid_pass(HalfCarParams::ROAD, 0.5, k, &pass, 0.0, options)
+                .unwrap()
+                .axles;
         let (err, truth) = band_errors(&case, &joint);
         let (per_axle, _) = band_errors(&case, &smoothed(&case, k, &acc, &rate));
         eprintln!(

@@ -107,9 +107,9 @@ pub fn smooth_rigid_road(
 /// real record's seven passes (at 5, 8, 10 and 25 cm alike) and on the
 /// generated roads of `tests/field.rs` with noise; noise-free, 0.052 %
 /// every sample's, 0.051 % at 5 cm, 0.055 % at 8 cm, 0.064 % at 10 cm.
-/// At 20 m/s and 1 kHz a point every 4 samples: the road car's line is
-/// 33 points where every sample's is 125, the filter about a tenth of the
-/// cost (O(n²), n = 10 + the line).
+/// At 20 m/s and 1 kHz a point every 4 samples: the road car's line
+/// (4.75 m) is about 62 points where every sample's is 247, the filter
+/// about a thirteenth of the cost (O(n²), n = 10 + the line).
 pub const LINE_SPACING: f64 = 0.08;
 
 /// What [`smooth_rigid_pass`] returns beyond the profile (the biases it
