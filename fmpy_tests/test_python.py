@@ -117,15 +117,15 @@ def test_estimate_recovers_the_simulated_road(simulated):
 
 def test_estimate_without_std_gives_the_same_profile(simulated):
     """with_std=False skips the variance's O(n²) pass: the same profile bit
-    for bit (the same filter and adjoint), y_std NaN, on the invariant
-    filter (the simulated pass is at constant speed)."""
+    for bit (the same filter and adjoint), y_std NaN, on the covariance
+    filter of the default line (a point every 8 cm, not every sample's)."""
     p = simulated
     args = (p["time"], p["acc_s"], p["pitch_rate"], p["speed"])
     full = driveby.estimate(*args)
     lean = driveby.estimate(*args, with_std=False)
     assert np.array_equal(full["y"], lean["y"])
     assert np.all(np.isnan(lean["y_std"])) and np.all(np.isfinite(full["y_std"]))
-    assert full["summary"]["joint_filter"] == "invariant (rank 6)"
+    assert full["summary"]["joint_filter"] == "covariance"
     assert lean["summary"]["options"]["with_std"] is False
 
 
