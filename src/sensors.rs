@@ -372,6 +372,20 @@ pub struct Measured {
     pub y_true: Vec<(f64, f64)>,
 }
 
+impl Measured {
+    /// The samples at indices `keep` (increasing), as a pass of their own.
+    pub fn samples(&self, keep: &[usize]) -> Measured {
+        let pick = |v: &[f64]| keep.iter().map(|&k| v[k]).collect();
+        Measured {
+            t: pick(&self.t),
+            x_front: pick(&self.x_front),
+            acc_s: pick(&self.acc_s),
+            pitch_rate: pick(&self.pitch_rate),
+            y_true: keep.iter().map(|&k| self.y_true[k]).collect(),
+        }
+    }
+}
+
 impl Sensors {
     /// The samples the sensors give of the fine truth, sensor period `dt`.
     pub fn measure(&self, pass: &FinePass, dt: f64) -> Result<Measured, SensorError> {

@@ -87,14 +87,7 @@ fn sensed_pass(
     let keep: Vec<usize> = (0..m.t.len())
         .filter(|&k| m.x_front[k] - vehicle.wheelbase() >= from && m.x_front[k] <= to)
         .collect();
-    let pick = |v: &[f64]| keep.iter().map(|&k| v[k]).collect::<Vec<f64>>();
-    Measured {
-        t: pick(&m.t),
-        x_front: pick(&m.x_front),
-        acc_s: pick(&m.acc_s),
-        pitch_rate: pick(&m.pitch_rate),
-        y_true: keep.iter().map(|&k| m.y_true[k]).collect(),
-    }
+    m.samples(&keep)
 }
 
 fn rigid(m: &Measured) -> RigidPass<'_> {

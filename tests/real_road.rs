@@ -419,17 +419,7 @@ fn moving(m: &Measured, est: &[f64]) -> (Measured, Vec<f64>) {
     let keep: Vec<usize> = (0..m.t.len())
         .filter(|&k| k == 0 || m.x_front[k] > m.x_front[k - 1])
         .collect();
-    let pick = |v: &[f64]| keep.iter().map(|&k| v[k]).collect::<Vec<f64>>();
-    (
-        Measured {
-            t: pick(&m.t),
-            x_front: pick(&m.x_front),
-            acc_s: pick(&m.acc_s),
-            pitch_rate: pick(&m.pitch_rate),
-            y_true: keep.iter().map(|&k| m.y_true[k]).collect(),
-        },
-        pick(est),
-    )
+    (m.samples(&keep), keep.iter().map(|&k| est[k]).collect())
 }
 
 #[test]

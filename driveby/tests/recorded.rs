@@ -160,21 +160,25 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
 
 /// `driveby field`'s pass (biased noisy sensors) written into `dir`.
 fn field_pass(dir: &Path) -> PathBuf {
-    let o = driveby(
-        &[
-            "field",
-            "--quiet",
-            "--noise-acc",
-            "0.01",
-            "--noise-pitch-rate",
-            "1e-4",
-            "--bias-acc",
-            "0.05",
-            "--bias-pitch-rate",
-            "5e-4",
-        ],
-        dir,
-    );
+    field_pass_with(dir, &[])
+}
+
+/// [`field_pass`] with more of `field`'s options.
+fn field_pass_with(dir: &Path, more: &[&str]) -> PathBuf {
+    let mut args = vec![
+        "field",
+        "--quiet",
+        "--noise-acc",
+        "0.01",
+        "--noise-pitch-rate",
+        "1e-4",
+        "--bias-acc",
+        "0.05",
+        "--bias-pitch-rate",
+        "5e-4",
+    ];
+    args.extend_from_slice(more);
+    let o = driveby(&args, dir);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     dir.join("field.pass.csv")
 }
@@ -481,25 +485,7 @@ fn a_pass_with_a_stop_is_estimated_and_lists_the_stop() {
     let speed = dir.join("speed.csv");
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(&speed, "time,speed\n0,20\n2,20\n4,0\n12,0\n15,15\n").unwrap();
-    let o = driveby(
-        &[
-            "field",
-            "--quiet",
-            "--speed-profile",
-            speed.to_str().unwrap(),
-            "--noise-acc",
-            "0.01",
-            "--noise-pitch-rate",
-            "1e-4",
-            "--bias-acc",
-            "0.05",
-            "--bias-pitch-rate",
-            "5e-4",
-        ],
-        &dir,
-    );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let pass = dir.join("field.pass.csv");
+    let pass = field_pass_with(&dir, &["--speed-profile", speed.to_str().unwrap()]);
     let est = dir.join("est");
     let o = driveby(&["estimate", pass.to_str().unwrap(), "--quiet"], &est);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

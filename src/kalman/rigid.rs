@@ -627,22 +627,18 @@ impl<'a> DelayLine<'a> {
             done.set(done.get() + samples);
             (progress.borrow_mut())(done.get() as f64 / work);
         };
+        // Block a's records, filtering on from (x, P) at its start.
+        let recorded = |a: usize, x: &mut [f64], p: &mut [f64]| -> Result<Record, KalmanError> {
+            let mut record = Record::new(a, end(a), self.n);
+            self.filter_range(acc_s, pitch_rate, a, end(a), x, p, Some(&mut record))?;
+            Ok(record)
+        };
         let (mut x, mut p) = (x0.to_vec(), p0.to_vec());
         let mut states = Vec::with_capacity(starts.len());
         let mut last = None;
         for (j, &a) in starts.iter().enumerate() {
             if j + 1 == starts.len() {
-                let mut record = Record::new(a, end(a), self.n);
-                self.filter_range(
-                    acc_s,
-                    pitch_rate,
-                    a,
-                    end(a),
-                    &mut x,
-                    &mut p,
-                    Some(&mut record),
-                )?;
-                last = Some(record);
+                last = Some(recorded(a, &mut x, &mut p)?);
             } else {
                 states.push((a, x.clone(), p.clone()));
                 self.filter_range(acc_s, pitch_rate, a, end(a), &mut x, &mut p, None)?;
@@ -657,17 +653,7 @@ impl<'a> DelayLine<'a> {
             }
             let (a, mut x, mut p) = states.pop().expect("a block per sample");
             tell(end(a) - a);
-            let mut record = Record::new(a, end(a), self.n);
-            self.filter_range(
-                acc_s,
-                pitch_rate,
-                a,
-                end(a),
-                &mut x,
-                &mut p,
-                Some(&mut record),
-            )?;
-            Ok(record)
+            recorded(a, &mut x, &mut p)
         };
         let smoothed = self.smooth(nt, next, x0, p0, with_std, &tell);
         (progress.borrow_mut())(1.0);
