@@ -127,7 +127,8 @@ impl KalmanEstimator {
     }
 
     /// [`Self::trial`] for a step over which the vehicle moved on
-    /// `distance` metres (> 0): the profile's increment variance is per metre.
+    /// `distance` metres (≥ 0: while it stands the profile under it takes
+    /// no increment): the profile's increment variance is per metre.
     pub fn trial_over(
         &mut self,
         dt: f64,
@@ -136,11 +137,11 @@ impl KalmanEstimator {
         pitch_rate: f64,
     ) -> Result<KalmanTrial, KalmanError> {
         // (A bad dt is the Newmark step's error, below.)
-        if dt > 0.0 && !(distance.is_finite() && distance > 0.0) {
+        if dt > 0.0 && !(distance.is_finite() && distance >= 0.0) {
             return Err(KalmanError::Parameter {
                 name: "speed",
                 value: distance / dt,
-                rule: "finite and > 0 over every step",
+                rule: "finite and >= 0 over every step (the vehicle may stop, not reverse)",
             });
         }
         let elapsed = self.elapsed + dt;

@@ -104,7 +104,17 @@ fn bad_parameters_and_samples_are_typed_errors() {
         e.trial(1e-3, 1e308, 0.0),
         Err(KalmanError::Overflow { .. })
     ));
+    // Reversing is refused; standing (no distance) is a step like any.
+    assert!(matches!(
+        e.trial_over(1e-3, -1e-3, 0.0, 0.0),
+        Err(KalmanError::Parameter { name: "speed", .. })
+    ));
     assert_eq!(e.save_state(), before);
+    for _ in 0..2000 {
+        let t = e.trial_over(1e-3, 0.0, 0.01, 1e-4).unwrap();
+        assert!(t.estimate().y_1.is_finite() && t.estimate().y_1_smooth.is_finite());
+        e.commit(t);
+    }
 }
 
 #[test]
