@@ -1,16 +1,16 @@
 //! The joint smoother for a rigid road: one profile under both axles.
 //!
-//! The state carries the vehicle, the profile at every front-axle sample
-//! between the rear and the front axle (a delay line: 247 points on the
-//! road case at constant speed), and the two sensors' biases. The rear
-//! axle's input is interpolated in the line where the rear axle is, so the
-//! speed may vary from sample to sample (the delay is then variable, and
-//! the line as long as the wheelbase at the slowest speed). The
-//! covariance filter costs O(n²) per sample through the structure of the
-//! transition (a shift and eight sparse vehicle rows). At constant speed
-//! the model is time-invariant and the Chandrasekhar recursions give the
-//! same gains in O(n α), α the rank of the covariance's change (4–12): see
-//! `invariant`. Smoothing is the Bryson–Frazier
+//! The state carries the vehicle, the profile at front-axle positions
+//! between the rear and the front axle, at least [`LINE_SPACING`] apart (a
+//! delay line: 62 points on the road case, 239 with every sample's), and
+//! the two sensors' biases. Both axles' inputs are interpolated in the
+//! line, so the speed may vary from sample to sample and fall to 0 (a step
+//! then shifts the line by one point or not at all). The covariance filter
+//! costs O(n²) per sample through the structure of the transition (a shift
+//! and eight sparse vehicle rows), its backward pass in blocks of bounded
+//! memory. On a line of every sample's point at constant speed the model is
+//! time-invariant and the Chandrasekhar recursions give the same gains in
+//! O(n α), α the rank of the covariance's change (4–12): see `invariant`. Smoothing is the Bryson–Frazier
 //! (adjoint) form of the RTS smoother, x_s(k) = x_p(k) + P_p(k) λ_k with
 //! λ_k = Hᵀ S_k⁻¹ ν_k + (I − K_k H)ᵀ Aᵀ λ_(k+1): it needs no inverse of a
 //! covariance and, since each profile point is read once, only one row of
@@ -76,8 +76,10 @@ pub struct RigidProfile {
 /// the one smoothed profile.
 ///
 /// Noise standard deviations below [`RIGID_NOISE_FLOOR`] are taken as the
-/// floor: with less, the 247-state covariance loses definiteness to
-/// round-off (noise-free data still come out within 3e-7 m in the band).
+/// floor: with less, the covariance loses definiteness to round-off. On
+/// the default line (a point every 8 cm) noise-free data of the model's
+/// own come out within 1.2e-6 m in the band, 3e-7 m with every sample's
+/// point ([`smooth_rigid_pass`] with `line_spacing` 0).
 pub fn smooth_rigid_road(
     params: HalfCarParams,
     gamma: f64,
@@ -108,8 +110,8 @@ pub fn smooth_rigid_road(
 /// generated roads of `tests/field.rs` with noise; noise-free, 0.052 %
 /// every sample's, 0.051 % at 5 cm, 0.055 % at 8 cm, 0.064 % at 10 cm.
 /// At 20 m/s and 1 kHz a point every 4 samples: the road car's line
-/// (4.75 m) is about 62 points where every sample's is 247, the filter
-/// about a thirteenth of the cost (O(n²), n = 10 + the line).
+/// (4.75 m) is 62 points where every sample's is 239, the filter about a
+/// twelfth of the cost (O(n²), n = 10 + the line).
 pub const LINE_SPACING: f64 = 0.08;
 
 /// What [`smooth_rigid_pass`] returns beyond the profile (the biases it
@@ -328,8 +330,8 @@ struct Bracket {
 /// The linear model over the delay line: at sample k, line point i = 0
 /// (oldest) … np − 1 (the newest, at or just ahead of the front axle) is
 /// global profile point head(k) − (np − 1) + i. Global points g ≥ 0 are
-/// front-axle positions (every sample's while the car moves, fewer where
-/// it crawls or stands: [`profile_points`]), points g < 0 lie behind the
+/// front-axle positions at least the line's spacing apart (fewer where
+/// the car crawls, none while it stands: [`profile_points`]), points g < 0 lie behind the
 /// start at the first points' spacing. Both axles read the line by
 /// interpolation; a step shifts it by one point (a new point ahead) or
 /// not at all. The state is {u (4), u̇ (4), line (np), bias_acc,
@@ -373,8 +375,8 @@ struct StepRows {
 }
 
 /// A sparse row of a step's transition, in place (the filter builds three
-/// a sample: on the heap they cost 12 % of it): the eight vehicle columns
-/// and two profile points for each axle now and next.
+/// a sample: on the heap they cost 12 % of it): at most the eight vehicle
+/// columns and two profile points for each axle now and next.
 #[derive(Clone, Copy)]
 struct Sparse {
     len: usize,
@@ -423,9 +425,10 @@ impl<'a> IntoIterator for &'a Sparse {
 /// forward pass keeps the filter's state at each block's start (n²
 /// numbers) and nothing per sample, and the backward pass filters each
 /// block but the last again from its state for its records. So the
-/// memory is bounded whatever the pass's length (a block is 100 000
-/// samples at n = 53), for a second forward pass over all but the last
-/// block; the numbers are the same, bit for bit. The invariant filter
+/// memory is bounded whatever the pass's length (a block is 77 000
+/// samples at n = 72, the road car's default line), for a second forward
+/// pass over all but the last block; the numbers are the same, bit for
+/// bit. The invariant filter
 /// keeps its records for the whole pass: longer passes take the
 /// covariance filter.
 const RECORDS: usize = 1 << 27;
