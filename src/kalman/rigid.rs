@@ -159,10 +159,10 @@ pub enum RigidFilter {
 
 /// The joint rigid-road smoother over a pass at any speed, stops
 /// included: the profile increments' variance is per metre travelled
-/// between samples (`kalman.speed` is not used). Where the car crawls or
-/// stands the line keeps its points (fewer of them, [`profile_points`])
-/// and the samples still inform the car's state and the biases. See
-/// [`smooth_rigid_road`].
+/// between samples (`kalman.speed` is not used). The line's points are at
+/// least `options.line_spacing` and half the cruising step apart; where
+/// the car stands the line keeps its points and the samples still inform
+/// the car's state and the biases. See [`smooth_rigid_road`].
 pub fn smooth_rigid_pass(
     params: HalfCarParams,
     gamma: f64,
