@@ -569,7 +569,11 @@ fn run(cli: &Cli) -> Result<(), Error> {
     } = &command
     {
         let o = BatchOptions {
-            estimate: estimate_options(cli, *vehicle)?,
+            // The batch's own bar; a pass's would draw over it.
+            estimate: EstimateOptions {
+                progress: false,
+                ..estimate_options(cli, *vehicle)?
+            },
             x_start: cli.x_start.unwrap_or(0.0),
             jobs: jobs.unwrap_or_else(|| {
                 std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
