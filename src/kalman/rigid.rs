@@ -374,9 +374,10 @@ struct StepRows {
     q: f64,
 }
 
-/// A sparse row of a step's transition, in place (the filter builds three
-/// a sample: on the heap they cost 12 % of it): at most the eight vehicle
-/// columns and two profile points for each axle now and next.
+/// A sparse row of a step's transition or of H, in place (the filter
+/// builds several a sample: on the heap they cost 12 % of it): at most the
+/// eight vehicle columns and two profile points for each axle now and
+/// next.
 #[derive(Clone, Copy)]
 struct Sparse {
     len: usize,
@@ -966,11 +967,13 @@ impl<'a> DelayLine<'a> {
     }
 
     /// Measurement m's row of H, sparse: the vehicle's part and the bias.
-    fn h_row(&self, m: usize) -> Vec<(usize, f64)> {
-        let mut h: Vec<(usize, f64)> = (0..8)
-            .map(|c| (c, self.model.h[(m, c)]))
-            .filter(|&(_, v)| v != 0.0)
-            .collect();
+    fn h_row(&self, m: usize) -> Sparse {
+        let mut h = Sparse::default();
+        for c in 0..8 {
+            if self.model.h[(m, c)] != 0.0 {
+                h.push((c, self.model.h[(m, c)]));
+            }
+        }
         h.push((
             if m == 0 {
                 self.bias_acc

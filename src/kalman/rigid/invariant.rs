@@ -17,7 +17,7 @@
 
 use nalgebra::{DMatrix, Matrix2, Vector2};
 
-use super::{dot, quadratic_form, symmetrise, Backward, DelayLine, StepRows};
+use super::{dot, quadratic_form, symmetrise, Backward, DelayLine, Sparse, StepRows};
 
 /// Relative size below which a part of δ is round-off.
 const NEGLIGIBLE: f64 = 1e-14;
@@ -249,7 +249,7 @@ fn through_joint_update(
     big: &mut [f64],
     scratch: &mut [f64],
     gain: [&[f64]; 2],
-    h: &[Vec<(usize, f64)>; 2],
+    h: &[Sparse; 2],
     s_inv: Matrix2<f64>,
     v: &[f64],
 ) -> f64 {
@@ -306,11 +306,7 @@ fn dot_sparse(row: &[(usize, f64)], x: &[f64]) -> f64 {
 }
 
 /// H P Hᵀ + R from the two columns of P Hᵀ.
-fn innovation_variance(
-    h: &[Vec<(usize, f64)>; 2],
-    ph: &[Vec<f64>; 2],
-    r: Matrix2<f64>,
-) -> Matrix2<f64> {
+fn innovation_variance(h: &[Sparse; 2], ph: &[Vec<f64>; 2], r: Matrix2<f64>) -> Matrix2<f64> {
     let mut s = r;
     for a in 0..2 {
         for b in 0..2 {
@@ -429,7 +425,7 @@ impl Factor {
         &mut self,
         line: &DelayLine,
         rows: &StepRows,
-        h: &[Vec<(usize, f64)>; 2],
+        h: &[Sparse; 2],
         gain: &[Vec<f64>; 2],
         s: &mut Matrix2<f64>,
         ph: &mut [Vec<f64>; 2],
@@ -639,10 +635,12 @@ mod tests {
         let g0: Vec<f64> = (0..n).map(|i| value(i + 50)).collect();
         let g1: Vec<f64> = (0..n).map(|i| value(i + 60)).collect();
         let v: Vec<f64> = (0..n).map(|i| value(i + 70)).collect();
-        let h = [
-            vec![(1, 0.7), (3, -1.2)],
-            vec![(2, 0.4), (3, 0.5), (6, 1.0)],
-        ];
+        let rows: [&[(usize, f64)]; 2] = [&[(1, 0.7), (3, -1.2)], &[(2, 0.4), (3, 0.5), (6, 1.0)]];
+        let h = rows.map(|row| {
+            let mut sparse = Sparse::default();
+            row.iter().for_each(|&e| sparse.push(e));
+            sparse
+        });
         let s_inv = Matrix2::new(2.0, 0.3, 0.3, 1.5);
         let hv = Vector2::new(dot_sparse(&h[0], &v), dot_sparse(&h[1], &v));
         let lv: Vec<f64> = (0..n)
@@ -759,7 +757,7 @@ mod tests {
         let mut want = p.clone();
         for m in 0..2 {
             let mut h = vec![0.0; n];
-            for (c, v) in line.h_row(m) {
+            for &(c, v) in &line.h_row(m) {
                 h[c] = v;
             }
             let ph: Vec<f64> = (0..n)
