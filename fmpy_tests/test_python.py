@@ -44,18 +44,18 @@ def read_csv(path):
     return np.genfromtxt(path, delimiter=",", names=True)
 
 
-@pytest.mark.parametrize("vehicle,method,joint", [
+@pytest.mark.parametrize("vehicle,method,per_wheel", [
     ("road", "kalman", False), ("track", "kalman", False), ("road", "direct", False),
     ("track", "kalman", True)])
-def test_estimate_gives_the_clis_numbers(simulated, tmp_path, vehicle, method, joint):
+def test_estimate_gives_the_clis_numbers(simulated, tmp_path, vehicle, method, per_wheel):
     p = simulated
     write_pass(tmp_path / "pass.csv", p)
     r = cli("estimate", str(tmp_path / "pass.csv"), "--vehicle", vehicle, "--method", method,
-            *(["--joint-axles"] if joint else []), "--out", str(tmp_path), "--quiet")
+            *(["--per-wheel"] if per_wheel else []), "--out", str(tmp_path), "--quiet")
     assert r.returncode == 0, r.stderr
     ref = read_csv(tmp_path / "pass.profile.csv")
     e = driveby.estimate(p["time"], p["acc_s"], p["pitch_rate"], p["speed"], vehicle=vehicle,
-                         method=method, joint_axles=joint)
+                         method=method, per_wheel=per_wheel)
     assert np.array_equal(e["x"], ref["x"])
     diff = max(np.max(np.abs(e["y"] - ref["y"])), np.max(np.abs(e["y_hp"] - ref["y_hp"])))
     if method == "kalman":
@@ -69,7 +69,7 @@ def test_estimate_gives_the_clis_numbers(simulated, tmp_path, vehicle, method, j
     else:
         assert np.array_equal(e["y_2"], e["y"])  # one profile under both axles
     assert np.array_equal(e["y_1"], e["y"])
-    name = f"{vehicle}_{'joint' if joint else method}"
+    name = f"{vehicle}_{'per_wheel' if per_wheel else method}"
     print(f"driveby.estimate vs the CLI, {name}: {diff:.1e} m")
     record(f"python_vs_cli_{name}", sci(diff) if diff else "0")
     assert diff <= 1e-12

@@ -52,23 +52,24 @@ enum Estimator {
     /// Each wheel's own (the per-axle smoother): two profiles, each at its
     /// wheel's static load.
     PerWheel,
-    /// One under both axles (the joint smoother, `--joint-axles`), at their
-    /// mean load.
+    /// One under both axles (the joint smoother, the track's default in
+    /// `estimate`), at their mean load.
     Joint,
 }
 
 impl Estimator {
     /// Each as `driveby estimate --vehicle track` runs it (sensors 0.01
     /// m/s² and 1e-4 rad/s, a start at rest): one profile under both axles
-    /// with the CLI's defaults (its track prior, 3e-8 m³, and sensor-bias
-    /// states of 0.1 m/s² and 1e-3 rad/s); each wheel's own with
-    /// `--prior-gd 8e-6` and no bias states. The track prior suits one
-    /// profile under two axles (48/48 located against 45/48 with 8e-6) but
-    /// not each wheel's own: it cannot follow class-6 geometry (0/8 found).
+    /// with the CLI's defaults (its track prior, 3e-7 m³, and sensor-bias
+    /// states of 0.1 m/s² and 1e-3 rad/s); each wheel's own as
+    /// `--per-wheel` with no bias states (its prior, 8e-6 m³). The old
+    /// flat-rail prior, 3e-8 m³, also located 8/8 with one profile but
+    /// could not follow class-6 geometry with each wheel's own (0/8
+    /// found); 8e-6 with one profile gave 6/8 and two false zones.
     fn kalman(self) -> KalmanParams {
         match self {
             Estimator::Joint => KalmanParams {
-                prior_gd_n0: 3e-8,
+                prior_gd_n0: 3e-7,
                 bias: BiasPrior {
                     acc_std: 0.1,
                     pitch_rate_std: 1e-3,
@@ -355,11 +356,11 @@ fn two_noisy_passes_find_a_30_percent_loss_under_class_6_geometry() {
         format!("{:.1} %", 100.0 * t.geometry_d1),
     );
     record("stiffness_6_naive", format!("{:.1} %", 100.0 * t.naive_d1));
-    // Measured: located 8/8, found 8/8, no false zone, loss within 0.086,
-    // geometry D1 within 3.2 % (the loaded profile as it is: 3.6 %). On
-    // 40 more draws (seeds 100-107 to 500-507): located 40/40, found
-    // 40/40, no false zone (with no bias states and a rougher prior,
-    // 8e-6: 37/40, a miss a start 0.6-0.9 m early).
+    // Measured: located 8/8, found 8/8, no false zone, loss within 0.080,
+    // geometry D1 within 2.5 % (the loaded profile as it is: 3.2 %). On
+    // 40 more draws (seeds 100-107 to 500-507): located 37/40, found
+    // 40/40, no false zone (the flat rail's prior, 3e-8: 40/40 located, a
+    // geometry D1 error of 3.2 %; 8e-6: 6/8 and two false zones here).
     assert!(t.located >= 7, "{}", t.located);
     assert!(t.found >= 7, "{}", t.found);
     assert_eq!(t.false_zones, 0);
@@ -390,7 +391,7 @@ fn detection_degrades_on_rougher_geometry() {
             record(&key("found"), format!("{}/8", t.found));
             record(&key("false"), t.false_zones.to_string());
             assert_eq!(t.false_zones, 0);
-            // Measured: one profile under both axles finds 2/8 on class
+            // Measured: one profile under both axles finds 3/8 on class
             // 5, 0/8 on class 4 (the axles' loaded profiles part: next
             // test); each wheel's own finds 6/8 on both.
             match (estimator, class) {

@@ -197,7 +197,7 @@ fn finished(o: &Options, raw: RawRun, rigid: bool) -> Result<(Run, EstimationRep
     let (params, prior) = if rigid {
         (HalfCarParams::ROAD, estimation::ROAD_PRIOR)
     } else {
-        (HalfCarParams::TRACK, estimation::TRACK_PRIOR)
+        (HalfCarParams::TRACK, estimation::FLAT_RAIL_PRIOR)
     };
     let params = cosim::vehicle(o, params)?;
     let report = estimation::finish(

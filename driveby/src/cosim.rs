@@ -503,7 +503,7 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
     // The static equilibrium is always iterated: the schemes differ in time.
     let f0 = car.get_vr(&car_f)?;
     let first = couple(&mut car, &mut rail, [f64::MAX; 2], f0, Coupling::Iterate)?;
-    let mut est = Estimator::new(o, &p, x_start, first.y_true, estimation::TRACK_PRIOR, n)?;
+    let mut est = Estimator::new(o, &p, x_start, first.y_true, estimation::FLAT_RAIL_PRIOR, n)?;
     for u in [&mut car, &mut rail, &mut est.unit] {
         u.exit_init()?;
     }

@@ -1,10 +1,10 @@
 //! `driveby estimate PASS.csv`: the profile of a recorded pass, on a
 //! uniform grid along the line, with its standard deviation, a JSON
 //! summary and a figure. Runs the core's estimators in-process (no FMU):
-//! on a road the joint rigid-road smoother, on a track the per-axle
-//! smoother (the two wheels' loaded profiles differ) or, asked for, the
-//! joint one at the axles' mean load, all with sensor-bias states; or the
-//! paper's direct method.
+//! the joint smoother (one profile under both axles: a road's, or a
+//! track's loaded profile at the axles' mean load) or, on a track asked
+//! for, the per-axle smoother (each wheel's own loaded profile), all with
+//! sensor-bias states; or the paper's direct method.
 
 use std::path::{Path, PathBuf};
 
@@ -19,7 +19,9 @@ use plotters::style::RGBColor;
 use serde::Serialize;
 
 use crate::cosim::Progress;
-use crate::estimation::{Method, KALMAN_GAMMA, KALMAN_Y_START, ROAD_PRIOR, TRACK_PRIOR};
+use crate::estimation::{
+    Method, KALMAN_GAMMA, KALMAN_Y_START, PER_WHEEL_PRIOR, ROAD_PRIOR, TRACK_PRIOR,
+};
 use crate::output::{write_texts_together, write_together};
 use crate::plot::{Figure, Panel, Series};
 use crate::recorded::{Pass, Stop, Timing};
@@ -31,7 +33,9 @@ use crate::Error;
 pub enum Surface {
     /// A rigid road: both axles ride one profile.
     Road,
-    /// A railway track: each wheel's loaded profile on its own.
+    /// A railway track: the loaded profile (geometry plus the rail's
+    /// deflection), one under both axles unless each wheel's own is asked
+    /// for ([`EstimateOptions::per_wheel`]).
     Track,
 }
 
@@ -44,27 +48,26 @@ impl Surface {
         }
     }
 
-    fn prior(self) -> f64 {
-        match self {
-            Surface::Road => ROAD_PRIOR,
-            Surface::Track => TRACK_PRIOR,
+    /// The profile prior's G_d(n0) when none is asked for, m³.
+    fn prior(self, per_wheel: bool) -> f64 {
+        match (self, per_wheel) {
+            (Surface::Road, _) => ROAD_PRIOR,
+            (Surface::Track, false) => TRACK_PRIOR,
+            (Surface::Track, true) => PER_WHEEL_PRIOR,
         }
     }
 
-    /// The Kalman smoothers' entry prior when none is asked for: on a road
-    /// the car's stationary response to the profile prior, right whether
+    /// The Kalman smoothers' entry prior when none is asked for, on either
+    /// surface: rest or the car's stationary response to the profile
+    /// prior, whichever the first 2 s make the more likely; right whether
     /// the recorder started at a standstill or while driving (a pass cut
     /// out of a ride over a real road: 17.7 % band error at rest, 0.55 %
-    /// with it; from rest 0.37 → 0.40 %, `tests/real_road.rs`). On a track
-    /// the per-axle smoother keeps the rest prior: with its bias states a
-    /// free entry trades the gyroscope's bias against the start at varying
-    /// speed (measured 3.1 → 9.8 % on the road case), so it is asked for
-    /// (`--start`).
+    /// with it; from rest 0.37 → 0.40 %, `tests/real_road.rs`). The
+    /// per-wheel smoother takes it as rest: with its bias states a free
+    /// entry trades the gyroscope's bias against the start at varying
+    /// speed (measured 3.1 → 9.8 % on the road case).
     pub fn default_start(self) -> Start {
-        match self {
-            Surface::Road => Start::Detect,
-            Surface::Track => Start::Rest,
-        }
+        Start::Detect
     }
 }
 
@@ -128,14 +131,16 @@ pub struct EstimateOptions {
     /// the front axle (`--sensor-offset`): the Kalman smoothers' model
     /// reads ü_s + e θ̈_s.
     pub sensor_offset: f64,
-    /// On a track, one loaded profile under both axles (the joint
-    /// smoother, as on a road) instead of each wheel's own
-    /// (`--joint-axles`). Its profile is at the axles' mean load: on a
-    /// smooth line it is the quieter input to `stiffness` (the axles'
-    /// loaded profiles then differ by 1e-5 m rms), on a rough one the
-    /// dynamic loads part them (3–6e-5 m on FRA classes 5–4) and the
-    /// per-wheel profiles do better.
-    pub joint_axles: bool,
+    /// On a track, each wheel's own loaded profile (the per-axle
+    /// smoother, `--per-wheel`) instead of one under both axles at their
+    /// mean load (the joint smoother, as on a road: the default). The
+    /// joint one holds through braking, stops and passes cut out of rides
+    /// (class 6 rides 0.7–1.0 % band error, where each wheel's own takes
+    /// 5–15 %), and is the quieter input to `stiffness` on a smooth line
+    /// (the axles' loaded profiles then differ by 1e-5 m rms); on a rough
+    /// one the dynamic loads part them (3–6e-5 m on FRA classes 5–4) and
+    /// each wheel's own does better there, at constant speed.
+    pub per_wheel: bool,
     /// A progress bar on a terminal's stderr for a pass that takes more
     /// than a second (not with `--quiet`, nor when stderr is piped).
     #[serde(skip)]
@@ -174,7 +179,7 @@ impl EstimateOptions {
             sensor_offset: 0.0,
             direct_y_start: (0.0, 0.0),
             with_std: true,
-            joint_axles: false,
+            per_wheel: false,
             progress: false,
         }
     }
@@ -310,6 +315,11 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
             o.grid
         )));
     }
+    if o.per_wheel && o.surface == Surface::Road {
+        return Err(Error::Input(
+            "--per-wheel is for a track: a road's axles ride one profile".into(),
+        ));
+    }
     let given = |v: Option<f64>, name: &str| -> Result<Option<f64>, Error> {
         match v {
             Some(x) if !(x.is_finite() && x > 0.0) => Err(Error::Input(format!(
@@ -343,7 +353,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
     let kalman = KalmanParams {
         noise_acc: noise_acc.0,
         noise_pitch_rate: noise_rate.0,
-        prior_gd_n0: o.prior_gd_n0.unwrap_or(o.surface.prior()),
+        prior_gd_n0: o.prior_gd_n0.unwrap_or(o.surface.prior(o.per_wheel)),
         speed: mean_speed,
         bias: o.bias,
         start: o.start,
@@ -392,7 +402,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         Start::Detect => Start::Rest,
         s => s,
     });
-    let one_profile = o.surface == Surface::Road || o.joint_axles;
+    let one_profile = o.surface == Surface::Road || !o.per_wheel;
     let (y, y_std, y_2, bias) = match (o.method, one_profile) {
         (Method::Kalman, true) => {
             let rp = pass.rigid();

@@ -79,12 +79,28 @@ impl Default for Estimation {
 /// it needs some, and these are far below any sensor.
 const NOISE_FLOOR: (f64, f64) = (1e-6, 1e-8);
 
-/// A road's profile prior (ISO 8608 class A); a loaded rail is far
-/// smoother: its profile is the static deflection, the sleeper ripple and
-/// any soft zone.
+/// A road's profile prior (ISO 8608 class A), m³.
 pub const ROAD_PRIOR: f64 = 8e-6;
-/// The loaded rail's profile prior, m³.
-pub const TRACK_PRIOR: f64 = 3e-8;
+/// A recorded track pass's profile prior, m³: its loaded profile is the
+/// rail's geometry plus its deflection, and every real line has geometry.
+/// The FRA class 6 spectrum (the best main line) falls as n⁻⁴ beyond 0.13
+/// cycle/m; its n⁻²-equivalent G_d(n0) is 2.3e-7 m³ at 1 cycle/m, where
+/// the 1–30 m band is hardest. Measured on class 6 rides (one profile
+/// under both axles, `tests/track_rides.rs`): band error 1.0 % at 3e-7
+/// against 1.6 % at 3e-8 and 1.1 % at 8e-6, and the soft zone located on
+/// 8/8 draws with no false zone (`tests/stiffness.rs`; 6/8 and 2 false
+/// zones at 8e-6).
+pub const TRACK_PRIOR: f64 = 3e-7;
+/// Each wheel's own profile's prior on a track (`--per-wheel`), m³: the
+/// per-wheel smoother has no second axle's look at the same rail to pin it,
+/// and follows geometry better with a rougher prior (class 6 zones located
+/// on 5/8 draws either way, but one false zone and a geometry D1 error of
+/// 3.3 % at 3e-7 against none and 2.0 % at 8e-6).
+pub const PER_WHEEL_PRIOR: f64 = 8e-6;
+/// The simulated cases' track prior, m³: the paper's flat rail, whose
+/// loaded profile is only the static deflection, the sleeper ripple and
+/// any soft zone.
+pub const FLAT_RAIL_PRIOR: f64 = 3e-8;
 
 impl Estimation {
     /// Checks the options.

@@ -222,7 +222,7 @@ pub fn field(
         start: Start::Rest,
         sensor_offset: 0.0,
         with_std: true,
-        joint_axles: false,
+        per_wheel: false,
         progress: false,
     };
     let runs = [
@@ -238,6 +238,7 @@ pub fn field(
             "per-axle kalman (bias states)",
             EstimateOptions {
                 surface: Surface::Track,
+                per_wheel: true,
                 ..base
             },
         ),

@@ -123,8 +123,9 @@ struct Cli {
     #[arg(long, global = true, default_value_t = DEFAULT_BIAS.pitch_rate_walk)]
     bias_pitch_rate_walk: f64,
     /// How a recorded pass enters its first sample, for the Kalman smoothers' prior (estimate,
-    /// batch, survey) [default: road: stationary, the car's stationary response to the profile
-    /// prior, right for passes from a standstill and cut out of rides alike; track: rest].
+    /// batch, survey) [default: detect: rest or the car's stationary response to the profile
+    /// prior, whichever the first 2 s make the more likely; right for passes from a standstill
+    /// and cut out of rides alike; --per-wheel takes it as rest].
     #[arg(long, global = true, value_enum)]
     start: Option<EntryStart>,
     /// The same as --start moving.
@@ -139,15 +140,17 @@ struct Cli {
     /// cheaper at constant speed (docs/benchmarks.md); the CSV's y_std column stays, empty.
     #[arg(long, global = true)]
     no_std: bool,
-    /// On a track, one loaded profile under both axles, at their mean load (estimate, batch):
-    /// the joint smoother, the quieter input to `stiffness` on a smooth line (FRA class 6); on
-    /// rougher lines the wheels' own profiles do better (README, stiffness).
+    /// On a track, each wheel's own loaded profile (estimate, batch, survey): the per-axle
+    /// smoother (y and y_2) instead of one profile under both axles at their mean load. Better
+    /// input to `stiffness` on rough lines (FRA classes 5-4) at constant speed; it does not hold
+    /// through braking, stops or passes cut out of rides (README, stiffness).
     #[arg(long, global = true)]
-    joint_axles: bool,
+    per_wheel: bool,
     /// Lag of the estimator FMU's fixed-lag smoother, s (kalman).
     #[arg(long, global = true, default_value_t = 2.0)]
     lag: f64,
-    /// G_d(n0) of the filter's profile prior, m^3 (kalman) [road: 8e-6; track: 3e-8].
+    /// G_d(n0) of the filter's profile prior, m^3 (estimate, batch, survey) [road: 8e-6; track:
+    /// 3e-7, with --per-wheel 8e-6; the simulated cases' flat rail: 3e-8].
     #[arg(long, global = true)]
     prior_gd: Option<f64>,
     /// Newmark gamma of the damped direct method.
@@ -434,7 +437,7 @@ fn estimate_options(cli: &Cli, surface: Surface) -> Result<EstimateOptions, Erro
             (None, false) => surface.default_start(),
         },
         with_std: !cli.no_std,
-        joint_axles: cli.joint_axles,
+        per_wheel: cli.per_wheel,
         sensor_offset: cli.sensor_offset,
         progress: !cli.quiet,
     })

@@ -370,7 +370,7 @@ fn the_sensor_offset_enters_the_model_and_a_bad_one_is_refused() {
 }
 
 #[test]
-fn estimate_on_a_track_gives_both_wheels() {
+fn estimate_on_a_track_gives_one_profile_or_each_wheels() {
     let dir = out("estimate-track");
     let pass = dir.join("p.csv");
     // A car at rest on a flat track, moving at 20 m/s: the profile is 0.
@@ -379,6 +379,9 @@ fn estimate_on_a_track_gives_both_wheels() {
         s += &format!("{},0,0,{}\n", k as f64 * 1e-3, k as f64 * 0.02);
     }
     std::fs::write(&pass, s).unwrap();
+    // By default one profile under both axles, by the covariance filter
+    // (the default line's points are 8 cm apart: 0.02 m steps are not all
+    // points).
     let o = driveby(
         &[
             "estimate",
@@ -391,6 +394,26 @@ fn estimate_on_a_track_gives_both_wheels() {
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (header, rows) = read_csv(&dir.join("p.profile.csv"));
+    assert_eq!(header, ["x", "y", "y_std", "y_hp"]);
+    assert!(rows.iter().all(|r| r[1].abs() < 1e-9 && r[2] > 0.0));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("p.json")).unwrap()).unwrap();
+    assert_eq!(summary["joint_filter"], "covariance");
+    // --per-wheel: each wheel's own.
+    let wheels = dir.join("wheels");
+    let o = driveby(
+        &[
+            "estimate",
+            pass.to_str().unwrap(),
+            "--vehicle",
+            "track",
+            "--per-wheel",
+            "--quiet",
+        ],
+        &wheels,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (header, rows) = read_csv(&wheels.join("p.profile.csv"));
     assert_eq!(header, ["x", "y", "y_std", "y_2", "y_hp"]);
     assert!(rows.iter().all(|r| r[1].abs() < 1e-9 && r[2] > 0.0));
     // The rear wheel (8.26 m behind) covers the first 40 - 8.26 m only.
@@ -399,27 +422,15 @@ fn estimate_on_a_track_gives_both_wheels() {
         (covered as f64 * 0.02 - (40.0 - 8.26)).abs() < 0.1,
         "{covered}"
     );
-    // --joint-axles: one profile under both, by the fast filter (the
-    // wheelbase is 413 spacings: the rear axle on a point at every sample).
-    let joint = dir.join("joint");
+    // On a road it is refused: its axles ride one profile.
     let o = driveby(
-        &[
-            "estimate",
-            pass.to_str().unwrap(),
-            "--vehicle",
-            "track",
-            "--joint-axles",
-            "--quiet",
-        ],
-        &joint,
+        &["estimate", pass.to_str().unwrap(), "--per-wheel", "--quiet"],
+        &dir.join("road"),
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let (header, rows) = read_csv(&joint.join("p.profile.csv"));
-    assert_eq!(header, ["x", "y", "y_std", "y_hp"]);
-    assert!(rows.iter().all(|r| r[1].abs() < 1e-9 && r[2] > 0.0));
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(joint.join("p.json")).unwrap()).unwrap();
-    assert_eq!(summary["joint_filter"], "covariance");
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("--per-wheel is for a track"), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
 }
 
 #[test]
@@ -511,4 +522,170 @@ fn a_pass_with_a_stop_is_estimated_and_lists_the_stop() {
     record("stop_band", format!("{band:.2} %"));
     // Measured below; the field pass without the stop 1.9 %.
     assert!(band < 4.0, "{band}");
+}
+
+/// A recorded pass of the track vehicle over FRA class 6 geometry (a main
+/// line, 1200 m), the truth at 20 internal steps a sample on rigid ground
+/// (its loaded profile is the geometry), noisy biased sensors, written as
+/// a logger's CSV with the front axle's position: `cut` s of the ride
+/// dropped at the start.
+fn write_track_ride(
+    path: &Path,
+    speed: &driveby_core::sensors::SpeedProfile,
+    duration: f64,
+    cut: f64,
+) -> driveby_core::road::Profile {
+    use driveby_core::geometry::GeometrySpec;
+    use driveby_core::halfcar::HalfCarParams;
+    use driveby_core::sensors::{Sensor, Sensors, Truth};
+    let geometry = GeometrySpec {
+        class: 6,
+        length: 1200.0,
+        ..GeometrySpec::default()
+    }
+    .generate()
+    .unwrap();
+    let params = HalfCarParams::TRACK;
+    let truth = Truth {
+        params,
+        profile: &geometry,
+        speed,
+        x_start: params.wheelbase() + 1.0,
+        duration,
+        dt: 1e-3,
+        substeps: 20,
+    }
+    .run()
+    .unwrap();
+    let sensors = Sensors {
+        acc: Sensor {
+            noise: 0.01,
+            bias: 0.05,
+            ..Sensor::default()
+        },
+        pitch_rate: Sensor {
+            noise: 1e-4,
+            bias: 5e-4,
+            ..Sensor::default()
+        },
+        seed: 5,
+    };
+    let m = sensors.measure(&truth, 1e-3).unwrap();
+    let k0 = (cut / 1e-3_f64).round() as usize;
+    let mut s = String::from("time,acc_s,pitch_rate,position\n");
+    for k in k0..m.t.len() {
+        s += &format!(
+            "{},{},{},{}\n",
+            m.t[k] - m.t[k0],
+            m.acc_s[k],
+            m.pitch_rate[k],
+            m.x_front[k]
+        );
+    }
+    std::fs::write(path, s).unwrap();
+    geometry
+}
+
+/// The 1–30 m band error (%) of an estimate's `y` against the geometry,
+/// a cubic removed from the error first (a constant bias is a vertical
+/// curve): over the whole profile and per 50 m window.
+fn geometry_error(csv: &Path, geometry: &driveby_core::road::Profile) -> (f64, Vec<f64>) {
+    use driveby_core::band::{band_pass, remove_polynomial, rms};
+    let (header, rows) = read_csv(csv);
+    assert_eq!(&header[..2], ["x", "y"]);
+    let dx = rows[1][0] - rows[0][0];
+    let truth: Vec<f64> = rows
+        .iter()
+        .map(|r| geometry.elevation(r[0]).unwrap())
+        .collect();
+    let err: Vec<f64> = rows.iter().zip(&truth).map(|(r, t)| r[1] - t).collect();
+    let e = band_pass(&remove_polynomial(&err, 3), dx, BAND.0, BAND.1).unwrap();
+    let t = band_pass(&truth, dx, BAND.0, BAND.1).unwrap();
+    let per = (50.0 / dx).round() as usize;
+    let windows = (0..e.len() / per)
+        .map(|w| {
+            let r = w * per..(w + 1) * per;
+            100.0 * rms(&e[r.clone()]) / rms(&t[r])
+        })
+        .collect();
+    (100.0 * rms(&e) / rms(&t), windows)
+}
+
+#[test]
+fn track_passes_as_fleets_record_them_with_the_defaults() {
+    use driveby_core::sensors::SpeedProfile;
+    let dir = out("track-rides");
+    let rides = [
+        (
+            "from rest, 20 m/s",
+            SpeedProfile::constant(20.0).unwrap(),
+            30.0,
+            0.0,
+        ),
+        (
+            "cut out of a ride, 20 m/s",
+            SpeedProfile::constant(20.0).unwrap(),
+            30.0,
+            5.0,
+        ),
+        (
+            "cut out, 12 -> 24 -> 15 m/s",
+            SpeedProfile::new(vec![0.0, 12.0, 25.0], vec![12.0, 24.0, 15.0]).unwrap(),
+            30.0,
+            5.0,
+        ),
+        (
+            "cut out, braking at 5 m/s^2 to an 8 s stop, on to 15 m/s",
+            SpeedProfile::new(
+                vec![0.0, 10.0, 14.0, 22.0, 27.0],
+                vec![20.0, 20.0, 0.0, 0.0, 15.0],
+            )
+            .unwrap(),
+            40.0,
+            5.0,
+        ),
+    ];
+    let mut joint = Vec::new();
+    let mut wheels = Vec::new();
+    for (i, (name, speed, duration, cut)) in rides.iter().enumerate() {
+        let pass = dir.join(format!("ride{i}.csv"));
+        let geometry = write_track_ride(&pass, speed, *duration, *cut);
+        for (flags, into) in [(&[][..], &mut joint), (&["--per-wheel"][..], &mut wheels)] {
+            let est = dir.join(format!("ride{i}{}", flags.len()));
+            let mut args = vec!["estimate", pass.to_str().unwrap(), "--vehicle", "track"];
+            args.extend_from_slice(flags);
+            args.extend(["--no-std", "--quiet"]);
+            let o = driveby(&args, &est);
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            let (all, w) = geometry_error(&est.join(format!("ride{i}.profile.csv")), &geometry);
+            let interior = w[1..w.len() - 1].iter().copied().fold(0.0, f64::max);
+            eprintln!(
+                "track, {name}, estimate {flags:?}: whole {all:.2} %, first 50 m {:.2} %, interior up to {interior:.2} %",
+                w[0]
+            );
+            into.push((all, w[0], interior));
+        }
+    }
+    let range = |v: &[(f64, f64, f64)], f: fn(&(f64, f64, f64)) -> f64| {
+        let (lo, hi) = v
+            .iter()
+            .map(f)
+            .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+        format!("{lo:.1}–{hi:.1} %")
+    };
+    record("track_rides_whole", range(&joint, |r| r.0));
+    record("track_rides_first", range(&joint, |r| r.1));
+    record("track_rides_per_wheel", range(&wheels, |r| r.0));
+    // Measured (one profile under both axles, the defaults): whole 0.7-1.0
+    // %, the first 50 m 0.6-1.5 %, no interior window over 1.9 %. The
+    // targets: whole <= 3 %, the first 50 m no worse than 2x the interior.
+    for (all, first, interior) in &joint {
+        assert!(*all < 2.0, "{joint:?}");
+        assert!(*first <= 2.0 * interior, "{joint:?}");
+    }
+    // Each wheel's own (`--per-wheel`) does not hold through a moving start,
+    // varying speed and braking: measured 3.4-9.2 %.
+    for ((a, _, _), (w, _, _)) in joint.iter().zip(&wheels) {
+        assert!(w > a, "{joint:?} {wheels:?}");
+    }
 }

@@ -2,7 +2,8 @@
 //! numbers on noisy estimates are `tests/stiffness.rs`'s), on the loaded
 //! profiles of a light and a heavy wagon over a 30 % soft zone at 60–65 m
 //! under class 6 geometry: the true ones written as `estimate` writes
-//! profiles, and recorded passes through `estimate --joint-axles`.
+//! profiles, and recorded passes through `estimate --vehicle track` (one
+//! profile under both axles, its default).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -203,9 +204,10 @@ fn one_load_or_a_missing_load_is_one_line_and_exit_1() {
 }
 
 #[test]
-fn recorded_passes_through_estimate_joint_axles_give_the_zone() {
-    // The user's path: two recorded passes, `estimate --vehicle track
-    // --joint-axles` (its default bias states and track prior), then
+fn recorded_passes_through_estimate_give_the_zone() {
+    // The user's path: two recorded passes, `estimate --vehicle track`
+    // (its defaults: one profile under both axles, bias states, the track
+    // prior), then
     // `stiffness` at the wagons' mean axle loads.
     let dir = out("recorded");
     let mut args: Vec<String> = vec!["stiffness".into()];
@@ -223,7 +225,6 @@ fn recorded_passes_through_estimate_joint_axles_give_the_zone() {
                 pass.display().to_string(),
                 "--vehicle".into(),
                 "track".into(),
-                "--joint-axles".into(),
                 "--vehicle-params".into(),
                 params.display().to_string(),
                 "--no-std".into(),

@@ -100,7 +100,7 @@ fn estimate_options(
     start: Option<&str>,
     sensor_offset: f64,
     with_std: bool,
-    joint_axles: bool,
+    per_wheel: bool,
 ) -> PyResult<EstimateOptions> {
     let surface = surface(vehicle)?;
     let mut options = EstimateOptions::defaults(surface);
@@ -127,7 +127,7 @@ fn estimate_options(
     }
     options.sensor_offset = sensor_offset;
     options.with_std = with_std;
-    options.joint_axles = joint_axles;
+    options.per_wheel = per_wheel;
     Ok(options)
 }
 
@@ -160,15 +160,15 @@ fn estimate_dict<'py>(py: Python<'py>, e: Estimated) -> PyResult<Bound<'py, PyDi
 /// methods and with `with_std=False`, which makes the joint road smoother
 /// 10-20x cheaper at constant speed), y_1 (= y) and y_2 (the rear axle's
 /// profile at the same x: NaN where it did not pass; on a road, one
-/// profile under both axles, so y; on a track with `joint_axles=True`
-/// likewise, at the axles' mean load), and "summary" (the CLI's JSON
+/// profile under both axles, so y; on a track likewise, at the axles' mean
+/// load, unless `per_wheel=True` asks for each wheel's own), and "summary" (the CLI's JSON
 /// summary as a dict).
 #[pyfunction]
 #[pyo3(signature = (
     time, acc_s, pitch_rate, speed=None, vehicle="road", method="kalman",
     noise_acc=None, noise_pitch_rate=None, vehicle_params=None, *, position=None,
     x_start=0.0, grid=None, moving_start=false, start=None, sensor_offset=0.0, with_std=true,
-    joint_axles=false, name="pass"
+    per_wheel=false, name="pass"
 ))]
 #[allow(clippy::too_many_arguments)]
 fn estimate<'py>(
@@ -189,7 +189,7 @@ fn estimate<'py>(
     start: Option<&str>,
     sensor_offset: f64,
     with_std: bool,
-    joint_axles: bool,
+    per_wheel: bool,
     name: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let options = estimate_options(
@@ -203,7 +203,7 @@ fn estimate<'py>(
         start,
         sensor_offset,
         with_std,
-        joint_axles,
+        per_wheel,
     )?;
     let placement = match (position, speed) {
         (Some(x), _) => Placement::Position(x.as_slice()?.to_vec()),
@@ -239,7 +239,7 @@ fn estimate<'py>(
 #[pyo3(signature = (
     path, vehicle="road", method="kalman", noise_acc=None, noise_pitch_rate=None,
     vehicle_params=None, *, x_start=0.0, grid=None, moving_start=false, start=None,
-    sensor_offset=0.0, with_std=true, joint_axles=false
+    sensor_offset=0.0, with_std=true, per_wheel=false
 ))]
 #[allow(clippy::too_many_arguments)]
 fn estimate_file<'py>(
@@ -256,7 +256,7 @@ fn estimate_file<'py>(
     start: Option<&str>,
     sensor_offset: f64,
     with_std: bool,
-    joint_axles: bool,
+    per_wheel: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let options = estimate_options(
         vehicle,
@@ -269,7 +269,7 @@ fn estimate_file<'py>(
         start,
         sensor_offset,
         with_std,
-        joint_axles,
+        per_wheel,
     )?;
     let e = py
         .allow_threads(|| {

@@ -32,13 +32,13 @@ def _floats(a):
 def estimate(time, acc_s, pitch_rate, speed=None, vehicle="road", method="kalman",
              noise_acc=None, noise_pitch_rate=None, vehicle_params=None, *, position=None,
              x_start=0.0, grid=None, moving_start=False, start=None, sensor_offset=0.0,
-             with_std=True, joint_axles=False, name="pass"):
+             with_std=True, per_wheel=False, name="pass"):
     """The profile of a recorded pass, as ``driveby estimate`` gives it: see the stubs."""
     return _driveby.estimate(
         _floats(time), _floats(acc_s), _floats(pitch_rate), _floats(speed), vehicle, method,
         noise_acc, noise_pitch_rate, vehicle_params, position=_floats(position),
         x_start=x_start, grid=grid, moving_start=moving_start, start=start,
-        sensor_offset=sensor_offset, with_std=with_std, joint_axles=joint_axles, name=name)
+        sensor_offset=sensor_offset, with_std=with_std, per_wheel=per_wheel, name=name)
 
 
 def condition(x, y, kind="road", section=None, *, alert_sd_d1=None, alert_max_d1=None):

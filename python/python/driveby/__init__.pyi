@@ -38,7 +38,7 @@ def estimate(
     start: Literal["rest", "moving", "stationary", "detect"] | None = None,
     sensor_offset: float = 0.0,
     with_std: bool = True,
-    joint_axles: bool = False,
+    per_wheel: bool = False,
     name: str = "pass",
 ) -> Estimate:
     """The profile of a recorded pass on a uniform grid, as `driveby estimate` gives it.
@@ -52,13 +52,14 @@ def estimate(
     (NaN for the direct methods, and with with_std=False, which makes the
     joint road smoother 10-20x cheaper at constant speed), y_1 (= y), y_2
     (the rear axle's profile at the same x, NaN where it did not pass; on a
-    road the one profile under both axles) and the CLI's JSON summary.
-    On a track, joint_axles=True gives one profile under both axles at
-    their mean load (the joint smoother, `--joint-axles`): the better input
-    to the stiffness separation on a smooth line. start is the Kalman
-    smoothers' entry prior (`--start`): None gives the surface's (road:
-    "detect", right for passes from a standstill and cut out of rides
-    alike; track: "rest"); moving_start=True is start="moving".
+    road, and on a track by default, the one profile under both axles) and
+    the CLI's JSON summary. On a track, per_wheel=True gives each wheel's own
+    loaded profile (the per-axle smoother, `--per-wheel`): the better input
+    to the stiffness separation on rough lines at constant speed; it does
+    not hold through braking and stops. start is the Kalman smoothers'
+    entry prior (`--start`): None gives "detect", right for passes from a
+    standstill and cut out of rides alike (the per-wheel smoother takes it
+    as "rest"); moving_start=True is start="moving".
     sensor_offset (m, `--sensor-offset`) is where the accelerometer sits,
     from the centre of gravity towards the front axle.
     """
@@ -79,7 +80,7 @@ def estimate_file(
     start: Literal["rest", "moving", "stationary", "detect"] | None = None,
     sensor_offset: float = 0.0,
     with_std: bool = True,
-    joint_axles: bool = False,
+    per_wheel: bool = False,
 ) -> Estimate:
     """`driveby estimate PATH` without the files: the pass CSV read by the CLI's
     reader (same checks, messages by file and line), then estimate's dict."""
