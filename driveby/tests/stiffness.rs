@@ -249,9 +249,9 @@ fn recorded_passes_through_estimate_give_the_zone() {
     let ends = (start - 60.0).abs().max((end - 65.0).abs());
     record("stiffness_cli_ends", format!("{ends:.2} m"));
     record("stiffness_cli_loss", format!("{:.1} %", 100.0 * loss));
-    // Measured on this draw and four more (seeds 41 to 72): ends within
-    // 0.42 m (the ends 0.2-0.4 m early), losses 24-29 %, scatter 7-9 % of
-    // the nominal compliance.
+    // Measured on this draw: ends within 0.20 m, loss 23.5 % (with the
+    // flat rail's prior, 3e-8, 0.28 m and 29.0 %; on four more draws,
+    // seeds 41 to 72, ends within 0.42 m and losses 24-29 %).
     assert!(ends < 0.6, "{start} {end}");
     assert!((loss - 0.3).abs() < 0.12, "{loss}");
 }
