@@ -2,13 +2,15 @@
 //! offline per-axle smoother along a 1 km pass of the finer truth over an
 //! ISO 8608 class A road, in 50 m windows. Errors are the 1–30 m band RMS
 //! of the error in each window (a cubic removed) over the truth's there,
-//! in %. With noisy sensors the fixed lag loses accuracy along the pass
-//! where the offline smoother does not (recorded, not yet mended: see the
-//! README's ProfileEstimator section).
+//! in %. The fixed lag's output is stitched (each point the previous one
+//! plus the rise between them in the newest smoother): taken from each
+//! newest smoother as it is, it lost accuracy along a noisy pass (7.5 %
+//! in the first 50 m, 20–107 % after 150 m) where the offline smoother
+//! does not.
 
 use driveby_core::band::{band_pass, remove_polynomial, resample, rms, BAND};
 use driveby_core::halfcar::HalfCarParams;
-use driveby_core::kalman::{smooth_profile_pass, KalmanEstimator, KalmanParams};
+use driveby_core::kalman::{smooth_profile_pass, BiasPrior, KalmanEstimator, KalmanParams};
 use driveby_core::road::RoadSpec;
 use driveby_core::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
 use measured::record;
@@ -125,7 +127,7 @@ fn along_a_kilometre() {
     };
     let worst = |w: &[f64]| w.iter().copied().fold(0.0, f64::max);
     // Noise-free sensors: the fixed lag is the offline smoother's
-    // accuracy in every window (its maps do not drift).
+    // accuracy in every window.
     let clean = pass((0.0, 0.0), (0.0, 0.0));
     let (lagged, _, apart, _) = stream(
         &clean,
@@ -136,28 +138,61 @@ fn along_a_kilometre() {
         },
     );
     eprintln!("noise-free, fixed lag: {:?}", shown(&lagged));
-    assert!(worst(&lagged) < 0.5, "{lagged:?}");
+    assert!(worst(&lagged) < 0.2, "{lagged:?}");
     assert!(apart < 1e-9, "{apart}");
-    // Noisy sensors: the offline smoother holds its accuracy over the
-    // kilometre; the lag-free output is the offline filter's recursion.
+    // Noisy sensors: the fixed lag holds the offline smoother's accuracy
+    // over the kilometre; the lag-free output is the offline filter's
+    // recursion, the causal filter's error at the newest point.
     let noisy = pass((0.01, 1e-4), (0.0, 0.0));
     let (lagged, filtered, apart, rts) = stream(&noisy, kalman);
     eprintln!("noisy, offline smoother: {:?}", shown(&rts));
     eprintln!("noisy, fixed lag: {:?}", shown(&lagged));
     eprintln!("noisy, lag-free: {:?}", shown(&filtered));
+    // The same with biased sensors and the bias states.
+    let biased = pass((0.01, 1e-4), (0.05, 5e-4));
+    let with_bias = KalmanParams {
+        bias: BiasPrior {
+            acc_std: 0.1,
+            pitch_rate_std: 1e-3,
+            acc_walk: 0.0,
+            pitch_rate_walk: 0.0,
+        },
+        ..kalman
+    };
+    let (lagged_b, _, _, rts_b) = stream(&biased, with_bias);
+    eprintln!("biased, bias states, offline smoother: {:?}", shown(&rts_b));
+    eprintln!("biased, bias states, fixed lag: {:?}", shown(&lagged_b));
+    let range = |w: &[f64]| {
+        format!(
+            "{:.1}–{:.1} %",
+            w.iter().copied().fold(f64::MAX, f64::min),
+            worst(w)
+        )
+    };
     record(
         "stream_km",
         format!(
-            "offline smoother {:.1}–{:.1} %; fixed lag {:.1} % in the first 50 m, up to {:.0} % later; lag-free {:.0} → up to {:.0} %",
-            rts.iter().copied().fold(f64::MAX, f64::min),
-            worst(&rts),
+            "offline smoother {}; fixed lag {} ({:.1} % in the first 50 m); with a bias and the bias states {} (offline {}); lag-free {:.0} → up to {:.0} %",
+            range(&rts),
+            range(&lagged),
             lagged[0],
-            worst(&lagged),
+            range(&lagged_b),
+            range(&rts_b),
             filtered[0],
             worst(&filtered)
         ),
     );
-    // Measured 2.9–7.7 %.
+    // Measured: the offline smoother 2.9–7.7 %, the fixed lag 2.9–8.4 %
+    // (7.6 % in the first 50 m), within 1.09× of the offline smoother's
+    // window in every window.
     assert!(worst(&rts) < 2.0 * rts[0], "{rts:?}");
+    assert!(worst(&lagged) < 2.0 * lagged[0], "{lagged:?}");
+    for (l, r) in lagged.iter().zip(&rts) {
+        assert!(*l < 1.2 * r, "{lagged:?} {rts:?}");
+    }
+    for (l, r) in lagged_b.iter().zip(&rts_b) {
+        assert!(*l < 1.5 * r, "{lagged_b:?} {rts_b:?}");
+    }
+    assert!(worst(&lagged_b) < 2.0 * lagged_b[0], "{lagged_b:?}");
     assert!(apart < 1e-9, "{apart}");
 }

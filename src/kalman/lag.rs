@@ -95,4 +95,27 @@ impl Window {
         }
         (z, t)
     }
+
+    /// Steps `z`, the smoothed state at the oldest entry at or after
+    /// `keep_from`, back through the entries older than `keep_from`
+    /// (newest first) down to the one at time `to`: the same smoother's
+    /// state there, or None when no entry is at `to`.
+    pub(super) fn back_to(&self, keep_from: f64, to: f64, z: State) -> Option<State> {
+        // The entries older than `keep_from` are the oldest few (commit
+        // dropped those older than the last point's `keep_from`): oldest
+        // first, from `to` on.
+        let older: Vec<&Entry> = self
+            .out
+            .iter()
+            .rev()
+            .map(|(e, _)| e)
+            .chain(self.inn.iter())
+            .take_while(|e| e.t < keep_from)
+            .skip_while(|e| e.t < to)
+            .collect();
+        if older.first().is_none_or(|e| e.t != to) {
+            return None;
+        }
+        Some(older.iter().rev().fold(z, |z, e| e.map.apply(&z)))
+    }
 }

@@ -16,10 +16,23 @@ pub struct KalmanEstimate {
     pub state: VehicleState,
     /// Time of the fixed-lag smoothed point, s since the start.
     pub t_smooth: f64,
-    /// Fixed-lag smoothed profile under axle 1 at `t_smooth`, m.
+    /// Fixed-lag smoothed profile under axle 1 at `t_smooth`, m: the
+    /// previous point's, plus the rise from it to this point in the
+    /// newest smoother (see [`KalmanEstimator`]).
     pub y_1_smooth: f64,
-    /// Fixed-lag smoothed profile under axle 2 at `t_smooth`, m.
+    /// Fixed-lag smoothed profile under axle 2 at `t_smooth`, m, likewise.
     pub y_2_smooth: f64,
+}
+
+/// Numbers of the last output point in the saved state: a flag, its time
+/// and its profile.
+const STITCH_LEN: usize = 4;
+
+/// The last output point of the fixed-lag smoother: its time and profile.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Stitch {
+    t: f64,
+    y: (f64, f64),
 }
 
 /// A step that [`KalmanEstimator::trial`] solved and
@@ -27,6 +40,7 @@ pub struct KalmanEstimate {
 #[derive(Debug, Clone)]
 pub struct KalmanTrial {
     estimate: KalmanEstimate,
+    stitch: Option<Stitch>,
     filtered: Filtered,
     // None when the lag does not reach back to the committed point.
     map: Option<Affine>,
@@ -42,6 +56,18 @@ impl KalmanTrial {
 
 /// The streaming Kalman filter with a fixed-lag RTS smoother: a committed
 /// point, a trial step per measured sample, and a commit.
+///
+/// The smoothed output is stitched: each point's profile is the previous
+/// point's plus the rise between the two in the newest smoother, not that
+/// smoother's own value. The newest sample moves the whole smoothed past by
+/// nearly the same amount along the modes the accelerations hardly see
+/// (the level and slope of car and profile together); taking each point
+/// from a different smoother puts that jitter into the profile, where it
+/// grows as the filter forgets its start at rest (a 2 s lag on a noisy 1 km
+/// pass: 7.5 % band error in the first 50 m, 20–107 % after 150 m), while
+/// the rise between neighbouring points is as good as the offline
+/// smoother's (2.9–8.4 % in every window, `tests/streaming_drift.rs`). The
+/// stitched profile's level wanders instead, as the level is unobservable.
 #[derive(Debug, Clone)]
 pub struct KalmanEstimator {
     model: Model,
@@ -49,6 +75,7 @@ pub struct KalmanEstimator {
     current: Filtered,
     elapsed: f64,
     window: Window,
+    stitch: Option<Stitch>,
 }
 
 impl KalmanEstimator {
@@ -77,6 +104,7 @@ impl KalmanEstimator {
             current: Filtered { x, p },
             elapsed: 0.0,
             window: Window::default(),
+            stitch: None,
         })
     }
 
@@ -166,7 +194,9 @@ impl KalmanEstimator {
             z = back;
             t_smooth = t.unwrap_or(t_smooth);
         }
-        let estimate = self.estimate_of(&filtered, z, t_smooth);
+        let stitch = self.stitched(keep_from, t_smooth, &z);
+        let mut estimate = self.estimate_of(&filtered, z, t_smooth);
+        (estimate.y_1_smooth, estimate.y_2_smooth) = stitch.y;
         let s = &estimate.state;
         if !(z.iter().all(|v| v.is_finite())
             && s.to_array().iter().all(|v| v.is_finite())
@@ -177,14 +207,38 @@ impl KalmanEstimator {
         }
         Ok(KalmanTrial {
             estimate,
+            stitch: Some(stitch),
             filtered,
             map,
             elapsed,
         })
     }
 
+    /// The output point at `t_smooth` whose smoothed state is `z`: the
+    /// last output point's profile plus the rise from it to `z` in the same
+    /// smoother; `z`'s own profile where there is no last point to rise
+    /// from (the start, and while the lag has not yet been reached and the
+    /// smoothed point stays at the start).
+    fn stitched(&self, keep_from: f64, t_smooth: f64, z: &State) -> Stitch {
+        let own = Stitch {
+            t: t_smooth,
+            y: (z[8], z[9]),
+        };
+        let Some(last) = self.stitch.filter(|s| s.t < t_smooth) else {
+            return own;
+        };
+        match self.window.back_to(keep_from, last.t, *z) {
+            Some(from) => Stitch {
+                t: t_smooth,
+                y: (last.y.0 + z[8] - from[8], last.y.1 + z[9] - from[9]),
+            },
+            None => own,
+        }
+    }
+
     /// Accepts a trial as the committed point.
     pub fn commit(&mut self, trial: KalmanTrial) {
+        self.stitch = trial.stitch;
         if let Some(map) = trial.map {
             self.window.push(Entry {
                 t: self.elapsed,
@@ -211,14 +265,19 @@ impl KalmanEstimator {
     }
 
     /// The committed dynamic state as numbers: elapsed time, filter mean
-    /// and covariance, then the window (count in `out`, count in `inn`,
-    /// and every entry's time and map, oldest first). The compositions are
+    /// and covariance, the last output point (1 and its time and profile,
+    /// or four 0s), then the window (count in `out`, count in `inn`, and
+    /// every entry's time and map, oldest first). The compositions are
     /// rebuilt on load in the order they were built, so a restore is
     /// bit-identical.
     pub fn save_state(&self) -> Vec<f64> {
         let mut s = vec![self.elapsed];
         s.extend_from_slice(self.current.x.as_slice());
         s.extend_from_slice(self.current.p.as_slice());
+        s.extend(match self.stitch {
+            Some(p) => [1.0, p.t, p.y.0, p.y.1],
+            None => [0.0; 4],
+        });
         s.push(self.window.out.len() as f64);
         s.push(self.window.inn.len() as f64);
         for e in self
@@ -238,7 +297,8 @@ impl KalmanEstimator {
     /// Restores what [`Self::save_state`] gave into an estimator built with
     /// the same parameters.
     pub fn load_state(&mut self, s: &[f64]) -> Result<(), String> {
-        let head = 1 + STATE_SIZE + STATE_SIZE * STATE_SIZE + 2;
+        let covariance_end = 1 + STATE_SIZE + STATE_SIZE * STATE_SIZE;
+        let head = covariance_end + STITCH_LEN + 2;
         if s.len() < head || !s.iter().all(|v| v.is_finite()) {
             return Err("Kalman state: too short or not finite".into());
         }
@@ -253,7 +313,15 @@ impl KalmanEstimator {
             return Err("Kalman state: length does not match its window".into());
         }
         let x = State::from_column_slice(&s[1..1 + STATE_SIZE]);
-        let p = Cov::from_column_slice(&s[1 + STATE_SIZE..head - 2]);
+        let p = Cov::from_column_slice(&s[1 + STATE_SIZE..covariance_end]);
+        let stitch = match s[covariance_end] {
+            0.0 => None,
+            1.0 => Some(Stitch {
+                t: s[covariance_end + 1],
+                y: (s[covariance_end + 2], s[covariance_end + 3]),
+            }),
+            _ => return Err("Kalman state: bad output point flag".into()),
+        };
         let entries: Vec<Entry> = s[head..]
             .chunks_exact(entry_len)
             .map(|c| Entry {
@@ -272,6 +340,7 @@ impl KalmanEstimator {
         self.elapsed = s[0];
         self.current = Filtered { x, p };
         self.window = window;
+        self.stitch = stitch;
         Ok(())
     }
 }
