@@ -116,13 +116,14 @@ def test_bias_states_absorb_a_sensor_bias(noisy):
     print(f"fixed-lag band error with bias: no bias states {plain[0]:.1f} / {plain[1]:.1f} %, "
           f"with bias states {biased[0]:.2f} / {biased[1]:.2f} %, "
           f"unbiased data {clean[0]:.2f} / {clean[1]:.2f} %")
-    # Measured 229 / 207 %, 36 / 32 %, 5.9 / 2.7 %: the fixed lag learns the
-    # bias over the pass (the offline smoothers reach the unbiased error).
+    # Measured 252 / 227 %, 6.6 / 3.6 %, 5.5 / 1.8 %: with the bias states
+    # the stitched fixed lag is near its unbiased error (taken from each
+    # newest smoother as it was: 36 / 32 %).
     record("fmpy_bias_plain", f"{plain[0]:.0f} / {plain[1]:.0f} %")
     record("fmpy_bias_states", f"{biased[0]:.0f} / {biased[1]:.0f} %")
     for i in (0, 1):
         assert plain[i] > 100
-        assert biased[i] < 0.25 * plain[i] and biased[i] < (72, 65)[i]
+        assert biased[i] < 0.25 * plain[i] and biased[i] < (13, 7.2)[i]
 
 
 def test_direct_method_fails_on_the_same_noise(noisy):
@@ -163,3 +164,39 @@ def test_method_and_kalman_parameters_are_checked():
     est.set(acc_s=0.01, pitch_rate=0.0)
     assert np.isfinite(est.get("y_1_smooth"))
     est.free()
+
+
+def windowed_errors(truth, estimate, dx=0.02, window=50.0):
+    """Band error (%) of `estimate` in each `window` m, a cubic removed from
+    the error first (a constant sensor bias is a vertical curve)."""
+    per = int(round(window / dx))
+    out = []
+    for w in range(len(truth) // per):
+        r = slice(w * per, (w + 1) * per)
+        i = np.arange(per)
+        e = estimate[r] - truth[r]
+        e = e - np.polyval(np.polyfit(i, e, 3), i)
+        out.append(100 * rms(band(e, dx)) / rms(band(truth[r], dx)))
+    return out
+
+
+def test_fixed_lag_holds_along_a_kilometre():
+    # 1 km evaluated (the 2 s lag's 40 m after it), noisy sensors, fed
+    # sample by sample; then the same with a sensor bias and the bias states.
+    a = measured_road(52000, 0.01, 1e-4, seed=3)
+    n = 50001
+    common = dict(noise_acc=0.01, noise_pitch_rate=1e-4, lag=2.0)
+    out = estimate(a, 2, **common)
+    plain = windowed_errors(a[:n, 2], out[2000:, 2][:n])
+    b = a.copy()
+    b[1:, 4] += 0.05
+    b[1:, 5] += 5e-4
+    out = estimate(b, 2, bias_acc_std=0.1, bias_pitch_rate_std=1e-3, **common)
+    biased = windowed_errors(b[:n, 2], out[2000:, 2][:n])
+    print("fixed lag along 1 km, axle 1, per 50 m:", [f"{w:.1f}" for w in plain])
+    print("the same, biased, with the bias states:", [f"{w:.1f}" for w in biased])
+    record("fmpy_stream_km", f"{min(plain):.1f}–{max(plain):.1f} %; with a bias and the bias "
+                             f"states {min(biased):.1f}–{max(biased):.1f} %")
+    # The issue's target: every window within 2x the first.
+    for w in (plain, biased):
+        assert max(w) <= 2 * w[0], w

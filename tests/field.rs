@@ -374,10 +374,11 @@ fn per_axle_bias_states_absorb_the_bias_too() {
 }
 
 #[test]
-fn fixed_lag_bias_states_learn_the_bias_over_the_pass() {
+fn fixed_lag_bias_states_absorb_the_bias() {
     // The streaming estimator (the FMU's) has only the data up to 2 s after
-    // each point: a bias, weakly observable on one axle, is learnt over the
-    // pass, so its outputs stay far from the offline smoother's.
+    // each point; its stitched output (each point the last one plus the
+    // rise between them in the newest smoother) keeps the offline
+    // smoother's shape all the same.
     use driveby_core::kalman::KalmanEstimator;
     let road = road();
     let noise = (0.01, 1e-4);
@@ -394,13 +395,14 @@ fn fixed_lag_bias_states_learn_the_bias_over_the_pass() {
         front_error(&road, &m.x_front[..n], &lagged[..n])
     };
     let (plain, biased) = (fixed_lag(BiasPrior::default()), fixed_lag(BIAS_PRIOR));
-    // Measured 149 % and 26 % (the offline smoother: 221 % and 4.9 %).
+    // Measured 155 % and 7.3 % (the offline smoother: 221 % and 4.9 %;
+    // the unstitched output: 149 % and 26 %).
     report(
         "field_lag_bias_plain",
         "fixed lag 2 s, noise and bias, no bias states",
         plain,
         75.0,
     );
-    report("field_lag_bias", "the same with bias states", biased, 52.0);
-    assert!(plain > 75.0 && biased < 52.0 && biased < plain / 3.0);
+    report("field_lag_bias", "the same with bias states", biased, 14.5);
+    assert!(plain > 75.0 && biased < 14.5 && biased < plain / 10.0);
 }

@@ -185,7 +185,7 @@
     <ScalarVariable name="y_start_std" valueReference="33" description="kalman: standard deviation of the unknown initial profile" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="y_1_smooth" valueReference="34" description="Smoothed profile under axle 1 at t_smooth (direct: y_1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_1_smooth" valueReference="34" description="Smoothed profile under axle 1 at t_smooth, stitched: the previous point's plus the rise between the two in the newest smoother (its level wanders; direct: y_1)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="y_2_smooth" valueReference="35" description="Smoothed profile under axle 2 at t_smooth" causality="output" variability="continuous" initial="calculated">

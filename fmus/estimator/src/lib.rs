@@ -118,7 +118,8 @@ fmu_shared::vehicle_variables! {
         y_1_smooth = Variable::output(
             "y_1_smooth",
             "m",
-            "Smoothed profile under axle 1 at t_smooth (direct: y_1)",
+            "Smoothed profile under axle 1 at t_smooth, stitched: the previous point's plus the \
+             rise between the two in the newest smoother (its level wanders; direct: y_1)",
             INPUTS,
         ),
         y_2_smooth = Variable::output(
