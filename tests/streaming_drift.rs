@@ -11,7 +11,7 @@
 use driveby_core::band::{band_pass, remove_polynomial, resample, rms, BAND};
 use driveby_core::halfcar::HalfCarParams;
 use driveby_core::kalman::{smooth_profile_pass, BiasPrior, KalmanEstimator, KalmanParams};
-use driveby_core::road::RoadSpec;
+use driveby_core::road::{Profile, RoadSpec};
 use driveby_core::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
 use measured::record;
 
@@ -42,13 +42,28 @@ fn pass(noise: (f64, f64), bias: (f64, f64)) -> Measured {
     }
     .generate()
     .unwrap();
+    pass_over(&road, 52.0, noise, bias)
+}
+
+/// The public profiler record (tests/data/profile_1.y, 544 m at 0.25 m).
+fn real_road() -> Profile {
+    let y: Vec<f64> = include_str!("data/profile_1.y")
+        .lines()
+        .map(|l| l.trim().parse().unwrap())
+        .collect();
+    let x = (0..y.len()).map(|i| 0.25 * i as f64).collect();
+    Profile::new(x, y.iter().map(|v| v - y[0]).collect()).unwrap()
+}
+
+/// A ride of `duration` s at 20 m/s over `road` from rest at wheelbase + 1 m.
+fn pass_over(road: &Profile, duration: f64, noise: (f64, f64), bias: (f64, f64)) -> Measured {
     let speed = SpeedProfile::constant(20.0).unwrap();
     let truth = Truth {
         params: PARAMS,
-        profile: &road,
+        profile: road,
         speed: &speed,
         x_start: PARAMS.wheelbase() + 1.0,
-        duration: 52.0,
+        duration,
         dt: DT,
         substeps: 20,
     }
@@ -195,4 +210,45 @@ fn along_a_kilometre() {
     }
     assert!(worst(&lagged_b) < 2.0 * lagged_b[0], "{lagged_b:?}");
     assert!(apart < 1e-9, "{apart}");
+}
+
+#[test]
+fn over_the_real_road_with_a_bias() {
+    // The profiler record with biased noisy sensors, the bias states on.
+    let m = pass_over(&real_road(), 26.0, (0.01, 1e-4), (0.05, 5e-4));
+    let kalman = KalmanParams {
+        noise_acc: 0.01,
+        noise_pitch_rate: 1e-4,
+        speed: 20.0,
+        bias: BiasPrior {
+            acc_std: 0.1,
+            pitch_rate_std: 1e-3,
+            acc_walk: 0.0,
+            pitch_rate_walk: 0.0,
+        },
+        ..KalmanParams::default()
+    };
+    let (lagged, _, _, rts) = stream(&m, kalman);
+    eprintln!("real road, biased, offline smoother: {:?}", shown(&rts));
+    eprintln!("real road, biased, fixed lag: {:?}", shown(&lagged));
+    let worst = |w: &[f64]| w.iter().copied().fold(0.0, f64::max);
+    record(
+        "stream_real",
+        format!(
+            "{:.1} % in the first 50 m, {:.1} and {:.1} % in the next two while the bias is learnt, then no window over {:.1} %",
+            lagged[0],
+            lagged[1],
+            lagged[2],
+            worst(&lagged[3..])
+        ),
+    );
+    // Measured 2.6 %, then 6.4 and 12.5 % (the offline smoother 2.2 and
+    // 2.4 %: it knows the bias from the whole pass), then 1.8-4.4 %. Not
+    // within 2x the first while the bias is learnt (the first 7 s); after
+    // it within 1.7x of the offline smoother's window.
+    assert!(worst(&lagged) < 25.0, "{lagged:?}");
+    assert!(worst(&lagged[3..]) <= 2.0 * lagged[0], "{lagged:?}");
+    for (l, r) in lagged[3..].iter().zip(&rts[3..]) {
+        assert!(*l < 3.0 * r, "{lagged:?} {rts:?}");
+    }
 }
