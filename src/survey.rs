@@ -17,7 +17,7 @@
 
 use thiserror::Error;
 
-use crate::band::{band_pass, BandError, BAND};
+use crate::band::{band_pass, remove_polynomial, BandError, BAND};
 
 /// Errors of [`survey`] and [`align`].
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -240,9 +240,16 @@ fn align_series(
                 o.min_overlap
             )));
         }
-        let e = band_pass(&d, pass.dx, o.band.0, o.band.1)?;
-        let j1 = band_pass(&g, pass.dx, o.band.0, o.band.1)?;
-        let j2 = band_pass(&h, pass.dx, o.band.0, o.band.1)?;
+        // A cubic off the difference (and, the same linear map, off the
+        // Jacobian's columns) before the band: each pass carries its own
+        // vertical curve (a constant sensor bias is one), and the mirror's
+        // kink at the ends leaks the difference of two into the band, where
+        // the offset and scale absorbed it: four rides of a real road were
+        // off by 3e-5 to 8e-5 in scale and up to 2.8 cm in offset, fused
+        // 0.43 % against 0.40 % for one alone; with it 7.5e-6, 2 mm, 0.20 %.
+        let e = band_pass(&remove_polynomial(&d, 3), pass.dx, o.band.0, o.band.1)?;
+        let j1 = band_pass(&remove_polynomial(&g, 3), pass.dx, o.band.0, o.band.1)?;
+        let j2 = band_pass(&remove_polynomial(&h, 3), pass.dx, o.band.0, o.band.1)?;
         let inner = trim..d.len() - trim;
         let dot = |a: &[f64], b: &[f64]| -> f64 { inner.clone().map(|k| a[k] * b[k]).sum() };
         let (a11, a12, a22) = (dot(&j1, &j1), dot(&j1, &j2), dot(&j2, &j2));

@@ -405,13 +405,19 @@ fn a_survey_of_rides_cut_out_where_the_recorders_started() {
         format!("{fused_whole:.2} % (first 50 m {fused_first:.2} %)"),
     );
     record("rides_single", format!("{mean_single:.2} %"));
-    // Measured: offsets within 0.028 m; fused 0.43 % where all four are,
-    // 0.87 % over all, 2.0 % in the first 50 m (one pass there, entering
-    // after its cut); each ride alone 0.31-0.49 %.
-    assert!(worst_offset < 0.06, "{worst_offset}");
-    assert!(fused_error < 0.9, "{fused_error}");
+    record("rides_ratio", format!("{:.2}", fused_error / mean_single));
+    // Measured: offsets within 0.002 m; fused 0.20 % where all four are
+    // (0.50 of one ride's mean: 1/√4), 0.62 % over all, 1.9 % in the first
+    // 50 m (one pass there, entering after its cut); each ride alone
+    // 0.31-0.49 %. Before the alignment took a cubic off the difference:
+    // 0.028 m, 0.43 %.
+    assert!(worst_offset < 0.005, "{worst_offset}");
     assert!(
-        fused_whole < 1.8 && fused_first < 4.1,
+        fused_error < 1.3 / 2.0 * mean_single,
+        "{fused_error} {mean_single}"
+    );
+    assert!(
+        fused_whole < 1.3 && fused_first < 4.1,
         "{fused_whole} {fused_first}"
     );
 }
