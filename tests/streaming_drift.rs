@@ -10,7 +10,7 @@
 
 use driveby_core::band::{band_pass, remove_polynomial, resample, rms, BAND};
 use driveby_core::halfcar::HalfCarParams;
-use driveby_core::kalman::{smooth_profile_pass, BiasPrior, KalmanEstimator, KalmanParams};
+use driveby_core::kalman::{smooth_profile_pass, BiasPrior, KalmanEstimator, KalmanParams, Start};
 use driveby_core::road::{Profile, RoadSpec};
 use driveby_core::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
 use measured::record;
@@ -251,4 +251,79 @@ fn over_the_real_road_with_a_bias() {
     for (l, r) in lagged[3..].iter().zip(&rts[3..]) {
         assert!(*l < 3.0 * r, "{lagged:?} {rts:?}");
     }
+}
+
+/// The fixed lag's output per sample and the entry it ended with.
+fn lagged_series(m: &Measured, kalman: KalmanParams) -> (Vec<f64>, Start) {
+    let mut est = KalmanEstimator::new(PARAMS, 0.5, kalman, (0.0, 0.0), LAG).unwrap();
+    let mut lagged = vec![f64::NAN; m.t.len()];
+    for k in 1..m.t.len() {
+        let e = est
+            .step(m.t[k] - m.t[k - 1], m.acc_s[k], m.pitch_rate[k])
+            .unwrap();
+        lagged[(e.t_smooth / DT).round() as usize] = e.y_1_smooth;
+    }
+    (lagged, est.entry())
+}
+
+#[test]
+fn the_entry_is_decided_from_the_first_two_seconds() {
+    // A pass from rest and the same cut 5 s into the ride (the recorder
+    // started while driving), biased noisy sensors, the bias states on.
+    let whole = pass((0.01, 1e-4), (0.05, 5e-4));
+    let k0 = 5000;
+    let cut = Measured {
+        t: whole.t[k0..].iter().map(|t| t - whole.t[k0]).collect(),
+        x_front: whole.x_front[k0..].to_vec(),
+        acc_s: whole.acc_s[k0..].to_vec(),
+        pitch_rate: whole.pitch_rate[k0..].to_vec(),
+        y_true: whole.y_true[k0..].to_vec(),
+    };
+    let kalman = |start| KalmanParams {
+        noise_acc: 0.01,
+        noise_pitch_rate: 1e-4,
+        speed: 20.0,
+        start,
+        bias: BiasPrior {
+            acc_std: 0.1,
+            pitch_rate_std: 1e-3,
+            acc_walk: 0.0,
+            pitch_rate_walk: 0.0,
+        },
+        ..KalmanParams::default()
+    };
+    let mut firsts = Vec::new();
+    for (name, m, right) in [
+        ("from rest", &whole, Start::Rest),
+        ("cut 5 s into the ride", &cut, Start::Stationary),
+    ] {
+        let (detected, entry) = lagged_series(m, kalman(Start::Detect));
+        assert_eq!(entry, right, "{name}");
+        // Every smoothed output comes after the decision (the lag is the
+        // detection's 2 s): the chosen entry's outputs bit for bit.
+        let (chosen, _) = lagged_series(m, kalman(right));
+        let n = m.t.len() - (LAG / DT) as usize - 1;
+        assert_eq!(detected[..n], chosen[..n], "{name}");
+        let (rest, _) = lagged_series(m, kalman(Start::Rest));
+        let y_true: Vec<f64> = m.y_true.iter().map(|y| y.0).collect();
+        let w = |y: &[f64]| windows(&m.x_front[..n], &y[..n], &y_true[..n]);
+        let (d, r) = (w(&detected), w(&rest));
+        eprintln!(
+            "{name}: the first 50 m {:.2} % detected ({entry:?}), {:.2} % from rest; windows {:?}",
+            d[0],
+            r[0],
+            shown(&d)
+        );
+        firsts.push((d[0], r[0]));
+    }
+    record(
+        "stream_entry",
+        format!(
+            "{:.1} % from rest, {:.1} % cut out of a ride (the rest entry: {:.0} %)",
+            firsts[0].0, firsts[1].0, firsts[1].1
+        ),
+    );
+    // Measured 7.9 % and 8.7 % (the rest entry on the cut pass: 30 %).
+    assert!(firsts[1].0 < 2.0 * firsts[0].0, "{firsts:?}");
+    assert!(firsts[1].1 > 2.0 * firsts[1].0, "{firsts:?}");
 }

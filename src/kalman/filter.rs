@@ -45,6 +45,16 @@ pub(super) struct Filtered {
     pub(super) p: Cov,
 }
 
+/// What one filter step leaves: the filtered point, the smoother map back
+/// to the previous point (when asked for), the predicted covariance and
+/// the log-likelihood of the step's innovation, −½ (ln det S + νᵀ S⁻¹ ν).
+pub(super) struct Step {
+    pub(super) filtered: Filtered,
+    pub(super) map: Option<Affine>,
+    pub(super) p_pred: Cov,
+    pub(super) log_likelihood: f64,
+}
+
 /// One filter step: predict with the transition, update with the two
 /// measurements (Joseph form), the profile having moved on by `distance`
 /// metres (its increment variance is per metre), and, if `with_map`, the smoother map back to
@@ -58,7 +68,7 @@ pub(super) fn filter_step(
     acc_s: f64,
     pitch_rate: f64,
     with_map: bool,
-) -> Result<(Filtered, Option<Affine>, Cov), KalmanError> {
+) -> Result<Step, KalmanError> {
     for (name, value) in [("acc_s", acc_s), ("pitch_rate", pitch_rate)] {
         if !value.is_finite() {
             return Err(KalmanError::Sample { name, value });
@@ -83,14 +93,23 @@ pub(super) fn filter_step(
     let s_chol = s.cholesky().ok_or(overflow.clone())?;
     let gain = s_chol.solve(&ph.transpose()).transpose();
     let innovation = Vector2::new(acc_s, pitch_rate) - h * x_p;
+    let log_likelihood = -0.5
+        * (2.0 * s_chol.l().diagonal().map(f64::ln).sum()
+            + innovation.dot(&s_chol.solve(&innovation)));
     let x = x_p + gain * innovation;
     let ikh = Cov::identity() - gain * h;
     let p = symmetric(ikh * p_p * ikh.transpose() + gain * r * gain.transpose());
     if !(x.iter().all(|v| v.is_finite()) && p.iter().all(|v| v.is_finite())) {
         return Err(overflow);
     }
+    let filtered = Filtered { x, p };
     if !with_map {
-        return Ok((Filtered { x, p }, None, p_p));
+        return Ok(Step {
+            filtered,
+            map: None,
+            p_pred: p_p,
+            log_likelihood,
+        });
     }
 
     // Smoother gain G = P_f Aᵀ P_p⁻¹, by solving P_p Gᵀ = A P_f; P_p can
@@ -117,7 +136,12 @@ pub(super) fn filter_step(
     if !(map.g.iter().all(|v| v.is_finite()) && map.c.iter().all(|v| v.is_finite())) {
         return Err(overflow);
     }
-    Ok((Filtered { x, p }, Some(map), p_p))
+    Ok(Step {
+        filtered,
+        map: Some(map),
+        p_pred: p_p,
+        log_likelihood,
+    })
 }
 
 /// X with P X = R for a symmetric positive (semi)definite P: Cholesky, or

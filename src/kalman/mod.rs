@@ -175,8 +175,9 @@ pub enum Start {
     /// are the more likely (the marginal likelihood of the innovations).
     /// A pass from rest then keeps the rest prior's accuracy (and, at
     /// constant speed, its fast filter), a pass cut out of a ride gets the
-    /// stationary one. The per-axle smoothers and the fixed-lag filter take
-    /// it as [`Start::Rest`].
+    /// stationary one. The fixed-lag estimator ([`KalmanEstimator`], the
+    /// FMU's) runs both over those seconds and keeps the more likely; the
+    /// offline per-axle smoother takes it as [`Start::Rest`].
     Detect,
 }
 

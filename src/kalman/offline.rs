@@ -89,7 +89,12 @@ pub fn smooth_profile_pass(
                 previous: x_front[k - 1],
             });
         }
-        let (next, map, p_pred) = filter_step(
+        let Step {
+            filtered: next,
+            map,
+            p_pred,
+            ..
+        } = filter_step(
             &mut model,
             &current,
             t[k] - t[k - 1],

@@ -45,6 +45,9 @@ pub struct KalmanTrial {
     // None when the lag does not reach back to the committed point.
     map: Option<Affine>,
     elapsed: f64,
+    log_likelihood: f64,
+    // The stationary entry's step while the entry is being decided.
+    stationary: Option<Box<KalmanTrial>>,
 }
 
 impl KalmanTrial {
@@ -68,6 +71,11 @@ impl KalmanTrial {
 /// the rise between neighbouring points is as good as the offline
 /// smoother's (2.9–8.4 % in every window, `tests/streaming_drift.rs`). The
 /// stitched profile's level wanders instead, as the level is unobservable.
+///
+/// With [`Start::Detect`] it runs from rest and from the stationary entry
+/// side by side for the first [`DETECT_SECONDS`], gives the outputs of the
+/// one whose innovations are so far the more likely, and then keeps that
+/// one: right whether the recording began at a standstill or while driving.
 #[derive(Debug, Clone)]
 pub struct KalmanEstimator {
     model: Model,
@@ -76,11 +84,27 @@ pub struct KalmanEstimator {
     elapsed: f64,
     window: Window,
     stitch: Option<Stitch>,
+    /// Σ ln p(innovation) since the start.
+    log_likelihood: f64,
+    /// The stationary entry's estimator while [`Start::Detect`] decides.
+    contender: Option<Box<KalmanEstimator>>,
+    /// The entry prior this one started from (Rest for Detect's own).
+    entry: Start,
+}
+
+/// [`Start`] as a number of the saved state.
+fn entry_code(s: Start) -> f64 {
+    match s {
+        Start::Rest => 0.0,
+        Start::Stationary => 1.0,
+        Start::Moving => 2.0,
+        Start::Detect => 3.0,
+    }
 }
 
 impl KalmanEstimator {
-    /// An estimator whose vehicle starts at rest in static equilibrium on
-    /// an initial profile of mean `y_start` (standard deviation
+    /// An estimator whose vehicle enters as `kalman.start` says, on an
+    /// initial profile of mean `y_start` (standard deviation
     /// `kalman.initial_std`), smoothing with a fixed lag of `lag` seconds.
     pub fn new(
         params: HalfCarParams,
@@ -97,6 +121,19 @@ impl KalmanEstimator {
             });
         }
         let model = Model::new(params, gamma, kalman)?;
+        // Detect: this one from rest (the model's prior for it), beside it
+        // one from the stationary entry.
+        let contender = if kalman.start == Start::Detect {
+            let stationary = KalmanParams {
+                start: Start::Stationary,
+                ..kalman
+            };
+            Some(Box::new(Self::new(
+                params, gamma, stationary, y_start, lag,
+            )?))
+        } else {
+            None
+        };
         let (x, p) = model.prior(y_start, kalman.speed)?;
         Ok(Self {
             model,
@@ -105,7 +142,22 @@ impl KalmanEstimator {
             elapsed: 0.0,
             window: Window::default(),
             stitch: None,
+            log_likelihood: 0.0,
+            contender,
+            entry: match kalman.start {
+                Start::Detect => Start::Rest,
+                s => s,
+            },
         })
+    }
+
+    /// The entry prior in use: [`Start::Detect`] while it is being
+    /// decided, then [`Start::Rest`] or [`Start::Stationary`].
+    pub fn entry(&self) -> Start {
+        match self.contender {
+            Some(_) => Start::Detect,
+            None => self.entry,
+        }
     }
 
     /// The estimate at the start: the prior.
@@ -177,7 +229,16 @@ impl KalmanEstimator {
         // The map back to the committed point is needed, now and in the
         // window, only if that point is within the lag.
         let smooths = self.elapsed >= keep_from;
-        let (filtered, map, _) = filter_step(
+        let stationary = match &mut self.contender {
+            Some(c) => Some(Box::new(c.trial_over(dt, distance, acc_s, pitch_rate)?)),
+            None => None,
+        };
+        let Step {
+            filtered,
+            map,
+            log_likelihood,
+            ..
+        } = filter_step(
             &mut self.model,
             &self.current,
             dt,
@@ -186,6 +247,7 @@ impl KalmanEstimator {
             pitch_rate,
             smooths,
         )?;
+        let log_likelihood = self.log_likelihood + log_likelihood;
         let (mut z, mut t_smooth) = (filtered.x, elapsed);
         if let Some(map) = &map {
             z = map.apply(&z);
@@ -205,12 +267,19 @@ impl KalmanEstimator {
         {
             return Err(KalmanError::Overflow { acc_s, pitch_rate });
         }
+        // While the entry is decided, the outputs of the more likely.
+        let estimate = match &stationary {
+            Some(st) if st.log_likelihood > log_likelihood => st.estimate,
+            _ => estimate,
+        };
         Ok(KalmanTrial {
             estimate,
             stitch: Some(stitch),
             filtered,
             map,
             elapsed,
+            log_likelihood,
+            stationary,
         })
     }
 
@@ -238,6 +307,10 @@ impl KalmanEstimator {
 
     /// Accepts a trial as the committed point.
     pub fn commit(&mut self, trial: KalmanTrial) {
+        if let (Some(c), Some(st)) = (&mut self.contender, trial.stationary) {
+            c.commit(*st);
+        }
+        self.log_likelihood = trial.log_likelihood;
         self.stitch = trial.stitch;
         if let Some(map) = trial.map {
             self.window.push(Entry {
@@ -249,6 +322,14 @@ impl KalmanEstimator {
         self.elapsed = trial.elapsed;
         let keep_from = self.keep_from(self.elapsed);
         self.window.pop_before(keep_from);
+        // Times are sums of steps: the tolerance as in `keep_from`.
+        if self.contender.is_some() && self.elapsed >= DETECT_SECONDS - 1e-9 * (1.0 + self.elapsed)
+        {
+            let stationary = self.contender.take().expect("checked");
+            if stationary.log_likelihood > self.log_likelihood {
+                *self = *stationary;
+            }
+        }
     }
 
     /// Trial and commit in one.
@@ -266,8 +347,10 @@ impl KalmanEstimator {
 
     /// The committed dynamic state as numbers: elapsed time, filter mean
     /// and covariance, the last output point (1 and its time and profile,
-    /// or four 0s), then the window (count in `out`, count in `inn`, and
-    /// every entry's time and map, oldest first). The compositions are
+    /// or four 0s), the log-likelihood so far, the entry it started from
+    /// (0 rest, 1 stationary, 2 moving), the window (count in `out`,
+    /// count in `inn`, and every entry's time and map, oldest first), then
+    /// 0, or 1 and the stationary entry's state while the entry is decided. The compositions are
     /// rebuilt on load in the order they were built, so a restore is
     /// bit-identical.
     pub fn save_state(&self) -> Vec<f64> {
@@ -278,6 +361,8 @@ impl KalmanEstimator {
             Some(p) => [1.0, p.t, p.y.0, p.y.1],
             None => [0.0; 4],
         });
+        s.push(self.log_likelihood);
+        s.push(entry_code(self.entry));
         s.push(self.window.out.len() as f64);
         s.push(self.window.inn.len() as f64);
         for e in self
@@ -291,14 +376,32 @@ impl KalmanEstimator {
             s.push(e.t);
             e.map.to_vec(&mut s);
         }
+        match &self.contender {
+            Some(c) => {
+                s.push(1.0);
+                s.extend(c.save_state());
+            }
+            None => s.push(0.0),
+        }
         s
     }
 
     /// Restores what [`Self::save_state`] gave into an estimator built with
-    /// the same parameters.
+    /// the same parameters; nothing changes when it fails.
     pub fn load_state(&mut self, s: &[f64]) -> Result<(), String> {
+        let (loaded, rest) = Self::parse_state(&self.model, self.lag, s)?;
+        if !rest.is_empty() {
+            return Err("Kalman state: longer than its window".into());
+        }
+        *self = loaded;
+        Ok(())
+    }
+
+    /// The estimator [`Self::save_state`] described at the start of `s`,
+    /// and what follows it.
+    fn parse_state<'a>(model: &Model, lag: f64, s: &'a [f64]) -> Result<(Self, &'a [f64]), String> {
         let covariance_end = 1 + STATE_SIZE + STATE_SIZE * STATE_SIZE;
-        let head = covariance_end + STITCH_LEN + 2;
+        let head = covariance_end + STITCH_LEN + 4;
         if s.len() < head || !s.iter().all(|v| v.is_finite()) {
             return Err("Kalman state: too short or not finite".into());
         }
@@ -309,7 +412,9 @@ impl KalmanEstimator {
         }
         let (n_out, n_inn) = (n_out as usize, n_inn as usize);
         let entry_len = 1 + AFFINE_LEN;
-        if s.len() != head + (n_out + n_inn) * entry_len {
+        let end = head + (n_out + n_inn) * entry_len;
+        // The window, then the contender's flag.
+        if s.len() < end + 1 {
             return Err("Kalman state: length does not match its window".into());
         }
         let x = State::from_column_slice(&s[1..1 + STATE_SIZE]);
@@ -322,7 +427,7 @@ impl KalmanEstimator {
             }),
             _ => return Err("Kalman state: bad output point flag".into()),
         };
-        let entries: Vec<Entry> = s[head..]
+        let entries: Vec<Entry> = s[head..end]
             .chunks_exact(entry_len)
             .map(|c| Entry {
                 t: c[0],
@@ -337,10 +442,31 @@ impl KalmanEstimator {
         for e in entries[n_out..].iter().cloned() {
             window.push(e);
         }
-        self.elapsed = s[0];
-        self.current = Filtered { x, p };
-        self.window = window;
-        self.stitch = stitch;
-        Ok(())
+        let (contender, rest) = match s[end] {
+            0.0 => (None, &s[end + 1..]),
+            1.0 if model.kalman.start == Start::Detect => {
+                let mut stationary = model.clone();
+                stationary.kalman.start = Start::Stationary;
+                let (c, rest) = Self::parse_state(&stationary, lag, &s[end + 1..])?;
+                (Some(Box::new(c)), rest)
+            }
+            _ => return Err("Kalman state: bad entry detection flag".into()),
+        };
+        let entry = [Start::Rest, Start::Stationary, Start::Moving]
+            .into_iter()
+            .find(|e| entry_code(*e) == s[covariance_end + STITCH_LEN + 1])
+            .ok_or("Kalman state: bad entry code")?;
+        let loaded = Self {
+            entry,
+            model: model.clone(),
+            lag,
+            current: Filtered { x, p },
+            elapsed: s[0],
+            window,
+            stitch,
+            log_likelihood: s[covariance_end + STITCH_LEN],
+            contender,
+        };
+        Ok((loaded, rest))
     }
 }

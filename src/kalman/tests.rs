@@ -72,6 +72,33 @@ fn restored_state_continues_bit_identically() {
 }
 
 #[test]
+fn a_state_saved_while_the_entry_is_decided_continues_bit_identically() {
+    let p = HalfCarParams::ROAD;
+    let k = KalmanParams {
+        start: Start::Detect,
+        ..KalmanParams::default()
+    };
+    let mut a = KalmanEstimator::new(p, 0.5, k, (0.0, 0.0), 0.7).unwrap();
+    noisy_run(&mut a, 0, 1200);
+    assert_eq!(a.entry(), Start::Detect);
+    let saved = a.save_state();
+    let first = noisy_run(&mut a, 1200, 3000);
+    // Decided after 2 s.
+    assert_ne!(a.entry(), Start::Detect);
+    let mut b = KalmanEstimator::new(p, 0.5, k, (0.0, 0.0), 0.7).unwrap();
+    b.load_state(&saved).unwrap();
+    assert_eq!(b.entry(), Start::Detect);
+    let second = noisy_run(&mut b, 1200, 3000);
+    assert_eq!(first, second);
+    assert_eq!(a.save_state(), b.save_state());
+    assert_eq!(a.entry(), b.entry());
+    // A state with the contender loads only into a detecting estimator.
+    let mut rest = KalmanEstimator::new(p, 0.5, KalmanParams::default(), (0.0, 0.0), 0.7).unwrap();
+    assert!(rest.load_state(&saved).is_err());
+    assert!(b.load_state(&saved[..saved.len() - 1]).is_err());
+}
+
+#[test]
 fn bad_parameters_and_samples_are_typed_errors() {
     let p = HalfCarParams::ROAD;
     let k = KalmanParams {

@@ -10,7 +10,9 @@
 //! point gets that point's estimate (`t_estimate` = time).
 
 use driveby_core::inverse::{DirectInverse, Estimate};
-use driveby_core::kalman::{BiasPrior, KalmanEstimate, KalmanEstimator, KalmanParams, KalmanTrial};
+use driveby_core::kalman::{
+    BiasPrior, KalmanEstimate, KalmanEstimator, KalmanParams, KalmanTrial, Start as Entry,
+};
 use driveby_core::VehicleState;
 use fmu_export::{
     export_fmu, EnumerationType, Kind, Model, ModelInfo, Point, Start, Terminal, TerminalMember,
@@ -224,6 +226,8 @@ fn kalman_params(values: &Values, speed: f64) -> KalmanParams {
             acc_walk: values.f64(Var::bias_acc_walk.vr()),
             pitch_rate_walk: values.f64(Var::bias_pitch_rate_walk.vr()),
         },
+        // From rest or in motion, decided over the first 2 s.
+        start: Entry::Detect,
         ..KalmanParams::default()
     }
 }
