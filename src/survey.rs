@@ -158,6 +158,85 @@ impl Series<'_> {
     }
 }
 
+/// Indices of a pass's samples, every `n`-th of a range.
+type Samples = std::iter::StepBy<std::ops::Range<usize>>;
+/// Best (correlation, offset) of some samples within a reach of an offset
+/// with an overlap of at least so much: (samples, around, reach, need).
+type Search<'a> = dyn Fn(Samples, f64, f64, f64) -> Option<(f64, f64)> + 'a;
+
+/// Length of the windows the coarse stage correlates one by one on a
+/// pass longer than [`COARSE_WINDOWS_FROM`], m: over a 5 km pass a scale
+/// error of 0.5 % drifts 25 m end to end, and no one offset fits it.
+const COARSE_WINDOW: f64 = 200.0;
+/// Passes longer than this take the coarse stage in windows, m.
+const COARSE_WINDOWS_FROM: f64 = 600.0;
+
+/// The coarse alignment (offset, scale) of the pass's samples `inner`
+/// (at x0 + k dx), `search` giving the best (correlation, offset) of a
+/// range of samples near an offset. A short pass: one offset at scale 1
+/// within ±max_offset. A long one: windows from its start on, each
+/// searched near its neighbour's offset, then a line through the windows'
+/// offsets (the better correlated half of them): its slope is the scale.
+fn coarse(
+    inner: &std::ops::Range<usize>,
+    x0: f64,
+    dx: f64,
+    o: &AlignOptions,
+    search: &Search,
+) -> Option<(f64, f64)> {
+    let length = inner.len() as f64 * dx;
+    if length <= COARSE_WINDOWS_FROM {
+        return search(inner.clone().step_by(1), 0.0, o.max_offset, o.min_overlap)
+            .map(|(_, x)| (x, 1.0));
+    }
+    let per = (COARSE_WINDOW / dx).round() as usize;
+    let count = inner.len() / per;
+    // Every 10 cm is enough to place a window (the band's shortest wave
+    // is 1 m); the fine stage uses every sample.
+    let stride = ((0.1 / dx).round() as usize).max(1);
+    let window = |j: usize| (inner.start + j * per..inner.start + (j + 1) * per).step_by(stride);
+    let centre_of = |j: usize| x0 + (inner.start as f64 + (j as f64 + 0.5) * per as f64) * dx;
+    // From the pass's first window, where its positions are nearest to
+    // wherever its odometer was zeroed (within ±max_offset of them, plus
+    // the scale's drift from x = 0), then on window by window, each near
+    // what its neighbour found: the drift between two is at most a window
+    // times max_scale_error.
+    let start_reach = o.max_offset + o.max_scale_error * centre_of(0).abs();
+    let reach = COARSE_WINDOW * o.max_scale_error + 1.0;
+    // (window centre, its offset, its correlation)
+    let mut found: Vec<(f64, f64, f64)> = Vec::new();
+    let mut last = None;
+    for j in 0..count {
+        let near = match last {
+            None => search(window(j), 0.0, start_reach, 0.5 * COARSE_WINDOW),
+            Some(x) => search(window(j), x, reach, 0.5 * COARSE_WINDOW),
+        };
+        if let Some((c, x)) = near {
+            found.push((centre_of(j), x, c));
+            last = Some(x);
+        }
+    }
+    let x = found.first()?.1;
+    // The better correlated half (flat stretches correlate poorly and
+    // place a window anywhere), at least two.
+    let mut by_c: Vec<f64> = found.iter().map(|f| f.2).collect();
+    by_c.sort_by(|a, b| b.total_cmp(a));
+    let cut = by_c[(by_c.len() / 2).min(by_c.len() - 1)];
+    let kept: Vec<&(f64, f64, f64)> = found.iter().filter(|f| f.2 >= cut).collect();
+    if kept.len() < 2 {
+        return Some((x, 1.0));
+    }
+    // offset(x) = ō + b (x − x̄) and x_ref = x + offset(x): the scale is
+    // 1 + b, the offset at x = 0 is ō − b x̄.
+    let n = kept.len() as f64;
+    let xm = kept.iter().map(|f| f.0).sum::<f64>() / n;
+    let om = kept.iter().map(|f| f.1).sum::<f64>() / n;
+    let sxx: f64 = kept.iter().map(|f| (f.0 - xm).powi(2)).sum();
+    let sxo: f64 = kept.iter().map(|f| (f.0 - xm) * (f.1 - om)).sum();
+    let b = sxo / sxx;
+    Some((om - b * xm, 1.0 + b))
+}
+
 /// Aligns `pass` (index `index`, for errors) to `reference`.
 fn align_series(
     index: usize,
@@ -176,9 +255,17 @@ fn align_series(
     if pass.raw.len() <= 2 * trim + 4 {
         return Err(fail(format!("shorter than twice the {} m trim", o.trim)));
     }
-    let correlate = |offset: f64| -> (f64, f64) {
+    // The normalised correlation of the pass's samples `ks` with the
+    // reference at `x_ref = offset + x`, and the length it covered.
+    let correlate = |ks: Samples, offset: f64| -> (f64, f64) {
+        let stride = ks.clone().take(2).collect::<Vec<_>>();
+        let stride = if stride.len() == 2 {
+            stride[1] - stride[0]
+        } else {
+            1
+        };
         let (mut pr, mut pp, mut rr, mut n) = (0.0, 0.0, 0.0, 0usize);
-        for k in trim..pass.raw.len() - trim {
+        for k in ks {
             let xr = offset + pass.x0 + k as f64 * pass.dx;
             if xr < r_lo || xr > r_hi {
                 continue;
@@ -196,30 +283,38 @@ fn align_series(
         } else {
             0.0
         };
-        (c, n as f64 * pass.dx)
+        (c, (n * stride) as f64 * pass.dx)
     };
-    let steps = (o.max_offset / reference.dx).ceil() as i64;
-    let mut best = (f64::NEG_INFINITY, 0.0);
-    for k in -steps..=steps {
-        let offset = k as f64 * reference.dx;
-        let (c, overlap) = correlate(offset);
-        if overlap >= o.min_overlap && c > best.0 {
-            best = (c, offset);
+    // The best offset for samples `ks` within ±`reach` of `around`, on
+    // the reference grid: (correlation, offset), None without the overlap.
+    let search = |ks: Samples, around: f64, reach: f64, need: f64| {
+        let steps = (reach / reference.dx).ceil() as i64;
+        let base = (around / reference.dx).round() as i64;
+        let mut best: Option<(f64, f64)> = None;
+        for k in base - steps..=base + steps {
+            let offset = k as f64 * reference.dx;
+            let (c, overlap) = correlate(ks.clone(), offset);
+            if overlap >= need && best.is_none_or(|b| c > b.0) {
+                best = Some((c, offset));
+            }
         }
-    }
-    if !best.0.is_finite() {
+        best
+    };
+    let inner = trim..pass.raw.len() - trim;
+    let pivot = 0.5 * (pass.x0 + pass.end());
+    let Some((offset0, scale0)) = coarse(&inner, pass.x0, pass.dx, o, &search) else {
         return Err(fail(format!(
             "overlaps the reference by less than {} m within ±{} m",
             o.min_overlap, o.max_offset
         )));
-    }
+    };
     // Fine: Gauss–Newton on (centre, scale) for the band-passed difference
     // of the pass and the mapped raw reference. Filtering the difference,
     // not each profile on its own record, leaves the two records' different
     // end effects out of the misfit. The pass's centre is the pivot, so the
     // two parameters are nearly uncorrelated.
-    let (mut centre, mut scale) = (best.1 + 0.5 * (pass.x0 + pass.end()), 1.0);
-    let pivot = 0.5 * (pass.x0 + pass.end());
+    let coarse_centre = offset0 + scale0 * pivot;
+    let (mut centre, mut scale) = (coarse_centre, scale0);
     let mut fit = None;
     for _ in 0..50 {
         let (mut xs, mut d, mut g, mut h) = (vec![], vec![], vec![], vec![]);
@@ -274,11 +369,11 @@ fn align_series(
     let offset = centre - scale * pivot;
     // Compared at the pivot: far along a line the offset at x = 0 moves
     // with the scale, the centre does not.
-    let moved = centre - (best.1 + pivot);
+    let moved = centre - coarse_centre;
     if !((scale - 1.0).abs() <= o.max_scale_error && moved.abs() <= 1.0) {
         return Err(fail(format!(
             "no consistent fit (scale {scale:.5}; the fit moved {moved:.3} m from the correlation's offset {:.3} m)",
-            best.1
+            coarse_centre - pivot
         )));
     }
     let (e, inner, overlap) = fit.expect("at least one iteration");
@@ -655,6 +750,56 @@ mod tests {
                 .collect(),
             y_std: None,
         }
+    }
+
+    #[test]
+    fn passes_of_kilometres_with_drifting_odometers_are_aligned() {
+        // 5 km passes whose odometers drift up to 25 m end to end: one
+        // offset at scale 1 fits none of them.
+        // A random walk of a class A road's increments (a sum of cosines
+        // this long costs a minute).
+        let dx: f64 = 0.02;
+        let n = (5600.0 / dx) as usize;
+        let steps = crate::road::white_noise(9, (1.6e-6 * dx).sqrt(), n);
+        let y: Vec<f64> = steps
+            .iter()
+            .scan(0.0, |level, s| {
+                *level += s;
+                Some(*level)
+            })
+            .collect();
+        let road = crate::road::Profile::new((0..n).map(|i| i as f64 * dx).collect(), y).unwrap();
+        let seen = |offset: f64, scale: f64, from: f64, length: f64| {
+            let x0 = ((from - offset) / scale / dx).round() * dx;
+            let n = (length / scale / dx) as usize;
+            GridProfile {
+                x0,
+                dx,
+                y: (0..n)
+                    .map(|i| {
+                        road.elevation(offset + scale * (x0 + i as f64 * dx))
+                            .unwrap()
+                    })
+                    .collect(),
+                y_std: None,
+            }
+        };
+        let reference = seen(0.0, 1.0, 10.0, 5500.0);
+        let mut worst: (f64, f64) = (0.0, 0.0);
+        for (offset, scale) in [(4.0, 1.005), (-7.0, 0.995), (2.5, 1.0)] {
+            let pass = seen(offset, scale, 300.0, 5000.0);
+            let a = align(&reference, &pass, &AlignOptions::default()).unwrap();
+            worst.0 = worst.0.max((a.offset - offset).abs());
+            worst.1 = worst.1.max((a.scale - scale).abs());
+        }
+        eprintln!(
+            "5 km passes: offsets within {:.1e} m, scales within {:.1e}",
+            worst.0, worst.1
+        );
+        // Measured 4.5e-12 m and 1.3e-15 (the profile is linear between
+        // its points, as the alignment interpolates it): within the fine
+        // stage's stopping steps, 1e-7 m and 1e-10.
+        assert!(worst.0 < 1e-7 && worst.1 < 1e-10, "{worst:?}");
     }
 
     #[test]
