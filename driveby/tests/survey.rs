@@ -468,3 +468,96 @@ fn bad_surveys_are_one_line_and_write_nothing() {
         assert!(!report.exists() || std::fs::read_dir(&report).unwrap().next().is_none());
     }
 }
+
+#[test]
+fn two_rides_of_three_kilometres_with_an_odometer_off() {
+    // A road of 3.2 km (a random walk of a class A road's increments: a
+    // sum of cosines this long costs minutes), two rides at 20 m/s, the
+    // second's odometer 2 m and 0.4 % off (12 m of drift over the ride):
+    // `survey` with its defaults places it in windows first.
+    let dir = out("long");
+    let dx: f64 = 0.02;
+    let n = (3200.0 / dx) as usize;
+    let steps = driveby_core::road::white_noise(21, (1.6e-6 * dx).sqrt(), n);
+    let y: Vec<f64> = steps
+        .iter()
+        .scan(0.0, |level, s| {
+            *level += s;
+            Some(*level)
+        })
+        .collect();
+    let road = Profile::new((0..n).map(|i| i as f64 * dx).collect(), y).unwrap();
+    let params = HalfCarParams::ROAD;
+    let truth = Truth {
+        params,
+        profile: &road,
+        speed: &SpeedProfile::constant(20.0).unwrap(),
+        x_start: params.wheelbase() + 1.0,
+        duration: 150.0,
+        dt: DT,
+        substeps: 20,
+    }
+    .run()
+    .unwrap();
+    let odometers = [(0.0, 1.0), (2.0, 1.004)];
+    let mut passes = Vec::new();
+    for (i, (offset, scale)) in odometers.iter().enumerate() {
+        let sensor = |noise| Sensor {
+            noise,
+            ..Sensor::default()
+        };
+        let m = Sensors {
+            acc: sensor(NOISE.0),
+            pitch_rate: sensor(NOISE.1),
+            seed: 60 + i as u64,
+        }
+        .measure(&truth, DT)
+        .unwrap();
+        let mut s = String::from("time,acc_s,pitch_rate,position\n");
+        for k in 0..m.t.len() {
+            let x = (m.x_front[k] - offset) / scale;
+            s += &format!("{},{},{},{x}\n", m.t[k], m.acc_s[k], m.pitch_rate[k]);
+        }
+        let path = dir.join(format!("ride{}.csv", i + 1));
+        std::fs::write(&path, s).unwrap();
+        passes.push(path);
+    }
+    let report = dir.join("report");
+    let mut args: Vec<&str> = vec!["survey", "--quiet"];
+    args.extend(passes.iter().map(|p| p.to_str().unwrap()));
+    let o = driveby(&args, &report);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(report.join("survey.json")).unwrap())
+            .unwrap();
+    let p = &json["passes"][1];
+    let (offset, scale) = (
+        p["offset_m"].as_f64().unwrap(),
+        p["scale"].as_f64().unwrap(),
+    );
+    // Over the ride the alignment's error in metres, at its far end.
+    let far = ((offset - odometers[1].0) + (scale - odometers[1].1) * 3000.0).abs();
+    let fused = columns(&report.join("survey.profile.csv"), &["x", "y"]);
+    let fused_error = long_error_in(&road, &fused[0], &fused[1], (100.0, 2900.0));
+    let single = long_error_in(
+        &road,
+        &columns(&report.join("ride1.profile.csv"), &["x", "y"])[0],
+        &columns(&report.join("ride1.profile.csv"), &["x", "y"])[1],
+        (100.0, 2900.0),
+    );
+    eprintln!(
+        "3 km rides: offset {offset:.4} m (true 2), scale {scale:.6} (true 1.004), {far:.4} m off at 3 km; fused {fused_error:.2} %, the first ride alone {single:.2} %"
+    );
+    record("survey_long", format!("{far:.3} m"));
+    record(
+        "survey_long_fused",
+        format!("{fused_error:.2} % against {single:.2} %"),
+    );
+    // Measured: 0.018 m off at 3 km; fused 1.00 % against 1.34 % for the
+    // first ride alone (0.75 of it; 1/√2 = 0.71).
+    assert!(far < 0.04, "{far}");
+    assert!(
+        fused_error < 1.3 / 2f64.sqrt() * single,
+        "{fused_error} {single}"
+    );
+}
