@@ -51,7 +51,8 @@ struct Cli {
     /// Communication step, s.
     #[arg(long, global = true, default_value_t = 1e-3)]
     dt: f64,
-    /// Front-axle start position, m [road: wheelbase + 1; track: 20].
+    /// Front-axle start position, m [the road, track, damage and field cases: road wheelbase + 1,
+    /// track 20; estimate, batch, survey and calibrate, for a pass with a speed column: 0].
     #[arg(long, global = true)]
     x_start: Option<f64>,
     /// Front-axle end position, m [road: start + 100; track: 110].

@@ -689,3 +689,26 @@ fn track_passes_as_fleets_record_them_with_the_defaults() {
         assert!(w > a, "{joint:?} {wheels:?}");
     }
 }
+
+#[test]
+fn the_help_gives_estimates_own_defaults() {
+    // A user who trusts `estimate --help` gets what `estimate` does: the
+    // positions of a speed-column pass from 0, one profile under both
+    // axles on a track, the detected entry.
+    let o = Command::new(env!("CARGO_BIN_EXE_driveby"))
+        .args(["estimate", "--help"])
+        .output()
+        .unwrap();
+    let help = String::from_utf8_lossy(&o.stdout)
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
+    for says in [
+        "estimate, batch, survey and calibrate, for a pass with a speed column: 0",
+        "default: detect",
+        "--per-wheel",
+        "track: 3e-7",
+    ] {
+        assert!(help.contains(says), "{says}: {help}");
+    }
+}
