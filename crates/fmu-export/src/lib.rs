@@ -76,6 +76,62 @@ macro_rules! variables {
     };
 }
 
+/// Writes Float64 outputs by name: `set_outputs!(values, Var::a => x,
+/// Var::b => y, …)`. The variables must follow each other in the table in
+/// the order given, which is checked at compile time, so one bounds check
+/// writes them all and a reordered table cannot send a value to another
+/// variable.
+///
+/// ```
+/// use fmu_export::{set_outputs, variables, Values, Variable};
+/// variables! {
+///     pub enum Var {
+///         time = Variable::TIME,
+///         a = Variable::output("a", "m", "A", &[]),
+///         b = Variable::output("b", "m", "B", &[]),
+///     }
+/// }
+/// let mut v = Values::from_table(Var::TABLE);
+/// set_outputs!(v, Var::a => 1.0, Var::b => 2.0);
+/// assert_eq!((v.f64(Var::a.vr()), v.f64(Var::b.vr())), (1.0, 2.0));
+/// ```
+///
+/// Out of the table's order, it does not compile:
+///
+/// ```compile_fail
+/// use fmu_export::{set_outputs, variables, Values, Variable};
+/// variables! {
+///     pub enum Var {
+///         time = Variable::TIME,
+///         a = Variable::output("a", "m", "A", &[]),
+///         b = Variable::output("b", "m", "B", &[]),
+///     }
+/// }
+/// let mut v = Values::from_table(Var::TABLE);
+/// set_outputs!(v, Var::b => 1.0, Var::a => 2.0);
+/// ```
+#[macro_export]
+macro_rules! set_outputs {
+    ($values:expr, $($var:expr => $x:expr),+ $(,)?) => {{
+        const VRS: &[u32] = &[$($var.vr()),+];
+        const _: () = $crate::check_block(VRS);
+        $values.set_f64s(VRS[0], &[$($x),+]);
+    }};
+}
+
+/// Compile-time check of a block of value references: each the one after
+/// the one before (see [`set_outputs!`]; also for a block read in one go).
+pub const fn check_block(vrs: &[u32]) {
+    let mut i = 1;
+    while i < vrs.len() {
+        assert!(
+            vrs[i] == vrs[i - 1] + 1,
+            "a block's variables do not follow each other in the table"
+        );
+        i += 1;
+    }
+}
+
 #[doc(hidden)]
 /// Compile-time check of [`variables!`]: entry i of the table is named as
 /// identifier i.

@@ -402,11 +402,14 @@ impl Values {
     }
 
     /// Sets the Float64s at `first`, `first + 1`, … to `xs`: one bounds
-    /// check for a model's whole block of outputs.
+    /// check for a model's whole block of outputs. Models write through
+    /// [`crate::set_outputs!`], which names each variable and checks the
+    /// block at compile time.
     #[inline]
     pub fn set_f64s(&mut self, first: u32, xs: &[f64]) {
         let start = first as usize;
         let Some(slots) = self.f64s.get_mut(start..start + xs.len()) else {
+            debug_assert!(false, "a block of Float64s past the table's end");
             return;
         };
         let mut finite = true;

@@ -435,8 +435,8 @@ impl Model for EstimatorFmu {
     }
 }
 
-// The outputs in value-reference order; the state is borrowed, not copied
-// (a copy of it cost more than the writes).
+// The outputs; the state is borrowed, not copied (a copy of it cost more
+// than the writes).
 fn write_outputs(
     v: &mut Values,
     y: (f64, f64),
@@ -444,11 +444,21 @@ fn write_outputs(
     x: [f64; 2],
     smooth: (f64, f64, f64),
 ) {
-    v.set_f64s(
-        Var::y_1.vr(),
-        &[y.0, y.1, s.u[0], s.u[1], s.u[2], s.u[3], x[0], x[1]],
+    fmu_export::set_outputs!(v,
+        Var::y_1 => y.0,
+        Var::y_2 => y.1,
+        Var::u_s => s.u[0],
+        Var::theta_s => s.u[1],
+        Var::u_u1 => s.u[2],
+        Var::u_u2 => s.u[3],
+        Var::x_1 => x[0],
+        Var::x_2 => x[1],
     );
-    v.set_f64s(Var::y_1_smooth.vr(), &[smooth.0, smooth.1, smooth.2]);
+    fmu_export::set_outputs!(v,
+        Var::y_1_smooth => smooth.0,
+        Var::y_2_smooth => smooth.1,
+        Var::t_smooth => smooth.2,
+    );
 }
 
 export_fmu!(EstimatorFmu);

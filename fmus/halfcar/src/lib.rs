@@ -296,6 +296,12 @@ impl Model for HalfCarFmu {
         let jh = self.sensitivity(dt)?;
         // The profile: as given, or the contact state with the track's map.
         let given = Vector2::new(v.f64(Var::y_1.vr()), v.f64(Var::y_2.vr()));
+        const _: () = fmu_export::check_block(&[
+            Var::dw_dF_11.vr(),
+            Var::dw_dF_12.vr(),
+            Var::dw_dF_21.vr(),
+            Var::dw_dF_22.vr(),
+        ]);
         let jt = fmu_shared::matrix(v, Var::dw_dF_11.vr());
         let y = if jt == Matrix2::zeros() {
             given
@@ -333,22 +339,25 @@ impl Model for HalfCarFmu {
             Some(h) if point.inputs_held() => (self.car.state(), now - h),
             _ => (&self.trial, now),
         };
-        let outputs = [s.acc_s(), s.pitch_rate(), s.u[0], s.u[1], s.u[2], s.u[3]];
-        v.set_f64s(Var::acc_s.vr(), &outputs);
-        v.set_f64s(Var::F_1.vr(), &[f[0], f[1]]);
-        v.set_f64s(Var::x_1.vr(), &x);
-        v.set_f64s(
-            Var::axle_speed.vr(),
-            &[
-                self.travel_trial.speed,
-                t_outputs,
-                jh[(0, 0)],
-                jh[(0, 1)],
-                jh[(1, 0)],
-                jh[(1, 1)],
-                y[0],
-                y[1],
-            ],
+        fmu_export::set_outputs!(v,
+            Var::acc_s => s.acc_s(),
+            Var::pitch_rate => s.pitch_rate(),
+            Var::u_s => s.u[0],
+            Var::theta_s => s.u[1],
+            Var::u_u1 => s.u[2],
+            Var::u_u2 => s.u[3],
+            Var::x_1 => x[0],
+            Var::x_2 => x[1],
+            Var::F_1 => f[0],
+            Var::F_2 => f[1],
+            Var::axle_speed => self.travel_trial.speed,
+            Var::t_outputs => t_outputs,
+            Var::dF_dy_11 => jh[(0, 0)],
+            Var::dF_dy_12 => jh[(0, 1)],
+            Var::dF_dy_21 => jh[(1, 0)],
+            Var::dF_dy_22 => jh[(1, 1)],
+            Var::y_1_ref => y[0],
+            Var::y_2_ref => y[1],
         );
         Ok(())
     }

@@ -36,7 +36,8 @@ pub const UNITS: &[UnitDefinition] = &[
 ];
 
 /// A 2×2 matrix declared row by row from value reference `first`
-/// (`*_11`, `*_12`, `*_21`, `*_22`): the interface Jacobians.
+/// (`*_11`, `*_12`, `*_21`, `*_22`): the interface Jacobians. The caller
+/// checks the block with [`fmu_export::check_block`].
 pub fn matrix(v: &Values, first: u32) -> nalgebra::Matrix2<f64> {
     nalgebra::Matrix2::from_fn(|i, j| v.f64(first + 2 * i as u32 + j as u32))
 }
@@ -148,7 +149,8 @@ pub struct Vehicle {
 }
 
 impl Vehicle {
-    /// Reads and checks the block.
+    /// Reads and checks the block [`vehicle_variables!`] declares from
+    /// `first` (its order is the macro's, so the offsets below are its).
     pub fn read(values: &Values, first: u32) -> Result<Self, String> {
         let params =
             HalfCarParams::from_array(std::array::from_fn(|i| values.f64(first + i as u32)));

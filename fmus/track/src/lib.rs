@@ -413,6 +413,12 @@ impl Model for TrackFmu {
         let free = free + r;
         // The loads: as given, or the contact state with the vehicle's map.
         let given = Vector2::new(v.f64(Var::F_1.vr()), v.f64(Var::F_2.vr()));
+        const _: () = fmu_export::check_block(&[
+            Var::dF_dy_11.vr(),
+            Var::dF_dy_12.vr(),
+            Var::dF_dy_21.vr(),
+            Var::dF_dy_22.vr(),
+        ]);
         let jh = fmu_shared::matrix(v, Var::dF_dy_11.vr());
         let f = if jh == Matrix2::zeros() {
             given
@@ -435,12 +441,17 @@ impl Model for TrackFmu {
             .map_err(|e| e.to_string())?;
         let w = Vector2::new(w[0], w[1]) + r;
         self.forces = [f[0], f[1]];
-        v.set_f64s(Var::w_1.vr(), &[w[0], w[1]]);
-        v.set_f64s(Var::r_1.vr(), &[r[0], r[1]]);
-        v.set_f64s(
-            Var::dw_dF_11.vr(),
-            &[jt[(0, 0)], jt[(0, 1)], jt[(1, 0)], jt[(1, 1)], f[0], f[1]],
+        fmu_export::set_outputs!(v,
+            Var::w_1 => w[0],
+            Var::w_2 => w[1],
+            Var::dw_dF_11 => jt[(0, 0)],
+            Var::dw_dF_12 => jt[(0, 1)],
+            Var::dw_dF_21 => jt[(1, 0)],
+            Var::dw_dF_22 => jt[(1, 1)],
+            Var::F_1_ref => f[0],
+            Var::F_2_ref => f[1],
         );
+        fmu_export::set_outputs!(v, Var::r_1 => r[0], Var::r_2 => r[1]);
         Ok(())
     }
 
