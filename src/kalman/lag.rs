@@ -96,26 +96,34 @@ impl Window {
         (z, t)
     }
 
+    /// The `i`-th entry from the oldest.
+    fn nth_oldest(&self, i: usize) -> Option<&Entry> {
+        match self.out.len().checked_sub(i + 1) {
+            Some(j) => Some(&self.out[j].0),
+            None => self.inn.get(i - self.out.len()),
+        }
+    }
+
     /// Steps `z`, the smoothed state at the oldest entry at or after
     /// `keep_from`, back through the entries older than `keep_from`
     /// (newest first) down to the one at time `to`: the same smoother's
     /// state there, or None when no entry is at `to`.
     pub(super) fn back_to(&self, keep_from: f64, to: f64, z: State) -> Option<State> {
         // The entries older than `keep_from` are the oldest few (commit
-        // dropped those older than the last point's `keep_from`): oldest
-        // first, from `to` on.
-        let older: Vec<&Entry> = self
-            .out
-            .iter()
-            .rev()
-            .map(|(e, _)| e)
-            .chain(self.inn.iter())
-            .take_while(|e| e.t < keep_from)
-            .skip_while(|e| e.t < to)
-            .collect();
-        if older.first().is_none_or(|e| e.t != to) {
+        // dropped those older than the last point's `keep_from`); `to` is
+        // among them. No allocation: this runs every sample.
+        let first = (0..self.len()).find(|&i| self.nth_oldest(i).is_some_and(|e| e.t >= to))?;
+        if self.nth_oldest(first)?.t != to {
             return None;
         }
-        Some(older.iter().rev().fold(z, |z, e| e.map.apply(&z)))
+        let end = (first..self.len())
+            .find(|&i| self.nth_oldest(i).is_none_or(|e| e.t >= keep_from))
+            .unwrap_or(self.len());
+        Some(
+            (first..end)
+                .rev()
+                .filter_map(|i| self.nth_oldest(i))
+                .fold(z, |z, e| e.map.apply(&z)),
+        )
     }
 }
