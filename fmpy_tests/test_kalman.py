@@ -197,6 +197,6 @@ def test_fixed_lag_holds_along_a_kilometre():
     print("the same, biased, with the bias states:", [f"{w:.1f}" for w in biased])
     record("fmpy_stream_km", f"{min(plain):.1f}–{max(plain):.1f} %; with a bias and the bias "
                              f"states {min(biased):.1f}–{max(biased):.1f} %")
-    # The target: every window within 2x the first.
+    # Every window within 2x the first.
     for w in (plain, biased):
         assert max(w) <= 2 * w[0], w

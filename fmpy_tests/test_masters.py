@@ -264,7 +264,7 @@ def test_a_master_using_directional_derivatives_couples_in_one_pass(monolithic):
     print(f"directional derivatives, one pass: w {err_w:.2e} m, acc_s {err_acc / amax:.2e} of its max; "
           f"dF/dy against the published dF_dy {err_jh:.1e}")
     record("directional", f"w {sci(err_w)} m, acc_s {sci(err_acc / amax)}")
-    # Measured 5.6e-17 m, 2.1e-12, 1.3e-16 (the bars asked: 1e-9 m, 1e-6).
+    # Measured 5.6e-17 m, 2.1e-12, 1.3e-16 (bars 1e-9 m, 1e-6).
     assert err_w <= 1.2e-16 and err_acc <= 4.2e-12 * amax
     assert err_jh <= 3e-16
 

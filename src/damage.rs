@@ -227,7 +227,7 @@ mod tests {
             })
             .collect();
         // The noise is half the dip at every sample: half-peak crossings are
-        // lost, the box still lands within the ±0.6 m the damage bar asks.
+        // lost, the box still lands within the ±0.6 m the damage tests allow.
         let z = box_zone(&x, &y, 400).unwrap();
         assert!(
             (z.start - 40.0).abs() < 0.6 && (z.end - 45.0).abs() < 0.6,

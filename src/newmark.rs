@@ -151,18 +151,6 @@ impl Constants {
         self.a4 * v + self.a5 * a
     }
 
-    /// The inertia history term a0 u + a2 u̇ + a3 ü of eq 22.
-    #[inline]
-    pub fn inertia_history(&self, u: f64, v: f64, a: f64) -> f64 {
-        self.a0 * u + self.a2 * v + self.a3 * a
-    }
-
-    /// The damping history term a1 u + a4 u̇ + a5 ü of eq 22.
-    #[inline]
-    pub fn damping_history(&self, u: f64, v: f64, a: f64) -> f64 {
-        self.a1 * u + self.a4 * v + self.a5 * a
-    }
-
     /// Advances one degree of freedom by the increment `du`, updating its
     /// displacement, velocity and acceleration in place.
     #[inline]

@@ -286,7 +286,7 @@ fn calibrated_vehicle_estimates_the_next_road_as_well_as_the_true_one() {
         "calibrate_worst_parameter",
         format!("{:.2} %", 100.0 * worst),
     );
-    // The issue's target is 1.25×; measured 1.00×.
+    // The target is 1.25×; measured 1.00×.
     assert!(with_cal < 1.1 * with_true, "{with_cal} vs {with_true}");
     // Measured 11×.
     assert!(with_t1 > 5.0 * with_cal, "{with_t1} vs {with_cal}");
@@ -445,7 +445,7 @@ fn errors_by_name(ps: &[ParameterEstimate], truth: HalfCarParams) -> Vec<(&'stat
 
 #[test]
 fn without_a_survey_the_axles_agreement_finds_the_body_not_the_wheels() {
-    // Issue 16 item 4, measured: one 110 m pass over a road nobody
+    // Measured: one 110 m pass over a road nobody
     // surveyed, the vehicle that makes the per-axle estimates agree a
     // wheelbase apart.
     let unknown = road(4, 130.0);

@@ -186,7 +186,7 @@ fn the_direct_method_fails_on_finer_truth_and_the_smoothers_do_not() {
         dmax > 0.05 && d > 6.0 && averaged < 0.07,
         "{dmax} {d} {averaged}"
     );
-    // Measured 0.047 % and 0.052 %; the target for the joint smoother 0.5 %.
+    // Measured 0.047 % and 0.052 %; the target for the joint smoother: 0.5 %.
     let pa = per_axle(&road, &m, (0.0, 0.0), BiasPrior::default());
     report(
         "field_per_axle_noise_free",
@@ -272,7 +272,7 @@ fn bias_at_variable_speed_within_the_targets() {
     let biased = pass(&road, true, sensors(noise, BIAS));
     let clean = pass(&road, true, sensors(noise, (0.0, 0.0)));
     // Measured 3.07 % with the bias, 2.20 % without it (no bias states):
-    // 1.40 times. The targets: 5 %, and 1.5 times.
+    // 1.40 times. The targets: 5 %, and 1.5 times.
     let (j, _) = joint(&road, &biased, noise, BIAS_PRIOR);
     let (base, _) = joint(&road, &clean, noise, BiasPrior::default());
     report(

@@ -1,5 +1,5 @@
 //! The Kalman/RTS estimator on the paper's road case with sensor noise:
-//! the bars of the noisy-data issue.
+//! its accuracy, and the fixed lag against the offline smoother.
 
 use driveby_core::band::{band_error, BAND};
 use driveby_core::halfcar::{simulate_rigid, HalfCarParams};

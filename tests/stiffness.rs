@@ -395,9 +395,10 @@ fn detection_degrades_on_rougher_geometry() {
             // 5, 0/8 on class 4 (the axles' loaded profiles part: next
             // test); each wheel's own finds 6/8 on both.
             match (estimator, class) {
-                (Estimator::Joint, 4) => assert!(t.found <= 2, "{}", t.found),
+                // Below class 6's 8/8: it degrades.
+                (Estimator::Joint, 5) => assert!(t.found <= 6, "{}", t.found),
+                (Estimator::Joint, _) => assert!(t.found <= 2, "{}", t.found),
                 (Estimator::PerWheel, _) => assert!(t.found >= 4, "{}", t.found),
-                _ => {}
             }
         }
     }
