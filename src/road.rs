@@ -385,6 +385,40 @@ pub fn moving_average(profile: &Profile, window: f64) -> Profile {
     }
 }
 
+/// A road whose profile is a Wiener process in space, from 0 at x = 0 to
+/// `length` m at spacing `dx`: the ISO 8608 road of waviness 2 at every
+/// wavelength, G_d(n) = G_d(n0) (n / n0)⁻² with n0 = 0.1 cycle/m, so its
+/// increments have variance 2π² n0² G_d(n0) per metre (the Kalman
+/// smoothers' own prior). Cheap at any length, where a sum of cosines
+/// costs its length squared (a minute for 5 km).
+pub fn wiener_road(seed: u64, gd_n0: f64, dx: f64, length: f64) -> Result<Profile, ProfileError> {
+    let bad = |name, value, rule| Err(ProfileError::Parameter { name, value, rule });
+    if !(gd_n0.is_finite() && gd_n0 >= 0.0) {
+        return bad("gd_n0", gd_n0, "finite and >= 0");
+    }
+    if !(dx.is_finite() && dx > 0.0 && length.is_finite() && length >= dx && length / dx <= 1e9) {
+        return bad(
+            "length",
+            length,
+            "at least one step dx > 0, at most 1e9 of them",
+        );
+    }
+    let n = (length / dx).floor() as usize + 1;
+    let variance = 2.0 * std::f64::consts::PI.powi(2) * 0.01 * gd_n0 * dx;
+    let mut level = 0.0;
+    let y = std::iter::once(0.0)
+        .chain(
+            white_noise(seed, variance.sqrt(), n - 1)
+                .into_iter()
+                .map(|w| {
+                    level += w;
+                    level
+                }),
+        )
+        .collect();
+    Profile::new((0..n).map(|i| i as f64 * dx).collect(), y)
+}
+
 /// `n` samples of seeded Gaussian white noise of standard deviation `std`:
 /// the sensor noise added to 'measured' signals. The same seed gives the
 /// same samples on every machine.

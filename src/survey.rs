@@ -735,7 +735,17 @@ mod tests {
     /// The road seen by a pass whose odometer says x where the truth is
     /// `offset + scale · x`, from true position `from` over `length` m.
     fn seen(offset: f64, scale: f64, from: f64, length: f64) -> GridProfile {
-        let road = road();
+        seen_on(&road(), offset, scale, from, length)
+    }
+
+    /// [`seen`] on `road`.
+    fn seen_on(
+        road: &crate::road::Profile,
+        offset: f64,
+        scale: f64,
+        from: f64,
+        length: f64,
+    ) -> GridProfile {
         let dx = 0.02;
         let x0 = ((from - offset) / scale / dx).round() * dx;
         let n = (length / scale / dx) as usize;
@@ -756,34 +766,8 @@ mod tests {
     fn passes_of_kilometres_with_drifting_odometers_are_aligned() {
         // 5 km passes whose odometers drift up to 25 m end to end: one
         // offset at scale 1 fits none of them.
-        // A random walk of a class A road's increments (a sum of cosines
-        // this long costs a minute).
-        let dx: f64 = 0.02;
-        let n = (5600.0 / dx) as usize;
-        let steps = crate::road::white_noise(9, (1.6e-6 * dx).sqrt(), n);
-        let y: Vec<f64> = steps
-            .iter()
-            .scan(0.0, |level, s| {
-                *level += s;
-                Some(*level)
-            })
-            .collect();
-        let road = crate::road::Profile::new((0..n).map(|i| i as f64 * dx).collect(), y).unwrap();
-        let seen = |offset: f64, scale: f64, from: f64, length: f64| {
-            let x0 = ((from - offset) / scale / dx).round() * dx;
-            let n = (length / scale / dx) as usize;
-            GridProfile {
-                x0,
-                dx,
-                y: (0..n)
-                    .map(|i| {
-                        road.elevation(offset + scale * (x0 + i as f64 * dx))
-                            .unwrap()
-                    })
-                    .collect(),
-                y_std: None,
-            }
-        };
+        let road = crate::road::wiener_road(9, 8e-6, 0.02, 5600.0).unwrap();
+        let seen = |offset, scale, from, length| seen_on(&road, offset, scale, from, length);
         let reference = seen(0.0, 1.0, 10.0, 5500.0);
         let mut worst: (f64, f64) = (0.0, 0.0);
         for (offset, scale) in [(4.0, 1.005), (-7.0, 0.995), (2.5, 1.0)] {

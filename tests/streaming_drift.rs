@@ -18,6 +18,13 @@ use measured::record;
 const PARAMS: HalfCarParams = HalfCarParams::ROAD;
 const DT: f64 = 1e-3;
 const LAG: f64 = 2.0;
+/// The sensor-bias states of `driveby estimate`'s defaults.
+const BIAS_STATES: BiasPrior = BiasPrior {
+    acc_std: 0.1,
+    pitch_rate_std: 1e-3,
+    acc_walk: 0.0,
+    pitch_rate_walk: 0.0,
+};
 
 fn windows(x: &[f64], est: &[f64], truth: &[f64]) -> Vec<f64> {
     let grid = 0.02;
@@ -166,12 +173,7 @@ fn along_a_kilometre() {
     // The same with biased sensors and the bias states.
     let biased = pass((0.01, 1e-4), (0.05, 5e-4));
     let with_bias = KalmanParams {
-        bias: BiasPrior {
-            acc_std: 0.1,
-            pitch_rate_std: 1e-3,
-            acc_walk: 0.0,
-            pitch_rate_walk: 0.0,
-        },
+        bias: BIAS_STATES,
         ..kalman
     };
     let (lagged_b, _, _, rts_b) = stream(&biased, with_bias);
@@ -220,12 +222,7 @@ fn over_the_real_road_with_a_bias() {
         noise_acc: 0.01,
         noise_pitch_rate: 1e-4,
         speed: 20.0,
-        bias: BiasPrior {
-            acc_std: 0.1,
-            pitch_rate_std: 1e-3,
-            acc_walk: 0.0,
-            pitch_rate_walk: 0.0,
-        },
+        bias: BIAS_STATES,
         ..KalmanParams::default()
     };
     let (lagged, _, _, rts) = stream(&m, kalman);
@@ -284,12 +281,7 @@ fn the_entry_is_decided_from_the_first_two_seconds() {
         noise_pitch_rate: 1e-4,
         speed: 20.0,
         start,
-        bias: BiasPrior {
-            acc_std: 0.1,
-            pitch_rate_std: 1e-3,
-            acc_walk: 0.0,
-            pitch_rate_walk: 0.0,
-        },
+        bias: BIAS_STATES,
         ..KalmanParams::default()
     };
     let mut firsts = Vec::new();

@@ -262,6 +262,28 @@ fn write_ride(
     seed: u64,
     dir: &Path,
 ) -> PathBuf {
+    write_ride_odometer(road, name, (speed, cut, duration), (-gps, 1.0), seed, dir)
+}
+
+/// `driveby survey --quiet` of `passes` into `report`: its JSON.
+fn survey_of(passes: &[PathBuf], report: &Path) -> serde_json::Value {
+    let mut args: Vec<&str> = vec!["survey", "--quiet"];
+    args.extend(passes.iter().map(|p| p.to_str().unwrap()));
+    let o = driveby(&args, report);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_str(&std::fs::read_to_string(report.join("survey.json")).unwrap()).unwrap()
+}
+
+/// [`write_ride`] with its positions from an odometer that says x where
+/// the truth is `offset + scale · x`.
+fn write_ride_odometer(
+    road: &Profile,
+    name: &str,
+    (speed, cut, duration): (f64, f64, f64),
+    (offset, scale): (f64, f64),
+    seed: u64,
+    dir: &Path,
+) -> PathBuf {
     let params = HalfCarParams::ROAD;
     let speed = SpeedProfile::constant(speed).unwrap();
     let truth = Truth {
@@ -295,7 +317,7 @@ fn write_ride(
             m.t[k] - m.t[k0],
             m.acc_s[k],
             m.pitch_rate[k],
-            m.x_front[k] + gps
+            (m.x_front[k] - offset) / scale
         );
     }
     let path = dir.join(name);
@@ -351,13 +373,7 @@ fn a_survey_of_rides_cut_out_where_the_recorders_started() {
         })
         .collect();
     let report = dir.join("report");
-    let mut args: Vec<&str> = vec!["survey", "--quiet"];
-    args.extend(passes.iter().map(|p| p.to_str().unwrap()));
-    let o = driveby(&args, &report);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(report.join("survey.json")).unwrap())
-            .unwrap();
+    let json = survey_of(&passes, &report);
     let mut worst_offset: f64 = 0.0;
     for (i, p) in json["passes"].as_array().unwrap().iter().enumerate() {
         let offset = p["offset_m"].as_f64().unwrap();
@@ -471,65 +487,31 @@ fn bad_surveys_are_one_line_and_write_nothing() {
 
 #[test]
 fn two_rides_of_three_kilometres_with_an_odometer_off() {
-    // A road of 3.2 km (a random walk of a class A road's increments: a
-    // sum of cosines this long costs minutes), two rides at 20 m/s, the
-    // second's odometer 2 m and 0.4 % off (12 m of drift over the ride):
-    // `survey` with its defaults places it in windows first.
+    // A road of 3.2 km (a Wiener process of a class A road's increments: a
+    // sum of cosines this long costs minutes), two rides at 20 m/s with
+    // biased noisy sensors, the second's odometer 2 m and 0.4 % off (12 m
+    // of drift over the ride): `survey` with its defaults places it in
+    // windows first.
     let dir = out("long");
-    let dx: f64 = 0.02;
-    let n = (3200.0 / dx) as usize;
-    let steps = driveby_core::road::white_noise(21, (1.6e-6 * dx).sqrt(), n);
-    let y: Vec<f64> = steps
+    let road = driveby_core::road::wiener_road(21, 8e-6, 0.02, 3200.0).unwrap();
+    let odometers = [(0.0, 1.0), (2.0, 1.004)];
+    let passes: Vec<PathBuf> = odometers
         .iter()
-        .scan(0.0, |level, s| {
-            *level += s;
-            Some(*level)
+        .enumerate()
+        .map(|(i, &odometer)| {
+            let name = format!("ride{}.csv", i + 1);
+            write_ride_odometer(
+                &road,
+                &name,
+                (20.0, 0.0, 150.0),
+                odometer,
+                60 + i as u64,
+                &dir,
+            )
         })
         .collect();
-    let road = Profile::new((0..n).map(|i| i as f64 * dx).collect(), y).unwrap();
-    let params = HalfCarParams::ROAD;
-    let truth = Truth {
-        params,
-        profile: &road,
-        speed: &SpeedProfile::constant(20.0).unwrap(),
-        x_start: params.wheelbase() + 1.0,
-        duration: 150.0,
-        dt: DT,
-        substeps: 20,
-    }
-    .run()
-    .unwrap();
-    let odometers = [(0.0, 1.0), (2.0, 1.004)];
-    let mut passes = Vec::new();
-    for (i, (offset, scale)) in odometers.iter().enumerate() {
-        let sensor = |noise| Sensor {
-            noise,
-            ..Sensor::default()
-        };
-        let m = Sensors {
-            acc: sensor(NOISE.0),
-            pitch_rate: sensor(NOISE.1),
-            seed: 60 + i as u64,
-        }
-        .measure(&truth, DT)
-        .unwrap();
-        let mut s = String::from("time,acc_s,pitch_rate,position\n");
-        for k in 0..m.t.len() {
-            let x = (m.x_front[k] - offset) / scale;
-            s += &format!("{},{},{},{x}\n", m.t[k], m.acc_s[k], m.pitch_rate[k]);
-        }
-        let path = dir.join(format!("ride{}.csv", i + 1));
-        std::fs::write(&path, s).unwrap();
-        passes.push(path);
-    }
     let report = dir.join("report");
-    let mut args: Vec<&str> = vec!["survey", "--quiet"];
-    args.extend(passes.iter().map(|p| p.to_str().unwrap()));
-    let o = driveby(&args, &report);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(report.join("survey.json")).unwrap())
-            .unwrap();
+    let json = survey_of(&passes, &report);
     let p = &json["passes"][1];
     let (offset, scale) = (
         p["offset_m"].as_f64().unwrap(),
