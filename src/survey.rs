@@ -175,8 +175,9 @@ const COARSE_WINDOWS_FROM: f64 = 600.0;
 /// (at x0 + k dx), `search` giving the best (correlation, offset) of a
 /// range of samples near an offset. A short pass: one offset at scale 1
 /// within ±max_offset. A long one: windows from its start on, each
-/// searched near its neighbour's offset, then a line through the windows'
-/// offsets (the better correlated half of them): its slope is the scale.
+/// searched near the offset of the last one placed with confidence, then a
+/// line through the windows' offsets (the better correlated half of them):
+/// its slope is the scale.
 fn coarse(
     inner: &std::ops::Range<usize>,
     x0: f64,
@@ -199,21 +200,27 @@ fn coarse(
     // From the pass's first window, where its positions are nearest to
     // wherever its odometer was zeroed (within ±max_offset of them, plus
     // the scale's drift from x = 0), then on window by window, each near
-    // what its neighbour found: the drift between two is at most a window
-    // times max_scale_error.
-    let start_reach = o.max_offset + o.max_scale_error * centre_of(0).abs();
+    // what the last well-placed one found: the drift between neighbours is
+    // at most a window times max_scale_error.
     let reach = COARSE_WINDOW * o.max_scale_error + 1.0;
     // (window centre, its offset, its correlation)
     let mut found: Vec<(f64, f64, f64)> = Vec::new();
+    // The last window placed with confidence: a poorly correlated one (a
+    // flat stretch) guides no neighbour.
     let mut last = None;
     for j in 0..count {
         let near = match last {
-            None => search(window(j), 0.0, start_reach, 0.5 * COARSE_WINDOW),
+            None => {
+                let start_reach = o.max_offset + o.max_scale_error * centre_of(j).abs();
+                search(window(j), 0.0, start_reach, 0.5 * COARSE_WINDOW)
+            }
             Some(x) => search(window(j), x, reach, 0.5 * COARSE_WINDOW),
         };
         if let Some((c, x)) = near {
             found.push((centre_of(j), x, c));
-            last = Some(x);
+            if c >= 0.5 {
+                last = Some(x);
+            }
         }
     }
     let x = found.first()?.1;
@@ -258,13 +265,9 @@ fn align_series(
     // The normalised correlation of the pass's samples `ks` with the
     // reference at `x_ref = offset + x`, and the length it covered.
     let correlate = |ks: Samples, offset: f64| -> (f64, f64) {
-        let stride = ks.clone().take(2).collect::<Vec<_>>();
-        let stride = if stride.len() == 2 {
-            stride[1] - stride[0]
-        } else {
-            1
-        };
-        let (mut pr, mut pp, mut rr, mut n) = (0.0, 0.0, 0.0, 0usize);
+        let (mut pr, mut pp, mut rr) = (0.0, 0.0, 0.0);
+        // The first and last samples that met the reference.
+        let mut met: Option<(usize, usize)> = None;
         for k in ks {
             let xr = offset + pass.x0 + k as f64 * pass.dx;
             if xr < r_lo || xr > r_hi {
@@ -275,7 +278,7 @@ fn align_series(
                 pr += v * w;
                 pp += v * v;
                 rr += w * w;
-                n += 1;
+                met = Some(met.map_or((k, k), |(first, _)| (first, k)));
             }
         }
         let c = if pp > 0.0 && rr > 0.0 {
@@ -283,7 +286,8 @@ fn align_series(
         } else {
             0.0
         };
-        (c, (n * stride) as f64 * pass.dx)
+        let covered = met.map_or(0, |(first, last)| last - first + 1);
+        (c, covered as f64 * pass.dx)
     };
     // The best offset for samples `ks` within ±`reach` of `around`, on
     // the reference grid: (correlation, offset), None without the overlap.
