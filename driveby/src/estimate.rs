@@ -136,7 +136,7 @@ pub struct EstimateOptions {
     /// mean load (the joint smoother, as on a road: the default). The
     /// joint one holds through braking, stops and passes cut out of rides
     /// (class 6 rides 0.7–1.0 % band error, where each wheel's own takes
-    /// 5–15 %), and is the quieter input to `stiffness` on a smooth line
+    /// 3.4–9.2 %), and is the quieter input to `stiffness` on a smooth line
     /// (the axles' loaded profiles then differ by 1e-5 m rms); on a rough
     /// one the dynamic loads part them (3–6e-5 m on FRA classes 5–4) and
     /// each wheel's own does better there, at constant speed.

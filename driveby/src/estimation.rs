@@ -86,8 +86,8 @@ pub const ROAD_PRIOR: f64 = 8e-6;
 /// The FRA class 6 spectrum (the best main line) falls as n⁻⁴ beyond 0.13
 /// cycle/m; its n⁻²-equivalent G_d(n0) is 2.3e-7 m³ at 1 cycle/m, where
 /// the 1–30 m band is hardest. Measured on class 6 rides (one profile
-/// under both axles, `tests/track_rides.rs`): band error 1.0 % at 3e-7
-/// against 1.6 % at 3e-8 and 1.1 % at 8e-6, and the soft zone located on
+/// under both axles; the rides of `driveby/tests/recorded.rs`): band error
+/// 1.0 % at 3e-7 against 1.6 % at 3e-8 and 1.1 % at 8e-6, and the soft zone located on
 /// 8/8 draws with no false zone (`tests/stiffness.rs`; 6/8 and 2 false
 /// zones at 8e-6).
 pub const TRACK_PRIOR: f64 = 3e-7;
