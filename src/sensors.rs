@@ -387,6 +387,22 @@ impl Measured {
 }
 
 impl Sensors {
+    /// The field pass's noisy, biased sensors, the ones every recorded-pass
+    /// figure is measured with: white noise of 0.01 m/s² and 1e-4 rad/s,
+    /// constant biases of 0.05 m/s² and 5e-4 rad/s.
+    pub fn noisy_biased(seed: u64) -> Self {
+        let sensor = |noise, bias| Sensor {
+            noise,
+            bias,
+            ..Sensor::default()
+        };
+        Self {
+            acc: sensor(0.01, 0.05),
+            pitch_rate: sensor(1e-4, 5e-4),
+            seed,
+        }
+    }
+
     /// The samples the sensors give of the fine truth, sensor period `dt`.
     pub fn measure(&self, pass: &FinePass, dt: f64) -> Result<Measured, SensorError> {
         let s = pass.substeps;

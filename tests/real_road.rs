@@ -15,7 +15,7 @@ use driveby_core::kalman::{
     smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidOptions, RigidPass, Start,
 };
 use driveby_core::road::Profile;
-use driveby_core::sensors::{FinePass, Measured, Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::sensors::{FinePass, Measured, Sensors, SpeedProfile, Truth};
 use measured::record;
 
 const DT: f64 = 1e-3;
@@ -79,19 +79,7 @@ fn recorded_ride(
             .collect(),
         ..truth
     };
-    let sensors = Sensors {
-        acc: Sensor {
-            noise: 0.01,
-            bias: 0.05,
-            ..Sensor::default()
-        },
-        pitch_rate: Sensor {
-            noise: 1e-4,
-            bias: 5e-4,
-            ..Sensor::default()
-        },
-        seed: 5,
-    };
+    let sensors = Sensors::noisy_biased(5);
     let m = sensors.measure(&truth, dt).unwrap();
     let k0 = (cut / dt).round() as usize;
     let t0 = m.t[k0];

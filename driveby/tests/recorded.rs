@@ -537,7 +537,7 @@ fn write_track_ride(
 ) -> driveby_core::road::Profile {
     use driveby_core::geometry::GeometrySpec;
     use driveby_core::halfcar::HalfCarParams;
-    use driveby_core::sensors::{Sensor, Sensors, Truth};
+    use driveby_core::sensors::{Sensors, Truth};
     let geometry = GeometrySpec {
         class: 6,
         length: 1200.0,
@@ -557,19 +557,7 @@ fn write_track_ride(
     }
     .run()
     .unwrap();
-    let sensors = Sensors {
-        acc: Sensor {
-            noise: 0.01,
-            bias: 0.05,
-            ..Sensor::default()
-        },
-        pitch_rate: Sensor {
-            noise: 1e-4,
-            bias: 5e-4,
-            ..Sensor::default()
-        },
-        seed: 5,
-    };
+    let sensors = Sensors::noisy_biased(5);
     let m = sensors.measure(&truth, 1e-3).unwrap();
     let k0 = (cut / 1e-3_f64).round() as usize;
     let mut s = String::from("time,acc_s,pitch_rate,position\n");

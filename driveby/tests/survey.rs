@@ -297,18 +297,7 @@ fn write_ride_odometer(
     }
     .run()
     .unwrap();
-    let sensor = |noise, bias| Sensor {
-        noise,
-        bias,
-        ..Sensor::default()
-    };
-    let m = Sensors {
-        acc: sensor(NOISE.0, 0.05),
-        pitch_rate: sensor(NOISE.1, 5e-4),
-        seed,
-    }
-    .measure(&truth, DT)
-    .unwrap();
+    let m = Sensors::noisy_biased(seed).measure(&truth, DT).unwrap();
     let k0 = (cut / DT).round() as usize;
     let mut s = String::from("time,acc_s,pitch_rate,position\n");
     for k in k0..m.t.len() {
