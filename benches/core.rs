@@ -6,15 +6,15 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
-use driveby_core::coupled::{Coupled, CoupledParams};
-use driveby_core::halfcar::{simulate_rigid, HalfCar, HalfCarParams};
-use driveby_core::inverse::DirectInverse;
-use driveby_core::kalman::{
+use driveby_core::estimate::inverse::DirectInverse;
+use driveby_core::estimate::kalman::{
     smooth_profile, smooth_rigid_pass, BiasPrior, KalmanEstimator, KalmanParams, RigidFilter,
     RigidOptions, RigidPass,
 };
-use driveby_core::road::RoadSpec;
-use driveby_core::track::{Track, TrackParams};
+use driveby_core::profile::road::RoadSpec;
+use driveby_core::track::coupled::{Coupled, CoupledParams};
+use driveby_core::track::rail::{Track, TrackParams};
+use driveby_core::vehicle::halfcar::{simulate_rigid, HalfCar, HalfCarParams};
 
 const N: usize = 5000;
 
@@ -215,7 +215,7 @@ fn benches(c: &mut Criterion) {
             length: 10_000.0,
             ..TrackParams::default()
         },
-        window_half_length: Some(driveby_core::window::DEFAULT_HALF_LENGTH),
+        window_half_length: Some(driveby_core::track::window::DEFAULT_HALF_LENGTH),
         rail_gamma: 0.51,
         ..CoupledParams::default()
     })

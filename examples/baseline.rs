@@ -12,12 +12,12 @@
 
 use std::time::Instant;
 
-use driveby_core::band::{band_error, BAND};
-use driveby_core::baseline::{self, CrossEntropy};
-use driveby_core::halfcar::{simulate_rigid, HalfCarParams};
-use driveby_core::inverse::estimate_profile;
-use driveby_core::kalman::KalmanParams;
-use driveby_core::road::RoadSpec;
+use driveby_core::estimate::baseline::{self, CrossEntropy};
+use driveby_core::estimate::inverse::estimate_profile;
+use driveby_core::estimate::kalman::KalmanParams;
+use driveby_core::profile::road::RoadSpec;
+use driveby_core::signal::band::{band_error, BAND};
+use driveby_core::vehicle::halfcar::{simulate_rigid, HalfCarParams};
 
 const DT: f64 = 1e-3;
 const SPEED: f64 = 20.0;

@@ -6,8 +6,8 @@
 
 use std::time::Instant;
 
-use driveby_core::coupled::{Coupled, CoupledParams};
-use driveby_core::track::TrackParams;
+use driveby_core::track::coupled::{Coupled, CoupledParams};
+use driveby_core::track::rail::TrackParams;
 
 fn run(length: f64, travel: f64, half: Option<f64>) -> (f64, usize) {
     let mut sim = Coupled::new(CoupledParams {

@@ -12,11 +12,11 @@
 //!
 //! `cargo run --release --example monolithic -- [track [LOSS [CLASS]] | road] > reference.csv`
 
-use driveby_core::coupled::{Coupled, CoupledParams};
-use driveby_core::geometry::GeometrySpec;
-use driveby_core::halfcar::simulate_rigid;
-use driveby_core::road::RoadSpec;
-use driveby_core::track::TrackParams;
+use driveby_core::profile::geometry::GeometrySpec;
+use driveby_core::profile::road::RoadSpec;
+use driveby_core::track::coupled::{Coupled, CoupledParams};
+use driveby_core::track::rail::TrackParams;
+use driveby_core::vehicle::halfcar::simulate_rigid;
 use driveby_core::HalfCarParams;
 
 fn fail(message: String) -> ! {

@@ -2,52 +2,40 @@
 //!
 //! The pieces of the paper "Drive-by damage monitoring of transport
 //! infrastructure using direct calculation of the profile", kept apart in
-//! the OpenSees manner: the vehicle model ([`halfcar`]), the time
-//! integrator ([`newmark`], the only place that computes Newmark
-//! constants), the rail model ([`track`], with its banded solver in
-//! [`banded`]), the surface profile ([`road`]), the paper's direct inverse
-//! ([`inverse`]), the Kalman/RTS estimator for noisy sensors ([`kalman`],
-//! its errors judged in the wavelength band of [`band`]) and the
-//! monolithic vehicle–track reference ([`coupled`]), the soft-zone
-//! detection in calculated loaded profiles ([`damage`]), the rail's own
-//! geometry from the FRA spectra ([`geometry`]), and the one-exchange
-//! coupling of a vehicle and a track through their interface Jacobians
-//! ([`interface`]), and field data that the estimators' own model did not
-//! make: a finer truth and a sensor model ([`sensors`]), and the indices
-//! owners act on: IRI, ISO 8608 class, EN 13848 bands ([`condition`]), over
-//! many passes aligned and fused ([`survey`]), and the vehicle's parameters
-//! from a pass over a surveyed section ([`calibrate`]) or, in part, from the
-//! agreement of its two axles ([`consistency`]).
+//! the OpenSees manner and stacked in layers. Each layer may use only the
+//! layers listed above it here (`tests/layers.rs` keeps it so):
+//!
+//! - [`numerics`]: the Newmark-β integrator, the banded solver,
+//!   Levenberg–Marquardt, the random generator. Uses nothing else.
+//! - [`signal`]: wavelength bands, resampling, robust statistics, zone
+//!   edges. Uses numerics.
+//! - [`profile`]: road profiles (ISO 8608) and rail geometry (FRA).
+//! - [`vehicle`]: the half-car and its sensors.
+//! - [`track`]: the rail on springs, its moving window, the monolithic
+//!   vehicle–track reference and the interface Jacobians.
+//! - [`estimate`]: the paper's direct inverse, the Kalman/RTS smoother, the
+//!   cross-entropy baseline.
+//! - [`assess`]: what owners act on: IRI, ISO class and EN 13848 bands,
+//!   soft-zone and stiffness detection, surveys of many passes, change.
+//! - [`identify`]: the vehicle's parameters from a surveyed section or from
+//!   the agreement of its two axles.
+//!
+//! `assess` and `identify` are the top and do not use each other.
 //!
 //! Conventions: SI units, displacements upward positive, forces of a wheel
 //! on the surface downward positive.
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
-pub mod band;
-pub mod banded;
-#[cfg(feature = "baseline")]
-pub mod baseline;
-pub mod calibrate;
-pub mod change;
-pub mod condition;
-pub mod consistency;
-pub mod coupled;
-pub mod damage;
-pub mod geometry;
-pub mod halfcar;
-pub mod interface;
-pub mod inverse;
-pub mod kalman;
-pub mod newmark;
-
-pub mod road;
-pub mod sensors;
-pub mod stiffness;
-pub mod survey;
+pub mod assess;
+pub mod estimate;
+pub mod identify;
+pub mod numerics;
+pub mod profile;
+pub mod signal;
 pub mod track;
-pub mod window;
+pub mod vehicle;
 
-pub use halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
-pub use inverse::{DirectInverse, Estimate, InverseError};
-pub use newmark::{Constants, Newmark, NewmarkError};
+pub use estimate::inverse::{DirectInverse, Estimate, InverseError};
+pub use numerics::newmark::{Constants, Newmark, NewmarkError};
+pub use vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};

@@ -4,9 +4,9 @@
 //! `--features baseline`.
 #![cfg(feature = "baseline")]
 
-use driveby_core::baseline::{estimate, CrossEntropy};
-use driveby_core::halfcar::HalfCarParams;
-use driveby_core::kalman::KalmanParams;
+use driveby_core::estimate::baseline::{estimate, CrossEntropy};
+use driveby_core::estimate::kalman::KalmanParams;
+use driveby_core::vehicle::halfcar::HalfCarParams;
 
 mod common;
 use common::{road_case, DT, SPEED};

@@ -3,15 +3,15 @@
 //! through the sensor model, as in tests/field.rs; the vehicle that makes
 //! them is not Table 1's: it carries a payload and its parts are worn.
 
-use driveby_core::band::{band_error, BAND};
-use driveby_core::calibrate::{
+use driveby_core::estimate::kalman::{smooth_rigid_pass, KalmanParams, RigidOptions, RigidPass};
+use driveby_core::identify::calibrate::{
     calibrate, CalibrateError, CalibrateOptions, Calibration, ParameterEstimate,
 };
-use driveby_core::consistency::{calibrate_without_survey, ConsistencyOptions};
-use driveby_core::halfcar::HalfCarParams;
-use driveby_core::kalman::{smooth_rigid_pass, KalmanParams, RigidOptions, RigidPass};
-use driveby_core::road::{Profile, RoadSpec};
-use driveby_core::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::identify::consistency::{calibrate_without_survey, ConsistencyOptions};
+use driveby_core::profile::road::{Profile, RoadSpec};
+use driveby_core::signal::band::{band_error, BAND};
+use driveby_core::vehicle::halfcar::HalfCarParams;
+use driveby_core::vehicle::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
 use measured::{record, sci};
 
 const DT: f64 = 1e-3;

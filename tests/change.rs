@@ -4,15 +4,16 @@
 //! pass on its own odometer; eight passes a campaign fused by `survey`, two
 //! campaigns compared by `change::compare`.
 
-use driveby_core::band::resample;
-use driveby_core::change::{compare, ChangeOptions, Comparison, SurveyProfile};
-use driveby_core::coupled::{Coupled, CoupledParams};
-use driveby_core::geometry::GeometrySpec;
-use driveby_core::halfcar::HalfCarParams;
-use driveby_core::kalman::{smooth_profile_pass, KalmanParams};
-use driveby_core::road::{white_noise, Profile};
-use driveby_core::survey::{survey, AlignOptions, GridProfile};
-use driveby_core::track::TrackParams;
+use driveby_core::assess::change::{compare, ChangeOptions, Comparison, SurveyProfile};
+use driveby_core::assess::survey::{survey, AlignOptions, GridProfile};
+use driveby_core::estimate::kalman::{smooth_profile_pass, KalmanParams};
+use driveby_core::numerics::random::white_noise;
+use driveby_core::profile::geometry::GeometrySpec;
+use driveby_core::profile::road::Profile;
+use driveby_core::signal::band::resample;
+use driveby_core::track::coupled::{Coupled, CoupledParams};
+use driveby_core::track::rail::TrackParams;
+use driveby_core::vehicle::halfcar::HalfCarParams;
 use measured::{record, sci};
 
 const DX: f64 = 0.02;

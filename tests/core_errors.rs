@@ -1,10 +1,10 @@
 //! Bad input gives typed errors, never a panic or a NaN.
 
-use driveby_core::coupled::{Coupled, CoupledError, CoupledParams};
-use driveby_core::halfcar::{HalfCar, HalfCarError, HalfCarParams};
-use driveby_core::inverse::{DirectInverse, InverseError};
-use driveby_core::road::{Profile, ProfileError, RoadSpec};
-use driveby_core::track::{Track, TrackError, TrackParams};
+use driveby_core::estimate::inverse::{DirectInverse, InverseError};
+use driveby_core::profile::road::{Profile, ProfileError, RoadSpec};
+use driveby_core::track::coupled::{Coupled, CoupledError, CoupledParams};
+use driveby_core::track::rail::{Track, TrackError, TrackParams};
+use driveby_core::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams};
 
 #[test]
 fn bad_vehicle_parameters_are_named() {

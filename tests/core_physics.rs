@@ -1,11 +1,11 @@
 //! The physics bars of the core, each asserting numbers.
 
-use driveby_core::coupled::{Coupled, CoupledParams};
-use driveby_core::halfcar::{simulate_rigid, HalfCar, HalfCarParams, VehicleState};
-use driveby_core::inverse::{estimate_profile, DirectInverse};
-use driveby_core::road::RoadSpec;
-use driveby_core::track::{Track, TrackParams};
-use driveby_core::window::DEFAULT_HALF_LENGTH;
+use driveby_core::estimate::inverse::{estimate_profile, DirectInverse};
+use driveby_core::profile::road::RoadSpec;
+use driveby_core::track::coupled::{Coupled, CoupledParams};
+use driveby_core::track::rail::{Track, TrackParams};
+use driveby_core::track::window::DEFAULT_HALF_LENGTH;
+use driveby_core::vehicle::halfcar::{simulate_rigid, HalfCar, HalfCarParams, VehicleState};
 use measured::{record, sci};
 use nalgebra::Vector4;
 
@@ -182,7 +182,7 @@ fn road_round_trip_with_variable_steps() {
 }
 
 /// Monolithic run, front axle from 20 m to 110 m at 20 m/s, 1 ms steps.
-fn track_run(track: TrackParams) -> Vec<driveby_core::coupled::CoupledSample> {
+fn track_run(track: TrackParams) -> Vec<driveby_core::track::coupled::CoupledSample> {
     let mut sim = Coupled::new(CoupledParams {
         track,
         ..CoupledParams::default()
@@ -195,7 +195,7 @@ fn track_run(track: TrackParams) -> Vec<driveby_core::coupled::CoupledSample> {
     out
 }
 
-fn estimate(samples: &[driveby_core::coupled::CoupledSample]) -> Vec<(f64, f64)> {
+fn estimate(samples: &[driveby_core::track::coupled::CoupledSample]) -> Vec<(f64, f64)> {
     let s0 = &samples[0];
     let mut inv = DirectInverse::new(HalfCarParams::TRACK, 0.5, s0.w[0], s0.w[1]).unwrap();
     let mut out = vec![(s0.w[0], s0.w[1])];
@@ -309,7 +309,7 @@ fn iso_8608_periodogram_follows_the_psd() {
 fn windowed_run(
     track: TrackParams,
     half: Option<f64>,
-) -> Vec<driveby_core::coupled::CoupledSample> {
+) -> Vec<driveby_core::track::coupled::CoupledSample> {
     windowed_run_for(track, half, 4500)
 }
 
@@ -318,7 +318,7 @@ fn windowed_run_for(
     track: TrackParams,
     half: Option<f64>,
     steps: usize,
-) -> Vec<driveby_core::coupled::CoupledSample> {
+) -> Vec<driveby_core::track::coupled::CoupledSample> {
     let mut sim = Coupled::new(CoupledParams {
         track,
         window_half_length: half,
@@ -339,8 +339,8 @@ fn a_window_following_the_vehicle_matches_the_whole_line() {
         c_support: 2e4,
         ..TrackParams::default()
     };
-    let max_diff = |a: &[driveby_core::coupled::CoupledSample],
-                    b: &[driveby_core::coupled::CoupledSample]| {
+    let max_diff = |a: &[driveby_core::track::coupled::CoupledSample],
+                    b: &[driveby_core::track::coupled::CoupledSample]| {
         a.iter()
             .zip(b)
             .map(|(a, b)| (a.w[0] - b.w[0]).abs().max((a.w[1] - b.w[1]).abs()))

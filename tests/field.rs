@@ -4,14 +4,14 @@
 //! are the band RMS (1–30 m) of the estimate against the true profile, in
 //! % of the true profile's band RMS.
 
-use driveby_core::band::{band_error, BAND};
-use driveby_core::halfcar::HalfCarParams;
-use driveby_core::inverse::estimate_profile;
-use driveby_core::kalman::{
+use driveby_core::estimate::inverse::estimate_profile;
+use driveby_core::estimate::kalman::{
     smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidOptions, RigidPass,
 };
-use driveby_core::road::{Profile, RoadSpec};
-use driveby_core::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::profile::road::{Profile, RoadSpec};
+use driveby_core::signal::band::{band_error, BAND};
+use driveby_core::vehicle::halfcar::HalfCarParams;
+use driveby_core::vehicle::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
 use measured::{record, sci};
 
 const DT: f64 = 1e-3;
@@ -379,7 +379,7 @@ fn fixed_lag_bias_states_absorb_the_bias() {
     // each point; its stitched output (each point the last one plus the
     // rise between them in the newest smoother) keeps the offline
     // smoother's shape all the same.
-    use driveby_core::kalman::KalmanEstimator;
+    use driveby_core::estimate::kalman::KalmanEstimator;
     let road = road();
     let noise = (0.01, 1e-4);
     let m = pass(&road, false, sensors(noise, BIAS));

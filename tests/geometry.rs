@@ -2,11 +2,11 @@
 //! wheels ride geometry plus deflection, and the paper's inverse recovers
 //! that loaded profile.
 
-use driveby_core::coupled::{Coupled, CoupledParams, CoupledSample};
-use driveby_core::geometry::GeometrySpec;
-use driveby_core::halfcar::HalfCarParams;
-use driveby_core::inverse::DirectInverse;
-use driveby_core::road::Profile;
+use driveby_core::estimate::inverse::DirectInverse;
+use driveby_core::profile::geometry::GeometrySpec;
+use driveby_core::profile::road::Profile;
+use driveby_core::track::coupled::{Coupled, CoupledParams, CoupledSample};
+use driveby_core::vehicle::halfcar::HalfCarParams;
 use measured::{record, sci};
 
 /// Front axle from 20 m to 110 m at 20 m/s, 1 ms steps, on the default 140 m rail.

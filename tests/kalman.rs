@@ -1,13 +1,14 @@
 //! The Kalman/RTS estimator on the paper's road case with sensor noise:
 //! its accuracy, and the fixed lag against the offline smoother.
 
-use driveby_core::band::{band_error, BAND};
-use driveby_core::halfcar::{simulate_rigid, HalfCarParams};
-use driveby_core::inverse::estimate_profile;
-use driveby_core::kalman::{
+use driveby_core::estimate::inverse::estimate_profile;
+use driveby_core::estimate::kalman::{
     smooth_profile, smooth_rigid_pass, KalmanEstimator, KalmanParams, RigidOptions, RigidPass,
 };
-use driveby_core::road::{white_noise, RoadSpec};
+use driveby_core::numerics::random::white_noise;
+use driveby_core::profile::road::RoadSpec;
+use driveby_core::signal::band::{band_error, BAND};
+use driveby_core::vehicle::halfcar::{simulate_rigid, HalfCarParams};
 
 use measured::{record, sci};
 

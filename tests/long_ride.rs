@@ -7,11 +7,11 @@
 
 mod rides;
 
-use driveby_core::band::{band_pass, remove_polynomial, resample, rms, BAND};
-use driveby_core::halfcar::HalfCarParams;
-use driveby_core::kalman::{
+use driveby_core::estimate::kalman::{
     smooth_rigid_pass, BiasPrior, KalmanParams, RigidOptions, RigidPass, Start,
 };
+use driveby_core::signal::band::{band_pass, remove_polynomial, resample, rms, BAND};
+use driveby_core::vehicle::halfcar::HalfCarParams;
 use measured::record;
 
 const GRID: f64 = 0.02;

@@ -8,14 +8,14 @@
 //! removed from the error first (a constant bias is a vertical curve, a
 //! parabola of profile: unobservable).
 
-use driveby_core::band::{band_pass, remove_polynomial, resample, rms, BAND};
-use driveby_core::condition::road_condition;
-use driveby_core::halfcar::HalfCarParams;
-use driveby_core::kalman::{
+use driveby_core::assess::condition::road_condition;
+use driveby_core::estimate::kalman::{
     smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidOptions, RigidPass, Start,
 };
-use driveby_core::road::Profile;
-use driveby_core::sensors::{FinePass, Measured, Sensors, SpeedProfile, Truth};
+use driveby_core::profile::road::Profile;
+use driveby_core::signal::band::{band_pass, remove_polynomial, resample, rms, BAND};
+use driveby_core::vehicle::halfcar::HalfCarParams;
+use driveby_core::vehicle::sensors::{FinePass, Measured, Sensors, SpeedProfile, Truth};
 use measured::record;
 
 const DT: f64 = 1e-3;

@@ -5,20 +5,21 @@
 //! and `stiffness::separate` splits the loaded profiles of a light and a
 //! heavy wagon into geometry and support stiffness.
 
-use driveby_core::band::{band_pass, rms};
-use driveby_core::condition::D1;
-use driveby_core::coupled::{Coupled, CoupledParams, CoupledSample};
-use driveby_core::geometry::GeometrySpec;
-use driveby_core::halfcar::HalfCarParams;
-use driveby_core::kalman::{
+use driveby_core::assess::condition::D1;
+use driveby_core::assess::stiffness::{
+    separate, ComplianceCurve, LoadedProfile, SeparateOptions, SoftZone, StiffnessMap,
+};
+use driveby_core::estimate::kalman::{
     smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidFilter, RigidOptions,
     RigidPass,
 };
-use driveby_core::road::{white_noise, Profile};
-use driveby_core::stiffness::{
-    separate, ComplianceCurve, LoadedProfile, SeparateOptions, SoftZone, StiffnessMap,
-};
-use driveby_core::track::TrackParams;
+use driveby_core::numerics::random::white_noise;
+use driveby_core::profile::geometry::GeometrySpec;
+use driveby_core::profile::road::Profile;
+use driveby_core::signal::band::{band_pass, rms};
+use driveby_core::track::coupled::{Coupled, CoupledParams, CoupledSample};
+use driveby_core::track::rail::TrackParams;
+use driveby_core::vehicle::halfcar::HalfCarParams;
 use measured::record;
 
 const DT: f64 = 1e-3;

@@ -8,11 +8,13 @@
 //! in the first 50 m, 20–107 % after 150 m) where the offline smoother
 //! does not.
 
-use driveby_core::band::{band_pass, remove_polynomial, resample, rms, BAND};
-use driveby_core::halfcar::HalfCarParams;
-use driveby_core::kalman::{smooth_profile_pass, BiasPrior, KalmanEstimator, KalmanParams, Start};
-use driveby_core::road::{Profile, RoadSpec};
-use driveby_core::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::estimate::kalman::{
+    smooth_profile_pass, BiasPrior, KalmanEstimator, KalmanParams, Start,
+};
+use driveby_core::profile::road::{Profile, RoadSpec};
+use driveby_core::signal::band::{band_pass, remove_polynomial, resample, rms, BAND};
+use driveby_core::vehicle::halfcar::HalfCarParams;
+use driveby_core::vehicle::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
 use measured::record;
 
 const PARAMS: HalfCarParams = HalfCarParams::ROAD;

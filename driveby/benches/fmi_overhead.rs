@@ -9,10 +9,10 @@ use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use driveby::fmu::Unit;
-use driveby_core::inverse::DirectInverse;
-use driveby_core::kalman::{KalmanEstimator, KalmanParams};
-use driveby_core::road::RoadSpec;
-use driveby_core::track::{Track, TrackParams};
+use driveby_core::estimate::inverse::DirectInverse;
+use driveby_core::estimate::kalman::{KalmanEstimator, KalmanParams};
+use driveby_core::profile::road::RoadSpec;
+use driveby_core::track::rail::{Track, TrackParams};
 use driveby_core::{HalfCar, HalfCarParams};
 
 const DT: f64 = 1e-3;

@@ -11,7 +11,7 @@ use std::path::PathBuf;
 
 use driveby::plot::{save, Figure, Panel, Series};
 use driveby::sensitivity::{band_error_percent, pass, perturbed, Estimator, Pass};
-use driveby_core::halfcar::HalfCarParams;
+use driveby_core::vehicle::halfcar::HalfCarParams;
 use plotters::style::RGBColor;
 
 const ERRORS: [f64; 7] = [-0.2, -0.1, -0.05, 0.0, 0.05, 0.1, 0.2];

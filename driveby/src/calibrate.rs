@@ -9,10 +9,14 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use driveby_core::calibrate::{calibrate, CalibrateOptions, Calibration, ParameterEstimate};
-use driveby_core::consistency::{calibrate_without_survey, Consistency, ConsistencyOptions};
-use driveby_core::kalman::{KalmanParams, Start};
-use driveby_core::road::Profile;
+use driveby_core::estimate::kalman::{KalmanParams, Start};
+use driveby_core::identify::calibrate::{
+    calibrate, CalibrateOptions, Calibration, ParameterEstimate,
+};
+use driveby_core::identify::consistency::{
+    calibrate_without_survey, Consistency, ConsistencyOptions,
+};
+use driveby_core::profile::road::Profile;
 use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
 use serde::Serialize;

@@ -8,12 +8,13 @@ use plotters::style::RGBColor;
 use serde::Serialize;
 
 use crate::cosim::{self, Coupling, Options, RawRun, RoadOptions, Run, TrackOptions};
-use crate::damage::{self, Zone};
 use crate::estimation::{self, EstimationReport, Method};
 use crate::output::{write_csv, write_json, RunSummary};
 use crate::plot::{self, Figure, Panel, Series};
 use crate::Error;
-use driveby_core::band::{band_pass, BAND};
+use driveby_core::assess::damage::{self, Zone};
+use driveby_core::signal::band::{band_pass, BAND};
+use driveby_core::signal::stats::residual_from_median;
 
 const TRUE: RGBColor = RGBColor(30, 30, 30);
 const CALC: RGBColor = RGBColor(220, 50, 40);
@@ -304,9 +305,9 @@ pub fn damage(
             .map(|(d, h)| d.y_est[a] - h.y_est[a])
             .collect();
         from_diff[a] = damage::zone(&x, &diff);
-        diff_residual[a] = damage::residual_from_median(&diff, window);
+        diff_residual[a] = residual_from_median(&diff, window);
         let y: Vec<f64> = damaged.samples.iter().map(|s| s.y_est[a]).collect();
-        single_residual[a] = damage::residual_from_median(&y, window);
+        single_residual[a] = residual_from_median(&y, window);
         single[a] = damage::zone(&x, &single_residual[a]);
     }
     let xs: [Vec<f64>; 2] =
@@ -325,7 +326,7 @@ pub fn damage(
     let drawn = |run: &Run, a: usize| -> Vec<(f64, f64)> {
         let y: Vec<f64> = run.samples.iter().map(|s| s.y_est[a]).collect();
         let y = if residuals {
-            damage::residual_from_median(&y, window)
+            residual_from_median(&y, window)
         } else {
             y
         };

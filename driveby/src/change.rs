@@ -7,8 +7,8 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use driveby_core::change::{compare, Change, ChangeError, ChangeOptions, SurveyProfile};
-use driveby_core::condition::{rail_condition, road_condition};
+use driveby_core::assess::change::{compare, Change, ChangeError, ChangeOptions, SurveyProfile};
+use driveby_core::assess::condition::{rail_condition, road_condition};
 use plotters::style::RGBColor;
 use serde::Serialize;
 
@@ -124,7 +124,7 @@ pub fn change(
     let a = c.alignment;
     let (ye, yl) = (&c.earlier, &c.later);
     let length = section_length(condition).min(c.x[c.x.len() - 1] - c.x[0]);
-    let fail = |err: driveby_core::condition::ConditionError| {
+    let fail = |err: driveby_core::assess::condition::ConditionError| {
         Error::Input(format!("change: the compared stretch: {err}"))
     };
     let count = |s: f64, t: f64| {

@@ -7,7 +7,9 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use driveby_core::condition::{rail_condition, road_condition, RailSection, RoadSection, D1, D2};
+use driveby_core::assess::condition::{
+    rail_condition, road_condition, RailSection, RoadSection, D1, D2,
+};
 use plotters::style::RGBColor;
 use serde::Serialize;
 
@@ -128,7 +130,8 @@ pub fn section_length(o: &ConditionOptions) -> f64 {
 /// callers that must not write their own files and then fail here.
 pub fn check(x: &[f64], y: &[f64], o: &ConditionOptions, name: &str) -> Result<(), Error> {
     check_alerts(o)?;
-    let fail = |e: driveby_core::condition::ConditionError| Error::Input(format!("{name}: {e}"));
+    let fail =
+        |e: driveby_core::assess::condition::ConditionError| Error::Input(format!("{name}: {e}"));
     match o.kind {
         Kind::Road => road_condition(x, y, section_length(o)).map(|_| ()),
         Kind::Rail => rail_condition(x, y, section_length(o)).map(|_| ()),
@@ -155,7 +158,7 @@ pub fn condition(input: &Path, o: &ConditionOptions, dir: &Path) -> Result<Condi
     let (x, y) = read_profile(input)?;
     let section = section_length(o);
     check_alerts(o)?;
-    let fail = |e: driveby_core::condition::ConditionError| {
+    let fail = |e: driveby_core::assess::condition::ConditionError| {
         Error::Input(format!("{}: {e}", input.display()))
     };
     let stem = input

@@ -9,7 +9,7 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use driveby_core::sensors::SpeedProfile;
+use driveby_core::vehicle::sensors::SpeedProfile;
 use driveby_core::HalfCarParams;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
@@ -555,8 +555,8 @@ fn drive(
 /// window, if any), to report how far the co-simulation is from it:
 /// max |w_cosim − w_mono| under each axle.
 pub fn monolithic_distance(o: &Options, tr: &TrackOptions, run: &Run) -> Result<[f64; 2], Error> {
-    use driveby_core::coupled::{Coupled, CoupledParams};
-    use driveby_core::track::TrackParams;
+    use driveby_core::track::coupled::{Coupled, CoupledParams};
+    use driveby_core::track::rail::TrackParams;
     let params = CoupledParams {
         vehicle: vehicle(o, HalfCarParams::TRACK)?,
         track: TrackParams {
@@ -576,13 +576,13 @@ pub fn monolithic_distance(o: &Options, tr: &TrackOptions, run: &Run) -> Result<
     };
     let geometry = if let Some(file) = &tr.geometry_file {
         Some(
-            driveby_core::road::Profile::from_csv_file(file)
+            driveby_core::profile::road::Profile::from_csv_file(file)
                 .map_err(|e| Error::Input(format!("{}: {e}", file.display())))?,
         )
     } else {
         (tr.geometry_class > 0)
             .then(|| {
-                driveby_core::geometry::GeometrySpec {
+                driveby_core::profile::geometry::GeometrySpec {
                     class: tr.geometry_class,
                     length: tr.length,
                     ..Default::default()

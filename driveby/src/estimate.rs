@@ -8,12 +8,12 @@
 
 use std::path::{Path, PathBuf};
 
-use driveby_core::band::{band_pass, observable, rms, BAND, OBSERVABLE_CUT};
-use driveby_core::inverse::estimate_profile;
-use driveby_core::kalman::{
+use driveby_core::estimate::inverse::estimate_profile;
+use driveby_core::estimate::kalman::{
     smooth_profile_pass, smooth_rigid_pass_reporting, BiasPrior, KalmanParams, RigidFilter,
     RigidOptions, Start, RIGID_NOISE_FLOOR,
 };
+use driveby_core::signal::band::{band_pass, observable, rms, BAND, OBSERVABLE_CUT};
 use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
 use serde::Serialize;
@@ -713,7 +713,7 @@ mod tests {
 
     #[test]
     fn noise_from_the_data_finds_white_noise() {
-        let n = driveby_core::road::white_noise(3, 0.01, 20_000);
+        let n = driveby_core::numerics::random::white_noise(3, 0.01, 20_000);
         let smooth: Vec<f64> = (0..20_000).map(|k| (k as f64 * 1e-3).sin()).collect();
         let s: Vec<f64> = smooth.iter().zip(&n).map(|(a, b)| a + b).collect();
         let est = noise_from_data(&s);

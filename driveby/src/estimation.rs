@@ -11,7 +11,7 @@
 //! smoother, which knows the rear axle rides the front one's profile a
 //! wheelbase later, and that is the pass's profile.
 
-use driveby_core::band::{band_error, BAND};
+use driveby_core::signal::band::{band_error, BAND};
 
 /// Newmark γ and initial profile of the Kalman estimation, in the FMU and in
 /// the master's offline smoothers alike: the paper's γ, and a filter that
@@ -19,10 +19,10 @@ use driveby_core::band::{band_error, BAND};
 pub const KALMAN_GAMMA: f64 = 0.5;
 /// See [`KALMAN_GAMMA`].
 pub const KALMAN_Y_START: [f64; 2] = [0.0; 2];
-use driveby_core::kalman::{
+use driveby_core::estimate::kalman::{
     smooth_profile_pass, smooth_rigid_pass, KalmanParams, RigidOptions, RigidPass,
 };
-use driveby_core::road::white_noise;
+use driveby_core::numerics::random::white_noise;
 use driveby_core::HalfCarParams;
 use serde::Serialize;
 

@@ -9,10 +9,10 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use driveby_core::band::{band_error, band_pass, BAND};
-use driveby_core::kalman::{BiasPrior, Start, RIGID_NOISE_FLOOR};
-use driveby_core::road::{Profile, RoadSpec};
-use driveby_core::sensors::{Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::estimate::kalman::{BiasPrior, Start, RIGID_NOISE_FLOOR};
+use driveby_core::profile::road::{Profile, RoadSpec};
+use driveby_core::signal::band::{band_error, band_pass, BAND};
+use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile, Truth};
 use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
 use serde::Serialize;

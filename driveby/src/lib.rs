@@ -17,8 +17,6 @@ pub mod cases;
 pub mod change;
 pub mod condition;
 pub mod cosim;
-/// Damage detection lives in the core (pure numerics); re-exported for the master.
-pub use driveby_core::damage;
 pub mod estimate;
 pub mod estimation;
 pub mod field;

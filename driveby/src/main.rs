@@ -14,7 +14,6 @@ use driveby::cases::{self, DamageReport, TrackReport};
 use driveby::change::change;
 use driveby::condition::{condition, ConditionOptions, Kind};
 use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
-use driveby::damage::Zone;
 use driveby::estimate::{
     EntryStart, EstimateOptions, Source, Surface, DEFAULT_BIAS, DEFAULT_DAMPED_GAMMA, DEFAULT_GRID,
 };
@@ -26,10 +25,11 @@ use driveby::stiffness::{stiffness, StiffnessInput};
 use driveby::survey::{survey, SurveyOptions};
 use driveby::vehicle::load_overrides;
 use driveby::Error;
-use driveby_core::change::ChangeOptions;
-use driveby_core::kalman::{BiasPrior, Start};
-use driveby_core::survey::AlignOptions;
-use driveby_core::track::TrackParams;
+use driveby_core::assess::change::ChangeOptions;
+use driveby_core::assess::damage::Zone;
+use driveby_core::assess::survey::AlignOptions;
+use driveby_core::estimate::kalman::{BiasPrior, Start};
+use driveby_core::track::rail::TrackParams;
 
 #[derive(Parser)]
 #[command(

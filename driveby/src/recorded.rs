@@ -5,8 +5,8 @@
 
 use std::path::Path;
 
-use driveby_core::kalman::RigidPass;
-use driveby_core::sensors::{SensorError, SpeedProfile};
+use driveby_core::estimate::kalman::RigidPass;
+use driveby_core::vehicle::sensors::{SensorError, SpeedProfile};
 
 use crate::table::Table;
 use crate::Error;

@@ -5,14 +5,14 @@
 //! model, as in the field tests, on the road vehicle over an ISO 8608
 //! class A road at 20 m/s.
 
-use driveby_core::band::{band_error, BAND};
-use driveby_core::halfcar::HalfCarParams;
-use driveby_core::inverse::estimate_profile;
-use driveby_core::kalman::{
+use driveby_core::estimate::inverse::estimate_profile;
+use driveby_core::estimate::kalman::{
     smooth_profile_pass, smooth_rigid_pass, KalmanParams, RigidOptions, RigidPass,
 };
-use driveby_core::road::{Profile, RoadSpec};
-use driveby_core::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::profile::road::{Profile, RoadSpec};
+use driveby_core::signal::band::{band_error, BAND};
+use driveby_core::vehicle::halfcar::HalfCarParams;
+use driveby_core::vehicle::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
 use serde::Serialize;
 
 use crate::Error;

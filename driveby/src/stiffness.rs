@@ -6,10 +6,10 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use driveby_core::stiffness::{
+use driveby_core::assess::stiffness::{
     separate, ComplianceCurve, LoadedProfile, SeparateOptions, SoftZone,
 };
-use driveby_core::track::TrackParams;
+use driveby_core::track::rail::TrackParams;
 use plotters::style::RGBColor;
 use serde::Serialize;
 
@@ -137,7 +137,7 @@ const GEOMETRY: RGBColor = RGBColor(30, 30, 30);
 const RATIO: RGBColor = RGBColor(30, 90, 200);
 const SOFT: RGBColor = RGBColor(210, 30, 30);
 
-fn figure(m: &driveby_core::stiffness::StiffnessMap) -> Figure {
+fn figure(m: &driveby_core::assess::stiffness::StiffnessMap) -> Figure {
     let mut ratio = vec![Series {
         label: "support stiffness / nominal, per sleeper bay".into(),
         color: RATIO,

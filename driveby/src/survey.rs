@@ -8,8 +8,8 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use driveby_core::band::{band_pass, rms, BAND};
-use driveby_core::survey::{survey as fuse_passes, AlignOptions, GridProfile, SurveyError};
+use driveby_core::assess::survey::{survey as fuse_passes, AlignOptions, GridProfile, SurveyError};
+use driveby_core::signal::band::{band_pass, rms, BAND};
 use plotters::style::RGBColor;
 use serde::Serialize;
 
@@ -300,7 +300,7 @@ const FUSED: RGBColor = RGBColor(200, 30, 30);
 
 fn figure(
     passes: &[GridProfile],
-    alignments: &[driveby_core::survey::Alignment],
+    alignments: &[driveby_core::assess::survey::Alignment],
     fused_x: &[f64],
     fused_band: &[f64],
     dx: f64,

@@ -8,8 +8,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use driveby_core::road::RoadSpec;
-use driveby_core::sensors::{Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::profile::road::RoadSpec;
+use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile, Truth};
 use driveby_core::HalfCarParams;
 
 fn out(name: &str) -> PathBuf {

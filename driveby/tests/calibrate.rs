@@ -8,9 +8,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use driveby::vehicle::load_overrides;
-use driveby_core::band::{band_error, BAND};
-use driveby_core::road::{Profile, RoadSpec};
-use driveby_core::sensors::{Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::profile::road::{Profile, RoadSpec};
+use driveby_core::signal::band::{band_error, BAND};
+use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile, Truth};
 use driveby_core::HalfCarParams;
 use measured::record;
 

@@ -165,7 +165,7 @@ fn track_case_on_a_class_6_geometry_matches_the_monolithic_solver() {
     // The same geometry as a measured file (`--geometry-file`): written
     // at full precision, it is the same rail to the bit, in the FMU and in
     // the monolithic reference alike.
-    let g = driveby_core::geometry::GeometrySpec {
+    let g = driveby_core::profile::geometry::GeometrySpec {
         class: 6,
         length: t.length,
         ..Default::default()
@@ -259,14 +259,18 @@ fn healthy_track_shows_no_single_pass_zone() {
     for a in 0..2 {
         let x: Vec<f64> = run.samples.iter().map(|s| s.x[a]).collect();
         let y: Vec<f64> = run.samples.iter().map(|s| s.y_est[a]).collect();
-        let r = driveby::damage::residual_from_median(&y, 1000);
+        let r = driveby_core::signal::stats::residual_from_median(&y, 1000);
         let deepest = r.iter().copied().fold(0.0, f64::min);
         eprintln!(
             "healthy single pass, axle {}: deepest residual {:.4} mm",
             a + 1,
             deepest * 1e3
         );
-        assert!(driveby::damage::zone(&x, &r).is_none(), "axle {}", a + 1);
+        assert!(
+            driveby_core::assess::damage::zone(&x, &r).is_none(),
+            "axle {}",
+            a + 1
+        );
     }
 }
 
@@ -480,9 +484,11 @@ fn noisy_passes_locate_the_damage_zone() {
 fn road_case_at_variable_speed_through_the_fmus() {
     // 10 -> 25 -> 12 m/s, set on HalfCar's and ProfileEstimator's speed
     // inputs at every point; Road follows HalfCar's positions.
-    let speed =
-        driveby_core::sensors::SpeedProfile::new(vec![0.0, 3.0, 6.0], vec![10.0, 25.0, 12.0])
-            .unwrap();
+    let speed = driveby_core::vehicle::sensors::SpeedProfile::new(
+        vec![0.0, 3.0, 6.0],
+        vec![10.0, 25.0, 12.0],
+    )
+    .unwrap();
     let o = Options {
         speed_profile: Some(speed.clone()),
         ..options()

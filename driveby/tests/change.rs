@@ -6,8 +6,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use driveby_core::geometry::GeometrySpec;
-use driveby_core::road::white_noise;
+use driveby_core::numerics::random::white_noise;
+use driveby_core::profile::geometry::GeometrySpec;
 
 const DX: f64 = 0.02;
 const NOISE: f64 = 3e-5;

@@ -8,8 +8,8 @@ use driveby::cosim::{Options, RoadOptions};
 use driveby::estimation::{Estimation, Method};
 use driveby::field::{field, FieldOptions};
 use driveby::recorded::read_speed_profile;
-use driveby_core::band::{band_error, BAND};
-use driveby_core::kalman::BiasPrior;
+use driveby_core::estimate::kalman::BiasPrior;
+use driveby_core::signal::band::{band_error, BAND};
 use measured::record;
 
 fn out(name: &str) -> PathBuf {
@@ -531,13 +531,13 @@ fn a_pass_with_a_stop_is_estimated_and_lists_the_stop() {
 /// dropped at the start.
 fn write_track_ride(
     path: &Path,
-    speed: &driveby_core::sensors::SpeedProfile,
+    speed: &driveby_core::vehicle::sensors::SpeedProfile,
     duration: f64,
     cut: f64,
-) -> driveby_core::road::Profile {
-    use driveby_core::geometry::GeometrySpec;
-    use driveby_core::halfcar::HalfCarParams;
-    use driveby_core::sensors::{Sensors, Truth};
+) -> driveby_core::profile::road::Profile {
+    use driveby_core::profile::geometry::GeometrySpec;
+    use driveby_core::vehicle::halfcar::HalfCarParams;
+    use driveby_core::vehicle::sensors::{Sensors, Truth};
     let geometry = GeometrySpec {
         class: 6,
         length: 1200.0,
@@ -577,8 +577,8 @@ fn write_track_ride(
 /// The 1–30 m band error (%) of an estimate's `y` against the geometry,
 /// a cubic removed from the error first (a constant bias is a vertical
 /// curve): over the whole profile and per 50 m window.
-fn geometry_error(csv: &Path, geometry: &driveby_core::road::Profile) -> (f64, Vec<f64>) {
-    use driveby_core::band::{band_pass, remove_polynomial, rms};
+fn geometry_error(csv: &Path, geometry: &driveby_core::profile::road::Profile) -> (f64, Vec<f64>) {
+    use driveby_core::signal::band::{band_pass, remove_polynomial, rms};
     let (header, rows) = read_csv(csv);
     assert_eq!(&header[..2], ["x", "y"]);
     let dx = rows[1][0] - rows[0][0];
@@ -601,7 +601,7 @@ fn geometry_error(csv: &Path, geometry: &driveby_core::road::Profile) -> (f64, V
 
 #[test]
 fn track_passes_as_fleets_record_them_with_the_defaults() {
-    use driveby_core::sensors::SpeedProfile;
+    use driveby_core::vehicle::sensors::SpeedProfile;
     let dir = out("track-rides");
     let rides = [
         (

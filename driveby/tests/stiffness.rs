@@ -8,11 +8,11 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use driveby_core::coupled::{Coupled, CoupledParams, CoupledSample};
-use driveby_core::geometry::GeometrySpec;
-use driveby_core::halfcar::HalfCarParams;
-use driveby_core::road::white_noise;
-use driveby_core::track::TrackParams;
+use driveby_core::numerics::random::white_noise;
+use driveby_core::profile::geometry::GeometrySpec;
+use driveby_core::track::coupled::{Coupled, CoupledParams, CoupledSample};
+use driveby_core::track::rail::TrackParams;
+use driveby_core::vehicle::halfcar::HalfCarParams;
 use measured::record;
 
 fn out(name: &str) -> PathBuf {

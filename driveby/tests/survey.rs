@@ -5,9 +5,9 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use driveby_core::band::{band_error, band_pass, remove_polynomial, rms, BAND};
-use driveby_core::road::{Profile, RoadSpec};
-use driveby_core::sensors::{Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::profile::road::{Profile, RoadSpec};
+use driveby_core::signal::band::{band_error, band_pass, remove_polynomial, rms, BAND};
+use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile, Truth};
 use driveby_core::HalfCarParams;
 use measured::record;
 
@@ -482,7 +482,7 @@ fn two_rides_of_three_kilometres_with_an_odometer_off() {
     // of drift over the ride): `survey` with its defaults places it in
     // windows first.
     let dir = out("long");
-    let road = driveby_core::road::wiener_road(21, 8e-6, 0.02, 3200.0).unwrap();
+    let road = driveby_core::profile::road::wiener_road(21, 8e-6, 0.02, 3200.0).unwrap();
     let odometers = [(0.0, 1.0), (2.0, 1.004)];
     let passes: Vec<PathBuf> = odometers
         .iter()

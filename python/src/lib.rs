@@ -15,10 +15,10 @@ use driveby::estimation::Method;
 use driveby::field::{simulate_pass as simulate, Simulated};
 use driveby::recorded::{read_pass, Pass, Placement};
 use driveby::vehicle::{apply_overrides, load_overrides};
-use driveby_core::condition::{rail_condition, road_condition};
-use driveby_core::kalman::Start;
-use driveby_core::road::RoadSpec;
-use driveby_core::sensors::{Sensor, Sensors, SpeedProfile};
+use driveby_core::assess::condition::{rail_condition, road_condition};
+use driveby_core::estimate::kalman::Start;
+use driveby_core::profile::road::RoadSpec;
+use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile};
 use driveby_core::HalfCarParams;
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::create_exception;
@@ -313,7 +313,7 @@ fn condition<'py>(
             let s = py
                 .allow_threads(|| road_condition(&x, &y, length))
                 .map_err(|e| error(format!("profile: {e}")))?;
-            let column = |f: fn(&driveby_core::condition::RoadSection) -> f64| {
+            let column = |f: fn(&driveby_core::assess::condition::RoadSection) -> f64| {
                 s.iter().map(f).collect::<Vec<f64>>()
             };
             out.set_item("start", array(py, column(|r| r.start)))?;
@@ -328,7 +328,7 @@ fn condition<'py>(
             let (s, _, _) = py
                 .allow_threads(|| rail_condition(&x, &y, length))
                 .map_err(|e| error(format!("profile: {e}")))?;
-            let column = |f: fn(&driveby_core::condition::RailSection) -> f64| {
+            let column = |f: fn(&driveby_core::assess::condition::RailSection) -> f64| {
                 s.iter().map(f).collect::<Vec<f64>>()
             };
             out.set_item("start", array(py, column(|r| r.start)))?;
@@ -338,7 +338,8 @@ fn condition<'py>(
             out.set_item("max_d1", array(py, column(|r| r.max_d1)))?;
             out.set_item("x_max_d1", array(py, column(|r| r.x_max_d1)))?;
             let flags =
-                |limit: Option<f64>, f: fn(&driveby_core::condition::RailSection) -> f64| {
+                |limit: Option<f64>,
+                 f: fn(&driveby_core::assess::condition::RailSection) -> f64| {
                     s.iter()
                         .map(|r| limit.is_some_and(|l| f(r) > l))
                         .collect::<Vec<bool>>()

@@ -1,8 +1,8 @@
 //! The paper's road case, shared by the test files that estimate it.
 #![allow(dead_code)] // each test file uses a part
 
-use driveby_core::halfcar::{simulate_rigid, HalfCarParams};
-use driveby_core::road::RoadSpec;
+use driveby_core::profile::road::RoadSpec;
+use driveby_core::vehicle::halfcar::{simulate_rigid, HalfCarParams};
 
 pub const DT: f64 = 1e-3;
 pub const SPEED: f64 = 20.0;

@@ -5,9 +5,9 @@
 //! 5 m/s² to a standstill, 8 s standing, pulling away at 3 m/s². The
 //! recorder starts while the bus drives (the first 5 s are cut off).
 
-use driveby_core::halfcar::HalfCarParams;
-use driveby_core::road::{Profile, RoadSpec};
-use driveby_core::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::profile::road::{Profile, RoadSpec};
+use driveby_core::vehicle::halfcar::HalfCarParams;
+use driveby_core::vehicle::sensors::{Measured, Sensor, Sensors, SpeedProfile, Truth};
 
 /// The sensor period, s.
 pub const DT: f64 = 1e-3;

@@ -9,8 +9,8 @@
 //! `t_estimate` says its time; a master that sets and then reads at a
 //! point gets that point's estimate (`t_estimate` = time).
 
-use driveby_core::inverse::{DirectInverse, Estimate};
-use driveby_core::kalman::{
+use driveby_core::estimate::inverse::{DirectInverse, Estimate};
+use driveby_core::estimate::kalman::{
     BiasPrior, KalmanEstimate, KalmanEstimator, KalmanParams, KalmanTrial, Start as Entry,
 };
 use driveby_core::VehicleState;

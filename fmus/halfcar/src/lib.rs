@@ -9,7 +9,7 @@
 //! `F_ref`) closes the contact in one exchange; left unconnected, those
 //! inputs are zero and `y_1`, `y_2` are taken as they are.
 
-use driveby_core::interface::{solve_contact, AffineMap};
+use driveby_core::track::interface::{solve_contact, AffineMap};
 use driveby_core::{HalfCar, VehicleState};
 use fmu_export::{export_fmu, Model, ModelInfo, Point, Terminal, TerminalMember, Values, Variable};
 use fmu_shared::{Travel, Vehicle};

@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use driveby_core::road::{Profile, RoadSpec};
+use driveby_core::profile::road::{Profile, RoadSpec};
 use fmu_export::{
     export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, TerminalMember, Values, Variable,
 };

@@ -11,11 +11,11 @@
 //! exchange; left unconnected, those inputs are zero and `F_1`, `F_2` are
 //! taken as they are.
 
-use driveby_core::geometry::GeometrySpec;
-use driveby_core::interface::{solve_contact, AffineMap};
-use driveby_core::road::Profile;
-use driveby_core::track::{RailState, TrackParams};
-use driveby_core::window::WindowedTrack;
+use driveby_core::profile::geometry::GeometrySpec;
+use driveby_core::profile::road::Profile;
+use driveby_core::track::interface::{solve_contact, AffineMap};
+use driveby_core::track::rail::{RailState, TrackParams};
+use driveby_core::track::window::WindowedTrack;
 use fmu_export::{
     export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, TerminalMember, Values, Variable,
 };

@@ -6,7 +6,7 @@ use thiserror::Error;
 
 /// Errors of the banded solver.
 #[derive(Debug, Clone, PartialEq, Error)]
-pub enum BandError {
+pub enum BandedError {
     /// The matrix is not positive definite (pivot at this row ≤ 0).
     #[error("matrix is not positive definite (pivot {pivot} at row {row})")]
     NotPositiveDefinite {
@@ -152,7 +152,7 @@ impl SymBand {
     }
 
     /// The Cholesky factor L (A = L Lᵀ), with the same band.
-    pub fn cholesky(&self) -> Result<BandCholesky, BandError> {
+    pub fn cholesky(&self) -> Result<BandCholesky, BandedError> {
         let (n, b) = (self.n, self.b);
         let w = b + 1;
         let mut l = self.data.clone();
@@ -165,7 +165,7 @@ impl SymBand {
                 }
                 if i == j {
                     if !(sum > 0.0 && sum.is_finite()) {
-                        return Err(BandError::NotPositiveDefinite { row: i, pivot: sum });
+                        return Err(BandedError::NotPositiveDefinite { row: i, pivot: sum });
                     }
                     l[i * w + b] = sum.sqrt();
                 } else {
@@ -454,7 +454,7 @@ mod tests {
         a.add(2, 2, 1.0);
         assert!(matches!(
             a.cholesky(),
-            Err(BandError::NotPositiveDefinite { row: 1, .. })
+            Err(BandedError::NotPositiveDefinite { row: 1, .. })
         ));
     }
 }

@@ -17,7 +17,7 @@
 
 use thiserror::Error;
 
-use crate::band::{band_pass, remove_polynomial, BandError, BAND};
+use crate::signal::band::{band_pass, remove_polynomial, BandError, BAND};
 
 /// Errors of [`survey`] and [`align`].
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -724,9 +724,9 @@ fn spread(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::road::RoadSpec;
+    use crate::profile::road::RoadSpec;
 
-    fn road() -> crate::road::Profile {
+    fn road() -> crate::profile::road::Profile {
         RoadSpec {
             length: 200.0,
             seed: 5,
@@ -744,7 +744,7 @@ mod tests {
 
     /// [`seen`] on `road`.
     fn seen_on(
-        road: &crate::road::Profile,
+        road: &crate::profile::road::Profile,
         offset: f64,
         scale: f64,
         from: f64,
@@ -770,7 +770,7 @@ mod tests {
     fn passes_of_kilometres_with_drifting_odometers_are_aligned() {
         // 5 km passes whose odometers drift up to 25 m end to end: one
         // offset at scale 1 fits none of them.
-        let road = crate::road::wiener_road(9, 8e-6, 0.02, 5600.0).unwrap();
+        let road = crate::profile::road::wiener_road(9, 8e-6, 0.02, 5600.0).unwrap();
         let seen = |offset, scale, from, length| seen_on(&road, offset, scale, from, length);
         let reference = seen(0.0, 1.0, 10.0, 5500.0);
         let mut worst: (f64, f64) = (0.0, 0.0);

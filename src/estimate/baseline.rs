@@ -29,8 +29,8 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams};
-use crate::road::SplitMix64;
+use crate::numerics::random::SplitMix64;
+use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams};
 
 /// Settings of the CE search.
 #[derive(Debug, Clone, Copy, PartialEq)]

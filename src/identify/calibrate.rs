@@ -38,9 +38,9 @@ use nalgebra::{DMatrix, DVector, Matrix4, SymmetricEigen, Vector4};
 use serde::Serialize;
 use thiserror::Error;
 
-use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
-use crate::kalman::RigidPass;
-use crate::road::{Profile, ProfileError};
+use crate::estimate::kalman::RigidPass;
+use crate::profile::road::{Profile, ProfileError};
+use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
 
 /// Errors of the calibration.
 #[derive(Debug, Clone, PartialEq, Error)]

@@ -2,7 +2,7 @@
 //! each axle, over the same Newmark half-car transition as the forward
 //! model: the estimator for real, noisy sensors.
 //!
-//! The paper's direct method (see [`crate::inverse`]) is exact on
+//! The paper's direct method (see [`crate::estimate::inverse`]) is exact on
 //! noise-free data but, with γ = ½, its recursions have roots at −1 and
 //! integrate measurement noise without bound. Here the forward model is
 //! used as the linear state-space model it is:
@@ -25,7 +25,7 @@
 //!
 //! Accelerations carry no information on the absolute level of the profile
 //! nor on its longest wavelengths: the estimate is good in a band (see
-//! [`crate::band`]), and drifts outside it within the prior's freedom.
+//! [`crate::signal::band`]), and drifts outside it within the prior's freedom.
 //!
 //! The smoother's backward step x_s(k) = c_k + G_k x_s(k+1) is an affine
 //! map known as soon as step k+1 is filtered, so the offline RTS smoother
@@ -41,8 +41,8 @@ use nalgebra::{Matrix2, Matrix4, SMatrix, SVector, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
-use crate::newmark::{Newmark, NewmarkError};
+use crate::numerics::newmark::{Newmark, NewmarkError};
+use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
 
 mod filter;
 mod lag;

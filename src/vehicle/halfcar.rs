@@ -10,7 +10,7 @@ use nalgebra::{Matrix2, Matrix4, Matrix4x2, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::newmark::{Constants, Newmark, NewmarkError};
+use crate::numerics::newmark::{Constants, Newmark, NewmarkError};
 
 /// Errors of the half-car model.
 #[derive(Debug, Clone, PartialEq, Error)]

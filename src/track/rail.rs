@@ -19,8 +19,8 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::banded::{BandCholesky, BandError, FullRowPair3, SymBand};
-use crate::newmark::{Constants, Newmark, NewmarkError};
+use crate::numerics::banded::{BandCholesky, BandedError, FullRowPair3, SymBand};
+use crate::numerics::newmark::{Constants, Newmark, NewmarkError};
 
 /// Errors of the track model.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -64,7 +64,7 @@ pub enum TrackError {
     NotPrepared,
     /// The system matrix is not positive definite.
     #[error(transparent)]
-    Band(#[from] BandError),
+    Band(#[from] BandedError),
     /// Bad γ or step size.
     #[error(transparent)]
     Newmark(#[from] NewmarkError),

@@ -22,9 +22,10 @@
 use serde::Serialize;
 use thiserror::Error;
 
-use crate::band::{band_pass, BandError};
-use crate::damage::{masked_detrend, median};
-use crate::track::{Track, TrackError, TrackParams};
+use crate::signal::band::{band_pass, BandError};
+use crate::signal::stats::{masked_detrend, median};
+use crate::signal::zones::edges;
+use crate::track::rail::{Track, TrackError, TrackParams};
 
 /// Errors of the separation.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -489,24 +490,8 @@ fn soft_zones(
             continue;
         }
         let cut = 0.5 * level;
-        let mut lo = index(run[0].x);
-        while lo > 0 && smooth[lo - 1] > cut {
-            lo -= 1;
-        }
-        let mut hi = index(run[run.len() - 1].x);
-        while hi + 1 < smooth.len() && smooth[hi + 1] > cut {
-            hi += 1;
-        }
-        let cross = |a: usize, b: usize| {
-            let (sa, sb) = (smooth[a], smooth[b]);
-            x[a] + (cut - sa) / (sb - sa) * (x[b] - x[a])
-        };
-        let start = if lo > 0 { cross(lo - 1, lo) } else { x[lo] };
-        let end = if hi + 1 < smooth.len() {
-            cross(hi, hi + 1)
-        } else {
-            x[hi]
-        };
+        let (first, last) = (index(run[0].x), index(run[run.len() - 1].x));
+        let (start, end) = edges(x, &smooth, first, last, cut, |v| v > cut);
         let (loss, slope) = curve.loss(1.0 + level / curve.nominal);
         // The level is a median of the run's bays: its scatter shrinks
         // with their number (roughly; the bays' errors are correlated).

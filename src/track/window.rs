@@ -15,7 +15,7 @@
 //! moved a spacing on, the window is rebuilt one spacing further and the
 //! state of the overlap is carried over; the rail entering it is at rest.
 
-use crate::track::{RailState, Track, TrackError, TrackParams};
+use crate::track::rail::{RailState, Track, TrackError, TrackParams};
 
 /// The default half-length of the window, m: the static response has
 /// decayed below round-off there (e^(−β·30) < 1e-18). On the paper's 140 m

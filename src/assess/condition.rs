@@ -16,7 +16,7 @@ use nalgebra::{Matrix4, Vector4};
 use rustfft::{num_complex::Complex, FftPlanner};
 use thiserror::Error;
 
-use crate::band::{band_pass, BandError};
+use crate::signal::band::{band_pass, BandError};
 
 /// Errors of the condition indices.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -408,7 +408,7 @@ pub fn rail_condition(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::road::RoadSpec;
+    use crate::profile::road::RoadSpec;
 
     fn sine(lambda: f64, amp: f64, length: f64, dx: f64) -> (Vec<f64>, Vec<f64>) {
         let n = (length / dx).round() as usize + 1;
@@ -475,7 +475,7 @@ mod tests {
 
     /// The 0.25 m real record of tests/data (544 m).
     fn real_record() -> (Vec<f64>, Vec<f64>) {
-        let text = include_str!("../tests/data/profile_1.y");
+        let text = include_str!("../../tests/data/profile_1.y");
         let y: Vec<f64> = text.lines().map(|l| l.trim().parse().unwrap()).collect();
         let x = (0..y.len()).map(|i| 478.0 + 0.25 * i as f64).collect();
         (x, y)

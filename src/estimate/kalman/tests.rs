@@ -1,7 +1,7 @@
 //! Tests of the estimator's pieces.
 
 use super::*;
-use crate::road::white_noise;
+use crate::numerics::random::white_noise;
 
 fn random_affine(seed: u64) -> Affine {
     let r = white_noise(seed, 0.3, AFFINE_LEN);
@@ -149,8 +149,8 @@ fn the_stationary_entry_is_the_cars_spread_over_a_road_of_the_prior() {
     // The half-car run 200 s over a generated ISO 8608 road of the prior's
     // G_d (waviness 2, no tyre-patch smoothing): the sample covariance of
     // its state off static equilibrium against the Lyapunov solution.
-    use crate::halfcar::simulate_rigid;
-    use crate::road::RoadSpec;
+    use crate::profile::road::RoadSpec;
+    use crate::vehicle::halfcar::simulate_rigid;
     let params = HalfCarParams::ROAD;
     let kalman = KalmanParams::default();
     let (speed, dt, n) = (20.0, 1e-3, 200_000);

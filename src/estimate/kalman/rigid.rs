@@ -19,12 +19,12 @@
 
 use nalgebra::{Matrix4, SMatrix, Vector2, Vector4};
 
-use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams};
-use crate::kalman::{
+use crate::estimate::kalman::{
     stationary_deviation, BiasPrior, KalmanError, KalmanParams, Model, Start, DETECT_SECONDS,
     MOVING_ENTRY_STD,
 };
-use crate::newmark::{Constants, NewmarkError};
+use crate::numerics::newmark::{Constants, NewmarkError};
+use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams};
 
 mod invariant;
 

@@ -4,6 +4,8 @@
 
 use serde::Serialize;
 
+use crate::signal::zones::edges;
+
 /// A detected zone: where the extra deflection exceeds half its peak.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Zone {
@@ -30,99 +32,8 @@ pub fn zone(x: &[f64], signal: &[f64]) -> Option<Zone> {
         return None;
     }
     let half = 0.5 * peak;
-    let mut lo = imin;
-    while lo > 0 && signal[lo - 1] < half {
-        lo -= 1;
-    }
-    let mut hi = imin;
-    while hi + 1 < signal.len() && signal[hi + 1] < half {
-        hi += 1;
-    }
-    let cross = |a: usize, b: usize| {
-        let (sa, sb) = (signal[a], signal[b]);
-        x[a] + (half - sa) / (sb - sa) * (x[b] - x[a])
-    };
-    let start = if lo > 0 { cross(lo - 1, lo) } else { x[lo] };
-    let end = if hi + 1 < signal.len() {
-        cross(hi, hi + 1)
-    } else {
-        x[hi]
-    };
+    let (start, end) = edges(x, signal, imin, imin, half, |v| v < half);
     Some(Zone { start, end, peak })
-}
-
-/// The profile minus its running median over `window` samples (centred,
-/// cut at the ends): a local soft zone shorter than half the window
-/// stands out, slow trends and the static deflection do not.
-pub fn residual_from_median(y: &[f64], window: usize) -> Vec<f64> {
-    let half = window / 2;
-    let mut sorted: Vec<f64> = Vec::with_capacity(window + 1);
-    let (mut lo, mut hi) = (0usize, 0usize); // window is y[lo..hi]
-    let mut out = Vec::with_capacity(y.len());
-    for (i, yi) in y.iter().enumerate() {
-        let (want_lo, want_hi) = (i.saturating_sub(half), (i + half + 1).min(y.len()));
-        while hi < want_hi {
-            let v = y[hi];
-            let at = sorted.partition_point(|s| *s < v);
-            sorted.insert(at, v);
-            hi += 1;
-        }
-        while lo < want_lo {
-            let v = y[lo];
-            let at = sorted.partition_point(|s| *s < v);
-            sorted.remove(at);
-            lo += 1;
-        }
-        let m = sorted.len();
-        let median = if m % 2 == 1 {
-            sorted[m / 2]
-        } else {
-            0.5 * (sorted[m / 2 - 1] + sorted[m / 2])
-        };
-        out.push(yi - median);
-    }
-    out
-}
-
-/// The median of `v` (sorted in place; NaN-free input).
-pub fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
-
-/// `c` minus its slow trend: a running mean over `window` samples of the
-/// points that are not candidates for a zone, so a local feature keeps its
-/// level and gains no lobes beside it (a linear high-pass gives both). The
-/// candidates are where `c` stands out of its running median by three
-/// times its robust scatter: a median alone is biased toward a zone once
-/// noise blurs it, a mean over the zone more so.
-pub fn masked_detrend(c: &[f64], window: usize) -> Vec<f64> {
-    let first = residual_from_median(c, window);
-    let mut dev: Vec<f64> = first.iter().map(|v| v.abs()).collect();
-    let scatter = 1.4826 * median(&mut dev);
-    let keep: Vec<bool> = first.iter().map(|v| v.abs() <= 3.0 * scatter).collect();
-    let (mut sum, mut count) = (vec![0.0; c.len() + 1], vec![0usize; c.len() + 1]);
-    for i in 0..c.len() {
-        sum[i + 1] = sum[i] + if keep[i] { c[i] } else { 0.0 };
-        count[i + 1] = count[i] + usize::from(keep[i]);
-    }
-    let half = window / 2;
-    (0..c.len())
-        .map(|i| {
-            let (a, b) = (i.saturating_sub(half), (i + half + 1).min(c.len()));
-            let k = count[b] - count[a];
-            if k == 0 {
-                first[i]
-            } else {
-                c[i] - (sum[b] - sum[a]) / k as f64
-            }
-        })
-        .collect()
 }
 
 /// The zone as the box that best fits `signal` near its deepest point:
@@ -214,7 +125,7 @@ mod tests {
     #[test]
     fn a_noisy_box_dip_is_fitted_at_its_edges() {
         let x: Vec<f64> = (0..2000).map(|k| k as f64 * 0.05).collect();
-        let noise = crate::road::white_noise(3, 1.5e-4, x.len());
+        let noise = crate::numerics::random::white_noise(3, 1.5e-4, x.len());
         let y: Vec<f64> = x
             .iter()
             .zip(&noise)
@@ -251,15 +162,5 @@ mod tests {
         for (xi, mi) in x.iter().zip(&m) {
             assert!((mi - f(*xi) - 5e-4).abs() < 2e-3, "{xi}: {mi}");
         }
-    }
-
-    #[test]
-    fn running_median_removes_the_level_not_the_dip() {
-        let y: Vec<f64> = (0..500)
-            .map(|k| -5e-4 + if (200..225).contains(&k) { -3e-4 } else { 0.0 })
-            .collect();
-        let r = residual_from_median(&y, 101);
-        assert!(r[100].abs() < 1e-15 && r[400].abs() < 1e-15);
-        assert!((r[212] + 3e-4).abs() < 1e-15);
     }
 }

@@ -6,7 +6,7 @@
 //!
 //! The coupled system is solved exactly by condensing it to the two contact
 //! displacements z: the rail gives z = z0 − H F (its free response and
-//! compliance, [`crate::track::Track::prepare`]), the car gives its axle displacements as
+//! compliance, [`crate::track::rail::Track::prepare`]), the car gives its axle displacements as
 //! q = q0 + P z ([`HalfCar::step_response`]), and the tyres give
 //! F = W + K_t (z − q). That 2×2 system is the whole coupling.
 
@@ -14,10 +14,10 @@ use nalgebra::{Matrix2, Vector2};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
-use crate::road::{Profile, ProfileError};
-use crate::track::{TrackError, TrackParams};
-use crate::window::WindowedTrack;
+use crate::profile::road::{Profile, ProfileError};
+use crate::track::rail::{TrackError, TrackParams};
+use crate::track::window::WindowedTrack;
+use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
 
 /// Errors of the coupled solver.
 #[derive(Debug, Clone, PartialEq, Error)]

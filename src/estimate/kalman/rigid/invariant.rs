@@ -482,9 +482,10 @@ impl Factor {
 mod tests {
     use super::super::*;
     use super::{dot_sparse, through_joint_update};
-    use crate::band::{band_error, BAND};
-    use crate::halfcar::simulate_rigid;
-    use crate::road::{white_noise, RoadSpec};
+    use crate::numerics::random::white_noise;
+    use crate::profile::road::RoadSpec;
+    use crate::signal::band::{band_error, BAND};
+    use crate::vehicle::halfcar::simulate_rigid;
 
     /// The road case at 20 m/s, 1 kHz (n = 257), sensors with noise of
     /// 0.01 m/s² and 1e-4 rad/s and an accelerometer bias of 0.02 m/s²:

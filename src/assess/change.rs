@@ -4,7 +4,7 @@
 //! surveys' own scatter explains, and the stretches where it exceeds that
 //! by a margin are the changes.
 //!
-//! The scatter is each survey's [`Fused::spread`](crate::survey::Fused):
+//! The scatter is each survey's [`Fused::spread`](crate::assess::survey::Fused):
 //! the standard error of its fused profile from its passes' residuals.
 //! With a few passes that estimate is itself noisy, so its variance is
 //! averaged over [`ChangeOptions::variance_window`] before it is used.
@@ -12,9 +12,9 @@
 use serde::Serialize;
 use thiserror::Error;
 
-use crate::band::{band_pass, BandError};
-use crate::damage::masked_detrend;
-use crate::survey::{align, sample, AlignOptions, Alignment, GridProfile, SurveyError};
+use crate::assess::survey::{align, sample, AlignOptions, Alignment, GridProfile, SurveyError};
+use crate::signal::band::{band_pass, BandError};
+use crate::signal::stats::masked_detrend;
 
 /// Errors of the comparison.
 #[derive(Debug, Clone, PartialEq, Error)]

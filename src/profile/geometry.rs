@@ -8,12 +8,12 @@
 //! k = 0.25, Ω_c = 0.8245 rad/m and A_v from 1.2107 (class 1, the worst)
 //! to 0.0339 cm²·rad/m (class 6, a main line). The constants are taken as
 //! cited, not checked against the FRA report here. Converted to the
-//! one-sided G(n) in m³ per cycle/m of [`crate::road`]: G(n) = 2π S(2πn) · 1e-4.
+//! one-sided G(n) in m³ per cycle/m of [`crate::profile::road`]: G(n) = 2π S(2πn) · 1e-4.
 //! Any measured geometry can be given as a [`Profile`] instead.
 
 use serde::{Deserialize, Serialize};
 
-use crate::road::{sum_of_cosines, Profile, ProfileError};
+use crate::profile::road::{sum_of_cosines, Profile, ProfileError};
 
 /// A_v of FRA classes 1–6, cm²·rad/m.
 pub const FRA_AV: [f64; 6] = [1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339];
@@ -90,8 +90,8 @@ impl GeometrySpec {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::band::band_pass;
-    use crate::condition::D1;
+    use crate::assess::condition::D1;
+    use crate::signal::band::band_pass;
 
     #[test]
     fn classes_are_ordered_and_a_main_line_has_a_millimetre_in_d1() {

@@ -10,8 +10,8 @@
 use nalgebra::{Matrix4, Vector4};
 use thiserror::Error;
 
-use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
-use crate::newmark::{Newmark, NewmarkError};
+use crate::numerics::newmark::{Newmark, NewmarkError};
+use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
 
 /// Errors of the direct inverse.
 #[derive(Debug, Clone, PartialEq, Error)]

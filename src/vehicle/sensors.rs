@@ -13,8 +13,9 @@
 
 use thiserror::Error;
 
-use crate::halfcar::{HalfCar, HalfCarError, HalfCarParams};
-use crate::road::{Profile, ProfileError, SplitMix64};
+use crate::numerics::random::SplitMix64;
+use crate::profile::road::{Profile, ProfileError};
+use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams};
 
 /// Errors of the truth and the sensor model.
 #[derive(Debug, Clone, PartialEq, Error)]

@@ -17,22 +17,22 @@
 //! true one gives.
 //!
 //! The common scale of the masses, stiffnesses and dampings is free here
-//! as in [`crate::calibrate`]: one of them is held.
+//! as in [`crate::identify::calibrate`]: one of them is held.
 
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
-use crate::band::{band_pass, resample, BAND};
-use crate::calibrate::{
+use crate::estimate::kalman::{smooth_profile_pass, KalmanParams, RigidPass};
+use crate::identify::calibrate::{
     eigen_combinations, free_parameters, params_at, CalibrateError, Combination, ParameterEstimate,
 };
-use crate::halfcar::HalfCarParams;
-use crate::kalman::{smooth_profile_pass, KalmanParams, RigidPass};
+use crate::signal::band::{band_pass, resample, BAND};
+use crate::vehicle::halfcar::HalfCarParams;
 
 /// How the survey-free calibration runs.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ConsistencyOptions {
-    /// Table 1 names held at the start values (as for [`crate::calibrate`]).
+    /// Table 1 names held at the start values (as for [`crate::identify::calibrate`]).
     pub fixed: Vec<String>,
     /// The per-axle smoother's statistical model (noise, profile prior).
     pub kalman: KalmanParams,

@@ -1,0 +1,11 @@
+//! The profile from a vehicle's response: the paper's direct inverse
+//! (Newmark-β run backwards), the Kalman/RTS smoother for noisy, biased
+//! sensors, and the cross-entropy optimisation the direct method replaces
+//! (feature `baseline`).
+//!
+//! May use the layers below: numerics, signal, profile, vehicle, track.
+
+#[cfg(feature = "baseline")]
+pub mod baseline;
+pub mod inverse;
+pub mod kalman;

@@ -1,0 +1,7 @@
+//! The vehicle: the paper's half-car (its matrices and Newmark step) and
+//! the sensors that record it (a finer truth, noise, bias, jitter).
+//!
+//! May use [`crate::numerics`], [`crate::signal`] and [`crate::profile`].
+
+pub mod halfcar;
+pub mod sensors;
