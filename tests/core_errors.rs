@@ -1,6 +1,7 @@
 //! Bad input gives typed errors, never a panic or a NaN.
 
 use driveby_core::estimate::inverse::{DirectInverse, InverseError};
+use driveby_core::numerics::invalid::Invalid;
 use driveby_core::profile::road::{Profile, ProfileError, RoadSpec};
 use driveby_core::track::coupled::{Coupled, CoupledError, CoupledParams};
 use driveby_core::track::rail::{Track, TrackError, TrackParams};
@@ -47,7 +48,7 @@ fn bad_vehicle_parameters_are_named() {
     ];
     for (p, expected) in cases {
         match HalfCar::new(p, 0.5) {
-            Err(HalfCarError::Parameter { name, .. }) => assert_eq!(name, expected),
+            Err(HalfCarError::Parameter(Invalid { name, .. })) => assert_eq!(name, expected),
             other => panic!("{expected}: {other:?}"),
         }
     }
@@ -141,7 +142,7 @@ fn bad_track_parameters_and_loads_are_named() {
     ];
     for (p, expected) in cases {
         match Track::new(p, 0.5) {
-            Err(TrackError::Parameter { name, .. }) => assert_eq!(name, expected),
+            Err(TrackError::Parameter(Invalid { name, .. })) => assert_eq!(name, expected),
             other => panic!("{expected}: {other:?}"),
         }
     }
@@ -237,7 +238,7 @@ fn bad_road_parameters_are_named() {
         (RoadSpec { length: 0.0, ..d }, "length"),
     ] {
         match spec.generate() {
-            Err(ProfileError::Parameter { name, .. }) => assert_eq!(name, expected),
+            Err(ProfileError::Parameter(Invalid { name, .. })) => assert_eq!(name, expected),
             other => panic!("{expected}: {other:?}"),
         }
     }

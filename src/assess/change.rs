@@ -13,6 +13,7 @@ use serde::Serialize;
 use thiserror::Error;
 
 use crate::assess::survey::{align, sample, AlignOptions, Alignment, GridProfile, SurveyError};
+use crate::numerics::invalid::Invalid;
 use crate::signal::band::{band_pass, BandError};
 use crate::signal::stats::masked_detrend;
 
@@ -34,15 +35,8 @@ pub enum ChangeError {
     #[error(transparent)]
     Band(#[from] BandError),
     /// An option broke its rule.
-    #[error("option {name} = {value} is invalid: must be {rule}")]
-    Option {
-        /// Its name.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The rule it broke.
-        rule: &'static str,
-    },
+    #[error("option {0}")]
+    Option(Invalid),
 }
 
 /// A survey's fused profile and its standard error, on a uniform grid.
@@ -169,11 +163,11 @@ fn check_options(o: &ChangeOptions) -> Result<(), ChangeError> {
         ("merge", o.merge),
     ] {
         if !(value.is_finite() && value >= 0.0) {
-            return Err(ChangeError::Option {
+            return Err(ChangeError::Option(Invalid {
                 name,
                 value,
                 rule: "finite and >= 0",
-            });
+            }));
         }
     }
     Ok(())
@@ -368,10 +362,10 @@ mod tests {
         };
         assert!(matches!(
             compare(&flat(1000), &flat(1000), &bad),
-            Err(ChangeError::Option {
+            Err(ChangeError::Option(Invalid {
                 name: "threshold",
                 ..
-            })
+            }))
         ));
     }
 }

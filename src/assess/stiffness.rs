@@ -22,6 +22,7 @@
 use serde::Serialize;
 use thiserror::Error;
 
+use crate::numerics::invalid::Invalid;
 use crate::signal::band::{band_pass, BandError};
 use crate::signal::stats::{masked_detrend, median};
 use crate::signal::zones::edges;
@@ -50,15 +51,8 @@ pub enum StiffnessError {
         needed: f64,
     },
     /// An option broke its rule.
-    #[error("option {name} = {value} is invalid: must be {rule}")]
-    Option {
-        /// Its name.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The rule it broke.
-        rule: &'static str,
-    },
+    #[error("option {0}")]
+    Option(Invalid),
     /// The track model behind the compliance curve failed.
     #[error(transparent)]
     Track(#[from] TrackError),
@@ -238,7 +232,7 @@ fn check_options(o: &SeparateOptions) -> Result<(), StiffnessError> {
         if ok && value.is_finite() {
             Ok(())
         } else {
-            Err(StiffnessError::Option { name, value, rule })
+            Err(StiffnessError::Option(Invalid { name, value, rule }))
         }
     };
     rule("dx", o.dx, o.dx > 0.0, "finite and > 0")?;
@@ -576,7 +570,7 @@ mod tests {
         let bad = SeparateOptions { dx: 0.0, ..o };
         assert!(matches!(
             separate(&[p(6e4), p(1.2e5)], &c, &bad),
-            Err(StiffnessError::Option { name: "dx", .. })
+            Err(StiffnessError::Option(Invalid { name: "dx", .. }))
         ));
     }
 }

@@ -39,6 +39,8 @@ use serde::Serialize;
 use thiserror::Error;
 
 use crate::estimate::kalman::RigidPass;
+use crate::numerics::invalid::Invalid;
+use crate::numerics::lm::Damping;
 use crate::profile::road::{Profile, ProfileError};
 use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
 
@@ -94,15 +96,8 @@ pub enum CalibrateError {
     #[error("unknown vehicle parameter {0} (expected one of m_s, I_s, m_u1, m_u2, K_s1, K_s2, C_s1, C_s2, K_t1, K_t2, D_1, D_2)")]
     UnknownParameter(String),
     /// An option broke its rule.
-    #[error("{name} = {value} is invalid: must be {rule}")]
-    Option {
-        /// The option.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The rule.
-        rule: &'static str,
-    },
+    #[error("{0}")]
+    Option(Invalid),
     /// No mass, stiffness or damping is held: the common scale is free.
     #[error(
         "no mass, stiffness or damping is held fixed: scaling all of them by one factor \
@@ -330,29 +325,29 @@ impl<'a> Problem<'a> {
             }
         }
         if !(pass.dt.is_finite() && pass.dt > 0.0) {
-            return Err(CalibrateError::Option {
+            return Err(CalibrateError::Option(Invalid {
                 name: "dt",
                 value: pass.dt,
                 rule: "finite and > 0",
-            });
+            }));
         }
         if !(1..=100).contains(&options.substeps) {
-            return Err(CalibrateError::Option {
+            return Err(CalibrateError::Option(Invalid {
                 name: "substeps",
                 value: options.substeps as f64,
                 rule: "in 1..=100",
-            });
+            }));
         }
         for (name, value) in [
             ("noise_acc", options.noise.0),
             ("noise_pitch_rate", options.noise.1),
         ] {
             if !(value.is_finite() && value > 0.0) {
-                return Err(CalibrateError::Option {
+                return Err(CalibrateError::Option(Invalid {
                     name,
                     value,
                     rule: "finite and > 0",
-                });
+                }));
             }
         }
         let free = free_parameters(&options.fixed)?;
@@ -583,7 +578,7 @@ impl<'a> Problem<'a> {
         let mut point = self.start_point()?;
         let mut noise = self.options.noise;
         let mut iterations = 0;
-        let mut lambda = 1e-3;
+        let mut damping = Damping::new(1e-3, 1e12);
         loop {
             let params = self.params(&point)?;
             let run = self.run(params, &point)?;
@@ -624,16 +619,12 @@ impl<'a> Problem<'a> {
                 continue;
             }
             loop {
-                if iterations >= self.options.max_iterations || lambda > 1e12 {
+                if iterations >= self.options.max_iterations || damping.exhausted() {
                     return self.not_converged(&jtj, iterations);
                 }
                 iterations += 1;
-                let mut a = jtj.clone();
-                for i in 0..a.nrows() {
-                    a[(i, i)] += lambda * jtj[(i, i)].max(1e-300);
-                }
-                let Some(step) = a.cholesky().map(|ch| ch.solve(&jtr)) else {
-                    lambda *= 10.0;
+                let Some(step) = damping.step(&jtj, &jtr) else {
+                    damping.reject();
                     continue;
                 };
                 let trial = Point {
@@ -644,11 +635,11 @@ impl<'a> Problem<'a> {
                     (self.residuals(&run, noise).norm_squared() < cost).then_some(())
                 });
                 if better.is_some() {
-                    lambda = (lambda / 10.0).max(1e-9);
+                    damping.accept();
                     point = trial;
                     break;
                 }
-                lambda *= 10.0;
+                damping.reject();
             }
         }
     }

@@ -26,6 +26,8 @@ use crate::estimate::kalman::{smooth_profile_pass, KalmanParams, RigidPass};
 use crate::identify::calibrate::{
     eigen_combinations, free_parameters, params_at, CalibrateError, Combination, ParameterEstimate,
 };
+use crate::numerics::invalid::Invalid;
+use crate::numerics::lm::Damping;
 use crate::signal::band::{band_pass, resample, BAND};
 use crate::vehicle::halfcar::HalfCarParams;
 
@@ -94,11 +96,11 @@ pub fn calibrate_without_survey(
     // The mismatch is band-passed: the stretch both axles rode must hold
     // the band's longest wave with room for the filter's ends.
     if span.is_nan() || span < wheelbase + 4.0 * BAND.1 / 3.0 {
-        return Err(CalibrateError::Option {
+        return Err(CalibrateError::Option(Invalid {
             name: "pass length (m)",
             value: span,
             rule: "at least the wheelbase + 40 m, for the 1-30 m band",
-        });
+        }));
     }
     let mismatch = |theta: &[f64]| -> Option<DVector<f64>> {
         let params = params_at(start, &free, theta).ok()?;
@@ -110,7 +112,7 @@ pub fn calibrate_without_survey(
         weakest: "the start vehicle's smoother failed".into(),
     })?;
     let mismatch_start = rms(&r);
-    let mut lambda = 1e-2;
+    let mut damping = Damping::new(1e-2, 1e8);
     let mut iterations = 0;
     let h = 1e-4;
     let jacobian = |theta: &[f64], r: &DVector<f64>| -> Option<DMatrix<f64>> {
@@ -131,12 +133,8 @@ pub fn calibrate_without_survey(
         let cost = r.norm_squared();
         let jtj = jac.transpose() * &jac;
         let jtr = jac.transpose() * &r;
-        let mut a = jtj.clone();
-        for i in 0..a.nrows() {
-            a[(i, i)] += lambda * jtj[(i, i)].max(1e-300);
-        }
         iterations += 1;
-        let step = a.cholesky().map(|ch| -ch.solve(&jtr));
+        let step = damping.step(&jtj, &jtr).map(|s| -s);
         let trial = step.as_ref().map(|s| {
             theta
                 .iter()
@@ -153,7 +151,7 @@ pub fn calibrate_without_survey(
                 let gain = (cost - r2.norm_squared()) / cost;
                 theta = t2;
                 r = r2;
-                lambda = (lambda / 10.0).max(1e-9);
+                damping.accept();
                 if gain < 1e-6 {
                     break;
                 }
@@ -162,8 +160,8 @@ pub fn calibrate_without_survey(
                     weakest: "a derivative's smoother failed".into(),
                 })?;
             }
-            None if lambda > 1e8 => break,
-            None => lambda *= 10.0,
+            None if damping.exhausted() => break,
+            None => damping.reject(),
         }
         if iterations >= options.max_iterations {
             break;

@@ -5,5 +5,7 @@
 //! Uses nothing else in the crate.
 
 pub mod banded;
+pub mod invalid;
+pub mod lm;
 pub mod newmark;
 pub mod random;

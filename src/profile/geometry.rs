@@ -13,6 +13,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::numerics::invalid::Invalid;
 use crate::profile::road::{sum_of_cosines, Profile, ProfileError};
 
 /// A_v of FRA classes 1–6, cm²·rad/m.
@@ -63,7 +64,7 @@ impl GeometrySpec {
 
     /// The geometry on 0, dx, …, length.
     pub fn generate(&self) -> Result<Profile, ProfileError> {
-        let bad = |name, value, rule| Err(ProfileError::Parameter { name, value, rule });
+        let bad = |name, value, rule| Err(ProfileError::Parameter(Invalid { name, value, rule }));
         if !(1..=6).contains(&self.class) {
             return bad("class", f64::from(self.class), "an FRA class, 1 to 6");
         }

@@ -12,21 +12,15 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use crate::numerics::invalid::Invalid;
 use crate::numerics::random::{white_noise, SplitMix64};
 
 /// Errors of profile generation, parsing and evaluation.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ProfileError {
     /// A road parameter broke its rule.
-    #[error("road parameter {name} = {value} is invalid: must be {rule}")]
-    Parameter {
-        /// The parameter's name, as in the FMU interface.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The rule it broke.
-        rule: &'static str,
-    },
+    #[error("road parameter {0}")]
+    Parameter(Invalid),
     /// A CSV line whose fields are not two numbers.
     #[error("profile line {line}: expected two numbers `x, y`, got {text:?}")]
     NotNumeric {
@@ -249,7 +243,7 @@ impl Default for RoadSpec {
 impl RoadSpec {
     /// Checks every parameter against its rule.
     pub fn validate(&self) -> Result<(), ProfileError> {
-        let bad = |name, value, rule| Err(ProfileError::Parameter { name, value, rule });
+        let bad = |name, value, rule| Err(ProfileError::Parameter(Invalid { name, value, rule }));
         for (name, value) in [
             ("Gd_n0", self.gd_n0),
             ("n_0", self.n_0),
@@ -394,7 +388,7 @@ pub fn moving_average(profile: &Profile, window: f64) -> Profile {
 /// smoothers' own prior). Cheap at any length, where a sum of cosines
 /// costs its length squared (a minute for 5 km).
 pub fn wiener_road(seed: u64, gd_n0: f64, dx: f64, length: f64) -> Result<Profile, ProfileError> {
-    let bad = |name, value, rule| Err(ProfileError::Parameter { name, value, rule });
+    let bad = |name, value, rule| Err(ProfileError::Parameter(Invalid { name, value, rule }));
     if !(gd_n0.is_finite() && gd_n0 >= 0.0) {
         return bad("gd_n0", gd_n0, "finite and >= 0");
     }

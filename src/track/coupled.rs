@@ -14,6 +14,7 @@ use nalgebra::{Matrix2, Vector2};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use crate::numerics::invalid::Invalid;
 use crate::profile::road::{Profile, ProfileError};
 use crate::track::rail::{TrackError, TrackParams};
 use crate::track::window::WindowedTrack;
@@ -29,15 +30,8 @@ pub enum CoupledError {
     #[error(transparent)]
     Track(#[from] TrackError),
     /// A run parameter broke its rule.
-    #[error("parameter {name} = {value} is invalid: must be {rule}")]
-    Parameter {
-        /// Its name.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The rule it broke.
-        rule: &'static str,
-    },
+    #[error("parameter {0}")]
+    Parameter(Invalid),
     /// The condensed contact system is singular.
     #[error("the vehicle-track contact system is singular")]
     Singular,
@@ -136,19 +130,19 @@ impl Coupled {
             ("g", params.g),
         ] {
             if !value.is_finite() {
-                return Err(CoupledError::Parameter {
+                return Err(CoupledError::Parameter(Invalid {
                     name,
                     value,
                     rule: "finite",
-                });
+                }));
             }
         }
         if params.g < 0.0 {
-            return Err(CoupledError::Parameter {
+            return Err(CoupledError::Parameter(Invalid {
                 name: "g",
                 value: params.g,
                 rule: ">= 0",
-            });
+            }));
         }
         let mut car = HalfCar::new(params.vehicle, params.gamma)?;
         let mut track =

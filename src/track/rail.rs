@@ -20,21 +20,15 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::numerics::banded::{BandCholesky, BandedError, FullRowPair3, SymBand};
+use crate::numerics::invalid::Invalid;
 use crate::numerics::newmark::{Constants, Newmark, NewmarkError};
 
 /// Errors of the track model.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum TrackError {
     /// A parameter broke its physical rule.
-    #[error("track parameter {name} = {value} is invalid: must be {rule}")]
-    Parameter {
-        /// The parameter's name, as in the FMU interface.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The rule it broke.
-        rule: &'static str,
-    },
+    #[error("track parameter {0}")]
+    Parameter(Invalid),
     /// A load position outside the rail span [0, length].
     #[error("load position {x} m is outside the rail [0, {length}] m")]
     OffRail {
@@ -210,7 +204,7 @@ impl TrackParams {
 pub const MAX_ELEMENTS: usize = 1_000_000;
 
 fn param(name: &'static str, value: f64, rule: &'static str) -> TrackError {
-    TrackError::Parameter { name, value, rule }
+    TrackError::Parameter(Invalid { name, value, rule })
 }
 
 /// Where a point load meets the rail: the element's first DOF and the four

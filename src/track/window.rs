@@ -15,6 +15,7 @@
 //! moved a spacing on, the window is rebuilt one spacing further and the
 //! state of the overlap is carried over; the rail entering it is at rest.
 
+use crate::numerics::invalid::Invalid;
 use crate::track::rail::{RailState, Track, TrackError, TrackParams};
 
 /// The default half-length of the window, m: the static response has
@@ -52,19 +53,19 @@ impl WindowedTrack {
             // modes are only neutrally stable and that switching pumps them
             // (measured: unbounded growth after ~200 m). Any gamma > 0.5
             // damps them (0.51: bounded over 1 km, see the tests).
-            return Err(TrackError::Parameter {
+            return Err(TrackError::Parameter(Invalid {
                 name: "gamma",
                 value: gamma,
                 rule: "> 0.5 when the rail is modelled in a moving window (0.51 suffices)",
-            });
+            }));
         }
         if let Some(h) = half {
             if !(h.is_finite() && h > 0.0) {
-                return Err(TrackError::Parameter {
+                return Err(TrackError::Parameter(Invalid {
                     name: "window_half_length",
                     value: h,
                     rule: "finite and > 0 (or 0 for the whole line)",
-                });
+                }));
             }
         }
         let spacings = line.spacings();
@@ -259,11 +260,11 @@ impl WindowedTrack {
     ) -> Result<(), TrackError> {
         let total = self.line.spacings();
         if spacings == 0 || first + spacings > total {
-            return Err(TrackError::Parameter {
+            return Err(TrackError::Parameter(Invalid {
                 name: "window",
                 value: (first + spacings) as f64,
                 rule: "within the line's sleeper spacings",
-            });
+            }));
         }
         let mut track = if first != self.first || spacings != self.spacings {
             self.window_track(first, spacings)?

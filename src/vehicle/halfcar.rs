@@ -10,21 +10,15 @@ use nalgebra::{Matrix2, Matrix4, Matrix4x2, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use crate::numerics::invalid::Invalid;
 use crate::numerics::newmark::{Constants, Newmark, NewmarkError};
 
 /// Errors of the half-car model.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum HalfCarError {
     /// A parameter broke its physical rule.
-    #[error("half-car parameter {name} = {value} is invalid: must be {rule}")]
-    Parameter {
-        /// The parameter's name, as in the FMU interface.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The rule it broke.
-        rule: &'static str,
-    },
+    #[error("half-car parameter {0}")]
+    Parameter(Invalid),
     /// An input sample is NaN or infinite.
     #[error("half-car input {name} = {value} is not finite")]
     Input {
@@ -175,7 +169,7 @@ impl HalfCarParams {
                 } else {
                     "finite and > 0"
                 };
-                return Err(HalfCarError::Parameter { name, value, rule });
+                return Err(HalfCarError::Parameter(Invalid { name, value, rule }));
             }
         }
         Ok(())
@@ -425,11 +419,11 @@ impl HalfCar {
         let k_inv = k
             .cholesky()
             .map(|ch| ch.inverse())
-            .ok_or(HalfCarError::Parameter {
+            .ok_or(HalfCarError::Parameter(Invalid {
                 name: "K_s1",
                 value: params.k_s1,
                 rule: "such that K_v is positive definite",
-            })?;
+            }))?;
         Ok(Self {
             params,
             newmark,

@@ -13,6 +13,7 @@
 
 use thiserror::Error;
 
+use crate::numerics::invalid::Invalid;
 use crate::numerics::random::SplitMix64;
 use crate::profile::road::{Profile, ProfileError};
 use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams};
@@ -21,15 +22,8 @@ use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams};
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SensorError {
     /// A parameter broke its rule.
-    #[error("{name} = {value} is invalid: must be {rule}")]
-    Parameter {
-        /// The parameter's name.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The rule it broke.
-        rule: &'static str,
-    },
+    #[error("{0}")]
+    Parameter(Invalid),
     /// The speed profile is malformed.
     #[error("speed profile point {index}: {message}")]
     Speed {
@@ -187,28 +181,28 @@ impl Truth<'_> {
     pub fn run(&self) -> Result<FinePass, SensorError> {
         for (name, value) in [("dt", self.dt), ("duration", self.duration)] {
             if !(value.is_finite() && value > 0.0) {
-                return Err(SensorError::Parameter {
+                return Err(SensorError::Parameter(Invalid {
                     name,
                     value,
                     rule: "finite and > 0",
-                });
+                }));
             }
         }
         if !(1..=1000).contains(&self.substeps) {
-            return Err(SensorError::Parameter {
+            return Err(SensorError::Parameter(Invalid {
                 name: "substeps",
                 value: self.substeps as f64,
                 rule: "in 1..=1000",
-            });
+            }));
         }
         let periods = (self.duration / self.dt + 1e-9).floor() as usize;
         let n = periods * self.substeps + 1;
         if n > 50_000_000 {
-            return Err(SensorError::Parameter {
+            return Err(SensorError::Parameter(Invalid {
                 name: "duration",
                 value: self.duration,
                 rule: "at most 5e7 internal steps long",
-            });
+            }));
         }
         let h = self.dt / self.substeps as f64;
         let wheelbase = self.params.wheelbase();
@@ -280,26 +274,26 @@ impl Sensor {
             ("quantum", self.quantum),
         ] {
             if !(value.is_finite() && value >= 0.0) {
-                return Err(SensorError::Parameter {
+                return Err(SensorError::Parameter(Invalid {
                     name,
                     value,
                     rule: "finite and >= 0",
-                });
+                }));
             }
         }
         if !self.bias.is_finite() {
-            return Err(SensorError::Parameter {
+            return Err(SensorError::Parameter(Invalid {
                 name: "bias",
                 value: self.bias,
                 rule: "finite",
-            });
+            }));
         }
         if !(self.scale_error.is_finite() && self.scale_error > -1.0) {
-            return Err(SensorError::Parameter {
+            return Err(SensorError::Parameter(Invalid {
                 name: "scale_error",
                 value: self.scale_error,
                 rule: "finite and > -1",
-            });
+            }));
         }
         Ok(())
     }

@@ -53,6 +53,7 @@ mod streaming;
 #[cfg(test)]
 mod tests;
 
+use crate::numerics::invalid::Invalid;
 use filter::*;
 use lag::*;
 pub(crate) use model::Model;
@@ -79,15 +80,8 @@ type Observation = SMatrix<f64, 2, STATE_SIZE>;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum KalmanError {
     /// A filter parameter broke its rule.
-    #[error("Kalman parameter {name} = {value} is invalid: must be {rule}")]
-    Parameter {
-        /// The parameter's name, as in the FMU interface.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The rule it broke.
-        rule: &'static str,
-    },
+    #[error("Kalman parameter {0}")]
+    Parameter(Invalid),
     /// Bad vehicle parameters or sample series.
     #[error(transparent)]
     Vehicle(#[from] HalfCarError),
@@ -229,11 +223,11 @@ pub fn stationary_deviation(
         }
     }
     let v = nalgebra::DVector::from_column_slice(rhs.as_slice());
-    let sol = big.lu().solve(&v).ok_or(KalmanError::Parameter {
+    let sol = big.lu().solve(&v).ok_or(KalmanError::Parameter(Invalid {
         name: "speed",
         value: speed,
         rule: "one at which the car's stationary response exists",
-    })?;
+    }))?;
     let sigma = SMatrix::<f64, 8, 8>::from_column_slice(sol.as_slice());
     Ok((sigma + sigma.transpose()) * 0.5)
 }
@@ -270,11 +264,11 @@ impl BiasPrior {
             ("bias_pitch_rate_walk", self.pitch_rate_walk),
         ] {
             if !(value.is_finite() && value >= 0.0) {
-                return Err(KalmanError::Parameter {
+                return Err(KalmanError::Parameter(Invalid {
                     name,
                     value,
                     rule: "finite and >= 0",
-                });
+                }));
             }
         }
         Ok(())
@@ -307,11 +301,11 @@ impl KalmanParams {
     pub fn validate(&self) -> Result<(), KalmanError> {
         self.bias.validate()?;
         if !self.sensor_offset.is_finite() {
-            return Err(KalmanError::Parameter {
+            return Err(KalmanError::Parameter(Invalid {
                 name: "sensor_offset",
                 value: self.sensor_offset,
                 rule: "finite",
-            });
+            }));
         }
         for (name, value) in [
             ("noise_acc", self.noise_acc),
@@ -322,11 +316,11 @@ impl KalmanParams {
             ("initial_std", self.initial_std),
         ] {
             if !(value.is_finite() && value > 0.0) {
-                return Err(KalmanError::Parameter {
+                return Err(KalmanError::Parameter(Invalid {
                     name,
                     value,
                     rule: "finite and > 0",
-                });
+                }));
             }
         }
         Ok(())

@@ -23,6 +23,7 @@ use crate::estimate::kalman::{
     stationary_deviation, BiasPrior, KalmanError, KalmanParams, Model, Start, DETECT_SECONDS,
     MOVING_ENTRY_STD,
 };
+use crate::numerics::invalid::Invalid;
 use crate::numerics::newmark::{Constants, NewmarkError};
 use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams};
 
@@ -202,11 +203,11 @@ pub fn smooth_rigid_pass_reporting(
     };
     let spacing = options.line_spacing;
     if !(spacing.is_finite() && spacing >= 0.0) {
-        return Err(KalmanError::Parameter {
+        return Err(KalmanError::Parameter(Invalid {
             name: "line_spacing",
             value: spacing,
             rule: "finite and >= 0",
-        });
+        }));
     }
     let kalman = if kalman.start == Start::Detect {
         KalmanParams {
@@ -493,11 +494,11 @@ impl<'a> DelayLine<'a> {
         }
         let points = profile_points(x_front, line_spacing);
         if x_front.len() > 1 && points.len() < 2 {
-            return Err(KalmanError::Parameter {
+            return Err(KalmanError::Parameter(Invalid {
                 name: "travel",
                 value: x_front[x_front.len() - 1] - x_front[0],
                 rule: "> 0: the vehicle must move during the pass",
-            });
+            }));
         }
         let spacing0 = if points.len() > 1 {
             points[1] - points[0]
@@ -547,11 +548,11 @@ impl<'a> DelayLine<'a> {
             rear.push(Bracket { left, frac });
             let span = g - left + 1;
             if span > 100_000 {
-                return Err(KalmanError::Parameter {
+                return Err(KalmanError::Parameter(Invalid {
                     name: "speed",
                     value: (x_front[k] - x_front[k.saturating_sub(1)]) / pass.dt,
                     rule: "such that the wheelbase spans at most 1e5 samples",
-                });
+                }));
             }
             np = np.max(span as usize);
         }
@@ -1094,13 +1095,7 @@ impl<'a> DelayLine<'a> {
                 u.fill(0.0);
             }
             if k == 0 {
-                let bias = self.at_start(&u, x0, p0, &mut y);
-                if with_std {
-                    for (i, v) in var[..np].iter_mut().enumerate() {
-                        let row = &p0[(8 + i) * n..(9 + i) * n];
-                        *v = p0[(8 + i) * n + 8 + i] - quadratic_form(&big, row);
-                    }
-                }
+                let bias = self.at_start(&u, x0, p0, &big, &mut y, &mut var);
                 return Ok(Backward { y, var, bias });
             }
             if k.is_multiple_of(8192) {
@@ -1144,9 +1139,24 @@ impl<'a> DelayLine<'a> {
 
     /// The points behind the front at the start and the biases, from
     /// x_s(0) = x_0 + P_0 u with u = Aᵀ λ_1 (there is no measurement at
-    /// sample 0): fills y[..np], returns the biases.
-    fn at_start(&self, u: &[f64], x0: &[f64], p0: &[f64], y: &mut [f64]) -> (f64, f64) {
+    /// sample 0): fills y[..np] and, where `var` is not empty, their
+    /// variance P_0 − P_0 Λ P_0 from Λ = `big`; returns the biases.
+    fn at_start(
+        &self,
+        u: &[f64],
+        x0: &[f64],
+        p0: &[f64],
+        big: &[f64],
+        y: &mut [f64],
+        var: &mut [f64],
+    ) -> (f64, f64) {
         let n = self.n;
+        if !var.is_empty() {
+            for (i, v) in var[..self.np].iter_mut().enumerate() {
+                let row = &p0[(8 + i) * n..(9 + i) * n];
+                *v = p0[(8 + i) * n + 8 + i] - quadratic_form(big, row);
+            }
+        }
         let smoothed = |i: usize| {
             x0[i]
                 + p0[i * n..(i + 1) * n]

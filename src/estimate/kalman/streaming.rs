@@ -2,6 +2,7 @@
 //! per sample, a commit, and the fixed-lag smoothed estimate.
 
 use super::*;
+use crate::numerics::invalid::Invalid;
 
 /// One estimate of the Kalman estimator.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -114,11 +115,11 @@ impl KalmanEstimator {
         lag: f64,
     ) -> Result<Self, KalmanError> {
         if !(lag.is_finite() && lag >= 0.0) {
-            return Err(KalmanError::Parameter {
+            return Err(KalmanError::Parameter(Invalid {
                 name: "lag",
                 value: lag,
                 rule: "finite and >= 0",
-            });
+            }));
         }
         let model = Model::new(params, gamma, kalman)?;
         // Detect: this one from rest (the model's prior for it), beside it
@@ -218,11 +219,11 @@ impl KalmanEstimator {
     ) -> Result<KalmanTrial, KalmanError> {
         // (A bad dt is the Newmark step's error, below.)
         if dt > 0.0 && !(distance.is_finite() && distance >= 0.0) {
-            return Err(KalmanError::Parameter {
+            return Err(KalmanError::Parameter(Invalid {
                 name: "speed",
                 value: distance / dt,
                 rule: "finite and >= 0 over every step (the vehicle may stop, not reverse)",
-            });
+            }));
         }
         let elapsed = self.elapsed + dt;
         let keep_from = self.keep_from(elapsed);

@@ -107,15 +107,15 @@ fn bad_parameters_and_samples_are_typed_errors() {
     };
     assert!(matches!(
         KalmanEstimator::new(p, 0.5, k, (0.0, 0.0), 2.0),
-        Err(KalmanError::Parameter {
+        Err(KalmanError::Parameter(Invalid {
             name: "noise_acc",
             ..
-        })
+        }))
     ));
     let k = KalmanParams::default();
     assert!(matches!(
         KalmanEstimator::new(p, 0.5, k, (0.0, 0.0), -1.0),
-        Err(KalmanError::Parameter { name: "lag", .. })
+        Err(KalmanError::Parameter(Invalid { name: "lag", .. }))
     ));
     let mut e = KalmanEstimator::new(p, 0.5, k, (0.0, 0.0), 2.0).unwrap();
     let before = e.save_state();
@@ -134,7 +134,7 @@ fn bad_parameters_and_samples_are_typed_errors() {
     // Reversing is refused; standing (no distance) is a step like any.
     assert!(matches!(
         e.trial_over(1e-3, -1e-3, 0.0, 0.0),
-        Err(KalmanError::Parameter { name: "speed", .. })
+        Err(KalmanError::Parameter(Invalid { name: "speed", .. }))
     ));
     assert_eq!(e.save_state(), before);
     for _ in 0..2000 {

@@ -17,7 +17,7 @@
 
 use nalgebra::{DMatrix, Matrix2, Vector2};
 
-use super::{dot, quadratic_form, symmetrise, Backward, DelayLine, Sparse, StepRows};
+use super::{dot, symmetrise, Backward, DelayLine, Sparse, StepRows};
 
 /// Relative size below which a part of δ is round-off.
 const NEGLIGIBLE: f64 = 1e-14;
@@ -229,14 +229,10 @@ impl DelayLine<'_> {
             }
         }
         self.transpose_apply(&rows, &lambda, &mut u);
-        let bias = self.at_start(&u, x0, p0, &mut y);
         if with_std {
             self.congruence(&rows, &mut big, &mut t);
-            for (i, v) in var[..np].iter_mut().enumerate() {
-                let row = &p0[(8 + i) * n..(9 + i) * n];
-                *v = p0[(8 + i) * n + 8 + i] - quadratic_form(&big, row);
-            }
         }
+        let bias = self.at_start(&u, x0, p0, &big, &mut y, &mut var);
         Backward { y, var, bias }
     }
 }
