@@ -5,8 +5,10 @@
 //! round-off short of the output grid's last point, which `estimate`
 //! refused as "not finite" until this test found it.
 
+mod common;
+use common::driveby_quiet;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use driveby_core::profile::road::RoadSpec;
 use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile, Truth};
@@ -61,16 +63,6 @@ fn write_pass(dir: &Path, seed: u64) -> PathBuf {
     path
 }
 
-fn driveby(args: &[&str], out: &Path) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_driveby"))
-        .args(args)
-        .arg("--out")
-        .arg(out)
-        .arg("--quiet")
-        .output()
-        .unwrap()
-}
-
 #[test]
 fn a_batch_gives_what_estimate_gives_and_reports_the_bad_pass() {
     let dir = out("passes");
@@ -78,7 +70,7 @@ fn a_batch_gives_what_estimate_gives_and_reports_the_bad_pass() {
     std::fs::write(dir.join("broken.csv"), "time,acc_s\n0,1\n").unwrap();
     let d = dir.to_str().unwrap();
     let two = out("two");
-    let o = driveby(&["batch", d, "--jobs", "2"], &two);
+    let o = driveby_quiet(&["batch", d, "--jobs", "2"], &two);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert_eq!(err.lines().count(), 1, "{err}");
@@ -94,12 +86,12 @@ fn a_batch_gives_what_estimate_gives_and_reports_the_bad_pass() {
     assert!(listed[0]["pass"].as_str().unwrap().ends_with("broken.csv"));
     assert!(listed[0]["error"].as_str().unwrap().contains("broken.csv"));
     let one = out("one");
-    let o = driveby(&["batch", d, "--jobs", "1"], &one);
+    let o = driveby_quiet(&["batch", d, "--jobs", "1"], &one);
     assert_eq!(o.status.code(), Some(1));
     for p in &passes {
         let stem = p.file_stem().unwrap().to_str().unwrap();
         let single = out(&format!("single-{stem}"));
-        let o = driveby(&["estimate", p.to_str().unwrap()], &single);
+        let o = driveby_quiet(&["estimate", p.to_str().unwrap()], &single);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         let name = format!("{stem}.profile.csv");
         let expected = std::fs::read(single.join(&name)).unwrap();
@@ -142,7 +134,7 @@ fn bad_batches_are_one_line_and_exit_1() {
             "--jobs must be at least 1",
         ),
     ] {
-        let r = driveby(&args, &o);
+        let r = driveby_quiet(&args, &o);
         let err = String::from_utf8_lossy(&r.stderr);
         assert_eq!(r.status.code(), Some(1), "{args:?}: {err}");
         assert_eq!(err.lines().count(), 1, "{err}");

@@ -4,8 +4,10 @@
 //! finer truth, then `driveby estimate --vehicle-params vehicle.toml` on a
 //! pass over a road the calibration never saw.
 
+mod common;
+use common::driveby_quiet;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use driveby::vehicle::load_overrides;
 use driveby_core::profile::road::{Profile, RoadSpec};
@@ -108,16 +110,6 @@ fn write_pass(
     path
 }
 
-fn driveby(args: &[String], out: &Path) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_driveby"))
-        .args(args)
-        .arg("--out")
-        .arg(out)
-        .arg("--quiet")
-        .output()
-        .unwrap()
-}
-
 fn args(v: &[&dyn std::fmt::Display]) -> Vec<String> {
     v.iter().map(|a| a.to_string()).collect()
 }
@@ -126,7 +118,7 @@ fn args(v: &[&dyn std::fmt::Display]) -> Vec<String> {
 fn estimate_band_error(pass: &Path, road: &Profile, extra: &[String], dir: &Path) -> f64 {
     let mut a = args(&[&"estimate", &pass.display()]);
     a.extend_from_slice(extra);
-    let o = driveby(&a, dir);
+    let o = driveby_quiet(&a, dir);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let stem = pass.file_stem().unwrap().to_string_lossy();
     let text = std::fs::read_to_string(dir.join(format!("{stem}.profile.csv"))).unwrap();
@@ -152,7 +144,7 @@ fn a_calibrated_vehicle_file_serves_estimate_on_the_next_road() {
         (section.0 - worn().wheelbase() - 1.0, section.1 + 1.0),
     );
     let pass = write_pass(&dir, "known.csv", &known, section, 31);
-    let o = driveby(
+    let o = driveby_quiet(
         &args(&[
             &"calibrate",
             &pass.display(),
@@ -255,7 +247,7 @@ fn bad_calibrations_are_one_line_and_exit_1() {
         ),
     ];
     for (a, expected) in cases {
-        let o = driveby(&a, &dir);
+        let o = driveby_quiet(&a, &dir);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(1), "{a:?}: {err}");
         assert_eq!(err.lines().count(), 1, "{a:?}: {err}");
@@ -310,7 +302,7 @@ fn calibrate_self_needs_no_survey_and_says_what_it_cannot_find() {
     let dir = out("self");
     let unknown = road(4);
     let pass = write_pass(&dir, "ride.csv", &unknown, (15.0, 120.0), 41);
-    let o = driveby(&args(&[&"calibrate", &pass.display(), &"--self"]), &dir);
+    let o = driveby_quiet(&args(&[&"calibrate", &pass.display(), &"--self"]), &dir);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("calibration.json")).unwrap())
@@ -333,7 +325,7 @@ fn calibrate_self_needs_no_survey_and_says_what_it_cannot_find() {
         v.i_s
     );
     let survey = write_survey(&dir, &unknown, (0.0, 130.0));
-    let o = driveby(
+    let o = driveby_quiet(
         &args(&[
             &"calibrate",
             &pass.display(),

@@ -3,8 +3,10 @@
 //! profiles written here: a line's geometry with each survey's own noise
 //! and odometer, the later one with a 6 m sink.
 
+mod common;
+use common::driveby_quiet;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use driveby_core::numerics::random::white_noise;
 use driveby_core::profile::geometry::GeometrySpec;
@@ -48,16 +50,6 @@ fn write_survey(dir: &Path, name: &str, offset: f64, scale: f64, seed: u64, sink
     path
 }
 
-fn driveby(args: &[&str], out: &Path) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_driveby"))
-        .args(args)
-        .arg("--out")
-        .arg(out)
-        .arg("--quiet")
-        .output()
-        .unwrap()
-}
-
 fn report(dir: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(dir.join("change.json")).unwrap()).unwrap()
 }
@@ -80,7 +72,7 @@ fn a_sink_is_reported_where_it_is_and_an_unchanged_line_is_not() {
     let run = |l: &Path, o: &Path| {
         let a = args(l);
         let a: Vec<&str> = a.iter().map(String::as_str).collect();
-        let r = driveby(&a, o);
+        let r = driveby_quiet(&a, o);
         assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
         report(o)
     };
@@ -126,7 +118,7 @@ fn a_profile_without_spread_is_one_line_and_exit_1() {
     let plain = dir.join("plain.csv");
     std::fs::write(&plain, "x,y\n0,0\n0.02,0\n0.04,0\n0.06,0\n0.08,0\n").unwrap();
     let o = dir.join("report");
-    let r = driveby(
+    let r = driveby_quiet(
         &["change", earlier.to_str().unwrap(), plain.to_str().unwrap()],
         &o,
     );

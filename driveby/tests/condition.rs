@@ -1,23 +1,16 @@
 //! `driveby condition`: the report on an estimated profile against the
 //! report on the truth, the rail flags, and bad files.
 
+mod common;
+use common::driveby;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 fn out(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("driveby-condition-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
-}
-
-fn driveby(args: &[&str], dir: &Path) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_driveby"))
-        .args(args)
-        .arg("--out")
-        .arg(dir)
-        .output()
-        .unwrap()
 }
 
 fn ok(o: std::process::Output) {

@@ -1,6 +1,9 @@
 //! Field passes and recorded data: the `field` case and `driveby estimate`
 //! (in-process estimators, no FMU).
 
+mod common;
+use common::driveby;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -132,15 +135,6 @@ fn field_case_at_variable_speed() {
     // Measured 0.48 % (bias states on, no bias), 0.37 % without them.
     assert!(percent(&r, "joint kalman (bias states)") < 1.0);
     assert!(percent(&r, "joint kalman, no bias states") < 0.75);
-}
-
-fn driveby(args: &[&str], dir: &Path) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_driveby"))
-        .args(args)
-        .arg("--out")
-        .arg(dir)
-        .output()
-        .unwrap()
 }
 
 /// Rows of a CSV with a header, as numbers (empty fields NaN).

@@ -5,8 +5,10 @@
 //! profiles, and recorded passes through `estimate --vehicle track` (one
 //! profile under both axles, its default).
 
+mod common;
+use common::driveby_quiet;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use driveby_core::numerics::random::white_noise;
 use driveby_core::profile::geometry::GeometrySpec;
@@ -102,20 +104,10 @@ fn write_recorded(dir: &Path, name: &str, load: f64, seed: u64) -> (PathBuf, f64
     (path, 0.5 * (w[0] + w[1]))
 }
 
-fn driveby(args: &[String], out: &Path) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_driveby"))
-        .args(args)
-        .arg("--out")
-        .arg(out)
-        .arg("--quiet")
-        .output()
-        .unwrap()
-}
-
 /// Runs `stiffness` with `args` into `report`; its one soft zone's
 /// (start, end, loss).
 fn only_zone(args: &[String], report: &Path) -> (f64, f64, f64) {
-    let o = driveby(args, report);
+    let o = driveby_quiet(args, report);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(report.join("stiffness.json")).unwrap())
@@ -194,7 +186,7 @@ fn one_load_or_a_missing_load_is_one_line_and_exit_1() {
     ];
     for (args, says) in cases {
         let report = dir.join("report");
-        let o = driveby(&args, &report);
+        let o = driveby_quiet(&args, &report);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(1), "{err}");
         assert_eq!(err.trim().lines().count(), 1, "{err}");
@@ -219,7 +211,7 @@ fn recorded_passes_through_estimate_give_the_zone() {
         let v = wagon(load);
         std::fs::write(&params, format!("m_s = {}\nI_s = {}\n", v.m_s, v.i_s)).unwrap();
         let est = dir.join(name);
-        let o = driveby(
+        let o = driveby_quiet(
             &[
                 "estimate".into(),
                 pass.display().to_string(),

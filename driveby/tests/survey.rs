@@ -2,8 +2,10 @@
 //! made by the finer truth and the sensor model (not by the estimators'
 //! model), aligned and fused.
 
+mod common;
+use common::driveby;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use driveby_core::profile::road::{Profile, RoadSpec};
 use driveby_core::signal::band::{band_error, band_pass, remove_polynomial, rms, BAND};
@@ -82,15 +84,6 @@ fn write_pass(road: &Profile, i: usize, dir: &Path) -> PathBuf {
     let path = dir.join(format!("pass{}.csv", i + 1));
     std::fs::write(&path, s).unwrap();
     path
-}
-
-fn driveby(args: &[&str], out: &Path) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_driveby"))
-        .args(args)
-        .arg("--out")
-        .arg(out)
-        .output()
-        .unwrap()
 }
 
 fn columns(path: &Path, wanted: &[&str]) -> Vec<Vec<f64>> {
