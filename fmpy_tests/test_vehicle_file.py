@@ -14,7 +14,7 @@ DRIVEBY = os.path.join(TOP, "target", "release", "driveby")
 
 def test_halfcar_takes_a_calibrated_vehicle_file(tmp_path):
     run = lambda *a: subprocess.run([DRIVEBY, *a, "--quiet"], capture_output=True, text=True)
-    r = run("field", "--noise-acc", "0.01", "--noise-pitch-rate", "1e-4", "--out", str(tmp_path))
+    r = run("field", "--add-noise-acc", "0.01", "--add-noise-pitch-rate", "1e-4", "--out", str(tmp_path))
     assert r.returncode == 0, r.stderr
     p = np.genfromtxt(tmp_path / "field.pass.csv", delimiter=",", names=True)
     # The survey: the true profile under the front axle; the pass from where
@@ -26,7 +26,7 @@ def test_halfcar_takes_a_calibrated_vehicle_file(tmp_path):
     cut = tmp_path / "cut.csv"
     np.savetxt(cut, np.column_stack([p[n][keep] for n in ("time", "acc_s", "pitch_rate", "position")]),
                delimiter=",", header="time,acc_s,pitch_rate,position", comments="")
-    r = run("calibrate", str(cut), "--profile", str(survey), "--out", str(tmp_path / "cal"))
+    r = run("calibrate", str(cut), "--known-profile", str(survey), "--out", str(tmp_path / "cal"))
     assert r.returncode == 0, r.stderr
     with open(tmp_path / "cal" / "vehicle.toml", "rb") as f:
         vehicle = tomllib.load(f)

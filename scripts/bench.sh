@@ -27,7 +27,7 @@ for m in direct damped kalman; do
   for n in "0.01 1e-4" "0.001 1e-5"; do
     set -- $n
     target/dist/driveby road --quiet --fmu-dir "$fmu_dir" --out "$work/noisy-$m-$1" \
-      --method "$m" --noise-acc "$1" --noise-pitch-rate "$2"
+      --method "$m" --add-noise-acc "$1" --add-noise-pitch-rate "$2"
   done
 done
 target/dist/driveby track --quiet --fmu-dir "$fmu_dir" --out "$work/long" \
@@ -195,7 +195,7 @@ for l in longs:
     L.append(f"- core monolithic solver, 10 km line, {l['model'].replace('_', ' ')}: {ns(l['ns_per_step'])} per step, real-time factor {l['real_time_factor']:.1f}")
 L += [
     "",
-    "## 5. Noisy sensors: accuracy and cost of each method (road case, `driveby road --method M --noise-acc A --noise-pitch-rate R`)",
+    "## 5. Noisy sensors: accuracy and cost of each method (road case, `driveby road --method M --add-noise-acc A --add-noise-pitch-rate R`)",
     "",
     "Error in the 1-30 m wavelength band, % of the true profile's band RMS, axle 1 / axle 2. The wall",
     "time is the co-simulation loop of the 0.001 m/s2 run (three FMUs; with kalman the estimator FMU",

@@ -35,7 +35,7 @@ pub enum Surface {
     Road,
     /// A railway track: the loaded profile (geometry plus the rail's
     /// deflection), one under both axles unless each wheel's own is asked
-    /// for ([`EstimateOptions::per_wheel`]).
+    /// for (--per-wheel).
     Track,
 }
 

@@ -38,7 +38,7 @@ pub enum Method {
     Direct,
     /// Kalman filter and RTS smoother.
     Kalman,
-    /// The direct inverse with numerical damping (γ = `damped_gamma`).
+    /// The direct inverse with numerical damping (γ = --damped-gamma).
     Damped,
 }
 

@@ -148,7 +148,7 @@ fn a_calibrated_vehicle_file_serves_estimate_on_the_next_road() {
         &args(&[
             &"calibrate",
             &pass.display(),
-            &"--profile",
+            &"--known-profile",
             &survey.display(),
         ]),
         &dir,
@@ -231,18 +231,28 @@ fn bad_calibrations_are_one_line_and_exit_1() {
     std::fs::write(&few, text.lines().take(200).collect::<Vec<_>>().join("\n")).unwrap();
     let f = few.display();
     let cases: [(Vec<String>, &str); 5] = [
-        (args(&[&"calibrate", &p]), "needs --profile"),
+        (args(&[&"calibrate", &p]), "--known-profile"),
         (
-            args(&[&"calibrate", &p, &"--profile", &s]),
+            args(&[&"calibrate", &p, &"--known-profile", &s]),
             "outside the surveyed profile",
         ),
-        (args(&[&"calibrate", &f, &"--profile", &s]), "at least"),
         (
-            args(&[&"calibrate", &p, &"--profile", &s, &"--fix", &"m_x=3"]),
+            args(&[&"calibrate", &f, &"--known-profile", &s]),
+            "at least",
+        ),
+        (
+            args(&[&"calibrate", &p, &"--known-profile", &s, &"--fix", &"m_x=3"]),
             "unknown vehicle parameter m_x",
         ),
         (
-            args(&[&"calibrate", &p, &"--profile", &s, &"--noise-acc", &"0.01"]),
+            args(&[
+                &"calibrate",
+                &p,
+                &"--known-profile",
+                &s,
+                &"--noise-acc",
+                &"0.01",
+            ]),
             "give both --noise-acc and --noise-pitch-rate",
         ),
     ];
@@ -330,7 +340,7 @@ fn calibrate_self_needs_no_survey_and_says_what_it_cannot_find() {
             &"calibrate",
             &pass.display(),
             &"--self",
-            &"--profile",
+            &"--known-profile",
             &survey.display(),
         ]),
         &dir,

@@ -33,9 +33,9 @@ fn iri_of_an_estimated_field_pass_is_the_truths() {
     let field: Vec<String> = [
         "field",
         "--quiet",
-        "--noise-acc",
+        "--add-noise-acc",
         "0.01",
-        "--noise-pitch-rate",
+        "--add-noise-pitch-rate",
         "1e-4",
         "--bias-acc",
         "0.05",

@@ -162,9 +162,9 @@ fn field_pass_with(dir: &Path, more: &[&str]) -> PathBuf {
     let mut args = vec![
         "field",
         "--quiet",
-        "--noise-acc",
+        "--add-noise-acc",
         "0.01",
-        "--noise-pitch-rate",
+        "--add-noise-pitch-rate",
         "1e-4",
         "--bias-acc",
         "0.05",
@@ -686,11 +686,30 @@ fn the_help_gives_estimates_own_defaults() {
         .collect::<Vec<_>>()
         .join(" ");
     for says in [
-        "estimate, batch, survey and calibrate, for a pass with a speed column: 0",
+        "--x-start <X_START> Front-axle position at the first sample, m, for a pass with a \
+         speed column (a position column gives its own) [default: 0]",
         "default: detect",
         "--per-wheel",
         "track: 3e-7",
     ] {
         assert!(help.contains(says), "{says}: {help}");
     }
+    // It lists only what estimate reads, and what it does not read is refused.
+    for foreign in [
+        "--coupling",
+        "--damage-loss",
+        "--track-length",
+        "--fmu-dir",
+        "--speed ",
+    ] {
+        assert!(!help.contains(foreign), "{foreign}: {help}");
+    }
+    let o = Command::new(env!("CARGO_BIN_EXE_driveby"))
+        .args(["estimate", "pass.csv", "--coupling", "jacobi"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("unexpected argument '--coupling'"), "{err}");
 }

@@ -1,0 +1,56 @@
+//! `driveby estimate`: the profile of one recorded pass.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use driveby::estimate::Source;
+use driveby::recorded::read_pass;
+use driveby::Error;
+
+use super::args::{EstimatorArgs, OutputArgs};
+
+/// `driveby estimate PASS`.
+#[derive(Args, Debug, Clone)]
+pub struct EstimateArgs {
+    /// The pass.
+    pass: PathBuf,
+    #[command(flatten)]
+    estimator: EstimatorArgs,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+impl EstimateArgs {
+    pub fn run(&self) -> Result<(), Error> {
+        let options = self.estimator.options(!self.output.quiet)?;
+        let pass = read_pass(&self.pass, self.estimator.vehicle.x_start)?;
+        let mut e = driveby::estimate::estimate(&pass, &self.pass, &options)?;
+        let stem = self
+            .pass
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "pass".into());
+        let out = &self.output.out;
+        driveby::estimate::write(out, &stem, &mut e)?;
+        let s = &e.summary;
+        let said = |v: (f64, Source)| match v.1 {
+            Source::Given => format!("{:.2e}", v.0),
+            Source::EstimatedFromTheData => format!("{:.2e} (estimated from the data)", v.0),
+        };
+        self.output.say(format!(
+            "estimate: {} samples, {:.1} m at {:.1}-{:.1} m/s; noise {} m/s^2, {} rad/s{}; profile band RMS {:.3} mm -> {}",
+            s.samples,
+            s.x_front_m.1 - s.x_front_m.0,
+            s.speed_min_max_mean.0,
+            s.speed_min_max_mean.1,
+            said(s.noise_acc),
+            said(s.noise_pitch_rate),
+            s.bias_estimate
+                .map(|b| format!("; biases found {:.3e} m/s^2, {:.3e} rad/s", b.0, b.1))
+                .unwrap_or_default(),
+            s.band_rms_m[0] * 1e3,
+            out.join(format!("{stem}.profile.csv")).display()
+        ));
+        Ok(())
+    }
+}
