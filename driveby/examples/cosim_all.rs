@@ -8,7 +8,8 @@
 use std::path::PathBuf;
 
 use driveby::cosim::{self, Coupling, Options, RoadOptions, TrackOptions};
-use driveby::estimation::{Estimation, Method};
+use driveby::estimation::Estimation;
+use driveby_app::estimate::Method;
 
 fn main() {
     driveby::fmu::install_logger();

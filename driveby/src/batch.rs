@@ -13,9 +13,10 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::estimate::{estimate, write_files, EstimateOptions};
-use crate::recorded::read_pass;
+use crate::pass_files::write_files;
 use crate::Error;
+use driveby_app::estimate::{estimate, EstimateOptions};
+use driveby_app::recorded::read_pass;
 
 /// How the batch runs.
 #[derive(Debug, Clone)]

@@ -21,11 +21,11 @@ use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
 use serde::Serialize;
 
-use crate::estimate::noise_from_data;
 use crate::output::{write_texts_together, write_together};
 use crate::plot::{Figure, Panel, Series};
-use crate::recorded::Pass;
 use crate::Error;
+use driveby_app::estimate::noise_from_data;
+use driveby_app::recorded::Pass;
 
 /// What `calibrate` is asked.
 #[derive(Debug, Clone)]

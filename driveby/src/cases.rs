@@ -8,10 +8,11 @@ use plotters::style::RGBColor;
 use serde::Serialize;
 
 use crate::cosim::{self, Coupling, Options, RawRun, RoadOptions, Run, TrackOptions};
-use crate::estimation::{self, EstimationReport, Method};
+use crate::estimation::{self, EstimationReport};
 use crate::output::{write_csv, write_json, RunSummary};
 use crate::plot::{self, Figure, Panel, Series};
 use crate::Error;
+use driveby_app::estimate::Method;
 use driveby_core::assess::damage::{self, Zone};
 use driveby_core::signal::band::{band_pass, BAND};
 use driveby_core::signal::stats::residual_from_median;
@@ -196,9 +197,9 @@ pub fn road(o: &Options, r: &RoadOptions, out: &Path) -> Result<RoadReport, Erro
 fn finished(o: &Options, raw: RawRun, rigid: bool) -> Result<(Run, EstimationReport), Error> {
     let RawRun { mut run, estimator } = raw;
     let (params, prior) = if rigid {
-        (HalfCarParams::ROAD, estimation::ROAD_PRIOR)
+        (HalfCarParams::ROAD, driveby_app::estimate::ROAD_PRIOR)
     } else {
-        (HalfCarParams::TRACK, estimation::FLAT_RAIL_PRIOR)
+        (HalfCarParams::TRACK, driveby_app::estimate::FLAT_RAIL_PRIOR)
     };
     let params = cosim::vehicle(o, params)?;
     let report = estimation::finish(

@@ -15,8 +15,8 @@ use serde::Serialize;
 use crate::condition::{profile_columns, section_length, ConditionOptions, Kind};
 use crate::output::write_together;
 use crate::plot::{Figure, Panel, Series};
-use crate::table::Table;
 use crate::Error;
+use driveby_app::table::Table;
 
 /// A section's condition in both surveys, and how many changes fall in it.
 #[derive(Debug, Clone, Serialize)]

@@ -15,8 +15,8 @@ use serde::Serialize;
 
 use crate::output::write_together;
 use crate::plot::{Figure, Panel, Series};
-use crate::table::Table;
 use crate::Error;
+use driveby_app::table::Table;
 
 /// What the profile is of.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
@@ -104,7 +104,7 @@ pub fn profile_columns(table: &Table) -> Result<(Vec<f64>, Vec<f64>), Error> {
                         x[i],
                         x[i - 1]
                     ),
-                ));
+                ).into());
             }
         }
     }

@@ -7,17 +7,18 @@
 //! vehicle ↔ track loop is closed at each point by the chosen coupling.
 
 use std::path::PathBuf;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use driveby_core::vehicle::sensors::SpeedProfile;
 use driveby_core::HalfCarParams;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 
 use crate::estimation::{self, Estimation};
 use crate::fmu::Unit;
 pub use crate::run::{Run, Sample};
 use crate::Error;
+use driveby_app::progress::Progress;
+use driveby_app::simulate::time_to;
 
 /// How the vehicle ↔ track loop is closed at a communication point.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
@@ -127,61 +128,6 @@ pub struct RawRun {
     pub estimator: Vec<[f64; 5]>,
 }
 
-/// Shows a bar only once a run has lasted a second, never when quiet, and
-/// never on a stderr that is not a terminal (indicatif's stderr target).
-pub(crate) struct Progress {
-    bar: ProgressBar,
-    enabled: bool,
-    shown: bool,
-    start: Instant,
-}
-
-impl Progress {
-    pub(crate) fn new(total: usize, enabled: bool, label: &str) -> Self {
-        Self::with_template(
-            total,
-            enabled,
-            label,
-            "{msg:>8} [{bar:40}] {pos}/{len} steps ({eta})",
-        )
-    }
-
-    /// A bar of `total` units drawn with indicatif's `template`.
-    pub(crate) fn with_template(total: usize, enabled: bool, label: &str, template: &str) -> Self {
-        let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::hidden());
-        if let Ok(style) = ProgressStyle::with_template(template) {
-            bar.set_style(style.progress_chars("=> "));
-        }
-        bar.set_message(label.to_string());
-        Self {
-            bar,
-            enabled,
-            shown: false,
-            start: Instant::now(),
-        }
-    }
-
-    fn tick(&mut self, k: usize) {
-        if !k.is_multiple_of(128) {
-            return;
-        }
-        self.set(k);
-    }
-
-    /// Position `k` of the total.
-    pub(crate) fn set(&mut self, k: usize) {
-        if self.enabled && !self.shown && self.start.elapsed() > Duration::from_secs(1) {
-            self.bar.set_draw_target(ProgressDrawTarget::stderr());
-            self.shown = true;
-        }
-        self.bar.set_position(k as u64);
-    }
-
-    pub(crate) fn finish(self) {
-        self.bar.finish_and_clear();
-    }
-}
-
 fn steps(o: &Options, x_start: f64, x_end: f64) -> Result<usize, Error> {
     o.estimation.validate()?;
     for (name, v) in [("speed", o.speed), ("dt", o.dt)] {
@@ -202,30 +148,6 @@ fn steps(o: &Options, x_start: f64, x_end: f64) -> Result<usize, Error> {
     })
 }
 
-/// The time at which a vehicle at speed `speed` has travelled `distance`;
-/// an error if it never does (a speed profile that ends standing).
-pub fn time_to(speed: &SpeedProfile, distance: f64) -> Result<f64, Error> {
-    let mut hi = 1.0;
-    while speed.distance(hi) < distance {
-        hi *= 2.0;
-        if hi > 1e9 {
-            return Err(Error::Input(format!(
-                "--speed-profile: the vehicle never travels the case's {distance} m (it ends standing)"
-            )));
-        }
-    }
-    let mut lo = 0.0;
-    for _ in 0..100 {
-        let mid = 0.5 * (lo + hi);
-        if speed.distance(mid) < distance {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    Ok(hi)
-}
-
 /// Refuses a speed profile in the cases that take a constant speed.
 fn constant_speed(o: &Options, case: &str) -> Result<(), Error> {
     if o.speed_profile.is_some() {
@@ -239,7 +161,7 @@ fn constant_speed(o: &Options, case: &str) -> Result<(), Error> {
 /// The vehicle of a case: its Table 1 preset with the run's overrides.
 pub fn vehicle(o: &Options, preset: HalfCarParams) -> Result<HalfCarParams, Error> {
     match &o.vehicle_file {
-        Some(f) => crate::vehicle::load_overrides(preset, f),
+        Some(f) => Ok(driveby_app::vehicle::load_overrides(preset, f)?),
         None => Ok(preset),
     }
 }
@@ -369,7 +291,14 @@ pub fn road(o: &Options, r: &RoadOptions) -> Result<RawRun, Error> {
         })
     };
     let first = flow(&mut road, &mut car)?;
-    let mut est = Estimator::new(o, &p, x_start, first.y_true, estimation::ROAD_PRIOR, n)?;
+    let mut est = Estimator::new(
+        o,
+        &p,
+        x_start,
+        first.y_true,
+        driveby_app::estimate::ROAD_PRIOR,
+        n,
+    )?;
     for u in [&mut road, &mut car, &mut est.unit] {
         u.exit_init()?;
     }
@@ -503,7 +432,14 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
     // The static equilibrium is always iterated: the schemes differ in time.
     let f0 = car.get_vr(&car_f)?;
     let first = couple(&mut car, &mut rail, [f64::MAX; 2], f0, Coupling::Iterate)?;
-    let mut est = Estimator::new(o, &p, x_start, first.y_true, estimation::FLAT_RAIL_PRIOR, n)?;
+    let mut est = Estimator::new(
+        o,
+        &p,
+        x_start,
+        first.y_true,
+        driveby_app::estimate::FLAT_RAIL_PRIOR,
+        n,
+    )?;
     for u in [&mut car, &mut rail, &mut est.unit] {
         u.exit_init()?;
     }

@@ -13,12 +13,6 @@
 
 use driveby_core::signal::band::{band_error, BAND};
 
-/// Newmark γ and initial profile of the Kalman estimation, in the FMU and in
-/// the master's offline smoothers alike: the paper's γ, and a filter that
-/// does not know where the profile starts (its prior has mean 0).
-pub const KALMAN_GAMMA: f64 = 0.5;
-/// See [`KALMAN_GAMMA`].
-pub const KALMAN_Y_START: [f64; 2] = [0.0; 2];
 use driveby_core::estimate::kalman::{
     smooth_profile_pass, smooth_rigid_pass, KalmanParams, RigidOptions, RigidPass,
 };
@@ -26,21 +20,11 @@ use driveby_core::numerics::random::white_noise;
 use driveby_core::HalfCarParams;
 use serde::Serialize;
 
+use driveby_app::estimate::{Method, KALMAN_GAMMA, KALMAN_Y_START};
+
 use crate::fmu::Unit;
 use crate::run::{Run, Sample};
 use crate::Error;
-
-/// Which estimator calculates the profile.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
-#[serde(rename_all = "kebab-case")]
-pub enum Method {
-    /// The paper's direct inverse (γ = ½): exact without noise, unbounded with it.
-    Direct,
-    /// Kalman filter and RTS smoother.
-    Kalman,
-    /// The direct inverse with numerical damping (γ = --damped-gamma).
-    Damped,
-}
 
 /// The estimation options of a run.
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -78,29 +62,6 @@ impl Default for Estimation {
 /// The noise standard deviations the filter assumes when none is added:
 /// it needs some, and these are far below any sensor.
 const NOISE_FLOOR: (f64, f64) = (1e-6, 1e-8);
-
-/// A road's profile prior (ISO 8608 class A), m³.
-pub const ROAD_PRIOR: f64 = 8e-6;
-/// A recorded track pass's profile prior, m³: its loaded profile is the
-/// rail's geometry plus its deflection, and every real line has geometry.
-/// The FRA class 6 spectrum (the best main line) falls as n⁻⁴ beyond 0.13
-/// cycle/m; its n⁻²-equivalent G_d(n0) is 2.3e-7 m³ at 1 cycle/m, where
-/// the 1–30 m band is hardest. Measured on class 6 rides (one profile
-/// under both axles; the rides of `driveby/tests/recorded.rs`): band error
-/// 1.0 % at 3e-7 against 1.6 % at 3e-8 and 1.1 % at 8e-6, and the soft zone located on
-/// 8/8 draws with no false zone (`tests/stiffness.rs`; 6/8 and 2 false
-/// zones at 8e-6).
-pub const TRACK_PRIOR: f64 = 3e-7;
-/// Each wheel's own profile's prior on a track (`--per-wheel`), m³: the
-/// per-wheel smoother has no second axle's look at the same rail to pin it,
-/// and follows geometry better with a rougher prior (class 6 zones located
-/// on 5/8 draws either way, but one false zone and a geometry D1 error of
-/// 3.3 % at 3e-7 against none and 2.0 % at 8e-6).
-pub const PER_WHEEL_PRIOR: f64 = 8e-6;
-/// The simulated cases' track prior, m³: the paper's flat rail, whose
-/// loaded profile is only the static deflection, the sleeper ripple and
-/// any soft zone.
-pub const FLAT_RAIL_PRIOR: f64 = 3e-8;
 
 impl Estimation {
     /// Checks the options.

@@ -12,18 +12,17 @@ use std::path::Path;
 use driveby_core::estimate::kalman::{BiasPrior, Start, RIGID_NOISE_FLOOR};
 use driveby_core::profile::road::{Profile, RoadSpec};
 use driveby_core::signal::band::{band_error, band_pass, BAND};
-use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile};
 use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
 use serde::Serialize;
 
-use crate::cosim::{self, time_to, Options, RoadOptions};
-use crate::estimate::{self, EstimateOptions, Surface};
-use crate::estimation::{Method, ROAD_PRIOR};
+use crate::cosim::{self, Options, RoadOptions};
 use crate::output::write_json;
 use crate::plot::{self, Figure, Panel, Series};
-use crate::recorded::Pass;
 use crate::Error;
+use driveby_app::estimate::{self, EstimateOptions, Method, Surface, ROAD_PRIOR};
+use driveby_app::simulate::{simulate_pass, Simulated};
 
 /// What makes the field data.
 #[derive(Debug, Clone, Serialize)]
@@ -74,63 +73,6 @@ fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
         path: path.to_path_buf(),
         message: e.to_string(),
     }
-}
-
-/// A simulated recorded pass: the field case's truth (the half-car at
-/// `substeps` internal steps per sensor period, from rest in static
-/// equilibrium) sampled by `sensors`, and the true profile under each axle
-/// at every sample.
-#[derive(Debug, Clone)]
-pub struct Simulated {
-    /// What the estimators see (positions measured, not integrated).
-    pub pass: Pass,
-    /// The true profile under the front and the rear axle, m.
-    pub y_true: Vec<(f64, f64)>,
-}
-
-/// Simulates the pass of `params` over `profile` from `x.0` to `x.1` (front
-/// axle, m) at `speed`, sampled every `dt` s. The `field` case and the
-/// Python module both make their passes here.
-pub fn simulate_pass(
-    params: HalfCarParams,
-    profile: &Profile,
-    speed: &SpeedProfile,
-    x: (f64, f64),
-    dt: f64,
-    substeps: usize,
-    sensors: &Sensors,
-) -> Result<Simulated, Error> {
-    let (x_start, x_end) = x;
-    let duration = (time_to(speed, x_end - x_start)? / dt).floor() * dt;
-    let truth = Truth {
-        params,
-        profile,
-        speed,
-        x_start,
-        duration,
-        dt,
-        substeps,
-    }
-    .run()
-    .map_err(|e| Error::Input(format!("field truth: {e}")))?;
-    let m = sensors
-        .measure(&truth, dt)
-        .map_err(|e| Error::Input(format!("field sensors: {e}")))?;
-    let speeds: Vec<f64> = m.t.iter().map(|t| speed.speed(*t)).collect();
-    let pass = Pass {
-        dt,
-        t: m.t,
-        x_front: m.x_front,
-        speed: speeds,
-        acc_s: m.acc_s,
-        pitch_rate: m.pitch_rate,
-        position_from_speed: false,
-        timing: Default::default(),
-    };
-    Ok(Simulated {
-        pass,
-        y_true: m.y_true,
-    })
 }
 
 /// Runs the field case into `out`.

@@ -17,19 +17,16 @@ pub mod cases;
 pub mod change;
 pub mod condition;
 pub mod cosim;
-pub mod estimate;
 pub mod estimation;
 pub mod field;
 pub mod fmu;
 pub mod output;
+pub mod pass_files;
 pub mod plot;
-pub mod recorded;
 pub mod run;
 pub mod sensitivity;
 pub mod stiffness;
 pub mod survey;
-pub mod table;
-pub mod vehicle;
 
 use std::path::PathBuf;
 
@@ -70,6 +67,9 @@ pub enum Error {
     /// Bad options or input files.
     #[error("{0}")]
     Input(String),
+    /// The application layer refused an input or could not write.
+    #[error(transparent)]
+    App(#[from] driveby_app::Error),
     /// Writing an output failed.
     #[error("{path}: {message}")]
     Output {

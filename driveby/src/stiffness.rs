@@ -15,8 +15,8 @@ use serde::Serialize;
 
 use crate::output::write_together;
 use crate::plot::{Figure, Panel, Series};
-use crate::table::Table;
 use crate::Error;
+use driveby_app::table::Table;
 
 /// One input: a profile file and the loads its axles rode with.
 #[derive(Debug, Clone, Serialize)]

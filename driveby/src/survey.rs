@@ -14,12 +14,12 @@ use plotters::style::RGBColor;
 use serde::Serialize;
 
 use crate::condition::{condition, read_profile, ConditionOptions, ConditionReport};
-use crate::estimate::{estimate, EstimateOptions};
 use crate::output::write_together;
 use crate::plot::{Figure, Panel, Series};
-use crate::recorded::read_pass;
-use crate::table::Table;
 use crate::Error;
+use driveby_app::estimate::{estimate, EstimateOptions};
+use driveby_app::recorded::read_pass;
+use driveby_app::table::Table;
 
 /// The survey's options.
 #[derive(Debug, Clone, Copy)]

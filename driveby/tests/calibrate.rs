@@ -9,7 +9,7 @@ use common::driveby_quiet;
 
 use std::path::{Path, PathBuf};
 
-use driveby::vehicle::load_overrides;
+use driveby_app::vehicle::load_overrides;
 use driveby_core::profile::road::{Profile, RoadSpec};
 use driveby_core::signal::band::{band_error, BAND};
 use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile, Truth};

@@ -6,8 +6,9 @@ use std::process::Command;
 
 use driveby::cases;
 use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
-use driveby::estimation::{Estimation, Method};
+use driveby::estimation::Estimation;
 use driveby::Error;
+use driveby_app::estimate::Method;
 use driveby_core::HalfCarParams;
 use measured::{record, sci};
 

@@ -8,9 +8,10 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use driveby::cosim::{Options, RoadOptions};
-use driveby::estimation::{Estimation, Method};
+use driveby::estimation::Estimation;
 use driveby::field::{field, FieldOptions};
-use driveby::recorded::read_speed_profile;
+use driveby_app::estimate::Method;
+use driveby_app::recorded::read_speed_profile;
 use driveby_core::estimate::kalman::BiasPrior;
 use driveby_core::signal::band::{band_error, BAND};
 use measured::record;

@@ -8,15 +8,14 @@
 
 use std::path::{Path, PathBuf};
 
-use driveby::estimate::{
-    estimate as estimate_pass, observable_part, EstimateOptions, Estimated, Surface,
+use driveby_app::estimate::{
+    estimate as estimate_pass, observable_part, EntryStart, EstimateOptions, EstimateSettings,
+    Estimated, Method, Surface,
 };
-use driveby::estimation::Method;
-use driveby::field::{simulate_pass as simulate, Simulated};
-use driveby::recorded::{read_pass, Pass, Placement};
-use driveby::vehicle::{apply_overrides, load_overrides};
+use driveby_app::recorded::{read_pass, Pass, Placement};
+use driveby_app::simulate::{simulate_pass as simulate, Simulated};
+use driveby_app::vehicle::{apply_overrides, load_overrides};
 use driveby_core::assess::condition::{rail_condition, road_condition};
-use driveby_core::estimate::kalman::Start;
 use driveby_core::profile::road::RoadSpec;
 use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile};
 use driveby_core::HalfCarParams;
@@ -66,28 +65,8 @@ fn vehicle(base: HalfCarParams, params: Option<&Bound<'_, PyAny>>) -> PyResult<H
     load_overrides(base, &path).map_err(error)
 }
 
-fn surface(name: &str) -> PyResult<Surface> {
-    match name {
-        "road" => Ok(Surface::Road),
-        "track" => Ok(Surface::Track),
-        _ => Err(error(format!(
-            "vehicle must be \"road\" or \"track\", got {name:?}"
-        ))),
-    }
-}
-
-fn method(name: &str) -> PyResult<Method> {
-    match name {
-        "kalman" => Ok(Method::Kalman),
-        "direct" => Ok(Method::Direct),
-        "damped" => Ok(Method::Damped),
-        _ => Err(error(format!(
-            "method must be \"kalman\", \"direct\" or \"damped\", got {name:?}"
-        ))),
-    }
-}
-
-/// `driveby estimate`'s options from the keyword arguments.
+/// `driveby estimate`'s options from the keyword arguments: the same
+/// [`EstimateSettings`] the CLI's flags fill, resolved the same way.
 #[allow(clippy::too_many_arguments)]
 fn estimate_options(
     vehicle: &str,
@@ -102,33 +81,25 @@ fn estimate_options(
     with_std: bool,
     per_wheel: bool,
 ) -> PyResult<EstimateOptions> {
-    let surface = surface(vehicle)?;
-    let mut options = EstimateOptions::defaults(surface);
-    options.params = self::vehicle(surface.preset(), vehicle_params)?;
-    options.method = self::method(method)?;
-    options.noise_acc = noise_acc;
-    options.noise_pitch_rate = noise_pitch_rate;
-    options.grid = grid.unwrap_or(options.grid);
-    if moving_start {
-        options.start = Start::Moving;
-    }
-    if let Some(s) = start {
-        options.start = match s {
-            "rest" => Start::Rest,
-            "moving" => Start::Moving,
-            "stationary" => Start::Stationary,
-            "detect" => Start::Detect,
-            other => {
-                return Err(DrivebyError::new_err(format!(
-                    "start {other:?}: must be \"rest\", \"moving\", \"stationary\" or \"detect\""
-                )))
-            }
-        };
-    }
-    options.sensor_offset = sensor_offset;
-    options.with_std = with_std;
-    options.per_wheel = per_wheel;
-    Ok(options)
+    let defaults = EstimateSettings::default();
+    let settings = EstimateSettings {
+        vehicle: vehicle.parse::<Surface>().map_err(error)?,
+        method: method.parse::<Method>().map_err(error)?,
+        noise_acc,
+        noise_pitch_rate,
+        grid: grid.unwrap_or(defaults.grid),
+        start: start
+            .map(str::parse::<EntryStart>)
+            .transpose()
+            .map_err(error)?,
+        moving_start,
+        sensor_offset,
+        with_std,
+        per_wheel,
+        ..defaults
+    };
+    let params = self::vehicle(settings.vehicle.preset(), vehicle_params)?;
+    Ok(settings.options(params, false))
 }
 
 /// An estimate as the dict `estimate` returns.

@@ -6,14 +6,16 @@ use std::path::PathBuf;
 
 use clap::Args;
 use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
-use driveby::estimate::{
-    EntryStart, EstimateOptions, Surface, DEFAULT_BIAS, DEFAULT_DAMPED_GAMMA, DEFAULT_GRID,
-};
-use driveby::estimation::{Estimation, Method};
-use driveby::recorded::read_speed_profile;
-use driveby::vehicle::load_overrides;
+use driveby::estimation::Estimation;
 use driveby::Error;
-use driveby_core::estimate::kalman::{BiasPrior, Start};
+use driveby_app::estimate::Method;
+use driveby_app::estimate::{
+    EntryStart, EstimateOptions, EstimateSettings, Surface, DEFAULT_BIAS, DEFAULT_DAMPED_GAMMA,
+    DEFAULT_GRID,
+};
+use driveby_app::recorded::read_speed_profile;
+use driveby_app::vehicle::load_overrides;
+use driveby_core::estimate::kalman::BiasPrior;
 use driveby_core::HalfCarParams;
 
 /// Where the files go and what is said.
@@ -217,7 +219,7 @@ impl VehicleArgs {
     /// The preset with the overrides.
     pub fn params(&self) -> Result<HalfCarParams, Error> {
         match &self.vehicle_params {
-            Some(f) => load_overrides(self.vehicle.preset(), f),
+            Some(f) => Ok(load_overrides(self.vehicle.preset(), f)?),
             None => Ok(self.vehicle.preset()),
         }
     }
@@ -285,30 +287,28 @@ pub struct EstimatorArgs {
 }
 
 impl EstimatorArgs {
-    /// The core's options; `progress` draws a pass's bar.
-    pub fn options(&self, progress: bool) -> Result<EstimateOptions, Error> {
-        let surface = self.vehicle.vehicle;
-        Ok(EstimateOptions {
-            surface,
-            params: self.vehicle.params()?,
+    /// The choices, as the wheel's keyword arguments give them too.
+    pub fn settings(&self) -> EstimateSettings {
+        EstimateSettings {
+            vehicle: self.vehicle.vehicle,
             method: self.method,
             noise_acc: self.noise.noise_acc,
             noise_pitch_rate: self.noise.noise_pitch_rate,
-            prior_gd_n0: self.prior_gd,
+            prior_gd: self.prior_gd,
             bias: self.bias.prior(),
             grid: self.grid,
             damped_gamma: self.damped_gamma,
-            direct_y_start: (0.0, 0.0),
-            start: match (self.start, self.moving_start) {
-                (Some(s), _) => s.into(),
-                (None, true) => Start::Moving,
-                (None, false) => surface.default_start(),
-            },
+            start: self.start,
+            moving_start: self.moving_start,
+            sensor_offset: self.sensor_offset,
             with_std: !self.no_std,
             per_wheel: self.per_wheel,
-            sensor_offset: self.sensor_offset,
-            progress,
-        })
+        }
+    }
+
+    /// The core's options; `progress` draws a pass's bar.
+    pub fn options(&self, progress: bool) -> Result<EstimateOptions, Error> {
+        Ok(self.settings().options(self.vehicle.params()?, progress))
     }
 }
 

@@ -4,8 +4,8 @@ use std::path::PathBuf;
 
 use clap::Args;
 use driveby::calibrate::CalibrateInput;
-use driveby::recorded::read_pass;
 use driveby::Error;
+use driveby_app::recorded::read_pass;
 
 use super::args::{NoiseArgs, OutputArgs, VehicleArgs};
 

@@ -3,9 +3,9 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use driveby::estimate::Source;
-use driveby::recorded::read_pass;
 use driveby::Error;
+use driveby_app::estimate::Source;
+use driveby_app::recorded::read_pass;
 
 use super::args::{EstimatorArgs, OutputArgs};
 
@@ -24,14 +24,14 @@ impl EstimateArgs {
     pub fn run(&self) -> Result<(), Error> {
         let options = self.estimator.options(!self.output.quiet)?;
         let pass = read_pass(&self.pass, self.estimator.vehicle.x_start)?;
-        let mut e = driveby::estimate::estimate(&pass, &self.pass, &options)?;
+        let mut e = driveby_app::estimate::estimate(&pass, &self.pass, &options)?;
         let stem = self
             .pass
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_else(|| "pass".into());
         let out = &self.output.out;
-        driveby::estimate::write(out, &stem, &mut e)?;
+        driveby::pass_files::write(out, &stem, &mut e)?;
         let s = &e.summary;
         let said = |v: (f64, Source)| match v.1 {
             Source::Given => format!("{:.2e}", v.0),

@@ -1,6 +1,6 @@
-//! `driveby estimate PASS.csv`: the profile of a recorded pass, on a
-//! uniform grid along the line, with its standard deviation, a JSON
-//! summary and a figure. Runs the core's estimators in-process (no FMU):
+//! The profile of a recorded pass (`driveby estimate`, the wheel's
+//! `estimate`), on a uniform grid along the line, with its standard
+//! deviation and a summary. Runs the core's estimators in-process (no FMU):
 //! the joint smoother (one profile under both axles: a road's, or a
 //! track's loaded profile at the axles' mean load) or, on a track asked
 //! for, the per-axle smoother (each wheel's own loaded profile), all with
@@ -15,20 +15,58 @@ use driveby_core::estimate::kalman::{
 };
 use driveby_core::signal::band::{band_pass, observable, rms, BAND, OBSERVABLE_CUT};
 use driveby_core::HalfCarParams;
-use plotters::style::RGBColor;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-use crate::cosim::Progress;
-use crate::estimation::{
-    Method, KALMAN_GAMMA, KALMAN_Y_START, PER_WHEEL_PRIOR, ROAD_PRIOR, TRACK_PRIOR,
-};
-use crate::output::{write_texts_together, write_together};
-use crate::plot::{Figure, Panel, Series};
+use crate::progress::Progress;
 use crate::recorded::{Pass, Stop, Timing};
 use crate::Error;
 
+/// Which estimator calculates the profile.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// The paper's direct inverse (γ = ½): exact without noise, unbounded with it.
+    Direct,
+    /// Kalman filter and RTS smoother.
+    Kalman,
+    /// The direct inverse with numerical damping (γ = --damped-gamma).
+    Damped,
+}
+
+/// Newmark γ and initial profile of the Kalman estimation, in the FMU and in
+/// the offline smoothers alike: the paper's γ, and a filter that does not
+/// know where the profile starts (its prior has mean 0).
+pub const KALMAN_GAMMA: f64 = 0.5;
+/// See [`KALMAN_GAMMA`].
+pub const KALMAN_Y_START: [f64; 2] = [0.0; 2];
+
+/// A road's profile prior (ISO 8608 class A), m³.
+pub const ROAD_PRIOR: f64 = 8e-6;
+/// A recorded track pass's profile prior, m³: its loaded profile is the
+/// rail's geometry plus its deflection, and every real line has geometry.
+/// The FRA class 6 spectrum (the best main line) falls as n⁻⁴ beyond 0.13
+/// cycle/m; its n⁻²-equivalent G_d(n0) is 2.3e-7 m³ at 1 cycle/m, where
+/// the 1–30 m band is hardest. Measured on class 6 rides (one profile
+/// under both axles; the rides of `driveby/tests/recorded.rs`): band error
+/// 1.0 % at 3e-7 against 1.6 % at 3e-8 and 1.1 % at 8e-6, and the soft zone located on
+/// 8/8 draws with no false zone (`tests/stiffness.rs`; 6/8 and 2 false
+/// zones at 8e-6).
+pub const TRACK_PRIOR: f64 = 3e-7;
+/// Each wheel's own profile's prior on a track (`--per-wheel`), m³: the
+/// per-wheel smoother has no second axle's look at the same rail to pin it,
+/// and follows geometry better with a rougher prior (class 6 zones located
+/// on 5/8 draws either way, but one false zone and a geometry D1 error of
+/// 3.3 % at 3e-7 against none and 2.0 % at 8e-6).
+pub const PER_WHEEL_PRIOR: f64 = 8e-6;
+/// The simulated cases' track prior, m³: the paper's flat rail, whose
+/// loaded profile is only the static deflection, the sleeper ripple and
+/// any soft zone.
+pub const FLAT_RAIL_PRIOR: f64 = 3e-8;
+
 /// Which surface the vehicle rode: the Table 1 preset and the profile model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Surface {
     /// A rigid road: both axles ride one profile.
@@ -49,7 +87,7 @@ impl Surface {
     }
 
     /// The profile prior's G_d(n0) when none is asked for, m³.
-    fn prior(self, per_wheel: bool) -> f64 {
+    pub fn prior(self, per_wheel: bool) -> f64 {
         match (self, per_wheel) {
             (Surface::Road, _) => ROAD_PRIOR,
             (Surface::Track, false) => TRACK_PRIOR,
@@ -72,7 +110,9 @@ impl Surface {
 }
 
 /// How a recorded pass enters its first sample (`--start`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[serde(rename_all = "kebab-case")]
 pub enum EntryStart {
     /// At rest in static equilibrium: the recorder started at a standstill.
     Rest,
@@ -182,6 +222,150 @@ impl EstimateOptions {
             per_wheel: false,
             progress: false,
         }
+    }
+}
+
+/// What a user chooses for an estimate, by name: the one options type the
+/// CLI's flags (`driveby estimate`, `batch`, `survey`) and the wheel's
+/// keyword arguments both fill; [`EstimateSettings::options`] resolves
+/// the defaults that depend on other choices (the entry prior) once for
+/// both. Its serde form (a table of these names) is the same.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct EstimateSettings {
+    /// The surface ridden, and so the Table 1 preset.
+    pub vehicle: Surface,
+    /// The estimator.
+    pub method: Method,
+    /// The bounce acceleration's noise, m/s² (None: from the data).
+    pub noise_acc: Option<f64>,
+    /// The pitch rate's noise, rad/s (None: from the data).
+    pub noise_pitch_rate: Option<f64>,
+    /// G_d(n0) of the profile prior, m³ (None: the surface's).
+    pub prior_gd: Option<f64>,
+    /// The sensor biases the Kalman smoothers model.
+    pub bias: BiasPrior,
+    /// Spacing of the output grid, m.
+    pub grid: f64,
+    /// γ of the damped direct method.
+    pub damped_gamma: f64,
+    /// How the pass enters its first sample (None: the surface's default).
+    pub start: Option<EntryStart>,
+    /// The same as `start = moving` (`start` wins when both are given).
+    pub moving_start: bool,
+    /// Where the accelerometer sits, m from the centre of gravity towards
+    /// the front axle.
+    pub sensor_offset: f64,
+    /// Whether the Kalman smoothers compute y_std.
+    pub with_std: bool,
+    /// On a track, each wheel's own loaded profile.
+    pub per_wheel: bool,
+}
+
+impl Default for EstimateSettings {
+    fn default() -> Self {
+        let o = EstimateOptions::defaults(Surface::Road);
+        Self {
+            vehicle: Surface::Road,
+            method: o.method,
+            noise_acc: None,
+            noise_pitch_rate: None,
+            prior_gd: None,
+            bias: o.bias,
+            grid: o.grid,
+            damped_gamma: o.damped_gamma,
+            start: None,
+            moving_start: false,
+            sensor_offset: 0.0,
+            with_std: true,
+            per_wheel: false,
+        }
+    }
+}
+
+impl EstimateSettings {
+    /// The estimate's options for the vehicle `params` (the preset with
+    /// any overrides); `progress` draws a pass's bar.
+    pub fn options(&self, params: HalfCarParams, progress: bool) -> EstimateOptions {
+        EstimateOptions {
+            surface: self.vehicle,
+            params,
+            method: self.method,
+            noise_acc: self.noise_acc,
+            noise_pitch_rate: self.noise_pitch_rate,
+            prior_gd_n0: self.prior_gd,
+            bias: self.bias,
+            grid: self.grid,
+            damped_gamma: self.damped_gamma,
+            direct_y_start: (0.0, 0.0),
+            start: match (self.start, self.moving_start) {
+                (Some(s), _) => s.into(),
+                (None, true) => Start::Moving,
+                (None, false) => self.vehicle.default_start(),
+            },
+            with_std: self.with_std,
+            per_wheel: self.per_wheel,
+            sensor_offset: self.sensor_offset,
+            progress,
+        }
+    }
+}
+
+/// One of `names` by its name, or the error "`what` must be …".
+fn named<T: Copy>(what: &str, text: &str, names: &[(&str, T)]) -> Result<T, Error> {
+    names
+        .iter()
+        .find(|(n, _)| *n == text)
+        .map(|(_, v)| *v)
+        .ok_or_else(|| {
+            let quoted: Vec<String> = names.iter().map(|(n, _)| format!("{n:?}")).collect();
+            let (last, rest) = quoted.split_last().expect("names are given");
+            Error::Input(format!(
+                "{what} must be {} or {last}, got {text:?}",
+                rest.join(", ")
+            ))
+        })
+}
+
+impl std::str::FromStr for Surface {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self, Error> {
+        named(
+            "vehicle",
+            s,
+            &[("road", Surface::Road), ("track", Surface::Track)],
+        )
+    }
+}
+
+impl std::str::FromStr for Method {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self, Error> {
+        named(
+            "method",
+            s,
+            &[
+                ("kalman", Method::Kalman),
+                ("direct", Method::Direct),
+                ("damped", Method::Damped),
+            ],
+        )
+    }
+}
+
+impl std::str::FromStr for EntryStart {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self, Error> {
+        named(
+            "start",
+            s,
+            &[
+                ("rest", EntryStart::Rest),
+                ("moving", EntryStart::Moving),
+                ("stationary", EntryStart::Stationary),
+                ("detect", EntryStart::Detect),
+            ],
+        )
     }
 }
 
@@ -542,39 +726,6 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
     })
 }
 
-/// Writes `<stem>.profile.csv`, `<stem>.json`, `<stem>.png` and `.svg` into
-/// `dir`, all or nothing (see [`write_together`]).
-pub fn write(dir: &Path, stem: &str, e: &mut Estimated) -> Result<(), Error> {
-    write_files(dir, stem, e, true)
-}
-
-/// [`write`], with or without the figure (a batch of passes skips it: a
-/// figure costs more than the estimate).
-pub fn write_files(
-    dir: &Path,
-    stem: &str,
-    e: &mut Estimated,
-    with_figure: bool,
-) -> Result<(), Error> {
-    let (csv_name, json_name) = (format!("{stem}.profile.csv"), format!("{stem}.json"));
-    let mut names = vec![csv_name.clone(), json_name.clone()];
-    if with_figure {
-        names.extend([format!("{stem}.png"), format!("{stem}.svg")]);
-    }
-    e.summary.outputs = names.iter().map(|f| dir.join(f)).collect();
-    let json = serde_json::to_string_pretty(&e.summary).map_err(|err| Error::Output {
-        path: dir.join(&json_name),
-        message: err.to_string(),
-    })?;
-    let texts = [(csv_name, csv(e)), (json_name, json + "\n")];
-    if with_figure {
-        write_together(dir, stem, &texts, &figure(e))?;
-    } else {
-        write_texts_together(dir, &texts)?;
-    }
-    Ok(())
-}
-
 /// The profile's observable part ([`observable`] below
 /// [`OBSERVABLE_CUT`]): the CSV's `y_hp`, the wheel's, the figure's top
 /// panel.
@@ -582,7 +733,8 @@ pub fn observable_part(e: &Estimated) -> Vec<f64> {
     observable(&e.y, e.summary.options.grid, OBSERVABLE_CUT).unwrap_or_else(|_| e.y.clone())
 }
 
-fn csv(e: &Estimated) -> String {
+/// The profile CSV's text: x, y, y_std[, y_2], y_hp (`<stem>.profile.csv`).
+pub fn profile_csv(e: &Estimated) -> String {
     use std::fmt::Write as _;
     let y_hp = observable_part(e);
     let mut s = String::from("x,y,y_std");
@@ -608,108 +760,38 @@ fn csv(e: &Estimated) -> String {
     s
 }
 
-const FRONT: RGBColor = RGBColor(220, 50, 40);
-const REAR: RGBColor = RGBColor(40, 110, 200);
-
-fn figure(e: &Estimated) -> Figure {
-    let mm = |ys: &[f64]| -> Vec<(f64, f64)> {
-        e.x.iter().zip(ys).map(|(x, y)| (*x, y * 1e3)).collect()
-    };
-    let banded = |ys: &[f64]| {
-        band_pass(ys, e.summary.options.grid, BAND.0, BAND.1).unwrap_or_else(|_| ys.to_vec())
-    };
-    let rear: Option<(Vec<f64>, Vec<f64>)> = e.y_2.as_ref().map(|y2| {
-        e.x.iter()
-            .zip(y2)
-            .filter_map(|(x, y)| y.map(|y| (*x, y)))
-            .unzip()
-    });
-    // The ideal band filter rings within half its longest wave of the
-    // ends: those stretches are left out of the band panel.
-    let (x_lo, x_hi) = (
-        e.x.first().copied().unwrap_or(0.0) + 0.5 * BAND.1,
-        e.x.last().copied().unwrap_or(0.0) - 0.5 * BAND.1,
-    );
-    let inner = |points: Vec<(f64, f64)>| -> Vec<(f64, f64)> {
-        let kept: Vec<(f64, f64)> = points
-            .iter()
-            .copied()
-            .filter(|(x, _)| (x_lo..=x_hi).contains(x))
-            .collect();
-        if kept.len() >= 2 {
-            kept
-        } else {
-            points
-        }
-    };
-    let mut raw = vec![Series {
-        label: "front axle".into(),
-        color: FRONT,
-        width: 2,
-        points: mm(&observable_part(e)),
-    }];
-    let mut band = vec![Series {
-        label: "front axle".into(),
-        color: FRONT,
-        width: 2,
-        points: inner(mm(&banded(&e.y))),
-    }];
-    if let Some((xs, ys)) = &rear {
-        if ys.len() >= 8 {
-            let hp = observable(ys, e.summary.options.grid, OBSERVABLE_CUT)
-                .unwrap_or_else(|_| ys.clone());
-            raw.push(Series {
-                label: "rear axle".into(),
-                color: REAR,
-                width: 1,
-                points: xs.iter().zip(&hp).map(|(x, y)| (*x, y * 1e3)).collect(),
-            });
-            let b = band_pass(ys, e.summary.options.grid, BAND.0, BAND.1)
-                .unwrap_or_else(|_| ys.clone());
-            band.push(Series {
-                label: "rear axle".into(),
-                color: REAR,
-                width: 1,
-                points: inner(xs.iter().zip(&b).map(|(x, y)| (*x, y * 1e3)).collect()),
-            });
-        }
-    }
-    let method = serde_json::to_value(e.summary.options.method)
-        .ok()
-        .and_then(|v| v.as_str().map(String::from))
-        .unwrap_or_default();
-    let name = e
-        .summary
-        .input
-        .file_name()
-        .map(|f| f.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    Figure {
-        x_label: "position along the line, m".into(),
-        y_label: "profile, mm".into(),
-        panels: vec![
-            Panel {
-                caption: format!(
-                    "{name}: profile as estimated ({method}), without its waves over {OBSERVABLE_CUT:.0} m and its vertical curve (not observable)"
-                ),
-                series: raw,
-            },
-            Panel {
-                caption: format!(
-                    "in the 1-30 m band: RMS {:.2} mm (front axle); {:.0} m at each end left out (the filter rings there)",
-                    e.summary.band_rms_m[0] * 1e3,
-                    0.5 * BAND.1
-                ),
-                series: band,
-            },
-        ],
-        shade: None,
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn settings_resolve_the_entry_and_parse_by_name() {
+        let s = EstimateSettings::default();
+        assert_eq!(s.options(HalfCarParams::ROAD, false).start, Start::Detect);
+        let moving = EstimateSettings {
+            moving_start: true,
+            ..s.clone()
+        };
+        assert_eq!(
+            moving.options(HalfCarParams::ROAD, false).start,
+            Start::Moving
+        );
+        let both = EstimateSettings {
+            start: Some(EntryStart::Rest),
+            ..moving
+        };
+        assert_eq!(both.options(HalfCarParams::ROAD, false).start, Start::Rest);
+        assert_eq!("track".parse::<Surface>().unwrap(), Surface::Track);
+        let e = "bus".parse::<Surface>().unwrap_err().to_string();
+        assert_eq!(e, r#"vehicle must be "road" or "track", got "bus""#);
+        let e = "x".parse::<EntryStart>().unwrap_err().to_string();
+        assert!(e.contains(r#""stationary" or "detect""#), "{e}");
+        // The serde form: a table of the same names, unknown ones refused.
+        let t: EstimateSettings =
+            serde_json::from_str(r#"{"vehicle": "track", "per_wheel": true}"#).unwrap();
+        assert!(t.per_wheel && t.vehicle == Surface::Track && t.method == Method::Kalman);
+        assert!(serde_json::from_str::<EstimateSettings>(r#"{"speed": 3}"#).is_err());
+    }
 
     #[test]
     fn noise_from_the_data_finds_white_noise() {
