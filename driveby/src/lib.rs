@@ -67,9 +67,6 @@ pub enum Error {
     /// Bad options or input files.
     #[error("{0}")]
     Input(String),
-    /// The application layer refused an input or could not write.
-    #[error(transparent)]
-    App(#[from] driveby_app::Error),
     /// Writing an output failed.
     #[error("{path}: {message}")]
     Output {
@@ -78,4 +75,14 @@ pub enum Error {
         /// Why.
         message: String,
     },
+}
+
+/// The application layer's errors are the master's own two kinds.
+impl From<driveby_app::Error> for Error {
+    fn from(e: driveby_app::Error) -> Self {
+        match e {
+            driveby_app::Error::Input(m) => Error::Input(m),
+            driveby_app::Error::Output { path, message } => Error::Output { path, message },
+        }
+    }
 }
