@@ -120,7 +120,7 @@ for line in "${fmus[@]}"; do
   xml2=modelDescription/fmi2/$id.xml
   [ -f "$xml" ] || die "$xml is missing"
   [ -f "$xml2" ] || die "$xml2 is missing (UPDATE_MODEL_DESCRIPTION=1 cargo test writes it)"
-  # Generated from the variable table and the README (fmu-checks: a test fails if it drifts).
+  # Generated from the variable table and docs/fmus.md (fmu-checks: a test fails if it drifts).
   doc=documentation/$id.html
   [ -f "$doc" ] || die "$doc is missing (UPDATE_MODEL_DESCRIPTION=1 cargo test writes it)"
   stage=$(mktemp -d)

@@ -29,7 +29,7 @@ ROAD_PRESET = {"I_s": 93457.0, "D_1": 2.375, "D_2": 2.375}
 
 
 def record(key, value):
-    """What a test measured, for the README's generated tables
+    """What a test measured, for the generated tables of the README and docs/
     (scripts/tables.py); a no-op unless DRIVEBY_MEASURED names a directory."""
     folder = os.environ.get("DRIVEBY_MEASURED")
     if folder:

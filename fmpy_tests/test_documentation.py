@@ -1,5 +1,5 @@
 """documentation/index.html inside each FMU: generated from the variable
-table and the README (crates/fmu-checks/src/documentation.rs), so it names
+table and docs/fmus.md (crates/fmu-checks/src/documentation.rs), so it names
 every variable the model description declares, and its example runs."""
 import html
 import re

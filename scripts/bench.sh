@@ -22,7 +22,7 @@ target/dist/examples/baseline 100 > "$work/baseline.json"
 target/dist/examples/long_line 10 9950 30 > "$work/long_line.jsonl"
 target/dist/examples/prof_api > "$work/prof_api.json"
 target/dist/driveby road --quiet --fmu-dir "$fmu_dir" --out "$work/road"
-.venv/bin/python benchmarks/python_direct.py "$work/road/road.csv" "$fmu_dir/ProfileEstimator.fmu" > "$work/python.json"
+.venv/bin/python scripts/bench/python_direct.py "$work/road/road.csv" "$fmu_dir/ProfileEstimator.fmu" > "$work/python.json"
 for m in direct damped kalman; do
   for n in "0.01 1e-4" "0.001 1e-5"; do
     set -- $n
@@ -32,7 +32,7 @@ for m in direct damped kalman; do
 done
 target/dist/driveby track --quiet --fmu-dir "$fmu_dir" --out "$work/long" \
   --track-length 10000 --x-start 20 --x-end 9970 --window 30
-.venv/bin/python benchmarks/fleet.py "$work/fleet" > "$work/fleet.json" 2>/dev/null
+.venv/bin/python scripts/bench/fleet.py "$work/fleet" > "$work/fleet.json" 2>/dev/null
 # Real rides: a bus's 5 km and 50 km at 1 kHz (a stop every kilometre, the
 # recorder started in motion) through `driveby estimate`, user CPU and
 # peak memory of each run (one Python parent per run: its children's rusage).
@@ -143,7 +143,7 @@ L = [
     "",
     f"The smoothness prior is {b['cross_entropy']['prior'][1]:.1e} m per time point (the ISO 8608 random-walk prior of",
     "the Kalman estimator), the measurements trusted to 1e-4 of their RMS; the plain run is the same",
-    f"optimisation without it, over the first {bp['metres']:.0f} m. Why plain CE diverges: README, section",
+    f"optimisation without it, over the first {bp['metres']:.0f} m. Why plain CE diverges: docs/validation.md, section",
     "\"What the tests show\".",
     "",
     "## 2. Core costs",
@@ -155,7 +155,7 @@ for label, t, f, target in rows:
     L.append(f"| {label} | {ns(t)} | {f:,} | {f / t:.2f} | {100 * f / t * 1e9 / peak:.1f} % | {target} |")
 L += [
     "",
-    f"A plain NumPy loop of the same direct method (`benchmarks/python_direct.py`) takes {py['numpy_loop']['us_per_sample']:.1f} us per",
+    f"A plain NumPy loop of the same direct method (`scripts/bench/python_direct.py`) takes {py['numpy_loop']['us_per_sample']:.1f} us per",
     f"sample here: the Rust inverse is about {py['numpy_loop']['us_per_sample'] * 1e3 / rows[0][1]:.0f}x faster.",
     "",
     "## 3. Through the C API (`driveby/benches/fmi_overhead.rs`: set inputs, doStep, get outputs, via the `fmi` crate)",
@@ -221,7 +221,7 @@ L += [
 fl = json.load(open(f"{work}/fleet.json"))
 L += [
     "",
-    "## 6. Fleet throughput (`benchmarks/fleet.py`: the driveby wheel, `examples/fleet_dask.py`, `driveby batch`)",
+    "## 6. Fleet throughput (`scripts/bench/fleet.py`: the driveby wheel, `examples/fleet_dask.py`, `driveby batch`)",
     "",
     f"Cost per sample of each estimator through the wheel, one 100 m pass at 1 kHz ({fl['samples_one_pass']} samples), one core:",
     "",
@@ -263,7 +263,7 @@ for km in (5, 50):
         hours = us * 1e-6 * 3e10 / 3600
         mb = run["max_rss_kb"] / 1024
         L.append(f"| {ride['km']:.1f} km | {ride['samples']} | {len(est['stops'])} | {label} | {run['user_s']:.1f} s | {us:.1f} us | {hours:.0f} | {mb:.0f} MB |")
-        # The README's fleet figures, from here (scripts/tables.py reads them).
+        # The fleet figures of the README and docs/, from here (scripts/tables.py reads them).
         for key, v in ((f"bench_ride{km}_{std}_us", f"{us:.1f} us"), (f"bench_ride{km}_{std}_hours", f"{hours:.0f}"),
                        (f"bench_ride{km}_{std}_mb", f"{mb:.0f} MB")):
             open(f"docs/bench-records/{key}", "w").write(v + "\n")

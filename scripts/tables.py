@@ -1,16 +1,18 @@
 #!/usr/bin/env python3
-"""Fills the README's result tables from what the tests measured.
+"""Fills the result tables and figures of the README and the manual (docs/*.md)
+from what the tests measured.
 
-    scripts/tables.py DIR            check the README against DIR's records
-    scripts/tables.py DIR --write    rewrite the README's tables from them
+    scripts/tables.py DIR            check the pages against DIR's records
+    scripts/tables.py DIR --write    rewrite their tables and figures from them
 
 DIR holds one file per measured value, written by the tests (Rust: the
 `measured` crate; pytest: conftest's `record`) when DRIVEBY_MEASURED names
 it; docs/bench-records holds the benchmarks' (scripts/bench.sh). docs/tables.toml lists the tables: each row's cells may name records as
-{key}. A table stands in the README between `<!-- table:NAME -->` and
+{key}. A table stands in one page between `<!-- table:NAME -->` and
 `<!-- /table:NAME -->`; a figure in the prose between `<!-- value:KEY -->` and
-`<!-- /value -->`. A missing record, or a README that differs from what the
-records give, is an error: a figure that is not regenerated goes stale.
+`<!-- /value -->`, on any page. A missing record, a table on no page or on
+two, or a page that differs from what the records give, is an error: a figure
+that is not regenerated goes stale.
 """
 import difflib
 import os
@@ -57,39 +59,55 @@ def main():
                 records[name] = f.read().strip()
     with open(os.path.join(TOP, "docs", "tables.toml"), "rb") as f:
         tables = tomllib.load(f)["table"]
-    readme_path = os.path.join(TOP, "README.md")
-    with open(readme_path) as f:
-        readme = f.read()
+    docs = os.path.join(TOP, "docs")
+    paths = [os.path.join(TOP, "README.md")] + sorted(
+        os.path.join(docs, n) for n in os.listdir(docs) if n.endswith(".md"))
+    pages = {}
+    for path in paths:
+        with open(path) as f:
+            pages[path] = f.read()
     missing = set()
-    new = readme
+    new = dict(pages)
     for table in tables:
         begin, end = f"<!-- table:{table['name']} -->", f"<!-- /table:{table['name']} -->"
-        if new.count(begin) != 1 or new.count(end) != 1:
-            sys.exit(f"README.md: table {table['name']} needs one {begin} and one {end}")
-        head, rest = new.split(begin)
+        where = [p for p, text in new.items() if begin in text or end in text]
+        if len(where) != 1 or new[where[0]].count(begin) != 1 or new[where[0]].count(end) != 1:
+            sys.exit(f"table {table['name']} needs one {begin} and one {end} on one page "
+                     f"(found on {', '.join(map(rel, where)) or 'none'})")
+        head, rest = new[where[0]].split(begin)
         _, tail = rest.split(end)
-        new = head + begin + "\n" + render(table, records, missing) + "\n" + end + tail
+        new[where[0]] = head + begin + "\n" + render(table, records, missing) + "\n" + end + tail
+
     def value(m):
         if m.group(1) not in records:
             missing.add(m.group(1))
             return m.group(0)
         return f"<!-- value:{m.group(1)} -->{records[m.group(1)]}<!-- /value -->"
 
-    new = VALUE.sub(value, new)
+    new = {p: VALUE.sub(value, text) for p, text in new.items()}
     if missing:
         sys.exit(f"tables: no record of {', '.join(sorted(missing))} in {folder} (did its test run?)")
-    if new == readme:
-        print(f"tables: README's {len(tables)} tables and {len(VALUE.findall(new))} figures match the {len(records)} records")
+    changed = [p for p in paths if new[p] != pages[p]]
+    figures = sum(len(VALUE.findall(t)) for t in new.values())
+    if not changed:
+        print(f"tables: {len(tables)} tables and {figures} figures on {len(paths)} pages "
+              f"match the {len(records)} records")
         return
     if write:
-        with open(readme_path, "w") as f:
-            f.write(new)
-        print("tables: README rewritten")
+        for p in changed:
+            with open(p, "w") as f:
+                f.write(new[p])
+        print(f"tables: rewrote {', '.join(map(rel, changed))}")
         return
-    sys.stdout.writelines(difflib.unified_diff(readme.splitlines(True), new.splitlines(True), "README.md", "measured"))
-    sys.exit("tables: README's result tables differ from what the tests measured "
+    for p in changed:
+        sys.stdout.writelines(difflib.unified_diff(
+            pages[p].splitlines(True), new[p].splitlines(True), rel(p), "measured"))
+    sys.exit("tables: result tables differ from what the tests measured "
              "(scripts/tables.py DIR --write after ./scripts/test.sh takes the new numbers)")
 
+
+def rel(path):
+    return os.path.relpath(path, TOP)
 
 if __name__ == "__main__":
     main()

@@ -20,7 +20,7 @@ if ! .venv/bin/python -c "import fmpy, pytest, numpy, ecospy, libcosimpy, fmu_ma
   .venv/bin/pip install -q --disable-pip-version-check -r fmpy_tests/requirements.txt
 fi
 
-# The tests record what they measure here; the README's tables are checked
+# The tests record what they measure here; the pages' tables are checked
 # against it at the end (scripts/tables.py).
 export DRIVEBY_MEASURED="$PWD/target/measured"
 rm -rf "$DRIVEBY_MEASURED"
@@ -51,5 +51,5 @@ say "valgrind memcheck over all four FMUs through their C API"
 say "fmpy tests"
 FMU_DIR="$fmu_dir" .venv/bin/python -m pytest fmpy_tests -q -rA -s
 
-say "The README's result tables against what the tests measured (scripts/tables.py)"
+say "The result tables of the README and docs/ against what the tests measured (scripts/tables.py)"
 .venv/bin/python scripts/tables.py "$DRIVEBY_MEASURED"

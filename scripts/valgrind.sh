@@ -29,7 +29,7 @@ state=$(binary -p importer-tests --test fmu_state)
 [ -n "$layer" ] && [ -n "$state" ] || { echo "valgrind.sh: test binaries not found" >&2; exit 1; }
 memcheck "$layer" --test-threads=1
 FMU_DIR="$fmu_dir" memcheck "$state" --test-threads=1
-# For the README's table (scripts/tables.py): what the three programs' summaries say.
+# For the validation table (scripts/tables.py): what the three programs' summaries say.
 if [ -n "${DRIVEBY_MEASURED:-}" ]; then
   mkdir -p "$DRIVEBY_MEASURED"
   errors=$(grep -o 'ERROR SUMMARY: [0-9]*' "$log" | awk '{s += $3} END {print s}')

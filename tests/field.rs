@@ -142,7 +142,7 @@ const BIAS_PRIOR: BiasPrior = BiasPrior {
     pitch_rate_walk: 0.0,
 };
 
-/// Prints a band error (%) and records it under `key` for the README's table.
+/// Prints a band error (%) and records it under `key` for the result tables.
 fn report(key: &str, what: &str, value: f64, bar: f64) {
     eprintln!("{what}: {value:.3} % (bar {bar} %)");
     record(key, shown(value));

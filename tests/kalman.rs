@@ -15,7 +15,7 @@ use measured::{record, sci};
 mod common;
 use common::{road_case, RoadCase, DT, SPEED};
 
-/// Two axles' errors as the README's tables show them: metres, or % of `truth`.
+/// Two axles' errors as the result tables show them: metres, or % of `truth`.
 fn metres(err: [f64; 2]) -> String {
     format!("{} / {} m", sci(err[0], 2), sci(err[1], 2))
 }

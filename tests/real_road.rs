@@ -475,7 +475,7 @@ fn a_ride_that_stops_and_pulls_away() {
         crawl_all < 4.9 && crawl_w.iter().all(|w| *w < 1.8),
         "{crawl_w:?}"
     );
-    // A known limit, in the README: the per-axle smoother (the track's
+    // A known limit, in docs/estimate.md: the per-axle smoother (the track's
     // default) does not hold through braking at 5 m/s², stop or not
     // (measured 52 % with the stop; braking to 8 m/s 30 %, to a 2 m/s
     // crawl 231 %; the stationary entry 8.6, 11, 35 %). Its bar only

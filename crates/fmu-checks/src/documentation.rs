@@ -1,7 +1,7 @@
 //! `documentation/index.html` inside each FMU, generated so that it
 //! cannot drift: the interface table from the variable table (the same
-//! rows as the README's), the communication-point semantics, the FMI 2
-//! variant's differences and the model's assumptions from the README's
+//! rows as docs/fmus.md's), the communication-point semantics, the FMI 2
+//! variant's differences and the model's assumptions from the reference's
 //! own sections, and a minimal fmpy
 //! example from the table's inputs and outputs. Committed as
 //! `documentation/<modelIdentifier>.html`; build_fmu.sh packs it.
@@ -9,7 +9,7 @@
 use fmu_export::variables::Causality;
 use fmu_export::Model;
 
-/// The page of `M`, with the README bullets of "## Model and assumptions"
+/// The page of `M`, with the docs/fmus.md bullets of "## Model and assumptions"
 /// whose bold lead is one of `assumptions` (`"Vehicle"`, `"Track"`, …).
 pub fn page<M: Model>(readme: &str, assumptions: &[&str]) -> Result<String, String> {
     let info = M::INFO;
@@ -20,8 +20,8 @@ pub fn page<M: Model>(readme: &str, assumptions: &[&str]) -> Result<String, Stri
          vertical-align:top}}code,pre{{background:#f3f3f3}}</style></head>\n<body>\n\
          <h1>{name}</h1>\n<p>{description}. FMI 3.0 Co-Simulation, and an FMI 2.0 variant \
          with the same interface (below); modelIdentifier <code>{id}</code>; default step \
-         {step} s. Generated from the FMU's variable table and the project's README (do not \
-         edit).</p>\n",
+         {step} s. Generated from the FMU's variable table and the project's FMU reference \
+         (docs/fmus.md; do not edit).</p>\n",
         name = escape(info.name),
         description = escape(info.description),
         id = escape(info.identifier),
@@ -45,12 +45,12 @@ pub fn page<M: Model>(readme: &str, assumptions: &[&str]) -> Result<String, Stri
         let bullet = bullets(&model_section)
             .into_iter()
             .find(|b| b.starts_with(&format!("- **{lead}")))
-            .ok_or_else(|| format!("README's Model and assumptions has no bullet **{lead}**"))?;
+            .ok_or_else(|| format!("docs/fmus.md's Model and assumptions has no bullet **{lead}**"))?;
         html += &format!("<li>{}</li>\n", inline(bullet.trim_start_matches("- ")));
     }
     html += "</ul>\n<h2>Communication-point semantics</h2>\n";
     html += &markdown(&section_body(readme, "## Communication-point semantics")?);
-    // The README's FMI 2 bullets (types, structure, calls): one page for both FMUs.
+    // The reference's FMI 2 bullets (types, structure, calls): one page for both FMUs.
     html += "<h2>The FMI 2.0 variant</h2>\n<ul>\n";
     for bullet in bullets(&section(readme, "### FMI 2.0 variants")?) {
         html += &format!("<li>{}</li>\n", inline(bullet.trim_start_matches("- ")));
@@ -92,11 +92,11 @@ pub fn example<M: Model>() -> String {
     )
 }
 
-/// The lines of README section `heading` (to the next heading of its level).
+/// The lines of the reference's section `heading` (to the next heading of its level).
 fn section(readme: &str, heading: &str) -> Result<String, String> {
     let start = readme
         .find(heading)
-        .ok_or_else(|| format!("README.md has no section {heading}"))?;
+        .ok_or_else(|| format!("docs/fmus.md has no section {heading}"))?;
     let rest = &readme[start + heading.len()..];
     let rest = &rest[rest.find('\n').map_or(rest.len(), |i| i + 1)..];
     let level = heading.split(' ').next().unwrap_or("##");
@@ -137,7 +137,7 @@ fn bullets(text: &str) -> Vec<String> {
     out
 }
 
-/// The Markdown the README uses here, as HTML: paragraphs, tables, lists.
+/// The Markdown the reference uses here, as HTML: paragraphs, tables, lists.
 fn markdown(text: &str) -> String {
     let mut html = String::new();
     for block in text.split("\n\n").map(str::trim).filter(|b| !b.is_empty()) {

@@ -1,6 +1,6 @@
 //! Repository checks of the FMUs, for their tests only (never in an FMU
-//! binary): the committed `modelDescription/*.xml` and the README's
-//! interface tables are what the variable tables write.
+//! binary): the committed `modelDescription/*.xml` and the interface tables of
+//! docs/fmus.md are what the variable tables write.
 
 #![forbid(unsafe_code)]
 
@@ -43,14 +43,15 @@ pub fn check_terminals<M: Model>() -> Result<(), String> {
 }
 
 /// Compares `documentation/<modelIdentifier>.html` with what
-/// [`documentation::page`] writes from the table and the README (the
-/// `assumptions` bullets); `UPDATE_MODEL_DESCRIPTION=1` rewrites it.
+/// [`documentation::page`] writes from the table and the FMU reference
+/// (`docs/fmus.md`, its `assumptions` bullets); `UPDATE_MODEL_DESCRIPTION=1`
+/// rewrites it.
 pub fn check_documentation<M: Model>(assumptions: &[&str]) -> Result<(), String> {
     let top = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let readme = std::fs::read_to_string(top.join("README.md")).map_err(|e| e.to_string())?;
-    let html = documentation::page::<M>(&readme, assumptions)?;
+    let reference = std::fs::read_to_string(top.join(REFERENCE)).map_err(|e| e.to_string())?;
+    let html = documentation::page::<M>(&reference, assumptions)?;
     let name = format!("{}.html", M::INFO.identifier);
-    check_file("documentation", &name, &html, "the table and README.md")
+    check_file("documentation", &name, &html, "the table and docs/fmus.md")
 }
 
 /// Compares `modelDescription/<modelIdentifier>.xml` (FMI 3) and
@@ -66,26 +67,32 @@ pub fn check_committed<M: Model>() -> Result<(), String> {
     check_file("modelDescription/fmi2", &name, &xml, "the variable table")
 }
 
-/// Checks that README.md at the workspace top shows `M`'s interface table
-/// under `### <modelName>`; with `UPDATE_MODEL_DESCRIPTION=1` it rewrites
-/// that table instead, or adds the section for a new FMU at the end of
-/// "## FMU interfaces".
-pub fn check_readme<M: Model>() -> Result<(), String> {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md");
+/// The FMU reference: the models, the exchange semantics and every FMU's
+/// interface table.
+pub const REFERENCE: &str = "docs/fmus.md";
+
+/// Checks that the FMU reference (`docs/fmus.md`) shows `M`'s interface
+/// table under `### <modelName>`; with `UPDATE_MODEL_DESCRIPTION=1` it
+/// rewrites that table instead, or adds the section for a new FMU at the
+/// end of "## FMU interfaces".
+pub fn check_reference<M: Model>() -> Result<(), String> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(REFERENCE);
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let heading = format!("### {}\n\n", M::INFO.name);
     let update = std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some();
     let Some(found) = text.find(&heading) else {
         if !update {
             return Err(format!(
-                "README.md has no section {}; run UPDATE_MODEL_DESCRIPTION=1 cargo test to add it",
+                "{REFERENCE} has no section {}; run UPDATE_MODEL_DESCRIPTION=1 cargo test to add it",
                 heading.trim()
             ));
         }
         // A new FMU: its section goes at the end of "## FMU interfaces".
         let section = text
             .find("## FMU interfaces\n")
-            .ok_or("README.md has no section ## FMU interfaces")?;
+            .ok_or(format!("{REFERENCE} has no section ## FMU interfaces"))?;
         let end = text[section + 1..]
             .find("\n## ")
             .map_or(text.len(), |i| section + 2 + i);
@@ -108,7 +115,7 @@ pub fn check_readme<M: Model>() -> Result<(), String> {
         return std::fs::write(&path, new).map_err(|e| format!("{}: {e}", path.display()));
     }
     Err(format!(
-        "README.md's {} table differs from the variable table; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it:\n{table}",
+        "{REFERENCE}'s {} table differs from the variable table; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it:\n{table}",
         M::INFO.name
     ))
 }

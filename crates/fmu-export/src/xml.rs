@@ -463,7 +463,7 @@ pub fn check_table<M: Model>() -> Result<(), String> {
     Ok(())
 }
 
-/// The interface table of `M` in Markdown, as the README shows it: one row
+/// The interface table of `M` in Markdown, as docs/fmus.md shows it: one row
 /// per variable but `time`, written from the same table as the XML.
 pub fn interface_table<M: Model>() -> String {
     let mut out = String::from(

@@ -1,11 +1,11 @@
-//! Records what a test measured, so that the README's result tables are
+//! Records what a test measured, so that the result tables of the README and docs/ are
 //! made from the numbers of the last test run instead of typed by hand.
 //!
 //! A test calls [`record`] with a key and the value as the table shows it.
 //! When `DRIVEBY_MEASURED` names a directory (the test command sets it), the
 //! value is written to `<dir>/<key>`; otherwise nothing happens, so a plain
 //! `cargo test` is unchanged. `scripts/tables.py` fills the tables of
-//! `docs/tables.toml` from these files and checks the README against them.
+//! `docs/tables.toml` from these files and checks the pages against them.
 #![forbid(unsafe_code)]
 
 use std::path::PathBuf;
@@ -14,7 +14,7 @@ use std::path::PathBuf;
 ///
 /// # Panics
 /// On a key with other characters, or when the directory cannot be written:
-/// a record that silently went missing would leave the README stale.
+/// a record that silently went missing would leave a page stale.
 pub fn record(key: &str, value: impl std::fmt::Display) {
     assert!(
         !key.is_empty()

@@ -265,7 +265,7 @@ pub struct EstimatorArgs {
     /// On a track, each wheel's own loaded profile: the per-axle smoother (y and y_2)
     /// instead of one profile under both axles at their mean load. Better input to
     /// `stiffness` on rough lines (FRA classes 5-4) at constant speed; it does not hold
-    /// through braking, stops or passes cut out of rides (README, stiffness).
+    /// through braking, stops or passes cut out of rides (docs/stiffness.md).
     #[arg(long)]
     pub per_wheel: bool,
     /// G_d(n0) of the filter's profile prior, m^3 [road: 8e-6; track: 3e-7, with

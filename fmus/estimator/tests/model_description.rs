@@ -6,12 +6,12 @@ fn committed_model_description_matches_the_table() {
 }
 
 #[test]
-fn readme_interface_table_matches_the_table() {
-    fmu_checks::check_readme::<estimator_fmu::EstimatorFmu>().unwrap();
+fn reference_interface_table_matches_the_table() {
+    fmu_checks::check_reference::<estimator_fmu::EstimatorFmu>().unwrap();
 }
 
 #[test]
-fn documentation_page_matches_the_table_and_the_readme() {
+fn documentation_page_matches_the_table_and_the_reference() {
     fmu_checks::check_documentation::<estimator_fmu::EstimatorFmu>(&[
         "Units and signs",
         "Vehicle",

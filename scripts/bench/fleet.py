@@ -17,7 +17,7 @@ import time
 
 import driveby
 
-TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "examples"))
 import fleet_dask  # noqa: E402
 
