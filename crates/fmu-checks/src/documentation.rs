@@ -45,7 +45,9 @@ pub fn page<M: Model>(readme: &str, assumptions: &[&str]) -> Result<String, Stri
         let bullet = bullets(&model_section)
             .into_iter()
             .find(|b| b.starts_with(&format!("- **{lead}")))
-            .ok_or_else(|| format!("docs/fmus.md's Model and assumptions has no bullet **{lead}**"))?;
+            .ok_or_else(|| {
+                format!("docs/fmus.md's Model and assumptions has no bullet **{lead}**")
+            })?;
         html += &format!("<li>{}</li>\n", inline(bullet.trim_start_matches("- ")));
     }
     html += "</ul>\n<h2>Communication-point semantics</h2>\n";
