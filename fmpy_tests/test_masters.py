@@ -25,6 +25,16 @@ sys.path.insert(0, os.path.join(TOP, "scripts"))
 import make_ssp  # noqa: E402
 
 DT = 1e-3
+EPS = np.finfo(float).eps
+
+
+def round_off(steps, scale, k=32):
+    """The bar of an exact exchange: round-off of k ulps a step, accumulated
+    over `steps` steps on values of size `scale`. The coupled solutions agree
+    with the monolithic one but for the order of their sums, which moves the
+    last bits each step; a bar at twice the last run would break when any sum
+    is reordered."""
+    return k * steps * EPS * scale
 CASES = {"road": "road", "track": 0.0, "damage": 0.5}
 
 
@@ -65,7 +75,7 @@ def test_simulate_fmu_with_inputs_gets_the_held_estimate(case, monolithic):
     print(f"simulate_fmu, {case}: |y - y_true(t_estimate)| max {err:.2e} m; "
           f"latency {latency.max() * 1e3:.3f} ms; against y_true(time) {stale:.2e} m")
     record(f"simulate_fmu_{case}", f"{sci(err)} m")
-    # Measured: road 1.5e-9, track 5.6e-13, damage 5.3e-11 m (target 1e-8).
+    # Measured: road 1.5e-9, track 5.6e-13, damage 5.3e-11 m (the core's own round trip is 2.5e-9 m).
     assert err <= {"road": 3e-9, "track": 1.2e-12, "damage": 1.1e-10}[case]
     assert np.allclose(latency[1:], DT, atol=1e-12) and latency[0] == 0.0
     assert stale > 1e-6
@@ -112,11 +122,8 @@ def relative_error(ref, rec, column, times):
 
 
 # Measured max |acc_s| error (share of its max) at t_outputs, and, for the
-# track, |w| error in m: (acc, w).
-CONTAINER = {
-    ("road", "jacobian"): (2.5e-13, None),
-    ("track", "jacobian"): (1.3e-11, 3.4e-16),
-}
+# track, |w| error in m: road 2.5e-13; track 1.3e-11, 3.4e-16 m. Both are
+# round-off (the Jacobian wiring is exact): bars of round_off.
 
 
 @pytest.mark.parametrize("system,wiring", [("road", "jacobian"), ("track", "jacobian"),
@@ -139,10 +146,10 @@ def test_fmpy_container_fmu(system, wiring, monolithic, tmp_path):
         # Without the Jacobian wires, one plain exchange: measured 1.4 %, 1.9e-6 m.
         assert 0.007 < acc < 0.028 and 1e-6 < w < 4e-6
     else:
-        bar_acc, bar_w = CONTAINER[(system, wiring)]
-        assert acc <= 2 * bar_acc
-        if bar_w is not None:
-            assert w <= 2 * bar_w
+        steps = len(res["time"])
+        assert acc <= round_off(steps, 1.0)
+        if w is not None:
+            assert w <= round_off(steps, np.max(np.abs(ref["w_1"])))
     assert np.max(res["time"] - res["car.t_outputs"]) <= 1e-12
 
 
@@ -171,13 +178,10 @@ def run_ecos(path, steps, names):
     return np.array(rows)
 
 
-# Measured: (acc_s share of its max, w in m) at t_outputs. Ecos passes the
+# Measured (acc_s share of its max, w in m) at t_outputs: road 6.9e-12;
+# track 2.5e-13, 4.1e-17 m: round-off, bars of round_off. Ecos passes the
 # car's positions to the road before it reads the road, so the plain road
 # wiring is as exact as the full one.
-ECOS = {
-    ("HalfCarRoad", "jacobian"): (6.9e-12, None),
-    ("HalfCarTrack", "jacobian"): (2.5e-13, 4.1e-17),
-}
 
 
 @pytest.mark.parametrize("name,wiring", [("HalfCarRoad", "jacobian"), ("HalfCarTrack", "jacobian"),
@@ -196,10 +200,10 @@ def test_ecos_runs_the_ssp(name, wiring, monolithic, tmp_path):
         # One exchange without the Jacobian wires: measured 1.4 %, 1.9e-6 m.
         assert 0.007 < acc < 0.028 and 1e-6 < w < 4e-6
         return
-    bar_acc, bar_w = ECOS[(name, "jacobian")]
-    assert acc <= 2 * bar_acc
+    steps = len(rec)
+    assert acc <= round_off(steps, 1.0)
     if track:
-        assert w <= 2 * bar_w
+        assert w <= round_off(steps, np.max(np.abs(ref["w_1"])))
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -264,9 +268,11 @@ def test_a_master_using_directional_derivatives_couples_in_one_pass(monolithic):
     print(f"directional derivatives, one pass: w {err_w:.2e} m, acc_s {err_acc / amax:.2e} of its max; "
           f"dF/dy against the published dF_dy {err_jh:.1e}")
     record("directional", f"w {sci(err_w)} m, acc_s {sci(err_acc / amax)}")
-    # Measured 5.6e-17 m, 2.1e-12, 1.3e-16 (bars 1e-9 m, 1e-6).
-    assert err_w <= 1.2e-16 and err_acc <= 4.2e-12 * amax
-    assert err_jh <= 3e-16
+    # Measured 5.6e-17 m, 2.1e-12 of max |acc_s|, 1.3e-16: round-off, over n
+    # steps for the solution, of one evaluation for the Jacobian.
+    wmax = max(np.max(np.abs(ref["w_1"][: n + 1])), np.max(np.abs(ref["w_2"][: n + 1])))
+    assert err_w <= round_off(n, wmax) and err_acc <= round_off(n, amax)
+    assert err_jh <= round_off(1, 1.0)
 
 
 @pytest.mark.parametrize("code", [1, 2])

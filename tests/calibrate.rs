@@ -228,7 +228,7 @@ fn the_model_steps_are_fine_enough() {
 
 #[test]
 fn calibrated_vehicle_estimates_the_next_road_as_well_as_the_true_one() {
-    // The target: a payload and worn parts, sensors 0.01 m/s² and 1e-4
+    // A payload and worn parts, sensors 0.01 m/s² and 1e-4
     // rad/s with biases, one 100 m pass over a surveyed section; then a
     // second pass over a road the calibration never saw.
     let (survey, section) = survey();
@@ -286,7 +286,7 @@ fn calibrated_vehicle_estimates_the_next_road_as_well_as_the_true_one() {
         "calibrate_worst_parameter",
         format!("{:.2} %", 100.0 * worst),
     );
-    // The target is 1.25×; measured 1.00×.
+    // Measured 1.00×: the calibrated vehicle is as good as the true one.
     assert!(with_cal < 1.1 * with_true, "{with_cal} vs {with_true}");
     // Measured 11×.
     assert!(with_t1 > 5.0 * with_cal, "{with_t1} vs {with_cal}");

@@ -186,7 +186,7 @@ fn the_direct_method_fails_on_finer_truth_and_the_smoothers_do_not() {
         dmax > 0.05 && d > 6.0 && averaged < 0.07,
         "{dmax} {d} {averaged}"
     );
-    // Measured 0.047 % and 0.052 %; the target for the joint smoother: 0.5 %.
+    // Measured 0.047 % and 0.052 %.
     let pa = per_axle(&road, &m, (0.0, 0.0), BiasPrior::default());
     report(
         "field_per_axle_noise_free",
@@ -220,7 +220,7 @@ fn variable_speed_noise_free_and_noisy() {
     assert!(j < 0.13);
     let noise = (0.001, 1e-5);
     let m = pass(&road, true, sensors(noise, (0.0, 0.0)));
-    // Measured 0.37 % (target 2 %), per axle 0.85 %.
+    // Measured 0.37 %, per axle 0.85 %.
     let (j, _) = joint(&road, &m, noise, BiasPrior::default());
     report(
         "field_joint_speed_noise",
