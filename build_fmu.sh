@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Builds the FMUs of fmus/manifest (profile dist: release with LTO) and packs them into one folder:
 #   ./build_fmu.sh [--target TRIPLE]... [OUTPUT_DIR]      (default: this machine's triple; target/fmu)
-# Each .fmu (FMI 3) holds modelDescription.xml (from modelDescription/), documentation/index.html
-# (from documentation/), terminalsAndIcons/ (terminalsAndIcons.xml, icon.png, icon.svg) and binaries/<platform>/<modelIdentifier>.<so|dll|dylib> for every
+# Each .fmu (FMI 3) holds what its folder fmus/<folder>/ keeps in the archive's layout
+# (modelDescription.xml, documentation/index.html, terminalsAndIcons/ with terminalsAndIcons.xml,
+# icon.png, icon.svg) and binaries/<platform>/<modelIdentifier>.<so|dll|dylib> for every
 # --target: several --target give one FMU with several platforms' binaries.
 # In OUTPUT_DIR/fmi2/ the FMI 2.0 FMU of each, same file name: the same binary (it exports
-# the fmi2* functions too), modelDescription/fmi2/<id>.xml, documentation/index.html, and
+# the fmi2* functions too), fmus/<folder>/fmi2/modelDescription.xml, documentation/index.html, and
 # the SSPs around the FMI 2 FMUs.
 # Beside them HalfCarRoad.ssp and HalfCarTrack.ssp (scripts/make_ssp.py).
 #   ./build_fmu.sh --platform TRIPLE      prints the FMI platform folder of a Rust triple
@@ -73,8 +74,8 @@ for t in "${targets[@]}"; do
 done
 
 cd "$top"
-# The FMUs: fmus/manifest, one "modelIdentifier folder library" per line.
-mapfile -t fmus < <(grep -v '^#' fmus/manifest | awk 'NF == 3')
+# The FMUs: fmus/manifest, one "modelIdentifier folder library icon" per line.
+mapfile -t fmus < <(grep -v '^#' fmus/manifest | awk 'NF >= 3 {print $1, $2, $3}')
 [ ${#fmus[@]} -gt 0 ] || die "fmus/manifest lists no FMU"
 packages=()
 for line in "${fmus[@]}"; do
@@ -115,13 +116,14 @@ PY
 
 mkdir -p "$out/fmi2"
 for line in "${fmus[@]}"; do
-  read -r id _ lib <<< "$line"
-  xml=modelDescription/$id.xml
-  xml2=modelDescription/fmi2/$id.xml
+  read -r id folder lib <<< "$line"
+  dir=fmus/$folder
+  xml=$dir/modelDescription.xml
+  xml2=$dir/fmi2/modelDescription.xml
   [ -f "$xml" ] || die "$xml is missing"
   [ -f "$xml2" ] || die "$xml2 is missing (UPDATE_MODEL_DESCRIPTION=1 cargo test writes it)"
   # Generated from the variable table and docs/fmus.md (fmu-checks: a test fails if it drifts).
-  doc=documentation/$id.html
+  doc=$dir/documentation/index.html
   [ -f "$doc" ] || die "$doc is missing (UPDATE_MODEL_DESCRIPTION=1 cargo test writes it)"
   stage=$(mktemp -d)
   stage2=$(mktemp -d)
@@ -141,13 +143,14 @@ for line in "${fmus[@]}"; do
   cp "$doc" "$stage/documentation/index.html"
   cp "$doc" "$stage2/documentation/index.html"
   # Terminals from the FMU's table (fmu-checks), icons from scripts/make_icons.py (FMI 3 only).
-  terminals=terminalsAndIcons/$id.xml
+  terminals=$dir/terminalsAndIcons/terminalsAndIcons.xml
   if [ -f "$terminals" ]; then
     mkdir -p "$stage/terminalsAndIcons"
     cp "$terminals" "$stage/terminalsAndIcons/terminalsAndIcons.xml"
     for ext in png svg; do
-      [ -f "terminalsAndIcons/$id.$ext" ] || die "terminalsAndIcons/$id.$ext is missing (scripts/make_icons.py writes it)"
-      cp "terminalsAndIcons/$id.$ext" "$stage/terminalsAndIcons/icon.$ext"
+      icon=$dir/terminalsAndIcons/icon.$ext
+      [ -f "$icon" ] || die "$icon is missing (scripts/make_icons.py writes it)"
+      cp "$icon" "$stage/terminalsAndIcons/icon.$ext"
     done
   fi
   zip_folder "$stage" "$out/$id.fmu" || die "zipping $id failed"

@@ -1,6 +1,6 @@
 // Binds every export of one FMU crate (imported as `fmu`) to fmi-sys's
 // function typedefs (FMI 3 and FMI 2): a wrong signature does not compile. Included by each
-// FMU crate's tests/signatures.rs.
+// FMU crate through fmu_checks::fmu_tests!.
 
 #[test]
 fn every_export_has_the_fmi3_signature() {

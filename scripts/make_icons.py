@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Writes each FMU's icon, terminalsAndIcons/<modelIdentifier>.svg and .png
-(128 x 128), from the same few shapes; build_fmu.sh packs them as the FMU's
-terminalsAndIcons/icon.svg and icon.png. Standard library only: the PNG is
+"""Writes each FMU's icon, fmus/<folder>/terminalsAndIcons/icon.svg and .png
+(128 x 128), from the shapes its line of fmus/manifest declares; build_fmu.sh
+packs them into the FMU as they lie. Standard library only: the PNG is
 drawn pixel by pixel and written with zlib.
 
     scripts/make_icons.py            rewrite the icons
@@ -17,19 +17,41 @@ TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 N = 128
 BACKGROUND = (245, 245, 240)
 
-# Shapes in the icon's 0..128 frame: ("rect", x0, y0, x1, y1, colour),
-# ("disc", cx, cy, r, colour), ("wave", y, amplitude, wavelength, half_width, colour).
-BODY, WHEEL, RAIL, SLEEPER, ROAD, PROFILE = (
-    (40, 90, 200), (40, 40, 40), (120, 120, 130), (140, 90, 50), (70, 70, 70), (30, 150, 60))
-ICONS = {
-    "HalfCar": [("rect", 14, 40, 114, 76, BODY), ("disc", 36, 86, 14, WHEEL), ("disc", 92, 86, 14, WHEEL),
-                ("wave", 112, 3, 64, 3, ROAD)],
-    "Track": [("rect", 10 + 24 * i, 70, 24 + 24 * i, 100, SLEEPER) for i in range(5)]
-             + [("rect", 4, 58, 124, 70, RAIL)],
-    "Road": [("wave", 72, 14, 80, 9, ROAD)],
-    "ProfileEstimator": [("wave", 70, 16, 70, 3, PROFILE), ("disc", 80, 50, 24, (250, 250, 250)),
-                         ("wave", 70, 16, 70, 4, PROFILE), ("rect", 96, 70, 104, 110, WHEEL)],
-}
+# The colours an icon's shapes may name.
+COLOURS = {"body": (40, 90, 200), "wheel": (40, 40, 40), "rail": (120, 120, 130),
+           "sleeper": (140, 90, 50), "road": (70, 70, 70), "profile": (30, 150, 60),
+           "white": (250, 250, 250)}
+# Each shape's numbers, in the icon's 0..128 frame.
+ARITY = {"rect": 4, "disc": 3, "wave": 4}  # x0 y0 x1 y1; cx cy r; y amplitude wavelength half_width
+
+
+def shapes_of(spec, where):
+    """The shapes of a manifest's icon column: kind(numbers,...,colour) joined by ';'."""
+    shapes = []
+    for part in spec.split(";"):
+        kind, _, rest = part.partition("(")
+        args = rest.rstrip(")").split(",")
+        if kind not in ARITY or len(args) != ARITY[kind] + 1 or args[-1] not in COLOURS:
+            sys.exit(f"{where}: icon shape {part!r}: expected one of "
+                     + ", ".join(f"{k}({ARITY[k]} numbers,colour)" for k in ARITY)
+                     + f", colour one of {', '.join(COLOURS)}")
+        shapes.append((kind, *(int(a) for a in args[:-1]), COLOURS[args[-1]]))
+    return shapes
+
+
+def icons():
+    """(folder, shapes) of every FMU the manifest lists."""
+    out = []
+    path = os.path.join(TOP, "fmus", "manifest")
+    with open(path) as f:
+        for number, line in enumerate(f, 1):
+            fields = line.split()
+            if not fields or fields[0].startswith("#"):
+                continue
+            if len(fields) != 4:
+                sys.exit(f"fmus/manifest:{number}: expected modelIdentifier folder library icon")
+            out.append((fields[1], shapes_of(fields[3], f"fmus/manifest:{number}")))
+    return out
 
 
 def inside(shape, x, y):
@@ -86,12 +108,12 @@ def svg(shapes):
 
 def main(argv):
     check = "--check" in argv
-    folder = os.path.join(TOP, "terminalsAndIcons")
-    os.makedirs(folder, exist_ok=True)
     stale = []
-    for name, shapes in ICONS.items():
+    for fmu, shapes in icons():
+        folder = os.path.join(TOP, "fmus", fmu, "terminalsAndIcons")
+        os.makedirs(folder, exist_ok=True)
         for ext, data in (("png", png(shapes)), ("svg", svg(shapes))):
-            path = os.path.join(folder, f"{name}.{ext}")
+            path = os.path.join(folder, f"icon.{ext}")
             if check:
                 if not os.path.exists(path) or open(path, "rb").read() != data:
                     stale.append(path)

@@ -1,27 +1,28 @@
 //! Repository checks of the FMUs, for their tests only (never in an FMU
-//! binary): the committed `modelDescription/*.xml` and the interface tables of
-//! docs/fmus.md are what the variable tables write.
+//! binary): each FMU folder's committed model descriptions, terminals and
+//! documentation page, and the interface tables of docs/fmus.md, are what
+//! the variable tables write ([`fmu_tests!`] runs them all).
 
 #![forbid(unsafe_code)]
+
+use std::path::{Path, PathBuf};
 
 use fmu_export::Model;
 
 pub mod documentation;
 
-/// Compares `<folder>/<name>` at the workspace top with `text`, written
-/// from `source`; with `UPDATE_MODEL_DESCRIPTION=1` in the environment it
-/// writes the file instead.
-fn check_file(folder: &str, name: &str, text: &str, source: &str) -> Result<(), String> {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(folder);
-    let path = dir.join(name);
+/// Compares `path` with `text`, written from `source`; with
+/// `UPDATE_MODEL_DESCRIPTION=1` in the environment it writes the file
+/// instead.
+fn check_file(path: &Path, text: &str, source: &str) -> Result<(), String> {
     if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
-        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        return std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()));
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
+        return std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()));
     }
     let committed =
-        std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     if committed != text {
         return Err(format!(
             "{} differs from {source}; run UPDATE_MODEL_DESCRIPTION=1 cargo test to rewrite it",
@@ -31,40 +32,97 @@ fn check_file(folder: &str, name: &str, text: &str, source: &str) -> Result<(), 
     Ok(())
 }
 
-/// Compares `terminalsAndIcons/<modelIdentifier>.xml` with what the
-/// terminal table writes (its members are value references of `M`'s
-/// variables, so each names one); `UPDATE_MODEL_DESCRIPTION=1` rewrites it.
-pub fn check_terminals<M: Model>() -> Result<(), String> {
+/// The workspace top.
+fn top() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// Compares `<fmu>/terminalsAndIcons/terminalsAndIcons.xml` (`fmu` the FMU
+/// crate's folder, laid out as its archive) with what the terminal table
+/// writes (its members are value references of `M`'s variables, so each
+/// names one); `UPDATE_MODEL_DESCRIPTION=1` rewrites it.
+pub fn check_terminals<M: Model>(fmu: &Path) -> Result<(), String> {
     let Some(xml) = fmu_export::xml::terminals_and_icons::<M>() else {
         return Err(format!("{} declares no terminals", M::INFO.name));
     };
-    let name = format!("{}.xml", M::INFO.identifier);
-    check_file("terminalsAndIcons", &name, &xml, "the terminal table")
+    let path = fmu.join("terminalsAndIcons/terminalsAndIcons.xml");
+    check_file(&path, &xml, "the terminal table")
 }
 
-/// Compares `documentation/<modelIdentifier>.html` with what
+/// Compares `<fmu>/documentation/index.html` with what
 /// [`documentation::page`] writes from the table and the FMU reference
 /// (`docs/fmus.md`, its `assumptions` bullets); `UPDATE_MODEL_DESCRIPTION=1`
 /// rewrites it.
-pub fn check_documentation<M: Model>(assumptions: &[&str]) -> Result<(), String> {
-    let top = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let reference = std::fs::read_to_string(top.join(REFERENCE)).map_err(|e| e.to_string())?;
+pub fn check_documentation<M: Model>(fmu: &Path, assumptions: &[&str]) -> Result<(), String> {
+    let reference = std::fs::read_to_string(top().join(REFERENCE)).map_err(|e| e.to_string())?;
     let html = documentation::page::<M>(&reference, assumptions)?;
-    let name = format!("{}.html", M::INFO.identifier);
-    check_file("documentation", &name, &html, "the table and docs/fmus.md")
+    let path = fmu.join("documentation/index.html");
+    check_file(&path, &html, "the table and docs/fmus.md")
 }
 
-/// Compares `modelDescription/<modelIdentifier>.xml` (FMI 3) and
-/// `modelDescription/fmi2/<modelIdentifier>.xml` (FMI 2) at the workspace
-/// top with what the table writes; with `UPDATE_MODEL_DESCRIPTION=1` in the
-/// environment it rewrites the file instead.
-pub fn check_committed<M: Model>() -> Result<(), String> {
+/// Compares `<fmu>/modelDescription.xml` (FMI 3) and
+/// `<fmu>/fmi2/modelDescription.xml` (FMI 2) with what the table writes;
+/// with `UPDATE_MODEL_DESCRIPTION=1` in the environment it rewrites them
+/// instead.
+pub fn check_committed<M: Model>(fmu: &Path) -> Result<(), String> {
     fmu_export::xml::check_table::<M>()?;
     let xml = fmu_export::xml::model_description::<M>();
-    let name = format!("{}.xml", M::INFO.identifier);
-    check_file("modelDescription", &name, &xml, "the variable table")?;
+    check_file(
+        &fmu.join("modelDescription.xml"),
+        &xml,
+        "the variable table",
+    )?;
     let xml = fmu_export::xml::fmi2::model_description::<M>();
-    check_file("modelDescription/fmi2", &name, &xml, "the variable table")
+    check_file(
+        &fmu.join("fmi2/modelDescription.xml"),
+        &xml,
+        "the variable table",
+    )
+}
+
+/// Every check of an FMU crate's generated files and C signatures, as its
+/// unit tests: `#[cfg(test)] fmu_checks::fmu_tests!(RoadFmu, ["Units and
+/// signs", "Road"]);` in the crate's `lib.rs`, the list naming the bullets
+/// of docs/fmus.md's "Model and assumptions" its documentation page
+/// carries. The crate needs `fmu-checks` and `fmi-sys` as dev-dependencies.
+#[macro_export]
+macro_rules! fmu_tests {
+    ($m:ty, [$($assumption:literal),* $(,)?]) => {
+        /// The FMU's generated files are what its table writes; every export
+        /// has its FMI signature.
+        mod fmu_checks_generated {
+            use super::*;
+
+            fn folder() -> &'static ::std::path::Path {
+                ::std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            }
+
+            #[test]
+            fn committed_model_description_matches_the_table() {
+                $crate::check_committed::<$m>(folder()).unwrap();
+            }
+
+            #[test]
+            fn reference_interface_table_matches_the_table() {
+                $crate::check_reference::<$m>().unwrap();
+            }
+
+            #[test]
+            fn documentation_page_matches_the_table_and_the_reference() {
+                $crate::check_documentation::<$m>(folder(), &[$($assumption),*]).unwrap();
+            }
+
+            #[test]
+            fn terminals_match_the_table() {
+                $crate::check_terminals::<$m>(folder()).unwrap();
+            }
+
+            mod signatures {
+                use crate as fmu;
+                include!(concat!(env!("CARGO_MANIFEST_DIR"), "/../signatures.rs"));
+            }
+        }
+    };
 }
 
 /// The FMU reference: the models, the exchange semantics and every FMU's

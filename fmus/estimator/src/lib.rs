@@ -462,3 +462,9 @@ fn write_outputs(
 }
 
 export_fmu!(EstimatorFmu);
+
+#[cfg(test)]
+fmu_checks::fmu_tests!(
+    EstimatorFmu,
+    ["Units and signs", "Vehicle", "Inverse", "Newmark"]
+);

@@ -414,3 +414,6 @@ impl HalfCarFmu {
 }
 
 export_fmu!(HalfCarFmu);
+
+#[cfg(test)]
+fmu_checks::fmu_tests!(HalfCarFmu, ["Units and signs", "Vehicle", "Newmark"]);

@@ -188,3 +188,6 @@ impl Model for RoadFmu {
 }
 
 export_fmu!(RoadFmu);
+
+#[cfg(test)]
+fmu_checks::fmu_tests!(RoadFmu, ["Units and signs", "Road"]);

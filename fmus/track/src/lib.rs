@@ -525,3 +525,14 @@ impl TrackFmu {
 }
 
 export_fmu!(TrackFmu);
+
+#[cfg(test)]
+fmu_checks::fmu_tests!(
+    TrackFmu,
+    [
+        "Units and signs",
+        "Track",
+        "Window for long lines",
+        "Newmark"
+    ]
+);
