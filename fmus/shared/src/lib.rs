@@ -150,17 +150,28 @@ pub struct Vehicle {
 
 impl Vehicle {
     /// Reads and checks the block [`vehicle_variables!`] declares from
-    /// `first` (its order is the macro's, so the offsets below are its).
+    /// `first`, each row found by its name in [`VEHICLE`] (so reordering
+    /// the rows cannot send a value to another parameter).
     pub fn read(values: &Values, first: u32) -> Result<Self, String> {
-        let params =
-            HalfCarParams::from_array(std::array::from_fn(|i| values.f64(first + i as u32)));
+        let at = |name: &str| -> Result<f64, String> {
+            let row = VEHICLE
+                .iter()
+                .position(|v| v.name == name)
+                .ok_or_else(|| format!("the vehicle block has no row {name}"))?;
+            Ok(values.f64(first + row as u32))
+        };
+        let mut table = [0.0; 12];
+        for (value, (name, _)) in table.iter_mut().zip(HalfCarParams::TRACK.named()) {
+            *value = at(name)?;
+        }
+        let params = HalfCarParams::from_array(table);
         params.validate().map_err(|e| e.to_string())?;
-        let gamma = values.f64(first + 14);
+        let gamma = at("gamma")?;
         Newmark::new(gamma).map_err(|e| e.to_string())?;
         Ok(Self {
             params,
-            speed: values.f64(first + 12),
-            x_start: values.f64(first + 13),
+            speed: at("speed")?,
+            x_start: at("x_start")?,
             gamma,
         })
     }
@@ -253,4 +264,27 @@ pub mod terminal {
     pub const TRAVEL: &str = "org.driveby.travel";
     /// The body's measured motion: `acc_s`, `pitch_rate`.
     pub const SENSORS: &str = "org.driveby.body-sensors";
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmu_export::variables::Variable;
+
+    #[test]
+    fn the_vehicle_block_reads_back_its_start_values_by_name() {
+        let mut table = vec![Variable::TIME];
+        table.extend(VEHICLE);
+        let v = Vehicle::read(&Values::from_table(&table), 1).unwrap();
+        assert_eq!(v.params, HalfCarParams::TRACK);
+        let start = |name: &str| match VEHICLE.iter().find(|r| r.name == name).unwrap().start {
+            fmu_export::variables::Start::F64(x) => x,
+            other => panic!("{name}: {other:?}"),
+        };
+        assert_eq!(
+            (v.speed, v.x_start, v.gamma),
+            (start("speed"), start("x_start"), start("gamma"))
+        );
+        assert_eq!(v.gamma, 0.5);
+    }
 }
