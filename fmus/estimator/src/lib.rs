@@ -15,8 +15,7 @@ use driveby_core::estimate::kalman::{
 };
 use driveby_core::VehicleState;
 use fmu_export::{
-    export_fmu, EnumerationType, Kind, Model, ModelInfo, Point, Start, Terminal, TerminalMember,
-    Values, Variable,
+    export_fmu, EnumerationType, Kind, Model, ModelInfo, Point, Start, Terminal, Values, Variable,
 };
 use fmu_shared::{Travel, Vehicle};
 
@@ -246,30 +245,23 @@ impl Model for EstimatorFmu {
     const VARIABLES: &'static [Variable] = Var::TABLE;
 
     const TERMINALS: &'static [Terminal] = &[
-        Terminal {
-            name: "sensors",
-            kind: fmu_shared::terminal::SENSORS,
-            description: "The measured body motion: connect to a HalfCar sensors",
-            members: &[
-                TerminalMember {
-                    member: "acc_s",
-                    vr: Var::acc_s.vr(),
-                },
-                TerminalMember {
-                    member: "pitch_rate",
-                    vr: Var::pitch_rate.vr(),
-                },
-            ],
-        },
-        Terminal {
-            name: "travel",
-            kind: fmu_shared::terminal::TRAVEL,
-            description: "The vehicle's speed",
-            members: &[TerminalMember {
-                member: "speed",
-                vr: Var::speed.vr(),
-            }],
-        },
+        fmu_shared::terminal!(
+            "sensors",
+            SENSORS,
+            "The measured body motion: connect to a HalfCar sensors",
+            {
+                acc_s: Var::acc_s,
+                pitch_rate: Var::pitch_rate,
+            }
+        ),
+        fmu_shared::terminal!(
+            "travel",
+            TRAVEL,
+            "The vehicle's speed",
+            {
+                speed: Var::speed,
+            }
+        ),
     ];
 
     fn validate(values: &Values) -> Result<(), String> {

@@ -11,7 +11,7 @@
 
 use driveby_core::track::interface::{solve_contact, AffineMap};
 use driveby_core::{HalfCar, VehicleState};
-use fmu_export::{export_fmu, Model, ModelInfo, Point, Terminal, TerminalMember, Values, Variable};
+use fmu_export::{export_fmu, Model, ModelInfo, Point, Terminal, Values, Variable};
 use fmu_shared::{Travel, Vehicle};
 use nalgebra::{Matrix2, Vector2};
 
@@ -154,117 +154,55 @@ impl Model for HalfCarFmu {
     const AFFINE_INPUTS: &'static [(u32, f64)] = &[(Var::y_1.vr(), 1.0), (Var::y_2.vr(), 1.0)];
 
     const TERMINALS: &'static [Terminal] = &[
-        Terminal {
-            name: "contact_1",
-            kind: fmu_shared::terminal::CONTACT,
-            description: "Wheel 1 on the surface: connect to a Track or Road contact_1",
-            members: &[
-                TerminalMember {
-                    member: "position",
-                    vr: Var::x_1.vr(),
-                },
-                TerminalMember {
-                    member: "force",
-                    vr: Var::F_1.vr(),
-                },
-                TerminalMember {
-                    member: "surface",
-                    vr: Var::y_1.vr(),
-                },
-                TerminalMember {
-                    member: "surface_ref",
-                    vr: Var::y_1_ref.vr(),
-                },
-                TerminalMember {
-                    member: "dF_dy_1",
-                    vr: Var::dF_dy_11.vr(),
-                },
-                TerminalMember {
-                    member: "dF_dy_2",
-                    vr: Var::dF_dy_12.vr(),
-                },
-                TerminalMember {
-                    member: "force_ref",
-                    vr: Var::F_1_ref.vr(),
-                },
-                TerminalMember {
-                    member: "dw_dF_1",
-                    vr: Var::dw_dF_11.vr(),
-                },
-                TerminalMember {
-                    member: "dw_dF_2",
-                    vr: Var::dw_dF_12.vr(),
-                },
-            ],
-        },
-        Terminal {
-            name: "contact_2",
-            kind: fmu_shared::terminal::CONTACT,
-            description: "Wheel 2 on the surface: connect to a Track or Road contact_2",
-            members: &[
-                TerminalMember {
-                    member: "position",
-                    vr: Var::x_2.vr(),
-                },
-                TerminalMember {
-                    member: "force",
-                    vr: Var::F_2.vr(),
-                },
-                TerminalMember {
-                    member: "surface",
-                    vr: Var::y_2.vr(),
-                },
-                TerminalMember {
-                    member: "surface_ref",
-                    vr: Var::y_2_ref.vr(),
-                },
-                TerminalMember {
-                    member: "dF_dy_1",
-                    vr: Var::dF_dy_21.vr(),
-                },
-                TerminalMember {
-                    member: "dF_dy_2",
-                    vr: Var::dF_dy_22.vr(),
-                },
-                TerminalMember {
-                    member: "force_ref",
-                    vr: Var::F_2_ref.vr(),
-                },
-                TerminalMember {
-                    member: "dw_dF_1",
-                    vr: Var::dw_dF_21.vr(),
-                },
-                TerminalMember {
-                    member: "dw_dF_2",
-                    vr: Var::dw_dF_22.vr(),
-                },
-            ],
-        },
-        Terminal {
-            name: "travel",
-            kind: fmu_shared::terminal::TRAVEL,
-            description:
-                "The axles' speed along the line, for the surface's and the estimator's speed",
-            members: &[TerminalMember {
-                member: "speed",
-                vr: Var::axle_speed.vr(),
-            }],
-        },
-        Terminal {
-            name: "sensors",
-            kind: fmu_shared::terminal::SENSORS,
-            description: "The body's bounce acceleration and pitch rate, for the ProfileEstimator",
-            members: &[
-                TerminalMember {
-                    member: "acc_s",
-                    vr: Var::acc_s.vr(),
-                },
-                TerminalMember {
-                    member: "pitch_rate",
-                    vr: Var::pitch_rate.vr(),
-                },
-            ],
-        },
+        fmu_shared::terminal!(
+            "contact_1",
+            CONTACT,
+            "Wheel 1 on the surface: connect to a Track or Road contact_1",
+            {
+                position: Var::x_1,
+                force: Var::F_1,
+                surface: Var::y_1,
+                surface_ref: Var::y_1_ref,
+                dF_dy_1: Var::dF_dy_11,
+                dF_dy_2: Var::dF_dy_12,
+                force_ref: Var::F_1_ref,
+                dw_dF_1: Var::dw_dF_11,
+                dw_dF_2: Var::dw_dF_12,
+            }
+        ),
+        fmu_shared::terminal!(
+            "contact_2",
+            CONTACT,
+            "Wheel 2 on the surface: connect to a Track or Road contact_2",
+            {
+                position: Var::x_2,
+                force: Var::F_2,
+                surface: Var::y_2,
+                surface_ref: Var::y_2_ref,
+                dF_dy_1: Var::dF_dy_21,
+                dF_dy_2: Var::dF_dy_22,
+                force_ref: Var::F_2_ref,
+                dw_dF_1: Var::dw_dF_21,
+                dw_dF_2: Var::dw_dF_22,
+            }
+        ),
+        fmu_shared::terminal!(
+            "travel",
+            TRAVEL,
+            "The axles' speed along the line, for the surface's and the estimator's speed",
+            {
+                speed: Var::axle_speed,
+            }
+        ),
+        fmu_shared::terminal!(
+            "sensors",
+            SENSORS,
+            "The body's bounce acceleration and pitch rate, for the ProfileEstimator",
+            {
+                acc_s: Var::acc_s,
+                pitch_rate: Var::pitch_rate,
+            }
+        ),
     ];
 
     fn validate(values: &Values) -> Result<(), String> {

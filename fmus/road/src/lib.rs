@@ -7,9 +7,7 @@
 use std::path::Path;
 
 use driveby_core::profile::road::{Profile, RoadSpec};
-use fmu_export::{
-    export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, TerminalMember, Values, Variable,
-};
+use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, Values, Variable};
 
 fmu_export::variables! {
     /// The variables, in value-reference order.
@@ -93,45 +91,32 @@ impl Model for RoadFmu {
     const VARIABLES: &'static [Variable] = Var::TABLE;
 
     const TERMINALS: &'static [Terminal] = &[
-        Terminal {
-            name: "contact_1",
-            kind: fmu_shared::terminal::CONTACT,
-            description: "The road under wheel 1: connect to a HalfCar contact_1",
-            members: &[
-                TerminalMember {
-                    member: "position",
-                    vr: Var::x_1.vr(),
-                },
-                TerminalMember {
-                    member: "surface",
-                    vr: Var::y_1.vr(),
-                },
-            ],
-        },
-        Terminal {
-            name: "contact_2",
-            kind: fmu_shared::terminal::CONTACT,
-            description: "The road under wheel 2: connect to a HalfCar contact_2",
-            members: &[
-                TerminalMember {
-                    member: "position",
-                    vr: Var::x_2.vr(),
-                },
-                TerminalMember {
-                    member: "surface",
-                    vr: Var::y_2.vr(),
-                },
-            ],
-        },
-        Terminal {
-            name: "travel",
-            kind: fmu_shared::terminal::TRAVEL,
-            description: "The wheels' speed along the road",
-            members: &[TerminalMember {
-                member: "speed",
-                vr: Var::speed.vr(),
-            }],
-        },
+        fmu_shared::terminal!(
+            "contact_1",
+            CONTACT,
+            "The road under wheel 1: connect to a HalfCar contact_1",
+            {
+                position: Var::x_1,
+                surface: Var::y_1,
+            }
+        ),
+        fmu_shared::terminal!(
+            "contact_2",
+            CONTACT,
+            "The road under wheel 2: connect to a HalfCar contact_2",
+            {
+                position: Var::x_2,
+                surface: Var::y_2,
+            }
+        ),
+        fmu_shared::terminal!(
+            "travel",
+            TRAVEL,
+            "The wheels' speed along the road",
+            {
+                speed: Var::speed,
+            }
+        ),
     ];
 
     fn validate(values: &Values) -> Result<(), String> {

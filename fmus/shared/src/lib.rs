@@ -254,6 +254,26 @@ pub fn locate(file: &str, resources: Option<&Path>) -> PathBuf {
 /// The terminal kinds the FMUs share (terminalsAndIcons.xml): a tool that
 /// connects terminals of one kind by member name couples a vehicle to a
 /// track or road, or the estimator to the vehicle, in one step.
+/// A terminal of this FMU's variables: `terminal!("contact_1", CONTACT,
+/// "what it is", { position: Var::x_1, force: Var::F_1 })`, each member
+/// named once, as its peers name it, and bound to the variable's value
+/// reference.
+#[macro_export]
+macro_rules! terminal {
+    ($name:literal, $kind:ident, $description:expr, { $($member:ident: $var:expr),+ $(,)? }) => {
+        $crate::fmu_export::Terminal {
+            name: $name,
+            kind: $crate::terminal::$kind,
+            description: $description,
+            members: &[$($crate::fmu_export::TerminalMember {
+                member: stringify!($member),
+                vr: $var.vr(),
+            }),+],
+        }
+    };
+}
+
+/// The terminal kinds the FMUs share.
 pub mod terminal {
     /// One wheel's contact with the surface. Members: `position`, `force`,
     /// `surface` (the profile or rail displacement under the wheel), and

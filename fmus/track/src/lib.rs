@@ -16,9 +16,7 @@ use driveby_core::profile::road::Profile;
 use driveby_core::track::interface::{solve_contact, AffineMap};
 use driveby_core::track::rail::{RailState, TrackParams};
 use driveby_core::track::window::WindowedTrack;
-use fmu_export::{
-    export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, TerminalMember, Values, Variable,
-};
+use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, Values, Variable};
 use nalgebra::{Matrix2, Vector2};
 
 // Every input: the outputs that depend on them depend on all.
@@ -224,101 +222,46 @@ impl Model for TrackFmu {
     const AFFINE_INPUTS: &'static [(u32, f64)] = &[(Var::F_1.vr(), 1e5), (Var::F_2.vr(), 1e5)];
 
     const TERMINALS: &'static [Terminal] = &[
-        Terminal {
-            name: "contact_1",
-            kind: fmu_shared::terminal::CONTACT,
-            description: "The rail under wheel 1: connect to a HalfCar contact_1",
-            members: &[
-                TerminalMember {
-                    member: "position",
-                    vr: Var::x_1.vr(),
-                },
-                TerminalMember {
-                    member: "force",
-                    vr: Var::F_1.vr(),
-                },
-                TerminalMember {
-                    member: "surface",
-                    vr: Var::w_1.vr(),
-                },
-                TerminalMember {
-                    member: "surface_ref",
-                    vr: Var::y_1_ref.vr(),
-                },
-                TerminalMember {
-                    member: "dF_dy_1",
-                    vr: Var::dF_dy_11.vr(),
-                },
-                TerminalMember {
-                    member: "dF_dy_2",
-                    vr: Var::dF_dy_12.vr(),
-                },
-                TerminalMember {
-                    member: "force_ref",
-                    vr: Var::F_1_ref.vr(),
-                },
-                TerminalMember {
-                    member: "dw_dF_1",
-                    vr: Var::dw_dF_11.vr(),
-                },
-                TerminalMember {
-                    member: "dw_dF_2",
-                    vr: Var::dw_dF_12.vr(),
-                },
-            ],
-        },
-        Terminal {
-            name: "contact_2",
-            kind: fmu_shared::terminal::CONTACT,
-            description: "The rail under wheel 2: connect to a HalfCar contact_2",
-            members: &[
-                TerminalMember {
-                    member: "position",
-                    vr: Var::x_2.vr(),
-                },
-                TerminalMember {
-                    member: "force",
-                    vr: Var::F_2.vr(),
-                },
-                TerminalMember {
-                    member: "surface",
-                    vr: Var::w_2.vr(),
-                },
-                TerminalMember {
-                    member: "surface_ref",
-                    vr: Var::y_2_ref.vr(),
-                },
-                TerminalMember {
-                    member: "dF_dy_1",
-                    vr: Var::dF_dy_21.vr(),
-                },
-                TerminalMember {
-                    member: "dF_dy_2",
-                    vr: Var::dF_dy_22.vr(),
-                },
-                TerminalMember {
-                    member: "force_ref",
-                    vr: Var::F_2_ref.vr(),
-                },
-                TerminalMember {
-                    member: "dw_dF_1",
-                    vr: Var::dw_dF_21.vr(),
-                },
-                TerminalMember {
-                    member: "dw_dF_2",
-                    vr: Var::dw_dF_22.vr(),
-                },
-            ],
-        },
-        Terminal {
-            name: "travel",
-            kind: fmu_shared::terminal::TRAVEL,
-            description: "The wheels' speed along the rail",
-            members: &[TerminalMember {
-                member: "speed",
-                vr: Var::speed.vr(),
-            }],
-        },
+        fmu_shared::terminal!(
+            "contact_1",
+            CONTACT,
+            "The rail under wheel 1: connect to a HalfCar contact_1",
+            {
+                position: Var::x_1,
+                force: Var::F_1,
+                surface: Var::w_1,
+                surface_ref: Var::y_1_ref,
+                dF_dy_1: Var::dF_dy_11,
+                dF_dy_2: Var::dF_dy_12,
+                force_ref: Var::F_1_ref,
+                dw_dF_1: Var::dw_dF_11,
+                dw_dF_2: Var::dw_dF_12,
+            }
+        ),
+        fmu_shared::terminal!(
+            "contact_2",
+            CONTACT,
+            "The rail under wheel 2: connect to a HalfCar contact_2",
+            {
+                position: Var::x_2,
+                force: Var::F_2,
+                surface: Var::w_2,
+                surface_ref: Var::y_2_ref,
+                dF_dy_1: Var::dF_dy_21,
+                dF_dy_2: Var::dF_dy_22,
+                force_ref: Var::F_2_ref,
+                dw_dF_1: Var::dw_dF_21,
+                dw_dF_2: Var::dw_dF_22,
+            }
+        ),
+        fmu_shared::terminal!(
+            "travel",
+            TRAVEL,
+            "The wheels' speed along the rail",
+            {
+                speed: Var::speed,
+            }
+        ),
     ];
 
     fn validate(values: &Values) -> Result<(), String> {
