@@ -15,10 +15,7 @@ use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile, Truth};
 use driveby_core::HalfCarParams;
 
 fn out(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("driveby-batch-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::fresh_dir("batch", name)
 }
 
 /// A 2 s pass at 20 m/s over road `seed`, noisy sensors, speed column.

@@ -17,10 +17,7 @@ use driveby_core::HalfCarParams;
 use measured::record;
 
 fn out(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("driveby-calibrate-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::fresh_dir("calibrate", name)
 }
 
 /// Table 1's road vehicle with a 5 % payload and worn suspension and tyres.

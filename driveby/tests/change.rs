@@ -15,10 +15,7 @@ const DX: f64 = 0.02;
 const NOISE: f64 = 3e-5;
 
 fn out(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("driveby-change-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::fresh_dir("change", name)
 }
 
 /// A survey profile of 200 m of class 6 geometry read by an odometer with

@@ -7,10 +7,7 @@ use common::driveby;
 use std::path::{Path, PathBuf};
 
 fn out(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("driveby-condition-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::fresh_dir("condition", name)
 }
 
 fn ok(o: std::process::Output) {

@@ -17,10 +17,7 @@ use driveby_core::signal::band::{band_error, BAND};
 use measured::record;
 
 fn out(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("driveby-recorded-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::fresh_dir("recorded", name)
 }
 
 fn options(noise: (f64, f64)) -> Options {
@@ -555,17 +552,7 @@ fn write_track_ride(
     let sensors = Sensors::noisy_biased(5);
     let m = sensors.measure(&truth, 1e-3).unwrap();
     let k0 = (cut / 1e-3_f64).round() as usize;
-    let mut s = String::from("time,acc_s,pitch_rate,position\n");
-    for k in k0..m.t.len() {
-        s += &format!(
-            "{},{},{},{}\n",
-            m.t[k] - m.t[k0],
-            m.acc_s[k],
-            m.pitch_rate[k],
-            m.x_front[k]
-        );
-    }
-    std::fs::write(path, s).unwrap();
+    std::fs::write(path, common::recorder_csv(&m, k0, |x| x)).unwrap();
     geometry
 }
 

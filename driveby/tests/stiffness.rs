@@ -18,10 +18,7 @@ use driveby_core::vehicle::halfcar::HalfCarParams;
 use measured::record;
 
 fn out(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("driveby-stiffness-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::fresh_dir("stiffness", name)
 }
 
 /// The paper's track vehicle with its body mass set for a mean axle load

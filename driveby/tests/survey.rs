@@ -28,10 +28,7 @@ const ODOMETERS: [(f64, f64); 8] = [
 ];
 
 fn out(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("driveby-survey-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::fresh_dir("survey", name)
 }
 
 fn road() -> Profile {
@@ -292,18 +289,12 @@ fn write_ride_odometer(
     .unwrap();
     let m = Sensors::noisy_biased(seed).measure(&truth, DT).unwrap();
     let k0 = (cut / DT).round() as usize;
-    let mut s = String::from("time,acc_s,pitch_rate,position\n");
-    for k in k0..m.t.len() {
-        s += &format!(
-            "{},{},{},{}\n",
-            m.t[k] - m.t[k0],
-            m.acc_s[k],
-            m.pitch_rate[k],
-            (m.x_front[k] - offset) / scale
-        );
-    }
     let path = dir.join(name);
-    std::fs::write(&path, s).unwrap();
+    std::fs::write(
+        &path,
+        common::recorder_csv(&m, k0, |x| (x - offset) / scale),
+    )
+    .unwrap();
     path
 }
 

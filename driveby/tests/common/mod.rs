@@ -25,3 +25,35 @@ pub fn driveby_quiet<S: AsRef<OsStr>>(args: &[S], out: &Path) -> Output {
         .output()
         .unwrap()
 }
+
+/// A fresh, empty folder for the test `name` of the test file `file` (the
+/// process id in its name, so concurrent runs do not meet).
+pub fn fresh_dir(file: &str, name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("driveby-{file}-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A recorder's CSV of the samples `m` from `k0` on, as a logger that
+/// started there writes it: time from 0, the position as `odometer` reads
+/// the true one.
+pub fn recorder_csv(
+    m: &driveby_core::vehicle::sensors::Measured,
+    k0: usize,
+    odometer: impl Fn(f64) -> f64,
+) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::from("time,acc_s,pitch_rate,position\n");
+    for k in k0..m.t.len() {
+        let _ = writeln!(
+            s,
+            "{},{},{},{}",
+            m.t[k] - m.t[k0],
+            m.acc_s[k],
+            m.pitch_rate[k],
+            odometer(m.x_front[k])
+        );
+    }
+    s
+}
