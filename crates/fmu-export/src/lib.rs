@@ -110,13 +110,42 @@ macro_rules! variables {
 /// let mut v = Values::from_table(Var::TABLE);
 /// set_outputs!(v, Var::b => 1.0, Var::a => 2.0);
 /// ```
+///
+/// Nor does it write a variable that is not a Float64 output:
+///
+/// ```compile_fail
+/// use fmu_export::{set_outputs, variables, Values, Variable};
+/// variables! {
+///     pub enum Var {
+///         time = Variable::TIME,
+///         k = Variable::parameter("k", 1.0, Some("N/m"), "Stiffness"),
+///     }
+/// }
+/// let mut v = Values::from_table(Var::TABLE);
+/// set_outputs!(v, Var::k => 2.0);
+/// ```
 #[macro_export]
 macro_rules! set_outputs {
-    ($values:expr, $($var:expr => $x:expr),+ $(,)?) => {{
-        const VRS: &[u32] = &[$($var.vr()),+];
+    ($values:expr, $($table:ident :: $var:ident => $x:expr),+ $(,)?) => {{
+        const VRS: &[u32] = &[$($table::$var.vr()),+];
         const _: () = $crate::check_block(VRS);
+        const _: () = $crate::check_outputs(&[$(&$table::TABLE[$table::$var.vr() as usize]),+]);
         $values.set_f64s(VRS[0], &[$($x),+]);
     }};
+}
+
+/// Compile-time check of [`set_outputs!`]: each variable is a Float64
+/// output (a parameter or an input is the importer's to set).
+pub const fn check_outputs(vars: &[&Variable]) {
+    let mut i = 0;
+    while i < vars.len() {
+        assert!(
+            matches!(vars[i].causality, variables::Causality::Output)
+                && matches!(vars[i].kind, variables::Kind::Float64),
+            "set_outputs! writes Float64 outputs only"
+        );
+        i += 1;
+    }
 }
 
 /// Compile-time check of a block of value references: each the one after
