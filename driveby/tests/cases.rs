@@ -60,6 +60,19 @@ fn road_options() -> RoadOptions {
     }
 }
 
+/// The bar of an exact coupling against the monolithic solution: the two
+/// differ only in the order of their sums, which moves the last bits of
+/// each step, so 32 ulps a step over the run on the rail's displacement
+/// (not twice the last run: a reordered sum must not break it).
+fn round_off(run: &driveby::run::Run) -> f64 {
+    let wmax = run
+        .samples
+        .iter()
+        .flat_map(|s| s.y_true)
+        .fold(0.0, |m: f64, w| m.max(w.abs()));
+    32.0 * run.samples.len() as f64 * f64::EPSILON * wmax
+}
+
 fn track_options(coupling: Coupling, loss: f64) -> TrackOptions {
     TrackOptions {
         length: 140.0,
@@ -150,7 +163,7 @@ fn track_case_on_a_class_6_geometry_matches_the_monolithic_solver() {
     // reference from the core's spec: both must ride the same rail top.
     let mut t = track_options(Coupling::Iterate, 0.0);
     t.geometry_class = 6;
-    let (r, _) = cases::track(&options(), &t, &out("track-geometry")).unwrap();
+    let (r, run) = cases::track(&options(), &t, &out("track-geometry")).unwrap();
     let vs_monolithic = r.monolithic_distance_m[0].max(r.monolithic_distance_m[1]);
     let vs_rail = r.run.max_profile_error_m[0].max(r.run.max_profile_error_m[1]);
     eprintln!(
@@ -160,7 +173,11 @@ fn track_case_on_a_class_6_geometry_matches_the_monolithic_solver() {
     record("driveby_track_geometry_rail", sci(vs_rail, 2));
     // Measured 1.4e-14 m and 6.7e-10 m: with millimetres of geometry the
     // inverse's round-off is that of the road case, not the flat rail's 5e-13 m.
-    assert!(vs_monolithic <= 3e-14, "{vs_monolithic:e}");
+    // The iteration stops within its tolerance, the rest is round-off.
+    assert!(
+        vs_monolithic <= t.tolerance + round_off(&run),
+        "{vs_monolithic:e}"
+    );
     assert!(vs_rail <= 1.5e-9, "{vs_rail:e}");
 
     // The same geometry as a measured file (`--geometry-file`): written
@@ -193,7 +210,7 @@ fn track_case_on_a_class_6_geometry_matches_the_monolithic_solver() {
 fn jacobian_coupling_is_monolithic_in_one_pass() {
     // The units exchange their interface Jacobians once per point and each
     // solves the same 2x2 contact problem: exact for these linear units.
-    let (s, _) = cases::track(
+    let (s, run) = cases::track(
         &options(),
         &track_options(Coupling::Jacobian, 0.0),
         &out("track-jacobian"),
@@ -206,7 +223,7 @@ fn jacobian_coupling_is_monolithic_in_one_pass() {
     );
     record("driveby_track_Jacobian", sci(d, 2));
     // Measured 3.4e-16 m (iterating to 1e-15 m gives 2.7e-15 m).
-    assert!(d <= 7e-16, "{d:e}");
+    assert!(d <= round_off(&run), "{d:e}");
     assert_eq!(s.coupling.max_passes, 1);
 }
 
