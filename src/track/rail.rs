@@ -19,6 +19,7 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use super::beam::{element_matrices, hermite};
 use crate::numerics::banded::{BandCholesky, BandedError, FullRowPair3, SymBand};
 use crate::numerics::invalid::Invalid;
 use crate::numerics::newmark::{Constants, Newmark, NewmarkError};
@@ -390,15 +391,9 @@ impl Track {
         let le = self.element_length;
         let e = ((x / le).floor() as usize).min(self.n_elements - 1);
         let xi = (x - e as f64 * le) / le;
-        let (x2, x3) = (xi * xi, xi * xi * xi);
         Ok(Contact {
             dof: 2 * e,
-            shape: [
-                1.0 - 3.0 * x2 + 2.0 * x3,
-                le * (xi - 2.0 * x2 + x3),
-                3.0 * x2 - 2.0 * x3,
-                le * (x3 - x2),
-            ],
+            shape: hermite(xi, le),
         })
     }
 
@@ -693,25 +688,4 @@ fn dot_range(a: &[f64], b: &[f64], start: usize, end: usize) -> f64 {
 
 fn dot_from(a: &[f64], b: &[f64], start: usize) -> f64 {
     a[start..].iter().zip(&b[start..]).map(|(x, y)| x * y).sum()
-}
-
-/// Consistent mass and stiffness matrices of an Euler–Bernoulli beam
-/// element of length `l` (DOFs w_i, θ_i, w_j, θ_j).
-fn element_matrices(ei: f64, rho_a: f64, l: f64) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
-    let m = rho_a * l / 420.0;
-    let k = ei / (l * l * l);
-    let (l2, l1) = (l * l, l);
-    let mass = [
-        [156.0 * m, 22.0 * l1 * m, 54.0 * m, -13.0 * l1 * m],
-        [22.0 * l1 * m, 4.0 * l2 * m, 13.0 * l1 * m, -3.0 * l2 * m],
-        [54.0 * m, 13.0 * l1 * m, 156.0 * m, -22.0 * l1 * m],
-        [-13.0 * l1 * m, -3.0 * l2 * m, -22.0 * l1 * m, 4.0 * l2 * m],
-    ];
-    let stiff = [
-        [12.0 * k, 6.0 * l1 * k, -12.0 * k, 6.0 * l1 * k],
-        [6.0 * l1 * k, 4.0 * l2 * k, -6.0 * l1 * k, 2.0 * l2 * k],
-        [-12.0 * k, -6.0 * l1 * k, 12.0 * k, -6.0 * l1 * k],
-        [6.0 * l1 * k, 2.0 * l2 * k, -6.0 * l1 * k, 4.0 * l2 * k],
-    ];
-    (mass, stiff)
 }

@@ -1,0 +1,596 @@
+//! A bridge under the wheels: an Euler–Bernoulli beam on point supports,
+//! simply supported over one span or continuous over several, with rigid
+//! ground before and after it (a load off the bridge deflects nothing).
+//!
+//! The beam is meshed with the rail's Hermite elements (consistent mass),
+//! the supports pin the deflection of their nodes, and a local damage is a
+//! loss of EI over the elements whose middle lies in [start, end]. The
+//! motion is integrated in the beam's modal coordinates: the generalised
+//! eigenproblem K φ = ω² M φ of the constrained mesh gives mass-normalised
+//! modes, and each mode is a damped oscillator stepped by Newmark-β. With
+//! every mode kept this is the direct FE solution (Rayleigh damping is
+//! diagonal in the modes, Newmark is linear), at O(modes × loads) a step
+//! instead of a banded solve, and each mode's damping ratio is explicit:
+//! Rayleigh's from two given ratios, ζ_n = α / (2 ω_n) + β ω_n / 2.
+//!
+//! The contact interface is the rail's: [`Bridge::prepare`] solves what
+//! does not depend on the load magnitudes (the free response and the
+//! compliance between the load points), [`Bridge::deflections`] gives the
+//! deflection under the loads for any forces, [`Bridge::commit`] accepts
+//! the step.
+
+use nalgebra::{DMatrix, SymmetricEigen};
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use super::beam::{element_matrices, hermite};
+use crate::numerics::invalid::Invalid;
+use crate::numerics::newmark::{Constants, Newmark, NewmarkError};
+
+/// Errors of the bridge model.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum BridgeError {
+    /// A parameter broke its rule.
+    #[error("bridge parameter {0}")]
+    Parameter(Invalid),
+    /// A load position or magnitude is NaN or infinite.
+    #[error("bridge input {name} = {value} is not finite")]
+    Input {
+        /// The input's name.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// Forces given for a different number of loads than were prepared.
+    #[error("{got} forces given for {expected} prepared load positions")]
+    LoadCount {
+        /// Loads prepared.
+        expected: usize,
+        /// Forces given.
+        got: usize,
+    },
+    /// `commit` or `deflections` before `prepare`.
+    #[error("no step prepared")]
+    NotPrepared,
+    /// The mesh's mass matrix is not positive definite (cannot happen for
+    /// valid parameters; kept rather than a panic).
+    #[error("the bridge's mass matrix is not positive definite")]
+    Mass,
+    /// Bad γ or step size.
+    #[error(transparent)]
+    Newmark(#[from] NewmarkError),
+}
+
+fn invalid(name: &'static str, value: f64, rule: &'static str) -> BridgeError {
+    BridgeError::Parameter(Invalid { name, value, rule })
+}
+
+/// The most spans a bridge may have.
+pub const MAX_SPANS: usize = 4;
+
+/// A bridge's properties. Lengths in m along the line; serde names follow
+/// the FMU's variables.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BridgeParams {
+    /// Position of the first support on the line, m: the approach lies
+    /// before it.
+    pub start: f64,
+    /// The spans' lengths, m; a span of 0 and the ones after it are absent.
+    pub spans: [f64; MAX_SPANS],
+    /// Bending stiffness EI, N m².
+    #[serde(rename = "EI")]
+    pub ei: f64,
+    /// Mass per length, kg/m.
+    pub mass: f64,
+    /// Damping ratios of the first two modes (Rayleigh damping through
+    /// both; with one span of one mode only, the first ratio for all).
+    pub damping: [f64; 2],
+    /// Beam elements per span.
+    pub elements_per_span: usize,
+    /// Damage: the fraction of EI lost over [damage_start, damage_end].
+    pub damage_loss: f64,
+    /// Damage zone start, m along the line.
+    pub damage_start: f64,
+    /// Damage zone end, m along the line.
+    pub damage_end: f64,
+}
+
+impl Default for BridgeParams {
+    /// A 20 m simply supported concrete deck: EI 2.55e10 N m², 12.5 t/m
+    /// (first frequency 5.6 Hz), 2 % damping, 40 elements, 20 m of approach.
+    fn default() -> Self {
+        Self {
+            start: 20.0,
+            spans: [20.0, 0.0, 0.0, 0.0],
+            ei: 2.55e10,
+            mass: 12_500.0,
+            damping: [0.02, 0.02],
+            elements_per_span: 40,
+            damage_loss: 0.0,
+            damage_start: 0.0,
+            damage_end: 0.0,
+        }
+    }
+}
+
+impl BridgeParams {
+    /// The spans present.
+    pub fn span_lengths(&self) -> &[f64] {
+        let n = self.spans.iter().take_while(|&&l| l > 0.0).count();
+        &self.spans[..n]
+    }
+
+    /// Where the bridge ends on the line, m.
+    pub fn end(&self) -> f64 {
+        self.start + self.span_lengths().iter().sum::<f64>()
+    }
+
+    /// Checks every parameter.
+    pub fn validate(&self) -> Result<(), BridgeError> {
+        let finite_positive = |name, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(invalid(name, v, "finite and > 0"))
+            }
+        };
+        if !self.start.is_finite() {
+            return Err(invalid("start", self.start, "finite"));
+        }
+        let present = self.span_lengths().len();
+        if present == 0 {
+            return Err(invalid("span_1", self.spans[0], "finite and > 0"));
+        }
+        const NAMES: [&str; MAX_SPANS] = ["span_1", "span_2", "span_3", "span_4"];
+        for (i, &l) in self.spans.iter().enumerate() {
+            let rule_ok = if i < present { l.is_finite() } else { l == 0.0 };
+            if !rule_ok {
+                return Err(invalid(
+                    NAMES[i],
+                    l,
+                    "finite and > 0, and 0 after the first span of 0",
+                ));
+            }
+        }
+        finite_positive("EI", self.ei)?;
+        finite_positive("mass", self.mass)?;
+        for (name, z) in [("zeta_1", self.damping[0]), ("zeta_2", self.damping[1])] {
+            if !(z.is_finite() && (0.0..1.0).contains(&z)) {
+                return Err(invalid(name, z, "finite and in [0, 1)"));
+            }
+        }
+        if !(1..=1000).contains(&self.elements_per_span) {
+            return Err(invalid(
+                "elements_per_span",
+                self.elements_per_span as f64,
+                "between 1 and 1000",
+            ));
+        }
+        if !(self.damage_loss.is_finite() && (0.0..1.0).contains(&self.damage_loss)) {
+            return Err(invalid("damage_loss", self.damage_loss, "in [0, 1)"));
+        }
+        if !(self.damage_start.is_finite()
+            && self.damage_end.is_finite()
+            && self.damage_end >= self.damage_start)
+        {
+            return Err(invalid(
+                "damage_end",
+                self.damage_end,
+                "finite and at least damage_start",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Where a load meets the bridge: the element's first node and the four
+/// Hermite shape values there, or nothing on the approach and the exit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Contact {
+    node: usize,
+    shape: [f64; 4],
+}
+
+/// The step being solved.
+#[derive(Debug, Clone, Default)]
+struct Prepared {
+    ready: bool,
+    consts: Option<Constants>,
+    // Per mode: the load-free increment and 1 / k̄.
+    free: Vec<f64>,
+    flexibility: Vec<f64>,
+    // Per load and mode: the mode's shape at the load.
+    shapes: Vec<Vec<f64>>,
+    z0: Vec<f64>,
+    compliance: Vec<f64>,
+}
+
+/// The bridge with its committed state, in modal coordinates.
+#[derive(Debug, Clone)]
+pub struct Bridge {
+    params: BridgeParams,
+    newmark: Newmark,
+    // Node positions along the line.
+    nodes: Vec<f64>,
+    // Mass-normalised modes at every DOF (w, θ per node; supports' w 0),
+    // mode-major: modes[n * dofs + i].
+    modes: Vec<f64>,
+    omega: Vec<f64>,
+    zeta: Vec<f64>,
+    // Modal displacement, velocity, acceleration.
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    qdd: Vec<f64>,
+    prepared: Option<Prepared>,
+}
+
+impl Bridge {
+    /// Meshes the bridge and finds its modes; at rest and unloaded.
+    pub fn new(params: BridgeParams, gamma: f64) -> Result<Self, BridgeError> {
+        params.validate()?;
+        let newmark = Newmark::new(gamma)?;
+        let mut nodes = vec![params.start];
+        let mut supports = vec![0usize];
+        for &l in params.span_lengths() {
+            let x0 = *nodes.last().expect("the first node");
+            let per = params.elements_per_span;
+            for e in 1..=per {
+                nodes.push(x0 + l * e as f64 / per as f64);
+            }
+            supports.push(nodes.len() - 1);
+        }
+        let dofs = 2 * nodes.len();
+        let mut k = DMatrix::<f64>::zeros(dofs, dofs);
+        let mut m = DMatrix::<f64>::zeros(dofs, dofs);
+        for e in 0..nodes.len() - 1 {
+            let (a, b) = (nodes[e], nodes[e + 1]);
+            let middle = 0.5 * (a + b);
+            let damaged = params.damage_loss > 0.0
+                && (params.damage_start..=params.damage_end).contains(&middle);
+            let ei = params.ei
+                * if damaged {
+                    1.0 - params.damage_loss
+                } else {
+                    1.0
+                };
+            let (me, ke) = element_matrices(ei, params.mass, b - a);
+            for i in 0..4 {
+                for j in 0..4 {
+                    m[(2 * e + i, 2 * e + j)] += me[i][j];
+                    k[(2 * e + i, 2 * e + j)] += ke[i][j];
+                }
+            }
+        }
+        // The free DOFs: all but the supports' deflections.
+        let free: Vec<usize> = (0..dofs)
+            .filter(|i| !(i % 2 == 0 && supports.contains(&(i / 2))))
+            .collect();
+        let nf = free.len();
+        let kf = DMatrix::from_fn(nf, nf, |i, j| k[(free[i], free[j])]);
+        let mf = DMatrix::from_fn(nf, nf, |i, j| m[(free[i], free[j])]);
+        // K φ = ω² M φ through M = L Lᵀ: (L⁻¹ K L⁻ᵀ) y = ω² y, φ = L⁻ᵀ y.
+        let l = mf.cholesky().ok_or(BridgeError::Mass)?.l();
+        let l_inv = l.clone().try_inverse().ok_or(BridgeError::Mass)?;
+        let a = &l_inv * kf * l_inv.transpose();
+        let eig = SymmetricEigen::new(0.5 * (&a + a.transpose()));
+        let mut order: Vec<usize> = (0..nf).collect();
+        order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+        let phi_free = l_inv.transpose() * &eig.eigenvectors;
+        let mut modes = vec![0.0; nf * dofs];
+        let mut omega = Vec::with_capacity(nf);
+        for (n, &col) in order.iter().enumerate() {
+            omega.push(eig.eigenvalues[col].max(0.0).sqrt());
+            for (r, &dof) in free.iter().enumerate() {
+                modes[n * dofs + dof] = phi_free[(r, col)];
+            }
+        }
+        let zeta = rayleigh_ratios(&omega, params.damping);
+        Ok(Self {
+            params,
+            newmark,
+            nodes,
+            q: vec![0.0; nf],
+            qd: vec![0.0; nf],
+            qdd: vec![0.0; nf],
+            modes,
+            omega,
+            zeta,
+            prepared: None,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &BridgeParams {
+        &self.params
+    }
+
+    /// The natural circular frequencies, rad/s, ascending.
+    pub fn omegas(&self) -> &[f64] {
+        &self.omega
+    }
+
+    /// The damping ratio of each mode.
+    pub fn damping_ratios(&self) -> &[f64] {
+        &self.zeta
+    }
+
+    fn dofs(&self) -> usize {
+        2 * self.nodes.len()
+    }
+
+    fn contact(&self, x: f64) -> Option<Contact> {
+        let (first, last) = (self.nodes[0], *self.nodes.last()?);
+        if !(first..=last).contains(&x) {
+            return None;
+        }
+        let e = self
+            .nodes
+            .partition_point(|&n| n <= x)
+            .clamp(1, self.nodes.len() - 1)
+            - 1;
+        let le = self.nodes[e + 1] - self.nodes[e];
+        let xi = (x - self.nodes[e]) / le;
+        Some(Contact {
+            node: e,
+            shape: hermite(xi, le),
+        })
+    }
+
+    /// Mode `n`'s shape at `x` (0 off the bridge).
+    pub fn mode_shape(&self, n: usize, x: f64) -> f64 {
+        let Some(c) = self.contact(x) else {
+            return 0.0;
+        };
+        let at = n * self.dofs() + 2 * c.node;
+        c.shape
+            .iter()
+            .zip(&self.modes[at..at + 4])
+            .map(|(s, p)| s * p)
+            .sum()
+    }
+
+    fn sum_modes(&self, x: f64, coords: &[f64]) -> f64 {
+        (0..self.omega.len())
+            .map(|n| self.mode_shape(n, x) * coords[n])
+            .sum()
+    }
+
+    /// Committed deflection at `x`, m (upward positive; 0 off the bridge).
+    pub fn deflection_at(&self, x: f64) -> f64 {
+        self.sum_modes(x, &self.q)
+    }
+
+    /// Committed vertical velocity at `x`, m/s.
+    pub fn velocity_at(&self, x: f64) -> f64 {
+        self.sum_modes(x, &self.qd)
+    }
+
+    /// Committed vertical acceleration at `x`, m/s².
+    pub fn acceleration_at(&self, x: f64) -> f64 {
+        self.sum_modes(x, &self.qdd)
+    }
+
+    /// Prepares the step to t + `dt` (or, with `dt = None`, the static
+    /// problem) with loads at `positions`: after this,
+    /// [`Self::deflections`] and [`Self::commit`] take the load magnitudes.
+    pub fn prepare(&mut self, dt: Option<f64>, positions: &[f64]) -> Result<(), BridgeError> {
+        if let Some(x) = positions.iter().find(|x| !x.is_finite()) {
+            return Err(BridgeError::Input {
+                name: "position",
+                value: *x,
+            });
+        }
+        let consts = dt.map(|dt| self.newmark.constants(dt)).transpose()?;
+        let mut p = self.prepared.take().unwrap_or_default();
+        let nm = self.omega.len();
+        p.free.clear();
+        p.flexibility.clear();
+        for n in 0..nm {
+            let (w, z) = (self.omega[n], self.zeta[n]);
+            let (k, c) = (w * w, 2.0 * z * w);
+            // Increment form, as the rail: k̄ Δq = p − k q + (a2 q̇ + a3 q̈) + c (a4 q̇ + a5 q̈).
+            let (k_eff, history) = match &consts {
+                None => (k, -k * self.q[n]),
+                Some(cs) => (
+                    k + cs.a0 + cs.a1 * c,
+                    -k * self.q[n]
+                        + cs.inertia_increment_history(self.qd[n], self.qdd[n])
+                        + c * cs.damping_increment_history(self.qd[n], self.qdd[n]),
+                ),
+            };
+            p.flexibility.push(1.0 / k_eff);
+            p.free.push(history / k_eff);
+        }
+        let m = positions.len();
+        p.shapes.resize_with(m, Vec::new);
+        for (shape, &x) in p.shapes.iter_mut().zip(positions) {
+            shape.clear();
+            shape.extend((0..nm).map(|n| self.mode_shape(n, x)));
+        }
+        // A downward force F on the load point is a modal force −F φ_n(x).
+        p.z0.clear();
+        for (i, &x) in positions.iter().enumerate() {
+            let moved: f64 = (0..nm).map(|n| p.shapes[i][n] * p.free[n]).sum();
+            p.z0.push(self.deflection_at(x) + moved);
+        }
+        p.compliance.clear();
+        p.compliance.resize(m * m, 0.0);
+        for i in 0..m {
+            for j in 0..=i {
+                let h: f64 = (0..nm)
+                    .map(|n| p.shapes[i][n] * p.shapes[j][n] * p.flexibility[n])
+                    .sum();
+                p.compliance[i * m + j] = h;
+                p.compliance[j * m + i] = h;
+            }
+        }
+        p.consts = consts;
+        p.ready = true;
+        self.prepared = Some(p);
+        Ok(())
+    }
+
+    fn checked(&self, forces: &[f64]) -> Result<&Prepared, BridgeError> {
+        let p = self
+            .prepared
+            .as_ref()
+            .filter(|p| p.ready)
+            .ok_or(BridgeError::NotPrepared)?;
+        if forces.len() != p.shapes.len() {
+            return Err(BridgeError::LoadCount {
+                expected: p.shapes.len(),
+                got: forces.len(),
+            });
+        }
+        if let Some(f) = forces.iter().find(|f| !f.is_finite()) {
+            return Err(BridgeError::Input {
+                name: "force",
+                value: *f,
+            });
+        }
+        Ok(p)
+    }
+
+    /// Deflection under each prepared load for the forces `forces`
+    /// (downward positive): w_i = z0_i − Σ_j H_ij F_j.
+    pub fn deflections(&self, forces: &[f64]) -> Result<Vec<f64>, BridgeError> {
+        let p = self.checked(forces)?;
+        let m = forces.len();
+        Ok((0..m)
+            .map(|i| {
+                p.z0[i]
+                    - (0..m)
+                        .map(|j| p.compliance[i * m + j] * forces[j])
+                        .sum::<f64>()
+            })
+            .collect())
+    }
+
+    /// The prepared step's deflection under load i with all forces zero,
+    /// and the compliance H_ij between load points (m/N).
+    pub fn free_deflection_and_compliance(&self) -> Option<(&[f64], &[f64])> {
+        self.prepared
+            .as_ref()
+            .filter(|p| p.ready)
+            .map(|p| (p.z0.as_slice(), p.compliance.as_slice()))
+    }
+
+    /// Accepts the prepared step with the forces `forces`.
+    pub fn commit(&mut self, forces: &[f64]) -> Result<(), BridgeError> {
+        self.checked(forces)?;
+        let mut p = self.prepared.take().expect("checked above");
+        for n in 0..self.omega.len() {
+            let load: f64 = forces.iter().zip(&p.shapes).map(|(f, s)| f * s[n]).sum();
+            let dq = p.free[n] - load * p.flexibility[n];
+            match &p.consts {
+                None => {
+                    self.q[n] += dq;
+                    self.qd[n] = 0.0;
+                    self.qdd[n] = 0.0;
+                }
+                Some(c) => c.advance(dq, &mut self.q[n], &mut self.qd[n], &mut self.qdd[n]),
+            }
+        }
+        p.ready = false;
+        self.prepared = Some(p);
+        Ok(())
+    }
+
+    /// Puts the bridge at rest in static equilibrium under the loads.
+    pub fn rest_under(&mut self, positions: &[f64], forces: &[f64]) -> Result<(), BridgeError> {
+        self.prepare(None, positions)?;
+        self.commit(forces)
+    }
+
+    /// Prepares, reads the deflections and commits one step with known
+    /// loads; returns the deflection under each load.
+    pub fn step(
+        &mut self,
+        dt: f64,
+        positions: &[f64],
+        forces: &[f64],
+    ) -> Result<Vec<f64>, BridgeError> {
+        self.prepare(Some(dt), positions)?;
+        let w = self.deflections(forces)?;
+        self.commit(forces)?;
+        Ok(w)
+    }
+}
+
+/// Each mode's ratio under Rayleigh damping C = α M + β K fitted to the
+/// first two modes' ratios: ζ_n = α / (2 ω_n) + β ω_n / 2.
+fn rayleigh_ratios(omega: &[f64], zeta: [f64; 2]) -> Vec<f64> {
+    let (w1, w2) = match omega {
+        [w1, w2, ..] if w2 > w1 => (*w1, *w2),
+        _ => return vec![zeta[0]; omega.len()],
+    };
+    let d = w2 * w2 - w1 * w1;
+    let alpha = 2.0 * w1 * w2 * (zeta[0] * w2 - zeta[1] * w1) / d;
+    let beta = 2.0 * (zeta[1] * w2 - zeta[0] * w1) / d;
+    omega
+        .iter()
+        .map(|&w| alpha / (2.0 * w) + beta * w / 2.0)
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_parameters_are_typed_errors() {
+        let bad = |p: BridgeParams, name: &str| match Bridge::new(p, 0.5) {
+            Err(BridgeError::Parameter(i)) => assert_eq!(i.name, name),
+            other => panic!("{name}: {other:?}"),
+        };
+        let d = BridgeParams::default();
+        bad(BridgeParams { ei: -1.0, ..d }, "EI");
+        bad(
+            BridgeParams {
+                spans: [0.0; 4],
+                ..d
+            },
+            "span_1",
+        );
+        bad(
+            BridgeParams {
+                spans: [20.0, 0.0, 5.0, 0.0],
+                ..d
+            },
+            "span_3",
+        );
+        bad(
+            BridgeParams {
+                damping: [0.02, 1.5],
+                ..d
+            },
+            "zeta_2",
+        );
+        bad(
+            BridgeParams {
+                damage_loss: 1.0,
+                ..d
+            },
+            "damage_loss",
+        );
+        let mut b = Bridge::new(d, 0.5).unwrap();
+        assert!(matches!(b.commit(&[1.0]), Err(BridgeError::NotPrepared)));
+        b.prepare(Some(1e-3), &[30.0]).unwrap();
+        assert!(matches!(
+            b.commit(&[1.0, 2.0]),
+            Err(BridgeError::LoadCount { .. })
+        ));
+        assert!(matches!(
+            b.commit(&[f64::NAN]),
+            Err(BridgeError::Input { .. })
+        ));
+    }
+
+    #[test]
+    fn rayleigh_damping_gives_the_two_ratios_asked() {
+        let z = rayleigh_ratios(&[10.0, 40.0, 90.0], [0.02, 0.03]);
+        assert!((z[0] - 0.02).abs() < 1e-15 && (z[1] - 0.03).abs() < 1e-15);
+        assert!(z[2] > z[1]);
+    }
+}
