@@ -63,12 +63,14 @@ def test_terminals_of_a_kind_join_outputs_to_inputs():
                 pair = {ca[ta[key][member]], cb[tb[key][member]]}
                 assert pair == {"input", "output"}, (a, b, key, member, pair)
             joined.setdefault(key[0], set()).add((a, b, len(common)))
-    # HalfCar meets Track (9 members per contact) and Road (2), the
-    # estimator meets HalfCar on sensors and everyone on travel.
+    # HalfCar meets Track and Bridge (9 members per contact) and Road (2),
+    # the estimator meets HalfCar on sensors, and every other FMU meets it
+    # on travel.
     contact = joined["org.driveby.wheel-contact"]
     assert ("HalfCar", "Track", 9) in contact and ("HalfCar", "Road", 2) in contact, contact
+    assert ("HalfCar", "Bridge", 9) in contact, contact
     assert ("HalfCar", "ProfileEstimator", 2) in joined["org.driveby.body-sensors"]
-    assert len(joined["org.driveby.travel"]) == 3
+    assert len(joined["org.driveby.travel"]) == len(NAMES) - 1
 
 
 def test_fmutool_lists_the_terminals(tmp_path):

@@ -56,6 +56,16 @@ pub enum BridgeError {
     /// valid parameters; kept rather than a panic).
     #[error("the bridge's mass matrix is not positive definite")]
     Mass,
+    /// A saved state of another bridge, or not finite.
+    #[error(
+        "a bridge state of {got} numbers where this bridge's modes take {expected} finite ones"
+    )]
+    State {
+        /// Numbers given.
+        got: usize,
+        /// Numbers this bridge takes.
+        expected: usize,
+    },
     /// Bad γ or step size.
     #[error(transparent)]
     Newmark(#[from] NewmarkError),
@@ -494,6 +504,47 @@ impl Bridge {
         }
         p.ready = false;
         self.prepared = Some(p);
+        Ok(())
+    }
+
+    /// The pending step's deflection (m) and acceleration (m/s²) at `x`
+    /// for the prepared loads' forces `forces`, before [`Self::commit`]:
+    /// what sensors on the bridge read at the step's end.
+    pub fn pending_at(&self, x: f64, forces: &[f64]) -> Result<(f64, f64), BridgeError> {
+        let p = self.checked(forces)?;
+        let (mut w, mut a) = (0.0, 0.0);
+        for n in 0..self.omega.len() {
+            let load: f64 = forces.iter().zip(&p.shapes).map(|(f, s)| f * s[n]).sum();
+            let dq = p.free[n] - load * p.flexibility[n];
+            let shape = self.mode_shape(n, x);
+            w += shape * (self.q[n] + dq);
+            a += shape
+                * match &p.consts {
+                    None => 0.0,
+                    Some(c) => c.acceleration_from_increment(dq, self.qd[n], self.qdd[n]),
+                };
+        }
+        Ok((w, a))
+    }
+
+    /// The committed modal state: q, q̇, q̈ of every mode, one after the other.
+    pub fn state(&self) -> Vec<f64> {
+        [self.q.as_slice(), &self.qd, &self.qdd].concat()
+    }
+
+    /// Restores a state [`Self::state`] gave for a bridge of the same modes.
+    pub fn set_state(&mut self, state: &[f64]) -> Result<(), BridgeError> {
+        let n = self.omega.len();
+        if state.len() != 3 * n || !state.iter().all(|x| x.is_finite()) {
+            return Err(BridgeError::State {
+                got: state.len(),
+                expected: 3 * n,
+            });
+        }
+        self.q.copy_from_slice(&state[..n]);
+        self.qd.copy_from_slice(&state[n..2 * n]);
+        self.qdd.copy_from_slice(&state[2 * n..]);
+        self.prepared = None;
         Ok(())
     }
 

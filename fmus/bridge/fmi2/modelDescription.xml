@@ -1,0 +1,203 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Bridge" guid="{5b8e2c71-9a4d-4f63-8e1b-2d7c6a9f0e14}" description="Euler-Bernoulli bridge on point supports (one span or continuous), Rayleigh damping, a loss of EI, rigid ground before and after" generationTool="driveby fmu-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Bridge" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="m/N">
+      <BaseUnit kg="-1" s="2"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="N.m2">
+      <BaseUnit kg="1" m="3" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s"/>
+    </SimpleType>
+    <SimpleType name="Length">
+      <Real quantity="Length" unit="m"/>
+    </SimpleType>
+    <SimpleType name="Force">
+      <Real quantity="Force" unit="N"/>
+    </SimpleType>
+    <SimpleType name="Velocity">
+      <Real quantity="Velocity" unit="m/s"/>
+    </SimpleType>
+    <SimpleType name="Acceleration">
+      <Real quantity="Acceleration" unit="m/s2"/>
+    </SimpleType>
+    <SimpleType name="TranslationalSpringConstant">
+      <Real quantity="TranslationalSpringConstant" unit="N/m"/>
+    </SimpleType>
+    <SimpleType name="TranslationalCompliance">
+      <Real quantity="TranslationalCompliance" unit="m/N"/>
+    </SimpleType>
+    <SimpleType name="MassPerLength">
+      <Real quantity="MassPerLength" unit="kg/m"/>
+    </SimpleType>
+    <SimpleType name="BendingStiffness">
+      <Real quantity="BendingStiffness" unit="N.m2"/>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi3Error, with the reason"/>
+    <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
+      <Real declaredType="Time" unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="start" valueReference="1" description="Position of the first support on the line (the approach lies before it)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="span_1" valueReference="2" description="Length of the first span" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="span_2" valueReference="3" description="Length of the second span, continuous over the support (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="span_3" valueReference="4" description="Length of the third span (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="span_4" valueReference="5" description="Length of the fourth span (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="EI" valueReference="6" description="Bending stiffness of the deck" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="BendingStiffness" unit="N.m2" start="25500000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass" valueReference="7" description="Mass per length of the deck" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MassPerLength" unit="kg/m" start="12500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta_1" valueReference="8" description="Damping ratio of the first mode (Rayleigh damping through zeta_1 and zeta_2)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta_2" valueReference="9" description="Damping ratio of the second mode" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="damage_start" valueReference="10" description="Start of the damaged stretch, on the line" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damage_end" valueReference="11" description="End of the damaged stretch" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damage_loss" valueReference="12" description="Fraction of EI lost over the damaged stretch, [0, 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="elements_per_span" valueReference="13" description="Beam elements per span" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma" valueReference="14" description="Newmark gamma (beta = (0.5 + gamma)^2 / 4)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_1" valueReference="15" description="Position of load 1 (axle 1) on the line" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_2" valueReference="16" description="Position of load 2 (axle 2) on the line" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_1" valueReference="17" description="Load 1, down positive" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_2" valueReference="18" description="Load 2, down positive" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed" valueReference="19" description="Speed of the loads: while the inputs are held after a step, the positions are predicted to have moved on at it (0: held where they were)" causality="input" variability="continuous">
+      <Real declaredType="Velocity" unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dF_dy_11" valueReference="20" description="Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)" causality="input" variability="continuous">
+      <Real declaredType="TranslationalSpringConstant" unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dF_dy_12" valueReference="21" description="Vehicle's dF_1/dy_2" causality="input" variability="continuous">
+      <Real declaredType="TranslationalSpringConstant" unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dF_dy_21" valueReference="22" description="Vehicle's dF_2/dy_1" causality="input" variability="continuous">
+      <Real declaredType="TranslationalSpringConstant" unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dF_dy_22" valueReference="23" description="Vehicle's dF_2/dy_2" causality="input" variability="continuous">
+      <Real declaredType="TranslationalSpringConstant" unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_1_ref" valueReference="24" description="Vehicle's y_1_ref: its forces are F + dF_dy (y - y_ref)" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_2_ref" valueReference="25" description="Vehicle's y_2_ref" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_1" valueReference="26" description="Deflection under load 1, up positive (0 on the approach and the exit)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_2" valueReference="27" description="Deflection under load 2" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="dw_dF_11" valueReference="28" description="dw_1/dF_1 of the pending step" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="TranslationalCompliance" unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dw_dF_12" valueReference="29" description="dw_1/dF_2 of the pending step" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="TranslationalCompliance" unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dw_dF_21" valueReference="30" description="dw_2/dF_1 of the pending step" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="TranslationalCompliance" unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dw_dF_22" valueReference="31" description="dw_2/dF_2 of the pending step" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="TranslationalCompliance" unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_1_ref" valueReference="32" description="Load 1 that w_1, w_2 are for (the held one after a step): w(F) = w + dw_dF (F - F_ref)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_2_ref" valueReference="33" description="Load 2 that w_1, w_2 are for" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_mid" valueReference="34" description="Deflection at the first span's middle, up positive" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_mid" valueReference="35" description="Vertical acceleration at the first span's middle" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="27" dependencies="16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,359 @@
+//! Bridge FMU: an Euler–Bernoulli beam on point supports (one span, or
+//! continuous over up to four) with rigid ground before and after it,
+//! under two moving wheel loads. Its contact interface is the Track FMU's,
+//! so HalfCar couples to it the same way: `w_1`, `w_2` and their map
+//! `dw_dF`, `F_ref` out; the vehicle's `dF_dy`, `y_ref` in, so one exchange
+//! is exact. Besides, what sensors on the bridge would read: the first
+//! span's midspan deflection and acceleration.
+
+use driveby_core::track::bridge::{Bridge, BridgeParams, MAX_SPANS};
+use driveby_core::track::interface::{solve_contact, AffineMap};
+use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, Values, Variable};
+use nalgebra::{Matrix2, Vector2};
+
+// Every input: the outputs that depend on them depend on all.
+const INPUTS: &[u32] = &[
+    Var::x_1.vr(),
+    Var::x_2.vr(),
+    Var::F_1.vr(),
+    Var::F_2.vr(),
+    Var::speed.vr(),
+    Var::dF_dy_11.vr(),
+    Var::dF_dy_12.vr(),
+    Var::dF_dy_21.vr(),
+    Var::dF_dy_22.vr(),
+    Var::y_1_ref.vr(),
+    Var::y_2_ref.vr(),
+];
+
+fmu_export::variables! {
+    /// The variables, in value-reference order.
+    pub enum Var {
+        time = Variable::TIME,
+        start = Variable::parameter(
+            "start",
+            20.0,
+            Some("m"),
+            "Position of the first support on the line (the approach lies before it)",
+        ),
+        span_1 = Variable::parameter("span_1", 20.0, Some("m"), "Length of the first span"),
+        span_2 = Variable::parameter(
+            "span_2",
+            0.0,
+            Some("m"),
+            "Length of the second span, continuous over the support (0: none)",
+        ),
+        span_3 = Variable::parameter("span_3", 0.0, Some("m"), "Length of the third span (0: none)"),
+        span_4 = Variable::parameter("span_4", 0.0, Some("m"), "Length of the fourth span (0: none)"),
+        EI = Variable::parameter("EI", 2.55e10, Some("N.m2"), "Bending stiffness of the deck"),
+        mass = Variable::parameter("mass", 12_500.0, Some("kg/m"), "Mass per length of the deck"),
+        zeta_1 = Variable::parameter(
+            "zeta_1",
+            0.02,
+            None,
+            "Damping ratio of the first mode (Rayleigh damping through zeta_1 and zeta_2)",
+        ),
+        zeta_2 = Variable::parameter("zeta_2", 0.02, None, "Damping ratio of the second mode"),
+        damage_start = Variable::parameter(
+            "damage_start",
+            0.0,
+            Some("m"),
+            "Start of the damaged stretch, on the line",
+        ),
+        damage_end = Variable::parameter("damage_end", 0.0, Some("m"), "End of the damaged stretch"),
+        damage_loss = Variable::parameter(
+            "damage_loss",
+            0.0,
+            None,
+            "Fraction of EI lost over the damaged stretch, [0, 1)",
+        ),
+        elements_per_span = Variable::parameter(
+            "elements_per_span",
+            0.0,
+            None,
+            "Beam elements per span",
+        )
+        .with_start(Kind::Int32, Start::I32(40)),
+        gamma = Variable::parameter(
+            "gamma",
+            0.5,
+            None,
+            "Newmark gamma (beta = (0.5 + gamma)^2 / 4)",
+        ),
+        x_1 = Variable::input("x_1", 0.0, "m", "Position of load 1 (axle 1) on the line"),
+        x_2 = Variable::input("x_2", 0.0, "m", "Position of load 2 (axle 2) on the line"),
+        F_1 = Variable::input("F_1", 0.0, "N", "Load 1, down positive"),
+        F_2 = Variable::input("F_2", 0.0, "N", "Load 2, down positive"),
+        speed = Variable::input(
+            "speed",
+            0.0,
+            "m/s",
+            "Speed of the loads: while the inputs are held after a step, the positions are \
+             predicted to have moved on at it (0: held where they were)",
+        ),
+        dF_dy_11 = Variable::input(
+            "dF_dy_11",
+            0.0,
+            "N/m",
+            "Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)",
+        ),
+        dF_dy_12 = Variable::input("dF_dy_12", 0.0, "N/m", "Vehicle's dF_1/dy_2"),
+        dF_dy_21 = Variable::input("dF_dy_21", 0.0, "N/m", "Vehicle's dF_2/dy_1"),
+        dF_dy_22 = Variable::input("dF_dy_22", 0.0, "N/m", "Vehicle's dF_2/dy_2"),
+        y_1_ref = Variable::input(
+            "y_1_ref",
+            0.0,
+            "m",
+            "Vehicle's y_1_ref: its forces are F + dF_dy (y - y_ref)",
+        ),
+        y_2_ref = Variable::input("y_2_ref", 0.0, "m", "Vehicle's y_2_ref"),
+        w_1 = Variable::output(
+            "w_1",
+            "m",
+            "Deflection under load 1, up positive (0 on the approach and the exit)",
+            INPUTS,
+        ),
+        w_2 = Variable::output("w_2", "m", "Deflection under load 2", INPUTS),
+        dw_dF_11 = Variable::output("dw_dF_11", "m/N", "dw_1/dF_1 of the pending step", INPUTS),
+        dw_dF_12 = Variable::output("dw_dF_12", "m/N", "dw_1/dF_2 of the pending step", INPUTS),
+        dw_dF_21 = Variable::output("dw_dF_21", "m/N", "dw_2/dF_1 of the pending step", INPUTS),
+        dw_dF_22 = Variable::output("dw_dF_22", "m/N", "dw_2/dF_2 of the pending step", INPUTS),
+        F_1_ref = Variable::output(
+            "F_1_ref",
+            "N",
+            "Load 1 that w_1, w_2 are for (the held one after a step): \
+             w(F) = w + dw_dF (F - F_ref)",
+            INPUTS,
+        ),
+        F_2_ref = Variable::output("F_2_ref", "N", "Load 2 that w_1, w_2 are for", INPUTS),
+        w_mid = Variable::output(
+            "w_mid",
+            "m",
+            "Deflection at the first span's middle, up positive",
+            INPUTS,
+        ),
+        a_mid = Variable::output(
+            "a_mid",
+            "m/s2",
+            "Vertical acceleration at the first span's middle",
+            INPUTS,
+        ),
+    }
+}
+
+/// The Bridge FMU's model.
+#[derive(Clone)]
+pub struct BridgeFmu {
+    bridge: Bridge,
+    // The (step, positions) the bridge is prepared for, and the forces of
+    // the last calculation, which commit uses.
+    prepared: Option<(Option<f64>, [f64; 2])>,
+    forces: [f64; 2],
+}
+
+fn params(v: &Values) -> BridgeParams {
+    let spans: [f64; MAX_SPANS] = [
+        v.f64(Var::span_1.vr()),
+        v.f64(Var::span_2.vr()),
+        v.f64(Var::span_3.vr()),
+        v.f64(Var::span_4.vr()),
+    ];
+    BridgeParams {
+        start: v.f64(Var::start.vr()),
+        spans,
+        ei: v.f64(Var::EI.vr()),
+        mass: v.f64(Var::mass.vr()),
+        damping: [v.f64(Var::zeta_1.vr()), v.f64(Var::zeta_2.vr())],
+        elements_per_span: usize::try_from(v.i32(Var::elements_per_span.vr())).unwrap_or(0),
+        damage_loss: v.f64(Var::damage_loss.vr()),
+        damage_start: v.f64(Var::damage_start.vr()),
+        damage_end: v.f64(Var::damage_end.vr()),
+    }
+}
+
+impl Model for BridgeFmu {
+    const INFO: ModelInfo = ModelInfo {
+        name: "Bridge",
+        identifier: "Bridge",
+        token: "{5b8e2c71-9a4d-4f63-8e1b-2d7c6a9f0e14}",
+        description: "Euler-Bernoulli bridge on point supports (one span or continuous), \
+                      Rayleigh damping, a loss of EI, rigid ground before and after",
+        units: fmu_shared::UNITS,
+        default_step: fmu_shared::DEFAULT_STEP,
+    };
+    const VARIABLES: &'static [Variable] = Var::TABLE;
+
+    // The step is linear in the loads at given positions; the scale is a
+    // wheel load.
+    const AFFINE_INPUTS: &'static [(u32, f64)] = &[(Var::F_1.vr(), 1e5), (Var::F_2.vr(), 1e5)];
+
+    const TERMINALS: &'static [Terminal] = &[
+        fmu_shared::terminal!(
+            "contact_1",
+            CONTACT,
+            "The deck under wheel 1: connect to a HalfCar contact_1",
+            {
+                position: Var::x_1,
+                force: Var::F_1,
+                surface: Var::w_1,
+                surface_ref: Var::y_1_ref,
+                dF_dy_1: Var::dF_dy_11,
+                dF_dy_2: Var::dF_dy_12,
+                force_ref: Var::F_1_ref,
+                dw_dF_1: Var::dw_dF_11,
+                dw_dF_2: Var::dw_dF_12,
+            }
+        ),
+        fmu_shared::terminal!(
+            "contact_2",
+            CONTACT,
+            "The deck under wheel 2: connect to a HalfCar contact_2",
+            {
+                position: Var::x_2,
+                force: Var::F_2,
+                surface: Var::w_2,
+                surface_ref: Var::y_2_ref,
+                dF_dy_1: Var::dF_dy_21,
+                dF_dy_2: Var::dF_dy_22,
+                force_ref: Var::F_2_ref,
+                dw_dF_1: Var::dw_dF_21,
+                dw_dF_2: Var::dw_dF_22,
+            }
+        ),
+        fmu_shared::terminal!(
+            "travel",
+            TRAVEL,
+            "The wheels' speed along the line",
+            {
+                speed: Var::speed,
+            }
+        ),
+    ];
+
+    fn validate(values: &Values) -> Result<(), String> {
+        params(values).validate().map_err(|e| e.to_string())?;
+        driveby_core::Newmark::new(values.f64(Var::gamma.vr())).map_err(|e| e.to_string())?;
+        Ok(())
+    }
+
+    fn build(values: &Values, _resources: Option<&std::path::Path>) -> Result<Self, String> {
+        let bridge =
+            Bridge::new(params(values), values.f64(Var::gamma.vr())).map_err(|e| e.to_string())?;
+        Ok(Self {
+            bridge,
+            prepared: None,
+            forces: [0.0; 2],
+        })
+    }
+
+    fn calculate(&mut self, v: &mut Values, point: Point) -> Result<(), String> {
+        let dt = point.dt;
+        let held = dt.is_some() && point.inputs_held();
+        // Held after a step, the loads have moved on at the given speed.
+        let advance = if held {
+            v.f64(Var::speed.vr()) * point.input_age
+        } else {
+            0.0
+        };
+        let x = [
+            v.f64(Var::x_1.vr()) + advance,
+            v.f64(Var::x_2.vr()) + advance,
+        ];
+        // Positions within a picometre are the same load points (a master's
+        // and the prediction differ in rounding).
+        let same = |p: &[f64; 2]| p.iter().zip(&x).all(|(a, b)| (a - b).abs() <= 1e-12);
+        if !matches!(self.prepared, Some((pdt, p)) if pdt == dt && same(&p)) {
+            self.prepared = None;
+            self.bridge.prepare(dt, &x).map_err(|e| e.to_string())?;
+            self.prepared = Some((dt, x));
+        }
+        let (free, jt) = self.map()?;
+        let given = Vector2::new(v.f64(Var::F_1.vr()), v.f64(Var::F_2.vr()));
+        const _: () = fmu_export::check_block(&[
+            Var::dF_dy_11.vr(),
+            Var::dF_dy_12.vr(),
+            Var::dF_dy_21.vr(),
+            Var::dF_dy_22.vr(),
+        ]);
+        let jh = fmu_shared::matrix(v, Var::dF_dy_11.vr());
+        let f = if jh == Matrix2::zeros() {
+            given
+        } else {
+            let vehicle = AffineMap {
+                value: given,
+                slope: jh,
+                at: Vector2::new(v.f64(Var::y_1_ref.vr()), v.f64(Var::y_2_ref.vr())),
+            };
+            let deck = AffineMap {
+                value: free,
+                slope: jt,
+                at: Vector2::zeros(),
+            };
+            solve_contact(&vehicle, &deck).map_err(|e| e.to_string())?.1
+        };
+        self.forces = [f[0], f[1]];
+        let w = self
+            .bridge
+            .deflections(&self.forces)
+            .map_err(|e| e.to_string())?;
+        let p = self.bridge.params();
+        let middle = p.start + 0.5 * p.spans[0];
+        let (w_mid, a_mid) = self
+            .bridge
+            .pending_at(middle, &self.forces)
+            .map_err(|e| e.to_string())?;
+        fmu_export::set_outputs!(v,
+            Var::w_1 => w[0],
+            Var::w_2 => w[1],
+            Var::dw_dF_11 => jt[(0, 0)],
+            Var::dw_dF_12 => jt[(0, 1)],
+            Var::dw_dF_21 => jt[(1, 0)],
+            Var::dw_dF_22 => jt[(1, 1)],
+            Var::F_1_ref => f[0],
+            Var::F_2_ref => f[1],
+            Var::w_mid => w_mid,
+            Var::a_mid => a_mid,
+        );
+        Ok(())
+    }
+
+    fn commit(&mut self) -> Result<(), String> {
+        // calculate ran for this step just before (the layer guarantees it).
+        self.bridge
+            .commit(&self.forces)
+            .map_err(|e| format!("the bridge refused the step: {e}"))?;
+        self.prepared = None;
+        Ok(())
+    }
+
+    // q, q̇, q̈ of every mode.
+    fn save_state(&self) -> Vec<f64> {
+        self.bridge.state()
+    }
+
+    fn load_state(&mut self, state: &[f64]) -> Result<(), String> {
+        self.bridge.set_state(state).map_err(|e| e.to_string())?;
+        self.prepared = None;
+        Ok(())
+    }
+}
+
+impl BridgeFmu {
+    // The prepared step's free deflections at the loads and dw/dF there.
+    fn map(&self) -> Result<(Vector2<f64>, Matrix2<f64>), String> {
+        let (z0, h) = self
+            .bridge
+            .free_deflection_and_compliance()
+            .ok_or("the bridge is not prepared for the step")?;
+        // w_i = z0_i − Σ_j H_ij F_j (H the compliance, loads down positive).
+        Ok((
+            Vector2::new(z0[0], z0[1]),
+            Matrix2::new(-h[0], -h[1], -h[2], -h[3]),
+        ))
+    }
+}
+
+export_fmu!(BridgeFmu);
+
+#[cfg(test)]
+fmu_checks::fmu_tests!(BridgeFmu, ["Units and signs", "Bridge", "Newmark"]);
