@@ -8,12 +8,17 @@
 //!   makes it); w is the rail top, deflection plus geometry;
 //! - `road`: the half-car of the road preset at 20 m/s over the default
 //!   generated road (seed 1, class A, 110 m), axle 1 from 5.75 m over
-//!   100 m, Δt = 1 ms: the profile under each axle and the response.
+//!   100 m, Δt = 1 ms: the profile under each axle and the response;
+//! - `bridge`: the half-car of the road preset at 20 m/s over the default
+//!   bridge (a 20 m span from 20 m on the line, 2 % damping) on flat rigid
+//!   ground, axle 1 from 5.75 m for 2.5 s, Δt = 1 ms, car and deck solved
+//!   together each step: the deflection under each wheel and the response.
 //!
-//! `cargo run --release --example monolithic -- [track [LOSS [CLASS]] | road] > reference.csv`
+//! `cargo run --release --example monolithic -- [track [LOSS [CLASS]] | road | bridge] > reference.csv`
 
 use driveby_core::profile::geometry::GeometrySpec;
 use driveby_core::profile::road::RoadSpec;
+use driveby_core::track::bridge::{ride, BridgeParams};
 use driveby_core::track::coupled::{Coupled, CoupledParams};
 use driveby_core::track::rail::TrackParams;
 use driveby_core::vehicle::halfcar::simulate_rigid;
@@ -94,6 +99,35 @@ fn road() {
     }
 }
 
+fn bridge() {
+    let p = HalfCarParams::ROAD;
+    let samples = ride(
+        p,
+        BridgeParams::default(),
+        20.0,
+        p.wheelbase() + 1.0,
+        (1e-3, 2500),
+        9.81,
+    )
+    .unwrap_or_else(|e| fail(e.to_string()));
+    println!("t,x_1,x_2,w_1,w_2,F_1,F_2,acc_s,pitch_rate,w_mid");
+    for s in samples {
+        println!(
+            "{},{},{},{},{},{},{},{},{},{}",
+            s.t,
+            s.x[0],
+            s.x[1],
+            s.w[0],
+            s.w[1],
+            s.force[0],
+            s.force[1],
+            s.acc_s,
+            s.pitch_rate,
+            s.w_mid
+        );
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let number = |s: &String| {
@@ -110,6 +144,7 @@ fn main() {
             args.get(2).map(class).unwrap_or(0),
         ),
         Some("road") => road(),
+        Some("bridge") => bridge(),
         // The first form of the command took the loss alone.
         Some(_) => track(number(&args[0]), 0),
     }

@@ -139,13 +139,14 @@ class Unit:
 @pytest.fixture(scope="session")
 def monolithic():
     """The core's reference: the monolithic vehicle-track solution for a
-    damage loss, or (loss = "road") the half-car on the default road."""
+    damage loss, or (loss = "road") the half-car on the default road, or
+    (loss = "bridge") the half-car over the default bridge."""
     cache = {}
 
     def run(loss=0.0, geometry_class=0):
         key = (loss, geometry_class)
         if key not in cache:
-            case = ["road"] if loss == "road" else ["track", str(loss), str(geometry_class)]
+            case = [loss] if loss in ("road", "bridge") else ["track", str(loss), str(geometry_class)]
             out = subprocess.run(
                 ["cargo", "run", "--release", "--quiet", "--example", "monolithic", "--", *case],
                 cwd=TOP, check=True, capture_output=True, text=True,

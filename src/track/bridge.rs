@@ -19,13 +19,15 @@
 //! deflection under the loads for any forces, [`Bridge::commit`] accepts
 //! the step.
 
-use nalgebra::{DMatrix, SymmetricEigen};
+use nalgebra::{DMatrix, Matrix2, SymmetricEigen, Vector2};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use super::beam::{element_matrices, hermite};
+use super::interface::{solve_contact, AffineMap, InterfaceError};
 use crate::numerics::invalid::Invalid;
 use crate::numerics::newmark::{Constants, Newmark, NewmarkError};
+use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams};
 
 /// Errors of the bridge model.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -69,6 +71,12 @@ pub enum BridgeError {
     /// Bad γ or step size.
     #[error(transparent)]
     Newmark(#[from] NewmarkError),
+    /// The vehicle refused a parameter or a step.
+    #[error(transparent)]
+    Vehicle(#[from] HalfCarError),
+    /// The coupled contact problem had no unique solution.
+    #[error(transparent)]
+    Contact(#[from] InterfaceError),
 }
 
 fn invalid(name: &'static str, value: f64, rule: &'static str) -> BridgeError {
@@ -567,6 +575,105 @@ impl Bridge {
         self.commit(forces)?;
         Ok(w)
     }
+}
+
+/// One communication point of [`ride`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RideSample {
+    /// Time, s.
+    pub t: f64,
+    /// Axle positions, m.
+    pub x: [f64; 2],
+    /// The deck's deflection under each wheel, m (0 off the bridge).
+    pub w: [f64; 2],
+    /// Wheel forces on the deck, N, downward positive.
+    pub force: [f64; 2],
+    /// The body's bounce acceleration, m/s².
+    pub acc_s: f64,
+    /// The body's pitch rate, rad/s.
+    pub pitch_rate: f64,
+    /// Deflection at the first span's middle, m.
+    pub w_mid: f64,
+}
+
+/// The half-car `car` (Newmark γ ½, gravity `g`) riding at `speed` over
+/// `bridge` on an otherwise rigid, flat line, front axle from `x_start`,
+/// `steps` steps of `dt`: each step solved for car and deck together
+/// (both are linear within a step, so the contact closes in one 2 × 2
+/// solve). The car starts at rest in static equilibrium, the deck under
+/// it too. The reference a co-simulation of HalfCar and Bridge must meet.
+pub fn ride(
+    car: HalfCarParams,
+    bridge: BridgeParams,
+    speed: f64,
+    x_start: f64,
+    (dt, steps): (f64, usize),
+    g: f64,
+) -> Result<Vec<RideSample>, BridgeError> {
+    if !(speed.is_finite() && x_start.is_finite() && g.is_finite()) {
+        return Err(BridgeError::Input {
+            name: "speed, x_start or g",
+            value: speed + x_start + g,
+        });
+    }
+    let wheelbase = car.wheelbase();
+    let loads = car.static_wheel_loads(g);
+    let kt = car.tyre_stiffness();
+    let mut deck = Bridge::new(bridge, 0.5)?;
+    let mut vehicle = HalfCar::new(car, 0.5)?;
+    let at = |t: f64| [x_start + speed * t, x_start + speed * t - wheelbase];
+    let x0 = at(0.0);
+    deck.rest_under(&x0, &[loads[0], loads[1]])?;
+    let w0 = [deck.deflection_at(x0[0]), deck.deflection_at(x0[1])];
+    vehicle.rest_on(w0[0], w0[1])?;
+    let middle = bridge.start + 0.5 * bridge.spans[0];
+    let sample =
+        |t: f64, x: [f64; 2], w: [f64; 2], force: [f64; 2], car: &HalfCar, deck: &Bridge| {
+            RideSample {
+                t,
+                x,
+                w,
+                force,
+                acc_s: car.state().acc_s(),
+                pitch_rate: car.state().pitch_rate(),
+                w_mid: deck.deflection_at(middle),
+            }
+        };
+    let mut out = vec![sample(0.0, x0, w0, [loads[0], loads[1]], &vehicle, &deck)];
+    for k in 1..=steps {
+        let t = k as f64 * dt;
+        let x = at(t);
+        // The car's wheel forces at t + Δt as an affine map of the profile:
+        // F = W + K_t (y − u_u(y)), u_u(y) = u_u + free + influence y.
+        let (c, free, influence) = vehicle.step_response(dt)?;
+        let u = vehicle.state().u;
+        let f0 = Vector2::new(
+            loads[0] - kt[0] * (u[2] + free[2]),
+            loads[1] - kt[1] * (u[3] + free[3]),
+        );
+        let slope =
+            Matrix2::from_fn(|i, j| kt[i] * (f64::from(u8::from(i == j)) - influence[(2 + i, j)]));
+        let forces = AffineMap {
+            value: f0,
+            slope,
+            at: Vector2::zeros(),
+        };
+        deck.prepare(Some(dt), &x)?;
+        let (z0, h) = deck
+            .free_deflection_and_compliance()
+            .ok_or(BridgeError::NotPrepared)?;
+        let deflections = AffineMap {
+            value: Vector2::new(z0[0], z0[1]),
+            slope: Matrix2::new(-h[0], -h[1], -h[2], -h[3]),
+            at: Vector2::zeros(),
+        };
+        let (y, f) = solve_contact(&forces, &deflections)?;
+        deck.commit(&[f[0], f[1]])?;
+        let next = vehicle.state().advanced(&c, free + influence * y);
+        vehicle.commit(next);
+        out.push(sample(t, x, [y[0], y[1]], [f[0], f[1]], &vehicle, &deck));
+    }
+    Ok(out)
 }
 
 /// Each mode's ratio under Rayleigh damping C = α M + β K fitted to the

@@ -9,7 +9,7 @@ use nalgebra::{Matrix2, Vector2};
 use thiserror::Error;
 
 /// Errors of the contact solve.
-#[derive(Debug, Error, PartialEq)]
+#[derive(Debug, Clone, Error, PartialEq)]
 pub enum InterfaceError {
     /// I − ∂w/∂F · ∂F/∂y has no inverse: the coupled step is not unique.
     #[error("the coupled contact problem is singular (I - dw/dF * dF/dy has no inverse)")]
