@@ -6,9 +6,10 @@
 //!   20 m/s, Δt = 1 ms, axle 1 from 20 m to 110 m on a 140 m undamped
 //!   track; flat, or the FRA class's geometry of seed 1 as the Track FMU
 //!   makes it); w is the rail top, deflection plus geometry;
-//! - `road`: the half-car of the road preset at 20 m/s over the default
-//!   generated road (seed 1, class A, 110 m), axle 1 from 5.75 m over
-//!   100 m, Δt = 1 ms: the profile under each axle and the response;
+//! - `road`: the half-car of the road preset at 20 m/s over `driveby
+//!   road`'s generated road (seed 1, class A, 106.75 m), axle 1 from
+//!   5.75 m over 100 m, Δt = 1 ms: the profile under each axle and the
+//!   response;
 //! - `bridge`: the half-car of the road preset at 20 m/s over the default
 //!   bridge (a 20 m span from 20 m on the line, 2 % damping) on flat rigid
 //!   ground, axle 1 from 5.75 m for 2.5 s, Δt = 1 ms, car and deck solved
@@ -70,10 +71,14 @@ fn track(loss: f64, class: u8) {
 
 fn road() {
     let p = HalfCarParams::ROAD;
-    let profile = RoadSpec::default()
-        .generate()
-        .unwrap_or_else(|e| fail(e.to_string()));
     let (speed, dt, x0) = (20.0, 1e-3, p.wheelbase() + 1.0);
+    // `driveby road`'s road: as long as the front axle's end + 1 m.
+    let profile = RoadSpec {
+        length: x0 + 100.0 + 1.0,
+        ..RoadSpec::default()
+    }
+    .generate()
+    .unwrap_or_else(|e| fail(e.to_string()));
     let t: Vec<f64> = (0..=5000).map(|k| k as f64 * dt).collect();
     let under = |offset: f64| -> Vec<f64> {
         t.iter()

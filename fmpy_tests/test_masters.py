@@ -206,6 +206,30 @@ def test_ecos_runs_the_ssp(name, wiring, monolithic, tmp_path):
         assert w <= round_off(steps, np.max(np.abs(ref["w_1"])))
 
 
+@pytest.mark.parametrize("name,case", [("HalfCarRoad", "road"), ("HalfCarTrack", "track")])
+def test_each_ssp_reproduces_the_clis_case(name, case, tmp_path):
+    """The SSP's parameter set carries every value `driveby CASE` sets: Ecos
+    running it gives the CLI's CSV."""
+    import subprocess
+    cli = os.path.join(TOP, "target", "release", "driveby")
+    subprocess.run([cli, case, "--quiet", "--fmu-dir", FMU_DIR, "--out", str(tmp_path)],
+                   check=True, capture_output=True)
+    ref = np.genfromtxt(tmp_path / f"{case}.csv", delimiter=",", names=True)
+    rec = run_ecos(os.path.join(FMU_DIR, name + ".ssp"), len(ref) - 1,
+                   ["car::acc_s", "car::t_outputs", "car::x_1"])
+    k = np.rint(rec[:, 2] / DT).astype(int)
+    assert np.allclose(ref["t"][k], rec[:, 2], atol=1e-9)
+    acc = np.max(np.abs(rec[:, 1] - ref["acc_s"][k])) / np.max(np.abs(ref["acc_s"]))
+    x = np.max(np.abs(rec[:, 3] - ref["x_1"][k]))
+    print(f"Ecos {name}.ssp against `driveby {case}`: acc_s {acc:.2e} of its max, x_1 {x:.1e} m")
+    record(f"ssp_vs_cli_{case}", f"acc_s {sci(acc)}")
+    # The same FMUs on the same values. The road: round-off. The track:
+    # the CLI iterates the contact to 1e-14 m where the SSP exchanges the
+    # Jacobians once; measured 3.1e-11.
+    assert x <= round_off(len(ref), ref["x_1"][-1])
+    assert acc <= (6.5e-11 if case == "track" else round_off(len(ref), 1.0))
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_fmu_manipulation_toolbox_finds_the_fmus_compliant(name):
     import subprocess

@@ -31,7 +31,9 @@ ROAD = {
         ("car", "HalfCar", {**ROAD_PRESET, "speed": 20.0, "x_start": 5.75}),
         # The axles' positions at the start, so that the static equilibrium
         # of the first exchange is on the right profile.
-        ("road", "Road", {"x_1": 5.75, "x_2": 1.0, "speed": 20.0}),
+        # length: `driveby road`'s, the front axle's end (5.75 + 100 m) + 1 m;
+        # the random-phase road depends on it.
+        ("road", "Road", {"x_1": 5.75, "x_2": 1.0, "speed": 20.0, "length": 106.75}),
     ],
     "connections": [("car", "x_1", "road", "x_1"), ("car", "x_2", "road", "x_2"),
                     ("car", "axle_speed", "road", "speed"),
