@@ -75,8 +75,10 @@ def test_simulate_fmu_with_inputs_gets_the_held_estimate(case, monolithic):
     print(f"simulate_fmu, {case}: |y - y_true(t_estimate)| max {err:.2e} m; "
           f"latency {latency.max() * 1e3:.3f} ms; against y_true(time) {stale:.2e} m")
     record(f"simulate_fmu_{case}", f"{sci(err)} m")
-    # Measured: road 1.5e-9, track 5.6e-13, damage 5.3e-11 m (the core's own round trip is 2.5e-9 m).
-    assert err <= {"road": 3e-9, "track": 1.2e-12, "damage": 1.1e-10}[case]
+    # Measured: road 3.1e-10, track 7.2e-13, damage 5.4e-11 m (the core's own
+    # round trip is 2.5e-9 m); with fmpy's jittered steps taken as they came,
+    # the road was 1.2e-9 m.
+    assert err <= {"road": 6.2e-10, "track": 1.5e-12, "damage": 1.1e-10}[case]
     assert np.allclose(latency[1:], DT, atol=1e-12) and latency[0] == 0.0
     assert stale > 1e-6
 
@@ -106,9 +108,9 @@ def test_simulate_fmu_kalman_is_the_set_then_read_estimate_one_sample_late(monol
     diff = np.max(np.abs(held[1:] - ours[:-1]))
     print(f"simulate_fmu, kalman: held estimate vs set-then-read one sample earlier: {diff:.1e} m")
     record("simulate_fmu_kalman", f"{sci(diff)} m")
-    # Measured 1.2e-14 m (3.9e-15 m before the filter carried bias states):
-    # fmpy interpolates the inputs at t_k, to the last bits.
-    assert diff <= 2.4e-14
+    # Measured 5.3e-15 m (1.8e-14 m with fmpy's jittered steps taken as they
+    # came): fmpy interpolates the inputs at t_k, to the last bits.
+    assert diff <= 1.1e-14
     assert np.allclose(res["t_estimate"][1:], res["time"][:-1], atol=1e-12)
 
 
@@ -365,3 +367,24 @@ def test_halfcar_held_outputs_are_the_committed_state_after_two_steps_without_in
     assert held[:2] == fresh[:2] and held[2] == fresh[2] == DT, (held, fresh)
     for u in (a, b):
         u.free()
+
+
+def test_a_step_within_ulps_of_the_default_step_is_that_step():
+    """fmusim, fmpy and fmi-sim pass h = (k + 1) Δ - k Δ, which varies in its
+    last bits: within 8 ulps of the default step the model takes the default
+    step, so such a run is the constant-step run bit for bit."""
+    def run(jitter):
+        car = Unit("HalfCar")
+        car.init(x_start=20.0)
+        car.fmu.exitInitializationMode()
+        t, out = 0.0, []
+        for k in range(1, 501):
+            h = k * DT - (k - 1) * DT if jitter else DT
+            car.fmu.doStep(t, h)
+            t += h
+            out.append(car.get("acc_s", "u_s", "F_1"))
+        car.free()
+        return np.array(out)
+    steps = {(k * DT - (k - 1) * DT) for k in range(1, 501)}
+    assert len(steps) > 1, "the jittered steps all equal the step"
+    assert np.array_equal(run(True), run(False))

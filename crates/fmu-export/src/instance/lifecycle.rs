@@ -342,7 +342,7 @@ pub unsafe fn do_step<M: Model>(
         inst.refresh()?;
         inst.commit()?;
         inst.core.time = current + h;
-        inst.core.pending_dt = Some(h);
+        inst.core.pending_dt = Some(model_step::<M>(h));
         inst.core.recalculate = true;
         // SAFETY: all four checked non-NULL above; the importer owns them.
         unsafe {
@@ -353,6 +353,21 @@ pub unsafe fn do_step<M: Model>(
         }
         Ok(ffi::OK)
     })
+}
+
+/// The step the model takes for a communication step `h`: the default
+/// step where `h` is within 8 ulps of it. Masters that count time as
+/// k Δ pass h = (k + 1) Δ − k Δ, which varies in its last bits; the
+/// direct inverse would amplify that (1.6e-8 m over 5 s against 1.8e-9 m
+/// at a constant step), and the model's constants would be made anew each
+/// step. The master's time is kept as it is.
+fn model_step<M: Model>(h: f64) -> f64 {
+    let step = M::INFO.default_step;
+    if (h - step).abs() <= 8.0 * f64::EPSILON * step {
+        step
+    } else {
+        h
+    }
 }
 
 #[cfg(test)]
