@@ -42,6 +42,84 @@ pub fn matrix(v: &Values, first: u32) -> nalgebra::Matrix2<f64> {
     nalgebra::Matrix2::from_fn(|i, j| v.f64(first + 2 * i as u32 + j as u32))
 }
 
+/// What a surface FMU (Track, Bridge) reads at its two wheel contacts, by
+/// value reference: the wheels' positions, forces and speed, and the
+/// vehicle's published map (`dF_dy` as a 2×2 block from its first entry,
+/// `y_ref`), so the contact logic is written once for every surface.
+#[derive(Debug, Clone, Copy)]
+pub struct SurfaceInputs {
+    /// `x_1`, `x_2`.
+    pub x: [u32; 2],
+    /// `F_1`, `F_2`.
+    pub force: [u32; 2],
+    /// `speed`.
+    pub speed: u32,
+    /// `dF_dy_11` (`_12`, `_21`, `_22` follow it).
+    pub df_dy: u32,
+    /// `y_1_ref`, `y_2_ref`.
+    pub y_ref: [u32; 2],
+}
+
+impl SurfaceInputs {
+    /// The load positions at this point: as set, or, while the inputs are
+    /// held after a step, moved on at `speed` since they were set.
+    pub fn positions(&self, v: &Values, point: &fmu_export::Point) -> [f64; 2] {
+        let held = point.dt.is_some() && point.inputs_held();
+        let advance = if held {
+            v.f64(self.speed) * point.input_age
+        } else {
+            0.0
+        };
+        [v.f64(self.x[0]) + advance, v.f64(self.x[1]) + advance]
+    }
+
+    /// The loads on the surface whose deflections are `free + jt F`: as
+    /// given, or, where the vehicle publishes its map (dF_dy ≠ 0), the
+    /// contact state both units solve from what they exchange.
+    pub fn forces(
+        &self,
+        v: &Values,
+        free: nalgebra::Vector2<f64>,
+        jt: nalgebra::Matrix2<f64>,
+    ) -> Result<nalgebra::Vector2<f64>, String> {
+        use driveby_core::track::interface::{solve_contact, AffineMap};
+        let given = nalgebra::Vector2::new(v.f64(self.force[0]), v.f64(self.force[1]));
+        let jh = matrix(v, self.df_dy);
+        if jh == nalgebra::Matrix2::zeros() {
+            return Ok(given);
+        }
+        let vehicle = AffineMap {
+            value: given,
+            slope: jh,
+            at: nalgebra::Vector2::new(v.f64(self.y_ref[0]), v.f64(self.y_ref[1])),
+        };
+        let surface = AffineMap {
+            value: free,
+            slope: jt,
+            at: nalgebra::Vector2::zeros(),
+        };
+        Ok(solve_contact(&vehicle, &surface)
+            .map_err(|e| e.to_string())?
+            .1)
+    }
+}
+
+/// Positions within a picometre are the same load points: a master's
+/// positions and a surface's prediction of them differ in rounding.
+pub fn same_points(a: &[f64; 2], b: &[f64; 2]) -> bool {
+    a.iter().zip(b).all(|(p, q)| (p - q).abs() <= 1e-12)
+}
+
+/// The surface map of a prepared step from its free deflections `z0` and
+/// compliance `h` (row-major 2×2, loads down positive): w(F) = z0 − H F,
+/// so the slope is −H.
+pub fn surface_map(z0: &[f64], h: &[f64]) -> (nalgebra::Vector2<f64>, nalgebra::Matrix2<f64>) {
+    (
+        nalgebra::Vector2::new(z0[0], z0[1]),
+        nalgebra::Matrix2::new(-h[0], -h[1], -h[2], -h[3]),
+    )
+}
+
 /// The default communication step of the paper's cases, s.
 pub const DEFAULT_STEP: f64 = 1e-3;
 

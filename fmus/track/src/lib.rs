@@ -13,11 +13,26 @@
 
 use driveby_core::profile::geometry::GeometrySpec;
 use driveby_core::profile::road::Profile;
-use driveby_core::track::interface::{solve_contact, AffineMap};
 use driveby_core::track::rail::{RailState, TrackParams};
 use driveby_core::track::window::WindowedTrack;
 use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, Values, Variable};
 use nalgebra::{Matrix2, Vector2};
+
+// The contact inputs, for fmu_shared's surface logic.
+const SURFACE: fmu_shared::SurfaceInputs = fmu_shared::SurfaceInputs {
+    x: [Var::x_1.vr(), Var::x_2.vr()],
+    force: [Var::F_1.vr(), Var::F_2.vr()],
+    speed: Var::speed.vr(),
+    df_dy: Var::dF_dy_11.vr(),
+    y_ref: [Var::y_1_ref.vr(), Var::y_2_ref.vr()],
+};
+// The vehicle's map is read as a block from dF_dy_11.
+const _: () = fmu_export::check_block(&[
+    Var::dF_dy_11.vr(),
+    Var::dF_dy_12.vr(),
+    Var::dF_dy_21.vr(),
+    Var::dF_dy_22.vr(),
+]);
 
 // Every input: the outputs that depend on them depend on all.
 const INPUTS: &[u32] = &[
@@ -325,21 +340,9 @@ impl Model for TrackFmu {
 
     fn calculate(&mut self, v: &mut Values, point: Point) -> Result<(), String> {
         let dt = point.dt;
-        let held = dt.is_some() && point.inputs_held();
-        // Held after a step, the loads have moved on at the given speed.
-        let advance = if held {
-            v.f64(Var::speed.vr()) * point.input_age
-        } else {
-            0.0
-        };
-        let x = [
-            v.f64(Var::x_1.vr()) + advance,
-            v.f64(Var::x_2.vr()) + advance,
-        ];
-        // Positions within a picometre are the same load points: a master's
-        // positions and the track's prediction of them differ in rounding.
-        let same = |p: &[f64; 2]| p.iter().zip(&x).all(|(a, b)| (a - b).abs() <= 1e-12);
-        if !matches!(self.prepared, Some((pdt, p)) if pdt == dt && same(&p)) {
+        let x = SURFACE.positions(v, &point);
+        if !matches!(self.prepared, Some((pdt, p)) if pdt == dt && fmu_shared::same_points(&p, &x))
+        {
             self.prepared = None;
             self.track.prepare(dt, &x).map_err(|e| e.to_string())?;
             self.prepared = Some((dt, x));
@@ -355,29 +358,7 @@ impl Model for TrackFmu {
         let (free, jt) = self.map()?;
         let free = free + r;
         // The loads: as given, or the contact state with the vehicle's map.
-        let given = Vector2::new(v.f64(Var::F_1.vr()), v.f64(Var::F_2.vr()));
-        const _: () = fmu_export::check_block(&[
-            Var::dF_dy_11.vr(),
-            Var::dF_dy_12.vr(),
-            Var::dF_dy_21.vr(),
-            Var::dF_dy_22.vr(),
-        ]);
-        let jh = fmu_shared::matrix(v, Var::dF_dy_11.vr());
-        let f = if jh == Matrix2::zeros() {
-            given
-        } else {
-            let vehicle = AffineMap {
-                value: given,
-                slope: jh,
-                at: Vector2::new(v.f64(Var::y_1_ref.vr()), v.f64(Var::y_2_ref.vr())),
-            };
-            let rail = AffineMap {
-                value: free,
-                slope: jt,
-                at: Vector2::zeros(),
-            };
-            solve_contact(&vehicle, &rail).map_err(|e| e.to_string())?.1
-        };
+        let f = SURFACE.forces(v, free, jt)?;
         let w = self
             .track
             .deflections(&[f[0], f[1]])
@@ -459,11 +440,7 @@ impl TrackFmu {
             .track
             .free_deflection_and_compliance()
             .ok_or("the track is not prepared for the step")?;
-        // w_i = z0_i − Σ_j H_ij F_j (H the compliance, loads down positive).
-        Ok((
-            Vector2::new(z0[0], z0[1]),
-            Matrix2::new(-h[0], -h[1], -h[2], -h[3]),
-        ))
+        Ok(fmu_shared::surface_map(z0, h))
     }
 }
 
