@@ -208,6 +208,22 @@ def test_ecos_runs_the_ssp(name, wiring, monolithic, tmp_path):
         assert w <= round_off(steps, np.max(np.abs(ref["w_1"])))
 
 
+def test_ecos_runs_halfcar_over_the_bridge(monolithic):
+    """HalfCarBridge.ssp (the interface Jacobians wired) in Ecos against the
+    core's ride of the same car over the same bridge."""
+    ref = monolithic("bridge")
+    rec = run_ecos(os.path.join(FMU_DIR, "HalfCarBridge.ssp"), len(ref) - 1,
+                   ["car::acc_s", "car::t_outputs", "deck::w_1", "deck::w_mid"])
+    acc = relative_error(ref, rec[:, 1], "acc_s", rec[:, 2])
+    w = np.max(np.abs(rec[:, 3] - at(ref, "w_1", rec[:, 0])))
+    mid = np.max(np.abs(rec[:, 4] - at(ref, "w_mid", rec[:, 0])))
+    print(f"Ecos, HalfCarBridge: acc_s {acc:.2e} of its max, w_1 {w:.2e} m, w_mid {mid:.2e} m")
+    record("ecos_HalfCarBridge", f"acc_s {sci(acc)}, w {sci(w)} m")
+    steps, wmax = len(rec), np.max(np.abs(ref["w_1"]))
+    assert acc <= round_off(steps, 1.0)
+    assert w <= round_off(steps, wmax) and mid <= round_off(steps, wmax)
+
+
 @pytest.mark.parametrize("name,case", [("HalfCarRoad", "road"), ("HalfCarTrack", "track")])
 def test_each_ssp_reproduces_the_clis_case(name, case, tmp_path):
     """The SSP's parameter set carries every value `driveby CASE` sets: Ecos

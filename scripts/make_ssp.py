@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the SSP 1.0 systems of the paper's cases around the built FMUs:
 
-    make_ssp.py FMU_DIR      -> FMU_DIR/HalfCarRoad.ssp, FMU_DIR/HalfCarTrack.ssp
+    make_ssp.py FMU_DIR      -> FMU_DIR/HalfCarRoad.ssp, HalfCarTrack.ssp, HalfCarBridge.ssp
 
 Each .ssp holds SystemStructure.ssd and the FMUs it uses (resources/).
 The connections include the interface-Jacobian ones (dF_dy, y_ref from the
@@ -57,7 +57,18 @@ TRACK = {
     ),
     "stop": 4.5,
 }
-SYSTEMS = {"HalfCarRoad": ROAD, "HalfCarTrack": TRACK}
+# The road car over the default bridge (a 20 m span from 20 m on) on flat
+# rigid ground: the core's `examples/monolithic.rs bridge` ride.
+BRIDGE = {
+    "components": [
+        ("car", "HalfCar", {**ROAD_PRESET, "speed": 20.0, "x_start": 5.75}),
+        ("deck", "Bridge", {"x_1": 5.75, "x_2": 1.0, "speed": 20.0}),
+    ],
+    "connections": [(a if a != "track" else "deck", o, b if b != "track" else "deck", i)
+                    for a, o, b, i in TRACK["connections"]],
+    "stop": 2.5,
+}
+SYSTEMS = {"HalfCarRoad": ROAD, "HalfCarTrack": TRACK, "HalfCarBridge": BRIDGE}
 
 
 def ssd(name, case):
