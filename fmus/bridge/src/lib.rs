@@ -11,35 +11,21 @@ use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, Val
 use nalgebra::{Matrix2, Vector2};
 
 // The contact inputs, for fmu_shared's surface logic.
-const SURFACE: fmu_shared::SurfaceInputs = fmu_shared::SurfaceInputs {
-    x: [Var::x_1.vr(), Var::x_2.vr()],
-    force: [Var::F_1.vr(), Var::F_2.vr()],
-    speed: Var::speed.vr(),
-    df_dy: Var::dF_dy_11.vr(),
-    y_ref: [Var::y_1_ref.vr(), Var::y_2_ref.vr()],
-};
-// The vehicle's map is read as a block from dF_dy_11.
-const _: () = fmu_export::check_block(&[
-    Var::dF_dy_11.vr(),
-    Var::dF_dy_12.vr(),
-    Var::dF_dy_21.vr(),
-    Var::dF_dy_22.vr(),
-]);
+const SURFACE: fmu_shared::SurfaceInputs = fmu_shared::SurfaceInputs::new(
+    [Var::x_1.vr(), Var::x_2.vr()],
+    [Var::F_1.vr(), Var::F_2.vr()],
+    Var::speed.vr(),
+    [
+        Var::dF_dy_11.vr(),
+        Var::dF_dy_12.vr(),
+        Var::dF_dy_21.vr(),
+        Var::dF_dy_22.vr(),
+    ],
+    [Var::y_1_ref.vr(), Var::y_2_ref.vr()],
+);
 
 // Every input: the outputs that depend on them depend on all.
-const INPUTS: &[u32] = &[
-    Var::x_1.vr(),
-    Var::x_2.vr(),
-    Var::F_1.vr(),
-    Var::F_2.vr(),
-    Var::speed.vr(),
-    Var::dF_dy_11.vr(),
-    Var::dF_dy_12.vr(),
-    Var::dF_dy_21.vr(),
-    Var::dF_dy_22.vr(),
-    Var::y_1_ref.vr(),
-    Var::y_2_ref.vr(),
-];
+const INPUTS: &[u32] = &SURFACE.all();
 
 fmu_export::variables! {
     /// The variables, in value-reference order.

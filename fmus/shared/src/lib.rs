@@ -44,8 +44,8 @@ pub fn matrix(v: &Values, first: u32) -> nalgebra::Matrix2<f64> {
 
 /// What a surface FMU (Track, Bridge) reads at its two wheel contacts, by
 /// value reference: the wheels' positions, forces and speed, and the
-/// vehicle's published map (`dF_dy` as a 2×2 block from its first entry,
-/// `y_ref`), so the contact logic is written once for every surface.
+/// vehicle's published map (`dF_dy_11` … `_22`, `y_ref`), so the contact
+/// logic and the list of contact inputs are written once for every surface.
 #[derive(Debug, Clone, Copy)]
 pub struct SurfaceInputs {
     /// `x_1`, `x_2`.
@@ -54,13 +54,40 @@ pub struct SurfaceInputs {
     pub force: [u32; 2],
     /// `speed`.
     pub speed: u32,
-    /// `dF_dy_11` (`_12`, `_21`, `_22` follow it).
-    pub df_dy: u32,
+    /// `dF_dy_11`, `_12`, `_21`, `_22`: read as one block, so they must
+    /// follow each other ([`SurfaceInputs::new`] checks it at compile time).
+    pub df_dy: [u32; 4],
     /// `y_1_ref`, `y_2_ref`.
     pub y_ref: [u32; 2],
 }
 
 impl SurfaceInputs {
+    /// The inputs, the `dF_dy` block checked (in a `const`: at compile time).
+    pub const fn new(
+        x: [u32; 2],
+        force: [u32; 2],
+        speed: u32,
+        df_dy: [u32; 4],
+        y_ref: [u32; 2],
+    ) -> Self {
+        fmu_export::check_block(&df_dy);
+        Self {
+            x,
+            force,
+            speed,
+            df_dy,
+            y_ref,
+        }
+    }
+
+    /// Every contact input, in the order the outputs' dependencies list them.
+    pub const fn all(&self) -> [u32; 11] {
+        let (x, f, d, y) = (self.x, self.force, self.df_dy, self.y_ref);
+        [
+            x[0], x[1], f[0], f[1], self.speed, d[0], d[1], d[2], d[3], y[0], y[1],
+        ]
+    }
+
     /// The load positions at this point: as set, or, while the inputs are
     /// held after a step, moved on at `speed` since they were set.
     pub fn positions(&self, v: &Values, point: &fmu_export::Point) -> [f64; 2] {
@@ -84,7 +111,7 @@ impl SurfaceInputs {
     ) -> Result<nalgebra::Vector2<f64>, String> {
         use driveby_core::track::interface::{solve_contact, AffineMap};
         let given = nalgebra::Vector2::new(v.f64(self.force[0]), v.f64(self.force[1]));
-        let jh = matrix(v, self.df_dy);
+        let jh = matrix(v, self.df_dy[0]);
         if jh == nalgebra::Matrix2::zeros() {
             return Ok(given);
         }
