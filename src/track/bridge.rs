@@ -368,10 +368,26 @@ impl Bridge {
             .sum()
     }
 
+    /// Every mode's shape at `x`, in mode order (all 0 off the bridge):
+    /// the element under `x` found once, not once a mode.
+    fn shapes_at(&self, x: f64) -> impl Iterator<Item = f64> + '_ {
+        let contact = self.contact(x);
+        let dofs = self.dofs();
+        (0..self.omega.len()).map(move |n| match &contact {
+            None => 0.0,
+            Some(c) => {
+                let at = n * dofs + 2 * c.node;
+                c.shape
+                    .iter()
+                    .zip(&self.modes[at..at + 4])
+                    .map(|(s, p)| s * p)
+                    .sum()
+            }
+        })
+    }
+
     fn sum_modes(&self, x: f64, coords: &[f64]) -> f64 {
-        (0..self.omega.len())
-            .map(|n| self.mode_shape(n, x) * coords[n])
-            .sum()
+        self.shapes_at(x).zip(coords).map(|(s, q)| s * q).sum()
     }
 
     /// Committed deflection at `x`, m (upward positive; 0 off the bridge).
@@ -424,7 +440,7 @@ impl Bridge {
         p.shapes.resize_with(m, Vec::new);
         for (shape, &x) in p.shapes.iter_mut().zip(positions) {
             shape.clear();
-            shape.extend((0..nm).map(|n| self.mode_shape(n, x)));
+            shape.extend(self.shapes_at(x));
         }
         // A downward force F on the load point is a modal force −F φ_n(x).
         p.z0.clear();
@@ -521,10 +537,9 @@ impl Bridge {
     pub fn pending_at(&self, x: f64, forces: &[f64]) -> Result<(f64, f64), BridgeError> {
         let p = self.checked(forces)?;
         let (mut w, mut a) = (0.0, 0.0);
-        for n in 0..self.omega.len() {
+        for (n, shape) in self.shapes_at(x).enumerate() {
             let load: f64 = forces.iter().zip(&p.shapes).map(|(f, s)| f * s[n]).sum();
             let dq = p.free[n] - load * p.flexibility[n];
-            let shape = self.mode_shape(n, x);
             w += shape * (self.q[n] + dq);
             a += shape
                 * match &p.consts {
