@@ -109,6 +109,7 @@ fn bridge() {
     let samples = ride(
         p,
         BridgeParams::default(),
+        None,
         20.0,
         p.wheelbase() + 1.0,
         (1e-3, 2500),

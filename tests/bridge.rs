@@ -50,6 +50,48 @@ fn static_midspan_deflection_is_p_l3_over_48_ei() {
 }
 
 #[test]
+fn support_reactions_are_the_beams_statics() {
+    let l: f64 = 20.0;
+    let p = 1.0e5;
+    // (bridge, load position, the reactions by statics).
+    let one = span(l, [0.0, 0.0]);
+    let two = BridgeParams {
+        spans: [l, l, 0.0, 0.0],
+        ..one
+    };
+    let cases = [
+        (one, 10.0 + l / 4.0, vec![0.75 * p, 0.25 * p]),
+        // A load right on a support goes into it.
+        (one, 10.0, vec![p, 0.0]),
+        // Two equal continuous spans, the load at the first one's middle:
+        // 13/32, 22/32 and -3/32 of it (the far end holds the deck down).
+        (
+            two,
+            10.0 + l / 2.0,
+            [13.0, 22.0, -3.0].iter().map(|r| r / 32.0 * p).collect(),
+        ),
+    ];
+    let mut worst: f64 = 0.0;
+    let mut bar: f64 = 0.0;
+    for (params, x, exact) in cases {
+        let mut b = Bridge::new(params, 0.5).unwrap();
+        b.prepare(None, &[x]).unwrap();
+        let r = b.pending_reactions(&[p]).unwrap();
+        b.commit(&[p]).unwrap();
+        assert_eq!(r.len(), exact.len());
+        let w = b.omegas();
+        bar = bar.max(16.0 * f64::EPSILON * (w[w.len() - 1] / w[0]).powi(2));
+        for (got, want) in r.iter().zip(&exact) {
+            eprintln!("load at {x} m: reaction {got:.6} N, statics {want:.6} N");
+            worst = worst.max((got - want).abs() / p);
+        }
+    }
+    record("bridge_reactions", sci(worst, 1));
+    // The same round-off as the static deflection's.
+    assert!(worst < bar, "{worst:e} against {bar:e}");
+}
+
+#[test]
 fn natural_frequencies_of_one_and_two_spans() {
     let l: f64 = 20.0;
     let root = (EI / MASS).sqrt();

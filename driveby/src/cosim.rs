@@ -9,6 +9,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
+use driveby_core::track::bridge::BridgeParams;
 use driveby_core::vehicle::sensors::SpeedProfile;
 use driveby_core::HalfCarParams;
 use serde::Serialize;
@@ -229,18 +230,9 @@ impl Estimator {
     }
 }
 
-/// Road → HalfCar → ProfileEstimator (Figure 2(a)).
-pub fn road(o: &Options, r: &RoadOptions) -> Result<RawRun, Error> {
-    let p = vehicle(o, HalfCarParams::ROAD)?;
-    let x_start = o.x_start.unwrap_or(p.wheelbase() + 1.0);
-    let x_end = o.x_end.unwrap_or(x_start + 100.0);
-    let n = steps(o, x_start, x_end)?;
-    if x_start - p.wheelbase() < 0.0 {
-        return Err(Error::Input(format!(
-            "--x-start {x_start} puts the rear axle before the road start (wheelbase {} m)",
-            p.wheelbase()
-        )));
-    }
+/// The Road FMU of `r`: its measured profile, or the generated one a
+/// metre longer than the run.
+fn road_unit(o: &Options, r: &RoadOptions, x_end: f64) -> Result<Unit, Error> {
     let mut road = Unit::load(&o.fmu_dir, "Road")?;
     match &r.profile {
         Some(file) => {
@@ -253,6 +245,22 @@ pub fn road(o: &Options, r: &RoadOptions) -> Result<RawRun, Error> {
             road.set_u64("seed", r.seed)?;
         }
     }
+    Ok(road)
+}
+
+/// Road → HalfCar → ProfileEstimator (Figure 2(a)).
+pub fn road(o: &Options, r: &RoadOptions) -> Result<RawRun, Error> {
+    let p = vehicle(o, HalfCarParams::ROAD)?;
+    let x_start = o.x_start.unwrap_or(p.wheelbase() + 1.0);
+    let x_end = o.x_end.unwrap_or(x_start + 100.0);
+    let n = steps(o, x_start, x_end)?;
+    if x_start - p.wheelbase() < 0.0 {
+        return Err(Error::Input(format!(
+            "--x-start {x_start} puts the rear axle before the road start (wheelbase {} m)",
+            p.wheelbase()
+        )));
+    }
+    let mut road = road_unit(o, r, x_end)?;
     let mut car = vehicle_unit(o, "HalfCar", &p, x_start)?;
     let car_speed = car.vrs(["speed"])?;
     let car_x = car.vrs(["x_1", "x_2"])?;
@@ -320,11 +328,6 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
     let x_end = o.x_end.unwrap_or(110.0);
     constant_speed(o, "the track case")?;
     let n = steps(o, x_start, x_end)?;
-    if !(tr.tolerance.is_finite() && tr.tolerance > 0.0) || tr.max_passes == 0 {
-        return Err(Error::Input(
-            "--tolerance must be > 0 and --max-passes >= 1".into(),
-        ));
-    }
     let mut car = vehicle_unit(o, "HalfCar", &p, x_start)?;
     let mut rail = Unit::load(&o.fmu_dir, "Track")?;
     rail.set(&[
@@ -342,25 +345,7 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
             .map_err(|e| Error::Input(format!("{}: {e}", file.display())))?;
         rail.set_string("geometry_file", &abs.to_string_lossy())?;
     }
-    let car_x = car.vrs(["x_1", "x_2"])?;
-    let car_y = car.vrs(["y_1", "y_2"])?;
-    let car_f = car.vrs(["F_1", "F_2"])?;
-    let car_out = car.vrs(["acc_s", "pitch_rate", "u_s", "theta_s", "u_u1", "u_u2"])?;
-    let rail_in = rail.vrs(["x_1", "x_2", "F_1", "F_2"])?;
-    let rail_w = rail.vrs(["w_1", "w_2"])?;
-    // The interface Jacobians: what each unit publishes, where the other takes it.
-    let car_map = car.vrs([
-        "F_1", "F_2", "dF_dy_11", "dF_dy_12", "dF_dy_21", "dF_dy_22", "y_1_ref", "y_2_ref",
-    ])?;
-    let rail_map_in = rail.vrs([
-        "F_1", "F_2", "dF_dy_11", "dF_dy_12", "dF_dy_21", "dF_dy_22", "y_1_ref", "y_2_ref",
-    ])?;
-    let rail_map = rail.vrs([
-        "w_1", "w_2", "dw_dF_11", "dw_dF_12", "dw_dF_21", "dw_dF_22", "F_1_ref", "F_2_ref",
-    ])?;
-    let car_map_in = car.vrs([
-        "y_1", "y_2", "dw_dF_11", "dw_dF_12", "dw_dF_21", "dw_dF_22", "F_1_ref", "F_2_ref",
-    ])?;
+    let link = Link::new(&car, &rail, tr.tolerance, tr.max_passes)?;
     if tr.coupling == Coupling::Jacobian {
         // Held after a step, the track predicts where the loads have moved.
         rail.set(&[("speed", o.speed)])?;
@@ -368,70 +353,16 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
 
     car.enter_init(0.0)?;
     rail.enter_init(0.0)?;
-    // Closes the loop at one point from the previous point's outputs.
-    let couple = |car: &mut Unit,
-                  rail: &mut Unit,
-                  prev_w: [f64; 2],
-                  prev_f: [f64; 2],
-                  mode: Coupling|
-     -> Result<Sample, Error> {
-        let x = car.get_vr(&car_x)?;
-        let (mut w, mut f, mut passes) = (prev_w, prev_f, 0);
-        match mode {
-            Coupling::Jacobi => {
-                rail.set_vr(&rail_in, &[x[0], x[1], prev_f[0], prev_f[1]])?;
-                car.set_vr(&car_y, &prev_w)?;
-                w = rail.get_vr(&rail_w)?;
-                f = car.get_vr(&car_f)?;
-                passes = 1;
-            }
-            Coupling::Jacobian => {
-                // Both read before either is set: each publishes the
-                // pending step's map with its held inputs.
-                let from_car = car.get_vr(&car_map)?;
-                let from_rail = rail.get_vr(&rail_map)?;
-                rail.set_vr(&rail_in[..2], &x)?;
-                rail.set_vr(&rail_map_in, &from_car)?;
-                car.set_vr(&car_map_in, &from_rail)?;
-                w = rail.get_vr(&rail_w)?;
-                f = car.get_vr(&car_f)?;
-                passes = 1;
-            }
-            Coupling::GaussSeidel | Coupling::Iterate => loop {
-                rail.set_vr(&rail_in, &[x[0], x[1], f[0], f[1]])?;
-                let w_new = rail.get_vr(&rail_w)?;
-                car.set_vr(&car_y, &w_new)?;
-                f = car.get_vr(&car_f)?;
-                passes += 1;
-                let change = (w_new[0] - w[0]).abs().max((w_new[1] - w[1]).abs());
-                w = w_new;
-                if mode == Coupling::GaussSeidel || change <= tr.tolerance {
-                    break;
-                }
-                if passes >= tr.max_passes {
-                    return Err(Error::Input(format!(
-                        "coupling did not converge to {} m in {passes} passes at x_1 = {:.3} m \
-                         (last change {change:e} m; try a larger --tolerance)",
-                        tr.tolerance, x[0]
-                    )));
-                }
-            },
-        }
-        let out = car.get_vr(&car_out)?;
-        Ok(Sample {
-            x,
-            y_true: w,
-            acc_s: out[0],
-            pitch_rate: out[1],
-            force: f,
-            vehicle: [out[2], out[3], out[4], out[5]],
-            passes,
-            ..Sample::default()
-        })
-    };
+    let mut flat = |_: &mut Unit, _: [f64; 2]| Ok(());
     // The static equilibrium is always iterated: the schemes differ in time.
-    let f0 = car.get_vr(&car_f)?;
-    let first = couple(&mut car, &mut rail, [f64::MAX; 2], f0, Coupling::Iterate)?;
+    let f0 = car.get_vr(&link.car_f)?;
+    let first = link.couple(
+        &mut car,
+        &mut rail,
+        ([f64::MAX; 2], f0),
+        Coupling::Iterate,
+        &mut flat,
+    )?;
     let mut est = Estimator::new(
         o,
         &p,
@@ -446,8 +377,278 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
     drive(o, n, "track", first, est, |t0, prev| {
         car.step(t0, o.dt)?;
         rail.step(t0, o.dt)?;
-        couple(&mut car, &mut rail, prev.y_true, prev.force, tr.coupling)
+        link.couple(
+            &mut car,
+            &mut rail,
+            (prev.y_true, prev.force),
+            tr.coupling,
+            &mut flat,
+        )
     })
+}
+
+/// Bridge options.
+#[derive(Debug, Clone)]
+pub struct BridgeOptions {
+    /// The bridge.
+    pub bridge: BridgeParams,
+    /// The road on the approach, the deck and the exit alike; None: smooth.
+    pub road: Option<RoadOptions>,
+    /// Coupling scheme.
+    pub coupling: Coupling,
+    /// Convergence tolerance on the surface under the wheels, m.
+    pub tolerance: f64,
+    /// Most passes per point with `iterate`.
+    pub max_passes: usize,
+}
+
+/// The Bridge FMU's parameters for `b`.
+fn bridge_unit(o: &Options, b: &BridgeParams) -> Result<Unit, Error> {
+    let mut deck = Unit::load(&o.fmu_dir, "Bridge")?;
+    deck.set(&[
+        ("start", b.start),
+        ("span_1", b.spans[0]),
+        ("span_2", b.spans[1]),
+        ("span_3", b.spans[2]),
+        ("span_4", b.spans[3]),
+        ("EI", b.ei),
+        ("mass", b.mass),
+        ("zeta_1", b.damping[0]),
+        ("zeta_2", b.damping[1]),
+        // The end first: each value is checked as it is set, and the
+        // stretch's end may not lie before its start.
+        ("damage_end", b.damage_end),
+        ("damage_start", b.damage_start),
+        ("damage_loss", b.damage_loss),
+    ])?;
+    let elements = i32::try_from(b.elements_per_span)
+        .map_err(|_| Error::Input(format!("{} elements a span", b.elements_per_span)))?;
+    deck.set_i32("elements_per_span", elements)?;
+    Ok(deck)
+}
+
+/// Road → Bridge ↔ HalfCar, coupled at each point, → ProfileEstimator:
+/// the road vehicle of Table 1 crossing a bridge, the road's profile (if
+/// any) on the approach, the deck and the exit alike.
+pub fn bridge(o: &Options, b: &BridgeOptions) -> Result<RawRun, Error> {
+    let p = vehicle(o, HalfCarParams::ROAD)?;
+    constant_speed(o, "the bridge case")?;
+    let (x_start, x_end) = bridge_ends(o, b, &p);
+    let n = steps(o, x_start, x_end)?;
+    if x_start - p.wheelbase() < 0.0 {
+        return Err(Error::Input(format!(
+            "--x-start {x_start} puts the rear axle before the road start (wheelbase {} m)",
+            p.wheelbase()
+        )));
+    }
+    let mut road = match &b.road {
+        Some(r) => {
+            let unit = road_unit(o, r, x_end)?;
+            let vrs = (unit.vrs(["x_1", "x_2"])?, unit.vrs(["y_1", "y_2"])?);
+            Some((unit, vrs))
+        }
+        None => None,
+    };
+    let mut car = vehicle_unit(o, "HalfCar", &p, x_start)?;
+    let mut deck = bridge_unit(o, &b.bridge)?;
+    let deck_r = deck.vrs(["r_1", "r_2"])?;
+    let deck_x = deck.vrs(["x_1", "x_2"])?;
+    let link = Link::new(&car, &deck, b.tolerance, b.max_passes)?;
+    if b.coupling == Coupling::Jacobian {
+        deck.set(&[("speed", o.speed)])?;
+    }
+    if let Some((unit, _)) = road.as_mut() {
+        unit.enter_init(0.0)?;
+    }
+    car.enter_init(0.0)?;
+    deck.enter_init(0.0)?;
+    // The road's height where the wheels are, onto the deck's r inputs,
+    // with the positions it is for: an input set since the step ends the
+    // deck's prediction of where the held loads have moved, so its map
+    // would be for the old ones.
+    let on_road =
+        |road: &mut Option<RoadUnit>, deck: &mut Unit, x: [f64; 2]| -> Result<(), Error> {
+            if let Some((unit, (road_x, road_y))) = road.as_mut() {
+                unit.set_vr(road_x, &x)?;
+                let y = unit.get_vr(road_y)?;
+                deck.set_vr(&deck_x, &x)?;
+                deck.set_vr(&deck_r, &y)?;
+            }
+            Ok(())
+        };
+    let f0 = car.get_vr(&link.car_f)?;
+    let first = link.couple(
+        &mut car,
+        &mut deck,
+        ([f64::MAX; 2], f0),
+        Coupling::Iterate,
+        &mut |d, x| on_road(&mut road, d, x),
+    )?;
+    let mut est = Estimator::new(
+        o,
+        &p,
+        x_start,
+        first.y_true,
+        driveby_app::estimate::ROAD_PRIOR,
+        n,
+    )?;
+    if let Some((unit, _)) = road.as_mut() {
+        unit.exit_init()?;
+    }
+    for u in [&mut car, &mut deck, &mut est.unit] {
+        u.exit_init()?;
+    }
+    drive(o, n, "bridge", first, est, |t0, prev| {
+        if let Some((unit, _)) = road.as_mut() {
+            unit.step(t0, o.dt)?;
+        }
+        car.step(t0, o.dt)?;
+        deck.step(t0, o.dt)?;
+        link.couple(
+            &mut car,
+            &mut deck,
+            (prev.y_true, prev.force),
+            b.coupling,
+            &mut |d, x| on_road(&mut road, d, x),
+        )
+    })
+}
+
+/// A Road FMU with its x and y value references.
+type RoadUnit = (Unit, ([u32; 2], [u32; 2]));
+
+/// What a surface is given where the wheels are, before the coupling.
+type AtPositions<'a> = dyn FnMut(&mut Unit, [f64; 2]) -> Result<(), Error> + 'a;
+
+/// How far past the bridge the front axle runs by default, m: the rear
+/// axle leaves the deck and the car settles on the exit.
+pub const BRIDGE_EXIT: f64 = 10.0;
+
+/// The front axle's first and last positions of a bridge run: as given, or
+/// from a metre into the road to [`BRIDGE_EXIT`] past the rear axle's exit.
+fn bridge_ends(o: &Options, b: &BridgeOptions, p: &HalfCarParams) -> (f64, f64) {
+    (
+        o.x_start.unwrap_or(p.wheelbase() + 1.0),
+        o.x_end
+            .unwrap_or(b.bridge.end() + p.wheelbase() + BRIDGE_EXIT),
+    )
+}
+
+/// The value references that couple HalfCar to a surface FMU (Track,
+/// Bridge: the same contact interface), and the loop's settings.
+struct Link {
+    car_x: [u32; 2],
+    car_y: [u32; 2],
+    car_f: [u32; 2],
+    car_out: [u32; 6],
+    surface_in: [u32; 4],
+    surface_w: [u32; 2],
+    // The interface Jacobians: what each unit publishes, where the other takes it.
+    car_map: [u32; 8],
+    surface_map_in: [u32; 8],
+    surface_map: [u32; 8],
+    car_map_in: [u32; 8],
+    tolerance: f64,
+    max_passes: usize,
+}
+
+impl Link {
+    fn new(car: &Unit, surface: &Unit, tolerance: f64, max_passes: usize) -> Result<Self, Error> {
+        if !(tolerance.is_finite() && tolerance > 0.0) || max_passes == 0 {
+            return Err(Error::Input(
+                "--tolerance must be > 0 and --max-passes >= 1".into(),
+            ));
+        }
+        let vehicle_map = [
+            "F_1", "F_2", "dF_dy_11", "dF_dy_12", "dF_dy_21", "dF_dy_22", "y_1_ref", "y_2_ref",
+        ];
+        let surface_map = [
+            "w_1", "w_2", "dw_dF_11", "dw_dF_12", "dw_dF_21", "dw_dF_22", "F_1_ref", "F_2_ref",
+        ];
+        Ok(Self {
+            car_x: car.vrs(["x_1", "x_2"])?,
+            car_y: car.vrs(["y_1", "y_2"])?,
+            car_f: car.vrs(["F_1", "F_2"])?,
+            car_out: car.vrs(["acc_s", "pitch_rate", "u_s", "theta_s", "u_u1", "u_u2"])?,
+            surface_in: surface.vrs(["x_1", "x_2", "F_1", "F_2"])?,
+            surface_w: surface.vrs(["w_1", "w_2"])?,
+            car_map: car.vrs(vehicle_map)?,
+            surface_map_in: surface.vrs(vehicle_map)?,
+            surface_map: surface.vrs(surface_map)?,
+            car_map_in: car.vrs([
+                "y_1", "y_2", "dw_dF_11", "dw_dF_12", "dw_dF_21", "dw_dF_22", "F_1_ref", "F_2_ref",
+            ])?,
+            tolerance,
+            max_passes,
+        })
+    }
+
+    /// Closes the loop at one point from the previous point's surface and
+    /// forces. `at_positions` gives the surface what else it needs where
+    /// the wheels are (the road's height under them) before any pass.
+    fn couple(
+        &self,
+        car: &mut Unit,
+        surface: &mut Unit,
+        (prev_w, prev_f): ([f64; 2], [f64; 2]),
+        mode: Coupling,
+        at_positions: &mut AtPositions,
+    ) -> Result<Sample, Error> {
+        let x = car.get_vr(&self.car_x)?;
+        at_positions(surface, x)?;
+        let (mut w, mut f, mut passes) = (prev_w, prev_f, 0);
+        match mode {
+            Coupling::Jacobi => {
+                surface.set_vr(&self.surface_in, &[x[0], x[1], prev_f[0], prev_f[1]])?;
+                car.set_vr(&self.car_y, &prev_w)?;
+                w = surface.get_vr(&self.surface_w)?;
+                f = car.get_vr(&self.car_f)?;
+                passes = 1;
+            }
+            Coupling::Jacobian => {
+                // Both read before either is set: each publishes the
+                // pending step's map with its held inputs.
+                let from_car = car.get_vr(&self.car_map)?;
+                let from_surface = surface.get_vr(&self.surface_map)?;
+                surface.set_vr(&self.surface_in[..2], &x)?;
+                surface.set_vr(&self.surface_map_in, &from_car)?;
+                car.set_vr(&self.car_map_in, &from_surface)?;
+                w = surface.get_vr(&self.surface_w)?;
+                f = car.get_vr(&self.car_f)?;
+                passes = 1;
+            }
+            Coupling::GaussSeidel | Coupling::Iterate => loop {
+                surface.set_vr(&self.surface_in, &[x[0], x[1], f[0], f[1]])?;
+                let w_new = surface.get_vr(&self.surface_w)?;
+                car.set_vr(&self.car_y, &w_new)?;
+                f = car.get_vr(&self.car_f)?;
+                passes += 1;
+                let change = (w_new[0] - w[0]).abs().max((w_new[1] - w[1]).abs());
+                w = w_new;
+                if mode == Coupling::GaussSeidel || change <= self.tolerance {
+                    break;
+                }
+                if passes >= self.max_passes {
+                    return Err(Error::Input(format!(
+                        "coupling did not converge to {} m in {passes} passes at x_1 = {:.3} m \
+                         (last change {change:e} m; try a larger --tolerance)",
+                        self.tolerance, x[0]
+                    )));
+                }
+            },
+        }
+        let out = car.get_vr(&self.car_out)?;
+        Ok(Sample {
+            x,
+            y_true: w,
+            acc_s: out[0],
+            pitch_rate: out[1],
+            force: f,
+            vehicle: [out[2], out[3], out[4], out[5]],
+            passes,
+            ..Sample::default()
+        })
+    }
 }
 
 /// The loop both cases share. From the first point (the units out of
@@ -539,6 +740,63 @@ pub fn monolithic_distance(o: &Options, tr: &TrackOptions, run: &Run) -> Result<
         };
         for (i, di) in d.iter_mut().enumerate() {
             *di = di.max((m.profile()[i] - s.y_true[i]).abs());
+        }
+    }
+    Ok(d)
+}
+
+/// The road of a bridge run as its Road FMU makes it (None: smooth).
+pub fn bridge_road(
+    o: &Options,
+    b: &BridgeOptions,
+) -> Result<Option<driveby_core::profile::road::Profile>, Error> {
+    use driveby_core::profile::road::{Profile, RoadSpec};
+    let p = vehicle(o, HalfCarParams::ROAD)?;
+    let (_, x_end) = bridge_ends(o, b, &p);
+    let Some(r) = &b.road else {
+        return Ok(None);
+    };
+    Ok(Some(match &r.profile {
+        Some(file) => Profile::from_csv_file(file)
+            .map_err(|e| Error::Input(format!("{}: {e}", file.display())))?,
+        None => RoadSpec {
+            gd_n0: r.gd_n0,
+            seed: r.seed,
+            // As road_unit makes it.
+            length: x_end + 1.0,
+            ..RoadSpec::default()
+        }
+        .generate()
+        .map_err(|e| Error::Input(format!("the road: {e}")))?,
+    }))
+}
+
+/// The core's coupled ride ([`driveby_core::track::bridge::ride`]) of the
+/// same bridge case, on the same road: max |w_cosim − w_mono| under each
+/// axle, m.
+pub fn bridge_monolithic_distance(
+    o: &Options,
+    b: &BridgeOptions,
+    run: &Run,
+) -> Result<[f64; 2], Error> {
+    let p = vehicle(o, HalfCarParams::ROAD)?;
+    let (x_start, _) = bridge_ends(o, b, &p);
+    let road = bridge_road(o, b)?;
+    let mono = driveby_core::track::bridge::ride(
+        p,
+        b.bridge,
+        road.as_ref(),
+        o.speed,
+        x_start,
+        (o.dt, run.samples.len().saturating_sub(1)),
+        // The HalfCar FMU's g, which the case leaves at its start value.
+        9.81,
+    )
+    .map_err(|e| Error::Input(e.to_string()))?;
+    let mut d = [0.0f64; 2];
+    for (m, s) in mono.iter().zip(&run.samples) {
+        for (i, di) in d.iter_mut().enumerate() {
+            *di = di.max((m.w[i] - s.y_true[i]).abs());
         }
     }
     Ok(d)

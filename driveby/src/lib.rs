@@ -12,6 +12,7 @@
 #![forbid(unsafe_code)]
 
 pub mod batch;
+pub mod bridge;
 pub mod calibrate;
 pub mod cases;
 pub mod change;

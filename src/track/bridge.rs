@@ -27,6 +27,7 @@ use super::beam::{element_matrices, hermite};
 use super::interface::{solve_contact, AffineMap, InterfaceError};
 use crate::numerics::invalid::Invalid;
 use crate::numerics::newmark::{Constants, Newmark, NewmarkError};
+use crate::profile::road::{Profile, ProfileError};
 use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams};
 
 /// Errors of the bridge model.
@@ -54,6 +55,9 @@ pub enum BridgeError {
     /// `commit` or `deflections` before `prepare`.
     #[error("no step prepared")]
     NotPrepared,
+    /// The road under a wheel of [`ride`] could not be read there.
+    #[error("the road under the ride: {0}")]
+    Road(#[from] ProfileError),
     /// The mesh's mass matrix is not positive definite (cannot happen for
     /// valid parameters; kept rather than a panic).
     #[error("the bridge's mass matrix is not positive definite")]
@@ -210,6 +214,16 @@ struct Contact {
     shape: [f64; 4],
 }
 
+/// A support's rows of the stiffness and mass matrices in modal
+/// coordinates: its reaction is K_s u + C_s u̇ + M_s ü plus the share of a
+/// load on its own deflection's DOF.
+#[derive(Debug, Clone)]
+struct SupportRow {
+    node: usize,
+    stiffness: Vec<f64>,
+    mass: Vec<f64>,
+}
+
 /// The step being solved.
 #[derive(Debug, Clone, Default)]
 struct Prepared {
@@ -220,6 +234,7 @@ struct Prepared {
     flexibility: Vec<f64>,
     // Per load and mode: the mode's shape at the load.
     shapes: Vec<Vec<f64>>,
+    positions: Vec<f64>,
     z0: Vec<f64>,
     compliance: Vec<f64>,
 }
@@ -236,6 +251,11 @@ pub struct Bridge {
     modes: Vec<f64>,
     omega: Vec<f64>,
     zeta: Vec<f64>,
+    // Rayleigh's C = α M + β K, for the supports' rows.
+    rayleigh: (f64, f64),
+    // Per support: its node, and its rows of K and M times each mode
+    // (the force each mode's q and q̈ put on it).
+    supports: Vec<SupportRow>,
     // Modal displacement, velocity, acceleration.
     q: Vec<f64>,
     qd: Vec<f64>,
@@ -303,11 +323,34 @@ impl Bridge {
                 modes[n * dofs + dof] = phi_free[(r, col)];
             }
         }
-        let zeta = rayleigh_ratios(&omega, params.damping);
+        let rayleigh = rayleigh_coefficients(&omega, params.damping);
+        let zeta = omega
+            .iter()
+            .map(|&w| rayleigh.0 / (2.0 * w) + rayleigh.1 * w / 2.0)
+            .collect();
+        let row = |matrix: &DMatrix<f64>, dof: usize| -> Vec<f64> {
+            (0..nf)
+                .map(|n| {
+                    (0..dofs)
+                        .map(|j| matrix[(dof, j)] * modes[n * dofs + j])
+                        .sum()
+                })
+                .collect()
+        };
+        let supports = supports
+            .iter()
+            .map(|&node| SupportRow {
+                node,
+                stiffness: row(&k, 2 * node),
+                mass: row(&m, 2 * node),
+            })
+            .collect();
         Ok(Self {
             params,
             newmark,
             nodes,
+            rayleigh,
+            supports,
             q: vec![0.0; nf],
             qd: vec![0.0; nf],
             qdd: vec![0.0; nf],
@@ -438,6 +481,8 @@ impl Bridge {
         }
         let m = positions.len();
         p.shapes.resize_with(m, Vec::new);
+        p.positions.clear();
+        p.positions.extend_from_slice(positions);
         for (shape, &x) in p.shapes.iter_mut().zip(positions) {
             shape.clear();
             shape.extend(self.shapes_at(x));
@@ -550,6 +595,40 @@ impl Bridge {
         Ok((w, a))
     }
 
+    /// The pending step's support reactions (N, upward on the deck
+    /// positive; one per support, in order along the line) for the
+    /// prepared loads' forces `forces`, before [`Self::commit`]: the
+    /// supports' rows of K u + C u̇ + M ü, plus the part of a load standing
+    /// on a support's own deflection.
+    pub fn pending_reactions(&self, forces: &[f64]) -> Result<Vec<f64>, BridgeError> {
+        let p = self.checked(forces)?;
+        let (alpha, beta) = self.rayleigh;
+        let mut out: Vec<f64> = self.supports.iter().map(|_| 0.0).collect();
+        for n in 0..self.omega.len() {
+            let load: f64 = forces.iter().zip(&p.shapes).map(|(f, s)| f * s[n]).sum();
+            let dq = p.free[n] - load * p.flexibility[n];
+            let (mut q, mut qd, mut qdd) = (self.q[n], self.qd[n], self.qdd[n]);
+            match &p.consts {
+                None => (q, qd, qdd) = (q + dq, 0.0, 0.0),
+                Some(c) => c.advance(dq, &mut q, &mut qd, &mut qdd),
+            }
+            for (r, s) in out.iter_mut().zip(&self.supports) {
+                *r += s.stiffness[n] * (q + beta * qd) + s.mass[n] * (qdd + alpha * qd);
+            }
+        }
+        for (f, x) in forces.iter().zip(&p.positions) {
+            let Some(c) = self.contact(*x) else { continue };
+            for (r, s) in out.iter_mut().zip(&self.supports) {
+                if s.node == c.node {
+                    *r += f * c.shape[0];
+                } else if s.node == c.node + 1 {
+                    *r += f * c.shape[2];
+                }
+            }
+        }
+        Ok(out)
+    }
+
     /// The committed modal state: q, q̇, q̈ of every mode, one after the other.
     pub fn state(&self) -> Vec<f64> {
         [self.q.as_slice(), &self.qd, &self.qdd].concat()
@@ -599,7 +678,8 @@ pub struct RideSample {
     pub t: f64,
     /// Axle positions, m.
     pub x: [f64; 2],
-    /// The deck's deflection under each wheel, m (0 off the bridge).
+    /// The loaded surface under each wheel, m: the road's height plus
+    /// the deck's deflection (0 off the bridge).
     pub w: [f64; 2],
     /// Wheel forces on the deck, N, downward positive.
     pub force: [f64; 2],
@@ -612,14 +692,17 @@ pub struct RideSample {
 }
 
 /// The half-car `car` (Newmark γ ½, gravity `g`) riding at `speed` over
-/// `bridge` on an otherwise rigid, flat line, front axle from `x_start`,
+/// `bridge` on an otherwise rigid line, front axle from `x_start`,
 /// `steps` steps of `dt`: each step solved for car and deck together
 /// (both are linear within a step, so the contact closes in one 2 × 2
-/// solve). The car starts at rest in static equilibrium, the deck under
-/// it too. The reference a co-simulation of HalfCar and Bridge must meet.
+/// solve). The road's profile (None: flat) lies on the approach, the deck
+/// and the exit alike. The car starts at rest in static equilibrium on it,
+/// the deck under it too. The reference a co-simulation of HalfCar and
+/// Bridge must meet.
 pub fn ride(
     car: HalfCarParams,
     bridge: BridgeParams,
+    road: Option<&Profile>,
     speed: f64,
     x_start: f64,
     (dt, steps): (f64, usize),
@@ -637,9 +720,14 @@ pub fn ride(
     let mut deck = Bridge::new(bridge, 0.5)?;
     let mut vehicle = HalfCar::new(car, 0.5)?;
     let at = |t: f64| [x_start + speed * t, x_start + speed * t - wheelbase];
+    let height =
+        |x: f64| -> Result<f64, BridgeError> { road.map_or(Ok(0.0), |p| Ok(p.elevation(x)?)) };
     let x0 = at(0.0);
     deck.rest_under(&x0, &[loads[0], loads[1]])?;
-    let w0 = [deck.deflection_at(x0[0]), deck.deflection_at(x0[1])];
+    let w0 = [
+        height(x0[0])? + deck.deflection_at(x0[0]),
+        height(x0[1])? + deck.deflection_at(x0[1]),
+    ];
     vehicle.rest_on(w0[0], w0[1])?;
     let middle = bridge.start + 0.5 * bridge.spans[0];
     let sample =
@@ -678,7 +766,7 @@ pub fn ride(
             .free_deflection_and_compliance()
             .ok_or(BridgeError::NotPrepared)?;
         let deflections = AffineMap {
-            value: Vector2::new(z0[0], z0[1]),
+            value: Vector2::new(z0[0] + height(x[0])?, z0[1] + height(x[1])?),
             slope: Matrix2::new(-h[0], -h[1], -h[2], -h[3]),
             at: Vector2::zeros(),
         };
@@ -691,20 +779,21 @@ pub fn ride(
     Ok(out)
 }
 
-/// Each mode's ratio under Rayleigh damping C = α M + β K fitted to the
-/// first two modes' ratios: ζ_n = α / (2 ω_n) + β ω_n / 2.
-fn rayleigh_ratios(omega: &[f64], zeta: [f64; 2]) -> Vec<f64> {
-    let (w1, w2) = match omega {
-        [w1, w2, ..] if w2 > w1 => (*w1, *w2),
-        _ => return vec![zeta[0]; omega.len()],
-    };
-    let d = w2 * w2 - w1 * w1;
-    let alpha = 2.0 * w1 * w2 * (zeta[0] * w2 - zeta[1] * w1) / d;
-    let beta = 2.0 * (zeta[1] * w2 - zeta[0] * w1) / d;
-    omega
-        .iter()
-        .map(|&w| alpha / (2.0 * w) + beta * w / 2.0)
-        .collect()
+/// Rayleigh's α, β (C = α M + β K) that give the first two modes the
+/// ratios `zeta`; each mode's ratio is then ζ_n = α / (2 ω_n) + β ω_n / 2.
+/// With a single distinct mode, mass-proportional damping at ζ_1.
+fn rayleigh_coefficients(omega: &[f64], zeta: [f64; 2]) -> (f64, f64) {
+    match omega {
+        [w1, w2, ..] if w2 > w1 => {
+            let d = w2 * w2 - w1 * w1;
+            (
+                2.0 * w1 * w2 * (zeta[0] * w2 - zeta[1] * w1) / d,
+                2.0 * (zeta[1] * w2 - zeta[0] * w1) / d,
+            )
+        }
+        [w1, ..] => (2.0 * zeta[0] * w1, 0.0),
+        [] => (0.0, 0.0),
+    }
 }
 
 #[cfg(test)]
@@ -762,7 +851,11 @@ mod tests {
 
     #[test]
     fn rayleigh_damping_gives_the_two_ratios_asked() {
-        let z = rayleigh_ratios(&[10.0, 40.0, 90.0], [0.02, 0.03]);
+        let (alpha, beta) = rayleigh_coefficients(&[10.0, 40.0, 90.0], [0.02, 0.03]);
+        let z: Vec<f64> = [10.0, 40.0, 90.0]
+            .iter()
+            .map(|w| alpha / (2.0 * w) + beta * w / 2.0)
+            .collect();
         assert!((z[0] - 0.02).abs() < 1e-15 && (z[1] - 0.03).abs() < 1e-15);
         assert!(z[2] > z[1]);
     }

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use driveby::cosim::{Coupling, Options, RoadOptions, TrackOptions};
+use driveby::cosim::{BridgeOptions, Coupling, Options, RoadOptions, TrackOptions};
 use driveby::estimation::Estimation;
 use driveby::Error;
 use driveby_app::estimate::Method;
@@ -16,6 +16,7 @@ use driveby_app::estimate::{
 use driveby_app::recorded::read_speed_profile;
 use driveby_app::vehicle::load_overrides;
 use driveby_core::estimate::kalman::BiasPrior;
+use driveby_core::track::bridge::BridgeParams;
 use driveby_core::HalfCarParams;
 
 /// Where the files go and what is said.
@@ -101,6 +102,54 @@ pub struct RoadArgs {
     /// HalfCar's and ProfileEstimator's speed inputs).
     #[arg(long)]
     pub speed_profile: Option<PathBuf>,
+}
+
+/// The bridge the road vehicle crosses, and its coupling to it.
+#[derive(Args, Debug, Clone)]
+#[command(next_help_heading = "Bridge")]
+pub struct BridgeArgs {
+    /// Position of the bridge's first support, m.
+    #[arg(long, default_value_t = 20.0)]
+    pub bridge_start: f64,
+    /// Span, m (one simply supported span).
+    #[arg(long, default_value_t = 20.0)]
+    pub span: f64,
+    /// Bending stiffness of the deck, N m^2.
+    #[arg(long, default_value_t = 2.55e10)]
+    pub ei: f64,
+    /// Mass of the deck per metre, kg/m.
+    #[arg(long, default_value_t = 12_500.0)]
+    pub deck_mass: f64,
+    /// Damping ratio of the first two modes (Rayleigh).
+    #[arg(long, default_value_t = 0.02)]
+    pub zeta: f64,
+    /// Ride the bridge on a smooth road: the pass and the damage study (the frequency
+    /// study always rides both).
+    #[arg(long)]
+    pub smooth: bool,
+    /// Vehicle <-> bridge coupling at each communication point.
+    #[arg(long, value_enum, default_value_t = Coupling::Jacobian)]
+    pub bridge_coupling: Coupling,
+}
+
+impl BridgeArgs {
+    /// The bridge of the run on `road` (None with --smooth).
+    pub fn options(&self, road: RoadOptions) -> BridgeOptions {
+        BridgeOptions {
+            bridge: BridgeParams {
+                start: self.bridge_start,
+                spans: [self.span, 0.0, 0.0, 0.0],
+                ei: self.ei,
+                mass: self.deck_mass,
+                damping: [self.zeta; 2],
+                ..BridgeParams::default()
+            },
+            road: (!self.smooth).then_some(road),
+            coupling: self.bridge_coupling,
+            tolerance: 1e-14,
+            max_passes: 50,
+        }
+    }
 }
 
 /// The rail under a simulated vehicle and its coupling to it.

@@ -1,5 +1,5 @@
-//! `driveby road | track | damage | field | all`: the paper's cases, run
-//! through the FMUs, and the field case.
+//! `driveby road | track | damage | field | bridge | all`: the paper's
+//! cases, run through the FMUs, the field case and the bridge case.
 
 use clap::Args;
 use driveby::cases::{self, DamageReport, TrackReport};
@@ -9,7 +9,7 @@ use driveby::field::{field, FieldOptions};
 use driveby::Error;
 use driveby_core::assess::damage::Zone;
 
-use super::args::{CosimArgs, DamageArgs, FieldArgs, OutputArgs, RoadArgs, TrackArgs};
+use super::args::{BridgeArgs, CosimArgs, DamageArgs, FieldArgs, OutputArgs, RoadArgs, TrackArgs};
 
 /// The healthy track run the damage case compares with.
 type HealthyRun = (TrackReport, Run);
@@ -62,6 +62,19 @@ pub struct FieldCase {
     output: OutputArgs,
 }
 
+/// `driveby bridge`.
+#[derive(Args, Debug, Clone)]
+pub struct BridgeCase {
+    #[command(flatten)]
+    cosim: CosimArgs,
+    #[command(flatten)]
+    road: RoadArgs,
+    #[command(flatten)]
+    bridge: BridgeArgs,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
 /// `driveby all` (and `driveby` alone).
 #[derive(Args, Debug, Clone)]
 pub struct AllCases {
@@ -75,6 +88,8 @@ pub struct AllCases {
     damage: DamageArgs,
     #[command(flatten)]
     field: FieldArgs,
+    #[command(flatten)]
+    bridge: BridgeArgs,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -115,6 +130,15 @@ impl FieldCase {
     }
 }
 
+impl BridgeCase {
+    pub fn run(&self) -> Result<(), Error> {
+        let o = self.cosim.options(Some(&self.road), !self.output.quiet)?;
+        timed(&self.output, || {
+            bridge(&o, &self.cosim, &self.road, &self.bridge, &self.output)
+        })
+    }
+}
+
 impl AllCases {
     pub fn run(&self) -> Result<(), Error> {
         let o = self.cosim.options(Some(&self.road), !self.output.quiet)?;
@@ -122,7 +146,8 @@ impl AllCases {
             road(&o, &self.cosim, &self.road, &self.output)?;
             let healthy = track(&o, &self.track, &self.output)?;
             damage(&o, &self.track, &self.damage, Some(healthy), &self.output)?;
-            field_case(&o, &self.cosim, &self.road, &self.field, &self.output)
+            field_case(&o, &self.cosim, &self.road, &self.field, &self.output)?;
+            bridge(&o, &self.cosim, &self.road, &self.bridge, &self.output)
         })
     }
 }
@@ -210,6 +235,58 @@ fn field_case(
         methods.join("; "),
         output.out.join("field.png").display()
     ));
+    Ok(())
+}
+
+fn bridge(
+    o: &Options,
+    cosim: &CosimArgs,
+    road: &RoadArgs,
+    b: &BridgeArgs,
+    output: &OutputArgs,
+) -> Result<(), Error> {
+    let class_a = cosim.road(road);
+    let r = driveby::bridge::bridge(o, &b.options(class_a.clone()), &class_a, &output.out)?;
+    let p = &r.pass;
+    output.say(format!(
+        "bridge: first frequency {:.3} Hz; on the deck max error {:.2e} / {:.2e} m of a {:.2e} m \
+         deflection; vs the core's ride {:.2e} / {:.2e} m -> {}",
+        r.first_frequency_hz,
+        p.max_error_on_bridge_m[0],
+        p.max_error_on_bridge_m[1],
+        p.max_deflection_m,
+        p.monolithic_distance_m[0],
+        p.monolithic_distance_m[1],
+        output.out.join("bridge.png").display()
+    ));
+    let hz = |f: Option<f64>, e: Option<f64>| match (f, e) {
+        (Some(f), Some(e)) => format!("{f:.2} Hz ({e:+.1} %)"),
+        _ => "no peak".into(),
+    };
+    for f in &r.frequency {
+        output.say(format!(
+            "  {:>4.0} m/s, {:<11}: from the profile {}, from the body {}",
+            f.speed,
+            f.road,
+            hz(f.from_profile_hz, f.from_profile_error_percent),
+            hz(f.from_body_hz, f.from_body_error_percent)
+        ));
+    }
+    for d in &r.damage {
+        output.say(format!(
+            "  EI -{:.0} % over {:.1}-{:.1} m: true peak {:.1} um at {:.1} m; found {:.1} um at {:.1} m, \
+             floor {:.2} um: {}",
+            d.zone.2 * 100.0,
+            d.zone.0,
+            d.zone.1,
+            d.true_peak_m * 1e6,
+            d.true_at_m,
+            d.found_peak_m * 1e6,
+            d.found_at_m,
+            d.noise_floor_m * 1e6,
+            if d.found { "found" } else { "not found" }
+        ));
+    }
     Ok(())
 }
 

@@ -40,7 +40,15 @@ enum Command {
     /// sensor noise and bias, constant speed or --speed-profile; every method on it,
     /// in-process.
     Field(cases::FieldCase),
-    /// All four: road, track, damage and field (the default).
+    /// A road vehicle crossing a bridge: the loaded profile, the first frequency, damage.
+    ///
+    /// Road -> Bridge <-> HalfCar (road preset) -> ProfileEstimator: the loaded profile
+    /// over the bridge against the truth; the bridge's first frequency from the passing
+    /// vehicle at 5-20 m/s on a smooth and the class A road; an EI loss of 20-50 % over
+    /// 1-2 m at midspan and at quarter span from a healthy and a damaged pass. Writes
+    /// OUT/bridge.csv, .json, .png, OUT/bridge_frequency.png and OUT/bridge_damage.png.
+    Bridge(cases::BridgeCase),
+    /// All five: road, track, damage, field and bridge (the default).
     All(cases::AllCases),
     /// The profile of a recorded pass.
     ///
@@ -103,6 +111,7 @@ impl Cli {
             Some(Command::Track(c)) => c.run(),
             Some(Command::Damage(c)) => c.run(),
             Some(Command::Field(c)) => c.run(),
+            Some(Command::Bridge(c)) => c.run(),
             Some(Command::All(c)) => c.run(),
             None => match Cli::parse_from(["driveby", "all"]).command {
                 Some(Command::All(c)) => c.run(),

@@ -3,8 +3,10 @@
 //! under two moving wheel loads. Its contact interface is the Track FMU's,
 //! so HalfCar couples to it the same way: `w_1`, `w_2` and their map
 //! `dw_dF`, `F_ref` out; the vehicle's `dF_dy`, `y_ref` in, so one exchange
-//! is exact. Besides, what sensors on the bridge would read: the first
-//! span's midspan deflection and acceleration.
+//! is exact. The road's height under each wheel (`r_1`, `r_2`, from a
+//! Road) lies on the deck and off it alike. Besides, what sensors on the
+//! bridge would read: the first span's midspan deflection and
+//! acceleration, and the support reactions.
 
 use driveby_core::track::bridge::{Bridge, BridgeParams, MAX_SPANS};
 use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, Values, Variable};
@@ -24,8 +26,21 @@ const SURFACE: fmu_shared::SurfaceInputs = fmu_shared::SurfaceInputs::new(
     [Var::y_1_ref.vr(), Var::y_2_ref.vr()],
 );
 
-// Every input: the outputs that depend on them depend on all.
-const INPUTS: &[u32] = &SURFACE.all();
+// Every input, the contact's and the road's: the outputs that depend on
+// them depend on all.
+const INPUTS: &[u32] = &with_road(SURFACE.all(), [Var::r_1.vr(), Var::r_2.vr()]);
+
+const fn with_road(contact: [u32; 11], road: [u32; 2]) -> [u32; 13] {
+    let mut out = [0; 13];
+    let mut i = 0;
+    while i < 11 {
+        out[i] = contact[i];
+        i += 1;
+    }
+    out[11] = road[0];
+    out[12] = road[1];
+    out
+}
 
 fmu_export::variables! {
     /// The variables, in value-reference order.
@@ -111,7 +126,8 @@ fmu_export::variables! {
         w_1 = Variable::output(
             "w_1",
             "m",
-            "Deflection under load 1, up positive (0 on the approach and the exit)",
+            "Surface under load 1, up positive: the road's r_1 plus the deck's deflection \
+             (0 on the approach and the exit)",
             INPUTS,
         ),
         w_2 = Variable::output("w_2", "m", "Deflection under load 2", INPUTS),
@@ -139,6 +155,24 @@ fmu_export::variables! {
             "Vertical acceleration at the first span's middle",
             INPUTS,
         ),
+        r_1 = Variable::input(
+            "r_1",
+            0.0,
+            "m",
+            "The road's height at x_1, on the approach, the deck and the exit alike \
+             (connect a Road's y_1; 0: a flat line): w_1 is it plus the deflection",
+        ),
+        r_2 = Variable::input("r_2", 0.0, "m", "The road's height at x_2 (a Road's y_2)"),
+        R_1 = Variable::output(
+            "R_1",
+            "N",
+            "Reaction of the first support (at start), upward on the deck positive",
+            INPUTS,
+        ),
+        R_2 = Variable::output("R_2", "N", "Reaction of the second support", INPUTS),
+        R_3 = Variable::output("R_3", "N", "Reaction of the third support (0 with one span)", INPUTS),
+        R_4 = Variable::output("R_4", "N", "Reaction of the fourth support (0 with fewer spans)", INPUTS),
+        R_5 = Variable::output("R_5", "N", "Reaction of the fifth support (0 with fewer spans)", INPUTS),
     }
 }
 
@@ -256,13 +290,24 @@ impl Model for BridgeFmu {
             self.bridge.prepare(dt, &x).map_err(|e| e.to_string())?;
             self.prepared = Some((dt, x));
         }
+        // The surface: the road's height plus the deck's deflection.
+        let r = Vector2::new(v.f64(Var::r_1.vr()), v.f64(Var::r_2.vr()));
         let (free, jt) = self.map()?;
-        let f = SURFACE.forces(v, free, jt)?;
+        let f = SURFACE.forces(v, free + r, jt)?;
         self.forces = [f[0], f[1]];
-        let w = self
+        let deflection = self
             .bridge
             .deflections(&self.forces)
             .map_err(|e| e.to_string())?;
+        let w = [r[0] + deflection[0], r[1] + deflection[1]];
+        let mut reactions = [0.0; MAX_SPANS + 1];
+        for (out, r) in reactions.iter_mut().zip(
+            self.bridge
+                .pending_reactions(&self.forces)
+                .map_err(|e| e.to_string())?,
+        ) {
+            *out = r;
+        }
         let p = self.bridge.params();
         let middle = p.start + 0.5 * p.spans[0];
         let (w_mid, a_mid) = self
@@ -280,6 +325,13 @@ impl Model for BridgeFmu {
             Var::F_2_ref => f[1],
             Var::w_mid => w_mid,
             Var::a_mid => a_mid,
+        );
+        fmu_export::set_outputs!(v,
+            Var::R_1 => reactions[0],
+            Var::R_2 => reactions[1],
+            Var::R_3 => reactions[2],
+            Var::R_4 => reactions[3],
+            Var::R_5 => reactions[4],
         );
         Ok(())
     }

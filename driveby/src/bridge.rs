@@ -1,0 +1,496 @@
+//! The bridge case: the road vehicle of Table 1 crossing a bridge through
+//! the FMUs (Road → Bridge ↔ HalfCar → ProfileEstimator), and what its
+//! signals tell about the bridge:
+//! - the loaded profile over the bridge from the estimate, against the
+//!   truth (the road plus the deck's deflection under the wheels);
+//! - the bridge's first frequency from the passing vehicle (the indirect
+//!   method) at 5–20 m/s on a smooth and an ISO class A road;
+//! - a loss of EI from two passes, healthy and damaged.
+
+use std::path::Path;
+
+use driveby_core::assess::damage::both_axles;
+use driveby_core::signal::spectrum::{amplitude_spectrum, peak_frequency};
+use driveby_core::track::bridge::{Bridge, BridgeParams};
+use driveby_core::HalfCarParams;
+use plotters::style::RGBColor;
+use serde::Serialize;
+
+use crate::cosim::{self, BridgeOptions, Options, RoadOptions, Run};
+use crate::estimation::{self, Estimation, EstimationReport};
+use crate::output::{write_csv, write_json, RunSummary};
+use crate::plot::{self, Figure, Panel, Series};
+use crate::Error;
+
+const TRUE: RGBColor = RGBColor(30, 30, 30);
+const CALC: RGBColor = RGBColor(220, 50, 40);
+const BODY: RGBColor = RGBColor(40, 110, 200);
+
+/// The speeds of the frequency study, m/s.
+pub const FREQUENCY_SPEEDS: [f64; 4] = [5.0, 10.0, 15.0, 20.0];
+
+/// The frequency band searched, Hz: above the body's bounce (1.5 Hz) and
+/// the crossing's own slow hump.
+pub const FREQUENCY_BAND: (f64, f64) = (2.5, 20.0);
+
+/// The damaged stretches of the damage study: (centre as a fraction of the
+/// first span, length m, EI loss).
+pub const DAMAGES: [(f64, f64, f64); 8] = [
+    (0.5, 2.0, 0.5),
+    (0.5, 2.0, 0.2),
+    (0.5, 1.0, 0.5),
+    (0.5, 1.0, 0.2),
+    (0.25, 2.0, 0.5),
+    (0.25, 2.0, 0.2),
+    (0.25, 1.0, 0.5),
+    (0.25, 1.0, 0.2),
+];
+
+/// One pass over the bridge and its errors.
+#[derive(Debug, Clone, Serialize)]
+pub struct PassReport {
+    /// Run figures.
+    #[serde(flatten)]
+    pub run: RunSummary,
+    /// Noise, method and the band errors over the whole run.
+    pub estimation: EstimationReport,
+    /// Max |w_cosim − w_core| under each axle against the core's coupled
+    /// ride on the same road, m.
+    pub monolithic_distance_m: [f64; 2],
+    /// Over the bridge (the front axle on the deck): the largest
+    /// |calculated − true| loaded profile under each axle, m.
+    pub max_error_on_bridge_m: [f64; 2],
+    /// The deck's largest deflection under the front wheel (the truth less
+    /// the road), m.
+    pub max_deflection_m: f64,
+}
+
+/// The first frequency as the passing vehicle tells it, one speed and road.
+#[derive(Debug, Clone, Serialize)]
+pub struct FrequencyRow {
+    /// Speed, m/s.
+    pub speed: f64,
+    /// "smooth" or "ISO class A".
+    pub road: String,
+    /// From the calculated loaded profiles (front − rear at the same
+    /// places, which cancels the road), Hz.
+    pub from_profile_hz: Option<f64>,
+    /// Its error against the bridge's first frequency, %.
+    pub from_profile_error_percent: Option<f64>,
+    /// From the measured body acceleration alone (the classical indirect
+    /// method), Hz.
+    pub from_body_hz: Option<f64>,
+    /// Its error, %.
+    pub from_body_error_percent: Option<f64>,
+    /// Time the front axle spends on the bridge, s: the record's length.
+    pub record_s: f64,
+}
+
+/// One damaged bridge against the healthy one, from two passes.
+#[derive(Debug, Clone, Serialize)]
+pub struct DamageRow {
+    /// The damaged stretch, m on the line, and its EI loss.
+    pub zone: (f64, f64, f64),
+    /// The true change of the loaded profile's peak (damaged − healthy,
+    /// both axles averaged), m.
+    pub true_peak_m: f64,
+    /// Where the true change peaks, m.
+    pub true_at_m: f64,
+    /// Where the calculated change peaks on the deck, m.
+    pub found_at_m: f64,
+    /// The calculated change's peak, m.
+    pub found_peak_m: f64,
+    /// The calculated change's RMS on the approach, m: what two passes of
+    /// one road differ by with no damage between them.
+    pub noise_floor_m: f64,
+    /// Found: the peak is at least [`DETECTION_RATIO`] times the floor and
+    /// within the damaged stretch's half-length plus a metre of it.
+    pub found: bool,
+}
+
+/// How far above the approach's floor a change must peak to count.
+pub const DETECTION_RATIO: f64 = 5.0;
+
+/// The bridge case's report.
+#[derive(Debug, Clone, Serialize)]
+pub struct BridgeReport {
+    /// The bridge.
+    pub bridge: BridgeParams,
+    /// Its first natural frequency (the FE model's), Hz.
+    pub first_frequency_hz: f64,
+    /// The pass at the run's speed on the run's road.
+    pub pass: PassReport,
+    /// The frequency study.
+    pub frequency: Vec<FrequencyRow>,
+    /// The damage study, at the run's speed and road.
+    pub damage: Vec<DamageRow>,
+}
+
+/// One pass: the co-simulation and the profile the estimation gives.
+fn pass(o: &Options, b: &BridgeOptions) -> Result<(Run, EstimationReport), Error> {
+    let raw = cosim::bridge(o, b)?;
+    let cosim::RawRun { mut run, estimator } = raw;
+    let params = cosim::vehicle(o, HalfCarParams::ROAD)?;
+    // Not rigid: the deck moves between the axles' passings, so the two
+    // wheels do not ride one profile.
+    let report = estimation::finish(
+        &mut run,
+        &estimator,
+        &o.estimation,
+        params,
+        o.speed,
+        driveby_app::estimate::ROAD_PRIOR,
+        false,
+    )?;
+    Ok((run, report))
+}
+
+fn on_deck(b: &BridgeParams, x: f64) -> bool {
+    (b.start..=b.end()).contains(&x)
+}
+
+fn pass_report(
+    o: &Options,
+    b: &BridgeOptions,
+    run: &Run,
+    estimation: EstimationReport,
+    road: &dyn Fn(f64) -> f64,
+) -> Result<PassReport, Error> {
+    let mut on_bridge = [0.0f64; 2];
+    let mut deflection: f64 = 0.0;
+    for s in run.samples.iter().filter(|s| on_deck(&b.bridge, s.x[0])) {
+        for (a, e) in on_bridge.iter_mut().enumerate() {
+            *e = e.max((s.y_est[a] - s.y_true[a]).abs());
+        }
+        deflection = deflection.max((s.y_true[0] - road(s.x[0])).abs());
+    }
+    Ok(PassReport {
+        run: RunSummary::of(run, o.dt, o.speed),
+        estimation,
+        monolithic_distance_m: cosim::bridge_monolithic_distance(o, b, run)?,
+        max_error_on_bridge_m: on_bridge,
+        max_deflection_m: deflection,
+    })
+}
+
+/// The calculated profile's and the body acceleration's records of a pass.
+type Records = (Vec<f64>, Vec<f64>);
+
+/// The record the indirect method reads while the front axle is on the
+/// deck, at the front axle's samples: the front wheel's loaded profile
+/// less the rear wheel's at the same place (the road cancels; the deck's
+/// motion, seen a wheelbase's time apart, does not), and the body's
+/// acceleration.
+fn records(b: &BridgeParams, run: &Run) -> Records {
+    let rear_x: Vec<f64> = run.samples.iter().map(|s| s.x[1]).collect();
+    let mut profile = Vec::new();
+    let mut body = Vec::new();
+    for s in run.samples.iter().filter(|s| on_deck(b, s.x[0])) {
+        let j = rear_x.partition_point(|&x| x <= s.x[0]);
+        if j == 0 || j >= rear_x.len() {
+            continue;
+        }
+        let (p, q) = (&run.samples[j - 1], &run.samples[j]);
+        let f = (s.x[0] - p.x[1]) / (q.x[1] - p.x[1]);
+        let rear = p.y_est[1] + f * (q.y_est[1] - p.y_est[1]);
+        profile.push(s.y_est[0] - rear);
+        body.push(s.acc_s);
+    }
+    (profile, body)
+}
+
+/// The frequency study's row for one pass.
+fn frequency_row(
+    speed: f64,
+    road: &str,
+    b: &BridgeParams,
+    f1: f64,
+    run: &Run,
+    dt: f64,
+) -> FrequencyRow {
+    let (profile, body) = records(b, run);
+    let error = |f: Option<f64>| f.map(|f| 100.0 * (f / f1 - 1.0));
+    let from_profile = peak_frequency(&profile, dt, FREQUENCY_BAND, 64);
+    let from_body = peak_frequency(&body, dt, FREQUENCY_BAND, 64);
+    FrequencyRow {
+        speed,
+        road: road.into(),
+        from_profile_hz: from_profile,
+        from_profile_error_percent: error(from_profile),
+        from_body_hz: from_body,
+        from_body_error_percent: error(from_body),
+        record_s: profile.len() as f64 * dt,
+    }
+}
+
+/// The damage study's row: `damaged` against `healthy`, both axles'
+/// changes averaged at the same places.
+fn damage_row(b: &BridgeParams, healthy: &Run, damaged: &Run) -> DamageRow {
+    let change = |pick: &dyn Fn(&cosim::Sample, usize) -> f64| {
+        let per_axle: [Vec<f64>; 2] = std::array::from_fn(|a| {
+            damaged
+                .samples
+                .iter()
+                .zip(&healthy.samples)
+                .map(|(d, h)| pick(d, a) - pick(h, a))
+                .collect()
+        });
+        let xs: [Vec<f64>; 2] =
+            std::array::from_fn(|a| damaged.samples.iter().map(|s| s.x[a]).collect());
+        both_axles(&xs[0], &per_axle[0], &xs[1], &per_axle[1])
+    };
+    let (x, found) = change(&|s, a| s.y_est[a]);
+    let (_, truth) = change(&|s, a| s.y_true[a]);
+    // The damaged deck deflects more: the change peaks downward.
+    let lowest = |v: &[f64]| {
+        x.iter()
+            .zip(v)
+            .filter(|(x, _)| on_deck(b, **x))
+            .min_by(|a, b| a.1.total_cmp(b.1))
+            .map_or((f64::NAN, 0.0), |(x, v)| (*x, *v))
+    };
+    let (true_at, true_peak) = lowest(&truth);
+    let (found_at, found_peak) = lowest(&found);
+    let approach: Vec<f64> = x
+        .iter()
+        .zip(&found)
+        .filter(|(x, _)| **x < b.start - 1.0)
+        .map(|(_, v)| *v)
+        .collect();
+    let floor = driveby_core::signal::band::rms(&approach);
+    let centre = 0.5 * (b.damage_start + b.damage_end);
+    let reach = 0.5 * (b.damage_end - b.damage_start) + 1.0;
+    DamageRow {
+        zone: (b.damage_start, b.damage_end, b.damage_loss),
+        true_peak_m: true_peak,
+        true_at_m: true_at,
+        found_at_m: found_at,
+        found_peak_m: found_peak,
+        noise_floor_m: floor,
+        found: -found_peak >= DETECTION_RATIO * floor && (found_at - centre).abs() <= reach,
+    }
+}
+
+/// The case: the pass at `o`'s speed on `road` (None: smooth) with its
+/// figure, the frequency study and the damage study; CSV, JSON and figures
+/// into `out`.
+pub fn bridge(
+    o: &Options,
+    b: &BridgeOptions,
+    class_a: &RoadOptions,
+    out: &Path,
+) -> Result<BridgeReport, Error> {
+    std::fs::create_dir_all(out).map_err(|e| Error::Output {
+        path: out.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    let f1 = Bridge::new(b.bridge, 0.5)
+        .map_err(|e| Error::Input(format!("the bridge: {e}")))?
+        .omegas()[0]
+        / std::f64::consts::TAU;
+    let road_height = road_heights(o, b)?;
+    let (run, estimation) = pass(o, b)?;
+    write_csv(&out.join("bridge.csv"), &run)?;
+    plot::save(&profile_figure(b, &run), &out.join("bridge"))?;
+    let main = pass_report(o, b, &run, estimation, &road_height)?;
+
+    let mut frequency = Vec::new();
+    let mut spectra = Vec::new();
+    for (label, road) in [("smooth", None), ("ISO class A", Some(class_a.clone()))] {
+        for speed in FREQUENCY_SPEEDS {
+            let at = Options {
+                speed,
+                progress: false,
+                ..o.clone()
+            };
+            let options = BridgeOptions {
+                road: road.clone(),
+                ..b.clone()
+            };
+            let (run, _) = pass(&at, &options)?;
+            frequency.push(frequency_row(speed, label, &b.bridge, f1, &run, o.dt));
+            if speed == 10.0 {
+                spectra.push((label, records(&b.bridge, &run)));
+            }
+        }
+    }
+    plot::save(
+        &spectrum_figure(&spectra, f1, o.dt),
+        &out.join("bridge_frequency"),
+    )?;
+
+    let healthy = run;
+    let mut damage = Vec::new();
+    let mut drawn = Vec::new();
+    for (k, &(centre, length, loss)) in DAMAGES.iter().enumerate() {
+        let middle = b.bridge.start + centre * b.bridge.spans[0];
+        let damaged = BridgeOptions {
+            bridge: BridgeParams {
+                damage_start: middle - 0.5 * length,
+                damage_end: middle + 0.5 * length,
+                damage_loss: loss,
+                ..b.bridge
+            },
+            ..b.clone()
+        };
+        // A second pass has its own sensor noise.
+        let second = Options {
+            estimation: Estimation {
+                seed: o.estimation.seed ^ (0x00B2_1D6E + k as u64),
+                ..o.estimation
+            },
+            progress: false,
+            ..o.clone()
+        };
+        let (run, _) = pass(&second, &damaged)?;
+        let row = damage_row(&damaged.bridge, &healthy, &run);
+        if length == 2.0 && loss == 0.5 {
+            drawn.push((row.zone, change_points(&healthy, &run)));
+        }
+        damage.push(row);
+    }
+    plot::save(
+        &damage_figure(&b.bridge, &drawn),
+        &out.join("bridge_damage"),
+    )?;
+
+    let report = BridgeReport {
+        bridge: b.bridge,
+        first_frequency_hz: f1,
+        pass: main,
+        frequency,
+        damage,
+    };
+    write_json(&out.join("bridge.json"), &report)?;
+    Ok(report)
+}
+
+/// The road's height along the line, as the run's Road FMU makes it
+/// (flat without a road).
+fn road_heights(o: &Options, b: &BridgeOptions) -> Result<Box<dyn Fn(f64) -> f64>, Error> {
+    let Some(profile) = cosim::bridge_road(o, b)? else {
+        return Ok(Box::new(|_| 0.0));
+    };
+    Ok(Box::new(move |x| profile.elevation(x).unwrap_or(f64::NAN)))
+}
+
+/// The calculated and true loaded profile under each axle, the bridge
+/// shaded.
+fn profile_figure(b: &BridgeOptions, run: &Run) -> Figure {
+    let panels = (0..2)
+        .map(|a| {
+            let points = |f: &dyn Fn(&cosim::Sample) -> f64| -> Vec<(f64, f64)> {
+                run.samples.iter().map(|s| (s.x[a], f(s) * 1e3)).collect()
+            };
+            Panel {
+                caption: format!(
+                    "Axle {}: the loaded profile (road + the deck's deflection under the wheel)",
+                    a + 1
+                ),
+                series: vec![
+                    series("true loaded profile", TRUE, 1, points(&|s| s.y_true[a])),
+                    series("calculated profile", CALC, 0, points(&|s| s.y_est[a])),
+                ],
+            }
+        })
+        .collect();
+    Figure {
+        x_label: "position of the axle x (m)".into(),
+        y_label: "profile (mm)".into(),
+        panels,
+        shade: Some((b.bridge.start, b.bridge.end(), "bridge".into())),
+    }
+}
+
+/// The spectra the frequency is read from at 10 m/s, each normalised to
+/// its peak in the band, with the bridge's first frequency marked.
+fn spectrum_figure(spectra: &[(&str, Records)], f1: f64, dt: f64) -> Figure {
+    let normalised = |y: &[f64]| -> Vec<(f64, f64)> {
+        let s: Vec<(f64, f64)> = amplitude_spectrum(y, dt, 64)
+            .into_iter()
+            .filter(|(f, _)| *f <= 25.0)
+            .collect();
+        let top = s
+            .iter()
+            .filter(|(f, _)| (FREQUENCY_BAND.0..=FREQUENCY_BAND.1).contains(f))
+            .map(|p| p.1)
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
+        s.into_iter().map(|(f, a)| (f, a / top)).collect()
+    };
+    let panels = spectra
+        .iter()
+        .map(|(road, (profile, body))| Panel {
+            caption: format!(
+                "10 m/s, {road} road: first frequency {f1:.2} Hz (the line), searched in {}-{} Hz",
+                FREQUENCY_BAND.0, FREQUENCY_BAND.1
+            ),
+            series: vec![
+                series(
+                    "calculated profile, front - rear at the same place",
+                    CALC,
+                    2,
+                    normalised(profile),
+                ),
+                series("measured body acceleration", BODY, 1, normalised(body)),
+                series("", TRUE, 1, vec![(f1, 0.0), (f1, 1.0)]),
+            ],
+        })
+        .collect();
+    Figure {
+        x_label: "frequency (Hz)".into(),
+        y_label: "amplitude / its peak in the band".into(),
+        panels,
+        shade: Some((FREQUENCY_BAND.0, FREQUENCY_BAND.1, "band searched".into())),
+    }
+}
+
+/// (position of the front axle, calculated and true change in mm).
+type Change = (Vec<(f64, f64)>, Vec<(f64, f64)>);
+
+fn change_points(healthy: &Run, damaged: &Run) -> Change {
+    let diff = |f: &dyn Fn(&cosim::Sample) -> f64| -> Vec<(f64, f64)> {
+        damaged
+            .samples
+            .iter()
+            .zip(&healthy.samples)
+            .map(|(d, h)| (d.x[0], (f(d) - f(h)) * 1e3))
+            .collect()
+    };
+    (diff(&|s| s.y_est[0]), diff(&|s| s.y_true[0]))
+}
+
+fn damage_figure(b: &BridgeParams, drawn: &[((f64, f64, f64), Change)]) -> Figure {
+    let panels = drawn
+        .iter()
+        .map(|(zone, (found, truth))| Panel {
+            caption: format!(
+                "EI {:.0} % lower over {:.1}-{:.1} m (bridge {:.0}-{:.0} m): damaged - healthy pass, front axle",
+                zone.2 * 100.0,
+                zone.0,
+                zone.1,
+                b.start,
+                b.end()
+            ),
+            series: vec![
+                series("true change", TRUE, 1, truth.clone()),
+                series("calculated change", CALC, 0, found.clone()),
+            ],
+        })
+        .collect();
+    Figure {
+        x_label: "position of the front axle x (m)".into(),
+        y_label: "loaded profile, damaged - healthy (mm)".into(),
+        panels,
+        shade: None,
+    }
+}
+
+fn series(label: &str, color: RGBColor, width: u32, points: Vec<(f64, f64)>) -> Series {
+    Series {
+        label: label.to_string(),
+        color,
+        width,
+        points,
+    }
+}
