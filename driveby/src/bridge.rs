@@ -10,7 +10,8 @@
 use std::path::Path;
 
 use driveby_core::assess::damage::both_axles;
-use driveby_core::signal::spectrum::{amplitude_spectrum, peak_frequency};
+use driveby_core::signal::spectrum::{amplitude_spectrum, excess_peak_frequency};
+use driveby_core::signal::stats::detrend_outside;
 use driveby_core::track::bridge::{Bridge, BridgeParams};
 use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
@@ -29,9 +30,16 @@ const BODY: RGBColor = RGBColor(40, 110, 200);
 /// The speeds of the frequency study, m/s.
 pub const FREQUENCY_SPEEDS: [f64; 4] = [5.0, 10.0, 15.0, 20.0];
 
-/// The frequency band searched, Hz: above the body's bounce (1.5 Hz) and
-/// the crossing's own slow hump.
-pub const FREQUENCY_BAND: (f64, f64) = (2.5, 20.0);
+/// The frequency band searched, Hz, for the vehicle `p`: above the body's
+/// bounce and the crossing's own slow hump, and up to 1.2 times the
+/// vehicle's highest axle-hop frequency. Beyond its axles' hop the tyres
+/// pass little of the profile to the body, so the inverse amplifies the
+/// sensors' noise as ω² and the estimate holds noise, not the deck.
+pub fn frequency_band(p: &HalfCarParams) -> (f64, f64) {
+    let hop = |k_s: f64, k_t: f64, m_u: f64| ((k_s + k_t) / m_u).sqrt() / std::f64::consts::TAU;
+    let highest = hop(p.k_s1, p.k_t1, p.m_u1).max(hop(p.k_s2, p.k_t2, p.m_u2));
+    (2.5, 1.2 * highest)
+}
 
 /// The damaged stretches of the damage study: (centre as a fraction of the
 /// first span, length m, EI loss).
@@ -100,16 +108,21 @@ pub struct DamageRow {
     pub found_at_m: f64,
     /// The calculated change's peak, m.
     pub found_peak_m: f64,
-    /// The calculated change's RMS on the approach, m: what two passes of
-    /// one road differ by with no damage between them.
-    pub noise_floor_m: f64,
-    /// Found: the peak is at least [`DETECTION_RATIO`] times the floor and
-    /// within the damaged stretch's half-length plus a metre of it.
+    /// Found: the peak is at least [`DETECTION_RATIO`] times the largest
+    /// change two healthy passes show on the deck, and within
+    /// [`DETECTION_REACH`] of the stretch.
     pub found: bool,
 }
 
-/// How far above the approach's floor a change must peak to count.
-pub const DETECTION_RATIO: f64 = 5.0;
+/// How far above two healthy passes' largest change on the deck a change
+/// must peak to count.
+pub const DETECTION_RATIO: f64 = 1.5;
+
+/// How far from the damaged stretch the change may peak and count as found
+/// there, m: the other axle's load bends the deck too, which moves the
+/// peak of the loaded profile's change toward midspan (up to 1.7 m from a
+/// stretch at quarter span, measured).
+pub const DETECTION_REACH: f64 = 2.0;
 
 /// The bridge case's report.
 #[derive(Debug, Clone, Serialize)]
@@ -122,6 +135,9 @@ pub struct BridgeReport {
     pub pass: PassReport,
     /// The frequency study.
     pub frequency: Vec<FrequencyRow>,
+    /// The largest calculated change two healthy passes (each with its own
+    /// sensor noise) show on the deck, m: what a damage must exceed.
+    pub repeatability_m: f64,
     /// The damage study, at the run's speed and road.
     pub damage: Vec<DamageRow>,
 }
@@ -173,45 +189,69 @@ fn pass_report(
     })
 }
 
-/// The calculated profile's and the body acceleration's records of a pass.
-type Records = (Vec<f64>, Vec<f64>);
+/// The calculated profile's and the body acceleration's records of a
+/// pass: on the deck, and over as long a stretch of the approach.
+#[derive(Debug, Clone, Default)]
+struct Records {
+    profile: Vec<f64>,
+    body: Vec<f64>,
+    profile_approach: Vec<f64>,
+    body_approach: Vec<f64>,
+}
 
-/// The record the indirect method reads while the front axle is on the
-/// deck, at the front axle's samples: the front wheel's loaded profile
-/// less the rear wheel's at the same place (the road cancels; the deck's
-/// motion, seen a wheelbase's time apart, does not), and the body's
-/// acceleration.
+/// The records the indirect method reads, at the front axle's samples: the
+/// front wheel's loaded profile less the rear wheel's at the same place
+/// (the road cancels; the deck's motion, seen a wheelbase's time apart,
+/// does not), and the body's acceleration; while the front axle is on the
+/// deck, and as long before it, where the deck is not under the car.
 fn records(b: &BridgeParams, run: &Run) -> Records {
     let rear_x: Vec<f64> = run.samples.iter().map(|s| s.x[1]).collect();
-    let mut profile = Vec::new();
-    let mut body = Vec::new();
-    for s in run.samples.iter().filter(|s| on_deck(b, s.x[0])) {
+    let length = b.end() - b.start;
+    let mut r = Records::default();
+    for s in &run.samples {
         let j = rear_x.partition_point(|&x| x <= s.x[0]);
         if j == 0 || j >= rear_x.len() {
             continue;
         }
         let (p, q) = (&run.samples[j - 1], &run.samples[j]);
         let f = (s.x[0] - p.x[1]) / (q.x[1] - p.x[1]);
-        let rear = p.y_est[1] + f * (q.y_est[1] - p.y_est[1]);
-        profile.push(s.y_est[0] - rear);
-        body.push(s.acc_s);
+        let difference = s.y_est[0] - (p.y_est[1] + f * (q.y_est[1] - p.y_est[1]));
+        if on_deck(b, s.x[0]) {
+            r.profile.push(difference);
+            r.body.push(s.acc_s);
+        } else if (b.start - length..b.start).contains(&s.x[0]) {
+            r.profile_approach.push(difference);
+            r.body_approach.push(s.acc_s);
+        }
     }
-    (profile, body)
+    // The same length: the approach may be a sample short or long.
+    let n = r.profile.len().min(r.profile_approach.len());
+    let keep = |v: &mut Vec<f64>| v.truncate(n);
+    keep(&mut r.profile);
+    keep(&mut r.body);
+    let tail = |v: &mut Vec<f64>| {
+        let extra = v.len() - n;
+        v.drain(..extra);
+    };
+    tail(&mut r.profile_approach);
+    tail(&mut r.body_approach);
+    r
 }
 
-/// The frequency study's row for one pass.
+/// The frequency study's row for one pass: each record's peak in its
+/// power's excess over the approach's.
 fn frequency_row(
-    speed: f64,
-    road: &str,
+    (speed, road): (f64, &str),
+    band: (f64, f64),
     b: &BridgeParams,
     f1: f64,
     run: &Run,
     dt: f64,
 ) -> FrequencyRow {
-    let (profile, body) = records(b, run);
+    let r = records(b, run);
     let error = |f: Option<f64>| f.map(|f| 100.0 * (f / f1 - 1.0));
-    let from_profile = peak_frequency(&profile, dt, FREQUENCY_BAND, 64);
-    let from_body = peak_frequency(&body, dt, FREQUENCY_BAND, 64);
+    let from_profile = excess_peak_frequency(&r.profile, &r.profile_approach, dt, band, 64);
+    let from_body = excess_peak_frequency(&r.body, &r.body_approach, dt, band, 64);
     FrequencyRow {
         speed,
         road: road.into(),
@@ -219,16 +259,17 @@ fn frequency_row(
         from_profile_error_percent: error(from_profile),
         from_body_hz: from_body,
         from_body_error_percent: error(from_body),
-        record_s: profile.len() as f64 * dt,
+        record_s: r.profile.len() as f64 * dt,
     }
 }
 
-/// The damage study's row: `damaged` against `healthy`, both axles'
-/// changes averaged at the same places.
-fn damage_row(b: &BridgeParams, healthy: &Run, damaged: &Run) -> DamageRow {
-    let change = |pick: &dyn Fn(&cosim::Sample, usize) -> f64| {
+/// The change of the loaded profile from `healthy` to `other`, both
+/// axles averaged at the same places, calculated (its drift taken out by
+/// [`near_deck`]) and true: (x, calculated, true).
+fn change(b: &BridgeParams, healthy: &Run, other: &Run) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let mean = |pick: &dyn Fn(&cosim::Sample, usize) -> f64| {
         let per_axle: [Vec<f64>; 2] = std::array::from_fn(|a| {
-            damaged
+            other
                 .samples
                 .iter()
                 .zip(&healthy.samples)
@@ -236,11 +277,29 @@ fn damage_row(b: &BridgeParams, healthy: &Run, damaged: &Run) -> DamageRow {
                 .collect()
         });
         let xs: [Vec<f64>; 2] =
-            std::array::from_fn(|a| damaged.samples.iter().map(|s| s.x[a]).collect());
+            std::array::from_fn(|a| other.samples.iter().map(|s| s.x[a]).collect());
         both_axles(&xs[0], &per_axle[0], &xs[1], &per_axle[1])
     };
-    let (x, found) = change(&|s, a| s.y_est[a]);
-    let (_, truth) = change(&|s, a| s.y_true[a]);
+    let (x, found) = mean(&|s, a| s.y_est[a]);
+    let (_, truth) = mean(&|s, a| s.y_true[a]);
+    let found = near_deck(b, &x, &found);
+    (x, found, truth)
+}
+
+/// The largest |change| on the deck between two healthy passes, m.
+fn repeatability(b: &BridgeParams, healthy: &Run, repeat: &Run) -> f64 {
+    let (x, found, _) = change(b, healthy, repeat);
+    x.iter()
+        .zip(&found)
+        .filter(|(x, _)| on_deck(b, **x))
+        .map(|(_, v)| v.abs())
+        .fold(0.0, f64::max)
+}
+
+/// The damage study's row: `damaged` against `healthy`, with the two
+/// healthy passes' `repeatability` as the bar.
+fn damage_row(b: &BridgeParams, healthy: &Run, damaged: &Run, repeatability: f64) -> DamageRow {
+    let (x, found, truth) = change(b, healthy, damaged);
     // The damaged deck deflects more: the change peaks downward.
     let lowest = |v: &[f64]| {
         x.iter()
@@ -251,24 +310,43 @@ fn damage_row(b: &BridgeParams, healthy: &Run, damaged: &Run) -> DamageRow {
     };
     let (true_at, true_peak) = lowest(&truth);
     let (found_at, found_peak) = lowest(&found);
-    let approach: Vec<f64> = x
-        .iter()
-        .zip(&found)
-        .filter(|(x, _)| **x < b.start - 1.0)
-        .map(|(_, v)| *v)
-        .collect();
-    let floor = driveby_core::signal::band::rms(&approach);
-    let centre = 0.5 * (b.damage_start + b.damage_end);
-    let reach = 0.5 * (b.damage_end - b.damage_start) + 1.0;
+    let near =
+        found_at >= b.damage_start - DETECTION_REACH && found_at <= b.damage_end + DETECTION_REACH;
     DamageRow {
         zone: (b.damage_start, b.damage_end, b.damage_loss),
         true_peak_m: true_peak,
         true_at_m: true_at,
         found_at_m: found_at,
         found_peak_m: found_peak,
-        noise_floor_m: floor,
-        found: -found_peak >= DETECTION_RATIO * floor && (found_at - centre).abs() <= reach,
+        found: -found_peak >= DETECTION_RATIO * repeatability && near,
     }
+}
+
+/// The calculated change of two passes with the drift of their estimates
+/// taken out: a parabola fitted where the deck is not (a span either side
+/// of it), where a change of the deck changes nothing. Far from the deck
+/// the change is left as it is.
+fn near_deck(b: &BridgeParams, x: &[f64], change: &[f64]) -> Vec<f64> {
+    let length = b.end() - b.start;
+    let near = |v: f64| (b.start - length..=b.end() + length).contains(&v);
+    let (xs, ys): (Vec<f64>, Vec<f64>) = x
+        .iter()
+        .zip(change)
+        .filter(|(v, _)| near(**v))
+        .map(|(v, c)| (*v, *c))
+        .unzip();
+    let rest = detrend_outside(&xs, &ys, (b.start, b.end()), 2);
+    let mut rest = rest.into_iter();
+    x.iter()
+        .zip(change)
+        .map(|(v, c)| {
+            if near(*v) {
+                rest.next().unwrap_or(*c)
+            } else {
+                *c
+            }
+        })
+        .collect()
 }
 
 /// The case: the pass at `o`'s speed on `road` (None: smooth) with its
@@ -289,6 +367,7 @@ pub fn bridge(
         .omegas()[0]
         / std::f64::consts::TAU;
     let road_height = road_heights(o, b)?;
+    let band = frequency_band(&cosim::vehicle(o, HalfCarParams::ROAD)?);
     let (run, estimation) = pass(o, b)?;
     write_csv(&out.join("bridge.csv"), &run)?;
     plot::save(&profile_figure(b, &run), &out.join("bridge"))?;
@@ -308,18 +387,36 @@ pub fn bridge(
                 ..b.clone()
             };
             let (run, _) = pass(&at, &options)?;
-            frequency.push(frequency_row(speed, label, &b.bridge, f1, &run, o.dt));
+            frequency.push(frequency_row(
+                (speed, label),
+                band,
+                &b.bridge,
+                f1,
+                &run,
+                o.dt,
+            ));
             if speed == 10.0 {
                 spectra.push((label, records(&b.bridge, &run)));
             }
         }
     }
     plot::save(
-        &spectrum_figure(&spectra, f1, o.dt),
+        &spectrum_figure(&spectra, f1, band, o.dt),
         &out.join("bridge_frequency"),
     )?;
 
     let healthy = run;
+    // Each pass has its own sensor noise.
+    let with_noise = |k: u64| Options {
+        estimation: Estimation {
+            seed: o.estimation.seed ^ (0x00B2_1D6E + k),
+            ..o.estimation
+        },
+        progress: false,
+        ..o.clone()
+    };
+    let (repeat, _) = pass(&with_noise(0), b)?;
+    let repeatability = repeatability(&b.bridge, &healthy, &repeat);
     let mut damage = Vec::new();
     let mut drawn = Vec::new();
     for (k, &(centre, length, loss)) in DAMAGES.iter().enumerate() {
@@ -333,19 +430,10 @@ pub fn bridge(
             },
             ..b.clone()
         };
-        // A second pass has its own sensor noise.
-        let second = Options {
-            estimation: Estimation {
-                seed: o.estimation.seed ^ (0x00B2_1D6E + k as u64),
-                ..o.estimation
-            },
-            progress: false,
-            ..o.clone()
-        };
-        let (run, _) = pass(&second, &damaged)?;
-        let row = damage_row(&damaged.bridge, &healthy, &run);
+        let (run, _) = pass(&with_noise(k as u64 + 1), &damaged)?;
+        let row = damage_row(&damaged.bridge, &healthy, &run, repeatability);
         if length == 2.0 && loss == 0.5 {
-            drawn.push((row.zone, change_points(&healthy, &run)));
+            drawn.push((row.zone, change_points(&damaged.bridge, &healthy, &run)));
         }
         damage.push(row);
     }
@@ -359,6 +447,7 @@ pub fn bridge(
         first_frequency_hz: f1,
         pass: main,
         frequency,
+        repeatability_m: repeatability,
         damage,
     };
     write_json(&out.join("bridge.json"), &report)?;
@@ -402,62 +491,74 @@ fn profile_figure(b: &BridgeOptions, run: &Run) -> Figure {
     }
 }
 
-/// The spectra the frequency is read from at 10 m/s, each normalised to
-/// its peak in the band, with the bridge's first frequency marked.
-fn spectrum_figure(spectra: &[(&str, Records)], f1: f64, dt: f64) -> Figure {
-    let normalised = |y: &[f64]| -> Vec<(f64, f64)> {
-        let s: Vec<(f64, f64)> = amplitude_spectrum(y, dt, 64)
+/// The spectra the frequency is read from at 10 m/s: each record's power
+/// on the deck and on the approach, normalised to the deck's peak in the
+/// band, with the bridge's first frequency marked.
+fn spectrum_figure(spectra: &[(&str, Records)], f1: f64, band: (f64, f64), dt: f64) -> Figure {
+    let power = |y: &[f64]| -> Vec<(f64, f64)> {
+        amplitude_spectrum(y, dt, 64)
             .into_iter()
             .filter(|(f, _)| *f <= 25.0)
-            .collect();
-        let top = s
-            .iter()
-            .filter(|(f, _)| (FREQUENCY_BAND.0..=FREQUENCY_BAND.1).contains(f))
+            .map(|(f, a)| (f, a * a))
+            .collect()
+    };
+    let top = |s: &[(f64, f64)]| {
+        s.iter()
+            .filter(|(f, _)| (band.0..=band.1).contains(f))
             .map(|p| p.1)
             .fold(0.0, f64::max)
-            .max(f64::MIN_POSITIVE);
-        s.into_iter().map(|(f, a)| (f, a / top)).collect()
+            .max(f64::MIN_POSITIVE)
     };
-    let panels = spectra
-        .iter()
-        .map(|(road, (profile, body))| Panel {
-            caption: format!(
-                "10 m/s, {road} road: first frequency {f1:.2} Hz (the line), searched in {}-{} Hz",
-                FREQUENCY_BAND.0, FREQUENCY_BAND.1
+    let scaled = |s: Vec<(f64, f64)>, by: f64| s.into_iter().map(|(f, p)| (f, p / by)).collect();
+    let mut panels = Vec::new();
+    for (road, r) in spectra {
+        for (what, on, off) in [
+            (
+                "calculated profile, front - rear at the same place",
+                &r.profile,
+                &r.profile_approach,
             ),
-            series: vec![
-                series(
-                    "calculated profile, front - rear at the same place",
-                    CALC,
-                    2,
-                    normalised(profile),
+            ("measured body acceleration", &r.body, &r.body_approach),
+        ] {
+            let (on, off) = (power(on), power(off));
+            let by = top(&on);
+            panels.push(Panel {
+                caption: format!(
+                    "10 m/s, {road} road, {what}: first frequency {f1:.2} Hz (the line)"
                 ),
-                series("measured body acceleration", BODY, 1, normalised(body)),
-                series("", TRUE, 1, vec![(f1, 0.0), (f1, 1.0)]),
-            ],
-        })
-        .collect();
+                series: vec![
+                    series("on the deck", CALC, 2, scaled(on, by)),
+                    series("on the approach", BODY, 1, scaled(off, by)),
+                    series("", TRUE, 1, vec![(f1, 0.0), (f1, 1.0)]),
+                ],
+            });
+        }
+    }
     Figure {
         x_label: "frequency (Hz)".into(),
-        y_label: "amplitude / its peak in the band".into(),
+        y_label: "power / the deck's peak in the band".into(),
         panels,
-        shade: Some((FREQUENCY_BAND.0, FREQUENCY_BAND.1, "band searched".into())),
+        shade: Some((band.0, band.1, "band searched".into())),
     }
 }
 
 /// (position of the front axle, calculated and true change in mm).
 type Change = (Vec<(f64, f64)>, Vec<(f64, f64)>);
 
-fn change_points(healthy: &Run, damaged: &Run) -> Change {
-    let diff = |f: &dyn Fn(&cosim::Sample) -> f64| -> Vec<(f64, f64)> {
+/// The change under the front axle, the calculated one less its drift.
+fn change_points(b: &BridgeParams, healthy: &Run, damaged: &Run) -> Change {
+    let x: Vec<f64> = damaged.samples.iter().map(|s| s.x[0]).collect();
+    let diff = |f: &dyn Fn(&cosim::Sample) -> f64| -> Vec<f64> {
         damaged
             .samples
             .iter()
             .zip(&healthy.samples)
-            .map(|(d, h)| (d.x[0], (f(d) - f(h)) * 1e3))
+            .map(|(d, h)| f(d) - f(h))
             .collect()
     };
-    (diff(&|s| s.y_est[0]), diff(&|s| s.y_true[0]))
+    let mm = |v: Vec<f64>| x.iter().zip(v).map(|(x, v)| (*x, v * 1e3)).collect();
+    let found = near_deck(b, &x, &diff(&|s| s.y_est[0]));
+    (mm(found), mm(diff(&|s| s.y_true[0])))
 }
 
 fn damage_figure(b: &BridgeParams, drawn: &[((f64, f64, f64), Change)]) -> Figure {

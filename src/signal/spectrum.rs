@@ -6,6 +6,8 @@
 //! quasi-static part of a crossing is a slow hump), Hann-windowed,
 //! zero-padded (which interpolates the spectrum, it adds no resolution)
 //! and the peak refined by a parabola through the three highest bins.
+//! Against noise and roughness, the power in excess of a reference record
+//! (the same vehicle off the bridge) is what is searched.
 
 use rustfft::{num_complex::Complex, FftPlanner};
 
@@ -47,7 +49,38 @@ pub fn amplitude_spectrum(y: &[f64], dt: f64, pad: usize) -> Vec<(f64, f64)> {
 /// `band` (Hz), refined by a parabola through the peak's bin and its two
 /// neighbours. None if the band holds no interior peak.
 pub fn peak_frequency(y: &[f64], dt: f64, band: (f64, f64), pad: usize) -> Option<f64> {
-    let s = amplitude_spectrum(y, dt, pad);
+    peak_in(&amplitude_spectrum(y, dt, pad), band)
+}
+
+/// The frequency of the highest peak of `reference`-less `y`'s power: the
+/// peak of |Y|² − |R|², where `reference` is a record of the same length
+/// taken where the source sought is absent (the same road and sensors off
+/// the bridge), so what both share cancels and what is only in `y` stands
+/// out. None if the excess has no interior peak in `band` or the records
+/// differ in length.
+pub fn excess_peak_frequency(
+    y: &[f64],
+    reference: &[f64],
+    dt: f64,
+    band: (f64, f64),
+    pad: usize,
+) -> Option<f64> {
+    if y.len() != reference.len() {
+        return None;
+    }
+    let on = amplitude_spectrum(y, dt, pad);
+    let off = amplitude_spectrum(reference, dt, pad);
+    let excess: Vec<(f64, f64)> = on
+        .iter()
+        .zip(&off)
+        .map(|(a, b)| (a.0, a.1 * a.1 - b.1 * b.1))
+        .collect();
+    peak_in(&excess, band)
+}
+
+/// The highest interior peak of the spectrum `s` within `band`, refined by
+/// a parabola through its bin and the two neighbours.
+fn peak_in(s: &[(f64, f64)], band: (f64, f64)) -> Option<f64> {
     let inside = |k: usize| (band.0..=band.1).contains(&s[k].0);
     let k = (1..s.len().saturating_sub(1))
         .filter(|&k| inside(k))
@@ -88,6 +121,25 @@ mod tests {
         // The Hann window and a 1.5 s record: the peak sits within a few
         // hundredths of a bin (0.67 Hz) of the true frequency.
         assert!((found / f - 1.0).abs() < 0.01, "{found}");
+    }
+
+    #[test]
+    fn the_excess_over_a_reference_finds_what_only_the_record_holds() {
+        // Both records share a strong 12 Hz tone (the road and the sensors);
+        // only the first holds a weak 5.61 Hz one (the deck).
+        let dt = 1e-3;
+        let tone = |f: f64, i: usize| (std::f64::consts::TAU * f * i as f64 * dt).sin();
+        let reference: Vec<f64> = (0..2000).map(|i| 5.0 * tone(12.0, i)).collect();
+        let y: Vec<f64> = (0..2000)
+            .map(|i| 5.0 * tone(12.0, i) + 0.5 * tone(5.61, i))
+            .collect();
+        assert!((peak_frequency(&y, dt, (2.0, 20.0), 64).unwrap() - 12.0).abs() < 0.05);
+        let found = excess_peak_frequency(&y, &reference, dt, (2.0, 20.0), 64).unwrap();
+        assert!((found / 5.61 - 1.0).abs() < 0.01, "{found}");
+        assert_eq!(
+            excess_peak_frequency(&y, &reference[1..], dt, (2.0, 20.0), 64),
+            None
+        );
     }
 
     #[test]

@@ -75,9 +75,81 @@ pub fn masked_detrend(c: &[f64], window: usize) -> Vec<f64> {
         .collect()
 }
 
+/// `y` minus its least-squares polynomial of `degree` (at most 3) in `x`,
+/// fitted only where `x` lies outside `inside`: a change known to be zero
+/// off a stretch (a bridge's deflection on the approach and the exit)
+/// keeps its shape on it, while the unobservable drift of two estimates'
+/// difference (a bias is a parabola of profile) is taken out. Unchanged if
+/// too few points lie outside.
+pub fn detrend_outside(x: &[f64], y: &[f64], inside: (f64, f64), degree: usize) -> Vec<f64> {
+    let terms = degree.min(3) + 1;
+    let outside = |v: f64| !(inside.0..=inside.1).contains(&v);
+    let (lo, hi) = x
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let scale = |v: f64| {
+        if hi > lo {
+            2.0 * (v - lo) / (hi - lo) - 1.0
+        } else {
+            0.0
+        }
+    };
+    let powers = |v: f64| {
+        let s = scale(v);
+        let p = nalgebra::Vector4::new(1.0, s, s * s, s * s * s);
+        nalgebra::Vector4::from_fn(|i, _| if i < terms { p[i] } else { 0.0 })
+    };
+    let mut m = nalgebra::Matrix4::<f64>::zeros();
+    let mut r = nalgebra::Vector4::<f64>::zeros();
+    let mut count = 0;
+    for (&v, &w) in x.iter().zip(y).filter(|(v, _)| outside(**v)) {
+        let p = powers(v);
+        m += p * p.transpose();
+        r += p * w;
+        count += 1;
+    }
+    if count <= terms {
+        return y.to_vec();
+    }
+    for a in terms..4 {
+        m[(a, a)] = 1.0;
+    }
+    let c = m.lu().solve(&r).unwrap_or_else(nalgebra::Vector4::zeros);
+    x.iter()
+        .zip(y)
+        .map(|(&v, w)| w - c.dot(&powers(v)))
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_trend_fitted_outside_a_stretch_leaves_the_stretch_its_shape() {
+        let x: Vec<f64> = (0..600).map(|i| i as f64 * 0.1).collect();
+        let hump = |v: f64| {
+            if (20.0..=40.0).contains(&v) {
+                -1e-4 * (std::f64::consts::PI * (v - 20.0) / 20.0).sin()
+            } else {
+                0.0
+            }
+        };
+        let y: Vec<f64> = x
+            .iter()
+            .map(|&v| hump(v) + 3e-3 + 2e-5 * v - 4e-7 * v * v)
+            .collect();
+        let rest = detrend_outside(&x, &y, (20.0, 40.0), 2);
+        let worst = x
+            .iter()
+            .zip(&rest)
+            .map(|(&v, r)| (r - hump(v)).abs())
+            .fold(0.0, f64::max);
+        // Exact but for round-off of a 3 x 3 fit of millimetres.
+        assert!(worst < 1e-15, "{worst:e}");
+    }
 
     #[test]
     fn running_median_removes_the_level_not_the_dip() {

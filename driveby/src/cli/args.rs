@@ -108,8 +108,9 @@ pub struct RoadArgs {
 #[derive(Args, Debug, Clone)]
 #[command(next_help_heading = "Bridge")]
 pub struct BridgeArgs {
-    /// Position of the bridge's first support, m.
-    #[arg(long, default_value_t = 20.0)]
+    /// Position of the bridge's first support, m (the frequency study compares the deck
+    /// with as long a stretch of the approach).
+    #[arg(long, default_value_t = 40.0)]
     pub bridge_start: f64,
     /// Span, m (one simply supported span).
     #[arg(long, default_value_t = 20.0)]

@@ -274,8 +274,8 @@ fn bridge(
     }
     for d in &r.damage {
         output.say(format!(
-            "  EI -{:.0} % over {:.1}-{:.1} m: true peak {:.1} um at {:.1} m; found {:.1} um at {:.1} m, \
-             floor {:.2} um: {}",
+            "  EI -{:.0} % over {:.1}-{:.1} m: true peak {:.1} um at {:.1} m; found {:.1} um at {:.1} m \
+             (two healthy passes differ by {:.2} um): {}",
             d.zone.2 * 100.0,
             d.zone.0,
             d.zone.1,
@@ -283,7 +283,7 @@ fn bridge(
             d.true_at_m,
             d.found_peak_m * 1e6,
             d.found_at_m,
-            d.noise_floor_m * 1e6,
+            r.repeatability_m * 1e6,
             if d.found { "found" } else { "not found" }
         ));
     }

@@ -1,0 +1,284 @@
+//! `driveby bridge` through the built FMUs (./build_fmu.sh first; FMU_DIR
+//! overrides the folder): the loaded profile over the deck, the first
+//! frequency from the passing vehicle and damage from two passes, on the
+//! case's 20 m span (EI 2.55e10 N m², 12.5 t/m, 2 %, first support at 40 m).
+
+mod common;
+
+use std::path::PathBuf;
+
+use common::{driveby, fresh_dir};
+use driveby::bridge::{bridge, BridgeReport};
+use driveby::cosim::{BridgeOptions, Coupling, Options, RoadOptions};
+use driveby::estimation::Estimation;
+use driveby_app::estimate::Method;
+use driveby_core::track::bridge::BridgeParams;
+use measured::{record, sci};
+
+fn fmu_dir() -> PathBuf {
+    std::env::var_os("FMU_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../target/fmu")))
+}
+
+fn options(speed: f64, estimation: Estimation) -> Options {
+    driveby::fmu::install_logger();
+    Options {
+        fmu_dir: fmu_dir(),
+        speed,
+        dt: 1e-3,
+        x_start: None,
+        x_end: None,
+        vehicle_file: None,
+        progress: false,
+        speed_profile: None,
+        estimation,
+    }
+}
+
+fn class_a() -> RoadOptions {
+    RoadOptions {
+        gd_n0: 8e-6,
+        seed: 1,
+        profile: None,
+    }
+}
+
+/// The CLI's bridge: `--bridge-start 40`, the rest the Bridge FMU's defaults.
+fn the_bridge(road: Option<RoadOptions>) -> BridgeOptions {
+    BridgeOptions {
+        bridge: BridgeParams {
+            start: 40.0,
+            ..BridgeParams::default()
+        },
+        road,
+        coupling: Coupling::Jacobian,
+        tolerance: 1e-14,
+        max_passes: 50,
+    }
+}
+
+fn run(name: &str, speed: f64, estimation: Estimation) -> BridgeReport {
+    let out = fresh_dir("bridge", name);
+    let report = bridge(
+        &options(speed, estimation),
+        &the_bridge(Some(class_a())),
+        &class_a(),
+        &out,
+    )
+    .unwrap();
+    for f in [
+        "bridge.csv",
+        "bridge.json",
+        "bridge.png",
+        "bridge_frequency.png",
+        "bridge_damage.png",
+    ] {
+        assert!(out.join(f).is_file(), "{f} not written");
+    }
+    report
+}
+
+fn percent(v: Option<f64>) -> String {
+    v.map_or("no peak".into(), |v| format!("{v:+.1} %"))
+}
+
+#[test]
+fn noise_free_the_profile_frequency_and_damage_are_what_the_mechanics_allow() {
+    let r = run("ideal", 20.0, Estimation::default());
+    let p = &r.pass;
+    eprintln!(
+        "f1 {:.4} Hz; on the deck max error {:.2e} / {:.2e} m of {:.2e} m; vs core {:.2e} / {:.2e} m",
+        r.first_frequency_hz,
+        p.max_error_on_bridge_m[0],
+        p.max_error_on_bridge_m[1],
+        p.max_deflection_m,
+        p.monolithic_distance_m[0],
+        p.monolithic_distance_m[1]
+    );
+    // Through the FMUs the core's coupled ride on the same road, to
+    // round-off: 32 ulps a step of the surface's size (road + deck, ~5 mm).
+    let steps = p.run.steps as f64;
+    let bar = 32.0 * f64::EPSILON * 5e-3 * steps;
+    let mono = p.monolithic_distance_m[0].max(p.monolithic_distance_m[1]);
+    record("driveby_bridge_monolithic", format!("{} m", sci(mono, 1)));
+    assert!(mono < bar, "{mono:e} against {bar:e}");
+    // The direct inverse on noise-free signals: 2.4e-9 m on the deck,
+    // where the deck deflects 1.1 mm under the car.
+    let on_deck = p.max_error_on_bridge_m[0].max(p.max_error_on_bridge_m[1]);
+    record("driveby_bridge_profile", format!("{} m", sci(on_deck, 1)));
+    record(
+        "driveby_bridge_deflection",
+        format!("{:.2} mm", p.max_deflection_m * 1e3),
+    );
+    assert!(on_deck < 5e-9, "{on_deck:e}");
+    assert!((0.9e-3..1.3e-3).contains(&p.max_deflection_m));
+
+    // The first frequency, 5.609 Hz. From the calculated profile: the
+    // 18 t car on the 250 t deck lowers what the deck does under it, and
+    // more the faster it goes (-1.4 % at 5 m/s to -4.6 % at 20 m/s, smooth).
+    assert!((r.first_frequency_hz - 5.609).abs() < 1e-3);
+    for f in &r.frequency {
+        eprintln!(
+            "{:>4} m/s {:<11} profile {} body {} ({:.2} s)",
+            f.speed,
+            f.road,
+            percent(f.from_profile_error_percent),
+            percent(f.from_body_error_percent),
+            f.record_s
+        );
+        let key = format!(
+            "driveby_bridge_f_{}_{}",
+            if f.road == "smooth" { "smooth" } else { "a" },
+            f.speed
+        );
+        record(
+            &format!("{key}_profile"),
+            percent(f.from_profile_error_percent),
+        );
+        record(&format!("{key}_body"), percent(f.from_body_error_percent));
+        let e = f
+            .from_profile_error_percent
+            .expect("a peak from the profile");
+        assert!(e.abs() < 10.0, "{} m/s {}: {e} %", f.speed, f.road);
+    }
+    // The body's acceleration alone finds it on the smooth road at 5 and
+    // 10 m/s (-0.7 %, -0.1 %); on class A roughness shifts or hides it.
+    for f in r
+        .frequency
+        .iter()
+        .filter(|f| f.road == "smooth" && f.speed <= 10.0)
+    {
+        let e = f.from_body_error_percent.expect("a peak from the body");
+        assert!(e.abs() < 1.5, "{} m/s: {e} %", f.speed);
+    }
+
+    // Damage from two passes: every stretch found where the truth's change
+    // peaks (the car's two axles move that peak up to 1.6 m from the
+    // stretch, toward midspan), to within a sample, its size within 1 %.
+    for d in &r.damage {
+        eprintln!(
+            "EI -{:.0} % over {:.1}-{:.1} m: true {:.1} um at {:.2} m, found {:.1} um at {:.2} m",
+            d.zone.2 * 100.0,
+            d.zone.0,
+            d.zone.1,
+            d.true_peak_m * 1e6,
+            d.true_at_m,
+            d.found_peak_m * 1e6,
+            d.found_at_m,
+        );
+        assert!(d.found);
+        assert!((d.found_at_m - d.true_at_m).abs() <= 0.05);
+        assert!((d.found_peak_m / d.true_peak_m - 1.0).abs() < 0.01);
+    }
+    let smallest = r
+        .damage
+        .iter()
+        .map(|d| d.true_peak_m.abs())
+        .fold(f64::INFINITY, f64::min);
+    record(
+        "driveby_bridge_damage_smallest",
+        format!("{:.1} µm", smallest * 1e6),
+    );
+}
+
+#[test]
+fn with_field_noise_the_long_waves_limit_what_two_passes_tell() {
+    // The field case's noise (0.01 m/s², 1e-4 rad/s at 1 kHz), the Kalman
+    // smoother, 10 m/s.
+    let r = run(
+        "noisy",
+        10.0,
+        Estimation {
+            method: Method::Kalman,
+            noise_acc: 0.01,
+            noise_pitch_rate: 1e-4,
+            ..Estimation::default()
+        },
+    );
+    let mut found = 0;
+    let floor = r.repeatability_m;
+    for d in &r.damage {
+        eprintln!(
+            "EI -{:.0} % over {:.1}-{:.1} m: true {:.1} um, found {:.1} um at {:.2} m: {}",
+            d.zone.2 * 100.0,
+            d.zone.0,
+            d.zone.1,
+            d.true_peak_m * 1e6,
+            d.found_peak_m * 1e6,
+            d.found_at_m,
+            d.found
+        );
+        found += usize::from(d.found);
+    }
+    eprintln!(
+        "two healthy passes differ by {:.1} um on the deck",
+        floor * 1e6
+    );
+    for f in &r.frequency {
+        let key = format!(
+            "driveby_bridge_noisy_f_{}_{}",
+            if f.road == "smooth" { "smooth" } else { "a" },
+            f.speed
+        );
+        record(
+            &format!("{key}_profile"),
+            percent(f.from_profile_error_percent),
+        );
+        record(&format!("{key}_body"), percent(f.from_body_error_percent));
+    }
+    record(
+        "driveby_bridge_noisy_repeat",
+        format!("{:.0} µm", floor * 1e6),
+    );
+    record(
+        "driveby_bridge_noisy_found",
+        format!("{found} of {}", r.damage.len()),
+    );
+    // Two healthy passes' estimates differ by 540 µm on the deck (measured),
+    // at the span's wavelengths, where inertial sensors see least; the
+    // largest change (50 % over 2 m at midspan) is 250 µm: none is told.
+    assert!((270e-6..1100e-6).contains(&floor), "{floor:e}");
+    let largest = r
+        .damage
+        .iter()
+        .map(|d| d.true_peak_m.abs())
+        .fold(0.0, f64::max);
+    assert!(largest < floor);
+    assert_eq!(found, 0);
+}
+
+#[test]
+fn the_cli_writes_the_case_and_refuses_a_bad_bridge_in_one_line() {
+    let out = fresh_dir("bridge", "cli");
+    let ok = driveby(
+        &[
+            "bridge",
+            "--fmu-dir",
+            fmu_dir().to_str().unwrap(),
+            "--quiet",
+        ],
+        &out,
+    );
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    assert!(out.join("bridge.json").is_file());
+    let bad_dir = fresh_dir("bridge", "bad");
+    let bad = driveby(
+        &[
+            "bridge",
+            "--fmu-dir",
+            fmu_dir().to_str().unwrap(),
+            "--span=-5",
+        ],
+        &bad_dir,
+    );
+    assert_eq!(bad.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("span_1"), "{err}");
+    assert!(!bad_dir.join("bridge.json").exists());
+}
