@@ -370,7 +370,7 @@ pub fn bridge(
     let band = frequency_band(&cosim::vehicle(o, HalfCarParams::ROAD)?);
     let (run, estimation) = pass(o, b)?;
     write_csv(&out.join("bridge.csv"), &run)?;
-    plot::save(&profile_figure(b, &run), &out.join("bridge"))?;
+    plot::save(&profile_figure(b, &run, &road_height), &out.join("bridge"))?;
     let main = pass_report(o, b, &run, estimation, &road_height)?;
 
     let mut frequency = Vec::new();
@@ -463,26 +463,42 @@ fn road_heights(o: &Options, b: &BridgeOptions) -> Result<Box<dyn Fn(f64) -> f64
     Ok(Box::new(move |x| profile.elevation(x).unwrap_or(f64::NAN)))
 }
 
-/// The calculated and true loaded profile under each axle, the bridge
+/// The calculated and true loaded profile under each axle, and under the
+/// front one the deck's part of it (the profile less the road), the bridge
 /// shaded.
-fn profile_figure(b: &BridgeOptions, run: &Run) -> Figure {
-    let panels = (0..2)
-        .map(|a| {
-            let points = |f: &dyn Fn(&cosim::Sample) -> f64| -> Vec<(f64, f64)> {
-                run.samples.iter().map(|s| (s.x[a], f(s) * 1e3)).collect()
-            };
-            Panel {
-                caption: format!(
-                    "Axle {}: the loaded profile (road + the deck's deflection under the wheel)",
-                    a + 1
-                ),
-                series: vec![
-                    series("true loaded profile", TRUE, 1, points(&|s| s.y_true[a])),
-                    series("calculated profile", CALC, 0, points(&|s| s.y_est[a])),
-                ],
-            }
+fn profile_figure(b: &BridgeOptions, run: &Run, road: &dyn Fn(f64) -> f64) -> Figure {
+    let points = |a: usize, f: &dyn Fn(&cosim::Sample) -> f64| -> Vec<(f64, f64)> {
+        run.samples.iter().map(|s| (s.x[a], f(s) * 1e3)).collect()
+    };
+    let mut panels: Vec<Panel> = (0..2)
+        .map(|a| Panel {
+            caption: format!(
+                "Axle {}: the loaded profile (road + the deck's deflection under the wheel)",
+                a + 1
+            ),
+            series: vec![
+                series("true loaded profile", TRUE, 1, points(a, &|s| s.y_true[a])),
+                series("calculated profile", CALC, 0, points(a, &|s| s.y_est[a])),
+            ],
         })
         .collect();
+    panels.push(Panel {
+        caption: "Axle 1: the deck's part, the loaded profile less the road".into(),
+        series: vec![
+            series(
+                "true: the deck's deflection under the wheel",
+                TRUE,
+                1,
+                points(0, &|s| s.y_true[0] - road(s.x[0])),
+            ),
+            series(
+                "calculated profile less the road",
+                CALC,
+                0,
+                points(0, &|s| s.y_est[0] - road(s.x[0])),
+            ),
+        ],
+    });
     Figure {
         x_label: "position of the axle x (m)".into(),
         y_label: "profile (mm)".into(),
