@@ -8,7 +8,8 @@
 # In OUTPUT_DIR/fmi2/ the FMI 2.0 FMU of each, same file name: the same binary (it exports
 # the fmi2* functions too), fmus/<folder>/fmi2/modelDescription.xml, documentation/index.html, and
 # the SSPs around the FMI 2 FMUs.
-# Beside them HalfCarRoad.ssp, HalfCarTrack.ssp and HalfCarBridge.ssp (scripts/make_ssp.py).
+# Beside them HalfCarRoad.ssp, HalfCarTrack.ssp, HalfCarBridge.ssp and HalfCarRoadBridge.ssp
+# (scripts/make_ssp.py).
 #   ./build_fmu.sh --platform TRIPLE      prints the FMI platform folder of a Rust triple
 set -euo pipefail
 top=$(cd "$(dirname "$0")" && pwd)

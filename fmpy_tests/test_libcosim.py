@@ -21,7 +21,7 @@ DT = 1e-3
 STEPS = 4500
 
 
-def run_libcosim(ssp, steps):
+def run_libcosim(ssp, steps, surface="track"):
     from libcosimpy.CosimEnums import CosimExecutionState
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
@@ -37,13 +37,13 @@ def run_libcosim(ssp, steps):
         refs[name] = {v.name.decode(): v.reference for v in ex.slave_variables(slave.index)}
     observer = CosimObserver.create_last_value()
     ex.add_observer(observer)
-    car, track = index["car"], index["track"]
+    car, track = index["car"], index[surface]
     want_car = [refs["car"][n] for n in ("t_outputs", "acc_s", "x_1")]
     rows = []
     for _ in range(steps):
         assert ex.step()
         t_out, acc, x1 = observer.last_real_values(car, want_car)
-        (w1,) = observer.last_real_values(track, [refs["track"]["w_1"]])
+        (w1,) = observer.last_real_values(track, [refs[surface]["w_1"]])
         rows.append((ex.status().current_time * 1e-9, t_out, acc, x1, w1))
     assert ex.status().state != CosimExecutionState.ERROR.value
     return np.array(rows)
@@ -75,3 +75,26 @@ def test_libcosim_runs_halfcar_and_track_from_the_ssp(monolithic):
     assert acc <= 2.5e-11
     assert w <= 8.3e-9
     assert abs(latency - DT) < 1e-12
+
+
+def test_libcosim_runs_halfcar_over_the_bridge_from_the_ssp(monolithic):
+    """FMI 2 HalfCar and Bridge from fmi2/HalfCarBridge.ssp against the
+    core's coupled ride of the car over the default bridge (2.5 s)."""
+    ssp = os.path.join(FMU_DIR, "fmi2", "HalfCarBridge.ssp")
+    if not os.path.exists(ssp):
+        pytest.fail(f"{ssp} is missing: run ./build_fmu.sh first")
+    ref = monolithic("bridge")
+    steps = len(ref) - 1
+    rec = run_libcosim(ssp, steps, surface="deck")
+    acc = relative_error(ref, rec[:, 2], "acc_s", rec[:, 1])
+    # As with the track: w_1 is the deck's answer to its held inputs.
+    w = np.max(np.abs(rec[:, 4] - at(ref, "w_1", rec[:, 0])))
+    wmax = np.max(np.abs(ref["w_1"]))
+    print(f"libcosim, HalfCarBridge.ssp (FMI 2): acc_s {acc:.2e} of its max, w_1 {w:.2e} m "
+          f"of {wmax:.2e} m")
+    record("libcosim_HalfCarBridge", f"acc_s {shown(acc)}, w {sci(w)} m")
+    assert abs(rec[-1, 3] - (5.75 + 20.0 * steps * DT)) < 1e-9
+    # Measured: acc_s 3.3e-13 of its max (round-off), w_1 5.8e-11 m behind
+    # by the held forces (the track's 4.2e-9 m: its rail is softer).
+    assert acc <= 2.5e-11
+    assert w <= 1.2e-10

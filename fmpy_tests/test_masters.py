@@ -224,7 +224,8 @@ def test_ecos_runs_halfcar_over_the_bridge(monolithic):
     assert w <= round_off(steps, wmax) and mid <= round_off(steps, wmax)
 
 
-@pytest.mark.parametrize("name,case", [("HalfCarRoad", "road"), ("HalfCarTrack", "track")])
+@pytest.mark.parametrize("name,case", [("HalfCarRoad", "road"), ("HalfCarTrack", "track"),
+                                       ("HalfCarRoadBridge", "bridge")])
 def test_each_ssp_reproduces_the_clis_case(name, case, tmp_path):
     """The SSP's parameter set carries every value `driveby CASE` sets: Ecos
     running it gives the CLI's CSV."""
@@ -243,9 +244,15 @@ def test_each_ssp_reproduces_the_clis_case(name, case, tmp_path):
     record(f"ssp_vs_cli_{case}", f"acc_s {sci(acc)}")
     # The same FMUs on the same values. The road: round-off. The track:
     # the CLI iterates the contact to 1e-14 m where the SSP exchanges the
-    # Jacobians once; measured 3.1e-11.
+    # Jacobians once; measured 3.1e-11. The road under the bridge: Ecos
+    # reads every output before it sets any input, so the road's height
+    # reaches the car through the deck's r one step late (the deck's w is
+    # read with the last step's r); measured 3.6e-2 of max acc_s.
+    # `driveby bridge`, which sets r before it reads w, meets the core's
+    # coupled ride to 1.2e-16 m (driveby/tests/bridge.rs).
     assert x <= round_off(len(ref), ref["x_1"][-1])
-    assert acc <= (6.5e-11 if case == "track" else round_off(len(ref), 1.0))
+    bar = {"track": 6.5e-11, "bridge": 7e-2}.get(case, round_off(len(ref), 1.0))
+    assert acc <= bar
 
 
 @pytest.mark.parametrize("name", NAMES)

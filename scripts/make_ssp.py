@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes the SSP 1.0 systems of the paper's cases around the built FMUs:
 
-    make_ssp.py FMU_DIR      -> FMU_DIR/HalfCarRoad.ssp, HalfCarTrack.ssp, HalfCarBridge.ssp
+    make_ssp.py FMU_DIR      -> FMU_DIR/HalfCarRoad.ssp, HalfCarTrack.ssp, HalfCarBridge.ssp,
+                                HalfCarRoadBridge.ssp
 
 Each .ssp holds SystemStructure.ssd and the FMUs it uses (resources/).
 The connections include the interface-Jacobian ones (dF_dy, y_ref from the
@@ -68,7 +69,28 @@ BRIDGE = {
                     for a, o, b, i in TRACK["connections"]],
     "stop": 2.5,
 }
-SYSTEMS = {"HalfCarRoad": ROAD, "HalfCarTrack": TRACK, "HalfCarBridge": BRIDGE}
+# `driveby bridge`'s pass: the road car at 20 m/s over the class A road
+# (seed 1) with the bridge from 40 m on, the road on the deck and off it
+# (the Road's heights onto the deck's r inputs). length: the front axle's
+# end (the deck's end 60 m + the wheelbase 4.75 m + 10 m) + 1 m.
+ROAD_BRIDGE = {
+    "components": [
+        ("car", "HalfCar", {**ROAD_PRESET, "speed": 20.0, "x_start": 5.75}),
+        ("road", "Road", {"x_1": 5.75, "x_2": 1.0, "speed": 20.0, "length": 75.75}),
+        ("deck", "Bridge", {"start": 40.0, "x_1": 5.75, "x_2": 1.0, "speed": 20.0}),
+    ],
+    # The road's first: a master that passes values in the listed order
+    # (Ecos) then gives the deck its r before it reads the deck's w.
+    "connections": (
+        [("car", f"x_{i}", "road", f"x_{i}") for i in (1, 2)]
+        + [("car", "axle_speed", "road", "speed")]
+        + [("road", f"y_{i}", "deck", f"r_{i}") for i in (1, 2)]
+        + BRIDGE["connections"]
+    ),
+    "stop": 3.45,
+}
+SYSTEMS = {"HalfCarRoad": ROAD, "HalfCarTrack": TRACK, "HalfCarBridge": BRIDGE,
+           "HalfCarRoadBridge": ROAD_BRIDGE}
 
 
 def ssd(name, case):
