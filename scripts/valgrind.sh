@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# valgrind memcheck over a co-simulation of all four FMUs through their C
-# API (no fmpy, no figures): the road case and the track case healthy and
-# damaged (iterated and with the one-exchange Jacobian coupling), METRES of
+# valgrind memcheck over a co-simulation of all five FMUs through their C
+# API (no fmpy, no figures): the road case, the track case healthy and
+# damaged (iterated and with the one-exchange Jacobian coupling) and the
+# bridge case on the road over a damaged deck (both couplings), METRES of
 # travel each (default 10); then over the error, rollback and serialization
 # paths: the export layer's own tests (every refused argument, snapshots,
 # a failed calculation, a refused commit, a poisoned instance) and the
@@ -19,7 +20,7 @@ log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 memcheck() {
   valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 "$@" 2>&1 \
-    | tee -a "$log" | grep -E "^(road|track)|^test result|ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|Invalid|Conditional|uninitialised| at 0x| by 0x"
+    | tee -a "$log" | grep -E "^(road|track|bridge)|^test result|ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|Invalid|Conditional|uninitialised| at 0x| by 0x"
 }
 memcheck target/release/examples/cosim_all "$fmu_dir" "$metres"
 # The test binaries, by the paths cargo reports for them.

@@ -1,13 +1,15 @@
-//! All four FMUs through their C API, with no figures or files: the road
-//! case, and the track case healthy and damaged (shortened by default so
-//! it runs quickly under valgrind), the track through the Kalman
-//! estimator. `scripts/valgrind.sh` runs it.
+//! All five FMUs through their C API, with no figures or files: the road
+//! case, the track case healthy and damaged, and the bridge case on the
+//! road with a damaged deck (each shortened by default so it runs quickly
+//! under valgrind), the track through the Kalman estimator.
+//! `scripts/valgrind.sh` runs it.
 //!
 //! `cargo run --release -p driveby --example cosim_all -- [FMU_DIR] [METRES]`
 
 use std::path::PathBuf;
 
-use driveby::cosim::{self, Coupling, Options, RoadOptions, TrackOptions};
+use driveby::cosim::{self, BridgeOptions, Coupling, Options, RoadOptions, TrackOptions};
+use driveby_core::track::bridge::BridgeParams;
 use driveby::estimation::Estimation;
 use driveby_app::estimate::Method;
 
@@ -44,6 +46,12 @@ fn main() {
             lag: 0.1,
             ..Estimation::default()
         },
+        ..o.clone()
+    };
+    // Over the deck from a few metres before it.
+    let bridge = Options {
+        x_start: Some(16.0),
+        x_end: Some(16.0 + metres),
         ..o
     };
     let result = (|| -> Result<(), driveby::Error> {
@@ -80,6 +88,30 @@ fn main() {
             let r = cosim::track(&track, &t)?;
             println!(
                 "track (loss {loss}, {coupling:?}, kalman with noise): {} steps, max error {:?} m",
+                r.run.samples.len() - 1,
+                r.run.max_error()
+            );
+        }
+        for coupling in [Coupling::Jacobian, Coupling::Iterate] {
+            let b = BridgeOptions {
+                bridge: BridgeParams {
+                    damage_start: 24.0,
+                    damage_end: 26.0,
+                    damage_loss: 0.5,
+                    ..BridgeParams::default()
+                },
+                road: Some(RoadOptions {
+                    gd_n0: 8e-6,
+                    seed: 1,
+                    profile: None,
+                }),
+                coupling,
+                tolerance: 1e-14,
+                max_passes: 50,
+            };
+            let r = cosim::bridge(&bridge, &b)?;
+            println!(
+                "bridge (damaged, {coupling:?}, on the road): {} steps, max error {:?} m",
                 r.run.samples.len() - 1,
                 r.run.max_error()
             );
