@@ -9,9 +9,9 @@
 use std::path::PathBuf;
 
 use driveby::cosim::{self, BridgeOptions, Coupling, Options, RoadOptions, TrackOptions};
-use driveby_core::track::bridge::BridgeParams;
 use driveby::estimation::Estimation;
 use driveby_app::estimate::Method;
+use driveby_core::track::bridge::BridgeParams;
 
 fn main() {
     driveby::fmu::install_logger();

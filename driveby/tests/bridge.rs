@@ -156,7 +156,17 @@ fn noise_free_the_profile_frequency_and_damage_are_what_the_mechanics_allow() {
     // Damage from two passes: every stretch found where the truth's change
     // peaks (the car's two axles move that peak up to 1.6 m from the
     // stretch, toward midspan), to within a sample, its size within 1 %.
-    for d in &r.damage {
+    for (k, d) in r.damage.iter().enumerate() {
+        record(
+            &format!("driveby_bridge_damage_{k}"),
+            format!(
+                "{:.1} µm at {:.2} m; found {:.1} µm at {:.2} m",
+                d.true_peak_m * 1e6,
+                d.true_at_m,
+                d.found_peak_m * 1e6,
+                d.found_at_m
+            ),
+        );
         eprintln!(
             "EI -{:.0} % over {:.1}-{:.1} m: true {:.1} um at {:.2} m, found {:.1} um at {:.2} m",
             d.zone.2 * 100.0,
@@ -198,7 +208,16 @@ fn with_field_noise_the_long_waves_limit_what_two_passes_tell() {
     );
     let mut found = 0;
     let floor = r.repeatability_m;
-    for d in &r.damage {
+    for (k, d) in r.damage.iter().enumerate() {
+        record(
+            &format!("driveby_bridge_noisy_damage_{k}"),
+            format!(
+                "{}: {:.0} µm at {:.2} m",
+                if d.found { "found" } else { "not found" },
+                d.found_peak_m * 1e6,
+                d.found_at_m
+            ),
+        );
         eprintln!(
             "EI -{:.0} % over {:.1}-{:.1} m: true {:.1} um, found {:.1} um at {:.2} m: {}",
             d.zone.2 * 100.0,
