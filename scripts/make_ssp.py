@@ -89,6 +89,13 @@ ROAD_BRIDGE = {
     ),
     "stop": 3.45,
 }
+# The first lines of every SystemStructure.ssd: why the parameter set must
+# be applied.
+NOTE = (f'<!-- This case\'s values are the parameter set "{PARAMETER_SET}", bound inline to '
+        'each component. The FMUs\' start values are each FMU\'s own defaults, not this '
+        'case\'s: HalfCar starts at x_start = 0, since one default cannot be both the road '
+        'case\'s 5.75 m and the track case\'s 20 m. Apply the set (Ecos: '
+        f'init(parameter_set="{PARAMETER_SET}"); a plain init() runs the start values). -->')
 SYSTEMS = {"HalfCarRoad": ROAD, "HalfCarTrack": TRACK, "HalfCarBridge": BRIDGE,
            "HalfCarRoadBridge": ROAD_BRIDGE}
 
@@ -98,7 +105,7 @@ def ssd(name, case):
     for a, out, b, inp in case["connections"]:
         kinds.setdefault(a, {})[out] = "output"
         kinds.setdefault(b, {})[inp] = "input"
-    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>', NOTE,
              f'<ssd:SystemStructureDescription {NS} version="1.0" name={quoteattr(name)}>',
              f'  <ssd:System name={quoteattr(name)}>', "    <ssd:Elements>"]
     for comp, fmu, values in case["components"]:
