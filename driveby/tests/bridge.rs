@@ -103,15 +103,15 @@ fn noise_free_the_profile_frequency_and_damage_are_what_the_mechanics_allow() {
     let mono = p.monolithic_distance_m[0].max(p.monolithic_distance_m[1]);
     record("driveby_bridge_monolithic", format!("{} m", sci(mono, 1)));
     assert!(mono < bar, "{mono:e} against {bar:e}");
-    // The direct inverse on noise-free signals: 2.4e-9 m on the deck,
-    // where the deck deflects 1.1 mm under the car.
+    // The direct inverse on noise-free signals: 2.2e-10 m on the deck,
+    // where the deck deflects 1.0 mm under the car.
     let on_deck = p.max_error_on_bridge_m[0].max(p.max_error_on_bridge_m[1]);
     record("driveby_bridge_profile", format!("{} m", sci(on_deck, 1)));
     record(
         "driveby_bridge_deflection",
         format!("{:.2} mm", p.max_deflection_m * 1e3),
     );
-    assert!(on_deck < 5e-9, "{on_deck:e}");
+    assert!(on_deck < 5e-10, "{on_deck:e}");
     assert!((0.9e-3..1.3e-3).contains(&p.max_deflection_m));
 
     // The first frequency, 5.609 Hz. From the calculated profile: the
