@@ -224,7 +224,9 @@ fn records(b: &BridgeParams, run: &Run) -> Records {
             r.body_approach.push(s.acc_s);
         }
     }
-    // The same length: the approach may be a sample short or long.
+    // The same length: the approach may be a sample short or long, or,
+    // for a deck longer than the road before it, shorter (the deck's
+    // record is then cut to it).
     let n = r.profile.len().min(r.profile_approach.len());
     let keep = |v: &mut Vec<f64>| v.truncate(n);
     keep(&mut r.profile);

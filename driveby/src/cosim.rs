@@ -211,6 +211,25 @@ impl Estimator {
         })
     }
 
+    /// Loaded as [`Self::new`] for a run whose first point is `first`; the
+    /// case's `units`, then it, leave Initialization Mode.
+    fn after_first_point(
+        o: &Options,
+        p: &HalfCarParams,
+        x_start: f64,
+        first: &Sample,
+        prior: f64,
+        steps: usize,
+        units: &mut [&mut Unit],
+    ) -> Result<Self, Error> {
+        let mut est = Self::new(o, p, x_start, first.y_true, prior, steps)?;
+        for u in units.iter_mut() {
+            u.exit_init()?;
+        }
+        est.unit.exit_init()?;
+        Ok(est)
+    }
+
     /// The estimate at the current point, into `s` (and kept).
     fn read(&mut self, s: &mut Sample) -> Result<(), Error> {
         let r = self.unit.get_vr(&self.outputs)?;
@@ -299,17 +318,15 @@ pub fn road(o: &Options, r: &RoadOptions) -> Result<RawRun, Error> {
         })
     };
     let first = flow(&mut road, &mut car)?;
-    let mut est = Estimator::new(
+    let est = Estimator::after_first_point(
         o,
         &p,
         x_start,
-        first.y_true,
+        &first,
         driveby_app::estimate::ROAD_PRIOR,
         n,
+        &mut [&mut road, &mut car],
     )?;
-    for u in [&mut road, &mut car, &mut est.unit] {
-        u.exit_init()?;
-    }
     drive(o, n, "road", first, est, |t0, _| {
         road.step(t0, o.dt)?;
         car.step(t0, o.dt)?;
@@ -363,17 +380,15 @@ pub fn track(o: &Options, tr: &TrackOptions) -> Result<RawRun, Error> {
         Coupling::Iterate,
         &mut flat,
     )?;
-    let mut est = Estimator::new(
+    let est = Estimator::after_first_point(
         o,
         &p,
         x_start,
-        first.y_true,
+        &first,
         driveby_app::estimate::FLAT_RAIL_PRIOR,
         n,
+        &mut [&mut car, &mut rail],
     )?;
-    for u in [&mut car, &mut rail, &mut est.unit] {
-        u.exit_init()?;
-    }
     drive(o, n, "track", first, est, |t0, prev| {
         car.step(t0, o.dt)?;
         rail.step(t0, o.dt)?;
@@ -484,20 +499,17 @@ pub fn bridge(o: &Options, b: &BridgeOptions) -> Result<RawRun, Error> {
         Coupling::Iterate,
         &mut |d, x| on_road(&mut road, d, x),
     )?;
-    let mut est = Estimator::new(
+    let mut units: Vec<&mut Unit> = road.as_mut().map(|(u, _)| u).into_iter().collect();
+    units.extend([&mut car, &mut deck]);
+    let est = Estimator::after_first_point(
         o,
         &p,
         x_start,
-        first.y_true,
+        &first,
         driveby_app::estimate::ROAD_PRIOR,
         n,
+        &mut units,
     )?;
-    if let Some((unit, _)) = road.as_mut() {
-        unit.exit_init()?;
-    }
-    for u in [&mut car, &mut deck, &mut est.unit] {
-        u.exit_init()?;
-    }
     drive(o, n, "bridge", first, est, |t0, prev| {
         if let Some((unit, _)) = road.as_mut() {
             unit.step(t0, o.dt)?;

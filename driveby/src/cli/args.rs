@@ -16,7 +16,7 @@ use driveby_app::estimate::{
 use driveby_app::recorded::read_speed_profile;
 use driveby_app::vehicle::load_overrides;
 use driveby_core::estimate::kalman::BiasPrior;
-use driveby_core::track::bridge::BridgeParams;
+use driveby_core::track::bridge::{BridgeParams, MAX_SPANS};
 use driveby_core::HalfCarParams;
 
 /// Where the files go and what is said.
@@ -112,9 +112,10 @@ pub struct BridgeArgs {
     /// with as long a stretch of the approach).
     #[arg(long, default_value_t = 40.0)]
     pub bridge_start: f64,
-    /// Span, m (one simply supported span).
-    #[arg(long, default_value_t = 20.0)]
-    pub span: f64,
+    /// Span lengths, m: one simply supported span, or up to four continuous over their
+    /// supports (`--span 20,25`); damage sits in the first.
+    #[arg(long, value_delimiter = ',', default_value = "20")]
+    pub span: Vec<f64>,
     /// Bending stiffness of the deck, N m^2.
     #[arg(long, default_value_t = 2.55e10)]
     pub ei: f64,
@@ -135,11 +136,19 @@ pub struct BridgeArgs {
 
 impl BridgeArgs {
     /// The bridge of the run on `road` (None with --smooth).
-    pub fn options(&self, road: RoadOptions) -> BridgeOptions {
-        BridgeOptions {
+    pub fn options(&self, road: RoadOptions) -> Result<BridgeOptions, Error> {
+        let mut spans = [0.0; MAX_SPANS];
+        if self.span.is_empty() || self.span.len() > MAX_SPANS {
+            return Err(Error::Input(format!(
+                "--span takes 1 to {MAX_SPANS} lengths, got {}",
+                self.span.len()
+            )));
+        }
+        spans[..self.span.len()].copy_from_slice(&self.span);
+        Ok(BridgeOptions {
             bridge: BridgeParams {
                 start: self.bridge_start,
-                spans: [self.span, 0.0, 0.0, 0.0],
+                spans,
                 ei: self.ei,
                 mass: self.deck_mass,
                 damping: [self.zeta; 2],
@@ -149,7 +158,7 @@ impl BridgeArgs {
             coupling: self.bridge_coupling,
             tolerance: 1e-14,
             max_passes: 50,
-        }
+        })
     }
 }
 
