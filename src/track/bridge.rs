@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use super::beam::{element_matrices, hermite};
-use super::interface::{solve_contact, AffineMap, InterfaceError};
+use super::interface::{solve_contact, AffineMap, InterfaceError, LoadError, LoadPoints};
 use crate::numerics::invalid::Invalid;
 use crate::numerics::newmark::{Constants, Newmark, NewmarkError};
 use crate::profile::road::{Profile, ProfileError};
@@ -235,8 +235,7 @@ struct Prepared {
     // Per load and mode: the mode's shape at the load.
     shapes: Vec<Vec<f64>>,
     positions: Vec<f64>,
-    z0: Vec<f64>,
-    compliance: Vec<f64>,
+    points: LoadPoints,
 }
 
 /// The bridge with its committed state, in modal coordinates.
@@ -488,22 +487,16 @@ impl Bridge {
             shape.extend(self.shapes_at(x));
         }
         // A downward force F on the load point is a modal force −F φ_n(x).
-        p.z0.clear();
-        for (i, &x) in positions.iter().enumerate() {
-            let moved: f64 = (0..nm).map(|n| p.shapes[i][n] * p.free[n]).sum();
-            p.z0.push(self.deflection_at(x) + moved);
-        }
-        p.compliance.clear();
-        p.compliance.resize(m * m, 0.0);
-        for i in 0..m {
-            for j in 0..=i {
-                let h: f64 = (0..nm)
-                    .map(|n| p.shapes[i][n] * p.shapes[j][n] * p.flexibility[n])
-                    .sum();
-                p.compliance[i * m + j] = h;
-                p.compliance[j * m + i] = h;
-            }
-        }
+        let (shapes, free, flexibility) = (&p.shapes, &p.free, &p.flexibility);
+        let z0 = positions.iter().enumerate().map(|(i, &x)| {
+            let moved: f64 = (0..nm).map(|n| shapes[i][n] * free[n]).sum();
+            self.deflection_at(x) + moved
+        });
+        p.points.set(z0, |i, j| {
+            (0..nm)
+                .map(|n| shapes[i][n] * shapes[j][n] * flexibility[n])
+                .sum()
+        });
         p.consts = consts;
         p.ready = true;
         self.prepared = Some(p);
@@ -516,34 +509,20 @@ impl Bridge {
             .as_ref()
             .filter(|p| p.ready)
             .ok_or(BridgeError::NotPrepared)?;
-        if forces.len() != p.shapes.len() {
-            return Err(BridgeError::LoadCount {
-                expected: p.shapes.len(),
-                got: forces.len(),
-            });
-        }
-        if let Some(f) = forces.iter().find(|f| !f.is_finite()) {
-            return Err(BridgeError::Input {
+        p.points.check(forces).map_err(|e| match e {
+            LoadError::Count { expected, got } => BridgeError::LoadCount { expected, got },
+            LoadError::NotFinite(value) => BridgeError::Input {
                 name: "force",
-                value: *f,
-            });
-        }
+                value,
+            },
+        })?;
         Ok(p)
     }
 
     /// Deflection under each prepared load for the forces `forces`
     /// (downward positive): w_i = z0_i − Σ_j H_ij F_j.
     pub fn deflections(&self, forces: &[f64]) -> Result<Vec<f64>, BridgeError> {
-        let p = self.checked(forces)?;
-        let m = forces.len();
-        Ok((0..m)
-            .map(|i| {
-                p.z0[i]
-                    - (0..m)
-                        .map(|j| p.compliance[i * m + j] * forces[j])
-                        .sum::<f64>()
-            })
-            .collect())
+        Ok(self.checked(forces)?.points.deflections(forces))
     }
 
     /// The prepared step's deflection under load i with all forces zero,
@@ -552,7 +531,7 @@ impl Bridge {
         self.prepared
             .as_ref()
             .filter(|p| p.ready)
-            .map(|p| (p.z0.as_slice(), p.compliance.as_slice()))
+            .map(|p| p.points.free_and_compliance())
     }
 
     /// Accepts the prepared step with the forces `forces`.

@@ -19,6 +19,83 @@ pub enum InterfaceError {
     NotFinite,
 }
 
+/// What a structure's prepared step gives at its load points (the rail's,
+/// the bridge's): the deflection under each load with every force zero,
+/// and the compliance between the points, so that for downward forces F
+/// the deflections are w_i = z0_i − Σ_j H_ij F_j. Written once for every
+/// structure with the contact interface.
+#[derive(Debug, Clone, Default)]
+pub struct LoadPoints {
+    z0: Vec<f64>,
+    // H_ij, row-major, symmetric.
+    compliance: Vec<f64>,
+}
+
+/// Why forces do not fit the prepared load points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LoadError {
+    /// Forces for another number of loads than were prepared.
+    Count {
+        /// Loads prepared.
+        expected: usize,
+        /// Forces given.
+        got: usize,
+    },
+    /// A force is NaN or infinite.
+    NotFinite(f64),
+}
+
+impl LoadPoints {
+    /// Sets the free deflections `z0` and the compliance, H_ij =
+    /// `entry(i, j)` for j ≤ i (the rest by symmetry), reusing the buffers.
+    pub fn set(&mut self, z0: impl IntoIterator<Item = f64>, entry: impl Fn(usize, usize) -> f64) {
+        self.z0.clear();
+        self.z0.extend(z0);
+        let m = self.z0.len();
+        self.compliance.clear();
+        self.compliance.resize(m * m, 0.0);
+        for i in 0..m {
+            for j in 0..=i {
+                let h = entry(i, j);
+                self.compliance[i * m + j] = h;
+                self.compliance[j * m + i] = h;
+            }
+        }
+    }
+
+    /// The free deflections z0 and the compliance H (row-major, m/N).
+    pub fn free_and_compliance(&self) -> (&[f64], &[f64]) {
+        (&self.z0, &self.compliance)
+    }
+
+    /// Refuses forces of the wrong count or that are not finite.
+    pub fn check(&self, forces: &[f64]) -> Result<(), LoadError> {
+        if forces.len() != self.z0.len() {
+            return Err(LoadError::Count {
+                expected: self.z0.len(),
+                got: forces.len(),
+            });
+        }
+        match forces.iter().find(|f| !f.is_finite()) {
+            Some(f) => Err(LoadError::NotFinite(*f)),
+            None => Ok(()),
+        }
+    }
+
+    /// The deflection under each load for `forces` ([`Self::check`]ed).
+    pub fn deflections(&self, forces: &[f64]) -> Vec<f64> {
+        let m = forces.len();
+        (0..m)
+            .map(|i| {
+                self.z0[i]
+                    - (0..m)
+                        .map(|j| self.compliance[i * m + j] * forces[j])
+                        .sum::<f64>()
+            })
+            .collect()
+    }
+}
+
 /// One unit's outputs at the contacts as an affine function of its
 /// inputs there: `out(input) = value + slope · (input − at)`.
 #[derive(Debug, Clone, Copy, PartialEq)]

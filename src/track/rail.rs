@@ -20,6 +20,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use super::beam::{element_matrices, hermite};
+use super::interface::{LoadError, LoadPoints};
 use crate::numerics::banded::{BandCholesky, BandedError, FullRowPair3, SymBand};
 use crate::numerics::invalid::Invalid;
 use crate::numerics::newmark::{Constants, Newmark, NewmarkError};
@@ -256,8 +257,7 @@ struct Prepared {
     // Nonzero range [start, end) of each unit vector.
     starts: Vec<usize>,
     ends: Vec<usize>,
-    z0: Vec<f64>,
-    compliance: Vec<f64>,
+    points: LoadPoints,
 }
 
 /// The FE track with its committed state.
@@ -484,28 +484,18 @@ impl Track {
             p.starts[k] = c.dof;
         }
         // z0_i = N_iᵀ (u + K̄⁻¹ f) = N_iᵀu + (L⁻¹N_i)·(L⁻¹f); H_ij = (L⁻¹N_i)·(L⁻¹N_j).
-        let m = contacts.len();
-        p.z0.clear();
-        for (i, c) in contacts.iter().enumerate() {
-            p.z0.push(
-                c.displacement(&self.state.u)
-                    + dot_range(&p.unit[i], &p.free, p.starts[i], p.ends[i]),
-            );
-        }
-        p.compliance.clear();
-        p.compliance.resize(m * m, 0.0);
-        for i in 0..m {
-            for j in 0..=i {
-                let h = dot_range(
-                    &p.unit[i],
-                    &p.unit[j],
-                    p.starts[i].max(p.starts[j]),
-                    p.ends[i].min(p.ends[j]),
-                );
-                p.compliance[i * m + j] = h;
-                p.compliance[j * m + i] = h;
-            }
-        }
+        let z0 = contacts.iter().enumerate().map(|(i, c)| {
+            c.displacement(&self.state.u) + dot_range(&p.unit[i], &p.free, p.starts[i], p.ends[i])
+        });
+        let (unit, starts, ends) = (&p.unit, &p.starts, &p.ends);
+        p.points.set(z0, |i, j| {
+            dot_range(
+                &unit[i],
+                &unit[j],
+                starts[i].max(starts[j]),
+                ends[i].min(ends[j]),
+            )
+        });
         p.consts = consts;
         self.contact_buffer = std::mem::replace(&mut p.contacts, contacts);
         p.ready = true;
@@ -516,16 +506,7 @@ impl Track {
     /// Rail displacement under each prepared load for the forces `forces`
     /// (downward positive): w_i = z0_i − Σ_j H_ij F_j.
     pub fn deflections(&self, forces: &[f64]) -> Result<Vec<f64>, TrackError> {
-        let p = self.checked_prepared(forces)?;
-        let m = forces.len();
-        Ok((0..m)
-            .map(|i| {
-                p.z0[i]
-                    - (0..m)
-                        .map(|j| p.compliance[i * m + j] * forces[j])
-                        .sum::<f64>()
-            })
-            .collect())
+        Ok(self.checked_prepared(forces)?.points.deflections(forces))
     }
 
     /// The prepared step's displacement under load i with all forces zero,
@@ -533,7 +514,7 @@ impl Track {
     pub fn free_deflection_and_compliance(&self) -> Option<(&[f64], &[f64])> {
         self.prepared
             .as_ref()
-            .map(|p| (p.z0.as_slice(), p.compliance.as_slice()))
+            .map(|p| p.points.free_and_compliance())
     }
 
     fn checked_prepared(&self, forces: &[f64]) -> Result<&Prepared, TrackError> {
@@ -542,18 +523,13 @@ impl Track {
             .as_ref()
             .filter(|p| p.ready)
             .ok_or(TrackError::NotPrepared)?;
-        if forces.len() != p.contacts.len() {
-            return Err(TrackError::LoadCount {
-                expected: p.contacts.len(),
-                got: forces.len(),
-            });
-        }
-        if let Some(f) = forces.iter().find(|f| !f.is_finite()) {
-            return Err(TrackError::Input {
+        p.points.check(forces).map_err(|e| match e {
+            LoadError::Count { expected, got } => TrackError::LoadCount { expected, got },
+            LoadError::NotFinite(value) => TrackError::Input {
                 name: "force",
-                value: *f,
-            });
-        }
+                value,
+            },
+        })?;
         Ok(p)
     }
 
