@@ -60,10 +60,10 @@
     <Float64 name="gamma" valueReference="10" description="Newmark gamma (beta = (0.5 + gamma)^2 / 4)" causality="parameter" variability="fixed" start="0.5"/>
     <Int32 name="elements_per_spacing" valueReference="11" description="Beam elements per sleeper spacing" causality="parameter" variability="fixed" start="1"/>
     <Float64 name="window_half_length" valueReference="12" description="Model only this far either side of the loads (0: the whole rail; 30 is exact to 1e-9 m with support damping; needs gamma &gt; 0.5)" causality="parameter" variability="fixed" declaredType="Length" start="0.0"/>
-    <Float64 name="x_1" valueReference="13" description="Position of load 1 (axle 1)" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
-    <Float64 name="x_2" valueReference="14" description="Position of load 2 (axle 2)" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
-    <Float64 name="F_1" valueReference="15" description="Load 1 on the rail, down positive" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
-    <Float64 name="F_2" valueReference="16" description="Load 2 on the rail, down positive" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
+    <Float64 name="x_1" valueReference="13" description="Position of load 1 (axle 1) on the line" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="x_2" valueReference="14" description="Position of load 2 (axle 2) on the line" causality="input" variability="continuous" declaredType="Length" start="0.0"/>
+    <Float64 name="F_1" valueReference="15" description="Load 1, down positive" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
+    <Float64 name="F_2" valueReference="16" description="Load 2, down positive" causality="input" variability="continuous" declaredType="Force" start="0.0"/>
     <Float64 name="w_1" valueReference="17" description="Rail top at x_1, up positive: its displacement plus its geometry r_1 (the loaded profile the wheel rides)" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="w_2" valueReference="18" description="Rail top at x_2: displacement plus r_2" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="dw_dF_11" valueReference="19" description="dw_1/dF_1 of the pending step" causality="output" variability="continuous" declaredType="TranslationalCompliance"/>
@@ -72,7 +72,7 @@
     <Float64 name="dw_dF_22" valueReference="22" description="dw_2/dF_2 of the pending step" causality="output" variability="continuous" declaredType="TranslationalCompliance"/>
     <Float64 name="F_1_ref" valueReference="23" description="Load 1 that w_1, w_2 are for (the held one after a step): w(F) = w + dw_dF (F - F_ref)" causality="output" variability="continuous" declaredType="Force"/>
     <Float64 name="F_2_ref" valueReference="24" description="Load 2 that w_1, w_2 are for" causality="output" variability="continuous" declaredType="Force"/>
-    <Float64 name="speed" valueReference="25" description="Speed of the loads along the rail: while the inputs are held after a step, the positions are predicted to have moved on at it (0: held where they were)" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
+    <Float64 name="speed" valueReference="25" description="Speed of the loads along the line: while the inputs are held after a step, the positions are predicted to have moved on at it (0: held where they were)" causality="input" variability="continuous" declaredType="Velocity" start="0.0"/>
     <Float64 name="dF_dy_11" valueReference="26" description="Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)" causality="input" variability="continuous" declaredType="TranslationalSpringConstant" start="0.0"/>
     <Float64 name="dF_dy_12" valueReference="27" description="Vehicle's dF_1/dy_2" causality="input" variability="continuous" declaredType="TranslationalSpringConstant" start="0.0"/>
     <Float64 name="dF_dy_21" valueReference="28" description="Vehicle's dF_2/dy_1" causality="input" variability="continuous" declaredType="TranslationalSpringConstant" start="0.0"/>

@@ -122,50 +122,50 @@
     <ScalarVariable name="F_2" valueReference="18" description="Load 2, down positive" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="speed" valueReference="19" description="Speed of the loads: while the inputs are held after a step, the positions are predicted to have moved on at it (0: held where they were)" causality="input" variability="continuous">
+    <ScalarVariable name="w_1" valueReference="19" description="Surface under load 1, up positive: the road's r_1 plus the deck's deflection (0 on the approach and the exit)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_2" valueReference="20" description="Surface under load 2: r_2 plus the deflection" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="dw_dF_11" valueReference="21" description="dw_1/dF_1 of the pending step" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="TranslationalCompliance" unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dw_dF_12" valueReference="22" description="dw_1/dF_2 of the pending step" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="TranslationalCompliance" unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dw_dF_21" valueReference="23" description="dw_2/dF_1 of the pending step" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="TranslationalCompliance" unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dw_dF_22" valueReference="24" description="dw_2/dF_2 of the pending step" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="TranslationalCompliance" unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_1_ref" valueReference="25" description="Load 1 that w_1, w_2 are for (the held one after a step): w(F) = w + dw_dF (F - F_ref)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_2_ref" valueReference="26" description="Load 2 that w_1, w_2 are for" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed" valueReference="27" description="Speed of the loads along the line: while the inputs are held after a step, the positions are predicted to have moved on at it (0: held where they were)" causality="input" variability="continuous">
       <Real declaredType="Velocity" unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_11" valueReference="20" description="Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)" causality="input" variability="continuous">
+    <ScalarVariable name="dF_dy_11" valueReference="28" description="Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)" causality="input" variability="continuous">
       <Real declaredType="TranslationalSpringConstant" unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_12" valueReference="21" description="Vehicle's dF_1/dy_2" causality="input" variability="continuous">
+    <ScalarVariable name="dF_dy_12" valueReference="29" description="Vehicle's dF_1/dy_2" causality="input" variability="continuous">
       <Real declaredType="TranslationalSpringConstant" unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_21" valueReference="22" description="Vehicle's dF_2/dy_1" causality="input" variability="continuous">
+    <ScalarVariable name="dF_dy_21" valueReference="30" description="Vehicle's dF_2/dy_1" causality="input" variability="continuous">
       <Real declaredType="TranslationalSpringConstant" unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_22" valueReference="23" description="Vehicle's dF_2/dy_2" causality="input" variability="continuous">
+    <ScalarVariable name="dF_dy_22" valueReference="31" description="Vehicle's dF_2/dy_2" causality="input" variability="continuous">
       <Real declaredType="TranslationalSpringConstant" unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="y_1_ref" valueReference="24" description="Vehicle's y_1_ref: its forces are F + dF_dy (y - y_ref)" causality="input" variability="continuous">
+    <ScalarVariable name="y_1_ref" valueReference="32" description="Vehicle's y_1_ref: its forces are F + dF_dy (y - y_ref)" causality="input" variability="continuous">
       <Real declaredType="Length" unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="y_2_ref" valueReference="25" description="Vehicle's y_2_ref" causality="input" variability="continuous">
+    <ScalarVariable name="y_2_ref" valueReference="33" description="Vehicle's y_2_ref" causality="input" variability="continuous">
       <Real declaredType="Length" unit="m" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="w_1" valueReference="26" description="Surface under load 1, up positive: the road's r_1 plus the deck's deflection (0 on the approach and the exit)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="w_2" valueReference="27" description="Deflection under load 2" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="dw_dF_11" valueReference="28" description="dw_1/dF_1 of the pending step" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="TranslationalCompliance" unit="m/N"/>
-    </ScalarVariable>
-    <ScalarVariable name="dw_dF_12" valueReference="29" description="dw_1/dF_2 of the pending step" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="TranslationalCompliance" unit="m/N"/>
-    </ScalarVariable>
-    <ScalarVariable name="dw_dF_21" valueReference="30" description="dw_2/dF_1 of the pending step" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="TranslationalCompliance" unit="m/N"/>
-    </ScalarVariable>
-    <ScalarVariable name="dw_dF_22" valueReference="31" description="dw_2/dF_2 of the pending step" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="TranslationalCompliance" unit="m/N"/>
-    </ScalarVariable>
-    <ScalarVariable name="F_1_ref" valueReference="32" description="Load 1 that w_1, w_2 are for (the held one after a step): w(F) = w + dw_dF (F - F_ref)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="F_2_ref" valueReference="33" description="Load 2 that w_1, w_2 are for" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="w_mid" valueReference="34" description="Deflection at the first span's middle, up positive" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m"/>
@@ -197,38 +197,38 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="27" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="28" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="29" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="30" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="31" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="32" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="33" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="36" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="39" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="40" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="41" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="42" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="22" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="23" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="30" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="31" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="32" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="33" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="36" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="39" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="40" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="41" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="42" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="21" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="22" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 28 29 30 31 32 33 34 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -42,7 +42,7 @@ const fn with_road(contact: [u32; 11], road: [u32; 2]) -> [u32; 13] {
     out
 }
 
-fmu_export::variables! {
+fmu_shared::surface_variables! {
     /// The variables, in value-reference order.
     pub enum Var {
         time = Variable::TIME,
@@ -96,53 +96,12 @@ fmu_export::variables! {
             None,
             "Newmark gamma (beta = (0.5 + gamma)^2 / 4)",
         ),
-        x_1 = Variable::input("x_1", 0.0, "m", "Position of load 1 (axle 1) on the line"),
-        x_2 = Variable::input("x_2", 0.0, "m", "Position of load 2 (axle 2) on the line"),
-        F_1 = Variable::input("F_1", 0.0, "N", "Load 1, down positive"),
-        F_2 = Variable::input("F_2", 0.0, "N", "Load 2, down positive"),
-        speed = Variable::input(
-            "speed",
-            0.0,
-            "m/s",
-            "Speed of the loads: while the inputs are held after a step, the positions are \
-             predicted to have moved on at it (0: held where they were)",
-        ),
-        dF_dy_11 = Variable::input(
-            "dF_dy_11",
-            0.0,
-            "N/m",
-            "Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)",
-        ),
-        dF_dy_12 = Variable::input("dF_dy_12", 0.0, "N/m", "Vehicle's dF_1/dy_2"),
-        dF_dy_21 = Variable::input("dF_dy_21", 0.0, "N/m", "Vehicle's dF_2/dy_1"),
-        dF_dy_22 = Variable::input("dF_dy_22", 0.0, "N/m", "Vehicle's dF_2/dy_2"),
-        y_1_ref = Variable::input(
-            "y_1_ref",
-            0.0,
-            "m",
-            "Vehicle's y_1_ref: its forces are F + dF_dy (y - y_ref)",
-        ),
-        y_2_ref = Variable::input("y_2_ref", 0.0, "m", "Vehicle's y_2_ref"),
-        w_1 = Variable::output(
-            "w_1",
-            "m",
+        ..SURFACE(
+            INPUTS,
             "Surface under load 1, up positive: the road's r_1 plus the deck's deflection \
              (0 on the approach and the exit)",
-            INPUTS,
+            "Surface under load 2: r_2 plus the deflection",
         ),
-        w_2 = Variable::output("w_2", "m", "Deflection under load 2", INPUTS),
-        dw_dF_11 = Variable::output("dw_dF_11", "m/N", "dw_1/dF_1 of the pending step", INPUTS),
-        dw_dF_12 = Variable::output("dw_dF_12", "m/N", "dw_1/dF_2 of the pending step", INPUTS),
-        dw_dF_21 = Variable::output("dw_dF_21", "m/N", "dw_2/dF_1 of the pending step", INPUTS),
-        dw_dF_22 = Variable::output("dw_dF_22", "m/N", "dw_2/dF_2 of the pending step", INPUTS),
-        F_1_ref = Variable::output(
-            "F_1_ref",
-            "N",
-            "Load 1 that w_1, w_2 are for (the held one after a step): \
-             w(F) = w + dw_dF (F - F_ref)",
-            INPUTS,
-        ),
-        F_2_ref = Variable::output("F_2_ref", "N", "Load 2 that w_1, w_2 are for", INPUTS),
         w_mid = Variable::output(
             "w_mid",
             "m",
@@ -323,9 +282,8 @@ impl Model for BridgeFmu {
             Var::dw_dF_22 => jt[(1, 1)],
             Var::F_1_ref => f[0],
             Var::F_2_ref => f[1],
-            Var::w_mid => w_mid,
-            Var::a_mid => a_mid,
         );
+        fmu_export::set_outputs!(v, Var::w_mid => w_mid, Var::a_mid => a_mid);
         fmu_export::set_outputs!(v,
             Var::R_1 => reactions[0],
             Var::R_2 => reactions[1],

@@ -188,6 +188,92 @@ macro_rules! vehicle_variables {
     };
 }
 
+/// The variable table of a surface FMU (Track, Bridge) with the contact
+/// variables every surface declares, written once so that each has the
+/// same contact interface: `x_1` … `y_2_ref` (19 rows, in this order) take
+/// the place of `..SURFACE(DEPS, W_1, W_2)`, where DEPS are the inputs the
+/// outputs depend on and W_1, W_2 the descriptions of `w_1`, `w_2` (what
+/// the surface under a load is made of).
+#[macro_export]
+macro_rules! surface_variables {
+    ($(#[$meta:meta])* $vis:vis enum $name:ident {
+        $($before:ident = $before_decl:expr,)+
+        ..SURFACE($deps:expr, $w_1:expr, $w_2:expr $(,)?),
+        $($after:ident = $after_decl:expr),+ $(,)?
+    }) => {
+        $crate::fmu_export::variables! {
+            $(#[$meta])* $vis enum $name {
+                $($before = $before_decl,)+
+                x_1 = $crate::fmu_export::Variable::input(
+                    "x_1", 0.0, "m", "Position of load 1 (axle 1) on the line",
+                ),
+                x_2 = $crate::fmu_export::Variable::input(
+                    "x_2", 0.0, "m", "Position of load 2 (axle 2) on the line",
+                ),
+                F_1 = $crate::fmu_export::Variable::input("F_1", 0.0, "N", "Load 1, down positive"),
+                F_2 = $crate::fmu_export::Variable::input("F_2", 0.0, "N", "Load 2, down positive"),
+                w_1 = $crate::fmu_export::Variable::output("w_1", "m", $w_1, $deps),
+                w_2 = $crate::fmu_export::Variable::output("w_2", "m", $w_2, $deps),
+                dw_dF_11 = $crate::fmu_export::Variable::output(
+                    "dw_dF_11", "m/N", "dw_1/dF_1 of the pending step", $deps,
+                ),
+                dw_dF_12 = $crate::fmu_export::Variable::output(
+                    "dw_dF_12", "m/N", "dw_1/dF_2 of the pending step", $deps,
+                ),
+                dw_dF_21 = $crate::fmu_export::Variable::output(
+                    "dw_dF_21", "m/N", "dw_2/dF_1 of the pending step", $deps,
+                ),
+                dw_dF_22 = $crate::fmu_export::Variable::output(
+                    "dw_dF_22", "m/N", "dw_2/dF_2 of the pending step", $deps,
+                ),
+                F_1_ref = $crate::fmu_export::Variable::output(
+                    "F_1_ref",
+                    "N",
+                    "Load 1 that w_1, w_2 are for (the held one after a step): \
+                     w(F) = w + dw_dF (F - F_ref)",
+                    $deps,
+                ),
+                F_2_ref = $crate::fmu_export::Variable::output(
+                    "F_2_ref", "N", "Load 2 that w_1, w_2 are for", $deps,
+                ),
+                speed = $crate::fmu_export::Variable::input(
+                    "speed",
+                    0.0,
+                    "m/s",
+                    "Speed of the loads along the line: while the inputs are held after a \
+                     step, the positions are predicted to have moved on at it (0: held \
+                     where they were)",
+                ),
+                dF_dy_11 = $crate::fmu_export::Variable::input(
+                    "dF_dy_11",
+                    0.0,
+                    "N/m",
+                    "Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)",
+                ),
+                dF_dy_12 = $crate::fmu_export::Variable::input(
+                    "dF_dy_12", 0.0, "N/m", "Vehicle's dF_1/dy_2",
+                ),
+                dF_dy_21 = $crate::fmu_export::Variable::input(
+                    "dF_dy_21", 0.0, "N/m", "Vehicle's dF_2/dy_1",
+                ),
+                dF_dy_22 = $crate::fmu_export::Variable::input(
+                    "dF_dy_22", 0.0, "N/m", "Vehicle's dF_2/dy_2",
+                ),
+                y_1_ref = $crate::fmu_export::Variable::input(
+                    "y_1_ref",
+                    0.0,
+                    "m",
+                    "Vehicle's y_1_ref: its forces are F + dF_dy (y - y_ref)",
+                ),
+                y_2_ref = $crate::fmu_export::Variable::input(
+                    "y_2_ref", 0.0, "m", "Vehicle's y_2_ref",
+                ),
+                $($after = $after_decl),+
+            }
+        }
+    };
+}
+
 #[doc(hidden)]
 pub use fmu_export;
 

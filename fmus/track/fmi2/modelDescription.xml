@@ -104,16 +104,16 @@
     <ScalarVariable name="window_half_length" valueReference="12" description="Model only this far either side of the loads (0: the whole rail; 30 is exact to 1e-9 m with support damping; needs gamma &gt; 0.5)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_1" valueReference="13" description="Position of load 1 (axle 1)" causality="input" variability="continuous">
+    <ScalarVariable name="x_1" valueReference="13" description="Position of load 1 (axle 1) on the line" causality="input" variability="continuous">
       <Real declaredType="Length" unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_2" valueReference="14" description="Position of load 2 (axle 2)" causality="input" variability="continuous">
+    <ScalarVariable name="x_2" valueReference="14" description="Position of load 2 (axle 2) on the line" causality="input" variability="continuous">
       <Real declaredType="Length" unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="F_1" valueReference="15" description="Load 1 on the rail, down positive" causality="input" variability="continuous">
+    <ScalarVariable name="F_1" valueReference="15" description="Load 1, down positive" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="F_2" valueReference="16" description="Load 2 on the rail, down positive" causality="input" variability="continuous">
+    <ScalarVariable name="F_2" valueReference="16" description="Load 2, down positive" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="w_1" valueReference="17" description="Rail top at x_1, up positive: its displacement plus its geometry r_1 (the loaded profile the wheel rides)" causality="output" variability="continuous" initial="calculated">
@@ -140,7 +140,7 @@
     <ScalarVariable name="F_2_ref" valueReference="24" description="Load 2 that w_1, w_2 are for" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="speed" valueReference="25" description="Speed of the loads along the rail: while the inputs are held after a step, the positions are predicted to have moved on at it (0: held where they were)" causality="input" variability="continuous">
+    <ScalarVariable name="speed" valueReference="25" description="Speed of the loads along the line: while the inputs are held after a step, the positions are predicted to have moved on at it (0: held where they were)" causality="input" variability="continuous">
       <Real declaredType="Velocity" unit="m/s" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="dF_dy_11" valueReference="26" description="Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)" causality="input" variability="continuous">

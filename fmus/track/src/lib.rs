@@ -38,7 +38,7 @@ const INPUTS: &[u32] = &SURFACE.all();
 // What the geometry under the loads depends on.
 const POSITIONS: &[u32] = &[Var::x_1.vr(), Var::x_2.vr(), Var::speed.vr()];
 
-fmu_export::variables! {
+fmu_shared::surface_variables! {
     /// The variables, in value-reference order.
     pub enum Var {
         time = Variable::TIME,
@@ -101,58 +101,12 @@ fmu_export::variables! {
             "Model only this far either side of the loads (0: the whole rail; 30 is exact to 1e-9 m \
              with support damping; needs gamma > 0.5)",
         ),
-        x_1 = Variable::input("x_1", 0.0, "m", "Position of load 1 (axle 1)"),
-        x_2 = Variable::input("x_2", 0.0, "m", "Position of load 2 (axle 2)"),
-        F_1 = Variable::input("F_1", 0.0, "N", "Load 1 on the rail, down positive"),
-        F_2 = Variable::input("F_2", 0.0, "N", "Load 2 on the rail, down positive"),
-        w_1 = Variable::output(
-            "w_1",
-            "m",
+        ..SURFACE(
+            INPUTS,
             "Rail top at x_1, up positive: its displacement plus its geometry r_1 (the loaded \
              profile the wheel rides)",
-            INPUTS,
+            "Rail top at x_2: displacement plus r_2",
         ),
-        w_2 = Variable::output("w_2", "m", "Rail top at x_2: displacement plus r_2", INPUTS),
-        dw_dF_11 = Variable::output("dw_dF_11", "m/N", "dw_1/dF_1 of the pending step", INPUTS),
-        dw_dF_12 = Variable::output("dw_dF_12", "m/N", "dw_1/dF_2 of the pending step", INPUTS),
-        dw_dF_21 = Variable::output("dw_dF_21", "m/N", "dw_2/dF_1 of the pending step", INPUTS),
-        dw_dF_22 = Variable::output("dw_dF_22", "m/N", "dw_2/dF_2 of the pending step", INPUTS),
-        F_1_ref = Variable::output(
-            "F_1_ref",
-            "N",
-            "Load 1 that w_1, w_2 are for (the held one after a step): \
-             w(F) = w + dw_dF (F - F_ref)",
-            INPUTS,
-        ),
-        F_2_ref = Variable::output(
-            "F_2_ref",
-            "N",
-            "Load 2 that w_1, w_2 are for",
-            INPUTS,
-        ),
-        speed = Variable::input(
-            "speed",
-            0.0,
-            "m/s",
-            "Speed of the loads along the rail: while the inputs are held after a step, the \
-             positions are predicted to have moved on at it (0: held where they were)",
-        ),
-        dF_dy_11 = Variable::input(
-            "dF_dy_11",
-            0.0,
-            "N/m",
-            "Vehicle's dF_1/dy_1 (from its dF_dy_11; 0 when unconnected: F taken as it is)",
-        ),
-        dF_dy_12 = Variable::input("dF_dy_12", 0.0, "N/m", "Vehicle's dF_1/dy_2"),
-        dF_dy_21 = Variable::input("dF_dy_21", 0.0, "N/m", "Vehicle's dF_2/dy_1"),
-        dF_dy_22 = Variable::input("dF_dy_22", 0.0, "N/m", "Vehicle's dF_2/dy_2"),
-        y_1_ref = Variable::input(
-            "y_1_ref",
-            0.0,
-            "m",
-            "Vehicle's y_1_ref: its forces are F + dF_dy (y - y_ref)",
-        ),
-        y_2_ref = Variable::input("y_2_ref", 0.0, "m", "Vehicle's y_2_ref"),
         geometry_class = Variable::parameter(
             "geometry_class",
             0.0,
