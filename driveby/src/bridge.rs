@@ -140,6 +140,8 @@ pub struct BridgeReport {
     pub repeatability_m: f64,
     /// The damage study, at the run's speed and road.
     pub damage: Vec<DamageRow>,
+    /// Passes averaged for each record of the two studies.
+    pub passes: usize,
 }
 
 /// One pass: the co-simulation and the profile the estimation gives.
@@ -159,6 +161,47 @@ fn pass(o: &Options, b: &BridgeOptions) -> Result<(Run, EstimationReport), Error
         false,
     )?;
     Ok((run, report))
+}
+
+/// The options of pass `index` of a campaign: each pass its own sensor
+/// noise; `group` (None: the healthy deck's first group) tells the sets
+/// of passes apart. The first pass of the healthy group is the run's own.
+fn campaign_pass(o: &Options, group: Option<u64>, index: usize) -> Options {
+    let base = match group {
+        None => o.estimation.seed,
+        Some(k) => o.estimation.seed ^ (0x00B2_1D6E + k),
+    };
+    Options {
+        estimation: Estimation {
+            seed: base ^ ((index as u64) << 40),
+            ..o.estimation
+        },
+        progress: false,
+        ..o.clone()
+    }
+}
+
+/// The mean of `n` passes of `b` (see [`campaign_pass`]): their calculated
+/// profiles and measured body accelerations averaged, point by point. The
+/// crossing is the same each time, so what the deck does adds up and the
+/// sensors' noise averages down as 1/√n.
+fn mean_pass(o: &Options, b: &BridgeOptions, group: Option<u64>, n: usize) -> Result<Run, Error> {
+    let (mut mean, _) = pass(&campaign_pass(o, group, 0), b)?;
+    for index in 1..n {
+        let (run, _) = pass(&campaign_pass(o, group, index), b)?;
+        for (m, s) in mean.samples.iter_mut().zip(&run.samples) {
+            for a in 0..2 {
+                m.y_est[a] += s.y_est[a];
+            }
+            m.acc_s += s.acc_s;
+        }
+    }
+    let scale = 1.0 / n.max(1) as f64;
+    for m in &mut mean.samples {
+        m.y_est = m.y_est.map(|y| y * scale);
+        m.acc_s *= scale;
+    }
+    Ok(mean)
 }
 
 fn on_deck(b: &BridgeParams, x: f64) -> bool {
@@ -358,8 +401,12 @@ pub fn bridge(
     o: &Options,
     b: &BridgeOptions,
     class_a: &RoadOptions,
+    passes: usize,
     out: &Path,
 ) -> Result<BridgeReport, Error> {
+    if passes == 0 {
+        return Err(Error::Input("--passes must be at least 1".into()));
+    }
     std::fs::create_dir_all(out).map_err(|e| Error::Output {
         path: out.to_path_buf(),
         message: e.to_string(),
@@ -388,7 +435,7 @@ pub fn bridge(
                 road: road.clone(),
                 ..b.clone()
             };
-            let (run, _) = pass(&at, &options)?;
+            let run = mean_pass(&at, &options, None, passes)?;
             frequency.push(frequency_row(
                 (speed, label),
                 band,
@@ -407,17 +454,12 @@ pub fn bridge(
         &out.join("bridge_frequency"),
     )?;
 
-    let healthy = run;
-    // Each pass has its own sensor noise.
-    let with_noise = |k: u64| Options {
-        estimation: Estimation {
-            seed: o.estimation.seed ^ (0x00B2_1D6E + k),
-            ..o.estimation
-        },
-        progress: false,
-        ..o.clone()
+    let healthy = if passes == 1 {
+        run
+    } else {
+        mean_pass(o, b, None, passes)?
     };
-    let (repeat, _) = pass(&with_noise(0), b)?;
+    let repeat = mean_pass(o, b, Some(0), passes)?;
     let repeatability = repeatability(&b.bridge, &healthy, &repeat);
     let mut damage = Vec::new();
     let mut drawn = Vec::new();
@@ -432,7 +474,7 @@ pub fn bridge(
             },
             ..b.clone()
         };
-        let (run, _) = pass(&with_noise(k as u64 + 1), &damaged)?;
+        let run = mean_pass(o, &damaged, Some(k as u64 + 1), passes)?;
         let row = damage_row(&damaged.bridge, &healthy, &run, repeatability);
         if length == 2.0 && loss == 0.5 {
             drawn.push((row.zone, change_points(&damaged.bridge, &healthy, &run)));
@@ -451,6 +493,7 @@ pub fn bridge(
         frequency,
         repeatability_m: repeatability,
         damage,
+        passes,
     };
     write_json(&out.join("bridge.json"), &report)?;
     Ok(report)

@@ -58,12 +58,13 @@ fn the_bridge(road: Option<RoadOptions>) -> BridgeOptions {
     }
 }
 
-fn run(name: &str, speed: f64, estimation: Estimation) -> BridgeReport {
+fn run(name: &str, speed: f64, estimation: Estimation, passes: usize) -> BridgeReport {
     let out = fresh_dir("bridge", name);
     let report = bridge(
         &options(speed, estimation),
         &the_bridge(Some(class_a())),
         &class_a(),
+        passes,
         &out,
     )
     .unwrap();
@@ -79,13 +80,24 @@ fn run(name: &str, speed: f64, estimation: Estimation) -> BridgeReport {
     report
 }
 
+/// The field case's noise (0.01 m/s², 1e-4 rad/s at 1 kHz), the Kalman
+/// smoother.
+fn field_noise() -> Estimation {
+    Estimation {
+        method: Method::Kalman,
+        noise_acc: 0.01,
+        noise_pitch_rate: 1e-4,
+        ..Estimation::default()
+    }
+}
+
 fn percent(v: Option<f64>) -> String {
     v.map_or("no peak".into(), |v| format!("{v:+.1} %"))
 }
 
 #[test]
 fn noise_free_the_profile_frequency_and_damage_are_what_the_mechanics_allow() {
-    let r = run("ideal", 20.0, Estimation::default());
+    let r = run("ideal", 20.0, Estimation::default(), 1);
     let p = &r.pass;
     eprintln!(
         "f1 {:.4} Hz; on the deck max error {:.2e} / {:.2e} m of {:.2e} m; vs core {:.2e} / {:.2e} m",
@@ -194,18 +206,8 @@ fn noise_free_the_profile_frequency_and_damage_are_what_the_mechanics_allow() {
 
 #[test]
 fn with_field_noise_the_long_waves_limit_what_two_passes_tell() {
-    // The field case's noise (0.01 m/s², 1e-4 rad/s at 1 kHz), the Kalman
-    // smoother, 10 m/s.
-    let r = run(
-        "noisy",
-        10.0,
-        Estimation {
-            method: Method::Kalman,
-            noise_acc: 0.01,
-            noise_pitch_rate: 1e-4,
-            ..Estimation::default()
-        },
-    );
+    // 10 m/s, one pass a record.
+    let r = run("noisy", 10.0, field_noise(), 1);
     let mut found = 0;
     let floor = r.repeatability_m;
     for (k, d) in r.damage.iter().enumerate() {
@@ -265,6 +267,59 @@ fn with_field_noise_the_long_waves_limit_what_two_passes_tell() {
         .fold(0.0, f64::max);
     assert!(largest < floor);
     assert_eq!(found, 0);
+}
+
+#[test]
+fn sixteen_passes_average_the_noise_down_to_the_largest_losses() {
+    let r = run("campaign", 10.0, field_noise(), 16);
+    assert_eq!(r.passes, 16);
+    for f in &r.frequency {
+        let key = format!(
+            "driveby_bridge_16_f_{}_{}",
+            if f.road == "smooth" { "smooth" } else { "a" },
+            f.speed
+        );
+        record(
+            &format!("{key}_profile"),
+            percent(f.from_profile_error_percent),
+        );
+        eprintln!(
+            "{:>4} m/s {:<11} profile {} body {}",
+            f.speed,
+            f.road,
+            percent(f.from_profile_error_percent),
+            percent(f.from_body_error_percent)
+        );
+        // The deck's vibration adds up over the passes, the noise does
+        // not: the profile's peak is back within 5.5 % (measured) at every
+        // speed on both roads.
+        let e = f
+            .from_profile_error_percent
+            .expect("a peak from the profile");
+        assert!(e.abs() < 11.0, "{} m/s {}: {e} %", f.speed, f.road);
+    }
+    for (k, d) in r.damage.iter().enumerate() {
+        record(
+            &format!("driveby_bridge_16_damage_{k}"),
+            format!(
+                "{}: {:.0} µm at {:.2} m",
+                if d.found { "found" } else { "not found" },
+                d.found_peak_m * 1e6,
+                d.found_at_m
+            ),
+        );
+    }
+    let floor = r.repeatability_m;
+    record("driveby_bridge_16_repeat", format!("{:.0} µm", floor * 1e6));
+    eprintln!("two healthy 16-pass means differ by {:.1} um", floor * 1e6);
+    // 540 µm over √16: measured 100 µm.
+    assert!((50e-6..200e-6).contains(&floor), "{floor:e}");
+    // 50 % over 2 m at midspan (a true 250 µm) stands out where it is;
+    // no quarter-span loss does (their changes are 18-140 µm, which the
+    // floor's 1.5 times hides).
+    let midspan = &r.damage[0];
+    assert!(midspan.found && (midspan.found_at_m - midspan.true_at_m).abs() < 1.0);
+    assert!(r.damage[4..].iter().all(|d| !d.found));
 }
 
 #[test]

@@ -132,6 +132,10 @@ pub struct BridgeArgs {
     /// Vehicle <-> bridge coupling at each communication point.
     #[arg(long, value_enum, default_value_t = Coupling::Jacobian)]
     pub bridge_coupling: Coupling,
+    /// Passes averaged for each record of the frequency and damage studies, each with its
+    /// own sensor noise (a campaign of N crossings at one speed).
+    #[arg(long, default_value_t = 1)]
+    pub passes: usize,
 }
 
 impl BridgeArgs {

@@ -246,7 +246,13 @@ fn bridge(
     output: &OutputArgs,
 ) -> Result<(), Error> {
     let class_a = cosim.road(road);
-    let r = driveby::bridge::bridge(o, &b.options(class_a.clone())?, &class_a, &output.out)?;
+    let r = driveby::bridge::bridge(
+        o,
+        &b.options(class_a.clone())?,
+        &class_a,
+        b.passes,
+        &output.out,
+    )?;
     let p = &r.pass;
     output.say(format!(
         "bridge: first frequency {:.3} Hz; on the deck max error {:.2e} / {:.2e} m of a {:.2e} m \
