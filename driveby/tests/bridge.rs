@@ -302,10 +302,11 @@ fn sixteen_passes_average_the_noise_down_to_the_largest_losses() {
         record(
             &format!("driveby_bridge_16_damage_{k}"),
             format!(
-                "{}: {:.0} µm at {:.2} m",
+                "{}: {:.0} µm at {:.2} m (true {:.0} µm)",
                 if d.found { "found" } else { "not found" },
                 d.found_peak_m * 1e6,
-                d.found_at_m
+                d.found_at_m,
+                d.true_peak_m * 1e6
             ),
         );
     }
