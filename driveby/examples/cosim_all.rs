@@ -109,7 +109,7 @@ fn main() {
                 tolerance: 1e-14,
                 max_passes: 50,
             };
-            let r = cosim::bridge(&bridge, &b)?;
+            let (r, _) = cosim::bridge(&bridge, &b)?;
             println!(
                 "bridge (damaged, {coupling:?}, on the road): {} steps, max error {:?} m",
                 r.run.samples.len() - 1,

@@ -17,7 +17,7 @@ use driveby_core::HalfCarParams;
 use plotters::style::RGBColor;
 use serde::Serialize;
 
-use crate::cosim::{self, BridgeOptions, Options, RoadOptions, Run};
+use crate::cosim::{self, BridgeOptions, DeckReading, Options, RoadOptions, Run};
 use crate::estimation::{self, Estimation, EstimationReport};
 use crate::output::{write_csv, write_json, RunSummary};
 use crate::plot::{self, Figure, Panel, Series};
@@ -133,6 +133,8 @@ pub struct BridgeReport {
     pub first_frequency_hz: f64,
     /// The pass at the run's speed on the run's road.
     pub pass: PassReport,
+    /// What the deck's sensors read during that pass.
+    pub deck: DeckReport,
     /// The frequency study.
     pub frequency: Vec<FrequencyRow>,
     /// The largest calculated change two healthy passes (each with its own
@@ -144,9 +146,30 @@ pub struct BridgeReport {
     pub passes: usize,
 }
 
-/// One pass: the co-simulation and the profile the estimation gives.
-fn pass(o: &Options, b: &BridgeOptions) -> Result<(Run, EstimationReport), Error> {
-    let raw = cosim::bridge(o, b)?;
+/// What the bridge's own sensors read during the pass, against the same
+/// loads standing still where the wheels were (the static influence
+/// lines): the dynamic amplification a bridge engineer asks for.
+#[derive(Debug, Clone, Serialize)]
+pub struct DeckReport {
+    /// The largest downward midspan deflection, m, and the static one's.
+    pub midspan_deflection_m: (f64, f64),
+    /// The largest |midspan acceleration|, m/s².
+    pub midspan_acceleration: f64,
+    /// Each support's largest reaction, N, and the static one's.
+    pub reactions_n: Vec<(f64, f64)>,
+    /// The car's weight, N, and the mean sum of the reactions while both
+    /// axles are on the deck (the difference is the car's and the deck's
+    /// inertia, which averages out).
+    pub weight_and_mean_reaction_sum_n: (f64, f64),
+}
+
+/// One pass: the co-simulation, the profile the estimation gives and
+/// what the deck's sensors read.
+fn pass(
+    o: &Options,
+    b: &BridgeOptions,
+) -> Result<(Run, EstimationReport, Vec<DeckReading>), Error> {
+    let (raw, deck) = cosim::bridge(o, b)?;
     let cosim::RawRun { mut run, estimator } = raw;
     let params = cosim::vehicle(o, HalfCarParams::ROAD)?;
     // Not rigid: the deck moves between the axles' passings, so the two
@@ -160,7 +183,7 @@ fn pass(o: &Options, b: &BridgeOptions) -> Result<(Run, EstimationReport), Error
         driveby_app::estimate::ROAD_PRIOR,
         false,
     )?;
-    Ok((run, report))
+    Ok((run, report, deck))
 }
 
 /// The options of pass `index` of a campaign: each pass its own sensor
@@ -186,9 +209,9 @@ fn campaign_pass(o: &Options, group: Option<u64>, index: usize) -> Options {
 /// crossing is the same each time, so what the deck does adds up and the
 /// sensors' noise averages down as 1/√n.
 fn mean_pass(o: &Options, b: &BridgeOptions, group: Option<u64>, n: usize) -> Result<Run, Error> {
-    let (mut mean, _) = pass(&campaign_pass(o, group, 0), b)?;
+    let (mut mean, _, _) = pass(&campaign_pass(o, group, 0), b)?;
     for index in 1..n {
-        let (run, _) = pass(&campaign_pass(o, group, index), b)?;
+        let (run, _, _) = pass(&campaign_pass(o, group, index), b)?;
         for (m, s) in mean.samples.iter_mut().zip(&run.samples) {
             for a in 0..2 {
                 m.y_est[a] += s.y_est[a];
@@ -230,6 +253,137 @@ fn pass_report(
         max_error_on_bridge_m: on_bridge,
         max_deflection_m: deflection,
     })
+}
+
+/// The deck's report of a pass, and the static readings at each point
+/// (w_mid, R_1 … R_5) for the figure and the CSV.
+fn deck_report(
+    o: &Options,
+    b: &BridgeOptions,
+    run: &Run,
+    deck: &[DeckReading],
+) -> Result<(DeckReport, Vec<[f64; 6]>), Error> {
+    let car = cosim::vehicle(o, HalfCarParams::ROAD)?;
+    // The HalfCar FMU's g, which the case leaves at its start value.
+    let w = car.static_wheel_loads(9.81);
+    let loads = [w[0], w[1]];
+    let mut still =
+        Bridge::new(b.bridge, 0.5).map_err(|e| Error::Input(format!("the bridge: {e}")))?;
+    let middle = b.bridge.start + 0.5 * b.bridge.spans[0];
+    let supports = b.bridge.span_lengths().len() + 1;
+    let fail = |e: driveby_core::track::bridge::BridgeError| Error::Input(e.to_string());
+    let mut statics = Vec::with_capacity(run.samples.len());
+    for s in &run.samples {
+        still.prepare(None, &s.x).map_err(fail)?;
+        let (w, _) = still.pending_at(middle, &loads).map_err(fail)?;
+        let r = still.pending_reactions(&loads).map_err(fail)?;
+        let mut row = [w, 0.0, 0.0, 0.0, 0.0, 0.0];
+        row[1..1 + r.len()].copy_from_slice(&r);
+        statics.push(row);
+    }
+    let lowest = |v: &mut dyn Iterator<Item = f64>| -v.fold(0.0, f64::min);
+    let highest = |v: &mut dyn Iterator<Item = f64>| v.fold(f64::NEG_INFINITY, f64::max);
+    let both_on: Vec<f64> = run
+        .samples
+        .iter()
+        .zip(deck)
+        .filter(|(s, _)| on_deck(&b.bridge, s.x[0]) && on_deck(&b.bridge, s.x[1]))
+        .map(|(_, d)| d.reactions.iter().sum())
+        .collect();
+    let report = DeckReport {
+        midspan_deflection_m: (
+            lowest(&mut deck.iter().map(|d| d.w_mid)),
+            lowest(&mut statics.iter().map(|r| r[0])),
+        ),
+        midspan_acceleration: deck.iter().map(|d| d.a_mid.abs()).fold(0.0, f64::max),
+        reactions_n: (0..supports)
+            .map(|i| {
+                (
+                    highest(&mut deck.iter().map(|d| d.reactions[i])),
+                    highest(&mut statics.iter().map(|r| r[1 + i])),
+                )
+            })
+            .collect(),
+        weight_and_mean_reaction_sum_n: (
+            loads.iter().sum(),
+            both_on.iter().sum::<f64>() / both_on.len().max(1) as f64,
+        ),
+    };
+    Ok((report, statics))
+}
+
+/// `bridge_deck.csv`: time, the front axle's position, and each sensor's
+/// reading during the pass and under the same loads standing still.
+fn write_deck_csv(
+    path: &Path,
+    run: &Run,
+    deck: &[DeckReading],
+    statics: &[[f64; 6]],
+    supports: usize,
+) -> Result<(), Error> {
+    use std::fmt::Write as _;
+    let mut text = String::from("t,x_1,w_mid,a_mid,w_mid_static");
+    for i in 1..=supports {
+        let _ = write!(text, ",R_{i},R_{i}_static");
+    }
+    text.push('\n');
+    for ((s, d), st) in run.samples.iter().zip(deck).zip(statics) {
+        let _ = write!(text, "{},{},{},{},{}", s.t, s.x[0], d.w_mid, d.a_mid, st[0]);
+        for i in 0..supports {
+            let _ = write!(text, ",{},{}", d.reactions[i], st[1 + i]);
+        }
+        text.push('\n');
+    }
+    std::fs::write(path, text).map_err(|e| Error::Output {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })
+}
+
+/// The midspan deflection and the first two reactions during the pass,
+/// against the same loads standing still, along the front axle's way.
+fn deck_figure(b: &BridgeParams, run: &Run, deck: &[DeckReading], statics: &[[f64; 6]]) -> Figure {
+    let along = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
+        run.samples
+            .iter()
+            .enumerate()
+            .map(|(k, s)| (s.x[0], f(k)))
+            .collect()
+    };
+    let mut panels = vec![Panel {
+        caption:
+            "Midspan deflection of the first span: the crossing against the car standing still"
+                .into(),
+        series: vec![
+            series("static", TRUE, 1, along(&|k| statics[k][0] * 1e3)),
+            series(
+                "during the crossing",
+                CALC,
+                2,
+                along(&|k| deck[k].w_mid * 1e3),
+            ),
+        ],
+    }];
+    for i in 0..2 {
+        panels.push(Panel {
+            caption: format!("Reaction of support {} (kN, upward on the deck)", i + 1),
+            series: vec![
+                series("static", TRUE, 1, along(&|k| statics[k][1 + i] * 1e-3)),
+                series(
+                    "during the crossing",
+                    CALC,
+                    2,
+                    along(&|k| deck[k].reactions[i] * 1e-3),
+                ),
+            ],
+        });
+    }
+    Figure {
+        x_label: "position of the front axle x (m)".into(),
+        y_label: "deflection (mm) / reaction (kN)".into(),
+        panels,
+        shade: Some((b.start, b.end(), "bridge".into())),
+    }
 }
 
 /// The calculated profile's and the body acceleration's records of a
@@ -417,10 +571,23 @@ pub fn bridge(
         / std::f64::consts::TAU;
     let road_height = road_heights(o, b)?;
     let band = frequency_band(&cosim::vehicle(o, HalfCarParams::ROAD)?);
-    let (run, estimation) = pass(o, b)?;
+    let (run, estimation, readings) = pass(o, b)?;
     write_csv(&out.join("bridge.csv"), &run)?;
     plot::save(&profile_figure(b, &run, &road_height), &out.join("bridge"))?;
     let main = pass_report(o, b, &run, estimation, &road_height)?;
+    let (deck, statics) = deck_report(o, b, &run, &readings)?;
+    let supports = deck.reactions_n.len();
+    write_deck_csv(
+        &out.join("bridge_deck.csv"),
+        &run,
+        &readings,
+        &statics,
+        supports,
+    )?;
+    plot::save(
+        &deck_figure(&b.bridge, &run, &readings, &statics),
+        &out.join("bridge_deck"),
+    )?;
 
     let mut frequency = Vec::new();
     let mut spectra = Vec::new();
@@ -490,6 +657,7 @@ pub fn bridge(
         bridge: b.bridge,
         first_frequency_hz: f1,
         pass: main,
+        deck,
         frequency,
         repeatability_m: repeatability,
         damage,

@@ -442,10 +442,24 @@ fn bridge_unit(o: &Options, b: &BridgeParams) -> Result<Unit, Error> {
     Ok(deck)
 }
 
+/// What the sensors on a bridge read at one point: the first span's
+/// midspan deflection (m) and acceleration (m/s²), and the supports'
+/// reactions (N, upward on the deck; 0 for supports the bridge lacks).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct DeckReading {
+    /// Midspan deflection, m, up positive.
+    pub w_mid: f64,
+    /// Midspan acceleration, m/s².
+    pub a_mid: f64,
+    /// R_1 … R_5, N.
+    pub reactions: [f64; 5],
+}
+
 /// Road → Bridge ↔ HalfCar, coupled at each point, → ProfileEstimator:
 /// the road vehicle of Table 1 crossing a bridge, the road's profile (if
-/// any) on the approach, the deck and the exit alike.
-pub fn bridge(o: &Options, b: &BridgeOptions) -> Result<RawRun, Error> {
+/// any) on the approach, the deck and the exit alike; with what the
+/// bridge's sensors read at each point.
+pub fn bridge(o: &Options, b: &BridgeOptions) -> Result<(RawRun, Vec<DeckReading>), Error> {
     let p = vehicle(o, HalfCarParams::ROAD)?;
     constant_speed(o, "the bridge case")?;
     let (x_start, x_end) = bridge_ends(o, b, &p);
@@ -468,6 +482,15 @@ pub fn bridge(o: &Options, b: &BridgeOptions) -> Result<RawRun, Error> {
     let mut deck = bridge_unit(o, &b.bridge)?;
     let deck_r = deck.vrs(["r_1", "r_2"])?;
     let deck_x = deck.vrs(["x_1", "x_2"])?;
+    let deck_sensors = deck.vrs(["w_mid", "a_mid", "R_1", "R_2", "R_3", "R_4", "R_5"])?;
+    let read = |deck: &mut Unit| -> Result<DeckReading, Error> {
+        let r = deck.get_vr(&deck_sensors)?;
+        Ok(DeckReading {
+            w_mid: r[0],
+            a_mid: r[1],
+            reactions: [r[2], r[3], r[4], r[5], r[6]],
+        })
+    };
     let link = Link::new(&car, &deck, b.tolerance, b.max_passes)?;
     if b.coupling == Coupling::Jacobian {
         deck.set(&[("speed", o.speed)])?;
@@ -499,6 +522,8 @@ pub fn bridge(o: &Options, b: &BridgeOptions) -> Result<RawRun, Error> {
         Coupling::Iterate,
         &mut |d, x| on_road(&mut road, d, x),
     )?;
+    let mut readings = Vec::with_capacity(n + 1);
+    readings.push(read(&mut deck)?);
     let mut units: Vec<&mut Unit> = road.as_mut().map(|(u, _)| u).into_iter().collect();
     units.extend([&mut car, &mut deck]);
     let est = Estimator::after_first_point(
@@ -510,20 +535,23 @@ pub fn bridge(o: &Options, b: &BridgeOptions) -> Result<RawRun, Error> {
         n,
         &mut units,
     )?;
-    drive(o, n, "bridge", first, est, |t0, prev| {
+    let raw = drive(o, n, "bridge", first, est, |t0, prev| {
         if let Some((unit, _)) = road.as_mut() {
             unit.step(t0, o.dt)?;
         }
         car.step(t0, o.dt)?;
         deck.step(t0, o.dt)?;
-        link.couple(
+        let s = link.couple(
             &mut car,
             &mut deck,
             (prev.y_true, prev.force),
             b.coupling,
             &mut |d, x| on_road(&mut road, d, x),
-        )
-    })
+        )?;
+        readings.push(read(&mut deck)?);
+        Ok(s)
+    })?;
+    Ok((raw, readings))
 }
 
 /// A Road FMU with its x and y value references.

@@ -74,6 +74,8 @@ fn run(name: &str, speed: f64, estimation: Estimation, passes: usize) -> BridgeR
         "bridge.png",
         "bridge_frequency.png",
         "bridge_damage.png",
+        "bridge_deck.csv",
+        "bridge_deck.png",
     ] {
         assert!(out.join(f).is_file(), "{f} not written");
     }
@@ -125,6 +127,38 @@ fn noise_free_the_profile_frequency_and_damage_are_what_the_mechanics_allow() {
     );
     assert!(on_deck < 5e-10, "{on_deck:e}");
     assert!((0.9e-3..1.3e-3).contains(&p.max_deflection_m));
+
+    // The deck's own sensors: the crossing against the same loads standing
+    // still. At 20 m/s on class A the midspan deflection is amplified 5.4 %
+    // (measured); the reactions' mean sum while both axles are on the deck
+    // is the car's weight within 1.4 % (its and the deck's inertia, which a
+    // 0.76 s stretch does not average out).
+    let d = &r.deck;
+    let amplification = d.midspan_deflection_m.0 / d.midspan_deflection_m.1;
+    let (weight, sum) = d.weight_and_mean_reaction_sum_n;
+    let reactions: Vec<f64> = d.reactions_n.iter().map(|(dy, st)| dy / st).collect();
+    eprintln!(
+        "midspan {:.3} mm (static {:.3}): {amplification:.3}; reactions {reactions:.3?}; \
+         sum {sum:.0} N against the weight {weight:.0} N",
+        d.midspan_deflection_m.0 * 1e3,
+        d.midspan_deflection_m.1 * 1e3
+    );
+    record("driveby_bridge_deck_daf", format!("{amplification:.3}"));
+    record(
+        "driveby_bridge_deck_reactions",
+        format!("{:.3} / {:.3}", reactions[0], reactions[1]),
+    );
+    record(
+        "driveby_bridge_deck_sum",
+        format!("{:+.1} %", 100.0 * (sum / weight - 1.0)),
+    );
+    assert!((1.0..1.11).contains(&amplification), "{amplification}");
+    assert!(
+        reactions.iter().all(|a| (0.95..1.05).contains(a)),
+        "{reactions:?}"
+    );
+    assert!((sum / weight - 1.0).abs() < 0.03);
+    assert_eq!(d.reactions_n.len(), 2);
 
     // The first frequency, 5.609 Hz. From the calculated profile: the
     // 18 t car on the 250 t deck lowers what the deck does under it, and

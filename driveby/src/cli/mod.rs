@@ -46,7 +46,8 @@ enum Command {
     /// over the bridge against the truth; the bridge's first frequency from the passing
     /// vehicle at 5-20 m/s on a smooth and the class A road; an EI loss of 20-50 % over
     /// 1-2 m at midspan and at quarter span from a healthy and a damaged pass. Writes
-    /// OUT/bridge.csv, .json, .png, OUT/bridge_frequency.png and OUT/bridge_damage.png.
+    /// OUT/bridge.csv, .json, .png, OUT/bridge_deck.csv and .png (midspan and reactions
+    /// against the static loads), OUT/bridge_frequency.png and OUT/bridge_damage.png.
     Bridge(cases::BridgeCase),
     /// All five: road, track, damage, field and bridge (the default).
     All(cases::AllCases),
