@@ -4,22 +4,19 @@
 use std::path::{Path, PathBuf};
 
 use driveby_core::HalfCarParams;
-use plotters::style::RGBColor;
 use serde::Serialize;
 
 use crate::cosim::{self, Coupling, Options, RawRun, RoadOptions, Run, TrackOptions};
 use crate::estimation::{self, EstimationReport};
 use crate::output::{write_csv, write_json, RunSummary};
-use crate::plot::{self, Figure, Panel, Series};
+use crate::plot::{
+    self, Figure, Panel, Series, CALCULATED as CALC, SECOND as HEALTHY, TRUTH as TRUE,
+};
 use crate::Error;
 use driveby_app::estimate::Method;
 use driveby_core::assess::damage::{self, Zone};
 use driveby_core::signal::band::{band_pass, BAND};
 use driveby_core::signal::stats::residual_from_median;
-
-const TRUE: RGBColor = RGBColor(30, 30, 30);
-const CALC: RGBColor = RGBColor(220, 50, 40);
-const HEALTHY: RGBColor = RGBColor(40, 110, 200);
 
 /// The road case's report.
 #[derive(Debug, Clone, Serialize)]
@@ -89,15 +86,6 @@ fn points_mm(run: &Run, axle: usize, values: Vec<f64>) -> Vec<(f64, f64)> {
         .collect()
 }
 
-fn series(label: &str, color: RGBColor, width: u32, points: Vec<(f64, f64)>) -> Series {
-    Series {
-        label: label.to_string(),
-        color,
-        width,
-        points,
-    }
-}
-
 /// True and calculated profile under each axle. The Kalman estimate's level
 /// and longest waves are not observable (they drift within the prior), so
 /// for it both are drawn in the 1–30 m band its error is judged in.
@@ -148,8 +136,8 @@ fn profile_figure(run: &Run, true_label: &str, e: &EstimationReport) -> Figure {
                 band(a)
             ),
             series: vec![
-                series(true_label, TRUE, 1, shown(a, &|s| s.y_true[a])),
-                series("calculated profile", CALC, 0, shown(a, &|s| s.y_est[a])),
+                Series::new(true_label, TRUE, 1, shown(a, &|s| s.y_true[a])),
+                Series::new("calculated profile", CALC, 0, shown(a, &|s| s.y_est[a])),
             ],
         })
         .collect();
@@ -339,13 +327,13 @@ pub fn damage(
             // The healthy line on top: away from the zone it hides the
             // damaged one, so what shows is the difference.
             series: vec![
-                series(
+                Series::new(
                     &format!("calculated, {:.0} % stiffness loss", tr.damage_loss * 100.0),
                     CALC,
                     1,
                     drawn(&damaged, a),
                 ),
-                series("calculated, healthy track", HEALTHY, 1, drawn(&healthy, a)),
+                Series::new("calculated, healthy track", HEALTHY, 1, drawn(&healthy, a)),
             ],
         })
         .collect();

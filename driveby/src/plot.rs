@@ -21,6 +21,27 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
 }
 
+impl Series {
+    /// A line of `label` (empty: no legend entry) in `color`, `width` px
+    /// (0: every 25th point as a circle).
+    pub fn new(label: &str, color: RGBColor, width: u32, points: Vec<(f64, f64)>) -> Self {
+        Self {
+            label: label.to_string(),
+            color,
+            width,
+            points,
+        }
+    }
+}
+
+/// The colours the cases' figures share: the truth, the calculated line,
+/// and a second calculated one (the healthy pass, the body's signal).
+pub const TRUTH: RGBColor = RGBColor(30, 30, 30);
+/// The calculated line.
+pub const CALCULATED: RGBColor = RGBColor(220, 50, 40);
+/// A second calculated line.
+pub const SECOND: RGBColor = RGBColor(40, 110, 200);
+
 /// One panel (one axle).
 pub struct Panel {
     /// Caption above the panel.

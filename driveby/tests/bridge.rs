@@ -93,6 +93,19 @@ fn field_noise() -> Estimation {
     }
 }
 
+/// Records each frequency row's errors as `driveby_bridge_{set}f_{road}_{speed}_{profile|body}`.
+fn record_frequency(set: &str, r: &BridgeReport) {
+    for f in &r.frequency {
+        let road = if f.road == "smooth" { "smooth" } else { "a" };
+        let key = format!("driveby_bridge_{set}f_{road}_{}", f.speed);
+        record(
+            &format!("{key}_profile"),
+            percent(f.from_profile_error_percent),
+        );
+        record(&format!("{key}_body"), percent(f.from_body_error_percent));
+    }
+}
+
 fn percent(v: Option<f64>) -> String {
     v.map_or("no peak".into(), |v| format!("{v:+.1} %"))
 }
@@ -164,6 +177,7 @@ fn noise_free_the_profile_frequency_and_damage_are_what_the_mechanics_allow() {
     // 18 t car on the 250 t deck lowers what the deck does under it, and
     // more the faster it goes (-1.4 % at 5 m/s to -4.6 % at 20 m/s, smooth).
     assert!((r.first_frequency_hz - 5.609).abs() < 1e-3);
+    record_frequency("", &r);
     for f in &r.frequency {
         eprintln!(
             "{:>4} m/s {:<11} profile {} body {} ({:.2} s)",
@@ -173,16 +187,6 @@ fn noise_free_the_profile_frequency_and_damage_are_what_the_mechanics_allow() {
             percent(f.from_body_error_percent),
             f.record_s
         );
-        let key = format!(
-            "driveby_bridge_f_{}_{}",
-            if f.road == "smooth" { "smooth" } else { "a" },
-            f.speed
-        );
-        record(
-            &format!("{key}_profile"),
-            percent(f.from_profile_error_percent),
-        );
-        record(&format!("{key}_body"), percent(f.from_body_error_percent));
         let e = f
             .from_profile_error_percent
             .expect("a peak from the profile");
@@ -270,18 +274,7 @@ fn with_field_noise_the_long_waves_limit_what_two_passes_tell() {
         "two healthy passes differ by {:.1} um on the deck",
         floor * 1e6
     );
-    for f in &r.frequency {
-        let key = format!(
-            "driveby_bridge_noisy_f_{}_{}",
-            if f.road == "smooth" { "smooth" } else { "a" },
-            f.speed
-        );
-        record(
-            &format!("{key}_profile"),
-            percent(f.from_profile_error_percent),
-        );
-        record(&format!("{key}_body"), percent(f.from_body_error_percent));
-    }
+    record_frequency("noisy_", &r);
     record(
         "driveby_bridge_noisy_repeat",
         format!("{:.0} µm", floor * 1e6),
@@ -307,16 +300,8 @@ fn with_field_noise_the_long_waves_limit_what_two_passes_tell() {
 fn sixteen_passes_average_the_noise_down_to_the_largest_losses() {
     let r = run("campaign", 10.0, field_noise(), 16);
     assert_eq!(r.passes, 16);
+    record_frequency("16_", &r);
     for f in &r.frequency {
-        let key = format!(
-            "driveby_bridge_16_f_{}_{}",
-            if f.road == "smooth" { "smooth" } else { "a" },
-            f.speed
-        );
-        record(
-            &format!("{key}_profile"),
-            percent(f.from_profile_error_percent),
-        );
         eprintln!(
             "{:>4} m/s {:<11} profile {} body {}",
             f.speed,

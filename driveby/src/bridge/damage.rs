@@ -6,9 +6,9 @@ use driveby_core::signal::stats::detrend_outside;
 use driveby_core::track::bridge::BridgeParams;
 use serde::Serialize;
 
-use super::{on_deck, series, CALC, TRUE};
+use super::{on_deck, CALC, TRUE};
 use crate::cosim::{self, Run};
-use crate::plot::{Figure, Panel};
+use crate::plot::{Figure, Panel, Series};
 
 /// The damaged stretches of the damage study: (centre as a fraction of the
 /// first span, length m, EI loss).
@@ -180,8 +180,8 @@ pub(super) fn damage_figure(b: &BridgeParams, drawn: &[((f64, f64, f64), Change)
                 b.end()
             ),
             series: vec![
-                series("true change", TRUE, 1, truth.clone()),
-                series("calculated change", CALC, 0, found.clone()),
+                Series::new("true change", TRUE, 1, truth.clone()),
+                Series::new("calculated change", CALC, 0, found.clone()),
             ],
         })
         .collect();

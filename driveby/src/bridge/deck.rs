@@ -4,14 +4,13 @@
 
 use std::path::Path;
 
-use driveby_core::track::bridge::Bridge;
-use driveby_core::track::bridge::BridgeParams;
+use driveby_core::track::bridge::{Bridge, BridgeParams};
 use driveby_core::HalfCarParams;
 use serde::Serialize;
 
-use super::{on_deck, series, CALC, TRUE};
+use super::{on_deck, CALC, TRUE};
 use crate::cosim::{self, BridgeOptions, DeckReading, Options, Run};
-use crate::plot::{Figure, Panel};
+use crate::plot::{Figure, Panel, Series};
 use crate::Error;
 
 /// What the bridge's own sensors read during the pass, against the same
@@ -136,8 +135,8 @@ pub(super) fn deck_figure(
             "Midspan deflection of the first span: the crossing against the car standing still"
                 .into(),
         series: vec![
-            series("static", TRUE, 1, along(&|k| statics[k][0] * 1e3)),
-            series(
+            Series::new("static", TRUE, 1, along(&|k| statics[k][0] * 1e3)),
+            Series::new(
                 "during the crossing",
                 CALC,
                 2,
@@ -149,8 +148,8 @@ pub(super) fn deck_figure(
         panels.push(Panel {
             caption: format!("Reaction of support {} (kN, upward on the deck)", i + 1),
             series: vec![
-                series("static", TRUE, 1, along(&|k| statics[k][1 + i] * 1e-3)),
-                series(
+                Series::new("static", TRUE, 1, along(&|k| statics[k][1 + i] * 1e-3)),
+                Series::new(
                     "during the crossing",
                     CALC,
                     2,

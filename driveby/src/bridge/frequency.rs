@@ -7,9 +7,9 @@ use driveby_core::track::bridge::BridgeParams;
 use driveby_core::HalfCarParams;
 use serde::Serialize;
 
-use super::{on_deck, series, BODY, CALC, TRUE};
+use super::{on_deck, BODY, CALC, TRUE};
 use crate::cosim::Run;
-use crate::plot::{Figure, Panel};
+use crate::plot::{Figure, Panel, Series};
 
 /// The speeds of the frequency study, m/s.
 pub const FREQUENCY_SPEEDS: [f64; 4] = [5.0, 10.0, 15.0, 20.0];
@@ -163,9 +163,9 @@ pub(super) fn spectrum_figure(
                     "10 m/s, {road} road, {what}: first frequency {f1:.2} Hz (the line)"
                 ),
                 series: vec![
-                    series("on the deck", CALC, 2, scaled(on, by)),
-                    series("on the approach", BODY, 1, scaled(off, by)),
-                    series("", TRUE, 1, vec![(f1, 0.0), (f1, 1.0)]),
+                    Series::new("on the deck", CALC, 2, scaled(on, by)),
+                    Series::new("on the approach", BODY, 1, scaled(off, by)),
+                    Series::new("", TRUE, 1, vec![(f1, 0.0), (f1, 1.0)]),
                 ],
             });
         }

@@ -15,13 +15,12 @@ use std::path::Path;
 
 use driveby_core::track::bridge::{Bridge, BridgeParams};
 use driveby_core::HalfCarParams;
-use plotters::style::RGBColor;
 use serde::Serialize;
 
 use crate::cosim::{self, BridgeOptions, DeckReading, Options, RoadOptions, Run};
 use crate::estimation::{self, Estimation, EstimationReport};
 use crate::output::{write_csv, write_json, RunSummary};
-use crate::plot::{self, Figure, Panel, Series};
+use crate::plot::{self, Figure, Panel, Series, CALCULATED as CALC, SECOND as BODY, TRUTH as TRUE};
 use crate::Error;
 
 mod damage;
@@ -34,10 +33,6 @@ pub use deck::DeckReport;
 use deck::{deck_figure, deck_report, write_deck_csv};
 pub use frequency::{frequency_band, FrequencyRow, FREQUENCY_SPEEDS};
 use frequency::{frequency_row, records, spectrum_figure};
-
-const TRUE: RGBColor = RGBColor(30, 30, 30);
-const CALC: RGBColor = RGBColor(220, 50, 40);
-const BODY: RGBColor = RGBColor(40, 110, 200);
 
 /// One pass over the bridge and its errors.
 #[derive(Debug, Clone, Serialize)]
@@ -314,21 +309,21 @@ fn profile_figure(b: &BridgeOptions, run: &Run, road: &dyn Fn(f64) -> f64) -> Fi
                 a + 1
             ),
             series: vec![
-                series("true loaded profile", TRUE, 1, points(a, &|s| s.y_true[a])),
-                series("calculated profile", CALC, 0, points(a, &|s| s.y_est[a])),
+                Series::new("true loaded profile", TRUE, 1, points(a, &|s| s.y_true[a])),
+                Series::new("calculated profile", CALC, 0, points(a, &|s| s.y_est[a])),
             ],
         })
         .collect();
     panels.push(Panel {
         caption: "Axle 1: the deck's part, the loaded profile less the road".into(),
         series: vec![
-            series(
+            Series::new(
                 "true: the deck's deflection under the wheel",
                 TRUE,
                 1,
                 points(0, &|s| s.y_true[0] - road(s.x[0])),
             ),
-            series(
+            Series::new(
                 "calculated profile less the road",
                 CALC,
                 0,
@@ -341,14 +336,5 @@ fn profile_figure(b: &BridgeOptions, run: &Run, road: &dyn Fn(f64) -> f64) -> Fi
         y_label: "profile (mm)".into(),
         panels,
         shade: Some((b.bridge.start, b.bridge.end(), "bridge".into())),
-    }
-}
-
-fn series(label: &str, color: RGBColor, width: u32, points: Vec<(f64, f64)>) -> Series {
-    Series {
-        label: label.to_string(),
-        color,
-        width,
-        points,
     }
 }
