@@ -13,9 +13,12 @@
 //! - `bridge`: the half-car of the road preset at 20 m/s over the default
 //!   bridge (a 20 m span from 20 m on the line, 2 % damping) on flat rigid
 //!   ground, axle 1 from 5.75 m for 2.5 s, Δt = 1 ms, car and deck solved
-//!   together each step: the deflection under each wheel and the response.
+//!   together each step: the deflection under each wheel and the response;
+//! - `bridge road`: the same over the class A road of seed 1 (60 m long,
+//!   as the Road FMU makes it with `length = 60`), on the approach, the
+//!   deck and the exit alike: w is the road plus the deflection.
 //!
-//! `cargo run --release --example monolithic -- [track [LOSS [CLASS]] | road | bridge] > reference.csv`
+//! `cargo run --release --example monolithic -- [track [LOSS [CLASS]] | road | bridge [road]] > reference.csv`
 
 use driveby_core::profile::geometry::GeometrySpec;
 use driveby_core::profile::road::RoadSpec;
@@ -104,12 +107,26 @@ fn road() {
     }
 }
 
-fn bridge() {
+/// The length of the road of `bridge road`, m: past the front axle's last
+/// position (5.75 m + 50 m).
+const BRIDGE_ROAD_LENGTH: f64 = 60.0;
+
+fn bridge(on_road: bool) {
     let p = HalfCarParams::ROAD;
+    let road = on_road
+        .then(|| {
+            RoadSpec {
+                length: BRIDGE_ROAD_LENGTH,
+                ..RoadSpec::default()
+            }
+            .generate()
+        })
+        .transpose()
+        .unwrap_or_else(|e| fail(e.to_string()));
     let samples = ride(
         p,
         BridgeParams::default(),
-        None,
+        road.as_ref(),
         20.0,
         p.wheelbase() + 1.0,
         (1e-3, 2500),
@@ -150,7 +167,7 @@ fn main() {
             args.get(2).map(class).unwrap_or(0),
         ),
         Some("road") => road(),
-        Some("bridge") => bridge(),
+        Some("bridge") => bridge(args.get(1).is_some_and(|a| a == "road")),
         // The first form of the command took the loss alone.
         Some(_) => track(number(&args[0]), 0),
     }

@@ -140,13 +140,15 @@ class Unit:
 def monolithic():
     """The core's reference: the monolithic vehicle-track solution for a
     damage loss, or (loss = "road") the half-car on the default road, or
-    (loss = "bridge") the half-car over the default bridge."""
+    (loss = "bridge") the half-car over the default bridge, or ("bridge
+    road") the same over a 60 m class A road."""
     cache = {}
 
     def run(loss=0.0, geometry_class=0):
         key = (loss, geometry_class)
         if key not in cache:
-            case = [loss] if loss in ("road", "bridge") else ["track", str(loss), str(geometry_class)]
+            case = ({"road": ["road"], "bridge": ["bridge"], "bridge road": ["bridge", "road"]}
+                    .get(loss) or ["track", str(loss), str(geometry_class)])
             out = subprocess.run(
                 ["cargo", "run", "--release", "--quiet", "--example", "monolithic", "--", *case],
                 cwd=TOP, check=True, capture_output=True, text=True,
