@@ -183,13 +183,37 @@ pub fn road(o: &Options, r: &RoadOptions, out: &Path) -> Result<RoadReport, Erro
 
 /// The run with its profile filled in by the estimation, and its report.
 fn finished(o: &Options, raw: RawRun, rigid: bool) -> Result<(Run, EstimationReport), Error> {
-    let RawRun { mut run, estimator } = raw;
-    let (params, prior) = if rigid {
-        (HalfCarParams::ROAD, driveby_app::estimate::ROAD_PRIOR)
+    if rigid {
+        estimated(
+            o,
+            raw,
+            HalfCarParams::ROAD,
+            driveby_app::estimate::ROAD_PRIOR,
+            true,
+        )
     } else {
-        (HalfCarParams::TRACK, driveby_app::estimate::FLAT_RAIL_PRIOR)
-    };
-    let params = cosim::vehicle(o, params)?;
+        estimated(
+            o,
+            raw,
+            HalfCarParams::TRACK,
+            driveby_app::estimate::FLAT_RAIL_PRIOR,
+            false,
+        )
+    }
+}
+
+/// The run with its profile filled in by the estimation for the vehicle
+/// `preset` (with the run's overrides) and the profile `prior`; `rigid`:
+/// the two axles ride one profile.
+pub(crate) fn estimated(
+    o: &Options,
+    raw: RawRun,
+    preset: HalfCarParams,
+    prior: f64,
+    rigid: bool,
+) -> Result<(Run, EstimationReport), Error> {
+    let RawRun { mut run, estimator } = raw;
+    let params = cosim::vehicle(o, preset)?;
     let report = estimation::finish(
         &mut run,
         &estimator,

@@ -18,7 +18,7 @@ use driveby_core::HalfCarParams;
 use serde::Serialize;
 
 use crate::cosim::{self, BridgeOptions, DeckReading, Options, RoadOptions, Run};
-use crate::estimation::{self, Estimation, EstimationReport};
+use crate::estimation::{Estimation, EstimationReport};
 use crate::output::{write_csv, write_json, RunSummary};
 use crate::plot::{self, Figure, Panel, Series, CALCULATED as CALC, SECOND as BODY, TRUTH as TRUE};
 use crate::Error;
@@ -82,16 +82,12 @@ fn pass(
     b: &BridgeOptions,
 ) -> Result<(Run, EstimationReport, Vec<DeckReading>), Error> {
     let (raw, deck) = cosim::bridge(o, b)?;
-    let cosim::RawRun { mut run, estimator } = raw;
-    let params = cosim::vehicle(o, HalfCarParams::ROAD)?;
     // Not rigid: the deck moves between the axles' passings, so the two
     // wheels do not ride one profile.
-    let report = estimation::finish(
-        &mut run,
-        &estimator,
-        &o.estimation,
-        params,
-        o.speed,
+    let (run, report) = crate::cases::estimated(
+        o,
+        raw,
+        HalfCarParams::ROAD,
         driveby_app::estimate::ROAD_PRIOR,
         false,
     )?;
