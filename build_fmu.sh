@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Builds the FMUs of fmus/manifest (profile dist: release with LTO) and packs them into one folder:
 #   ./build_fmu.sh [--target TRIPLE]... [OUTPUT_DIR]      (default: this machine's triple; target/fmu)
-# Each .fmu (FMI 3) holds what its folder fmus/<folder>/ keeps in the archive's layout
+# Each .fmu (FMI 3) holds what modelDescription/<modelIdentifier>/ keeps in the archive's layout
 # (modelDescription.xml, documentation/index.html, terminalsAndIcons/ with terminalsAndIcons.xml,
 # icon.png, icon.svg) and binaries/<platform>/<modelIdentifier>.<so|dll|dylib> for every
 # --target: several --target give one FMU with several platforms' binaries.
 # In OUTPUT_DIR/fmi2/ the FMI 2.0 FMU of each, same file name: the same binary (it exports
-# the fmi2* functions too), fmus/<folder>/fmi2/modelDescription.xml, documentation/index.html, and
+# the fmi2* functions too), modelDescription/<modelIdentifier>/fmi2/modelDescription.xml,
+# documentation/index.html, and
 # the SSPs around the FMI 2 FMUs.
 # Beside them HalfCarRoad.ssp, HalfCarTrack.ssp, HalfCarBridge.ssp and HalfCarRoadBridge.ssp
 # (scripts/make_ssp.py).
@@ -117,8 +118,9 @@ PY
 
 mkdir -p "$out/fmi2"
 for line in "${fmus[@]}"; do
-  read -r id folder lib <<< "$line"
-  dir=fmus/$folder
+  read -r id _ lib <<< "$line"
+  # The generated interface files (fmu-checks writes them from the crate's table).
+  dir=modelDescription/$id
   xml=$dir/modelDescription.xml
   xml2=$dir/fmi2/modelDescription.xml
   [ -f "$xml" ] || die "$xml is missing"

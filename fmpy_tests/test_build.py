@@ -8,7 +8,7 @@ import zipfile
 import fmpy
 import pytest
 
-from conftest import TOP, fmu_path
+from conftest import NAMES, TOP, fmu_path
 
 BUILD = os.path.join(TOP, "build_fmu.sh")
 MERGE = os.path.join(TOP, "scripts", "merge_fmus.py")
@@ -82,3 +82,26 @@ def test_merge_puts_every_platform_into_one_fmu(tmp_path):
         assert r.returncode == 1 and expected in r.stderr, r.stderr
         assert len(r.stderr.strip().splitlines()) == 1
         assert not bad.exists()
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_each_archive_packs_the_committed_interface_files(name):
+    """Every file of modelDescription/<name>/ is in the FMU byte for byte
+    (FMI 3: all of them; FMI 2: its own model description and the page),
+    and the archives hold no other model description."""
+    folder = os.path.join(TOP, "modelDescription", name)
+    committed = {}
+    for root, _, files in os.walk(folder):
+        for f in files:
+            path = os.path.join(root, f)
+            with open(path, "rb") as fh:
+                committed[os.path.relpath(path, folder).replace(os.sep, "/")] = fh.read()
+    fmi3 = {k: v for k, v in committed.items() if not k.startswith("fmi2/")}
+    fmi2 = {"modelDescription.xml": committed["fmi2/modelDescription.xml"],
+            "documentation/index.html": committed["documentation/index.html"]}
+    assert {"modelDescription.xml", "documentation/index.html",
+            "terminalsAndIcons/terminalsAndIcons.xml"} <= set(fmi3), sorted(committed)
+    for version, expected in ((3, fmi3), (2, fmi2)):
+        with zipfile.ZipFile(fmu_path(name, version)) as z:
+            packed = {n: z.read(n) for n in z.namelist() if not n.startswith("binaries/")}
+        assert packed == expected, (name, version, sorted(packed), sorted(expected))

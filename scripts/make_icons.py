@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes each FMU's icon, fmus/<folder>/terminalsAndIcons/icon.svg and .png
+"""Writes each FMU's icon, modelDescription/<modelIdentifier>/terminalsAndIcons/icon.svg and .png
 (128 x 128), from the shapes its line of fmus/manifest declares; build_fmu.sh
 packs them into the FMU as they lie. Standard library only: the PNG is
 drawn pixel by pixel and written with zlib.
@@ -40,7 +40,7 @@ def shapes_of(spec, where):
 
 
 def icons():
-    """(folder, shapes) of every FMU the manifest lists."""
+    """(modelIdentifier, shapes) of every FMU the manifest lists."""
     out = []
     path = os.path.join(TOP, "fmus", "manifest")
     with open(path) as f:
@@ -50,7 +50,7 @@ def icons():
                 continue
             if len(fields) != 4:
                 sys.exit(f"fmus/manifest:{number}: expected modelIdentifier folder library icon")
-            out.append((fields[1], shapes_of(fields[3], f"fmus/manifest:{number}")))
+            out.append((fields[0], shapes_of(fields[3], f"fmus/manifest:{number}")))
     return out
 
 
@@ -110,7 +110,7 @@ def main(argv):
     check = "--check" in argv
     stale = []
     for fmu, shapes in icons():
-        folder = os.path.join(TOP, "fmus", fmu, "terminalsAndIcons")
+        folder = os.path.join(TOP, "modelDescription", fmu, "terminalsAndIcons")
         os.makedirs(folder, exist_ok=True)
         for ext, data in (("png", png(shapes)), ("svg", svg(shapes))):
             path = os.path.join(folder, f"icon.{ext}")

@@ -4,7 +4,7 @@
 //! variant's differences and the model's assumptions from the reference's
 //! own sections, and a minimal fmpy
 //! example from the table's inputs and outputs. Committed as
-//! `fmus/<folder>/documentation/index.html`; build_fmu.sh packs it.
+//! `modelDescription/<modelIdentifier>/documentation/index.html`; build_fmu.sh packs it.
 
 use fmu_export::variables::Causality;
 use fmu_export::Model;

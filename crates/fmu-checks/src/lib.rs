@@ -1,7 +1,8 @@
 //! Repository checks of the FMUs, for their tests only (never in an FMU
-//! binary): each FMU folder's committed model descriptions, terminals and
-//! documentation page, and the interface tables of docs/fmus.md, are what
-//! the variable tables write ([`fmu_tests!`] runs them all).
+//! binary): each FMU's committed interface files (`modelDescription/<modelIdentifier>/`:
+//! the model descriptions, terminals and documentation page) and the
+//! interface tables of docs/fmus.md are what the variable tables write
+//! ([`fmu_tests!`] runs them all).
 
 #![forbid(unsafe_code)]
 
@@ -37,8 +38,14 @@ fn top() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// Compares `<fmu>/terminalsAndIcons/terminalsAndIcons.xml` (`fmu` the FMU
-/// crate's folder, laid out as its archive) with what the terminal table
+/// `modelDescription/<modelIdentifier>/`: where `M`'s generated interface
+/// files sit, laid out as its archive (build_fmu.sh packs them from there).
+pub fn interface_folder<M: Model>() -> PathBuf {
+    top().join("modelDescription").join(M::INFO.identifier)
+}
+
+/// Compares `<fmu>/terminalsAndIcons/terminalsAndIcons.xml` (`fmu` the FMU's
+/// [`interface_folder`], laid out as its archive) with what the terminal table
 /// writes (its members are value references of `M`'s variables, so each
 /// names one); `UPDATE_MODEL_DESCRIPTION=1` rewrites it.
 pub fn check_terminals<M: Model>(fmu: &Path) -> Result<(), String> {
@@ -93,13 +100,13 @@ macro_rules! fmu_tests {
         mod fmu_checks_generated {
             use super::*;
 
-            fn folder() -> &'static ::std::path::Path {
-                ::std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            fn folder() -> ::std::path::PathBuf {
+                $crate::interface_folder::<$m>()
             }
 
             #[test]
             fn committed_model_description_matches_the_table() {
-                $crate::check_committed::<$m>(folder()).unwrap();
+                $crate::check_committed::<$m>(&folder()).unwrap();
             }
 
             #[test]
@@ -109,12 +116,12 @@ macro_rules! fmu_tests {
 
             #[test]
             fn documentation_page_matches_the_table_and_the_reference() {
-                $crate::check_documentation::<$m>(folder(), &[$($assumption),*]).unwrap();
+                $crate::check_documentation::<$m>(&folder(), &[$($assumption),*]).unwrap();
             }
 
             #[test]
             fn terminals_match_the_table() {
-                $crate::check_terminals::<$m>(folder()).unwrap();
+                $crate::check_terminals::<$m>(&folder()).unwrap();
             }
 
             mod signatures {

@@ -1,7 +1,9 @@
 //! Every FMU that fmus/manifest lists is whole: its crate, its checks
 //! (`fmu_checks::fmu_tests!`, which compare its generated files with its
-//! table), the generated files build_fmu.sh packs, and its section of the
-//! FMU reference; and every FMU crate under fmus/ is listed.
+//! table), the generated files build_fmu.sh packs (in
+//! `modelDescription/<modelIdentifier>/`), and its section of the FMU
+//! reference; and every FMU crate under fmus/ is listed, and every folder
+//! of modelDescription/ is a listed FMU's.
 
 use std::path::{Path, PathBuf};
 
@@ -48,6 +50,8 @@ fn every_listed_fmu_is_whole() {
             src.contains("fmu_checks::fmu_tests!("),
             "{folder}: no fmu_checks::fmu_tests!"
         );
+        // The generated interface files sit at the top, apart from the code.
+        let interface = top().join("modelDescription").join(id);
         for file in [
             "modelDescription.xml",
             "fmi2/modelDescription.xml",
@@ -56,12 +60,19 @@ fn every_listed_fmu_is_whole() {
             "terminalsAndIcons/icon.png",
             "terminalsAndIcons/icon.svg",
         ] {
-            assert!(dir.join(file).is_file(), "fmus/{folder}/{file} is missing");
+            assert!(
+                interface.join(file).is_file(),
+                "modelDescription/{id}/{file} is missing"
+            );
+            assert!(
+                !dir.join(file).exists(),
+                "fmus/{folder}/{file}: generated files belong in modelDescription/{id}/"
+            );
         }
-        let xml = std::fs::read_to_string(dir.join("modelDescription.xml")).unwrap();
+        let xml = std::fs::read_to_string(interface.join("modelDescription.xml")).unwrap();
         assert!(
             xml.contains(&format!("modelIdentifier=\"{id}\"")),
-            "fmus/{folder}/modelDescription.xml is not {id}'s"
+            "modelDescription/{id}/modelDescription.xml is not {id}'s"
         );
         let name = xml
             .split("modelName=\"")
@@ -88,5 +99,17 @@ fn every_fmu_crate_is_listed() {
                 "fmus/{name} is an FMU crate fmus/manifest does not list"
             );
         }
+    }
+}
+
+#[test]
+fn every_interface_folder_is_a_listed_fmu() {
+    let ids: Vec<String> = listed().into_iter().map(|(id, _, _)| id).collect();
+    for entry in std::fs::read_dir(top().join("modelDescription")).unwrap() {
+        let name = entry.unwrap().file_name().to_string_lossy().into_owned();
+        assert!(
+            ids.contains(&name),
+            "modelDescription/{name} is no FMU that fmus/manifest lists"
+        );
     }
 }
