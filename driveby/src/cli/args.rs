@@ -45,8 +45,8 @@ impl OutputArgs {
 #[derive(Args, Debug, Clone)]
 #[command(next_help_heading = "Co-simulation")]
 pub struct CosimArgs {
-    /// Folder with HalfCar.fmu, Track.fmu, Road.fmu and ProfileEstimator.fmu.
-    #[arg(long, default_value = "target/fmu")]
+    /// Folder with the FMUs (HalfCar, Track, Road, Bridge, ProfileEstimator), as build_fmu.sh writes it.
+    #[arg(long, env = "DRIVEBY_FMU_DIR", default_value = "target/fmu")]
     pub fmu_dir: PathBuf,
     /// Vehicle speed, m/s.
     #[arg(long, default_value_t = 20.0)]
