@@ -171,7 +171,9 @@ def test_bad_input_raises_the_clis_message(simulated, tmp_path):
         (dict(method="guess"), 'method must be "kalman"'),
         (dict(vehicle_params={"m_s": -1.0}), "vehicle_params: "),
         (dict(vehicle_params={"wings": 2.0}), "unknown vehicle parameter wings"),
-        (dict(grid=-1.0), "--grid must be > 0"),
+        (dict(grid=-1.0), "grid must be > 0"),
+        (dict(noise_acc=-1.0), "noise_acc must be finite and > 0"),
+        (dict(vehicle="road", per_wheel=True), "per_wheel is for a track"),
     ]
     q = simulated
     for kwargs, expected in cases:
@@ -180,6 +182,8 @@ def test_bad_input_raises_the_clis_message(simulated, tmp_path):
         with pytest.raises(driveby.DrivebyError) as err:
             driveby.estimate(q["time"], q["acc_s"], q["pitch_rate"], **args)
         assert expected in str(err.value), (kwargs, str(err.value))
+        # The wheel's words: its keywords, never the CLI's flags.
+        assert "--" not in str(err.value), (kwargs, str(err.value))
     short = slice(0, 5)
     with pytest.raises(driveby.DrivebyError, match="a pass needs at least 8"):
         driveby.estimate(q["time"][short], q["acc_s"][short], q["pitch_rate"][short],

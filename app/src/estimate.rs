@@ -493,39 +493,47 @@ fn grid(a: f64, b: f64, dx: f64) -> Vec<f64> {
 /// Estimates the profile of `pass` (read from `input`).
 pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estimated, Error> {
     if !(o.grid.is_finite() && o.grid > 0.0 && 2.0 * o.grid <= BAND.0) {
-        return Err(Error::Input(format!(
-            "--grid must be > 0 and at most {} m (half the band's shortest wave), got {}",
-            BAND.0 / 2.0,
-            o.grid
-        )));
+        return Err(Error::Setting {
+            name: "grid",
+            message: format!(
+                "must be > 0 and at most {} m (half the band's shortest wave), got {}",
+                BAND.0 / 2.0,
+                o.grid
+            ),
+        });
     }
     if o.per_wheel && o.surface == Surface::Road {
-        return Err(Error::Input(
-            "--per-wheel is for a track: a road's axles ride one profile".into(),
-        ));
+        return Err(Error::Setting {
+            name: "per_wheel",
+            message: "is for a track: a road's axles ride one profile".into(),
+        });
     }
-    let given = |v: Option<f64>, name: &str| -> Result<Option<f64>, Error> {
+    let given = |v: Option<f64>, name: &'static str| -> Result<Option<f64>, Error> {
         match v {
-            Some(x) if !(x.is_finite() && x > 0.0) => Err(Error::Input(format!(
-                "--{name} must be finite and > 0, got {x}"
-            ))),
+            Some(x) if !(x.is_finite() && x > 0.0) => Err(Error::Setting {
+                name,
+                message: format!("must be finite and > 0, got {x}"),
+            }),
             _ => Ok(v),
         }
     };
-    let noise =
-        |v: Option<f64>, name: &str, signal: &[f64], floor: f64| -> Result<(f64, Source), Error> {
-            Ok(match given(v, name)? {
-                Some(x) => (x, Source::Given),
-                None => (
-                    noise_from_data(signal).max(floor),
-                    Source::EstimatedFromTheData,
-                ),
-            })
-        };
-    let noise_acc = noise(o.noise_acc, "noise-acc", &pass.acc_s, RIGID_NOISE_FLOOR.0)?;
+    let noise = |v: Option<f64>,
+                 name: &'static str,
+                 signal: &[f64],
+                 floor: f64|
+     -> Result<(f64, Source), Error> {
+        Ok(match given(v, name)? {
+            Some(x) => (x, Source::Given),
+            None => (
+                noise_from_data(signal).max(floor),
+                Source::EstimatedFromTheData,
+            ),
+        })
+    };
+    let noise_acc = noise(o.noise_acc, "noise_acc", &pass.acc_s, RIGID_NOISE_FLOOR.0)?;
     let noise_rate = noise(
         o.noise_pitch_rate,
-        "noise-pitch-rate",
+        "noise_pitch_rate",
         &pass.pitch_rate,
         RIGID_NOISE_FLOOR.1,
     )?;
@@ -791,6 +799,63 @@ mod tests {
             serde_json::from_str(r#"{"vehicle": "track", "per_wheel": true}"#).unwrap();
         assert!(t.per_wheel && t.vehicle == Surface::Track && t.method == Method::Kalman);
         assert!(serde_json::from_str::<EstimateSettings>(r#"{"speed": 3}"#).is_err());
+    }
+
+    #[test]
+    fn a_refused_setting_is_named_by_its_field() {
+        use crate::recorded::Placement;
+        let n = 400;
+        let t: Vec<f64> = (0..n).map(|k| k as f64 * 1e-3).collect();
+        let pass = Pass::from_columns(
+            t,
+            vec![0.0; n],
+            vec![0.0; n],
+            Placement::Speed(vec![20.0; n], 0.0),
+        )
+        .unwrap();
+        let fields = serde_json::to_value(EstimateSettings::default()).unwrap();
+        for (settings, field) in [
+            (
+                EstimateSettings {
+                    grid: 0.0,
+                    ..Default::default()
+                },
+                "grid",
+            ),
+            (
+                EstimateSettings {
+                    per_wheel: true,
+                    ..Default::default()
+                },
+                "per_wheel",
+            ),
+            (
+                EstimateSettings {
+                    noise_acc: Some(-1.0),
+                    ..Default::default()
+                },
+                "noise_acc",
+            ),
+            (
+                EstimateSettings {
+                    noise_pitch_rate: Some(f64::NAN),
+                    ..Default::default()
+                },
+                "noise_pitch_rate",
+            ),
+        ] {
+            let o = settings.options(HalfCarParams::ROAD, false);
+            match estimate(&pass, Path::new("pass.csv"), &o) {
+                Err(Error::Setting { name, message }) => {
+                    assert_eq!(name, field, "{message}");
+                    // The name is a field the front ends fill, and the
+                    // message does not speak any front end's words.
+                    assert!(fields.get(name).is_some(), "{name}");
+                    assert!(!message.contains("--"), "{message}");
+                }
+                other => panic!("{field}: {other:?}"),
+            }
+        }
     }
 
     #[test]

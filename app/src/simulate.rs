@@ -73,9 +73,12 @@ pub fn time_to(speed: &SpeedProfile, distance: f64) -> Result<f64, Error> {
     while speed.distance(hi) < distance {
         hi *= 2.0;
         if hi > 1e9 {
-            return Err(Error::Input(format!(
-                "--speed-profile: the vehicle never travels the case's {distance} m (it ends standing)"
-            )));
+            return Err(Error::Setting {
+                name: "speed_profile",
+                message: format!(
+                    "never takes the vehicle the case's {distance} m (it ends standing)"
+                ),
+            });
         }
     }
     let mut lo = 0.0;

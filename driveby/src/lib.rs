@@ -83,6 +83,10 @@ impl From<driveby_app::Error> for Error {
     fn from(e: driveby_app::Error) -> Self {
         match e {
             driveby_app::Error::Input(m) => Error::Input(m),
+            // A setting is an option here: named as the user typed it.
+            driveby_app::Error::Setting { name, message } => {
+                Error::Input(format!("--{} {message}", name.replace('_', "-")))
+            }
             driveby_app::Error::Output { path, message } => Error::Output { path, message },
         }
     }

@@ -423,6 +423,20 @@ fn estimate_on_a_track_gives_one_profile_or_each_wheels() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("--per-wheel is for a track"), "{err}");
     assert_eq!(err.trim().lines().count(), 1, "{err}");
+    // A setting out of range is named as the user typed it: its flag.
+    for (arg, expected) in [
+        ("--grid=0", "--grid must be > 0"),
+        ("--noise-acc=-1", "--noise-acc must be finite and > 0"),
+    ] {
+        let o = driveby(
+            &["estimate", pass.to_str().unwrap(), arg, "--quiet"],
+            &dir.join("road"),
+        );
+        assert_eq!(o.status.code(), Some(1));
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(expected), "{err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+    }
 }
 
 #[test]
