@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use crate::cosim::{self, Coupling, Options, RawRun, RoadOptions, Run, TrackOptions};
 use crate::estimation::{self, EstimationReport};
-use crate::output::{write_csv, write_json, RunSummary};
+use crate::output::{write_csv, write_json, write_pass, RunSummary};
 use crate::plot::{
     self, Figure, Panel, Series, CALCULATED as CALC, SECOND as HEALTHY, TRUTH as TRUE,
 };
@@ -169,6 +169,7 @@ pub fn road(o: &Options, r: &RoadOptions, out: &Path) -> Result<RoadReport, Erro
     prepare(out)?;
     let (run, estimation) = finished(o, cosim::road(o, r)?, true)?;
     write_csv(&file(out, "road.csv"), &run)?;
+    write_pass(&file(out, "road.pass.csv"), &run)?;
     plot::save(
         &profile_figure(&run, "true profile", &estimation),
         &file(out, "road"),
@@ -253,6 +254,7 @@ pub fn track(o: &Options, tr: &TrackOptions, out: &Path) -> Result<(TrackReport,
     prepare(out)?;
     let (run, estimation) = finished(o, cosim::track(o, tr)?, false)?;
     write_csv(&file(out, "track.csv"), &run)?;
+    write_pass(&file(out, "track.pass.csv"), &run)?;
     plot::save(
         &profile_figure(
             &run,
@@ -302,6 +304,8 @@ pub fn damage(
     let (damaged, damaged_estimation) = finished(&second, cosim::track(&second, tr)?, false)?;
     write_csv(&file(out, "damage_healthy.csv"), &healthy)?;
     write_csv(&file(out, "damage_damaged.csv"), &damaged)?;
+    write_pass(&file(out, "damage_healthy.pass.csv"), &healthy)?;
+    write_pass(&file(out, "damage_damaged.pass.csv"), &damaged)?;
 
     let window_m = 20.0;
     let window = ((window_m / (o.speed * o.dt)).round() as usize).max(3);

@@ -3,7 +3,8 @@
 //! steps per sensor period (the core's `Truth`), at a constant speed or
 //! along `--speed-profile`, and a sensor model with noise and bias samples
 //! it. The pass is written as a recorded pass (`field.pass.csv`, the
-//! format of `driveby estimate`), and every method estimates it through
+//! format of `driveby estimate`) and the road as a profile
+//! (`field.road.csv`, x and y), and every method estimates it through
 //! the same code as `driveby estimate`. Runs in-process: no FMU.
 
 use std::fmt::Write as _;
@@ -149,6 +150,15 @@ pub fn field(
         );
     }
     std::fs::write(&pass_file, csv).map_err(io(&pass_file))?;
+    // The road ridden, as a survey of the section would give it: the known
+    // profile `calibrate` takes, and a line that more rides can share
+    // (`field --profile`).
+    let road_file = out.join("field.road.csv");
+    let mut csv = String::from("x,y\n");
+    for (x, y) in profile.xs().iter().zip(profile.ys()) {
+        let _ = writeln!(csv, "{x},{y}");
+    }
+    std::fs::write(&road_file, csv).map_err(io(&road_file))?;
     let base = EstimateOptions {
         surface: Surface::Road,
         params,

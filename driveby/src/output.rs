@@ -57,6 +57,17 @@ pub fn write_csv(path: &Path, run: &Run) -> Result<(), Error> {
     write(path, &s)
 }
 
+/// Writes the sensors of `run` as a recorded pass (time, acc_s, pitch_rate,
+/// position: the format `driveby estimate` reads), so that a case's pass can
+/// be estimated, surveyed or graded as a logger's would be.
+pub fn write_pass(path: &Path, run: &Run) -> Result<(), Error> {
+    let mut s = String::from("time,acc_s,pitch_rate,position\n");
+    for r in &run.samples {
+        let _ = writeln!(s, "{},{},{},{}", r.t, r.acc_s, r.pitch_rate, r.x[0]);
+    }
+    write(path, &s)
+}
+
 /// Writes any summary as pretty JSON.
 pub fn write_json<T: Serialize>(path: &Path, summary: &T) -> Result<(), Error> {
     let text = serde_json::to_string_pretty(summary).map_err(|e| Error::Output {
