@@ -12,6 +12,7 @@
 # Beside them HalfCarRoad.ssp, HalfCarTrack.ssp, HalfCarBridge.ssp and HalfCarRoadBridge.ssp
 # (scripts/make_ssp.py).
 #   ./build_fmu.sh --platform TRIPLE      prints the FMI platform folder of a Rust triple
+#   ./build_fmu.sh --help                 prints this
 set -euo pipefail
 top=$(cd "$(dirname "$0")" && pwd)
 die() { echo "build_fmu.sh: $*" >&2; exit 1; }
@@ -57,7 +58,10 @@ while [ $# -gt 0 ]; do
       [ $# -ge 2 ] || die "--platform needs a Rust target triple"
       p=$(platform_of "$2") || die "unknown target $2: expected one of $known"
       echo "${p% *}"; exit 0 ;;
-    -*) die "unknown option $1 (options: --target TRIPLE, --platform TRIPLE)" ;;
+    -h|--help)
+      # The header comment is the manual.
+      sed -n '2,/^set -euo pipefail/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
+    -*) die "unknown option $1 (options: --target TRIPLE, --platform TRIPLE, --help)" ;;
     *) [ -z "$out" ] || die "one output folder only (got $out and $1)"; out=$1; shift ;;
   esac
 done

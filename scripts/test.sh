@@ -48,7 +48,7 @@ cargo test --release --quiet --features baseline --test baseline
 say "valgrind memcheck over all four FMUs through their C API"
 ./scripts/valgrind.sh 10
 
-say "fmpy tests"
+say "fmpy tests, and every command of the README and docs/ as printed (fmpy_tests/test_manual.py)"
 FMU_DIR="$fmu_dir" .venv/bin/python -m pytest fmpy_tests -q -rA -s
 
 say "The result tables of the README and docs/ against what the tests measured (scripts/tables.py)"
