@@ -139,3 +139,19 @@ def test_every_block_names_its_language():
             first = text.strip().splitlines()[0] if text.strip() else ""
             assert lang != "text" or not re.match(r"^(\./\S|driveby [a-z-]|cargo [a-z]|\.venv/)", first), \
                 f"{page}:{line}: a command in a ```text block: mark it ```sh"
+
+
+def test_driveby_sh_runs_every_form_its_header_shows():
+    """The forms driveby.sh's header gives (`#   ./driveby.sh ...`), each as
+    a user types it: it succeeds and a case writes its figure."""
+    with open(os.path.join(TOP, "driveby.sh")) as f:
+        forms = [l[1:].strip() for l in f if l.startswith("#   ./driveby.sh")]
+    assert len(forms) >= 3 and "./driveby.sh --help" in forms, forms
+    for form in forms:
+        r = subprocess.run(["bash", "-l", "-c", form], cwd=TOP, env=shell_env(),
+                           capture_output=True, text=True, timeout=1200)
+        assert r.returncode == 0, (form, r.stderr[-2000:])
+        if "--help" in form:
+            assert "Usage: driveby" in r.stdout, r.stdout
+        else:
+            assert "-> out/" in r.stdout, (form, r.stdout[-2000:])
