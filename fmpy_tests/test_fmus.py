@@ -1,4 +1,4 @@
-"""The four FMUs through fmpy: validation, each alone, the paper's round
+"""The FMUs through fmpy: validation, each alone, the paper's round
 trips and co-simulations, and bad calls that must fail cleanly."""
 import math
 

@@ -57,6 +57,7 @@ def med(name):
         return json.load(f)["median"]["point_estimate"]
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "unknown")
 mhz = max(float(l.split(":")[1]) for l in open("/proc/cpuinfo") if l.startswith("cpu MHz"))
+mem_gib = next(int(l.split()[1]) for l in open("/proc/meminfo") if l.startswith("MemTotal")) / 2**20
 flags = next((l for l in open("/proc/cpuinfo") if l.startswith("flags")), "")
 # Peak of one core: two 256-bit FMA pipes (AVX2 + FMA) = 16 double flops a cycle.
 peak = mhz * 1e6 * (16 if " fma" in flags and " avx2" in flags else 4)
@@ -114,10 +115,10 @@ L = [
     "",
     "Written by `scripts/bench.sh`: criterion medians (20 samples of a batch each) and the JSON the",
     "examples and `driveby` print; nothing is typed by hand but the flop counts per step, which the",
-    "script derives from the kernels. This is a shared 2-core VM: repeated runs have moved the",
-    "medians by up to about 30 %; compare within one report.",
+    "script derives from the kernels. On the machine below (its cores shared with other work),",
+    "repeated runs have moved the medians by up to about 30 %; compare within one report.",
     "",
-    f"- Machine: {cpu}, {os.cpu_count()} cores, {mhz:.0f} MHz; peak of one core taken as {peak / 1e9:.0f} GFLOP/s (2 × 256-bit FMA)",
+    f"- Machine: {cpu}, {os.cpu_count()} cores, {mem_gib:.0f} GiB, {mhz:.0f} MHz; peak of one core taken as {peak / 1e9:.0f} GFLOP/s (2 × 256-bit FMA)",
     f"- Compiler: {rustc}, profile dist (release, fat LTO, one codegen unit; criterion benches alike)",
     "",
     "## 1. Direct method against the optimisation it replaces (`examples/baseline.rs`, road case)",

@@ -45,7 +45,7 @@ FMU_DIR="$fmu_dir" cargo test --workspace --release --quiet
 say "The cross-entropy baseline (feature baseline: tests/baseline.rs)"
 cargo test --release --quiet --features baseline --test baseline
 
-say "valgrind memcheck over all four FMUs through their C API"
+say "valgrind memcheck over every FMU through its C API"
 ./scripts/valgrind.sh 10
 
 say "fmpy tests, and every command of the README and docs/ as printed (fmpy_tests/test_manual.py)"

@@ -1,4 +1,4 @@
-//! The three cases of the paper as complete jobs: run, write CSV, JSON
+//! The paper's three cases (road, track, damage) as complete jobs: run, write CSV, JSON
 //! and figures into the output folder, return the summary.
 
 use std::path::{Path, PathBuf};

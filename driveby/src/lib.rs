@@ -1,7 +1,8 @@
-//! The `driveby` co-simulation master: loads the HalfCar, Track, Road and
-//! ProfileEstimator FMUs through the `fmi` crate, runs the paper's road,
-//! track and damage cases, and writes CSV, JSON and figures; and estimates
-//! the profile of a recorded pass (`driveby estimate`, in-process).
+//! The `driveby` co-simulation master: loads the HalfCar, Track, Road,
+//! Bridge and ProfileEstimator FMUs through the `fmi` crate, runs the
+//! paper's road, track and damage cases and the bridge case, and writes
+//! CSV, JSON and figures; and turns recorded passes into profiles,
+//! condition reports, surveys and soft zones (in-process).
 //!
 //! The simulation goes through the FMUs' C API only. The core library is
 //! used in-process for parameter types, for the monolithic reference that

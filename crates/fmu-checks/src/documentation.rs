@@ -20,8 +20,8 @@ pub fn page<M: Model>(readme: &str, assumptions: &[&str]) -> Result<String, Stri
          vertical-align:top}}code,pre{{background:#f3f3f3}}</style></head>\n<body>\n\
          <h1>{name}</h1>\n<p>{description}. FMI 3.0 Co-Simulation, and an FMI 2.0 variant \
          with the same interface (below); modelIdentifier <code>{id}</code>; default step \
-         {step} s. Generated from the FMU's variable table and the project's FMU reference \
-         (docs/fmus.md; do not edit).</p>\n",
+         {step} s. This page is all the FMU needs beside it: generated from the FMU's own \
+         variable table and the model text of its reference.</p>\n",
         name = escape(info.name),
         description = escape(info.description),
         id = escape(info.identifier),
@@ -59,8 +59,48 @@ pub fn page<M: Model>(readme: &str, assumptions: &[&str]) -> Result<String, Stri
     }
     html += "</ul>\n<h2>A minimal example (fmpy)</h2>\n<pre><code>";
     html += &escape(&example::<M>());
-    html += "</code></pre>\n</body></html>\n";
+    html += "</code></pre>\n<h2>Reference</h2>\n<p>";
+    html += &escape(PAPER);
+    html += "</p>\n</body></html>\n";
+    if let Some(path) = repository_path(&html) {
+        return Err(format!(
+            "{}'s page names {path}, which a holder of the .fmu cannot open: say it in words in docs/fmus.md",
+            info.name
+        ));
+    }
     Ok(html)
+}
+
+/// The method's source, cited on every page.
+pub const PAPER: &str = "The vehicle model (Table 1), the Newmark-β scheme and the direct \
+    inverse (equations 1-23) are those of the paper \"Drive-by damage monitoring of transport \
+    infrastructure using direct calculation of the profile\", which computes the road or loaded \
+    track profile from a vehicle's bounce acceleration and pitch rate with Newmark-β run \
+    backwards and finds a local loss of track stiffness in it.";
+
+/// The first path into the repository that `html` names (a source file, a
+/// page of the manual, a test), if any: the page travels inside the FMU,
+/// without the repository.
+pub fn repository_path(html: &str) -> Option<String> {
+    const TOPS: [&str; 9] = [
+        "src/",
+        "docs/",
+        "tests/",
+        "crates/",
+        "fmus/",
+        "scripts/",
+        "driveby/",
+        "app/",
+        "examples/",
+    ];
+    let words = html.split(|c: char| c.is_whitespace() || "<>()\"',;`".contains(c));
+    words
+        .filter(|w| !w.is_empty())
+        .find(|w| {
+            TOPS.iter().any(|t| w.starts_with(t))
+                || [".rs", ".md", ".py", ".sh"].iter().any(|e| w.ends_with(e))
+        })
+        .map(str::to_string)
 }
 
 /// A run of the FMU with fmpy at its start values: one second, the outputs.
@@ -198,4 +238,28 @@ fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::repository_path;
+
+    #[test]
+    fn a_path_into_the_repository_is_found() {
+        for (text, found) in [
+            (
+                "<li>see <code>src/track/bridge.rs</code></li>",
+                Some("src/track/bridge.rs"),
+            ),
+            (
+                "the bridge table of docs/bridge.md.",
+                Some("docs/bridge.md."),
+            ),
+            ("(tests/bridge.rs)", Some("tests/bridge.rs")),
+            ("simulate_fmu('Bridge.fmu', stop_time=1.0)", None),
+            ("m/s, N/m and kg.m2 are units", None),
+        ] {
+            assert_eq!(repository_path(text).as_deref(), found, "{text}");
+        }
+    }
 }

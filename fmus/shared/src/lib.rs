@@ -1,5 +1,7 @@
-//! The vehicle rows that the HalfCar and ProfileEstimator tables share,
-//! and the checks both make on them.
+//! What the FMU crates share: the vehicle rows of the HalfCar and
+//! ProfileEstimator tables and the checks both make on them, the contact
+//! rows of the surface FMUs (Track, Bridge), the units and the terminal
+//! kinds.
 
 use std::path::{Path, PathBuf};
 
@@ -14,7 +16,7 @@ const fn unit(name: &'static str, base: [i32; 4], quantity: &'static str) -> Uni
     }
 }
 
-/// The units of the four FMUs, with their SI base-unit exponents (kg, m,
+/// The units of the FMUs, with their SI base-unit exponents (kg, m,
 /// s, rad) and the quantity whose Float64Type carries each one.
 pub const UNITS: &[UnitDefinition] = &[
     unit("s", [0, 0, 1, 0], "Time"),
