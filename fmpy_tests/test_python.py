@@ -113,6 +113,12 @@ def test_estimate_recovers_the_simulated_road(simulated):
     assert err < 0.10
     bias = e["summary"]["bias_estimate"]
     assert abs(bias[0] - 0.05) < 0.01 and abs(bias[1] - 5e-4) < 1e-4
+    # The wheel's summary carries each bias's standard deviation, as the CLI's JSON.
+    u = e["summary"]["bias_uncertainty"]
+    for sensor, truth in (("acc", 0.05), ("pitch_rate", 5e-4)):
+        assert u[sensor]["value"] == pytest.approx(bias[0 if sensor == "acc" else 1], abs=0)
+        assert 0 < u[sensor]["std"] and abs(u[sensor]["value"] - truth) < 3 * u[sensor]["std"], u
+        assert isinstance(u[sensor]["separable"], bool)
 
 
 def test_estimate_without_std_gives_the_same_profile(simulated):

@@ -10,7 +10,8 @@
 
 use driveby_core::assess::condition::road_condition;
 use driveby_core::estimate::kalman::{
-    smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams, RigidOptions, RigidPass, Start,
+    bias_uncertainty, smooth_profile_pass, smooth_rigid_pass, BiasPrior, KalmanParams,
+    RigidOptions, RigidPass, Start,
 };
 use driveby_core::profile::road::Profile;
 use driveby_core::signal::band::{band_pass, remove_polynomial, resample, rms, BAND};
@@ -481,4 +482,94 @@ fn a_ride_that_stops_and_pulls_away() {
     // crawl 231 %; the stationary entry 8.6, 11, 35 %). Its bar only
     // catches it getting worse.
     assert!(out[1].0 < 104.0, "{:?}", out[1]);
+}
+
+/// The biases as `estimate` reports them, on passes over the real record
+/// whose sensors carry 0.05 m/s² and 5e-4 rad/s: at constant speed a
+/// constant bias is a vertical curve (unobservable), so the smoother's own
+/// posterior misses the truth by tens of its standard deviations; with
+/// the vertical curve's part the truth is within 3 of them on every pass,
+/// and only the pass with a stop is reported separable.
+#[test]
+fn the_biases_are_reported_with_their_uncertainty() {
+    let road = real_road();
+    let truth = (0.05, 5e-4);
+    let passes = [
+        (
+            "from rest, 20 m/s",
+            ride(&road, &constant(), 25.0, 0.0),
+            20.0,
+        ),
+        (
+            "cut out of a ride, 20 m/s",
+            ride(&road, &constant(), 25.0, 5.0),
+            20.0,
+        ),
+        (
+            "12 -> 24 -> 15 m/s",
+            ride(&road, &varying(), 25.0, 5.0),
+            0.0,
+        ),
+        (
+            "with an 8 s stop",
+            ride(&road, &with_a_stop(), 37.0, 5.0),
+            0.0,
+        ),
+    ];
+    for (key, (name, m, constant_speed)) in ["rest", "cut", "varying", "stop"].iter().zip(&passes) {
+        let pass = RigidPass {
+            dt: m.t[1] - m.t[0],
+            x_front: &m.x_front,
+            acc_s: &m.acc_s,
+            pitch_rate: &m.pitch_rate,
+        };
+        let options = RigidOptions {
+            with_std: true,
+            ..RigidOptions::default()
+        };
+        let k = kalman(Start::Detect);
+        let found = smooth_rigid_pass(PARAMS, 0.5, k, &pass, 0.0, options).unwrap();
+        let u = bias_uncertainty(PARAMS, 0.5, k, &pass, &found)
+            .unwrap()
+            .unwrap();
+        let mut line = Vec::new();
+        for (b, truth, unit) in [(u.acc, truth.0, "m/s2"), (u.pitch_rate, truth.1, "rad/s")] {
+            let z = (b.value - truth) / b.std;
+            let z_smoother = (b.value - truth) / b.smoother_std;
+            eprintln!(
+                "{name}: {:.4e} +- {:.2e} {unit} (smoother alone +- {:.2e}: {z_smoother:.0} sigma off; curve gain {:.3}), {z:.2} sigma off, separable {}",
+                b.value, b.std, b.smoother_std, b.curve_gain, b.separable
+            );
+            // Measured |z| 0.23-0.88 on every pass and sensor.
+            assert!(z.abs() < 3.0, "{name} {unit}: {z}");
+            line.push(format!(
+                "{:.3e} ± {:.1e} ({:+.0} %){}",
+                b.value,
+                b.std,
+                100.0 * (b.value / truth - 1.0),
+                if b.separable { "" } else { ", not separable" }
+            ));
+            if *key == "stop" {
+                assert!(b.separable, "{name} {unit}");
+            } else {
+                assert!(!b.separable, "{name} {unit}");
+            }
+            if *constant_speed > 0.0 {
+                // At constant speed a curve κ is the biases κ v², κ v:
+                // measured 399.95 and 19.998 at 20 m/s (1.2e-4 under).
+                let v = *constant_speed;
+                let full = if unit == "m/s2" { v * v } else { v };
+                assert!(
+                    (b.curve_gain / full - 1.0).abs() < 1e-3,
+                    "{name}: {}",
+                    b.curve_gain
+                );
+                // The smoother alone: 49-76 of its standard deviations off
+                // (35-39 at varying speed, 3-7 with the stop).
+                assert!(z_smoother.abs() > 10.0, "{name}: {z_smoother}");
+            }
+        }
+        record(&format!("bias_{key}_acc"), &line[0]);
+        record(&format!("bias_{key}_rate"), &line[1]);
+    }
 }

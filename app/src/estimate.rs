@@ -10,8 +10,8 @@ use std::path::{Path, PathBuf};
 
 use driveby_core::estimate::inverse::estimate_profile;
 use driveby_core::estimate::kalman::{
-    smooth_profile_pass, smooth_rigid_pass_reporting, BiasPrior, KalmanParams, RigidFilter,
-    RigidOptions, Start, RIGID_NOISE_FLOOR,
+    bias_uncertainty, smooth_profile_pass, smooth_rigid_pass_reporting, BiasPrior, BiasUncertainty,
+    KalmanParams, RigidFilter, RigidOptions, Start, RIGID_NOISE_FLOOR,
 };
 use driveby_core::signal::band::{band_pass, observable, rms, BAND, OBSERVABLE_CUT};
 use driveby_core::HalfCarParams;
@@ -412,6 +412,12 @@ pub struct EstimateSummary {
     pub noise_pitch_rate: (f64, Source),
     /// The biases the joint road smoother found (accelerometer m/s², gyroscope rad/s).
     pub bias_estimate: Option<(f64, f64)>,
+    /// How well the pass tells them (with y_std and bias states): each
+    /// bias with its standard deviation, the smoother's own part, what a
+    /// vertical curve of the line would move it by, and whether this pass
+    /// separates it from one (at constant speed it cannot; a stop or a
+    /// change of speed can).
+    pub bias_uncertainty: Option<BiasUncertainty>,
     /// The joint road smoother's filter: "invariant (rank α)" at constant
     /// speed (O(n α) a sample), "covariance" otherwise (O(n²)).
     pub joint_filter: Option<String>,
@@ -589,6 +595,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         x.iter().map(|&x| interpolate(&rear_x, ys, x)).collect()
     };
     let mut joint_filter = None;
+    let mut bias_found = None;
     // The Kalman smoothers' entry prior as used (Detect says its choice).
     let mut entry = (o.method == Method::Kalman).then_some(match o.start {
         Start::Detect => Start::Rest,
@@ -619,6 +626,8 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
             )
             .map_err(|e| fail("kalman rigid-road smoother")(e.to_string()))?;
             bar.finish();
+            bias_found = bias_uncertainty(o.params, KALMAN_GAMMA, kalman, &rp, &p)
+                .map_err(|e| fail("bias uncertainty")(e.to_string()))?;
             entry = Some(p.start);
             joint_filter = Some(match p.filter {
                 RigidFilter::Invariant { rank } => format!("invariant (rank {rank})"),
@@ -717,6 +726,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         noise_acc,
         noise_pitch_rate: noise_rate,
         bias_estimate: bias,
+        bias_uncertainty: bias_found,
         joint_filter,
         entry,
         grid_m: (x[0], x[x.len() - 1], x.len()),

@@ -211,6 +211,29 @@ fn estimate_a_recorded_pass() {
     assert_eq!(json["joint_filter"], "covariance");
     // The default entry prior found the simulation's start at rest.
     assert_eq!(json["entry"], "rest");
+    // Each bias with its standard deviation, the truth within 3 of them;
+    // at constant speed the gyroscope's is not separable from a vertical
+    // curve, and the report says so on a line of its own.
+    let u = &json["bias_uncertainty"];
+    for (sensor, truth) in [("acc", 0.05), ("pitch_rate", 5e-4)] {
+        let value = u[sensor]["value"].as_f64().unwrap();
+        let std = u[sensor]["std"].as_f64().unwrap();
+        eprintln!(
+            "bias {sensor}: {value:.3e} +- {std:.1e} (true {truth}), separable {}",
+            u[sensor]["separable"]
+        );
+        assert!(
+            (value - truth).abs() < 3.0 * std,
+            "{sensor}: {value} +- {std}"
+        );
+    }
+    assert_eq!(u["pitch_rate"]["separable"], false);
+    assert!(said.contains(" +- "), "{said}");
+    assert!(
+        said.lines()
+            .any(|l| l.contains("gyroscope") && l.contains("not separable")),
+        "{said}"
+    );
     // --no-std: the same profile (the same filter and adjoint, bit for
     // bit), y_std left empty.
     let lean = dir.join("lean");

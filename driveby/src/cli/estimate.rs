@@ -45,12 +45,39 @@ impl EstimateArgs {
             s.speed_min_max_mean.1,
             said(s.noise_acc),
             said(s.noise_pitch_rate),
-            s.bias_estimate
-                .map(|b| format!("; biases found {:.3e} m/s^2, {:.3e} rad/s", b.0, b.1))
-                .unwrap_or_default(),
+            biases(s),
             s.band_rms_m[0] * 1e3,
             out.join(format!("{stem}.profile.csv")).display()
         ));
+        if let Some(u) = &s.bias_uncertainty {
+            let unseparable: Vec<&str> = [(u.acc, "accelerometer"), (u.pitch_rate, "gyroscope")]
+                .into_iter()
+                .filter(|(b, _)| !b.separable)
+                .map(|(_, name)| name)
+                .collect();
+            if !unseparable.is_empty() {
+                self.output.say(format!(
+                    "estimate: the {} bias is not separable from a vertical curve of the line on this pass (at constant speed a constant bias is one; a stop or a change of speed separates them): do not recalibrate by it",
+                    unseparable.join(" and ")
+                ));
+            }
+        }
         Ok(())
+    }
+}
+
+/// The biases found, with their standard deviations where the estimate has
+/// them (`bias_uncertainty`: with y_std).
+fn biases(s: &driveby_app::estimate::EstimateSummary) -> String {
+    match (&s.bias_uncertainty, s.bias_estimate) {
+        (Some(u), _) => format!(
+            "; biases {:.3e} +- {:.1e} m/s^2, {:.3e} +- {:.1e} rad/s",
+            u.acc.value, u.acc.std, u.pitch_rate.value, u.pitch_rate.std
+        ),
+        (None, Some(b)) => format!(
+            "; biases {:.3e} m/s^2, {:.3e} rad/s (no standard deviation without y_std)",
+            b.0, b.1
+        ),
+        (None, None) => String::new(),
     }
 }

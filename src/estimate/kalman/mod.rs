@@ -44,6 +44,7 @@ use thiserror::Error;
 use crate::numerics::newmark::{Newmark, NewmarkError};
 use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
 
+mod bias;
 mod filter;
 mod lag;
 mod model;
@@ -54,6 +55,7 @@ mod streaming;
 mod tests;
 
 use crate::numerics::invalid::Invalid;
+pub use bias::{bias_uncertainty, BiasFound, BiasUncertainty, VERTICAL_CURVE_STD};
 use filter::*;
 use lag::*;
 pub(crate) use model::Model;

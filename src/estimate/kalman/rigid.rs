@@ -64,6 +64,11 @@ pub struct RigidProfile {
     pub axles: Vec<(f64, f64)>,
     /// The smoothed biases at the start (accelerometer m/s², gyroscope rad/s).
     pub bias: (f64, f64),
+    /// Their posterior standard deviations (with `y_std` only: the same
+    /// backward information matrix gives both). At constant speed a
+    /// constant bias is a vertical curve of the profile, so only the prior
+    /// bounds it; a stop or a change of speed separates the two.
+    pub bias_std: Option<(f64, f64)>,
     /// The filter that ran.
     pub filter: RigidFilter,
     /// The entry prior used ([`Start::Detect`] says which it chose).
@@ -224,6 +229,7 @@ pub fn smooth_rigid_pass_reporting(
             y_std: Vec::new(),
             axles: Vec::new(),
             bias: (0.0, 0.0),
+            bias_std: None,
             filter: RigidFilter::Covariance,
             start: kalman.start,
         });
@@ -272,6 +278,7 @@ pub fn smooth_rigid_pass_reporting(
         y: smoothed.y,
         y_std: smoothed.var.iter().map(|v| v.max(0.0).sqrt()).collect(),
         bias: smoothed.bias,
+        bias_std: smoothed.bias_std,
         filter,
         start: kalman.start,
     })
@@ -464,11 +471,13 @@ impl Record {
 }
 
 /// The backward pass's result: the profile at every global point, its
-/// variance (empty unless asked for), the biases at the start.
+/// variance (empty unless asked for), the biases at the start and their
+/// standard deviations (with the variance only).
 struct Backward {
     y: Vec<f64>,
     var: Vec<f64>,
     bias: (f64, f64),
+    bias_std: Option<(f64, f64)>,
 }
 
 impl<'a> DelayLine<'a> {
@@ -1095,8 +1104,13 @@ impl<'a> DelayLine<'a> {
                 u.fill(0.0);
             }
             if k == 0 {
-                let bias = self.at_start(&u, x0, p0, &big, &mut y, &mut var);
-                return Ok(Backward { y, var, bias });
+                let (bias, bias_std) = self.at_start(&u, x0, p0, &big, &mut y, &mut var);
+                return Ok(Backward {
+                    y,
+                    var,
+                    bias,
+                    bias_std,
+                });
             }
             if k.is_multiple_of(8192) {
                 tell(8192);
@@ -1140,7 +1154,8 @@ impl<'a> DelayLine<'a> {
     /// The points behind the front at the start and the biases, from
     /// x_s(0) = x_0 + P_0 u with u = Aᵀ λ_1 (there is no measurement at
     /// sample 0): fills y[..np] and, where `var` is not empty, their
-    /// variance P_0 − P_0 Λ P_0 from Λ = `big`; returns the biases.
+    /// variance P_0 − P_0 Λ P_0 from Λ = `big`; returns the biases and,
+    /// with the variance, their standard deviations.
     fn at_start(
         &self,
         u: &[f64],
@@ -1149,13 +1164,19 @@ impl<'a> DelayLine<'a> {
         big: &[f64],
         y: &mut [f64],
         var: &mut [f64],
-    ) -> (f64, f64) {
+    ) -> ((f64, f64), Option<(f64, f64)>) {
         let n = self.n;
+        let posterior = |i: usize| {
+            let row = &p0[i * n..(i + 1) * n];
+            p0[i * n + i] - quadratic_form(big, row)
+        };
+        let mut bias_std = None;
         if !var.is_empty() {
             for (i, v) in var[..self.np].iter_mut().enumerate() {
-                let row = &p0[(8 + i) * n..(9 + i) * n];
-                *v = p0[(8 + i) * n + 8 + i] - quadratic_form(big, row);
+                *v = posterior(8 + i);
             }
+            let sd = |i: usize| posterior(i).max(0.0).sqrt();
+            bias_std = Some((sd(self.bias_acc), sd(self.bias_rate)));
         }
         let smoothed = |i: usize| {
             x0[i]
@@ -1168,7 +1189,10 @@ impl<'a> DelayLine<'a> {
         for (i, yi) in y[..self.np].iter_mut().enumerate() {
             *yi = smoothed(8 + i);
         }
-        (smoothed(self.bias_acc), smoothed(self.bias_rate))
+        (
+            (smoothed(self.bias_acc), smoothed(self.bias_rate)),
+            bias_std,
+        )
     }
 
     /// Λ ← Aᵀ Λ A through the structure (`t` is n × n scratch). With A =

@@ -232,8 +232,13 @@ impl DelayLine<'_> {
         if with_std {
             self.congruence(&rows, &mut big, &mut t);
         }
-        let bias = self.at_start(&u, x0, p0, &big, &mut y, &mut var);
-        Backward { y, var, bias }
+        let (bias, bias_std) = self.at_start(&u, x0, p0, &big, &mut y, &mut var);
+        Backward {
+            y,
+            var,
+            bias,
+            bias_std,
+        }
     }
 }
 
