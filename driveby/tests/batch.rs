@@ -11,7 +11,6 @@ use common::driveby_quiet;
 use std::path::{Path, PathBuf};
 
 use driveby_core::profile::road::RoadSpec;
-use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile, Truth};
 use driveby_core::HalfCarParams;
 
 fn out(name: &str) -> PathBuf {
@@ -28,29 +27,14 @@ fn write_pass(dir: &Path, seed: u64) -> PathBuf {
     }
     .generate()
     .unwrap();
-    let speed = SpeedProfile::constant(20.0).unwrap();
-    let truth = Truth {
+    let m = common::noisy_ride(
         params,
-        profile: &road,
-        speed: &speed,
-        x_start: params.wheelbase() + 1.0,
-        duration: 2.0,
-        dt: 1e-3,
-        substeps: 4,
-    }
-    .run()
-    .unwrap();
-    let sensor = |noise| Sensor {
-        noise,
-        ..Sensor::default()
-    };
-    let m = Sensors {
-        acc: sensor(0.01),
-        pitch_rate: sensor(1e-4),
+        &road,
+        (params.wheelbase() + 1.0, 2.0),
+        4,
+        (0.01, 1e-4),
         seed,
-    }
-    .measure(&truth, 1e-3)
-    .unwrap();
+    );
     let mut s = String::from("time,acc_s,pitch_rate,speed\n");
     for k in 0..m.t.len() {
         s += &format!("{},{},{},20\n", m.t[k], m.acc_s[k], m.pitch_rate[k]);

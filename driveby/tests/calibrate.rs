@@ -12,7 +12,6 @@ use std::path::{Path, PathBuf};
 use driveby_app::vehicle::load_overrides;
 use driveby_core::profile::road::{Profile, RoadSpec};
 use driveby_core::signal::band::{band_error, BAND};
-use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile, Truth};
 use driveby_core::HalfCarParams;
 use measured::record;
 
@@ -69,30 +68,15 @@ fn write_pass(
     seed: u64,
 ) -> PathBuf {
     let v = worn();
-    let speed = SpeedProfile::constant(20.0).unwrap();
     let x_start = v.wheelbase() + 1.0;
-    let truth = Truth {
-        params: v,
-        profile: road,
-        speed: &speed,
-        x_start,
-        duration: (to - x_start) / 20.0,
-        dt: 1e-3,
-        substeps: 20,
-    }
-    .run()
-    .unwrap();
-    let sensor = |noise| Sensor {
-        noise,
-        ..Sensor::default()
-    };
-    let m = Sensors {
-        acc: sensor(0.01),
-        pitch_rate: sensor(1e-4),
+    let m = common::noisy_ride(
+        v,
+        road,
+        (x_start, (to - x_start) / 20.0),
+        20,
+        (0.01, 1e-4),
         seed,
-    }
-    .measure(&truth, 1e-3)
-    .unwrap();
+    );
     let mut s = String::from("time,acc_s,pitch_rate,position\n");
     for k in 0..m.t.len() {
         if m.x_front[k] > from && m.x_front[k] <= to {

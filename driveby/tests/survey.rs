@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 
 use driveby_core::profile::road::{Profile, RoadSpec};
 use driveby_core::signal::band::{band_error, band_pass, remove_polynomial, rms, BAND};
-use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile, Truth};
+use driveby_core::vehicle::sensors::{Sensors, SpeedProfile, Truth};
 use driveby_core::HalfCarParams;
 use measured::record;
 
@@ -44,29 +44,14 @@ fn road() -> Profile {
 /// its own noise, positions as its odometer records them.
 fn write_pass(road: &Profile, i: usize, dir: &Path) -> PathBuf {
     let params = HalfCarParams::ROAD;
-    let speed = SpeedProfile::constant(20.0).unwrap();
-    let truth = Truth {
+    let m = common::noisy_ride(
         params,
-        profile: road,
-        speed: &speed,
-        x_start: params.wheelbase() + 1.0 + 0.4 * i as f64,
-        duration: 5.0,
-        dt: DT,
-        substeps: 20,
-    }
-    .run()
-    .unwrap();
-    let sensor = |noise| Sensor {
-        noise,
-        ..Sensor::default()
-    };
-    let m = Sensors {
-        acc: sensor(NOISE.0),
-        pitch_rate: sensor(NOISE.1),
-        seed: 100 + 2 * i as u64,
-    }
-    .measure(&truth, DT)
-    .unwrap();
+        road,
+        (params.wheelbase() + 1.0 + 0.4 * i as f64, 5.0),
+        20,
+        NOISE,
+        100 + 2 * i as u64,
+    );
     let (offset, scale) = ODOMETERS[i];
     let mut s = String::from("time,acc_s,pitch_rate,position\n");
     for k in 0..m.t.len() {

@@ -126,7 +126,12 @@ macro_rules! fmu_tests {
 
             mod signatures {
                 use crate as fmu;
-                include!(concat!(env!("CARGO_MANIFEST_DIR"), "/../signatures.rs"));
+                // fmu-checks' own file, compiled in the FMU crate that
+                // invokes this (`fmus/<name>/`), where the exports are.
+                include!(concat!(
+                    env!("CARGO_MANIFEST_DIR"),
+                    "/../../crates/fmu-checks/signatures.rs"
+                ));
             }
         }
     };

@@ -35,6 +35,43 @@ pub fn fresh_dir(file: &str, name: &str) -> std::path::PathBuf {
     d
 }
 
+/// The sensors of `params` riding `road` at a constant 20 m/s from
+/// `x_start` for `duration` s: the finer truth (`substeps` a 1 ms sample),
+/// white noise of `noise` (m/s², rad/s) drawn with `seed`, no bias.
+pub fn noisy_ride(
+    params: driveby_core::HalfCarParams,
+    road: &driveby_core::profile::road::Profile,
+    (x_start, duration): (f64, f64),
+    substeps: usize,
+    noise: (f64, f64),
+    seed: u64,
+) -> driveby_core::vehicle::sensors::Measured {
+    use driveby_core::vehicle::sensors::{Sensor, Sensors, SpeedProfile, Truth};
+    let speed = SpeedProfile::constant(20.0).unwrap();
+    let truth = Truth {
+        params,
+        profile: road,
+        speed: &speed,
+        x_start,
+        duration,
+        dt: 1e-3,
+        substeps,
+    }
+    .run()
+    .unwrap();
+    let sensor = |noise| Sensor {
+        noise,
+        ..Sensor::default()
+    };
+    Sensors {
+        acc: sensor(noise.0),
+        pitch_rate: sensor(noise.1),
+        seed,
+    }
+    .measure(&truth, 1e-3)
+    .unwrap()
+}
+
 /// A recorder's CSV of the samples `m` from `k0` on, as a logger that
 /// started there writes it: time from 0, the position as `odometer` reads
 /// the true one.
