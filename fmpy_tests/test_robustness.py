@@ -39,6 +39,13 @@ def drive_road(u, k):
     u.set(x_1=10.0 + 0.02 * k, x_2=5.25 + 0.02 * k)
 
 
+def drive_bridge(u, k):
+    # The car's axles cross the 20 m span (first support at 40 m).
+    x = 42.0 + 0.02 * k
+    u.set(x_1=x, x_2=x - 4.75, F_1=86e3 + 500 * math.sin(0.02 * k), F_2=90e3,
+          r_1=1e-3 * math.sin(0.01 * k))
+
+
 CASES = {
     "HalfCar": (drive_halfcar, ["acc_s", "pitch_rate", "u_s", "u_u1", "F_1", "F_2"]),
     "Track": (drive_track, ["w_1", "w_2"]),
@@ -47,6 +54,7 @@ CASES = {
     "ProfileEstimator:kalman": (
         drive_estimator, ["y_1", "y_2", "u_s", "y_1_smooth", "y_2_smooth", "t_smooth"]),
     "Road": (drive_road, ["y_1", "y_2"]),
+    "Bridge": (drive_bridge, ["w_1", "w_2", "w_mid", "a_mid", "R_1", "R_2"]),
 }
 
 
@@ -59,13 +67,14 @@ def started(name, **kw):
     return u
 
 
-def run(u, name, k0, n):
-    """n steps from point k0; returns the outputs at every new point."""
+def run(u, name, k0, n, shift=0):
+    """n steps from point k0; returns the outputs at every new point. Its
+    inputs are those of point k + `shift` (another instance's own)."""
     drive, outs = CASES[name]
     rows = []
     for k in range(k0 + 1, k0 + n + 1):
         u.fmu.doStep((k - 1) * DT, DT)
-        drive(u, k)
+        drive(u, k + shift)
         rows.append(tuple(u.get(*outs)))
     return rows
 
@@ -325,28 +334,37 @@ def test_loads_off_the_rail_and_positions_off_the_road():
     assert math.isfinite(road.get("y_1"))
 
 
-def test_instances_in_several_threads_match_alone():
-    def job(name, out):
-        u = started(name, instance_name=f"{name}-{threading.get_ident()}")
-        out.append(run(u, name, 0, 300))
-        u.free()
+# Instances of each FMU at once, and the threads that drive them.
+INSTANCES, THREADS = 24, 8
 
-    alone = {}
-    for name in CASES:
-        rows = []
-        job(name, rows)
-        alone[name] = rows[0]
-    results = {name: [] for name in CASES}
-    threads = [threading.Thread(target=job, args=(name, results[name]))
-               for name in CASES for _ in range(3)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    for name in CASES:
-        assert len(results[name]) == 3
-        for rows in results[name]:
-            assert rows == alone[name], name
+
+@pytest.mark.parametrize("version", [3, 2])
+def test_dozens_of_instances_on_several_threads_match_one_thread(version):
+    """FMI lets an importer run instances on several threads: 24 instances
+    of every FMU (each with its own inputs), driven by 8 threads at once
+    (ctypes releases the GIL inside each call, so the FMUs' code runs in
+    parallel), give bit for bit what each gives alone on one thread."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    def job(name, i):
+        u = Unit(name, instance_name=f"{name}-{i}", version=version)
+        drive = CASES[name][0]
+        u.init()
+        drive(u, 17 * i)
+        u.fmu.exitInitializationMode()
+        rows = run(u, name, 0, 200, shift=17 * i)
+        u.free()
+        return rows
+
+    jobs = [(name, i) for name in CASES for i in range(INSTANCES)]
+    alone = {j: job(*j) for j in jobs}
+    # Each instance's inputs are its own: a mix-up would show.
+    assert alone[("HalfCar", 0)] != alone[("HalfCar", 1)]
+    with ThreadPoolExecutor(max_workers=THREADS) as pool:
+        together = dict(zip(jobs, pool.map(lambda j: job(*j), jobs)))
+    for j in jobs:
+        assert together[j] == alone[j], j
+    record(f"threads_fmi{version}", f"{len(CASES)} variants × {INSTANCES} instances on {THREADS} threads")
 
 
 @pytest.mark.parametrize("name, inputs, output", [
