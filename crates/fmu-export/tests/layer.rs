@@ -8,7 +8,7 @@ use std::ffi::{c_char, c_void, CStr};
 use std::ptr::{null, null_mut};
 
 use fmu_export::ffi::{self, Status};
-use fmu_export::instance as api;
+use fmu_export::instance::{self as api, Call, Mode};
 use fmu_export::{Model, ModelInfo, Point, UnitDefinition, Values, Variable};
 
 fmu_export::variables! {
@@ -667,5 +667,216 @@ fn fmi2_calls_reach_the_same_model_and_state_machine() {
         );
         assert_eq!(api::terminate::<Lag>(two, "fmi2Terminate"), ffi::OK);
         api::free_instance::<Lag>(two);
+    }
+}
+
+/// The FMI 3.0 Co-Simulation state machine, written from the standard's
+/// state tables (as the Reference FMUs' `MASK_` block has them), for the
+/// four states this layer implements: whether `call` may run in `mode`.
+/// FMI 2's functions of the same role follow the same rows.
+fn standard_allows(call: Call, mode: Mode) -> bool {
+    use Mode::*;
+    let any = matches!(mode, Instantiated | Initialization | Step | Terminated);
+    match call {
+        Call::SetupExperiment | Call::EnterInitializationMode => mode == Instantiated,
+        Call::ExitInitializationMode => mode == Initialization,
+        Call::DoStep => mode == Step,
+        Call::Terminate => mode == Step,
+        Call::GetValues | Call::SetValues => any,
+        Call::GetDirectionalDerivative => matches!(mode, Initialization | Step | Terminated),
+        Call::SetDebugLogging
+        | Call::Reset
+        | Call::GetStatus
+        | Call::GetFmuState
+        | Call::SetFmuState
+        | Call::FreeFmuState
+        | Call::SerializedFmuStateSize
+        | Call::SerializeFmuState
+        | Call::DeserializeFmuState
+        | Call::Unsupported => any,
+    }
+}
+
+/// Where the layer's table knowingly differs from the standard's, and why.
+const DEVIATIONS: &[(Call, Mode, &str)] = &[
+    (
+        Call::Terminate,
+        Mode::Initialization,
+        "allowed: an importer that gives up in Initialization Mode terminates before it frees",
+    ),
+    (
+        Call::GetValues,
+        Mode::Instantiated,
+        "refused: the model is built at EnterInitializationMode, there is nothing to read before",
+    ),
+    (
+        Call::SetValues,
+        Mode::Terminated,
+        "refused: no step follows fmi3Terminate",
+    ),
+    (
+        Call::GetDirectionalDerivative,
+        Mode::Terminated,
+        "refused: no step follows to linearise",
+    ),
+];
+
+const STATES: [Mode; 4] = [
+    Mode::Instantiated,
+    Mode::Initialization,
+    Mode::Step,
+    Mode::Terminated,
+];
+
+#[test]
+fn the_call_table_is_the_standards_state_machine_but_for_its_listed_deviations() {
+    for call in Call::ALL {
+        for mode in STATES {
+            let ours = call.allowed().contains(&mode);
+            let listed = DEVIATIONS.iter().any(|&(c, m, _)| (c, m) == (call, mode));
+            assert_eq!(
+                ours != standard_allows(call, mode),
+                listed,
+                "{call:?} in {mode:?}: ours {ours}, the standard's {}",
+                standard_allows(call, mode)
+            );
+        }
+        // A poisoned instance (FMI's Error state) takes only the calls
+        // that bring it back.
+        let recovers = matches!(call, Call::Reset | Call::SetFmuState | Call::FreeFmuState);
+        assert_eq!(
+            call.allowed().contains(&Mode::Poisoned),
+            recovers,
+            "{call:?}"
+        );
+    }
+}
+
+/// A live instance brought into `mode`.
+fn in_mode(mode: Mode) -> Lagged {
+    let l = Lagged::new();
+    if mode != Mode::Instantiated {
+        assert_eq!(l.init(0.0), ffi::OK);
+    }
+    // SAFETY (both): our live instance.
+    if matches!(mode, Mode::Step | Mode::Terminated) {
+        assert_eq!(
+            unsafe { api::exit_initialization_mode::<Lag>(l.inst, "exit") },
+            ffi::OK
+        );
+    }
+    if mode == Mode::Terminated {
+        assert_eq!(
+            unsafe { api::terminate::<Lag>(l.inst, "terminate") },
+            ffi::OK
+        );
+    }
+    // SAFETY: our live instance, read while no other reference to it exists.
+    assert_eq!(unsafe { api::live::<Lag>(l.inst) }.unwrap().mode(), mode);
+    l
+}
+
+/// Calls `call`'s function (one of its role) with valid arguments;
+/// `donor` is a started instance whose states it may take.
+fn invoke(call: Call, l: &Lagged, donor: &Lagged) -> Status {
+    let inst = l.inst;
+    let mut state: *mut c_void = null_mut();
+    // SAFETY: the donor is live; its state stays ours until freed below.
+    assert_eq!(
+        unsafe { api::get_fmu_state::<Lag>(donor.inst, "donor", &mut state) },
+        ffi::OK
+    );
+    let mut size = 0usize;
+    // SAFETY: a live handle and a state of it.
+    assert_eq!(
+        unsafe { api::serialized_size::<Lag>(donor.inst, "donor", state, &mut size) },
+        ffi::OK
+    );
+    let mut bytes = vec![0u8; size];
+    // SAFETY: `size` writable bytes.
+    assert_eq!(
+        unsafe { api::serialize::<Lag>(donor.inst, "donor", state, bytes.as_mut_ptr(), size) },
+        ffi::OK
+    );
+    let (unknown, known, seed, mut sens) = (X, F, 1.0, 0.0);
+    let mut got: *mut c_void = null_mut();
+    let mut value = 0.0;
+    // SAFETY (every arm): `inst` is live; each pointer is valid for the
+    // count beside it; a state made here is freed right after.
+    let status = unsafe {
+        match call {
+            Call::SetDebugLogging => api::set_debug_logging::<Lag>(inst, "f", true, 0, null()),
+            Call::SetupExperiment => api::fmi2::setup_experiment::<Lag>(inst, 0.0, 0, 0.0),
+            Call::EnterInitializationMode => l.init(0.0),
+            Call::ExitInitializationMode => api::exit_initialization_mode::<Lag>(inst, "f"),
+            Call::DoStep => l.step(0.0, 0.1),
+            Call::Terminate => api::terminate::<Lag>(inst, "f"),
+            Call::Reset => api::reset::<Lag>(inst, "f"),
+            Call::GetValues => l.get(X).err().unwrap_or(ffi::OK),
+            Call::SetValues => l.set(F, 1.0),
+            Call::GetDirectionalDerivative => api::directional_derivative::<Lag>(
+                inst, "f", &unknown, 1, &known, 1, &seed, 1, &mut sens, 1,
+            ),
+            Call::GetStatus => {
+                api::fmi2::get_real_status::<Lag>(inst, ffi::fmi2::LAST_SUCCESSFUL_TIME, &mut value)
+            }
+            Call::GetFmuState => {
+                let s = api::get_fmu_state::<Lag>(inst, "f", &mut got);
+                if !got.is_null() {
+                    api::free_fmu_state::<Lag>(inst, "f", &mut got);
+                }
+                s
+            }
+            Call::SetFmuState => api::set_fmu_state::<Lag>(inst, "f", state),
+            Call::FreeFmuState => api::free_fmu_state::<Lag>(inst, "f", &mut got),
+            Call::SerializedFmuStateSize => {
+                api::serialized_size::<Lag>(inst, "f", state, &mut size)
+            }
+            Call::SerializeFmuState => {
+                api::serialize::<Lag>(inst, "f", state, bytes.as_mut_ptr(), bytes.len())
+            }
+            Call::DeserializeFmuState => {
+                let s = api::deserialize::<Lag>(inst, "f", bytes.as_ptr(), bytes.len(), &mut got);
+                if !got.is_null() {
+                    api::free_fmu_state::<Lag>(inst, "f", &mut got);
+                }
+                s
+            }
+            Call::Unsupported => api::unsupported::<Lag>(inst, "f", "not supported here"),
+        }
+    };
+    // SAFETY: the donor's own state, freed once.
+    unsafe { api::free_fmu_state::<Lag>(donor.inst, "donor", &mut state) };
+    status
+}
+
+#[test]
+fn every_call_in_every_state_is_refused_exactly_where_the_table_says() {
+    let donor = Lagged::started();
+    for mode in STATES {
+        for call in Call::ALL {
+            let l = in_mode(mode);
+            let before = l.log.0.len();
+            let status = invoke(call, &l, &donor);
+            let refused_for_state = l.log.0[before..]
+                .iter()
+                .any(|m| m.contains(&format!("not allowed in {mode:?} mode")));
+            assert_eq!(
+                refused_for_state,
+                !call.allowed().contains(&mode),
+                "{call:?} in {mode:?}: {:?}",
+                &l.log.0[before..]
+            );
+            if refused_for_state {
+                assert_eq!(status, ffi::ERROR, "{call:?} in {mode:?}");
+            } else if call != Call::Unsupported {
+                assert_eq!(
+                    status,
+                    ffi::OK,
+                    "{call:?} in {mode:?}: {:?}",
+                    &l.log.0[before..]
+                );
+            }
+        }
     }
 }

@@ -19,7 +19,7 @@ pub unsafe fn get_scalars<M: Model, T: Scalar>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, GETTABLE, |inst| {
+    run::<M>(inst, function, Call::GetValues, |inst| {
         counts(nvr, nv)?;
         // SAFETY: lengths by the FMI contract.
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
@@ -49,7 +49,7 @@ pub unsafe fn set_scalars<M: Model, T: Scalar>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, SETTABLE, |inst| {
+    run::<M>(inst, function, Call::SetValues, |inst| {
         counts(nvr, nv)?;
         // SAFETY: lengths by the FMI contract.
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
@@ -75,7 +75,7 @@ pub unsafe fn get_strings<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, GETTABLE, |inst| {
+    run::<M>(inst, function, Call::GetValues, |inst| {
         counts(nvr, nv)?;
         // SAFETY: lengths by the FMI contract.
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
@@ -109,7 +109,7 @@ pub unsafe fn set_strings<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, SETTABLE, |inst| {
+    run::<M>(inst, function, Call::SetValues, |inst| {
         counts(nvr, nv)?;
         // SAFETY: lengths by the FMI contract.
         let vrs = unsafe { slice(vrs, nvr, "valueReferences")? };
@@ -137,10 +137,14 @@ pub unsafe fn no_variables_of_type<M: Model>(
     nvr: usize,
     getter: bool,
 ) -> Status {
-    let modes = if getter { GETTABLE } else { SETTABLE };
+    let call = if getter {
+        Call::GetValues
+    } else {
+        Call::SetValues
+    };
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, modes, |_| {
+    run::<M>(inst, function, call, |_| {
         if nvr == 0 {
             Ok(ffi::OK)
         } else {

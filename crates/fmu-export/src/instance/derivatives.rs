@@ -23,10 +23,9 @@ pub unsafe fn directional_derivative<M: Model>(
     sensitivity: *mut f64,
     nsens: usize,
 ) -> Status {
-    let modes = &[Mode::Initialization, Mode::Step];
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, modes, |inst| {
+    run::<M>(inst, function, Call::GetDirectionalDerivative, |inst| {
         if ns != nk || nsens != nu {
             return Err(format!(
                 "nSeed = {ns} must equal nKnowns = {nk} and nSensitivity = {nsens} nUnknowns = {nu}"

@@ -33,7 +33,7 @@ pub unsafe fn live<'a, M: Model>(ptr: *mut c_void) -> Option<&'a mut Instance<M>
     Some(unsafe { &mut *inst })
 }
 
-/// Runs `body` on the instance if its mode is allowed (`None`, a handle
+/// Runs `body` on the instance if [`Call::allowed`] has its mode (`None`, a handle
 /// [`live`] refused, is fmi3Error without a log line: there is no logger to
 /// use). Any error or panic becomes fmi3Error with one log line; a panic
 /// also poisons the instance (see [`Mode::Poisoned`]).
@@ -41,13 +41,13 @@ pub unsafe fn live<'a, M: Model>(ptr: *mut c_void) -> Option<&'a mut Instance<M>
 pub fn run<M: Model>(
     inst: Option<&mut Instance<M>>,
     function: &str,
-    allowed: &[Mode],
+    call: Call,
     body: impl FnOnce(&mut Instance<M>) -> Result<Status, String>,
 ) -> Status {
     let Some(inst) = inst else {
         return ffi::ERROR;
     };
-    if !allowed.contains(&inst.core.mode) {
+    if !call.allowed().contains(&inst.core.mode) {
         inst.log(
             ffi::ERROR,
             &format!("{function}: not allowed in {:?} mode", inst.core.mode),

@@ -74,7 +74,7 @@ pub unsafe fn setup_experiment<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi2SetupExperiment", &[Mode::Instantiated], |inst| {
+    run::<M>(inst, "fmi2SetupExperiment", Call::SetupExperiment, |inst| {
         inst.set_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))?;
         Ok(ffi::OK)
     })
@@ -91,7 +91,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(ptr: *mut c_void) -> Status {
     run::<M>(
         inst,
         "fmi2EnterInitializationMode",
-        &[Mode::Instantiated],
+        Call::EnterInitializationMode,
         |inst| {
             inst.core.mode = Mode::Initialization;
             Ok(ffi::OK)
@@ -147,7 +147,7 @@ pub unsafe fn get_integers<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi2GetInteger", GETTABLE, |inst| {
+    run::<M>(inst, "fmi2GetInteger", Call::GetValues, |inst| {
         // SAFETY: lengths by the FMI contract.
         let vrs = unsafe { slice(vrs, nvr, "vr")? };
         // SAFETY: as above.
@@ -186,7 +186,7 @@ pub unsafe fn set_integers<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi2SetInteger", SETTABLE, |inst| {
+    run::<M>(inst, "fmi2SetInteger", Call::SetValues, |inst| {
         // SAFETY: lengths by the FMI contract.
         let vrs = unsafe { slice(vrs, nvr, "vr")? };
         // SAFETY: as above.
@@ -219,7 +219,7 @@ pub unsafe fn get_real_status<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi2GetRealStatus", ALL, |inst| {
+    run::<M>(inst, "fmi2GetRealStatus", Call::GetStatus, |inst| {
         if kind != c2::LAST_SUCCESSFUL_TIME {
             return Err(format!(
                 "status kind {kind} has no Real value (only fmi2LastSuccessfulTime)"
@@ -246,7 +246,7 @@ pub unsafe fn get_boolean_status<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, "fmi2GetBooleanStatus", ALL, |_| {
+    run::<M>(inst, "fmi2GetBooleanStatus", Call::GetStatus, |_| {
         if kind != c2::TERMINATED {
             return Err(format!(
                 "status kind {kind} has no Boolean value (only fmi2Terminated)"

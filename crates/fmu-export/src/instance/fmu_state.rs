@@ -68,7 +68,7 @@ pub unsafe fn get_fmu_state<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, ALL, |inst| {
+    run::<M>(inst, function, Call::GetFmuState, |inst| {
         if state.is_null() {
             return Err("FMUState is NULL".into());
         }
@@ -90,7 +90,7 @@ pub unsafe fn set_fmu_state<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, RECOVERY, |inst| {
+    run::<M>(inst, function, Call::SetFmuState, |inst| {
         // SAFETY: see snapshot_ref.
         let s = unsafe { snapshot_ref::<M>(state)? };
         inst.restore(s);
@@ -110,7 +110,7 @@ pub unsafe fn free_fmu_state<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, RECOVERY, |_| {
+    run::<M>(inst, function, Call::FreeFmuState, |_| {
         if state.is_null() {
             return Err("FMUState is NULL".into());
         }
@@ -144,7 +144,7 @@ pub unsafe fn serialized_size<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, ALL, |_| {
+    run::<M>(inst, function, Call::SerializedFmuStateSize, |_| {
         if size.is_null() {
             return Err("size is NULL".into());
         }
@@ -170,7 +170,7 @@ pub unsafe fn serialize<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, ALL, |_| {
+    run::<M>(inst, function, Call::SerializeFmuState, |_| {
         // SAFETY: see snapshot_ref.
         let s = unsafe { snapshot_ref::<M>(state)? };
         let data = s.to_bytes();
@@ -201,7 +201,7 @@ pub unsafe fn deserialize<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, ALL, |inst| {
+    run::<M>(inst, function, Call::DeserializeFmuState, |inst| {
         if state.is_null() {
             return Err("FMUState is NULL".into());
         }

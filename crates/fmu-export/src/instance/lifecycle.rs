@@ -158,7 +158,7 @@ pub unsafe fn free_instance<M: Model>(ptr: *mut c_void) {
 pub unsafe fn unsupported<M: Model>(ptr: *mut c_void, function: &str, why: &str) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, ALL, |_| Err(why.to_string()))
+    run::<M>(inst, function, Call::Unsupported, |_| Err(why.to_string()))
 }
 
 /// fmi3SetDebugLogging.
@@ -175,7 +175,7 @@ pub unsafe fn set_debug_logging<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, ALL, |inst| {
+    run::<M>(inst, function, Call::SetDebugLogging, |inst| {
         // SAFETY: n entries by the FMI contract.
         let cats = unsafe { slice(categories, n, "categories")? };
         for &c in cats {
@@ -208,7 +208,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, &[Mode::Instantiated], |inst| {
+    run::<M>(inst, function, Call::EnterInitializationMode, |inst| {
         inst.set_experiment(start_time, stop_time_defined.then_some(stop_time))?;
         inst.core.mode = Mode::Initialization;
         Ok(ffi::OK)
@@ -243,7 +243,7 @@ impl<M: Model> Instance<M> {
 pub unsafe fn exit_initialization_mode<M: Model>(ptr: *mut c_void, function: &str) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, &[Mode::Initialization], |inst| {
+    run::<M>(inst, function, Call::ExitInitializationMode, |inst| {
         inst.refresh()?;
         inst.commit()?;
         inst.core.mode = Mode::Step;
@@ -258,15 +258,10 @@ pub unsafe fn exit_initialization_mode<M: Model>(ptr: *mut c_void, function: &st
 pub unsafe fn terminate<M: Model>(ptr: *mut c_void, function: &str) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(
-        inst,
-        function,
-        &[Mode::Initialization, Mode::Step],
-        |inst| {
-            inst.core.mode = Mode::Terminated;
-            Ok(ffi::OK)
-        },
-    )
+    run::<M>(inst, function, Call::Terminate, |inst| {
+        inst.core.mode = Mode::Terminated;
+        Ok(ffi::OK)
+    })
 }
 
 /// fmi3Reset: back to Instantiated with every start value.
@@ -276,7 +271,7 @@ pub unsafe fn terminate<M: Model>(ptr: *mut c_void, function: &str) -> Status {
 pub unsafe fn reset<M: Model>(ptr: *mut c_void, function: &str) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, RECOVERY, |inst| {
+    run::<M>(inst, function, Call::Reset, |inst| {
         let fresh = Instance::<M>::new(inst.logger.clone(), inst.logging_on);
         let resources = inst.resources.take();
         *inst = fresh;
@@ -303,7 +298,7 @@ pub unsafe fn do_step<M: Model>(
 ) -> Status {
     // SAFETY: the handle is as `live` requires, by this function's contract.
     let inst = unsafe { live::<M>(ptr) };
-    run::<M>(inst, function, &[Mode::Step], |inst| {
+    run::<M>(inst, function, Call::DoStep, |inst| {
         let nulls = [
             event_handling_needed.is_null(),
             terminate_simulation.is_null(),

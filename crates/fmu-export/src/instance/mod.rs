@@ -8,6 +8,7 @@ use std::ffi::{c_char, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 
+pub use crate::calls::Call;
 use crate::ffi::{self, InstanceEnvironment, LogMessageCallback, Status, ValueReference};
 pub use crate::mode::Mode;
 use crate::state::{snapshot_magic, Core, Snapshot};
@@ -21,23 +22,6 @@ fn magic<M: Model>() -> u64 {
     // about 20 ns of each FMI call.
     const { 0x4452_4956_4542_5933 ^ crate::identity(M::INFO.token) }
 }
-
-const ALL: &[Mode] = &[
-    Mode::Instantiated,
-    Mode::Initialization,
-    Mode::Step,
-    Mode::Terminated,
-];
-// The calls that bring a poisoned instance back.
-const RECOVERY: &[Mode] = &[
-    Mode::Instantiated,
-    Mode::Initialization,
-    Mode::Step,
-    Mode::Terminated,
-    Mode::Poisoned,
-];
-const GETTABLE: &[Mode] = &[Mode::Initialization, Mode::Step, Mode::Terminated];
-const SETTABLE: &[Mode] = &[Mode::Instantiated, Mode::Initialization, Mode::Step];
 
 /// The importer's logger, of the FMI version the instance was made by.
 #[derive(Clone)]
