@@ -200,3 +200,29 @@ def test_fixed_lag_holds_along_a_kilometre():
     # Every window within 2x the first.
     for w in (plain, biased):
         assert max(w) <= 2 * w[0], w
+
+
+# Before the output was stitched (each point the previous one plus the rise
+# in the newest smoother), y_1_smooth's band error on these 100 m passes was,
+# per noise seed, 9.3 / 9.9 / 11.2 % at lag 1 s and 7.0 / 8.0 / 5.8 % at 2 s.
+BEFORE_THE_STITCH = {1.0: (9.3, 9.9, 11.2), 2.0: (7.0, 8.0, 5.8)}
+
+
+@pytest.mark.parametrize("lag", [1.0, 2.0])
+def test_fixed_lag_on_short_passes_from_rest(lag):
+    """100 m from rest (class A, 20 m/s, 0.01 m/s² and 1e-4 rad/s), three
+    noise seeds: the stitched fixed-lag output is at least as good as the
+    unstitched one was (the long pass: test_fixed_lag_holds_along_a_kilometre)."""
+    errors = []
+    for seed, before in zip((1, 2, 3), BEFORE_THE_STITCH[lag]):
+        a = measured_road(5000 + int(lag * 1000) + 100, 0.01, 1e-4, seed=seed)
+        out = estimate(a, 2, noise_acc=0.01, noise_pitch_rate=1e-4, lag=lag)
+        # The smoothed value of point j arrives with point j + lag / DT.
+        smooth = out[int(round(lag / DT)):, 2][:5001]
+        error = 100 * rms(band(smooth - a[:5001, 2], 0.02)) / rms(band(a[:5001, 2], 0.02))
+        errors.append(error)
+        # Measured 3.9 / 4.2 / 4.5 % at lag 1 s, 4.9 / 5.2 / 5.5 % at 2 s.
+        assert error <= min(before, 2 * {1.0: 4.5, 2.0: 5.5}[lag]), (seed, error, before)
+    print(f"lag {lag} s, 100 m from rest, y_1_smooth band error per seed:",
+          " / ".join(f"{e:.1f} %" for e in errors))
+    record(f"fmpy_short_lag{int(lag)}", " / ".join(f"{e:.1f}" for e in errors) + " %")
