@@ -29,6 +29,30 @@ pub fn page<M: Model>(readme: &str, assumptions: &[&str]) -> Result<String, Stri
     );
     html += "<h2>Interface</h2>\n";
     html += &markdown(&fmu_export::xml::interface_table::<M>());
+    html += "<h2>Parameters and the values they take</h2>\n<p>What the FMU's own check accepts \
+             (asked of the check itself, each parameter alone from the start values); a value \
+             outside is refused with fmi3Error when it is set, and the parameter keeps its \
+             value.</p>\n<table><tr><th>name</th><th>unit</th><th>start</th>\
+             <th>accepted</th><th>description</th></tr>\n";
+    for (name, rule) in accepted::<M>() {
+        let v = M::VARIABLES
+            .iter()
+            .find(|v| v.name == name)
+            .expect("a variable of the table");
+        let start = match v.start {
+            fmu_export::variables::Start::F64(x) => format!("{x:?}"),
+            _ => String::new(),
+        };
+        html += &format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(name),
+            escape(v.unit.unwrap_or("")),
+            escape(&start),
+            escape(&rule),
+            escape(v.description)
+        );
+    }
+    html += "</table>\n";
     html +=
         "<h2>Units</h2>\n<table><tr><th>unit</th><th>quantity</th><th>kg, m, s, rad</th></tr>\n";
     for u in info.units {
@@ -262,4 +286,59 @@ mod tests {
             assert_eq!(repository_path(text).as_deref(), found, "{text}");
         }
     }
+}
+
+/// What `M`'s own parameter check accepts for each of its Float64
+/// parameters, from the check itself: each parameter alone is set to
+/// probe values (the others at their start values) and the first refusal
+/// that names it gives the rule in the check's own words ("finite and
+/// > 0"); a parameter refused only through another's rule is bounded by
+/// that one; one no probe breaks accepts any finite value.
+pub fn accepted<M: Model>() -> Vec<(&'static str, String)> {
+    use fmu_export::variables::Kind;
+    use fmu_export::Values;
+    const PROBES: [f64; 8] = [-1.0, 0.0, 1.0, -1e12, 1e12, 1e-300, 1e300, -1e300];
+    let start = Values::from_table(M::VARIABLES);
+    M::VARIABLES
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Parameter && v.kind == Kind::Float64)
+        .map(|(vr, v)| {
+            let refusals: Vec<String> = PROBES
+                .iter()
+                .filter_map(|&x| {
+                    let mut values = start.clone();
+                    values.set_f64(vr as u32, x);
+                    M::validate(&values).err()
+                })
+                .collect();
+            let names_it = |m: &&String| {
+                [" =", " must"]
+                    .iter()
+                    .any(|s| m.contains(&format!("{}{s}", v.name)))
+                    || m.starts_with(&format!("{} ", v.name))
+            };
+            let rule_of = |m: &str| {
+                let rule = m.split_once("must be ").map_or(m, |(_, r)| r);
+                rule.split(", got ")
+                    .next()
+                    .unwrap_or(rule)
+                    .trim_end_matches('.')
+                    .to_string()
+            };
+            let rule = match (refusals.iter().find(names_it), refusals.first()) {
+                (Some(m), _) => rule_of(m),
+                (None, Some(other)) => {
+                    // "... NAME = value is invalid: must be RULE": NAME's rule.
+                    let name = other
+                        .split_once(" =")
+                        .and_then(|(head, _)| head.split_whitespace().last())
+                        .unwrap_or("another parameter");
+                    format!("as {name}'s rule allows ({name}: {})", rule_of(other))
+                }
+                (None, None) => "any finite value".to_string(),
+            };
+            (v.name, rule)
+        })
+        .collect()
 }
