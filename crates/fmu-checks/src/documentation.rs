@@ -291,9 +291,9 @@ mod tests {
 /// What `M`'s own parameter check accepts for each of its Float64
 /// parameters, from the check itself: each parameter alone is set to
 /// probe values (the others at their start values) and the first refusal
-/// that names it gives the rule in the check's own words ("finite and
-/// > 0"); a parameter refused only through another's rule is bounded by
-/// that one; one no probe breaks accepts any finite value.
+/// that names it gives the rule in the check's own words (`finite and >
+/// 0`); a parameter refused only through another's rule is bounded by that
+/// one; one no probe breaks accepts any finite value.
 pub fn accepted<M: Model>() -> Vec<(&'static str, String)> {
     use fmu_export::variables::Kind;
     use fmu_export::Values;
