@@ -264,30 +264,6 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-#[cfg(test)]
-mod tests {
-    use super::repository_path;
-
-    #[test]
-    fn a_path_into_the_repository_is_found() {
-        for (text, found) in [
-            (
-                "<li>see <code>src/track/bridge.rs</code></li>",
-                Some("src/track/bridge.rs"),
-            ),
-            (
-                "the bridge table of docs/bridge.md.",
-                Some("docs/bridge.md."),
-            ),
-            ("(tests/bridge.rs)", Some("tests/bridge.rs")),
-            ("simulate_fmu('Bridge.fmu', stop_time=1.0)", None),
-            ("m/s, N/m and kg.m2 are units", None),
-        ] {
-            assert_eq!(repository_path(text).as_deref(), found, "{text}");
-        }
-    }
-}
-
 /// What `M`'s own parameter check accepts for each of its Float64
 /// parameters, from the check itself: each parameter alone is set to
 /// probe values (the others at their start values) and the first refusal
@@ -341,4 +317,28 @@ pub fn accepted<M: Model>() -> Vec<(&'static str, String)> {
             (v.name, rule)
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::repository_path;
+
+    #[test]
+    fn a_path_into_the_repository_is_found() {
+        for (text, found) in [
+            (
+                "<li>see <code>src/track/bridge.rs</code></li>",
+                Some("src/track/bridge.rs"),
+            ),
+            (
+                "the bridge table of docs/bridge.md.",
+                Some("docs/bridge.md."),
+            ),
+            ("(tests/bridge.rs)", Some("tests/bridge.rs")),
+            ("simulate_fmu('Bridge.fmu', stop_time=1.0)", None),
+            ("m/s, N/m and kg.m2 are units", None),
+        ] {
+            assert_eq!(repository_path(text).as_deref(), found, "{text}");
+        }
+    }
 }
