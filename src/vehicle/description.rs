@@ -1,0 +1,532 @@
+//! A vehicle as a description instead of a file: rigid bodies that bounce
+//! (and pitch, if they have a pitch inertia), suspensions (a spring and a
+//! damper) between points of two bodies, wheels in contact with the surface
+//! at points of a body, and sensors on the bodies. [`Description::assemble`]
+//! turns it into the linear model M ü + C u̇ + K u = K_w y of the paper's
+//! eqs 1–7, y the surface under each wheel.
+//!
+//! Sign and place: every position is along the vehicle, m, forward
+//! positive, from one reference point of the vehicle; a point at x on a
+//! body whose centre of gravity is at x_b moves by u_b + (x − x_b) θ_b (the
+//! half-car's convention: its front axle at +D_1 from the body's centre of
+//! gravity, the rear one at −D_2).
+//!
+//! Presets: the paper's half-car ([`Description::half_car`], Table 1, the
+//! same matrices as [`HalfCarParams`]) and the Manchester Benchmark coach in
+//! the pitch plane ([`Description::coach`]).
+
+use nalgebra::{DMatrix, DVector};
+use thiserror::Error;
+
+use crate::vehicle::halfcar::HalfCarParams;
+
+/// A rigid body of the vehicle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Body {
+    /// Its name (`body`, `bogie_1`, `wheelset_3`, ...).
+    pub name: String,
+    /// Mass, kg.
+    pub mass: f64,
+    /// Pitch moment of inertia about its centre of gravity, kg m²; 0: the
+    /// body has no pitch freedom (an axle, a wheelset).
+    pub pitch_inertia: f64,
+    /// Where its centre of gravity is, m.
+    pub x: f64,
+}
+
+/// A spring and a damper in parallel between a point of one body and a
+/// point of another, vertical.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Suspension {
+    /// The upper body (index into [`Description::bodies`]) and the point.
+    pub upper: (usize, f64),
+    /// The lower body and the point.
+    pub lower: (usize, f64),
+    /// Stiffness, N/m.
+    pub stiffness: f64,
+    /// Damping, N s/m.
+    pub damping: f64,
+}
+
+/// A wheel: a contact spring between a point of a body and the surface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Wheel {
+    /// The body it belongs to.
+    pub body: usize,
+    /// Where it touches, m.
+    pub x: f64,
+    /// Contact stiffness, N/m (a tyre's; a wheel–rail contact's, linearised).
+    pub stiffness: f64,
+}
+
+/// What a sensor measures.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Sensor {
+    /// An accelerometer at a point of a body: ü_b + (x − x_b) θ̈_b.
+    Accelerometer {
+        /// Its column name in a recorded pass (`acc_s`, `acc_bogie_1`, ...).
+        name: String,
+        /// The body.
+        body: usize,
+        /// Where on it, m.
+        x: f64,
+    },
+    /// A rate gyro on a body: θ̇_b.
+    RateGyro {
+        /// Its column name (`pitch_rate`, `pitch_rate_bogie_1`, ...).
+        name: String,
+        /// The body (it must pitch).
+        body: usize,
+    },
+}
+
+impl Sensor {
+    /// Its column name.
+    pub fn name(&self) -> &str {
+        match self {
+            Sensor::Accelerometer { name, .. } | Sensor::RateGyro { name, .. } => name,
+        }
+    }
+}
+
+/// A vehicle: its bodies, suspensions, wheels and sensors.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Description {
+    /// The bodies; their degrees of freedom follow this order, each body's
+    /// bounce and then (if it pitches) its pitch.
+    pub bodies: Vec<Body>,
+    /// The suspensions.
+    pub suspensions: Vec<Suspension>,
+    /// The wheels, leading first.
+    pub wheels: Vec<Wheel>,
+    /// The sensors.
+    pub sensors: Vec<Sensor>,
+}
+
+/// A vehicle that cannot be assembled, each naming what is wrong.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum DescriptionError {
+    /// A mass, inertia, stiffness, damping or place breaks its rule.
+    #[error("vehicle {what} = {value} is invalid: must be {rule}")]
+    Parameter {
+        /// Which value (`bogie_1 mass`, `suspension 3 stiffness`, ...).
+        what: String,
+        /// The value.
+        value: f64,
+        /// Its rule.
+        rule: &'static str,
+    },
+    /// A suspension, wheel or sensor names a body that is not there.
+    #[error("{what} names body {index}, but the vehicle has {bodies} bodies")]
+    NoSuchBody {
+        /// Which item.
+        what: String,
+        /// The index it names.
+        index: usize,
+        /// How many bodies there are.
+        bodies: usize,
+    },
+    /// A body that nothing holds up: no suspension or wheel carries it.
+    #[error("body {0} has no support: no suspension below it and no wheel on it")]
+    Unsupported(String),
+    /// The assembled stiffness is singular: a body can move without
+    /// resistance (a mechanism) with the wheels held; it names the body
+    /// that moves most in that motion.
+    #[error(
+        "body {0} can move freely with the wheels held: it lacks a support in bounce or pitch"
+    )]
+    Mechanism(String),
+    /// A rate gyro on a body that does not pitch.
+    #[error("sensor {0} is a rate gyro on a body that does not pitch")]
+    GyroOnNonPitching(String),
+}
+
+/// The linear model of a [`Description`]: M ü + C u̇ + K u = K_w y.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Assembled {
+    /// Mass matrix (diagonal).
+    pub mass: DMatrix<f64>,
+    /// Damping matrix.
+    pub damping: DMatrix<f64>,
+    /// Stiffness matrix, the contact springs included.
+    pub stiffness: DMatrix<f64>,
+    /// The surface's input: degrees of freedom × wheels, the contact
+    /// springs where each wheel's point moves.
+    pub wheel_input: DMatrix<f64>,
+    /// Each degree of freedom's name (`body bounce`, `body pitch`, ...).
+    pub dofs: Vec<String>,
+}
+
+impl Description {
+    /// The paper's half-car (Table 1 `p`): a body that bounces and pitches
+    /// on two axles, each on its tyre; an accelerometer at its centre of
+    /// gravity (`acc_s`) and a rate gyro (`pitch_rate`). Its matrices are
+    /// [`HalfCarParams`]' (eqs 5–7).
+    pub fn half_car(p: &HalfCarParams) -> Self {
+        let body = |name: &str, mass, pitch_inertia, x| Body {
+            name: name.into(),
+            mass,
+            pitch_inertia,
+            x,
+        };
+        let spring = |lower, x, stiffness, damping| Suspension {
+            upper: (0, x),
+            lower: (lower, x),
+            stiffness,
+            damping,
+        };
+        Self {
+            bodies: vec![
+                body("body", p.m_s, p.i_s, 0.0),
+                body("axle_1", p.m_u1, 0.0, p.d_1),
+                body("axle_2", p.m_u2, 0.0, -p.d_2),
+            ],
+            suspensions: vec![
+                spring(1, p.d_1, p.k_s1, p.c_s1),
+                spring(2, -p.d_2, p.k_s2, p.c_s2),
+            ],
+            wheels: vec![
+                Wheel {
+                    body: 1,
+                    x: p.d_1,
+                    stiffness: p.k_t1,
+                },
+                Wheel {
+                    body: 2,
+                    x: -p.d_2,
+                    stiffness: p.k_t2,
+                },
+            ],
+            sensors: vec![
+                Sensor::Accelerometer {
+                    name: "acc_s".into(),
+                    body: 0,
+                    x: 0.0,
+                },
+                Sensor::RateGyro {
+                    name: "pitch_rate".into(),
+                    body: 0,
+                },
+            ],
+        }
+    }
+
+    /// The Manchester Benchmark coach (Iwnicki 1998, Vehicle System
+    /// Dynamics 30, 295–313) in the pitch plane, both sides lumped: a car
+    /// body (32 000 kg, 1.97e6 kg m²) on two bogies (2615 kg, 1476 kg m²)
+    /// 19 m apart, each on two wheelsets (1813 kg) 2.56 m apart; primary
+    /// suspension 2.4e6 N/m and 8e3 N s/m a wheelset, secondary 8.6e5 N/m
+    /// and 4e4 N s/m a bogie; each wheelset on the rails through
+    /// [`coach_contact`]. Sensors: the car body's accelerometer at its
+    /// centre (`acc_s`) and rate gyro (`pitch_rate`), each bogie frame's
+    /// (`acc_bogie_i`, `pitch_rate_bogie_i`, the leading bogie first) and
+    /// each wheelset's axle box (`acc_axle_i`, the leading wheelset first).
+    pub fn coach() -> Self {
+        const BOGIE_HALF: f64 = 9.5;
+        const AXLE_HALF: f64 = 1.28;
+        let contact = coach_contact();
+        let mut bodies = vec![Body {
+            name: "body".into(),
+            mass: 32_000.0,
+            pitch_inertia: 1.97e6,
+            x: 0.0,
+        }];
+        let mut suspensions = Vec::new();
+        let mut wheels = Vec::new();
+        let mut sensors = vec![
+            Sensor::Accelerometer {
+                name: "acc_s".into(),
+                body: 0,
+                x: 0.0,
+            },
+            Sensor::RateGyro {
+                name: "pitch_rate".into(),
+                body: 0,
+            },
+        ];
+        let mut axle_sensors = Vec::new();
+        for (i, xb) in [BOGIE_HALF, -BOGIE_HALF].into_iter().enumerate() {
+            let bogie = bodies.len();
+            bodies.push(Body {
+                name: format!("bogie_{}", i + 1),
+                mass: 2615.0,
+                pitch_inertia: 1476.0,
+                x: xb,
+            });
+            suspensions.push(Suspension {
+                upper: (0, xb),
+                lower: (bogie, xb),
+                stiffness: 8.6e5,
+                damping: 4e4,
+            });
+            sensors.push(Sensor::Accelerometer {
+                name: format!("acc_bogie_{}", i + 1),
+                body: bogie,
+                x: xb,
+            });
+            sensors.push(Sensor::RateGyro {
+                name: format!("pitch_rate_bogie_{}", i + 1),
+                body: bogie,
+            });
+            for xa in [xb + AXLE_HALF, xb - AXLE_HALF] {
+                let wheelset = bodies.len();
+                let n = wheels.len() + 1;
+                bodies.push(Body {
+                    name: format!("wheelset_{n}"),
+                    mass: 1813.0,
+                    pitch_inertia: 0.0,
+                    x: xa,
+                });
+                suspensions.push(Suspension {
+                    upper: (bogie, xa),
+                    lower: (wheelset, xa),
+                    stiffness: 2.4e6,
+                    damping: 8e3,
+                });
+                wheels.push(Wheel {
+                    body: wheelset,
+                    x: xa,
+                    stiffness: contact,
+                });
+                axle_sensors.push(Sensor::Accelerometer {
+                    name: format!("acc_axle_{n}"),
+                    body: wheelset,
+                    x: xa,
+                });
+            }
+        }
+        sensors.extend(axle_sensors);
+        Self {
+            bodies,
+            suspensions,
+            wheels,
+            sensors,
+        }
+    }
+
+    /// Each degree of freedom's body and whether it is a pitch.
+    fn dofs(&self) -> Vec<(usize, bool)> {
+        self.bodies
+            .iter()
+            .enumerate()
+            .flat_map(|(b, body)| {
+                let pitch = body.pitch_inertia > 0.0;
+                std::iter::once((b, false)).chain(pitch.then_some((b, true)))
+            })
+            .collect()
+    }
+
+    /// How a point at `x` of body `b` moves with the degrees of freedom:
+    /// its row of u_b + (x − x_b) θ_b.
+    fn point(&self, b: usize, x: f64) -> DVector<f64> {
+        let dofs = self.dofs();
+        let mut row = DVector::zeros(dofs.len());
+        for (i, &(body, pitch)) in dofs.iter().enumerate() {
+            if body == b {
+                row[i] = if pitch { x - self.bodies[b].x } else { 1.0 };
+            }
+        }
+        row
+    }
+
+    /// Checks the description: every value by its rule, every index, every
+    /// body supported, no mechanism with the wheels held.
+    pub fn validate(&self) -> Result<(), DescriptionError> {
+        let rule = |what: String, value: f64, ok: bool, rule: &'static str| {
+            if ok {
+                Ok(())
+            } else {
+                Err(DescriptionError::Parameter { what, value, rule })
+            }
+        };
+        let n = self.bodies.len();
+        let body = |what: String, index: usize| {
+            if index < n {
+                Ok(())
+            } else {
+                Err(DescriptionError::NoSuchBody {
+                    what,
+                    index,
+                    bodies: n,
+                })
+            }
+        };
+        for b in &self.bodies {
+            rule(
+                format!("{} mass", b.name),
+                b.mass,
+                b.mass.is_finite() && b.mass > 0.0,
+                "finite and > 0",
+            )?;
+            rule(
+                format!("{} pitch_inertia", b.name),
+                b.pitch_inertia,
+                b.pitch_inertia.is_finite() && b.pitch_inertia >= 0.0,
+                "finite and >= 0",
+            )?;
+            rule(format!("{} x", b.name), b.x, b.x.is_finite(), "finite")?;
+        }
+        for (i, s) in self.suspensions.iter().enumerate() {
+            body(format!("suspension {i}"), s.upper.0)?;
+            body(format!("suspension {i}"), s.lower.0)?;
+            rule(
+                format!("suspension {i} stiffness"),
+                s.stiffness,
+                s.stiffness.is_finite() && s.stiffness > 0.0,
+                "finite and > 0",
+            )?;
+            rule(
+                format!("suspension {i} damping"),
+                s.damping,
+                s.damping.is_finite() && s.damping >= 0.0,
+                "finite and >= 0",
+            )?;
+            rule(
+                format!("suspension {i} upper point"),
+                s.upper.1,
+                s.upper.1.is_finite(),
+                "finite",
+            )?;
+            rule(
+                format!("suspension {i} lower point"),
+                s.lower.1,
+                s.lower.1.is_finite(),
+                "finite",
+            )?;
+        }
+        for (i, w) in self.wheels.iter().enumerate() {
+            body(format!("wheel {}", i + 1), w.body)?;
+            rule(
+                format!("wheel {} stiffness", i + 1),
+                w.stiffness,
+                w.stiffness.is_finite() && w.stiffness > 0.0,
+                "finite and > 0",
+            )?;
+            rule(format!("wheel {} x", i + 1), w.x, w.x.is_finite(), "finite")?;
+        }
+        for s in &self.sensors {
+            match s {
+                Sensor::Accelerometer { name, body: b, x } => {
+                    body(format!("sensor {name}"), *b)?;
+                    rule(format!("sensor {name} x"), *x, x.is_finite(), "finite")?;
+                }
+                Sensor::RateGyro { name, body: b } => {
+                    body(format!("sensor {name}"), *b)?;
+                    if self.bodies[*b].pitch_inertia == 0.0 {
+                        return Err(DescriptionError::GyroOnNonPitching(name.clone()));
+                    }
+                }
+            }
+        }
+        // Every body is held: a wheel on it, or a suspension at one of its
+        // ends.
+        for (b, body) in self.bodies.iter().enumerate() {
+            let held = self.wheels.iter().any(|w| w.body == b)
+                || self
+                    .suspensions
+                    .iter()
+                    .any(|s| s.upper.0 == b || s.lower.0 == b);
+            if !held {
+                return Err(DescriptionError::Unsupported(body.name.clone()));
+            }
+        }
+        // With the wheels on a rigid surface, K must be positive definite.
+        let a = self.assemble_unchecked();
+        let k = a.stiffness.clone();
+        if k.clone().cholesky().is_none() {
+            let eig = k.symmetric_eigen();
+            let (i, _) = eig
+                .eigenvalues
+                .iter()
+                .enumerate()
+                .min_by(|a, b| a.1.total_cmp(b.1))
+                .expect("a vehicle has degrees of freedom");
+            let v = eig.eigenvectors.column(i);
+            let (j, _) = v
+                .iter()
+                .enumerate()
+                .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+                .expect("a vector has entries");
+            let (body, _) = self.dofs()[j];
+            return Err(DescriptionError::Mechanism(self.bodies[body].name.clone()));
+        }
+        Ok(())
+    }
+
+    /// The linear model, after [`Self::validate`].
+    pub fn assemble(&self) -> Result<Assembled, DescriptionError> {
+        self.validate()?;
+        Ok(self.assemble_unchecked())
+    }
+
+    fn assemble_unchecked(&self) -> Assembled {
+        let dofs = self.dofs();
+        let n = dofs.len();
+        let mut mass = DMatrix::zeros(n, n);
+        for (i, &(b, pitch)) in dofs.iter().enumerate() {
+            mass[(i, i)] = if pitch {
+                self.bodies[b].pitch_inertia
+            } else {
+                self.bodies[b].mass
+            };
+        }
+        let mut damping = DMatrix::zeros(n, n);
+        let mut stiffness = DMatrix::zeros(n, n);
+        for s in &self.suspensions {
+            // Its elongation is (lower point − upper point)·u.
+            let e = self.point(s.lower.0, s.lower.1) - self.point(s.upper.0, s.upper.1);
+            let ee = &e * e.transpose();
+            stiffness += &ee * s.stiffness;
+            damping += &ee * s.damping;
+        }
+        let mut wheel_input = DMatrix::zeros(n, self.wheels.len());
+        for (j, w) in self.wheels.iter().enumerate() {
+            let p = self.point(w.body, w.x);
+            stiffness += &p * p.transpose() * w.stiffness;
+            wheel_input.set_column(j, &(&p * w.stiffness));
+        }
+        let names = dofs
+            .iter()
+            .map(|&(b, pitch)| {
+                format!(
+                    "{} {}",
+                    self.bodies[b].name,
+                    if pitch { "pitch" } else { "bounce" }
+                )
+            })
+            .collect();
+        Assembled {
+            mass,
+            damping,
+            stiffness,
+            wheel_input,
+            dofs: names,
+        }
+    }
+}
+
+/// The coach's static wheel load, N: a quarter of the car body, half a
+/// bogie and the wheelset, over its two wheels (g = 9.81 m/s²).
+pub const COACH_WHEEL_LOAD: f64 = 9.81 * (32_000.0 / 4.0 + 2615.0 / 2.0 + 1813.0) / 2.0;
+
+/// The benchmark's wheel rolling radius, m.
+pub const COACH_ROLLING_RADIUS: f64 = 0.46;
+
+/// The coach's wheel–rail contact stiffness, N/m a wheelset (its two
+/// wheels): [`hertz_contact`] at [`COACH_WHEEL_LOAD`] and
+/// [`COACH_ROLLING_RADIUS`], 2.2e9 N/m. A linearised Hertz contact is the
+/// usual choice of vertical vehicle–track models; stiffer than every
+/// suspension by three orders, it puts the wheelsets' hop on the rail
+/// (near 180 Hz on rigid rails) far above the band's frequencies.
+pub fn coach_contact() -> f64 {
+    2.0 * hertz_contact(COACH_WHEEL_LOAD, COACH_ROLLING_RADIUS)
+}
+
+/// One wheel's Hertz contact stiffness, N/m, linearised at `wheel_load`
+/// (N): δ = G P^(2/3) with G = 4.57e-8 R^−0.149 m/N^(2/3) for worn wheel
+/// and rail profiles (Jenkins et al. 1974), R the rolling radius (m), so
+/// k = dP/dδ = 3/2 P^(1/3) / G.
+pub fn hertz_contact(wheel_load: f64, rolling_radius: f64) -> f64 {
+    let g = 4.57e-8 * rolling_radius.powf(-0.149);
+    1.5 * wheel_load.cbrt() / g
+}
