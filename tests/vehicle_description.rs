@@ -214,3 +214,191 @@ fn an_ill_posed_vehicle_is_one_error_naming_what_is_missing() {
         DescriptionError::NoSuchBody { index: 42, .. }
     ));
 }
+
+/// A class A road (or rail surface) long enough for `length` m of travel
+/// plus the vehicle.
+fn surface(length: f64) -> driveby_core::profile::road::Profile {
+    driveby_core::profile::road::RoadSpec {
+        length: length + 40.0,
+        ..Default::default()
+    }
+    .generate()
+    .unwrap()
+}
+
+#[test]
+fn the_half_car_presets_step_is_the_half_cars_step() {
+    use driveby_core::vehicle::description::Vehicle;
+    use driveby_core::vehicle::halfcar::HalfCar;
+    let p = HalfCarParams::ROAD;
+    let road = surface(1000.0);
+    let mut theirs = HalfCar::new(p, 0.5).unwrap();
+    let mut ours = Vehicle::new(Description::half_car(&p), 0.5).unwrap();
+    let (dt, v) = (1e-3, 20.0);
+    let x0 = p.wheelbase() + 1.0;
+    let y = |x: f64| {
+        [
+            road.elevation(x).unwrap(),
+            road.elevation(x - p.wheelbase()).unwrap(),
+        ]
+    };
+    let y0 = y(x0);
+    theirs.rest_on(y0[0], y0[1]).unwrap();
+    ours.rest_on(&y0).unwrap();
+    let (mut worst, mut scale) = ((0.0f64, 0.0f64), (0.0f64, 0.0f64));
+    let mut du_max = 0.0f64;
+    let n = 50_000; // 1 km
+    for k in 1..=n {
+        let yk = y(x0 + v * dt * k as f64);
+        let before = theirs.state().u;
+        let s = theirs.step(dt, yk[0], yk[1]).unwrap();
+        du_max = du_max.max((s.u - before).amax());
+        let read = ours.read(ours.clone().step(dt, &yk).unwrap());
+        ours.step(dt, &yk).unwrap();
+        worst.0 = worst.0.max((read[0] - s.acc_s()).abs());
+        worst.1 = worst.1.max((read[1] - s.pitch_rate()).abs());
+        scale.0 = scale.0.max(s.acc_s().abs());
+        scale.1 = scale.1.max(s.pitch_rate().abs());
+    }
+    eprintln!(
+        "half-car preset vs HalfCar over 1 km: acc_s {:.1e} of {:.2e}, pitch_rate {:.1e} of {:.2e}; a0 eps max|du| {:.1e}",
+        worst.0, scale.0, worst.1, scale.1, 4e6 * f64::EPSILON * du_max
+    );
+    // Two inverses of the same K̄ (4 × 4 and dense) give Δu to a few ulps
+    // of itself; ü = a0 Δu − a2 u̇ − a3 ü carries that times a0 (4e6 /s²),
+    // u̇ times a1: the bound is 64 ulps of those scales (measured 2.1e-13
+    // m/s² against a0 ε max|Δu| = 1.7e-13, 4e-16 rad/s), damped by the car,
+    // not growing along the kilometre.
+    let a0 = 4.0 / (dt * dt);
+    let rate_scale = scale.1 + 2.0 / dt * du_max;
+    assert!(
+        worst.0 <= 64.0 * f64::EPSILON * (scale.0 + a0 * du_max),
+        "{worst:?} {du_max:e}"
+    );
+    assert!(
+        worst.1 <= 64.0 * f64::EPSILON * rate_scale,
+        "{worst:?} {du_max:e}"
+    );
+}
+
+/// The coach written out by hand, its degrees of freedom in the
+/// description's order (body z, θ; bogie 1 z, θ; wheelsets 1, 2; bogie 2 z,
+/// θ; wheelsets 3, 4): M, C, K and the contact input.
+fn coach_by_hand() -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    let (ks, cs, kp, cp) = (8.6e5, 4e4, 2.4e6, 8e3);
+    let kc = coach_contact();
+    let mut m = DMatrix::zeros(10, 10);
+    for (i, x) in [
+        32_000.0, 1.97e6, 2615.0, 1476.0, 1813.0, 1813.0, 2615.0, 1476.0, 1813.0, 1813.0,
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        m[(i, i)] = x;
+    }
+    let (mut c, mut k) = (DMatrix::zeros(10, 10), DMatrix::zeros(10, 10));
+    let mut input = DMatrix::zeros(10, 4);
+    // A spring s between u_i + p θ_j (upper, θ_j absent: None) and u_l + q θ_m.
+    let mut add = |s: f64,
+                   d: f64,
+                   upper: (usize, Option<(usize, f64)>),
+                   lower: (usize, Option<(usize, f64)>)| {
+        let mut e = [0.0; 10];
+        e[lower.0] += 1.0;
+        if let Some((j, q)) = lower.1 {
+            e[j] += q;
+        }
+        e[upper.0] -= 1.0;
+        if let Some((j, p)) = upper.1 {
+            e[j] -= p;
+        }
+        for a in 0..10 {
+            for b in 0..10 {
+                k[(a, b)] += s * e[a] * e[b];
+                c[(a, b)] += d * e[a] * e[b];
+            }
+        }
+    };
+    for (bogie, lever) in [(2usize, 9.5), (6usize, -9.5)] {
+        add(ks, cs, (0, Some((1, lever))), (bogie, None));
+        for (wheelset, a) in [(bogie + 2, 1.28), (bogie + 3, -1.28)] {
+            add(kp, cp, (bogie, Some((bogie + 1, a))), (wheelset, None));
+        }
+    }
+    for (j, w) in [4usize, 5, 8, 9].into_iter().enumerate() {
+        k[(w, w)] += kc;
+        input[(w, j)] = kc;
+    }
+    (m, c, k, input)
+}
+
+#[test]
+fn the_coachs_forward_model_is_an_independent_monolithic_formulations() {
+    use driveby_core::vehicle::description::Vehicle;
+    let (m, c, k, input) = coach_by_hand();
+    let mut ours = Vehicle::new(Description::coach(), 0.5).unwrap();
+    let a = ours.model().clone();
+    for (name, mine, theirs) in [
+        ("M", &a.mass, &m),
+        ("C", &a.damping, &c),
+        ("K", &a.stiffness, &k),
+        ("K_w", &a.wheel_input, &input),
+    ] {
+        let d = max_abs(&(mine - theirs));
+        assert!(d <= 8.0 * f64::EPSILON * max_abs(theirs), "{name}: {d:e}");
+    }
+    // 1 km at 30 m/s over a class A surface, by both: the description's
+    // increment step, and the textbook total-displacement Newmark (γ = ½,
+    // β = ¼) on the hand-written matrices, LU each step.
+    let rail = surface(1000.0);
+    let offsets = [10.78, 8.22, -8.22, -10.78];
+    let x0 = 12.0;
+    let y = |x: f64| offsets.map(|o| rail.elevation(x + o).unwrap());
+    ours.rest_on(&y(x0)).unwrap();
+    let f0 = &input * nalgebra::DVector::from_column_slice(&y(x0));
+    let mut u = k.clone().lu().solve(&f0).unwrap();
+    let (mut v, mut acc) = (nalgebra::DVector::zeros(10), nalgebra::DVector::zeros(10));
+    let (dt, speed) = (1e-3, 30.0);
+    let (b, g) = (0.25, 0.5);
+    let (a0, a1, a2, a3, a4, a5) = (
+        1.0 / (b * dt * dt),
+        g / (b * dt),
+        1.0 / (b * dt),
+        1.0 / (2.0 * b) - 1.0,
+        g / b - 1.0,
+        dt / 2.0 * (g / b - 2.0),
+    );
+    let k_eff = &k + &m * a0 + &c * a1;
+    let lu = k_eff.lu();
+    let n = (1000.0 / speed / dt) as usize;
+    let (mut worst, mut scale, mut u_max) = (0.0f64, 0.0f64, 0.0f64);
+    for step in 1..=n {
+        let yk = y(x0 + speed * dt * step as f64);
+        let f = &input * nalgebra::DVector::from_column_slice(&yk)
+            + &m * (&u * a0 + &v * a2 + &acc * a3)
+            + &c * (&u * a1 + &v * a4 + &acc * a5);
+        let u_new = lu.solve(&f).unwrap();
+        let acc_new = (&u_new - &u) * a0 - &v * a2 - &acc * a3;
+        v = &v + (&acc + &acc_new) * (dt / 2.0);
+        acc = acc_new;
+        u = u_new;
+        let s = ours.step(dt, &yk).unwrap().clone();
+        // Every degree of freedom's acceleration: what the accelerometers read.
+        worst = worst.max(max_abs(&DMatrix::from_column_slice(
+            10,
+            1,
+            (&s.a - &acc).as_slice(),
+        )));
+        scale = scale.max(acc.amax());
+        u_max = u_max.max(u.amax());
+    }
+    let cancellation = f64::EPSILON * a0 * u_max;
+    eprintln!(
+        "coach, 1 km at 30 m/s: accelerations within {worst:.1e} of {scale:.2e} m/s2 ({:.0} x eps a0 max|u|)",
+        worst / cancellation
+    );
+    // The total-displacement form's ü = a0 (u_new − u) − ... cancels u (a
+    // static deflection of centimetres) against steps of microns: ε a0
+    // max|u| a step; 64 of those.
+    assert!(worst <= 64.0 * cancellation, "{worst:e} {cancellation:e}");
+}

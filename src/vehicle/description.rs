@@ -530,3 +530,162 @@ pub fn hertz_contact(wheel_load: f64, rolling_radius: f64) -> f64 {
     let g = 4.57e-8 * rolling_radius.powf(-0.149);
     1.5 * wheel_load.cbrt() / g
 }
+
+/// The state of a described vehicle: u, u̇, ü of every degree of freedom.
+#[derive(Debug, Clone, PartialEq)]
+pub struct State {
+    /// Displacements (and pitch angles).
+    pub u: DVector<f64>,
+    /// Their rates.
+    pub v: DVector<f64>,
+    /// Their accelerations.
+    pub a: DVector<f64>,
+}
+
+/// A described vehicle as a forward model: the paper's Newmark step (eq 8,
+/// in increments as [`crate::vehicle::halfcar::HalfCar`] takes it) on its
+/// assembled matrices, with the surface under each wheel as the input.
+#[derive(Debug, Clone)]
+pub struct Vehicle {
+    description: Description,
+    model: Assembled,
+    newmark: crate::numerics::newmark::Newmark,
+    state: State,
+    // K̄⁻¹ of the last step size, with its constants.
+    system: Option<(crate::numerics::newmark::Constants, DMatrix<f64>)>,
+}
+
+/// What stops a described vehicle's step.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum VehicleError {
+    /// The description cannot be assembled.
+    #[error(transparent)]
+    Description(#[from] DescriptionError),
+    /// The Newmark scheme refused γ or the step.
+    #[error(transparent)]
+    Newmark(#[from] crate::numerics::newmark::NewmarkError),
+    /// The surface under the wheels: one finite height a wheel.
+    #[error("the surface needs {wheels} finite heights, one a wheel (got {got:?})")]
+    Surface {
+        /// How many wheels.
+        wheels: usize,
+        /// What was given.
+        got: Vec<f64>,
+    },
+}
+
+impl Vehicle {
+    /// The vehicle at rest in static equilibrium on a flat surface.
+    pub fn new(description: Description, gamma: f64) -> Result<Self, VehicleError> {
+        let model = description.assemble()?;
+        let newmark = crate::numerics::newmark::Newmark::new(gamma)?;
+        let n = model.dofs.len();
+        Ok(Self {
+            description,
+            model,
+            newmark,
+            state: State {
+                u: DVector::zeros(n),
+                v: DVector::zeros(n),
+                a: DVector::zeros(n),
+            },
+            system: None,
+        })
+    }
+
+    /// Its description.
+    pub fn description(&self) -> &Description {
+        &self.description
+    }
+
+    /// Its assembled matrices.
+    pub fn model(&self) -> &Assembled {
+        &self.model
+    }
+
+    /// The committed state.
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    fn surface(&self, y: &[f64]) -> Result<DVector<f64>, VehicleError> {
+        if y.len() != self.description.wheels.len() || !y.iter().all(|v| v.is_finite()) {
+            return Err(VehicleError::Surface {
+                wheels: self.description.wheels.len(),
+                got: y.to_vec(),
+            });
+        }
+        Ok(DVector::from_column_slice(y))
+    }
+
+    /// Puts the vehicle at rest in static equilibrium, K u = K_w y, on the
+    /// surface `y` under its wheels.
+    pub fn rest_on(&mut self, y: &[f64]) -> Result<(), VehicleError> {
+        let f = &self.model.wheel_input * self.surface(y)?;
+        let u = self
+            .model
+            .stiffness
+            .clone()
+            .cholesky()
+            .expect("validated: K is positive definite")
+            .solve(&f);
+        let n = u.len();
+        self.state = State {
+            u,
+            v: DVector::zeros(n),
+            a: DVector::zeros(n),
+        };
+        Ok(())
+    }
+
+    /// One step of size `dt` onto the surface `y` (its heights at t + Δt),
+    /// committed; returns the new state.
+    pub fn step(&mut self, dt: f64, y: &[f64]) -> Result<&State, VehicleError> {
+        let y = self.surface(y)?;
+        if self.system.as_ref().is_none_or(|(c, _)| c.dt != dt) {
+            let c = self.newmark.constants(dt)?;
+            let k_eff =
+                &self.model.stiffness + &self.model.mass * c.a0 + &self.model.damping * c.a1;
+            let inv = k_eff
+                .cholesky()
+                .ok_or(crate::numerics::newmark::NewmarkError::Step(dt))?
+                .inverse();
+            self.system = Some((c, inv));
+        }
+        let (c, k_eff_inv) = self.system.as_ref().expect("made above");
+        let s = &self.state;
+        // K̄ Δu = K_w y − K u + M(a2 u̇ + a3 ü) + C(a4 u̇ + a5 ü).
+        let inertia = s.v.zip_map(&s.a, |v, a| c.inertia_increment_history(v, a));
+        let damping = s.v.zip_map(&s.a, |v, a| c.damping_increment_history(v, a));
+        let rhs = &self.model.wheel_input * y - &self.model.stiffness * &s.u
+            + &self.model.mass * inertia
+            + &self.model.damping * damping;
+        let du = k_eff_inv * rhs;
+        let mut next = self.state.clone();
+        for i in 0..du.len() {
+            let (mut u, mut v, mut a) = (next.u[i], next.v[i], next.a[i]);
+            c.advance(du[i], &mut u, &mut v, &mut a);
+            (next.u[i], next.v[i], next.a[i]) = (u, v, a);
+        }
+        self.state = next;
+        Ok(&self.state)
+    }
+
+    /// What each sensor of the description reads in `state`, in their
+    /// order: an accelerometer the acceleration of its point, a rate gyro
+    /// its body's pitch rate.
+    pub fn read(&self, state: &State) -> Vec<f64> {
+        let d = &self.description;
+        let dofs = d.dofs();
+        let pitch_of = |b: usize| dofs.iter().position(|&(body, pitch)| body == b && pitch);
+        d.sensors
+            .iter()
+            .map(|s| match s {
+                Sensor::Accelerometer { body, x, .. } => d.point(*body, *x).dot(&state.a),
+                Sensor::RateGyro { body, .. } => {
+                    state.v[pitch_of(*body).expect("validated: a gyro's body pitches")]
+                }
+            })
+            .collect()
+    }
+}
