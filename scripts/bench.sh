@@ -113,6 +113,8 @@ track = json.load(open(f"{work}/all/track.json"))
 L = [
     "# Benchmarks",
     "",
+    "How fast the FMUs, the estimators and the CLI run, and how much memory a long ride takes: what a fleet's day costs.",
+    "",
     "Written by `scripts/bench.sh`: criterion medians (20 samples of a batch each) and the JSON the",
     "examples and `driveby` print; nothing is typed by hand but the flop counts per step, which the",
     "script derives from the kernels. On the machine below (its cores shared with other work),",

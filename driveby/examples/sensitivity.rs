@@ -118,6 +118,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     let mut md = String::from(
         "# Sensitivity to a wrong vehicle\n\n\
+         How much each estimator's profile suffers when the vehicle it assumes is off, one \
+         parameter at a time: what a calibration must get right.\n\n\
          Written by `cargo run --release -p driveby --example sensitivity -- docs` (do not edit).\n\n\
          Band error (1–30 m, % of the road's band RMS) of each estimator's front-axle profile \
          when it assumes one Table 1 parameter off by the fraction in the column head, the others \
