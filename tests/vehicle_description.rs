@@ -402,3 +402,47 @@ fn the_coachs_forward_model_is_an_independent_monolithic_formulations() {
     // max|u| a step; 64 of those.
     assert!(worst <= 64.0 * cancellation, "{worst:e} {cancellation:e}");
 }
+
+#[test]
+fn a_sensor_set_that_cannot_tell_the_wheels_apart_is_refused_naming_it() {
+    let keep =
+        |d: &mut Description, names: &[&str]| d.sensors.retain(|s| names.contains(&s.name()));
+    // The half-car's two sensors tell its two wheels apart; one does not.
+    let p = HalfCarParams::ROAD;
+    Description::half_car(&p)
+        .check_observes_each_wheel(20.0)
+        .unwrap();
+    let mut d = Description::half_car(&p);
+    keep(&mut d, &["acc_s"]);
+    let e = d.check_observes_each_wheel(20.0).unwrap_err();
+    assert_eq!((e.wheels, e.rank), (2, 1), "{e}");
+    // The coach: its body's two sensors cannot give four wheels; with the
+    // bogie frames' (the set that works in service) or the axle boxes' they can.
+    let mut body = Description::coach();
+    keep(&mut body, &["acc_s", "pitch_rate"]);
+    let e = body.check_observes_each_wheel(30.0).unwrap_err();
+    assert_eq!((e.wheels, e.rank), (4, 2), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("the sensors (acc_s, pitch_rate) cannot tell"),
+        "{e}"
+    );
+    let mut bogies = Description::coach();
+    keep(
+        &mut bogies,
+        &[
+            "acc_s",
+            "pitch_rate",
+            "acc_bogie_1",
+            "pitch_rate_bogie_1",
+            "acc_bogie_2",
+            "pitch_rate_bogie_2",
+        ],
+    );
+    for speed in [20.0, 30.0, 40.0] {
+        bogies.check_observes_each_wheel(speed).unwrap();
+        Description::coach()
+            .check_observes_each_wheel(speed)
+            .unwrap();
+    }
+}

@@ -689,3 +689,100 @@ impl Vehicle {
             .collect()
     }
 }
+
+/// Why a description's sensors cannot give the surface under each wheel.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error(
+    "the sensors ({sensors}) cannot tell the surface under each of the {wheels} wheels apart: \
+     their response to the wheels has rank {rank} at {frequency_hz} Hz; add sensors nearer the \
+     wheels (a bogie frame's accelerometer and gyro, an axle box's accelerometer)"
+)]
+pub struct Unobservable {
+    /// The sensors there are.
+    pub sensors: String,
+    /// How many wheels.
+    pub wheels: usize,
+    /// The rank found.
+    pub rank: usize,
+    /// Where, Hz.
+    pub frequency_hz: f64,
+}
+
+impl Assembled {
+    /// The sensors' steady response to a unit harmonic surface under each
+    /// wheel at `frequency_hz`: H(ω) = S (K − ω² M + iω C)⁻¹ K_w, S each
+    /// sensor's row (an accelerometer's point times −ω², a gyro's pitch
+    /// times iω). Sensors × wheels.
+    pub fn response(
+        &self,
+        description: &Description,
+        frequency_hz: f64,
+    ) -> DMatrix<nalgebra::Complex<f64>> {
+        use nalgebra::Complex;
+        let w = 2.0 * std::f64::consts::PI * frequency_hz;
+        let n = self.dofs.len();
+        let dynamic = DMatrix::from_fn(n, n, |i, j| {
+            Complex::new(
+                self.stiffness[(i, j)] - w * w * self.mass[(i, j)],
+                w * self.damping[(i, j)],
+            )
+        });
+        let input = self.wheel_input.map(|x| Complex::new(x, 0.0));
+        let u = dynamic
+            .lu()
+            .solve(&input)
+            .expect("a damped vehicle's dynamic stiffness is regular");
+        let dofs = description.dofs();
+        let rows: Vec<DVector<Complex<f64>>> = description
+            .sensors
+            .iter()
+            .map(|s| match s {
+                Sensor::Accelerometer { body, x, .. } => description
+                    .point(*body, *x)
+                    .map(|p| Complex::new(-w * w * p, 0.0)),
+                Sensor::RateGyro { body, .. } => {
+                    let mut r = DVector::zeros(n);
+                    let i = dofs
+                        .iter()
+                        .position(|&(b, pitch)| b == *body && pitch)
+                        .expect("validated: a gyro's body pitches");
+                    r[i] = Complex::new(0.0, w);
+                    r
+                }
+            })
+            .collect();
+        let s = DMatrix::from_fn(rows.len(), n, |i, j| rows[i][j]);
+        s * u
+    }
+}
+
+impl Description {
+    /// Whether the sensors determine the surface under each wheel on its
+    /// own: their response to the wheels has full column rank over the
+    /// band's frequencies at `speed` m/s (waves of 1–30 m). A vehicle
+    /// whose wheels ride one profile needs less; this is the per-wheel
+    /// test.
+    pub fn check_observes_each_wheel(&self, speed: f64) -> Result<(), Unobservable> {
+        let a = self
+            .assemble()
+            .expect("check_observes_each_wheel on a valid description");
+        let names: Vec<&str> = self.sensors.iter().map(|s| s.name()).collect();
+        let wheels = self.wheels.len();
+        for wavelength in [30.0, 10.0, 3.0, 1.0] {
+            let f = speed / wavelength;
+            let h = a.response(self, f);
+            let sv = h.svd(false, false).singular_values;
+            let top = sv.iter().fold(0.0f64, |m, &x| m.max(x));
+            let rank = sv.iter().filter(|&&x| x > 1e-9 * top).count();
+            if rank < wheels {
+                return Err(Unobservable {
+                    sensors: names.join(", "),
+                    wheels,
+                    rank,
+                    frequency_hz: f,
+                });
+            }
+        }
+        Ok(())
+    }
+}
