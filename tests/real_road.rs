@@ -114,14 +114,19 @@ fn joint(m: &Measured, start: Start) -> (Vec<f64>, Start) {
     joint_with(m, kalman(start))
 }
 
-fn joint_with(m: &Measured, kalman: KalmanParams) -> (Vec<f64>, Start) {
-    // The sample period (the recorded times are its multiples).
-    let pass = RigidPass {
+/// The joint smoother's view of a ride: its samples at the sample period
+/// (the recorded times are its multiples).
+fn rigid(m: &Measured) -> RigidPass<'_> {
+    RigidPass {
         dt: m.t[1] - m.t[0],
         x_front: &m.x_front,
         acc_s: &m.acc_s,
         pitch_rate: &m.pitch_rate,
-    };
+    }
+}
+
+fn joint_with(m: &Measured, kalman: KalmanParams) -> (Vec<f64>, Start) {
+    let pass = rigid(m);
     let est = smooth_rigid_pass(PARAMS, 0.5, kalman, &pass, 0.0, RigidOptions::default()).unwrap();
     (est.axles.iter().map(|a| a.0).collect(), est.start)
 }
@@ -517,12 +522,7 @@ fn the_biases_are_reported_with_their_uncertainty() {
         ),
     ];
     for (key, (name, m, constant_speed)) in ["rest", "cut", "varying", "stop"].iter().zip(&passes) {
-        let pass = RigidPass {
-            dt: m.t[1] - m.t[0],
-            x_front: &m.x_front,
-            acc_s: &m.acc_s,
-            pitch_rate: &m.pitch_rate,
-        };
+        let pass = rigid(m);
         let options = RigidOptions {
             with_std: true,
             ..RigidOptions::default()
