@@ -446,3 +446,62 @@ fn a_sensor_set_that_cannot_tell_the_wheels_apart_is_refused_naming_it() {
             .unwrap();
     }
 }
+
+#[test]
+fn a_vehicle_file_reads_back_the_description_it_was_written_from() {
+    // The coach as a file, and back.
+    let coach = Description::coach();
+    let text = serde_json::to_string_pretty(&coach).unwrap();
+    let back: Description = serde_json::from_str(&text).unwrap();
+    assert_eq!(back, coach);
+    // A half-car written by hand is the preset's model.
+    let p = HalfCarParams::ROAD;
+    let file = format!(
+        r#"{{
+        "bodies": [
+            {{"name": "body", "mass": {}, "pitch_inertia": {}, "x": 0.0}},
+            {{"name": "axle_1", "mass": {}, "pitch_inertia": 0.0, "x": {}}},
+            {{"name": "axle_2", "mass": {}, "pitch_inertia": 0.0, "x": {}}}
+        ],
+        "suspensions": [
+            {{"upper": [0, {}], "lower": [1, {}], "stiffness": {}, "damping": {}}},
+            {{"upper": [0, {}], "lower": [2, {}], "stiffness": {}, "damping": {}}}
+        ],
+        "wheels": [
+            {{"body": 1, "x": {}, "stiffness": {}}},
+            {{"body": 2, "x": {}, "stiffness": {}}}
+        ],
+        "sensors": [
+            {{"kind": "accelerometer", "name": "acc_s", "body": 0, "x": 0.0}},
+            {{"kind": "rate_gyro", "name": "pitch_rate", "body": 0}}
+        ]
+    }}"#,
+        p.m_s,
+        p.i_s,
+        p.m_u1,
+        p.d_1,
+        p.m_u2,
+        -p.d_2,
+        p.d_1,
+        p.d_1,
+        p.k_s1,
+        p.c_s1,
+        -p.d_2,
+        -p.d_2,
+        p.k_s2,
+        p.c_s2,
+        p.d_1,
+        p.k_t1,
+        -p.d_2,
+        p.k_t2
+    );
+    let read: Description = serde_json::from_str(&file).unwrap();
+    assert_eq!(read, Description::half_car(&p));
+    // A misspelt field is refused, naming it.
+    let bad = file.replace("\"stiffness\": 400000", "\"stifness\": 400000");
+    assert_ne!(bad, file);
+    let e = serde_json::from_str::<Description>(&bad)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("stifness"), "{e}");
+}

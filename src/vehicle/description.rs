@@ -11,17 +11,22 @@
 //! half-car's convention: its front axle at +D_1 from the body's centre of
 //! gravity, the rear one at −D_2).
 //!
+//! It reads from and writes to any serde format (a vehicle file: TOML or
+//! JSON of the same fields).
+//!
 //! Presets: the paper's half-car ([`Description::half_car`], Table 1, the
 //! same matrices as [`HalfCarParams`]) and the Manchester Benchmark coach in
 //! the pitch plane ([`Description::coach`]).
 
 use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::vehicle::halfcar::HalfCarParams;
 
 /// A rigid body of the vehicle.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Body {
     /// Its name (`body`, `bogie_1`, `wheelset_3`, ...).
     pub name: String,
@@ -36,7 +41,8 @@ pub struct Body {
 
 /// A spring and a damper in parallel between a point of one body and a
 /// point of another, vertical.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Suspension {
     /// The upper body (index into [`Description::bodies`]) and the point.
     pub upper: (usize, f64),
@@ -49,7 +55,8 @@ pub struct Suspension {
 }
 
 /// A wheel: a contact spring between a point of a body and the surface.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Wheel {
     /// The body it belongs to.
     pub body: usize,
@@ -59,8 +66,10 @@ pub struct Wheel {
     pub stiffness: f64,
 }
 
-/// What a sensor measures.
-#[derive(Debug, Clone, PartialEq)]
+/// What a sensor measures (in a file: `kind = "accelerometer"` or
+/// `"rate_gyro"` beside its fields).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Sensor {
     /// An accelerometer at a point of a body: ü_b + (x − x_b) θ̈_b.
     Accelerometer {
@@ -90,7 +99,8 @@ impl Sensor {
 }
 
 /// A vehicle: its bodies, suspensions, wheels and sensors.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Description {
     /// The bodies; their degrees of freedom follow this order, each body's
     /// bounce and then (if it pitches) its pitch.
