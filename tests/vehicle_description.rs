@@ -403,6 +403,13 @@ fn the_coachs_forward_model_is_an_independent_monolithic_formulations() {
     assert!(worst <= 64.0 * cancellation, "{worst:e} {cancellation:e}");
 }
 
+fn unobservable(e: DescriptionError) -> driveby_core::vehicle::description::Unobservable {
+    match e {
+        DescriptionError::Unobservable(u) => u,
+        other => panic!("{other}"),
+    }
+}
+
 #[test]
 fn a_sensor_set_that_cannot_tell_the_wheels_apart_is_refused_naming_it() {
     let keep =
@@ -414,13 +421,13 @@ fn a_sensor_set_that_cannot_tell_the_wheels_apart_is_refused_naming_it() {
         .unwrap();
     let mut d = Description::half_car(&p);
     keep(&mut d, &["acc_s"]);
-    let e = d.check_observes_each_wheel(20.0).unwrap_err();
+    let e = unobservable(d.check_observes_each_wheel(20.0).unwrap_err());
     assert_eq!((e.wheels, e.rank), (2, 1), "{e}");
     // The coach: its body's two sensors cannot give four wheels; with the
     // bogie frames' (the set that works in service) or the axle boxes' they can.
     let mut body = Description::coach();
     keep(&mut body, &["acc_s", "pitch_rate"]);
-    let e = body.check_observes_each_wheel(30.0).unwrap_err();
+    let e = unobservable(body.check_observes_each_wheel(30.0).unwrap_err());
     assert_eq!((e.wheels, e.rank), (4, 2), "{e}");
     assert!(
         e.to_string()

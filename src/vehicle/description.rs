@@ -146,6 +146,10 @@ pub enum DescriptionError {
         "body {0} can move freely with the wheels held: it lacks a support in bounce or pitch"
     )]
     Mechanism(String),
+    /// The sensors cannot tell the surface under each wheel apart
+    /// ([`Description::check_observes_each_wheel`]).
+    #[error(transparent)]
+    Unobservable(Unobservable),
     /// A rate gyro on a body that does not pitch.
     #[error("sensor {0} is a rate gyro on a body that does not pitch")]
     GyroOnNonPitching(String),
@@ -163,6 +167,11 @@ pub struct Assembled {
     /// The surface's input: degrees of freedom × wheels, the contact
     /// springs where each wheel's point moves.
     pub wheel_input: DMatrix<f64>,
+    /// Each sensor's row (sensors × degrees of freedom): on ü for an
+    /// accelerometer, on u̇ for a rate gyro ([`Self::reads_rate`]).
+    pub sensor_rows: DMatrix<f64>,
+    /// Whether each sensor reads a rate (a gyro) rather than an acceleration.
+    pub reads_rate: Vec<bool>,
     /// Each degree of freedom's name (`body bounce`, `body pitch`, ...).
     pub dofs: Vec<String>,
 }
@@ -326,10 +335,9 @@ impl Description {
             .collect()
     }
 
-    /// How a point at `x` of body `b` moves with the degrees of freedom:
-    /// its row of u_b + (x − x_b) θ_b.
-    fn point(&self, b: usize, x: f64) -> DVector<f64> {
-        let dofs = self.dofs();
+    /// How a point at `x` of body `b` moves with the degrees of freedom
+    /// `dofs` (as [`Self::dofs`] gives them): its row of u_b + (x − x_b) θ_b.
+    fn point(&self, dofs: &[(usize, bool)], b: usize, x: f64) -> DVector<f64> {
         let mut row = DVector::zeros(dofs.len());
         for (i, &(body, pitch)) in dofs.iter().enumerate() {
             if body == b {
@@ -342,6 +350,12 @@ impl Description {
     /// Checks the description: every value by its rule, every index, every
     /// body supported, no mechanism with the wheels held.
     pub fn validate(&self) -> Result<(), DescriptionError> {
+        self.assemble().map(drop)
+    }
+
+    /// The linear model of a description that passes [`Self::validate`]'s
+    /// checks (made once: the mechanism check reads its stiffness).
+    pub fn assemble(&self) -> Result<Assembled, DescriptionError> {
         let rule = |what: String, value: f64, ok: bool, rule: &'static str| {
             if ok {
                 Ok(())
@@ -460,13 +474,7 @@ impl Description {
             let (body, _) = self.dofs()[j];
             return Err(DescriptionError::Mechanism(self.bodies[body].name.clone()));
         }
-        Ok(())
-    }
-
-    /// The linear model, after [`Self::validate`].
-    pub fn assemble(&self) -> Result<Assembled, DescriptionError> {
-        self.validate()?;
-        Ok(self.assemble_unchecked())
+        Ok(a)
     }
 
     fn assemble_unchecked(&self) -> Assembled {
@@ -484,16 +492,35 @@ impl Description {
         let mut stiffness = DMatrix::zeros(n, n);
         for s in &self.suspensions {
             // Its elongation is (lower point − upper point)·u.
-            let e = self.point(s.lower.0, s.lower.1) - self.point(s.upper.0, s.upper.1);
+            let e =
+                self.point(&dofs, s.lower.0, s.lower.1) - self.point(&dofs, s.upper.0, s.upper.1);
             let ee = &e * e.transpose();
             stiffness += &ee * s.stiffness;
             damping += &ee * s.damping;
         }
         let mut wheel_input = DMatrix::zeros(n, self.wheels.len());
         for (j, w) in self.wheels.iter().enumerate() {
-            let p = self.point(w.body, w.x);
+            let p = self.point(&dofs, w.body, w.x);
             stiffness += &p * p.transpose() * w.stiffness;
             wheel_input.set_column(j, &(&p * w.stiffness));
+        }
+        // Each sensor's row: an accelerometer's point (on ü), a gyro's pitch
+        // (on u̇; validated: its body pitches).
+        let mut sensor_rows = DMatrix::zeros(self.sensors.len(), n);
+        let mut reads_rate = Vec::with_capacity(self.sensors.len());
+        for (i, sensor) in self.sensors.iter().enumerate() {
+            match sensor {
+                Sensor::Accelerometer { body, x, .. } if *body < self.bodies.len() => {
+                    sensor_rows.set_row(i, &self.point(&dofs, *body, *x).transpose());
+                }
+                Sensor::RateGyro { body, .. } => {
+                    if let Some(d) = dofs.iter().position(|&(b, pitch)| b == *body && pitch) {
+                        sensor_rows[(i, d)] = 1.0;
+                    }
+                }
+                Sensor::Accelerometer { .. } => {}
+            }
+            reads_rate.push(matches!(sensor, Sensor::RateGyro { .. }));
         }
         let names = dofs
             .iter()
@@ -510,6 +537,8 @@ impl Description {
             damping,
             stiffness,
             wheel_input,
+            sensor_rows,
+            reads_rate,
             dofs: names,
         }
     }
@@ -685,16 +714,11 @@ impl Vehicle {
     /// order: an accelerometer the acceleration of its point, a rate gyro
     /// its body's pitch rate.
     pub fn read(&self, state: &State) -> Vec<f64> {
-        let d = &self.description;
-        let dofs = d.dofs();
-        let pitch_of = |b: usize| dofs.iter().position(|&(body, pitch)| body == b && pitch);
-        d.sensors
-            .iter()
-            .map(|s| match s {
-                Sensor::Accelerometer { body, x, .. } => d.point(*body, *x).dot(&state.a),
-                Sensor::RateGyro { body, .. } => {
-                    state.v[pitch_of(*body).expect("validated: a gyro's body pitches")]
-                }
+        let m = &self.model;
+        (0..m.reads_rate.len())
+            .map(|i| {
+                let of = if m.reads_rate[i] { &state.v } else { &state.a };
+                m.sensor_rows.row(i).transpose().dot(of)
             })
             .collect()
     }
@@ -723,11 +747,7 @@ impl Assembled {
     /// wheel at `frequency_hz`: H(ω) = S (K − ω² M + iω C)⁻¹ K_w, S each
     /// sensor's row (an accelerometer's point times −ω², a gyro's pitch
     /// times iω). Sensors × wheels.
-    pub fn response(
-        &self,
-        description: &Description,
-        frequency_hz: f64,
-    ) -> DMatrix<nalgebra::Complex<f64>> {
+    pub fn response(&self, frequency_hz: f64) -> DMatrix<nalgebra::Complex<f64>> {
         use nalgebra::Complex;
         let w = 2.0 * std::f64::consts::PI * frequency_hz;
         let n = self.dofs.len();
@@ -742,26 +762,15 @@ impl Assembled {
             .lu()
             .solve(&input)
             .expect("a damped vehicle's dynamic stiffness is regular");
-        let dofs = description.dofs();
-        let rows: Vec<DVector<Complex<f64>>> = description
-            .sensors
-            .iter()
-            .map(|s| match s {
-                Sensor::Accelerometer { body, x, .. } => description
-                    .point(*body, *x)
-                    .map(|p| Complex::new(-w * w * p, 0.0)),
-                Sensor::RateGyro { body, .. } => {
-                    let mut r = DVector::zeros(n);
-                    let i = dofs
-                        .iter()
-                        .position(|&(b, pitch)| b == *body && pitch)
-                        .expect("validated: a gyro's body pitches");
-                    r[i] = Complex::new(0.0, w);
-                    r
-                }
-            })
-            .collect();
-        let s = DMatrix::from_fn(rows.len(), n, |i, j| rows[i][j]);
+        // ü = −ω² u, u̇ = iω u.
+        let s = DMatrix::from_fn(self.sensor_rows.nrows(), n, |i, j| {
+            let scale = if self.reads_rate[i] {
+                Complex::new(0.0, w)
+            } else {
+                Complex::new(-w * w, 0.0)
+            };
+            scale * self.sensor_rows[(i, j)]
+        });
         s * u
     }
 }
@@ -772,25 +781,23 @@ impl Description {
     /// band's frequencies at `speed` m/s (waves of 1–30 m). A vehicle
     /// whose wheels ride one profile needs less; this is the per-wheel
     /// test.
-    pub fn check_observes_each_wheel(&self, speed: f64) -> Result<(), Unobservable> {
-        let a = self
-            .assemble()
-            .expect("check_observes_each_wheel on a valid description");
+    pub fn check_observes_each_wheel(&self, speed: f64) -> Result<(), DescriptionError> {
+        let a = self.assemble()?;
         let names: Vec<&str> = self.sensors.iter().map(|s| s.name()).collect();
         let wheels = self.wheels.len();
         for wavelength in [30.0, 10.0, 3.0, 1.0] {
             let f = speed / wavelength;
-            let h = a.response(self, f);
+            let h = a.response(f);
             let sv = h.svd(false, false).singular_values;
             let top = sv.iter().fold(0.0f64, |m, &x| m.max(x));
             let rank = sv.iter().filter(|&&x| x > 1e-9 * top).count();
             if rank < wheels {
-                return Err(Unobservable {
+                return Err(DescriptionError::Unobservable(Unobservable {
                     sensors: names.join(", "),
                     wheels,
                     rank,
                     frequency_hz: f,
-                });
+                }));
             }
         }
         Ok(())
