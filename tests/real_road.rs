@@ -257,6 +257,23 @@ fn a_pass_from_rest_keeps_its_accuracy_under_the_detected_prior() {
 }
 
 #[test]
+fn a_recording_that_starts_standing_enters_at_rest() {
+    // Standing for 3 s, then pulling away at 4 m/s² to 20 m/s: the first
+    // 2 s, where the entry is decided, have no travel and no profile to be
+    // likely under either prior (this was an error: "travel = 0").
+    let road = real_road();
+    let speed = SpeedProfile::new(vec![0.0, 3.0, 8.0], vec![0.0, 0.0, 20.0]).unwrap();
+    let m = ride(&road, &speed, 25.0, 0.0);
+    let (est, chose) = joint(&m, Start::Detect);
+    assert_eq!(chose, Start::Rest);
+    let (mm, e) = moving(&m, &est);
+    let (all, _) = errors(&road, &mm, &e);
+    eprintln!("standing 3 s, then 20 m/s: band error {all:.2} %");
+    // Measured 0.39 %.
+    assert!(all < 1.0, "{all}");
+}
+
+#[test]
 fn a_pass_cut_out_of_a_ride_is_detected_and_gets_the_stationary_prior() {
     let road = real_road();
     let m = ride(&road, &constant(), 25.0, 5.0);

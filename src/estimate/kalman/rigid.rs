@@ -297,7 +297,9 @@ fn detect_start(
     line_spacing: f64,
 ) -> Result<Start, KalmanError> {
     let nt = ((DETECT_SECONDS / pass.dt).round() as usize).min(pass.acc_s.len());
-    if nt < 2 {
+    // A vehicle that stands through the whole window is at rest (and has
+    // no profile there to be likely or not).
+    if nt < 2 || pass.x_front[nt - 1] <= pass.x_front[0] {
         return Ok(Start::Rest);
     }
     let head = RigidPass {
