@@ -33,10 +33,10 @@ done
 target/dist/driveby track --quiet --fmu-dir "$fmu_dir" --out "$work/long" \
   --track-length 10000 --x-start 20 --x-end 9970 --window 30
 .venv/bin/python scripts/bench/fleet.py "$work/fleet" > "$work/fleet.json" 2>/dev/null
-# Real rides: a bus's 5 km and 50 km at 1 kHz (a stop every kilometre, the
+# Real rides: a bus's 0.5 km, 5 km and 50 km at 1 kHz (a stop every kilometre, the
 # recorder started in motion) through `driveby estimate`, user CPU and
 # peak memory of each run (one Python parent per run: its children's rusage).
-for km in 5 50; do
+for km in 0.5 5 50; do
   target/dist/examples/bus_ride "$km" "$work/ride$km.csv" > "$work/ride$km.json"
   for std in no-std std; do
     flag=$([ "$std" = no-std ] && echo --no-std || true)
@@ -251,13 +251,16 @@ L += [
     "a stop every kilometre (braking at 5 m/s², 8 s standing, pulling away at 3 m/s²), the recorder",
     "started in motion, noisy biased sensors; the default options (the joint smoother, the stationary",
     "entry detected, the line a point every 8 cm). User CPU of the whole run (reading, estimating, writing",
-    "the CSV, the JSON and the figures), one core, and its peak memory:",
+    "the CSV, the JSON and the figures), one core, and its peak memory. A ride of more than",
+    "28 672 samples is estimated in sections of that many (`driveby_app::ride`), its files written as",
+    "they finish, so the peak is a section's whatever the length:",
     "",
     "| ride | samples | stops | options | user CPU | per sample | CPU-hours for 3e10 samples | peak memory |",
     "|---|---|---|---|---|---|---|---|",
 ]
 os.makedirs("docs/bench-records", exist_ok=True)
-for km in (5, 50):
+peaks = {}
+for km in ("0.5", "5", "50"):
     ride = json.load(open(f"{work}/ride{km}.json"))
     for std, label in (("no-std", "`--no-std`"), ("std", "default (with `y_std`)")):
         run = json.load(open(f"{work}/ride{km}-{std}.run.json"))
@@ -265,11 +268,17 @@ for km in (5, 50):
         us = run["user_s"] / ride["samples"] * 1e6
         hours = us * 1e-6 * 3e10 / 3600
         mb = run["max_rss_kb"] / 1024
+        peaks[(km, std)] = mb
         L.append(f"| {ride['km']:.1f} km | {ride['samples']} | {len(est['stops'])} | {label} | {run['user_s']:.1f} s | {us:.1f} us | {hours:.0f} | {mb:.0f} MB |")
         # The fleet figures of the README and docs/, from here (scripts/tables.py reads them).
         for key, v in ((f"bench_ride{km}_{std}_us", f"{us:.1f} us"), (f"bench_ride{km}_{std}_hours", f"{hours:.0f}"),
                        (f"bench_ride{km}_{std}_mb", f"{mb:.0f} MB")):
             open(f"docs/bench-records/{key}", "w").write(v + "\n")
+for std, label in (("no-std", "`--no-std`"), ("std", "with `y_std`")):
+    r5, r50 = (peaks[(km, std)] / peaks[("0.5", std)] for km in ("5", "50"))
+    L.append("")
+    L.append(f"Peak memory over the 0.5 km ride's, {label}: {r5:.2f}x at 5 km, {r50:.2f}x at 50 km.")
+    open(f"docs/bench-records/bench_ride_peak_ratio_{std}", "w").write(f"{r5:.2f}x at 5 km, {r50:.2f}x at 50 km\n")
 L.append("")
 open("docs/benchmarks.md", "w").write("\n".join(L))
 print("\n".join(L))

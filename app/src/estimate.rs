@@ -435,9 +435,17 @@ pub struct EstimateSummary {
     /// The CSV's `y_hp`: the profile without its waves longer than this,
     /// m ([`OBSERVABLE_CUT`]), nor its parabola.
     pub high_pass_m: f64,
+    /// A ride longer than [`crate::ride::SECTION_ROWS`] samples: its
+    /// sections (each estimated as a pass of its own and joined); absent
+    /// for a pass estimated whole.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sections: Option<Vec<crate::ride::Section>>,
     /// The files written.
     pub outputs: Vec<PathBuf>,
 }
+
+/// What y_std means, in the summary.
+pub const Y_STD_NOTE: &str = "posterior standard deviation of the profile itself: it includes the unobservable level (the prior's 1 cm), so it is far above the error within the 1-30 m band";
 
 /// The estimate on the output grid.
 #[derive(Debug, Clone)]
@@ -732,7 +740,8 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         grid_m: (x[0], x[x.len() - 1], x.len()),
         band_rms_m: band_rms,
         high_pass_m: OBSERVABLE_CUT,
-        y_std_note: "posterior standard deviation of the profile itself: it includes the unobservable level (the prior's 1 cm), so it is far above the error within the 1-30 m band",
+        y_std_note: Y_STD_NOTE,
+        sections: None,
         outputs: Vec::new(),
     };
     Ok(Estimated {

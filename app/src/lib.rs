@@ -8,6 +8,8 @@
 //! - [`estimate`]: the estimate pipeline of a pass, its options
 //!   ([`estimate::EstimateSettings`], the one options type of CLI and
 //!   wheel) and its summary and CSV.
+//! - [`ride`]: a ride of any length, in sections when it is long: the
+//!   memory is that of one section.
 //! - [`vehicle`]: Table 1 overrides from a file or name–value pairs.
 //! - [`simulate`]: a simulated pass from a finer truth and a sensor model.
 //! - [`progress`]: the progress bar of a long pass.
@@ -19,6 +21,7 @@ mod error;
 pub mod estimate;
 pub mod progress;
 pub mod recorded;
+pub mod ride;
 pub mod simulate;
 pub mod table;
 pub mod vehicle;

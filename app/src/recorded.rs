@@ -104,7 +104,7 @@ pub fn parse_pass(text: &str, name: &str, x_start: f64) -> Result<Pass, Error> {
 }
 
 /// The pass in `table` (dropped, with its text, once read).
-fn pass_of(table: Table, x_start: f64) -> Result<Pass, Error> {
+pub(crate) fn pass_of(table: Table, x_start: f64) -> Result<Pass, Error> {
     let (time, acc, rate) = (
         table.need("time")?,
         table.need("acc_s")?,

@@ -67,6 +67,30 @@ impl Table {
         })
     }
 
+    /// The table of a file's header and some of its data rows: `text`
+    /// holds the rows, each given by its line in the file and its byte
+    /// range in `text` (a section of a long file, read as it is needed,
+    /// whose faults name the file's lines).
+    pub fn from_parts(
+        name: &str,
+        header: (usize, &str),
+        text: String,
+        rows: Vec<(usize, std::ops::Range<usize>)>,
+    ) -> Self {
+        let columns = header
+            .1
+            .split(',')
+            .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
+            .collect();
+        Self {
+            name: name.to_string(),
+            header_line: header.0,
+            columns,
+            rows,
+            text,
+        }
+    }
+
     /// The fields of row `range`, trimmed.
     fn fields(&self, range: &std::ops::Range<usize>) -> impl Iterator<Item = &str> {
         self.text[range.clone()].split(',').map(str::trim)

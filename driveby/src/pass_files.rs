@@ -142,3 +142,248 @@ fn figure(e: &Estimated) -> Figure {
         shade: None,
     }
 }
+
+/// Estimates the ride in `path` by `plan` and writes its files like
+/// [`write`]: the profile CSV as its blocks finish (so the memory is that of
+/// a section, whatever the ride's length), the JSON and a figure of the
+/// profile's envelope ([`Envelope`]) at the end; the CSV is renamed into
+/// place with the others, or removed if anything fails.
+pub fn write_ride(
+    dir: &Path,
+    stem: &str,
+    path: &Path,
+    x_start: f64,
+    options: &driveby_app::estimate::EstimateOptions,
+    plan: &driveby_app::ride::Plan,
+) -> Result<driveby_app::estimate::EstimateSummary, Error> {
+    use std::io::Write as _;
+    let csv_name = format!("{stem}.profile.csv");
+    let (tmp, fin) = (dir.join(format!(".{csv_name}.tmp")), dir.join(&csv_name));
+    let io = |err: std::io::Error| Error::Output {
+        path: fin.clone(),
+        message: err.to_string(),
+    };
+    std::fs::create_dir_all(dir).map_err(io)?;
+    let result = (|| {
+        let mut csv = std::io::BufWriter::new(std::fs::File::create(&tmp).map_err(io)?);
+        let mut wrote_header = false;
+        let mut figure = RideFigure::default();
+        let sink_io = |err: std::io::Error| driveby_app::Error::Output {
+            path: fin.clone(),
+            message: err.to_string(),
+        };
+        let mut sink = |b: driveby_app::ride::Block| -> Result<(), driveby_app::Error> {
+            if !wrote_header {
+                let rear = if b.y_2.is_some() { ",y_2" } else { "" };
+                writeln!(csv, "x,y,y_std{rear},y_hp").map_err(sink_io)?;
+                wrote_header = true;
+            }
+            let mut line = String::new();
+            for i in 0..b.x.len() {
+                use std::fmt::Write as _;
+                line.clear();
+                let _ = write!(line, "{},{},", b.x[i], b.y[i]);
+                if let Some(sd) = &b.y_std {
+                    let _ = write!(line, "{}", sd[i]);
+                }
+                if let Some(y2) = &b.y_2 {
+                    let _ = match y2[i] {
+                        Some(v) => write!(line, ",{v}"),
+                        None => write!(line, ","),
+                    };
+                }
+                let _ = writeln!(line, ",{}", b.y_hp[i]);
+                csv.write_all(line.as_bytes()).map_err(sink_io)?;
+            }
+            figure.add(&b);
+            Ok(())
+        };
+        let mut summary =
+            driveby_app::ride::estimate_ride(path, x_start, options, plan, &mut sink)?;
+        csv.flush().map_err(io)?;
+        drop(csv);
+        let json_name = format!("{stem}.json");
+        summary.outputs = [
+            csv_name.clone(),
+            json_name.clone(),
+            format!("{stem}.png"),
+            format!("{stem}.svg"),
+        ]
+        .iter()
+        .map(|f| dir.join(f))
+        .collect();
+        let json = serde_json::to_string_pretty(&summary).map_err(|err| Error::Output {
+            path: dir.join(&json_name),
+            message: err.to_string(),
+        })?;
+        let fig = figure.figure(&summary);
+        write_together(dir, stem, &[(json_name, json + "\n")], &fig)?;
+        std::fs::rename(&tmp, &fin).map_err(io)?;
+        Ok(summary)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
+/// A bucket of an [`Envelope`]: its index, its lowest and highest point.
+type Bucket = (i64, (f64, f64), (f64, f64));
+
+/// The most buckets an [`Envelope`] keeps (two points each).
+const ENVELOPE_BUCKETS: usize = 4000;
+
+/// A series' envelope along x: the lowest and highest point of each of at
+/// most [`ENVELOPE_BUCKETS`] buckets of equal length, the buckets doubled
+/// in length whenever the series outgrows them: a figure of a ride of any
+/// length that shows every peak.
+#[derive(Debug, Clone, Default)]
+struct Envelope {
+    origin: Option<f64>,
+    width: f64,
+    // (bucket, lowest, highest), in order.
+    buckets: Vec<Bucket>,
+}
+
+impl Envelope {
+    fn add(&mut self, x: f64, y: f64) {
+        let origin = *self.origin.get_or_insert(x);
+        if self.width == 0.0 {
+            self.width = 0.05;
+        }
+        let b = ((x - origin) / self.width).floor() as i64;
+        match self.buckets.last_mut() {
+            Some(last) if last.0 == b => {
+                if y < last.1 .1 {
+                    last.1 = (x, y);
+                }
+                if y > last.2 .1 {
+                    last.2 = (x, y);
+                }
+            }
+            _ => self.buckets.push((b, (x, y), (x, y))),
+        }
+        if self.buckets.len() > ENVELOPE_BUCKETS {
+            self.width *= 2.0;
+            let mut merged: Vec<Bucket> = Vec::new();
+            for (b, lo, hi) in self.buckets.drain(..) {
+                let b = b.div_euclid(2);
+                match merged.last_mut() {
+                    Some(m) if m.0 == b => {
+                        if lo.1 < m.1 .1 {
+                            m.1 = lo;
+                        }
+                        if hi.1 > m.2 .1 {
+                            m.2 = hi;
+                        }
+                    }
+                    _ => merged.push((b, lo, hi)),
+                }
+            }
+            self.buckets = merged;
+        }
+    }
+
+    /// The points in order along x, in mm, within [lo, hi] if that leaves two.
+    fn points(&self, lo: f64, hi: f64) -> Vec<(f64, f64)> {
+        let all: Vec<(f64, f64)> = self
+            .buckets
+            .iter()
+            .flat_map(|(_, a, b)| if a.0 <= b.0 { [*a, *b] } else { [*b, *a] })
+            .map(|(x, y)| (x, y * 1e3))
+            .collect();
+        let inner: Vec<(f64, f64)> = all
+            .iter()
+            .copied()
+            .filter(|(x, _)| (lo..=hi).contains(x))
+            .collect();
+        if inner.len() >= 2 {
+            inner
+        } else {
+            all
+        }
+    }
+}
+
+/// The figure of a ride estimated in blocks: the envelopes of its panels'
+/// series.
+#[derive(Debug, Clone, Default)]
+struct RideFigure {
+    raw: Envelope,
+    band: Envelope,
+    rear_raw: Envelope,
+    rear_band: Envelope,
+    rear: bool,
+}
+
+impl RideFigure {
+    fn add(&mut self, b: &driveby_app::ride::Block) {
+        for i in 0..b.x.len() {
+            self.raw.add(b.x[i], b.y_hp[i]);
+            self.band.add(b.x[i], b.band[i]);
+        }
+        if let Some((hp, band)) = &b.rear {
+            for i in 0..b.x.len() {
+                if let (Some(h), Some(v)) = (hp[i], band[i]) {
+                    self.rear = true;
+                    self.rear_raw.add(b.x[i], h);
+                    self.rear_band.add(b.x[i], v);
+                }
+            }
+        }
+    }
+
+    fn figure(&self, s: &driveby_app::estimate::EstimateSummary) -> Figure {
+        let (x0, x1) = (s.grid_m.0, s.grid_m.1);
+        let (lo, hi) = (x0 + 0.5 * BAND.1, x1 - 0.5 * BAND.1);
+        let series = |label: &str, color, width, points| Series {
+            label: label.into(),
+            color,
+            width,
+            points,
+        };
+        let mut raw = vec![series(
+            "front axle",
+            FRONT,
+            2,
+            self.raw.points(f64::MIN, f64::MAX),
+        )];
+        let mut band = vec![series("front axle", FRONT, 2, self.band.points(lo, hi))];
+        if self.rear {
+            raw.push(series(
+                "rear axle",
+                REAR,
+                1,
+                self.rear_raw.points(f64::MIN, f64::MAX),
+            ));
+            band.push(series("rear axle", REAR, 1, self.rear_band.points(lo, hi)));
+        }
+        let name = s
+            .input
+            .file_name()
+            .map(|f| f.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let sections = s.sections.as_ref().map_or(0, Vec::len);
+        Figure {
+            x_label: "position along the line, m".into(),
+            y_label: "profile, mm".into(),
+            panels: vec![
+                Panel {
+                    caption: format!(
+                        "{name}: profile as estimated in {sections} sections, without its waves over {OBSERVABLE_CUT:.0} m (envelope)"
+                    ),
+                    series: raw,
+                },
+                Panel {
+                    caption: format!(
+                        "in the 1-30 m band: RMS {:.2} mm (front axle); {:.0} m at each end left out",
+                        s.band_rms_m[0] * 1e3,
+                        0.5 * BAND.1
+                    ),
+                    series: band,
+                },
+            ],
+            shade: None,
+        }
+    }
+}

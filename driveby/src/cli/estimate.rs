@@ -6,6 +6,7 @@ use clap::Args;
 use driveby::Error;
 use driveby_app::estimate::Source;
 use driveby_app::recorded::read_pass;
+use driveby_app::ride::SECTION_ROWS;
 
 use super::args::{EstimatorArgs, OutputArgs};
 
@@ -23,16 +24,24 @@ pub struct EstimateArgs {
 impl EstimateArgs {
     pub fn run(&self) -> Result<(), Error> {
         let options = self.estimator.options(!self.output.quiet)?;
-        let pass = read_pass(&self.pass, self.estimator.vehicle.x_start)?;
-        let mut e = driveby_app::estimate::estimate(&pass, &self.pass, &options)?;
+        let x_start = self.estimator.vehicle.x_start;
         let stem = self
             .pass
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_else(|| "pass".into());
         let out = &self.output.out;
-        driveby::pass_files::write(out, &stem, &mut e)?;
-        let s = &e.summary;
+        // A long ride in sections, its files written as they finish.
+        let plan = driveby_app::ride::plan(&self.pass, &options, SECTION_ROWS)?;
+        let summary = if plan.kept.is_some() {
+            driveby::pass_files::write_ride(out, &stem, &self.pass, x_start, &options, &plan)?
+        } else {
+            let pass = read_pass(&self.pass, x_start)?;
+            let mut e = driveby_app::estimate::estimate(&pass, &self.pass, &options)?;
+            driveby::pass_files::write(out, &stem, &mut e)?;
+            e.summary
+        };
+        let s = &summary;
         let said = |v: (f64, Source)| match v.1 {
             Source::Given => format!("{:.2e}", v.0),
             Source::EstimatedFromTheData => format!("{:.2e} (estimated from the data)", v.0),

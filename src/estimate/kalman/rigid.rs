@@ -249,7 +249,7 @@ pub fn smooth_rigid_pass_reporting(
     // is truncated where the prior's velocities dominate P, and on a pass
     // with a wrong vehicle (large innovations) that moved the profile by
     // 16 % of the band RMS.
-    let fits = 3 * line.n * nt * std::mem::size_of::<f64>() <= RECORDS;
+    let fits = 3 * line.n * nt * std::mem::size_of::<f64>() <= INVARIANT_RECORDS;
     let fast = (!options.covariance && kalman.start == Start::Rest && fits && line.invariant())
         .then(|| line.forward_invariant(acc_s, pitch_rate, &x0, &p0))
         .flatten()
@@ -431,18 +431,22 @@ impl<'a> IntoIterator for &'a Sparse {
     }
 }
 
-/// The most the records of the backward pass (3n numbers a sample) may
-/// take, bytes. The covariance filter's pass goes in blocks that fit: the
-/// forward pass keeps the filter's state at each block's start (n²
-/// numbers) and nothing per sample, and the backward pass filters each
-/// block but the last again from its state for its records. So the
-/// memory is bounded whatever the pass's length (a block is 77 000
-/// samples at n = 72, the road car's default line), for a second forward
-/// pass over all but the last block; the numbers are the same, bit for
-/// bit. The invariant filter
-/// keeps its records for the whole pass: longer passes take the
+/// The most the records of the covariance filter's backward pass (3n
+/// numbers a sample) may take at once, bytes. Its pass goes in blocks that
+/// fit: the forward pass keeps the filter's state at each block's start
+/// (n² numbers) and nothing per sample, and the backward pass filters each
+/// block but the last again from its state for its records. So the memory
+/// is bounded whatever the pass's length (a block is 4854 samples at
+/// n = 72, the road car's default line), for a second forward pass over
+/// all but the last block; the numbers are the same, bit for bit. 8 MB:
+/// a long ride's section (`driveby_app::ride`) then peaks at about a
+/// 0.5 km pass's 20 MB.
+const RECORDS: usize = 1 << 23;
+
+/// The most the invariant filter's records may take, bytes: it keeps them
+/// for the whole pass (77 000 samples at n = 72); longer passes take the
 /// covariance filter.
-const RECORDS: usize = 1 << 27;
+const INVARIANT_RECORDS: usize = 1 << 27;
 
 /// What the backward pass needs of each sample from `first` on.
 struct Record {
