@@ -99,7 +99,7 @@ pub struct Section {
 }
 
 /// How a ride file is estimated: its rows, and whether it is cut.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Plan {
     /// Data rows.
     pub rows: usize,
@@ -108,6 +108,9 @@ pub struct Plan {
     pub kept: Option<usize>,
     /// Rows of overlap on each side of a boundary.
     pub margin: usize,
+    /// Where the vehicle stood (rows [from, to) that do not move on, a
+    /// second or more): no overlap is put there.
+    pub standing: Vec<(usize, usize)>,
 }
 
 impl Plan {
@@ -118,10 +121,40 @@ impl Plan {
             return vec![((0, self.rows), (0, self.rows))];
         };
         let n = self.rows;
-        (0..n)
-            .step_by(kept)
-            .map(|a| {
-                let b = (a + kept).min(n);
+        // As many sections as `kept` needs, their stretches about equal
+        // (no short last one that smooths its margins for a few samples of
+        // its own); a boundary whose overlap would meet a stop is moved back
+        // to before it: joined where the vehicle stood, the sections could
+        // only be fitted in level, not in grade, and the kink would show in
+        // the band.
+        let count = n.div_ceil(kept).max(1);
+        let step = n.div_ceil(count);
+        let mut bounds = vec![0];
+        loop {
+            let a = bounds[bounds.len() - 1];
+            if a + step >= n || n - (a + step) < step / 4 {
+                break;
+            }
+            let mut b = a + step;
+            let hit = |b: usize| {
+                self.standing
+                    .iter()
+                    .find(|&&(s, e)| s < b + self.margin && e + self.margin > b)
+                    .copied()
+            };
+            if let Some((s, _)) = hit(b) {
+                let before = s.saturating_sub(self.margin + 1);
+                if before > a + step / 4 && hit(before).is_none() {
+                    b = before;
+                }
+            }
+            bounds.push(b);
+        }
+        bounds.push(n);
+        bounds
+            .windows(2)
+            .map(|w| {
+                let (a, b) = (w[0], w[1]);
                 let s = a.saturating_sub(self.margin);
                 let e = (b + self.margin).min(n);
                 ((a, b), (s, e))
@@ -137,21 +170,52 @@ pub fn plan(path: &Path, o: &EstimateOptions, section_rows: usize) -> Result<Pla
     let mut rows = 0usize;
     let mut first_times = Vec::new();
     let mut time_col = None;
+    // The place column (position wins over speed, as the reader has it),
+    // and the run of rows that have not moved on.
+    let mut place: Option<(usize, bool)> = None;
+    let (mut last_x, mut still_from) = (f64::NAN, None::<usize>);
+    let mut standing = Vec::new();
     for line in lines.by_ref() {
         let (_, text) = line?;
         match time_col {
             None => {
                 time_col = Some(header_index(&text, "time"));
+                place = header_index(&text, "position")
+                    .map(|c| (c, true))
+                    .or_else(|| header_index(&text, "speed").map(|c| (c, false)));
             }
             Some(c) => {
-                rows += 1;
                 if first_times.len() < 1000 {
                     if let Some(t) = c.and_then(|c| field(&text, c)?.parse::<f64>().ok()) {
                         first_times.push(t);
                     }
                 }
+                // A blank (between GPS fixes) or a fault counts as moving:
+                // the reader judges faults, this only places boundaries.
+                let value = place.and_then(|(c, _)| field(&text, c)?.parse::<f64>().ok());
+                let still = match (place, value) {
+                    (Some((_, true)), Some(x)) => {
+                        let s = x <= last_x;
+                        last_x = x;
+                        s
+                    }
+                    (Some((_, false)), Some(v)) => v < crate::recorded::STOP_SPEED,
+                    _ => false,
+                };
+                match (still, still_from) {
+                    (true, None) => still_from = Some(rows),
+                    (false, Some(s)) => {
+                        standing.push((s, rows));
+                        still_from = None;
+                    }
+                    _ => {}
+                }
+                rows += 1;
             }
         }
+    }
+    if let Some(s) = still_from {
+        standing.push((s, rows));
     }
     let direct = matches!(o.method, Method::Direct | Method::Damped);
     let dt = match first_times.as_slice() {
@@ -166,10 +230,15 @@ pub fn plan(path: &Path, o: &EstimateOptions, section_rows: usize) -> Result<Pla
         section_rows / 8
     };
     let kept = section_rows.saturating_sub(2 * margin).max(1);
+    // Runs of a second or more (a car between two samples of a position
+    // that did not change is not standing).
+    let second = if dt > 0.0 { (1.0 / dt) as usize } else { 1000 };
+    standing.retain(|&(s, e)| e - s >= second);
     Ok(Plan {
         rows,
         kept: (rows > section_rows && !direct).then_some(kept),
         margin,
+        standing,
     })
 }
 
@@ -535,6 +604,46 @@ pub fn estimate_ride(
         outputs: Vec::new(),
     };
     Ok(summary)
+}
+
+/// The ride in `path` in memory, whole or cut as [`plan`] decides with
+/// [`SECTION_ROWS`], and its `y_hp`: what the wheel returns and a survey
+/// fuses. A file of one pass gives [`estimate`]'s numbers exactly; a cut
+/// one holds its profile (the grid's few numbers a point), not its samples
+/// and the smoother's records.
+pub fn estimate_in_memory(
+    path: &Path,
+    x_start: f64,
+    o: &EstimateOptions,
+) -> Result<(Estimated, Vec<f64>), Error> {
+    let plan = plan(path, o, SECTION_ROWS)?;
+    if plan.kept.is_none() {
+        let pass = read_pass(path, x_start)?;
+        let e = estimate(&pass, path, o)?;
+        let y_hp = crate::estimate::observable_part(&e);
+        return Ok((e, y_hp));
+    }
+    let mut all = Block::default();
+    let summary = estimate_ride(path, x_start, o, &plan, &mut |b| {
+        all.x.extend(&b.x);
+        all.y.extend(&b.y);
+        all.y_hp.extend(&b.y_hp);
+        if let Some(sd) = b.y_std {
+            all.y_std.get_or_insert_with(Vec::new).extend(sd);
+        }
+        if let Some(y2) = b.y_2 {
+            all.y_2.get_or_insert_with(Vec::new).extend(y2);
+        }
+        Ok(())
+    })?;
+    let e = Estimated {
+        x: all.x,
+        y: all.y,
+        y_std: all.y_std,
+        y_2: all.y_2,
+        summary,
+    };
+    Ok((e, all.y_hp))
 }
 
 /// The whole ride read once, section by section: its extent, timing,

@@ -161,9 +161,11 @@ fn a_ride_in_sections_gives_the_profile_of_the_whole_ride() {
         ),
     );
     assert_eq!(w_cut.len(), w_whole.len());
-    // Measured: the worst window 1.43 % whole and in sections; the band
-    // 1.22 % off the truth's either way, y_hp 3.46 % against 3.47 %; the
-    // noise 6.3e-4 apart; the biases 7e-6 and 9e-8 off the truth.
+    // Measured: the worst window 1.43 % whole, 1.44 % in sections; the
+    // band 1.22 % off the truth's either way, y_hp 3.46 % against 3.47 %;
+    // the noise 6.3e-4 apart; the biases 5e-6 and 3.9e-7 off the truth
+    // (the whole ride's 3e-6 and 9.5e-8: a section without a stop cannot
+    // tell its biases from a vertical curve, and weighs as much).
     assert!(
         worst(&w_cut) < 1.2 * worst(&w_whole) && worst(&w_cut) < 2.9,
         "{w_cut:?}"
@@ -174,7 +176,7 @@ fn a_ride_in_sections_gives_the_profile_of_the_whole_ride() {
     );
     assert!(noise.abs() < 2e-3, "{noise}");
     assert!(
-        (bias.0 .0 - 0.05).abs() < 2e-5 && (bias.0 .1 - 5e-4).abs() < 2e-7,
+        (bias.0 .0 - 0.05).abs() < 1e-5 && (bias.0 .1 - 5e-4).abs() < 8e-7,
         "{bias:?}"
     );
     let _ = std::fs::remove_dir_all(&dir);

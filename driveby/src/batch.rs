@@ -13,7 +13,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::pass_files::write_files;
+use crate::pass_files::{write_files, write_ride};
 use crate::Error;
 use driveby_app::estimate::{estimate, EstimateOptions};
 use driveby_app::recorded::read_pass;
@@ -81,12 +81,18 @@ fn pass_files(dir: &Path) -> Result<Vec<PathBuf>, Error> {
 
 /// Estimates one pass into `out`; its sample count.
 fn one(file: &Path, out: &Path, o: &BatchOptions) -> Result<usize, Error> {
-    let pass = read_pass(file, o.x_start)?;
-    let mut e = estimate(&pass, file, &o.estimate)?;
     let stem = file
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "pass".into());
+    // A long pass in sections, written as they finish (see `estimate`).
+    let plan = driveby_app::ride::plan(file, &o.estimate, driveby_app::ride::SECTION_ROWS)?;
+    if plan.kept.is_some() {
+        let s = write_ride(out, &stem, file, o.x_start, &o.estimate, &plan, o.figures)?;
+        return Ok(s.samples);
+    }
+    let pass = read_pass(file, o.x_start)?;
+    let mut e = estimate(&pass, file, &o.estimate)?;
     write_files(out, &stem, &mut e, o.figures)?;
     Ok(pass.t.len())
 }

@@ -144,10 +144,10 @@ fn figure(e: &Estimated) -> Figure {
 }
 
 /// Estimates the ride in `path` by `plan` and writes its files like
-/// [`write`]: the profile CSV as its blocks finish (so the memory is that of
-/// a section, whatever the ride's length), the JSON and a figure of the
-/// profile's envelope ([`Envelope`]) at the end; the CSV is renamed into
-/// place with the others, or removed if anything fails.
+/// [`write_files`]: the profile CSV as its blocks finish (so the memory is
+/// that of a section, whatever the ride's length), the JSON and a figure of
+/// the profile's envelope ([`Envelope`]) at the end; the CSV is renamed
+/// into place with the others, or removed if anything fails.
 pub fn write_ride(
     dir: &Path,
     stem: &str,
@@ -155,6 +155,7 @@ pub fn write_ride(
     x_start: f64,
     options: &driveby_app::estimate::EstimateOptions,
     plan: &driveby_app::ride::Plan,
+    with_figure: bool,
 ) -> Result<driveby_app::estimate::EstimateSummary, Error> {
     use std::io::Write as _;
     let csv_name = format!("{stem}.profile.csv");
@@ -203,21 +204,21 @@ pub fn write_ride(
         csv.flush().map_err(io)?;
         drop(csv);
         let json_name = format!("{stem}.json");
-        summary.outputs = [
-            csv_name.clone(),
-            json_name.clone(),
-            format!("{stem}.png"),
-            format!("{stem}.svg"),
-        ]
-        .iter()
-        .map(|f| dir.join(f))
-        .collect();
+        let mut names = vec![csv_name.clone(), json_name.clone()];
+        if with_figure {
+            names.extend([format!("{stem}.png"), format!("{stem}.svg")]);
+        }
+        summary.outputs = names.iter().map(|f| dir.join(f)).collect();
         let json = serde_json::to_string_pretty(&summary).map_err(|err| Error::Output {
             path: dir.join(&json_name),
             message: err.to_string(),
         })?;
-        let fig = figure.figure(&summary);
-        write_together(dir, stem, &[(json_name, json + "\n")], &fig)?;
+        let texts = [(json_name, json + "\n")];
+        if with_figure {
+            write_together(dir, stem, &texts, &figure.figure(&summary))?;
+        } else {
+            write_texts_together(dir, &texts)?;
+        }
         std::fs::rename(&tmp, &fin).map_err(io)?;
         Ok(summary)
     })();

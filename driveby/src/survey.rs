@@ -17,8 +17,8 @@ use crate::condition::{condition, read_profile, ConditionOptions, ConditionRepor
 use crate::output::write_together;
 use crate::plot::{Figure, Panel, Series};
 use crate::Error;
-use driveby_app::estimate::{estimate, EstimateOptions};
-use driveby_app::recorded::read_pass;
+use driveby_app::estimate::EstimateOptions;
+use driveby_app::ride::estimate_in_memory;
 use driveby_app::table::Table;
 
 /// The survey's options.
@@ -131,13 +131,30 @@ type Loaded = (GridProfile, bool);
 
 /// Reads (and for a recorded pass, estimates) one input.
 fn load(path: &Path, o: &SurveyOptions) -> Result<Loaded, Error> {
-    if Table::read(path)?.find("acc_s").is_some() {
-        let pass = read_pass(path, o.x_start)?;
-        let e = estimate(&pass, path, &o.estimate)?;
+    if is_recorded_pass(path)? {
+        // A long pass in sections, as `driveby estimate` reads it: the
+        // survey holds its profile, not its samples.
+        let (e, _) = estimate_in_memory(path, o.x_start, &o.estimate)?;
         Ok((grid_profile(path, &e.x, e.y, e.y_std)?, true))
     } else {
         Ok((read_profile_with_std(path)?, false))
     }
+}
+
+/// Whether the file's header names an `acc_s` column (a recorded pass,
+/// not a profile): the header alone is read.
+fn is_recorded_pass(path: &Path) -> Result<bool, Error> {
+    use std::io::BufRead as _;
+    let file =
+        std::fs::File::open(path).map_err(|e| Error::Input(format!("{}: {e}", path.display())))?;
+    let header = std::io::BufReader::new(file)
+        .lines()
+        .map_while(Result::ok)
+        .find(|l| !l.trim().is_empty())
+        .unwrap_or_default();
+    Ok(header
+        .split(',')
+        .any(|c| c.trim().trim_matches('"').eq_ignore_ascii_case("acc_s")))
 }
 
 fn stem(path: &Path) -> String {

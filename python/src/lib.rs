@@ -12,7 +12,8 @@ use driveby_app::estimate::{
     estimate as estimate_pass, observable_part, EntryStart, EstimateOptions, EstimateSettings,
     Estimated, Method, Surface,
 };
-use driveby_app::recorded::{read_pass, Pass, Placement};
+use driveby_app::recorded::{Pass, Placement};
+use driveby_app::ride::estimate_in_memory;
 use driveby_app::simulate::{simulate_pass as simulate, Simulated};
 use driveby_app::vehicle::{apply_overrides, load_overrides};
 use driveby_core::assess::condition::{rail_condition, road_condition};
@@ -103,10 +104,14 @@ fn estimate_options(
 }
 
 /// An estimate as the dict `estimate` returns.
-fn estimate_dict<'py>(py: Python<'py>, e: Estimated) -> PyResult<Bound<'py, PyDict>> {
+fn estimate_dict<'py>(
+    py: Python<'py>,
+    e: Estimated,
+    y_hp: Vec<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
     let out = PyDict::new(py);
     let n = e.x.len();
-    out.set_item("y_hp", array(py, observable_part(&e)))?;
+    out.set_item("y_hp", array(py, y_hp))?;
     let y_std = e.y_std.unwrap_or_else(|| vec![f64::NAN; n]);
     let y_2: Vec<f64> = match &e.y_2 {
         Some(y2) => y2.iter().map(|v| v.unwrap_or(f64::NAN)).collect(),
@@ -200,7 +205,8 @@ fn estimate<'py>(
             estimate_pass(&pass, Path::new(&name), &options).map_err(|e| e.to_string())
         })
         .map_err(error)?;
-    estimate_dict(py, e)
+    let y_hp = observable_part(&e);
+    estimate_dict(py, e, y_hp)
 }
 
 /// `driveby estimate PATH` without the files: the pass CSV read by the
@@ -242,13 +248,11 @@ fn estimate_file<'py>(
         with_std,
         per_wheel,
     )?;
-    let e = py
-        .allow_threads(|| {
-            let pass = read_pass(&path, x_start)?;
-            estimate_pass(&pass, &path, &options)
-        })
+    // A long file in sections, as the CLI reads it (the same numbers).
+    let (e, y_hp) = py
+        .allow_threads(|| estimate_in_memory(&path, x_start, &options))
         .map_err(error)?;
-    estimate_dict(py, e)
+    estimate_dict(py, e, y_hp)
 }
 
 /// The condition report of a profile, as `driveby condition` gives it.

@@ -34,7 +34,7 @@ impl EstimateArgs {
         // A long ride in sections, its files written as they finish.
         let plan = driveby_app::ride::plan(&self.pass, &options, SECTION_ROWS)?;
         let summary = if plan.kept.is_some() {
-            driveby::pass_files::write_ride(out, &stem, &self.pass, x_start, &options, &plan)?
+            driveby::pass_files::write_ride(out, &stem, &self.pass, x_start, &options, &plan, true)?
         } else {
             let pass = read_pass(&self.pass, x_start)?;
             let mut e = driveby_app::estimate::estimate(&pass, &self.pass, &options)?;
