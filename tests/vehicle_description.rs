@@ -512,3 +512,143 @@ fn a_vehicle_file_reads_back_the_description_it_was_written_from() {
         .to_string();
     assert!(e.contains("stifness"), "{e}");
 }
+
+/// The round-off bound of a direct inverse over `steps` samples of a
+/// surface of size `scale`: 2²⁰ ε a step (the a0 M terms, 10⁶–10¹⁰ N/m,
+/// cancel to the contact's force each step), carried on undamped by γ = ½.
+fn round_off(scale: f64, steps: usize) -> f64 {
+    (1u64 << 20) as f64 * f64::EPSILON * scale * steps as f64
+}
+
+/// The coach's description with only the sensors named.
+fn coach_with(sensors: &[&str]) -> Description {
+    let mut d = Description::coach();
+    d.sensors.retain(|s| sensors.contains(&s.name()));
+    d
+}
+
+/// The coach's four wheelsets, m ahead of the body's centre.
+const COACH_WHEELS: [f64; 4] = [10.78, 8.22, -8.22, -10.78];
+
+#[test]
+fn the_described_inverse_of_the_half_car_is_the_papers() {
+    use driveby_core::estimate::described::DescribedInverse;
+    use driveby_core::estimate::inverse::estimate_profile;
+    use driveby_core::vehicle::description::Vehicle;
+    let p = HalfCarParams::ROAD;
+    let road = surface(200.0);
+    let (dt, v, x0) = (1e-3, 20.0, p.wheelbase() + 1.0);
+    let y = |x: f64| {
+        [
+            road.elevation(x).unwrap(),
+            road.elevation(x - p.wheelbase()).unwrap(),
+        ]
+    };
+    let mut car = Vehicle::new(Description::half_car(&p), 0.5).unwrap();
+    car.rest_on(&y(x0)).unwrap();
+    let n = (200.0 / v / dt) as usize;
+    let (mut t, mut acc, mut rate, mut truth) = (vec![0.0], vec![0.0], vec![0.0], vec![y(x0)]);
+    for k in 1..=n {
+        let yk = y(x0 + v * dt * k as f64);
+        let read = car.read(car.clone().step(dt, &yk).unwrap());
+        car.step(dt, &yk).unwrap();
+        t.push(k as f64 * dt);
+        acc.push(read[0]);
+        rate.push(read[1]);
+        truth.push(yk);
+    }
+    let papers = estimate_profile(p, 0.5, &t, &acc, &rate, (truth[0][0], truth[0][1])).unwrap();
+    let mut ours = DescribedInverse::new(Description::half_car(&p), 0.5, &truth[0], dt).unwrap();
+    let (mut apart, mut off, mut theirs_off, mut scale) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for k in 1..=n {
+        let yk = ours.step(dt, &[acc[k], rate[k]]).unwrap();
+        for w in 0..2 {
+            let theirs = if w == 0 { papers[k].0 } else { papers[k].1 };
+            apart = apart.max((yk[w] - theirs).abs());
+            off = off.max((yk[w] - truth[k][w]).abs());
+            theirs_off = theirs_off.max((theirs - truth[k][w]).abs());
+            scale = scale.max(truth[k][w].abs());
+        }
+    }
+    eprintln!("the paper's inverse on the same readings: {theirs_off:.1e} m from the truth");
+    eprintln!(
+        "described inverse of the half-car over 200 m: {apart:.1e} m from the paper's eqs 9-23, {off:.1e} m from the truth (profile up to {scale:.1e} m), condition {:.1e}",
+        ours.condition()
+    );
+    // Both solve the same step (the paper's eliminations; least squares on
+    // the stacked equations), exactly but for round-off, which γ = ½'s
+    // undamped recursion carries on: measured 9.4e-9 m from the truth over
+    // 10 000 samples, within the round-off bound. The paper's inverse is
+    // 6.6e-8 m off on these readings (5.7e-8 m from ours): they are the
+    // description's forward model's, which differs from the half-car's
+    // own by 2e-13 m/s², and its recursion carries that on too (on its own
+    // model's readings 2.5e-9 m over 100 m, docs/benchmarks.md).
+    assert!(off <= round_off(scale, n), "{off:e}");
+    assert!(off <= theirs_off, "{off:e} {theirs_off:e}");
+}
+
+#[test]
+fn the_described_inverse_gives_each_wheelset_of_the_coach_from_bogie_sensors() {
+    use driveby_core::estimate::described::{DescribedInverse, DescribedInverseError};
+    use driveby_core::vehicle::description::Vehicle;
+    let rail = surface(500.0);
+    let (dt, v, x0) = (1e-3, 30.0, 12.0);
+    let y = |x: f64| COACH_WHEELS.map(|o| rail.elevation(x + o).unwrap());
+    let body = ["acc_s", "pitch_rate"];
+    let bogies = [
+        "acc_s",
+        "pitch_rate",
+        "acc_bogie_1",
+        "acc_bogie_2",
+        "pitch_rate_bogie_1",
+        "pitch_rate_bogie_2",
+    ];
+    let axles = [
+        "acc_s",
+        "pitch_rate",
+        "acc_bogie_1",
+        "acc_bogie_2",
+        "pitch_rate_bogie_1",
+        "pitch_rate_bogie_2",
+        "acc_axle_1",
+        "acc_axle_2",
+        "acc_axle_3",
+        "acc_axle_4",
+    ];
+    // The body's two sensors cannot give four wheels sample by sample.
+    match DescribedInverse::new(coach_with(&body), 0.5, &y(x0), dt) {
+        Err(e @ DescribedInverseError::Undetermined { .. }) => {
+            let text = e.to_string();
+            assert!(
+                text.contains("acc_s, pitch_rate") && text.contains("4 wheels"),
+                "{text}"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+    let n = (500.0 / v / dt) as usize;
+    for set in [&bogies[..], &axles[..]] {
+        let mut coach = Vehicle::new(coach_with(set), 0.5).unwrap();
+        coach.rest_on(&y(x0)).unwrap();
+        let mut inverse = DescribedInverse::new(coach_with(set), 0.5, &y(x0), dt).unwrap();
+        let (mut off, mut scale) = (0.0f64, 0.0f64);
+        for k in 1..=n {
+            let yk = y(x0 + v * dt * k as f64);
+            let read = coach.read(coach.clone().step(dt, &yk).unwrap());
+            coach.step(dt, &yk).unwrap();
+            let found = inverse.step(dt, &read).unwrap();
+            for w in 0..4 {
+                off = off.max((found[w] - yk[w]).abs());
+                scale = scale.max(yk[w].abs());
+            }
+        }
+        eprintln!(
+            "coach, sensors {set:?}: the surface under each wheelset over 500 m within {off:.1e} m (up to {scale:.1e} m), condition {:.1e}",
+            inverse.condition()
+        );
+        // The forward model's own readings: round-off carried on, as on the
+        // half-car (measured 3.5e-11 m with bogie sensors, 2.3e-9 m with
+        // axle boxes: their accelerations integrated twice).
+        assert!(off <= round_off(scale, n), "{set:?}: {off:e}");
+    }
+}
