@@ -603,18 +603,11 @@ fn the_described_inverse_gives_each_wheelset_of_the_coach_from_bogie_sensors() {
         "pitch_rate_bogie_1",
         "pitch_rate_bogie_2",
     ];
-    let axles = [
-        "acc_s",
-        "pitch_rate",
-        "acc_bogie_1",
-        "acc_bogie_2",
-        "pitch_rate_bogie_1",
-        "pitch_rate_bogie_2",
-        "acc_axle_1",
-        "acc_axle_2",
-        "acc_axle_3",
-        "acc_axle_4",
-    ];
+    let axles: Vec<&str> = bogies
+        .iter()
+        .copied()
+        .chain(["acc_axle_1", "acc_axle_2", "acc_axle_3", "acc_axle_4"])
+        .collect();
     // The body's two sensors cannot give four wheels sample by sample.
     match DescribedInverse::new(coach_with(&body), 0.5, &y(x0), dt) {
         Err(e @ DescribedInverseError::Undetermined { .. }) => {

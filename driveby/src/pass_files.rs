@@ -44,6 +44,21 @@ pub fn write_files(
     Ok(())
 }
 
+/// The points with x in [lo, hi], or all of them if that leaves fewer
+/// than two (a pass shorter than the band's ends).
+fn within(points: Vec<(f64, f64)>, lo: f64, hi: f64) -> Vec<(f64, f64)> {
+    let kept: Vec<(f64, f64)> = points
+        .iter()
+        .copied()
+        .filter(|(x, _)| (lo..=hi).contains(x))
+        .collect();
+    if kept.len() >= 2 {
+        kept
+    } else {
+        points
+    }
+}
+
 const FRONT: RGBColor = RGBColor(220, 50, 40);
 const REAR: RGBColor = RGBColor(40, 110, 200);
 
@@ -66,18 +81,7 @@ fn figure(e: &Estimated) -> Figure {
         e.x.first().copied().unwrap_or(0.0) + 0.5 * BAND.1,
         e.x.last().copied().unwrap_or(0.0) - 0.5 * BAND.1,
     );
-    let inner = |points: Vec<(f64, f64)>| -> Vec<(f64, f64)> {
-        let kept: Vec<(f64, f64)> = points
-            .iter()
-            .copied()
-            .filter(|(x, _)| (x_lo..=x_hi).contains(x))
-            .collect();
-        if kept.len() >= 2 {
-            kept
-        } else {
-            points
-        }
-    };
+    let inner = |points: Vec<(f64, f64)>| within(points, x_lo, x_hi);
     let mut raw = vec![Series {
         label: "front axle".into(),
         color: FRONT,
@@ -293,16 +297,7 @@ impl Envelope {
             .flat_map(|(_, a, b)| if a.0 <= b.0 { [*a, *b] } else { [*b, *a] })
             .map(|(x, y)| (x, y * 1e3))
             .collect();
-        let inner: Vec<(f64, f64)> = all
-            .iter()
-            .copied()
-            .filter(|(x, _)| (lo..=hi).contains(x))
-            .collect();
-        if inner.len() >= 2 {
-            inner
-        } else {
-            all
-        }
+        within(all, lo, hi)
     }
 }
 
