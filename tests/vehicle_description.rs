@@ -645,3 +645,72 @@ fn the_described_inverse_gives_each_wheelset_of_the_coach_from_bogie_sensors() {
         assert!(off <= round_off(scale, n), "{set:?}: {off:e}");
     }
 }
+
+#[test]
+fn the_described_inverse_of_the_coach_from_a_finer_truth() {
+    use driveby_core::estimate::described::DescribedInverse;
+    use driveby_core::signal::band::{band_pass, remove_polynomial, rms, BAND};
+    use driveby_core::vehicle::description::Vehicle;
+    // The truth stepped at 0.1 ms, the sensors read every 1 ms: what the
+    // inverse gets wrong is then its own discretisation, not round-off.
+    let rail = surface(1000.0);
+    let (dt, sub, v, x0) = (1e-3, 10, 30.0, 12.0);
+    let y = |x: f64| COACH_WHEELS.map(|o| rail.elevation(x + o).unwrap());
+    let bogies = [
+        "acc_s",
+        "pitch_rate",
+        "acc_bogie_1",
+        "acc_bogie_2",
+        "pitch_rate_bogie_1",
+        "pitch_rate_bogie_2",
+    ];
+    let axles: Vec<&str> = bogies
+        .iter()
+        .copied()
+        .chain(["acc_axle_1", "acc_axle_2", "acc_axle_3", "acc_axle_4"])
+        .collect();
+    let n = (1000.0 / v / dt) as usize;
+    let mut worst_of = Vec::new();
+    for set in [&bogies[..], &axles[..]] {
+        let mut truth = Vehicle::new(coach_with(set), 0.5).unwrap();
+        truth.rest_on(&y(x0)).unwrap();
+        let mut inverse = DescribedInverse::new(coach_with(set), 0.5, &y(x0), dt).unwrap();
+        let (mut err, mut true_y) = (vec![Vec::new(); 4], vec![Vec::new(); 4]);
+        for k in 1..=n {
+            for j in 1..=sub {
+                let x = x0 + v * dt * ((k - 1) as f64 + j as f64 / sub as f64);
+                truth.step(dt / sub as f64, &y(x)).unwrap();
+            }
+            let read = truth.read(truth.state());
+            let found = inverse.step(dt, &read).unwrap();
+            let yk = y(x0 + v * dt * k as f64);
+            for w in 0..4 {
+                err[w].push(found[w] - yk[w]);
+                true_y[w].push(yk[w]);
+            }
+        }
+        // The band error of each wheelset, in time at 30 m/s (a sample is
+        // 3 cm of line), a cubic removed from the error first.
+        let dx = v * dt;
+        let band: Vec<f64> = (0..4)
+            .map(|w| {
+                let e = band_pass(&remove_polynomial(&err[w], 3), dx, BAND.0, BAND.1).unwrap();
+                let t = band_pass(&true_y[w], dx, BAND.0, BAND.1).unwrap();
+                100.0 * rms(&e) / rms(&t)
+            })
+            .collect();
+        let worst = band.iter().copied().fold(0.0, f64::max);
+        eprintln!(
+            "coach from a truth stepped 10x finer, sensors {set:?}: band error per wheelset {band:.3?} %"
+        );
+        worst_of.push(worst);
+    }
+    // Measured over 1 km: with axle boxes 4.7 / 4.5 / 1.3 / 1.3 % (leading
+    // wheelset first); with the bogies' sensors alone 90 / 89 / 11 / 11 %:
+    // their step is ill-conditioned (3.7e3, against 9 with axle boxes) and
+    // γ = ½ carries the discretisation's error on undamped, so the direct
+    // method wants axle boxes (the smoothers are for the rest). Why the
+    // leading bogie's wheelsets fare 3–8x worse than the trailing one's is
+    // not yet known.
+    assert!(worst_of[1] < 9.5, "{worst_of:?}");
+}
