@@ -10,10 +10,12 @@
 //! positions carried from section to section, each section's profile
 //! moved by the level and grade (the two things no accelerometer sees)
 //! that fit the one before it over the middle of their overlap, and a
-//! linear cross-fade there. The high-passed profile (`y_hp`) and the band
-//! are computed in blocks of the joined profile, with [`FILTER_CONTEXT`] of
-//! it on each side. Each section's smoother finds its own sensor biases;
-//! the ride's are their inverse-variance mean.
+//! linear cross-fade there; no boundary's overlap where the vehicle stood
+//! (fitted there, the grade would be lost). The high-passed profile
+//! (`y_hp`) and the band are computed in blocks of the joined profile, with
+//! [`FILTER_CONTEXT`] of it on each side. Each section's smoother finds its
+//! own sensor biases; the ride's are their inverse-variance mean (with
+//! y_std; without, their mean weighted by each section's stretch).
 //!
 //! The direct methods are not cut (a restart from rest is a transient
 //! they never lose): a ride through them is one pass, whatever its length.
@@ -32,9 +34,9 @@ use crate::table::Table;
 use crate::Error;
 
 /// The most samples estimated at once: a ride longer than this is cut into
-/// sections of at most this many (margins included). 2¹⁵ samples (33 s at
-/// 1 kHz) keep the peak of a ride of any length at that of a 0.6 km pass
-/// at 20 m/s (`scripts/bench.sh`).
+/// sections of at most this many (margins included). 28 672 samples (29 s
+/// at 1 kHz) keep the peak of a ride of any length within 1.2x of a 0.6 km
+/// pass's at 20 m/s (`scripts/bench.sh`: 21 / 23 / 25 MB at 0.6 / 5 / 50 km).
 pub const SECTION_ROWS: usize = 7 << 12;
 
 /// The overlap of neighbouring sections on each side of their boundary, s:
@@ -426,8 +428,8 @@ fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
 }
 
 /// The median of |values| from a histogram of their logarithms, to
-/// [`Median::RESOLUTION`] relative: a second difference per sample of a
-/// day's ride in 48 000 counts.
+/// half of [`Median::RESOLUTION`] relative: a second difference per sample
+/// of a day's ride in 24 000 counts.
 struct Median {
     counts: Vec<u32>,
     zeros: u64,
