@@ -113,6 +113,9 @@ pub struct Plan {
     /// Where the vehicle stood (rows [from, to) that do not move on, a
     /// second or more): no overlap is put there.
     pub standing: Vec<(usize, usize)>,
+    /// The rows whose position (or speed) has a value, when some have none
+    /// (a GPS's fixes between the inertial samples).
+    pub fixes: Option<usize>,
 }
 
 impl Plan {
@@ -177,6 +180,7 @@ pub fn plan(path: &Path, o: &EstimateOptions, section_rows: usize) -> Result<Pla
     let mut place: Option<(usize, bool)> = None;
     let (mut last_x, mut still_from) = (f64::NAN, None::<usize>);
     let mut standing = Vec::new();
+    let (mut known, mut blank) = (0usize, false);
     for line in lines.by_ref() {
         let (_, text) = line?;
         match time_col {
@@ -194,7 +198,10 @@ pub fn plan(path: &Path, o: &EstimateOptions, section_rows: usize) -> Result<Pla
                 }
                 // A blank (between GPS fixes) or a fault counts as moving:
                 // the reader judges faults, this only places boundaries.
-                let value = place.and_then(|(c, _)| field(&text, c)?.parse::<f64>().ok());
+                let cell = place.and_then(|(c, _)| field(&text, c));
+                blank |= cell.is_some_and(str::is_empty);
+                known += usize::from(cell.is_some_and(|f| !f.is_empty()));
+                let value = cell.and_then(|f| f.parse::<f64>().ok());
                 let still = match (place, value) {
                     (Some((_, true)), Some(x)) => {
                         let s = x <= last_x;
@@ -241,6 +248,7 @@ pub fn plan(path: &Path, o: &EstimateOptions, section_rows: usize) -> Result<Pla
         kept: (rows > section_rows && !direct).then_some(kept),
         margin,
         standing,
+        fixes: blank.then_some(known),
     })
 }
 
@@ -706,16 +714,12 @@ fn first_reading(
                 .filter(|g| read.stretch.1.is_none_or(|t| g.t_s < t))
                 .cloned(),
         );
-        if let Some(f) = p.timing.fixes {
-            // The section's fixes, in proportion to its own stretch.
-            let share = r.len() as f64 / p.t.len() as f64;
-            *timing.fixes.get_or_insert(0) += (f as f64 * share).round() as usize;
-        }
         for s in p.stops() {
             merge_stop(&mut ride.stops, s);
         }
     }
     ride.dt = steps / ride.samples.max(1) as f64;
+    ride.timing.fixes = plan.fixes;
     Ok(ride)
 }
 

@@ -124,3 +124,39 @@ fn a_fault_in_a_later_section_names_the_files_line_and_writes_nothing() {
     );
     assert!(!out.exists() || std::fs::read_dir(&out).unwrap().next().is_none());
 }
+
+#[test]
+fn a_long_loggers_ride_with_gps_fixes_counts_each_fix_once() {
+    // The speed on every 100th row only (a 10 Hz GPS beside 1 kHz
+    // sensors) and the time stamps jittered by up to 5 % of the period:
+    // four sections, each resampled and filled on its own.
+    let dir = fresh_dir("long_ride", "gps");
+    let ride = write_ride(&dir, "ride.csv", true);
+    let text = std::fs::read_to_string(&ride).unwrap();
+    let mut out = String::new();
+    for (i, line) in text.lines().enumerate() {
+        if i == 0 {
+            out += line;
+            out += "\n";
+            continue;
+        }
+        let k = i - 1;
+        let f: Vec<&str> = line.split(',').collect();
+        let t: f64 = f[0].parse::<f64>().unwrap() + 5e-5 * ((k % 3) as f64 - 1.0);
+        let speed = if k % 100 == 0 { f[3] } else { "" };
+        let _ = writeln!(out, "{t:.5},{},{},{speed}", f[1], f[2]);
+    }
+    std::fs::write(&ride, out).unwrap();
+    let report = dir.join("out");
+    let o = driveby_quiet(&["estimate".as_ref(), ride.as_os_str()], &report);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s = json(&report.join("ride.json"));
+    assert_eq!(s["sections"].as_array().map(Vec::len), Some(4));
+    assert_eq!(s["timing"]["fixes"].as_u64(), Some(701), "{}", s["timing"]);
+    assert_eq!(s["timing"]["resampled"].as_bool(), Some(true));
+    let x = &s["x_front_m"];
+    let travel = x[1].as_f64().unwrap() - x[0].as_f64().unwrap();
+    // 20 m/s for the span of the jittered stamps (70 s less 0.05 ms at
+    // most at either end), the speed carried between fixes and sections.
+    assert!((travel - 1400.0).abs() < 3e-3, "{travel}");
+}
