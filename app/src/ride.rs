@@ -582,6 +582,14 @@ pub fn estimate_ride(
         bar.set(index);
     }
     bar.finish();
+    if out.is_empty() {
+        return Err(Error::Input(format!(
+            "{}: the vehicle covers {:.3} m over the ride's {} samples: too little for a profile",
+            path.display(),
+            ride.x.1 - ride.x.0,
+            ride.samples
+        )));
+    }
     filter.finish(sink)?;
     let (band_rms, grid_m) = filter.totals();
     let prior = (o.bias.acc_std, o.bias.pitch_rate_std);

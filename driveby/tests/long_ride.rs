@@ -160,3 +160,21 @@ fn a_long_loggers_ride_with_gps_fixes_counts_each_fix_once() {
     // most at either end), the speed carried between fixes and sections.
     assert!((travel - 1400.0).abs() < 3e-3, "{travel}");
 }
+
+#[test]
+fn a_long_ride_that_never_moves_is_one_line_and_writes_nothing() {
+    let dir = fresh_dir("long_ride", "standing");
+    let mut s = String::from("time,acc_s,pitch_rate,position\n");
+    for k in 0..40_000 {
+        let _ = writeln!(s, "{:.3},0.001,0.00001,5", k as f64 * 1e-3);
+    }
+    let ride = dir.join("standing.csv");
+    std::fs::write(&ride, s).unwrap();
+    let out = dir.join("out");
+    let o = driveby_quiet(&["estimate".as_ref(), ride.as_os_str()], &out);
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("too little for a profile"), "{err}");
+    assert!(!out.exists() || std::fs::read_dir(&out).unwrap().next().is_none());
+}
