@@ -527,6 +527,25 @@ fn coach_with(sensors: &[&str]) -> Description {
     d
 }
 
+/// The coach's body and bogie sensors (set b of issue 40).
+const COACH_BOGIES: [&str; 6] = [
+    "acc_s",
+    "pitch_rate",
+    "acc_bogie_1",
+    "acc_bogie_2",
+    "pitch_rate_bogie_1",
+    "pitch_rate_bogie_2",
+];
+
+/// [`COACH_BOGIES`] and the four axle boxes' accelerometers (set c).
+fn coach_axles() -> Vec<&'static str> {
+    COACH_BOGIES
+        .iter()
+        .copied()
+        .chain(["acc_axle_1", "acc_axle_2", "acc_axle_3", "acc_axle_4"])
+        .collect()
+}
+
 /// The coach's four wheelsets, m ahead of the body's centre.
 const COACH_WHEELS: [f64; 4] = [10.78, 8.22, -8.22, -10.78];
 
@@ -595,19 +614,7 @@ fn the_described_inverse_gives_each_wheelset_of_the_coach_from_bogie_sensors() {
     let (dt, v, x0) = (1e-3, 30.0, 12.0);
     let y = |x: f64| COACH_WHEELS.map(|o| rail.elevation(x + o).unwrap());
     let body = ["acc_s", "pitch_rate"];
-    let bogies = [
-        "acc_s",
-        "pitch_rate",
-        "acc_bogie_1",
-        "acc_bogie_2",
-        "pitch_rate_bogie_1",
-        "pitch_rate_bogie_2",
-    ];
-    let axles: Vec<&str> = bogies
-        .iter()
-        .copied()
-        .chain(["acc_axle_1", "acc_axle_2", "acc_axle_3", "acc_axle_4"])
-        .collect();
+    let (bogies, axles) = (COACH_BOGIES, coach_axles());
     // The body's two sensors cannot give four wheels sample by sample.
     match DescribedInverse::new(coach_with(&body), 0.5, &y(x0), dt) {
         Err(e @ DescribedInverseError::Undetermined { .. }) => {
@@ -656,19 +663,7 @@ fn the_described_inverse_of_the_coach_from_a_finer_truth() {
     let rail = surface(1000.0);
     let (dt, sub, v, x0) = (1e-3, 10, 30.0, 12.0);
     let y = |x: f64| COACH_WHEELS.map(|o| rail.elevation(x + o).unwrap());
-    let bogies = [
-        "acc_s",
-        "pitch_rate",
-        "acc_bogie_1",
-        "acc_bogie_2",
-        "pitch_rate_bogie_1",
-        "pitch_rate_bogie_2",
-    ];
-    let axles: Vec<&str> = bogies
-        .iter()
-        .copied()
-        .chain(["acc_axle_1", "acc_axle_2", "acc_axle_3", "acc_axle_4"])
-        .collect();
+    let (bogies, axles) = (COACH_BOGIES, coach_axles());
     let n = (1000.0 / v / dt) as usize;
     let mut worst_of = Vec::new();
     for set in [&bogies[..], &axles[..]] {

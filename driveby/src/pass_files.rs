@@ -44,6 +44,13 @@ pub fn write_files(
     Ok(())
 }
 
+/// A path's file name, for a figure's caption.
+fn file_name(path: &Path) -> String {
+    path.file_name()
+        .map(|f| f.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}
+
 /// The points with x in [lo, hi], or all of them if that leaves fewer
 /// than two (a pass shorter than the band's ends).
 fn within(points: Vec<(f64, f64)>, lo: f64, hi: f64) -> Vec<(f64, f64)> {
@@ -118,26 +125,32 @@ fn figure(e: &Estimated) -> Figure {
         .ok()
         .and_then(|v| v.as_str().map(String::from))
         .unwrap_or_default();
-    let name = e
-        .summary
-        .input
-        .file_name()
-        .map(|f| f.to_string_lossy().into_owned())
-        .unwrap_or_default();
+    let name = file_name(&e.summary.input);
+    profile_figure(
+        format!(
+            "{name}: profile as estimated ({method}), without its waves over {OBSERVABLE_CUT:.0} m and its vertical curve (not observable)"
+        ),
+        raw,
+        e.summary.band_rms_m[0],
+        band,
+    )
+}
+
+/// An estimate's figure: the observable profile above, the band below with
+/// its RMS (m) in the caption.
+fn profile_figure(caption: String, raw: Vec<Series>, band_rms: f64, band: Vec<Series>) -> Figure {
     Figure {
         x_label: "position along the line, m".into(),
         y_label: "profile, mm".into(),
         panels: vec![
             Panel {
-                caption: format!(
-                    "{name}: profile as estimated ({method}), without its waves over {OBSERVABLE_CUT:.0} m and its vertical curve (not observable)"
-                ),
+                caption,
                 series: raw,
             },
             Panel {
                 caption: format!(
                     "in the 1-30 m band: RMS {:.2} mm (front axle); {:.0} m at each end left out (the filter rings there)",
-                    e.summary.band_rms_m[0] * 1e3,
+                    band_rms * 1e3,
                     0.5 * BAND.1
                 ),
                 series: band,
@@ -354,32 +367,15 @@ impl RideFigure {
             ));
             band.push(series("rear axle", REAR, 1, self.rear_band.points(lo, hi)));
         }
-        let name = s
-            .input
-            .file_name()
-            .map(|f| f.to_string_lossy().into_owned())
-            .unwrap_or_default();
+        let name = file_name(&s.input);
         let sections = s.sections.as_ref().map_or(0, Vec::len);
-        Figure {
-            x_label: "position along the line, m".into(),
-            y_label: "profile, mm".into(),
-            panels: vec![
-                Panel {
-                    caption: format!(
-                        "{name}: profile as estimated in {sections} sections, without its waves over {OBSERVABLE_CUT:.0} m (envelope)"
-                    ),
-                    series: raw,
-                },
-                Panel {
-                    caption: format!(
-                        "in the 1-30 m band: RMS {:.2} mm (front axle); {:.0} m at each end left out",
-                        s.band_rms_m[0] * 1e3,
-                        0.5 * BAND.1
-                    ),
-                    series: band,
-                },
-            ],
-            shade: None,
-        }
+        profile_figure(
+            format!(
+                "{name}: profile as estimated in {sections} sections, without its waves over {OBSERVABLE_CUT:.0} m (envelope)"
+            ),
+            raw,
+            s.band_rms_m[0],
+            band,
+        )
     }
 }
