@@ -266,11 +266,9 @@ fn open(path: &Path) -> Result<impl Iterator<Item = Result<(usize, String), Erro
         .filter(|l| !matches!(l, Ok((_, t)) if t.trim().is_empty())))
 }
 
-/// The index of column `c` in a header row.
+/// The index of column `c` (lower case) in a header row.
 fn header_index(header: &str, c: &str) -> Option<usize> {
-    header
-        .split(',')
-        .position(|h| h.trim().trim_matches('"').eq_ignore_ascii_case(c))
+    crate::table::columns_of(header).iter().position(|h| h == c)
 }
 
 /// Field `c` of a row, trimmed.
@@ -283,6 +281,7 @@ struct Sections<'a, I> {
     lines: I,
     name: String,
     header: (usize, String),
+    time_col: Option<usize>,
     x_start: f64,
     // The rows read for the section to come (the overlap with the one
     // before, then what is read for it), one after the other in `text`:
@@ -325,6 +324,7 @@ impl<'a, I: Iterator<Item = Result<(usize, String), Error>>> Sections<'a, I> {
         Ok(Self {
             lines,
             name,
+            time_col: header_index(&header.1, "time"),
             header,
             x_start,
             text: String::new(),
@@ -338,7 +338,7 @@ impl<'a, I: Iterator<Item = Result<(usize, String), Error>>> Sections<'a, I> {
 
     /// The file's time at global row `r` (a row read and not dropped).
     fn time_at(&self, r: usize) -> Option<f64> {
-        let c = header_index(&self.header.1, "time")?;
+        let c = self.time_col?;
         let first = self.rows.first()?.0;
         let (_, _, range) = self.rows.get(r.checked_sub(first)?)?;
         field(&self.text[range.clone()], c)?.parse().ok()

@@ -6,6 +6,14 @@ use std::path::Path;
 
 use crate::Error;
 
+/// The column names of a header row: trimmed, unquoted and in lower case.
+pub fn columns_of(header: &str) -> Vec<String> {
+    header
+        .split(',')
+        .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
+        .collect()
+}
+
 /// A CSV file's header and rows, with the file's line numbers. The text
 /// is kept as it is and each row is where it lies in it (a field is split
 /// out when read): a string per field cost 270 bytes a row, 0.8 GB on an
@@ -47,10 +55,7 @@ impl Table {
         let (header_line, header) = lines.next().ok_or_else(|| {
             Error::Input(format!("{name}: the file is empty (expected a header row)"))
         })?;
-        let columns = header
-            .split(',')
-            .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
-            .collect();
+        let columns = columns_of(header);
         // Each row's place in the text, from the slice's address.
         let rows = lines
             .map(|(line, l)| {
@@ -77,11 +82,7 @@ impl Table {
         text: String,
         rows: Vec<(usize, std::ops::Range<usize>)>,
     ) -> Self {
-        let columns = header
-            .1
-            .split(',')
-            .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
-            .collect();
+        let columns = columns_of(header.1);
         Self {
             name: name.to_string(),
             header_line: header.0,

@@ -19,7 +19,7 @@ use crate::plot::{Figure, Panel, Series};
 use crate::Error;
 use driveby_app::estimate::EstimateOptions;
 use driveby_app::ride::estimate_in_memory;
-use driveby_app::table::Table;
+use driveby_app::table::{columns_of, Table};
 
 /// The survey's options.
 #[derive(Debug, Clone, Copy)]
@@ -152,9 +152,7 @@ fn is_recorded_pass(path: &Path) -> Result<bool, Error> {
         .map_while(Result::ok)
         .find(|l| !l.trim().is_empty())
         .unwrap_or_default();
-    Ok(header
-        .split(',')
-        .any(|c| c.trim().trim_matches('"').eq_ignore_ascii_case("acc_s")))
+    Ok(columns_of(&header).iter().any(|c| c == "acc_s"))
 }
 
 fn stem(path: &Path) -> String {
