@@ -45,6 +45,7 @@ use crate::numerics::newmark::{Newmark, NewmarkError};
 use crate::vehicle::halfcar::{HalfCar, HalfCarError, HalfCarParams, VehicleState};
 
 mod bias;
+pub mod described;
 mod filter;
 mod lag;
 mod model;
