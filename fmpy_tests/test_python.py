@@ -173,7 +173,7 @@ def test_bad_input_raises_the_clis_message(simulated, tmp_path):
     assert isinstance(err.value, ValueError)
     cases = [
         (dict(speed=None), "neither speed nor position"),
-        (dict(vehicle="boat"), 'vehicle must be "road" or "track"'),
+        (dict(vehicle="boat"), 'vehicle must be "road", "track" or "coach"'),
         (dict(method="guess"), 'method must be "kalman"'),
         (dict(vehicle_params={"m_s": -1.0}), "vehicle_params: "),
         (dict(vehicle_params={"wings": 2.0}), "unknown vehicle parameter wings"),

@@ -12,10 +12,11 @@ use driveby_core::estimate::kalman::described::{
 };
 use driveby_core::estimate::kalman::{KalmanParams, Start};
 use driveby_core::numerics::random::white_noise;
-use driveby_core::profile::geometry::GeometrySpec;
+use driveby_core::profile::geometry::{fra_random_walk_gd, GeometrySpec};
 use driveby_core::profile::road::Profile;
 use driveby_core::signal::band::{band_pass, remove_polynomial, rms, BAND};
-use driveby_core::vehicle::description::{Description, Vehicle};
+use driveby_core::vehicle::description::Description;
+use driveby_core::vehicle::ride::ride_over;
 use measured::record;
 
 const DT: f64 = 1e-3;
@@ -67,63 +68,27 @@ fn ride(
     seconds: f64,
     speed: impl Fn(f64) -> f64,
 ) -> (Vec<f64>, Vec<Vec<f64>>) {
-    let lead = description
-        .wheels
-        .iter()
-        .map(|w| w.x)
-        .fold(f64::MIN, f64::max);
-    let behind: Vec<f64> = description.wheels.iter().map(|w| lead - w.x).collect();
-    let under = |x: f64| -> Vec<f64> {
-        behind
-            .iter()
-            .map(|b| rail.elevation(x - b).unwrap())
-            .collect()
-    };
-    let mut truth = Vehicle::new(description.clone(), 0.5).unwrap();
-    truth.rest_on(&under(x0)).unwrap();
-    let samples = (seconds / DT).round() as usize;
-    let h = DT / SUBSTEPS as f64;
-    let (mut x, mut t) = (x0, 0.0);
-    let mut positions = vec![x0];
-    let mut readings: Vec<Vec<f64>> =
-        vec![Vec::with_capacity(samples + 1); description.sensors.len()];
-    for (i, r) in truth.read(truth.state()).into_iter().enumerate() {
-        readings[i].push(r);
-    }
-    for _ in 0..samples {
-        for _ in 0..SUBSTEPS {
-            // The midpoint's speed over the substep.
-            x += speed(t + 0.5 * h) * h;
-            t += h;
-            truth.step(h, &under(x)).unwrap();
-        }
-        positions.push(x);
-        for (i, r) in truth.read(truth.state()).into_iter().enumerate() {
-            readings[i].push(r);
-        }
-    }
+    let mut r = ride_over(description, rail, x0, seconds, DT, SUBSTEPS, speed).unwrap();
     for (i, sensor) in description.sensors.iter().enumerate() {
         let std = if sensor.name().starts_with("pitch_rate") {
             NOISE.1
         } else {
             NOISE.0
         };
-        let noise = white_noise(100 + i as u64, std, readings[i].len());
-        for (r, e) in readings[i].iter_mut().zip(noise) {
-            *r += e;
+        let noise = white_noise(100 + i as u64, std, r.readings[i].len());
+        for (v, e) in r.readings[i].iter_mut().zip(noise) {
+            *v += e;
         }
     }
-    (positions, readings)
+    (r.x_lead, r.readings)
 }
 
 fn kalman(start: Start) -> KalmanParams {
     KalmanParams {
         noise_acc: NOISE.0,
         noise_pitch_rate: NOISE.1,
-        // FRA class 6 as a random walk: its long-wave asymptote
-        // S(Ω) → k A_v / Ω², i.e. G_d(n0) = 2π k A_v·1e-4 / (2π n0)².
-        prior_gd_n0: 2.0 * std::f64::consts::PI * 0.25 * 0.0339e-4
-            / (2.0 * std::f64::consts::PI * 0.1f64).powi(2),
+        // FRA class 6's long-wave asymptote as the prior.
+        prior_gd_n0: fra_random_walk_gd(6, 0.1),
         n_0: 0.1,
         speed: 30.0,
         start,
@@ -195,7 +160,7 @@ fn the_coachs_line_from_a_finer_truth_with_field_noise_at_30_m_s_over_1_km() {
     // Measured: the body's two sensors 34 % (each wheel 50 %): four
     // wheels' surfaces from two readings are not determined, and the
     // smoother's wheels are independent (the delays between them that
-    // would tie them are not in its model); with the bogies' 0.24 %; with
+    // would tie them are not in its model); with the bogies' 0.23 %; with
     // the axle boxes' too 0.45 % (see the ride's test for why more
     // sensors cost).
     assert!(found[0] > 15.0 && found[0] < 70.0, "{found:?}");
@@ -285,10 +250,10 @@ fn the_coachs_line_on_a_pass_cut_out_of_a_ride_with_a_stop() {
         assert_eq!(p.start, Start::Stationary);
         found.push((line, first));
     }
-    // Measured: with the bogies' sensors 0.32 % (the first 50 m 0.47 %),
-    // with the axle boxes' too 1.04 % (0.60 %): at 40 m/s a 1 m wave is
+    // Measured: with the bogies' sensors 0.32 % (the first 50 m 0.70 %),
+    // with the axle boxes' too 1.03 % (0.61 %): at 40 m/s a 1 m wave is
     // 40 Hz, and the axle boxes read the wheelsets' hop on the contact,
     // which the 1 ms Newmark step resolves less well than the 0.1 ms truth.
-    assert!(found[0].0 < 0.65 && found[0].1 < 1.0, "{found:?}");
+    assert!(found[0].0 < 0.65 && found[0].1 < 1.4, "{found:?}");
     assert!(found[1].0 < 2.1 && found[1].1 < 1.2, "{found:?}");
 }

@@ -13,6 +13,7 @@ use driveby_core::estimate::kalman::{
     bias_uncertainty, smooth_profile_pass, smooth_rigid_pass_reporting, BiasPrior, BiasUncertainty,
     KalmanParams, RigidFilter, RigidOptions, Start, RIGID_NOISE_FLOOR,
 };
+use driveby_core::profile::geometry::fra_random_walk_gd;
 use driveby_core::signal::band::{band_pass, observable, rms, BAND, OBSERVABLE_CUT};
 use driveby_core::HalfCarParams;
 use serde::{Deserialize, Serialize};
@@ -59,6 +60,15 @@ pub const TRACK_PRIOR: f64 = 3e-7;
 /// on 5/8 draws either way, but one false zone and a geometry D1 error of
 /// 3.3 % at 3e-7 against none and 2.0 % at 8e-6).
 pub const PER_WHEEL_PRIOR: f64 = 8e-6;
+/// The coach's profile prior, m³: FRA class 6's long-wave asymptote as a
+/// random walk ([`fra_random_walk_gd`], 1.35e-5). Each wheel's surface is
+/// its own walk in the coach's smoother, and, as the per-wheel half-car's,
+/// wants a broad prior: on the class 6 ride cut out with a stop
+/// (`tests/coach.rs`) the bogies' set gave 0.32 % at it, 0.36 % at 1e-6
+/// and 0.63 % at the half-car's 3e-7.
+pub fn coach_prior() -> f64 {
+    fra_random_walk_gd(6, 0.1)
+}
 /// The simulated cases' track prior, m³: the paper's flat rail, whose
 /// loaded profile is only the static deflection, the sleeper ripple and
 /// any soft zone.
@@ -75,6 +85,10 @@ pub enum Surface {
     /// deflection), one under both axles unless each wheel's own is asked
     /// for (--per-wheel).
     Track,
+    /// A railway track under the Manchester Benchmark bogie coach (or the
+    /// vehicle file given): the loaded profile from whichever of its
+    /// sensors the pass has ([`crate::described`]).
+    Coach,
 }
 
 impl Surface {
@@ -82,7 +96,9 @@ impl Surface {
     pub fn preset(self) -> HalfCarParams {
         match self {
             Surface::Road => HalfCarParams::ROAD,
-            Surface::Track => HalfCarParams::TRACK,
+            // The coach is its description, not Table 1: the half-car's
+            // track column stands in where a half-car is asked for.
+            Surface::Track | Surface::Coach => HalfCarParams::TRACK,
         }
     }
 
@@ -92,6 +108,7 @@ impl Surface {
             (Surface::Road, _) => ROAD_PRIOR,
             (Surface::Track, false) => TRACK_PRIOR,
             (Surface::Track, true) => PER_WHEEL_PRIOR,
+            (Surface::Coach, _) => coach_prior(),
         }
     }
 
@@ -333,7 +350,11 @@ impl std::str::FromStr for Surface {
         named(
             "vehicle",
             s,
-            &[("road", Surface::Road), ("track", Surface::Track)],
+            &[
+                ("road", Surface::Road),
+                ("track", Surface::Track),
+                ("coach", Surface::Coach),
+            ],
         )
     }
 }
@@ -440,6 +461,10 @@ pub struct EstimateSummary {
     /// for a pass estimated whole.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sections: Option<Vec<crate::ride::Section>>,
+    /// A described vehicle's pass (`--vehicle coach`): the vehicle, the
+    /// sensors it used and their noise; absent for the half-car.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vehicle: Option<crate::described::DescribedVehicle>,
     /// The files written.
     pub outputs: Vec<PathBuf>,
 }
@@ -481,7 +506,7 @@ pub fn noise_from_data(signal: &[f64]) -> f64 {
 /// beyond the grid's own tolerance ([`grid`] may place its end points up
 /// to 1e-9 of a step outside: positions integrated from a speed column
 /// land a round-off short of the grid point).
-fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Option<f64> {
+pub(crate) fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Option<f64> {
     let n = xs.len();
     if n == 0 {
         return None;
@@ -498,14 +523,14 @@ fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Option<f64> {
 }
 
 /// The grid of spacing `dx` inside [a, b].
-fn grid(a: f64, b: f64, dx: f64) -> Vec<f64> {
+pub(crate) fn grid(a: f64, b: f64, dx: f64) -> Vec<f64> {
     let first = (a / dx - 1e-9).ceil() as i64;
     let last = (b / dx + 1e-9).floor() as i64;
     (first..=last).map(|i| i as f64 * dx).collect()
 }
 
-/// Estimates the profile of `pass` (read from `input`).
-pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estimated, Error> {
+/// The output grid's rule: > 0 and at most half the band's shortest wave.
+pub(crate) fn check_grid(o: &EstimateOptions) -> Result<(), Error> {
     if !(o.grid.is_finite() && o.grid > 0.0 && 2.0 * o.grid <= BAND.0) {
         return Err(Error::Setting {
             name: "grid",
@@ -516,34 +541,46 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
             ),
         });
     }
-    if o.per_wheel && o.surface == Surface::Road {
+    Ok(())
+}
+
+/// A sensor's noise: the one given (`name` in the settings: finite and
+/// > 0), or [`noise_from_data`] on `signal`, at least `floor`.
+pub(crate) fn noise_level(
+    given: Option<f64>,
+    name: &'static str,
+    signal: &[f64],
+    floor: f64,
+) -> Result<(f64, Source), Error> {
+    match given {
+        Some(x) if !(x.is_finite() && x > 0.0) => Err(Error::Setting {
+            name,
+            message: format!("must be finite and > 0, got {x}"),
+        }),
+        Some(x) => Ok((x, Source::Given)),
+        None => Ok((
+            noise_from_data(signal).max(floor),
+            Source::EstimatedFromTheData,
+        )),
+    }
+}
+
+/// Estimates the profile of `pass` (read from `input`).
+pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estimated, Error> {
+    check_grid(o)?;
+    if o.surface == Surface::Coach {
         return Err(Error::Setting {
-            name: "per_wheel",
-            message: "is for a track: a road's axles ride one profile".into(),
+            name: "vehicle",
+            message: "coach: a coach's pass is estimated from its file, which names its sensors' columns (crate::described), not from a half-car's two".into(),
         });
     }
-    let given = |v: Option<f64>, name: &'static str| -> Result<Option<f64>, Error> {
-        match v {
-            Some(x) if !(x.is_finite() && x > 0.0) => Err(Error::Setting {
-                name,
-                message: format!("must be finite and > 0, got {x}"),
-            }),
-            _ => Ok(v),
-        }
-    };
-    let noise = |v: Option<f64>,
-                 name: &'static str,
-                 signal: &[f64],
-                 floor: f64|
-     -> Result<(f64, Source), Error> {
-        Ok(match given(v, name)? {
-            Some(x) => (x, Source::Given),
-            None => (
-                noise_from_data(signal).max(floor),
-                Source::EstimatedFromTheData,
-            ),
-        })
-    };
+    if o.per_wheel && o.surface != Surface::Track {
+        return Err(Error::Setting {
+            name: "per_wheel",
+            message: "is for a track under the half-car: a road's axles ride one profile, and a coach's wheels are each its own already".into(),
+        });
+    }
+    let noise = noise_level;
     let noise_acc = noise(o.noise_acc, "noise_acc", &pass.acc_s, RIGID_NOISE_FLOOR.0)?;
     let noise_rate = noise(
         o.noise_pitch_rate,
@@ -742,6 +779,7 @@ pub fn estimate(pass: &Pass, input: &Path, o: &EstimateOptions) -> Result<Estima
         high_pass_m: OBSERVABLE_CUT,
         y_std_note: Y_STD_NOTE,
         sections: None,
+        vehicle: None,
         outputs: Vec::new(),
     };
     Ok(Estimated {
@@ -810,7 +848,10 @@ mod tests {
         assert_eq!(both.options(HalfCarParams::ROAD, false).start, Start::Rest);
         assert_eq!("track".parse::<Surface>().unwrap(), Surface::Track);
         let e = "bus".parse::<Surface>().unwrap_err().to_string();
-        assert_eq!(e, r#"vehicle must be "road" or "track", got "bus""#);
+        assert_eq!(
+            e,
+            r#"vehicle must be "road", "track" or "coach", got "bus""#
+        );
         let e = "x".parse::<EntryStart>().unwrap_err().to_string();
         assert!(e.contains(r#""stationary" or "detect""#), "{e}");
         // The serde form: a table of the same names, unknown ones refused.

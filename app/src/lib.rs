@@ -17,6 +17,7 @@
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
+pub mod described;
 mod error;
 pub mod estimate;
 pub mod progress;

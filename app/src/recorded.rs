@@ -105,11 +105,21 @@ pub fn parse_pass(text: &str, name: &str, x_start: f64) -> Result<Pass, Error> {
 
 /// The pass in `table` (dropped, with its text, once read).
 pub(crate) fn pass_of(table: Table, x_start: f64) -> Result<Pass, Error> {
-    let (time, acc, rate) = (
-        table.need("time")?,
-        table.need("acc_s")?,
-        table.need("pitch_rate")?,
-    );
+    Ok(Pass::of(recorded_of(
+        &table,
+        x_start,
+        &["acc_s", "pitch_rate"],
+    )?))
+}
+
+/// The time and placement columns of `table` and its sensor columns
+/// `sensors` (each of them there: see [`Table::need`]).
+pub fn recorded_of(table: &Table, x_start: f64, sensors: &[&str]) -> Result<Recorded, Error> {
+    let time = table.need("time")?;
+    let mut wanted = vec![(time, "time")];
+    for &name in sensors {
+        wanted.push((table.need(name)?, name));
+    }
     let (speed, position) = (table.find("speed"), table.find("position"));
     if speed.is_none() && position.is_none() {
         return Err(table.header_error(
@@ -118,12 +128,10 @@ pub(crate) fn pass_of(table: Table, x_start: f64) -> Result<Pass, Error> {
     }
     // A position column is the measurement of where the car was; a speed
     // column only its derivative: position wins when both are there.
-    let wanted = [(time, "time"), (acc, "acc_s"), (rate, "pitch_rate")];
-    let columns = table.numbers(&wanted)?;
+    let mut columns = table.numbers(&wanted)?.into_iter();
+    let t = columns.next().unwrap_or_default();
+    let named = sensors.iter().map(|s| s.to_string()).zip(columns).collect();
     let lines = table.lines();
-    let mut columns = columns.into_iter();
-    let mut next = || columns.next().unwrap_or_default();
-    let (t, acc_s, pitch_rate) = (next(), next(), next());
     // Blank cells in the position or speed column are samples between a
     // GPS's fixes.
     let third = match position {
@@ -135,7 +143,7 @@ pub(crate) fn pass_of(table: Table, x_start: f64) -> Result<Pass, Error> {
     } else {
         Placement::Speed(third, x_start)
     };
-    Pass::from_columns(t, acc_s, pitch_rate, placement).map_err(|e| match e.sample {
+    Recorded::from_columns(t, named, placement).map_err(|e| match e.sample {
         Some(i) => table.error(lines[i], e.message),
         None => table.file_error(e.message),
     })
@@ -173,6 +181,61 @@ impl Pass {
         pitch_rate: Vec<f64>,
         placement: Placement,
     ) -> Result<Pass, SampleError> {
+        Ok(Pass::of(Recorded::from_columns(
+            t,
+            vec![("acc_s".into(), acc_s), ("pitch_rate".into(), pitch_rate)],
+            placement,
+        )?))
+    }
+
+    /// The half-car's pass of a recorded pass with `acc_s` and
+    /// `pitch_rate`, in that order.
+    fn of(r: Recorded) -> Pass {
+        let mut sensors = r.sensors.into_iter().map(|(_, v)| v);
+        let mut next = || sensors.next().unwrap_or_default();
+        let (acc_s, pitch_rate) = (next(), next());
+        Pass {
+            t: r.t,
+            dt: r.dt,
+            x_front: r.x_front,
+            speed: r.speed,
+            acc_s,
+            pitch_rate,
+            position_from_speed: r.position_from_speed,
+            timing: r.timing,
+        }
+    }
+}
+
+/// A recorded pass of any vehicle: its time, placement and the sensors'
+/// columns by name, checked and put on a uniform grid as [`Pass`]'s are
+/// (the half-car's pass is one of these with `acc_s` and `pitch_rate`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Recorded {
+    /// Sample times, s.
+    pub t: Vec<f64>,
+    /// The sample period, s.
+    pub dt: f64,
+    /// The leading wheel's position, m.
+    pub x_front: Vec<f64>,
+    /// Speed, m/s.
+    pub speed: Vec<f64>,
+    /// Each sensor's column: its name and readings.
+    pub sensors: Vec<(String, Vec<f64>)>,
+    /// Whether the positions were integrated from the speed column.
+    pub position_from_speed: bool,
+    /// What was done to put a logger's samples on a uniform grid.
+    pub timing: Timing,
+}
+
+impl Recorded {
+    /// Checks the columns of a pass and makes it (see
+    /// [`Pass::from_columns`], the same rules for every sensor's column).
+    pub fn from_columns(
+        t: Vec<f64>,
+        sensors: Vec<(String, Vec<f64>)>,
+        placement: Placement,
+    ) -> Result<Recorded, SampleError> {
         let whole = |message: String| SampleError {
             sample: None,
             message,
@@ -186,11 +249,11 @@ impl Pass {
             Placement::Speed(v, _) => (v, "speed"),
         };
         let n = t.len();
-        for (name, column) in [
-            ("acc_s", &acc_s),
-            ("pitch_rate", &pitch_rate),
-            (third_name, third),
-        ] {
+        let named = sensors
+            .iter()
+            .map(|(name, c)| (name.as_str(), c))
+            .chain([(third_name, third)]);
+        for (name, column) in named {
             if column.len() != n {
                 return Err(whole(format!(
                     "column `{name}` has {} samples, column `time` {n}",
@@ -198,7 +261,10 @@ impl Pass {
                 )));
             }
         }
-        for (name, column) in [("time", &t), ("acc_s", &acc_s), ("pitch_rate", &pitch_rate)] {
+        let finite = [("time", &t)]
+            .into_iter()
+            .chain(sensors.iter().map(|(name, c)| (name.as_str(), c)));
+        for (name, column) in finite {
             if let Some(i) = column.iter().position(|v| !v.is_finite()) {
                 return Err(at(
                     i,
@@ -333,18 +399,29 @@ impl Pass {
             g.travel_m = x_front[g.row] - x_front[g.row - 1];
         }
         // A logger's samples onto t₀ + k·dt; uniform ones as they are.
-        let (t, [x_front, speed, acc_s, pitch_rate]) = if uniform {
-            (t, [x_front, speed, acc_s, pitch_rate])
+        let (t, x_front, speed, sensors) = if uniform {
+            (t, x_front, speed, sensors)
         } else {
             timing.resampled = true;
-            resampled(&t, dt, [&x_front, &speed, &acc_s, &pitch_rate])
+            let columns: Vec<&[f64]> = [&x_front[..], &speed[..]]
+                .into_iter()
+                .chain(sensors.iter().map(|(_, c)| &c[..]))
+                .collect();
+            let (grid, mut out) = resampled(&t, dt, &columns);
+            let named: Vec<(String, Vec<f64>)> = sensors
+                .into_iter()
+                .zip(out.drain(2..))
+                .map(|((name, _), c)| (name, c))
+                .collect();
+            let speed = out.pop().unwrap_or_default();
+            let x_front = out.pop().unwrap_or_default();
+            (grid, x_front, speed, named)
         };
-        Ok(Pass {
+        Ok(Recorded {
             dt,
             x_front,
             speed,
-            acc_s,
-            pitch_rate,
+            sensors,
             position_from_speed,
             timing,
             t,
@@ -354,18 +431,18 @@ impl Pass {
 
 /// The grid t₀ + k·dt over `t`, and the columns at times `t` on it by
 /// linear interpolation in time.
-fn resampled(t: &[f64], dt: f64, columns: [&[f64]; 4]) -> (Vec<f64>, [Vec<f64>; 4]) {
+fn resampled(t: &[f64], dt: f64, columns: &[&[f64]]) -> (Vec<f64>, Vec<Vec<f64>>) {
     let n = t.len();
     let count = ((t[n - 1] - t[0]) / dt + 1e-9).floor() as usize + 1;
     let grid: Vec<f64> = (0..count).map(|k| t[0] + k as f64 * dt).collect();
     let mut j = 0;
-    let mut out: [Vec<f64>; 4] = std::array::from_fn(|_| Vec::with_capacity(count));
+    let mut out: Vec<Vec<f64>> = vec![Vec::with_capacity(count); columns.len()];
     for &tk in &grid {
         while j + 2 < n && t[j + 1] < tk {
             j += 1;
         }
         let s = ((tk - t[j]) / (t[j + 1] - t[j])).clamp(0.0, 1.0);
-        for (o, c) in out.iter_mut().zip(columns) {
+        for (o, c) in out.iter_mut().zip(columns.iter()) {
             o.push(c[j] + s * (c[j + 1] - c[j]));
         }
     }
@@ -494,29 +571,35 @@ impl Pass {
     /// The stops: runs of samples slower than [`STOP_SPEED`] lasting at
     /// least [`STOP_SECONDS`].
     pub fn stops(&self) -> Vec<Stop> {
-        let mut stops = Vec::new();
-        let n = self.t.len();
-        let mut k = 0;
-        while k < n {
-            if self.speed[k] >= STOP_SPEED {
-                k += 1;
-                continue;
-            }
-            let start = k;
-            while k < n && self.speed[k] < STOP_SPEED {
-                k += 1;
-            }
-            let duration = self.t[k - 1] - self.t[start];
-            if duration >= STOP_SECONDS {
-                stops.push(Stop {
-                    t_s: self.t[start],
-                    duration_s: duration,
-                    x_m: self.x_front[start],
-                });
-            }
-        }
-        stops
+        stops_of(&self.t, &self.speed, &self.x_front)
     }
+}
+
+/// The stops of samples at times `t` with speeds `speed` and positions
+/// `x`: runs slower than [`STOP_SPEED`] lasting at least [`STOP_SECONDS`].
+pub fn stops_of(t: &[f64], speed: &[f64], x: &[f64]) -> Vec<Stop> {
+    let mut stops = Vec::new();
+    let n = t.len();
+    let mut k = 0;
+    while k < n {
+        if speed[k] >= STOP_SPEED {
+            k += 1;
+            continue;
+        }
+        let start = k;
+        while k < n && speed[k] < STOP_SPEED {
+            k += 1;
+        }
+        let duration = t[k - 1] - t[start];
+        if duration >= STOP_SECONDS {
+            stops.push(Stop {
+                t_s: t[start],
+                duration_s: duration,
+                x_m: x[start],
+            });
+        }
+    }
+    stops
 }
 
 /// Fills the blank (NaN) speeds linearly between the known ones, and with

@@ -27,7 +27,11 @@ use driveby_core::estimate::kalman::{BiasFound, BiasUncertainty, Start};
 use driveby_core::signal::band::{band_pass, observable, remove_polynomial, BAND, OBSERVABLE_CUT};
 use serde::Serialize;
 
-use crate::estimate::{estimate, EstimateOptions, EstimateSummary, Estimated, Method, Source};
+use driveby_core::vehicle::description::Description;
+
+use crate::estimate::{
+    estimate, EstimateOptions, EstimateSummary, Estimated, Method, Source, Surface,
+};
 use crate::progress::Progress;
 use crate::recorded::{pass_of, read_pass, Pass, Stop};
 use crate::table::Table;
@@ -619,6 +623,7 @@ pub fn estimate_ride(
         y_std_note: crate::estimate::Y_STD_NOTE,
         high_pass_m: OBSERVABLE_CUT,
         sections: Some(out),
+        vehicle: None,
         outputs: Vec::new(),
     };
     Ok(summary)
@@ -628,12 +633,21 @@ pub fn estimate_ride(
 /// [`SECTION_ROWS`], and its `y_hp`: what the wheel returns and a survey
 /// fuses. A file of one pass gives [`estimate`]'s numbers exactly; a cut
 /// one holds its profile (the grid's few numbers a point), not its samples
-/// and the smoother's records.
+/// and the smoother's records. A coach's pass (`o.surface` coach) is the
+/// described smoother's, whole, on `vehicle` (the coach's preset if None).
 pub fn estimate_in_memory(
     path: &Path,
     x_start: f64,
     o: &EstimateOptions,
+    vehicle: Option<&(String, Description)>,
 ) -> Result<(Estimated, Vec<f64>), Error> {
+    if o.surface == Surface::Coach {
+        let coach = ("coach".to_string(), Description::coach());
+        let (name, d) = vehicle.unwrap_or(&coach);
+        let e = crate::described::estimate_described(path, name, d, x_start, o)?;
+        let y_hp = crate::estimate::observable_part(&e);
+        return Ok((e, y_hp));
+    }
     let plan = plan(path, o, SECTION_ROWS)?;
     if plan.kept.is_none() {
         let pass = read_pass(path, x_start)?;

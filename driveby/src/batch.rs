@@ -15,8 +15,10 @@ use serde::Serialize;
 
 use crate::pass_files::{write_files, write_ride};
 use crate::Error;
-use driveby_app::estimate::{estimate, EstimateOptions};
+use driveby_app::described::estimate_described;
+use driveby_app::estimate::{estimate, EstimateOptions, Surface};
 use driveby_app::recorded::read_pass;
+use driveby_core::vehicle::description::Description;
 
 /// How the batch runs.
 #[derive(Debug, Clone)]
@@ -31,6 +33,9 @@ pub struct BatchOptions {
     pub figures: bool,
     /// Show a progress bar.
     pub progress: bool,
+    /// A described vehicle's name and description (`--vehicle coach`;
+    /// the coach's preset if None).
+    pub vehicle: Option<(String, Description)>,
 }
 
 /// One pass's outcome.
@@ -85,6 +90,13 @@ fn one(file: &Path, out: &Path, o: &BatchOptions) -> Result<usize, Error> {
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "pass".into());
+    if o.estimate.surface == Surface::Coach {
+        let coach = ("coach".to_string(), Description::coach());
+        let (name, d) = o.vehicle.as_ref().unwrap_or(&coach);
+        let mut e = estimate_described(file, name, d, o.x_start, &o.estimate)?;
+        write_files(out, &stem, &mut e, o.figures)?;
+        return Ok(e.summary.samples);
+    }
     // A long pass in sections, written as they finish (see `estimate`).
     let plan = driveby_app::ride::plan(file, &o.estimate, driveby_app::ride::SECTION_ROWS)?;
     if plan.kept.is_some() {

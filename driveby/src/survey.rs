@@ -20,9 +20,10 @@ use crate::Error;
 use driveby_app::estimate::EstimateOptions;
 use driveby_app::ride::estimate_in_memory;
 use driveby_app::table::{columns_of, Table};
+use driveby_core::vehicle::description::Description;
 
 /// The survey's options.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct SurveyOptions {
     /// How recorded passes are estimated (its grid is the survey's).
     pub estimate: EstimateOptions,
@@ -32,6 +33,9 @@ pub struct SurveyOptions {
     pub align: AlignOptions,
     /// The report on the fused profile.
     pub condition: ConditionOptions,
+    /// A described vehicle's name and description (`--vehicle coach`
+    /// with a vehicle file; the coach's preset if None).
+    pub vehicle: Option<(String, Description)>,
 }
 
 /// One pass of the survey.
@@ -134,15 +138,15 @@ fn load(path: &Path, o: &SurveyOptions) -> Result<Loaded, Error> {
     if is_recorded_pass(path)? {
         // A long pass in sections, as `driveby estimate` reads it: the
         // survey holds its profile, not its samples.
-        let (e, _) = estimate_in_memory(path, o.x_start, &o.estimate)?;
+        let (e, _) = estimate_in_memory(path, o.x_start, &o.estimate, o.vehicle.as_ref())?;
         Ok((grid_profile(path, &e.x, e.y, e.y_std)?, true))
     } else {
         Ok((read_profile_with_std(path)?, false))
     }
 }
 
-/// Whether the file's header names an `acc_s` column (a recorded pass,
-/// not a profile): the header alone is read.
+/// Whether the file's header names a `time` column (a recorded pass of
+/// any vehicle's sensors, not a profile): the header alone is read.
 fn is_recorded_pass(path: &Path) -> Result<bool, Error> {
     use std::io::BufRead as _;
     let file =
@@ -152,7 +156,7 @@ fn is_recorded_pass(path: &Path) -> Result<bool, Error> {
         .map_while(Result::ok)
         .find(|l| !l.trim().is_empty())
         .unwrap_or_default();
-    Ok(columns_of(&header).iter().any(|c| c == "acc_s"))
+    Ok(columns_of(&header).iter().any(|c| c == "time"))
 }
 
 fn stem(path: &Path) -> String {

@@ -99,6 +99,12 @@ fn estimate_options(
         per_wheel,
         ..defaults
     };
+    if settings.vehicle == Surface::Coach && vehicle_params.is_some() {
+        return Err(error(driveby_app::Error::Setting {
+            name: "vehicle_params",
+            message: "with vehicle='coach': the wheel runs the coach's preset; a vehicle file is the CLI's (driveby estimate --vehicle coach --vehicle-params FILE)".into(),
+        }));
+    }
     let params = self::vehicle(settings.vehicle.preset(), vehicle_params)?;
     Ok(settings.options(params, false))
 }
@@ -250,7 +256,7 @@ fn estimate_file<'py>(
     )?;
     // A long file in sections, as the CLI reads it (the same numbers).
     let (e, y_hp) = py
-        .allow_threads(|| estimate_in_memory(&path, x_start, &options))
+        .allow_threads(|| estimate_in_memory(&path, x_start, &options, None))
         .map_err(error)?;
     estimate_dict(py, e, y_hp)
 }

@@ -23,6 +23,17 @@ pub const FRA_OMEGA_C: f64 = 0.8245;
 /// k of the FRA spectrum.
 pub const FRA_K: f64 = 0.25;
 
+/// G_d(n0), m³, of the random walk (an ISO 8608 profile of waviness 2)
+/// that has FRA class `class`'s long-wave asymptote, S(Ω) → k A_v / Ω²:
+/// G_d(n0) = 2π k A_v·1e-4 / (2π n0)². Shorter than 2π/Ω_c (7.6 m) the
+/// class's spectrum falls as Ω⁻⁴, below this walk's: a smoother's prior
+/// from it is broad on the short waves, as a prior should be.
+pub fn fra_random_walk_gd(class: u8, n_0: f64) -> f64 {
+    let av = FRA_AV[usize::from(class.clamp(1, 6)) - 1];
+    let two_pi = 2.0 * std::f64::consts::PI;
+    two_pi * FRA_K * av * 1e-4 / (two_pi * n_0).powi(2)
+}
+
 /// A generated rail geometry.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GeometrySpec {

@@ -8,6 +8,7 @@
 pub mod beam;
 pub mod bridge;
 pub mod coupled;
+pub mod described;
 pub mod interface;
 pub mod rail;
 pub mod window;

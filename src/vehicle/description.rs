@@ -677,10 +677,23 @@ impl Vehicle {
         Ok(())
     }
 
-    /// One step of size `dt` onto the surface `y` (its heights at t + Δt),
-    /// committed; returns the new state.
-    pub fn step(&mut self, dt: f64, y: &[f64]) -> Result<&State, VehicleError> {
-        let y = self.surface(y)?;
+    /// What one step of size `dt` makes of the displacements, linear in
+    /// the surface y under the wheels at t + Δt: u(t + Δt) = free + G y
+    /// (what a coupled solver condenses the vehicle to). Nothing is
+    /// committed.
+    pub fn step_response(&mut self, dt: f64) -> Result<(DVector<f64>, DMatrix<f64>), VehicleError> {
+        self.prepare(dt)?;
+        let (c, k_eff_inv) = self.system.as_ref().expect("prepared");
+        let s = &self.state;
+        let inertia = s.v.zip_map(&s.a, |v, a| c.inertia_increment_history(v, a));
+        let damping = s.v.zip_map(&s.a, |v, a| c.damping_increment_history(v, a));
+        let rhs = &self.model.mass * inertia + &self.model.damping * damping
+            - &self.model.stiffness * &s.u;
+        Ok((&s.u + k_eff_inv * rhs, k_eff_inv * &self.model.wheel_input))
+    }
+
+    /// Makes K̄⁻¹ of step size `dt` if the last step's was another.
+    fn prepare(&mut self, dt: f64) -> Result<(), VehicleError> {
         if self.system.as_ref().is_none_or(|(c, _)| c.dt != dt) {
             let c = self.newmark.constants(dt)?;
             let k_eff =
@@ -691,7 +704,15 @@ impl Vehicle {
                 .inverse();
             self.system = Some((c, inv));
         }
-        let (c, k_eff_inv) = self.system.as_ref().expect("made above");
+        Ok(())
+    }
+
+    /// One step of size `dt` onto the surface `y` (its heights at t + Δt),
+    /// committed; returns the new state.
+    pub fn step(&mut self, dt: f64, y: &[f64]) -> Result<&State, VehicleError> {
+        let y = self.surface(y)?;
+        self.prepare(dt)?;
+        let (c, k_eff_inv) = self.system.as_ref().expect("prepared");
         let s = &self.state;
         // K̄ Δu = K_w y − K u + M(a2 u̇ + a3 ü) + C(a4 u̇ + a5 ü).
         let inertia = s.v.zip_map(&s.a, |v, a| c.inertia_increment_history(v, a));

@@ -7,4 +7,5 @@
 
 pub mod description;
 pub mod halfcar;
+pub mod ride;
 pub mod sensors;

@@ -266,10 +266,13 @@ pub struct FieldArgs {
 #[derive(Args, Debug, Clone)]
 #[command(next_help_heading = "Vehicle")]
 pub struct VehicleArgs {
-    /// The surface ridden, and so the Table 1 preset (--vehicle-params overrides it).
+    /// The surface ridden, and so the Table 1 preset (--vehicle-params overrides it); coach:
+    /// the Manchester Benchmark bogie coach on a track, from whichever of its sensors' columns
+    /// the pass has (docs/trains.md).
     #[arg(long, value_enum, default_value_t = Surface::Road)]
     pub vehicle: Surface,
-    /// Table 1 overrides: a TOML or JSON file of name = value (m_s, I_s, K_s1, ...).
+    /// Table 1 overrides: a TOML or JSON file of name = value (m_s, I_s, K_s1, ...); with
+    /// --vehicle coach, a vehicle file (bodies, suspensions, wheels, sensors) in its place.
     #[arg(long)]
     pub vehicle_params: Option<PathBuf>,
     /// Front-axle position at the first sample, m, for a pass with a speed column (a
@@ -282,9 +285,24 @@ impl VehicleArgs {
     /// The preset with the overrides.
     pub fn params(&self) -> Result<HalfCarParams, Error> {
         match &self.vehicle_params {
-            Some(f) => Ok(load_overrides(self.vehicle.preset(), f)?),
-            None => Ok(self.vehicle.preset()),
+            // A coach's file is a vehicle description, read by `described`.
+            Some(f) if self.vehicle != Surface::Coach => {
+                Ok(load_overrides(self.vehicle.preset(), f)?)
+            }
+            _ => Ok(self.vehicle.preset()),
         }
+    }
+
+    /// A described vehicle's name and description (`--vehicle coach`).
+    pub fn described(
+        &self,
+    ) -> Result<Option<(String, driveby_core::vehicle::description::Description)>, Error> {
+        if self.vehicle != Surface::Coach {
+            return Ok(None);
+        }
+        Ok(Some(driveby_app::described::description_of(
+            self.vehicle_params.as_deref(),
+        )?))
     }
 }
 

@@ -37,6 +37,7 @@ impl BatchArgs {
             }),
             figures: self.figures,
             progress: !self.output.quiet,
+            vehicle: self.estimator.vehicle.described()?,
         };
         let r = batch(&self.dir, out, &o)?;
         if r.failed > 0 {

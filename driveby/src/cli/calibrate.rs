@@ -41,6 +41,11 @@ pub struct CalibrateArgs {
 
 impl CalibrateArgs {
     pub fn run(&self) -> Result<(), Error> {
+        if self.vehicle.vehicle == driveby_app::estimate::Surface::Coach {
+            return Err(Error::Input(
+                "calibrate fits Table 1's half-car; the coach's parameters are not calibrated yet (its preset is the Manchester Benchmark's)".into(),
+            ));
+        }
         let noise = match (self.noise.noise_acc, self.noise.noise_pitch_rate) {
             (Some(a), Some(r)) => Some((a, r)),
             (None, None) => None,

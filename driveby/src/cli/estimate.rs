@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use driveby::Error;
+use driveby_app::described::estimate_described;
 use driveby_app::estimate::Source;
 use driveby_app::recorded::read_pass;
 use driveby_app::ride::SECTION_ROWS;
@@ -32,9 +33,17 @@ impl EstimateArgs {
             .unwrap_or_else(|| "pass".into());
         let out = &self.output.out;
         // A long ride in sections, its files written as they finish.
-        let plan = driveby_app::ride::plan(&self.pass, &options, SECTION_ROWS)?;
-        let summary = if plan.kept.is_some() {
-            driveby::pass_files::write_ride(out, &stem, &self.pass, x_start, &options, &plan, true)?
+        let described = self.estimator.vehicle.described()?;
+        let plan = match described {
+            Some(_) => None,
+            None => Some(driveby_app::ride::plan(&self.pass, &options, SECTION_ROWS)?),
+        };
+        let summary = if let Some((name, d)) = &described {
+            let mut e = estimate_described(&self.pass, name, d, x_start, &options)?;
+            driveby::pass_files::write(out, &stem, &mut e)?;
+            e.summary
+        } else if let Some(plan) = plan.as_ref().filter(|p| p.kept.is_some()) {
+            driveby::pass_files::write_ride(out, &stem, &self.pass, x_start, &options, plan, true)?
         } else {
             let pass = read_pass(&self.pass, x_start)?;
             let mut e = driveby_app::estimate::estimate(&pass, &self.pass, &options)?;
@@ -46,6 +55,29 @@ impl EstimateArgs {
             Source::Given => format!("{:.2e}", v.0),
             Source::EstimatedFromTheData => format!("{:.2e} (estimated from the data)", v.0),
         };
+        if let Some(v) = &s.vehicle {
+            let used: Vec<String> = v
+                .sensors
+                .iter()
+                .map(|u| match u.source {
+                    Source::Given => format!("{} {:.2e}", u.name, u.noise),
+                    Source::EstimatedFromTheData => format!("{} {:.2e}*", u.name, u.noise),
+                })
+                .collect();
+            self.output.say(format!(
+                "estimate: {}, {} samples, {:.1} m at {:.1}-{:.1} m/s; sensors (noise, * from the data) {}; entry {}; profile band RMS {:.3} mm -> {}",
+                v.name,
+                s.samples,
+                s.x_front_m.1 - s.x_front_m.0,
+                s.speed_min_max_mean.0,
+                s.speed_min_max_mean.1,
+                used.join(", "),
+                s.entry.map_or("-".into(), |e| format!("{e:?}").to_lowercase()),
+                s.band_rms_m[0] * 1e3,
+                out.join(format!("{stem}.profile.csv")).display()
+            ));
+            return Ok(());
+        }
         self.output.say(format!(
             "estimate: {} samples, {:.1} m at {:.1}-{:.1} m/s; noise {} m/s^2, {} rad/s{}; profile band RMS {:.3} mm -> {}",
             s.samples,

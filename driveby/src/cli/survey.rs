@@ -45,6 +45,7 @@ impl SurveyArgs {
                 ..AlignOptions::default()
             },
             condition: self.report.options(self.kind),
+            vehicle: self.estimator.vehicle.described()?,
         };
         let r = survey(&self.passes, &o, &self.output.out)?;
         let offsets: Vec<String> = r

@@ -66,6 +66,11 @@ pub struct DescribedProfile {
     pub x: Vec<f64>,
     /// The line's height at `x`, m: the mean of the wheels that ran there.
     pub y: Vec<f64>,
+    /// Where every wheel ran, m: from the leading wheel's start to the
+    /// last wheel's end (empty, start > end, on a pass shorter than the
+    /// vehicle). Outside it fewer wheels make the line, and at its ends
+    /// each wheel's surface has only its filter's look from one side.
+    pub every_wheel: (f64, f64),
     /// The entry prior used ([`Start::Detect`] says which it chose).
     pub start: Start,
 }
@@ -613,8 +618,10 @@ pub fn smooth_described_pass(
         .fold(f64::NEG_INFINITY, f64::max);
     let behind: Vec<f64> = description.wheels.iter().map(|w| lead - w.x).collect();
     let (x, y) = one_line(pass.x_lead, &wheels, &behind);
+    let most = behind.iter().copied().fold(0.0, f64::max);
     Ok(DescribedProfile {
         wheels,
+        every_wheel: (pass.x_lead[0], pass.x_lead[samples - 1] - most),
         behind,
         x,
         y,
@@ -622,18 +629,18 @@ pub fn smooth_described_pass(
     })
 }
 
-/// How far the wheels' relative drift is averaged over, m: each wheel's
+/// How far the wheels' relative drift is fitted over, m: each wheel's
 /// unobservable level and longest waves are its own, so before the mean
-/// each is moved onto the leading wheel's by their difference's moving
-/// mean over this length (longer than the band's 30 m by far, so the band
-/// is the wheels' own).
+/// each is moved onto the leading wheel's by their difference's local
+/// straight line over this length (longer than the band's 30 m by far, so
+/// the band is the wheels' own).
 pub const ALIGNMENT_LENGTH: f64 = 100.0;
 
 /// The wheels' surfaces as one line on a uniform grid: at each point the
 /// mean of the wheels whose positions cover it, each first moved onto the
-/// leading wheel's by their difference's moving mean over
+/// leading wheel's by their difference's local straight line over
 /// [`ALIGNMENT_LENGTH`] (where a wheel runs before the leading one has,
-/// at the start, by the first such mean).
+/// at the start, by the first such line's value).
 fn one_line(x_lead: &[f64], wheels: &[Vec<f64>], behind: &[f64]) -> (Vec<f64>, Vec<f64>) {
     let (Some(&first), Some(&last)) = (x_lead.first(), x_lead.last()) else {
         return (Vec::new(), Vec::new());
@@ -687,30 +694,46 @@ fn one_line(x_lead: &[f64], wheels: &[Vec<f64>], behind: &[f64]) -> (Vec<f64>, V
     (x, y)
 }
 
-/// The moving mean, over `half` points each side, of `wheel − reference`
-/// where both are on the grid; held at its nearest value where they are
-/// not (0 if they never meet).
+/// The local straight line, fitted over `half` points each side, of
+/// `wheel − reference` where both are on the grid, at each point: a
+/// wheel's drift from the reference is slow, and a line (not a mean)
+/// follows it to the ends of where the two meet without lagging, so the
+/// mean of the wheels does not step where one of them stops. Held at its
+/// nearest value where they do not meet (0 if they never do).
 fn drift(wheel: &[Option<f64>], reference: &[Option<f64>], half: usize) -> Vec<f64> {
     let n = wheel.len();
-    // Prefix sums of the difference and of where it exists.
-    let mut sum = vec![0.0; n + 1];
-    let mut count = vec![0usize; n + 1];
+    // Prefix sums of 1, i, i², d and i·d where the difference d exists,
+    // i counted from the middle of the grid (for round-off).
+    let mid = (n / 2) as f64;
+    let mut sums = vec![[0.0f64; 5]; n + 1];
     for i in 0..n {
-        let d = match (wheel[i], reference[i]) {
-            (Some(a), Some(b)) => Some(a - b),
-            _ => None,
-        };
-        sum[i + 1] = sum[i] + d.unwrap_or(0.0);
-        count[i + 1] = count[i] + usize::from(d.is_some());
+        let mut next = sums[i];
+        if let (Some(a), Some(b)) = (wheel[i], reference[i]) {
+            let (u, d) = (i as f64 - mid, a - b);
+            for (s, v) in next.iter_mut().zip([1.0, u, u * u, d, u * d]) {
+                *s += v;
+            }
+        }
+        sums[i + 1] = next;
     }
     let mut shift: Vec<Option<f64>> = (0..n)
         .map(|i| {
             let (a, b) = (i.saturating_sub(half), (i + half + 1).min(n));
-            let c = count[b] - count[a];
-            (c > half).then(|| (sum[b] - sum[a]) / c as f64)
+            let w: Vec<f64> = (0..5).map(|j| sums[b][j] - sums[a][j]).collect();
+            let (c, su, suu, sd, sud) = (w[0], w[1], w[2], w[3], w[4]);
+            if c <= half as f64 {
+                return None;
+            }
+            let (mu, md) = (su / c, sd / c);
+            let var = suu / c - mu * mu;
+            let slope = if var > 0.0 {
+                (sud / c - mu * md) / var
+            } else {
+                0.0
+            };
+            Some(md + slope * (i as f64 - mid - mu))
         })
         .collect();
-    // Held at the nearest mean outside where the two meet.
     let Some(first) = shift.iter().position(Option::is_some) else {
         return vec![0.0; n];
     };
