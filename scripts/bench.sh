@@ -16,6 +16,7 @@ cargo build --profile dist --quiet --features baseline --example baseline
 cargo build --profile dist --quiet --example long_line
 cargo build --profile dist --quiet -p fmu-halfcar --example prof_api
 cargo build --profile dist --quiet --example bus_ride
+cargo build --profile dist --quiet --example coach_ride
 work=$(mktemp -d)
 target/dist/examples/baseline 5 plain > "$work/baseline_plain.json"
 target/dist/examples/baseline 100 > "$work/baseline.json"
@@ -43,6 +44,14 @@ for km in 0.5 5 50; do
     python3 -c 'import json,resource,subprocess,sys; subprocess.run(sys.argv[1:],check=True); r=resource.getrusage(resource.RUSAGE_CHILDREN); print(json.dumps({"user_s": r.ru_utime, "max_rss_kb": r.ru_maxrss}))' \
       target/dist/driveby estimate "$work/ride$km.csv" --quiet $flag --out "$work/ride$km-$std" > "$work/ride$km-$std.run.json"
   done
+done
+# The coach's fleet cost: the bogie coach (body and bogie sensors) and the track
+# half-car over the same 5 km of an FRA class 6 line at 30 m/s, `estimate --no-std`.
+for v in coach halfcar; do
+  target/dist/examples/coach_ride 5 "$work/$v-ride.csv" "$v" > "$work/$v-ride.json"
+  vehicle=$([ "$v" = coach ] && echo coach || echo track)
+  python3 -c 'import json,resource,subprocess,sys; subprocess.run(sys.argv[1:],check=True); r=resource.getrusage(resource.RUSAGE_CHILDREN); print(json.dumps({"user_s": r.ru_utime, "max_rss_kb": r.ru_maxrss}))' \
+    target/dist/driveby estimate "$work/$v-ride.csv" --vehicle "$vehicle" --no-std --quiet --out "$work/$v-ride" > "$work/$v-ride.run.json"
 done
 for i in 1 2 3 4 5; do
   /usr/bin/env python3 -c 'import time,subprocess,sys; t=time.perf_counter(); subprocess.run(sys.argv[1:],check=True); print(time.perf_counter()-t)' \
@@ -279,6 +288,31 @@ for std, label in (("no-std", "`--no-std`"), ("std", "with `y_std`")):
     L.append("")
     L.append(f"Peak memory over the 0.5 km ride's, {label}: {r5:.2f}x at 5 km, {r50:.2f}x at 50 km.")
     open(f"docs/bench-records/bench_ride_peak_ratio_{std}", "w").write(f"{r5:.2f}x at 5 km, {r50:.2f}x at 50 km\n")
+L += [
+    "",
+    "## 8. The coach's fleet cost (`examples/coach_ride.rs`)",
+    "",
+    "The Manchester Benchmark coach (its car body's and bogie frames' six sensors, `--vehicle coach`)",
+    "and the paper's track half-car (`--vehicle track`) over the same 5 km of an FRA class 6 line at",
+    "30 m/s, 1 kHz, field noise; `driveby estimate --no-std`, user CPU of the whole run and its peak",
+    "memory. The coach's smoother is each wheel's own surface (24 states, six scalar updates a",
+    "sample, the filter run twice for its blocks); the half-car's the joint line (its delay line and",
+    "two bias states), in sections:",
+    "",
+    "| vehicle | sensors | samples | user CPU | per sample | peak memory |",
+    "|---|---|---|---|---|---|",
+]
+per = {}
+for v, label in (("coach", "coach"), ("halfcar", "track half-car")):
+    ride = json.load(open(f"{work}/{v}-ride.json"))
+    run = json.load(open(f"{work}/{v}-ride.run.json"))
+    us = run["user_s"] / ride["samples"] * 1e6
+    per[v] = us
+    L.append(f"| {label} | {ride['sensors']} | {ride['samples']} | {run['user_s']:.1f} s | {us:.1f} us | {run['max_rss_kb'] / 1024:.0f} MB |")
+    open(f"docs/bench-records/bench_{v}_us", "w").write(f"{us:.1f} us\n")
+ratio = per["coach"] / per["halfcar"]
+L += ["", f"The coach costs {ratio:.2f}x the half-car a sample."]
+open("docs/bench-records/bench_coach_ratio", "w").write(f"{ratio:.2f}x\n")
 L.append("")
 open("docs/benchmarks.md", "w").write("\n".join(L))
 print("\n".join(L))

@@ -5,14 +5,13 @@
 //! (`tests/stiffness.rs`): a tare and a loaded coach over the same FRA
 //! class 6 line, their lines separated into geometry and compliance.
 
-use driveby_core::assess::damage::box_zone;
+use driveby_core::assess::damage::changed_zone;
 use driveby_core::assess::stiffness::{ComplianceCurve, LoadedProfile};
 use driveby_core::estimate::kalman::described::{smooth_described_pass, DescribedPass};
 use driveby_core::estimate::kalman::{KalmanParams, Start};
 use driveby_core::numerics::random::white_noise;
 use driveby_core::profile::geometry::{fra_random_walk_gd, GeometrySpec};
 use driveby_core::profile::road::Profile;
-use driveby_core::signal::stats::{detrend_outside, residual_from_median};
 use driveby_core::track::coupled::{Coupled, CoupledParams};
 use driveby_core::track::described::{static_wheel_loads, DescribedTrack};
 use driveby_core::track::rail::TrackParams;
@@ -230,10 +229,9 @@ fn true_line(description: &Description, p: &CoachPass, like: &LoadedProfile) -> 
         .collect()
 }
 
-/// The soft zone in the difference of a damaged and a healthy pass (the
-/// paper's damage case): each line less its running median over 20 m,
-/// their difference's best box (ends), and the loss its depth reads as
-/// through the track's compliance curve at the pass's rail load.
+/// The soft zone in the change from the healthy to the damaged pass,
+/// searched where every wheel ran (the line's ends are fewer wheels'
+/// looks, each from one side).
 fn zone_of(
     x: &[f64],
     healthy: &[f64],
@@ -245,35 +243,9 @@ fn zone_of(
         x.partition_point(|v| *v < from),
         x.partition_point(|v| *v <= to),
     );
-    let (x, healthy, damaged) = (&x[a..b], &healthy[a..b], &damaged[a..b]);
-    let dx = x[1] - x[0];
-    let window = (20.0 / dx).round() as usize;
-    let diff: Vec<f64> = damaged.iter().zip(healthy).map(|(d, h)| d - h).collect();
-    let residual = residual_from_median(&diff, window);
-    // Half a median window in from each end: there the median's window is
-    // one-sided, and a pass's drift (its own unobservable vertical curve)
-    // passes through it.
-    let (a, b) = (window / 2, residual.len().saturating_sub(window / 2));
-    let z = box_zone(&x[a..b], &residual[a..b], window * 3 / 4)?;
-    // Its depth against the difference's own curve around it (a parabola
-    // fitted over 10 m either side, the box left out): a running median
-    // lags a pass's curved drift.
-    let (lo, hi) = (z.start - 10.0, z.end + 10.0);
-    let (i, j) = (
-        x.partition_point(|v| *v < lo),
-        x.partition_point(|v| *v <= hi),
-    );
-    let local = detrend_outside(&x[i..j], &diff[i..j], (z.start, z.end), 2);
-    let inside: Vec<f64> = x[i..j]
-        .iter()
-        .zip(&local)
-        .filter(|(v, _)| (z.start..=z.end).contains(*v))
-        .map(|(_, d)| *d)
-        .collect();
-    let depth = inside.iter().sum::<f64>() / inside.len().max(1) as f64;
     let curve = ComplianceCurve::for_track(&track(0.0)).unwrap();
-    let (loss, _) = curve.loss(1.0 - depth / (load * curve.nominal));
-    Some((z.start, z.end, loss))
+    changed_zone(&x[a..b], &healthy[a..b], &damaged[a..b], load, &curve)
+        .map(|z| (z.start, z.end, z.loss))
 }
 
 #[test]
@@ -309,8 +281,6 @@ fn the_soft_zone_from_a_healthy_and_a_damaged_pass_of_the_coach() {
             };
             let (h, every) = estimated_line(d, &pick(&healthy));
             let (g, _) = estimated_line(d, &pick(&damaged));
-            // Where every wheel ran: the line's ends are each fewer wheels'
-            // looks from one side.
             let z = zone_of(&h.x, &h.y, &g.y, load, every);
             if found.is_empty() {
                 let th = true_line(&tare, &healthy, &h);

@@ -4,6 +4,8 @@
 
 use serde::Serialize;
 
+use crate::assess::stiffness::ComplianceCurve;
+use crate::signal::stats::{detrend_outside, residual_from_median};
 use crate::signal::zones::edges;
 
 /// A detected zone: where the extra deflection exceeds half its peak.
@@ -97,6 +99,83 @@ pub fn both_axles(x_1: &[f64], s_1: &[f64], x_2: &[f64], s_2: &[f64]) -> (Vec<f6
         })
         .collect();
     (x_1[..n].to_vec(), mean)
+}
+
+/// A soft zone found in the change of a line between two passes, and the
+/// support loss it reads as.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ChangedZone {
+    /// Start, m.
+    pub start: f64,
+    /// End, m.
+    pub end: f64,
+    /// Extra deflection over the zone, m (negative: more deflection).
+    pub depth: f64,
+    /// The loss of support stiffness that deflection reads as at the load.
+    pub loss: f64,
+}
+
+/// How far [`changed_zone`] looks, m: its running median's window (a
+/// zone well shorter stands out of it), and how far either side of a zone
+/// the depth's baseline is fitted.
+pub const CHANGE_WINDOW: f64 = 20.0;
+/// See [`CHANGE_WINDOW`].
+pub const DEPTH_BASELINE: f64 = 10.0;
+
+/// The soft zone in the change from `healthy` to `damaged`, two lines on
+/// the uniform grid `x` (the paper's damage case, for any vehicle's line):
+/// their difference less its running median over [`CHANGE_WINDOW`], the
+/// best box in it ([`box_zone`], half a window in from each end, where the
+/// median is one-sided and a pass's own drift passes through), its depth
+/// against the difference's parabola over [`DEPTH_BASELINE`] either side
+/// (the box left out: a running median lags a curved drift, and a pass's
+/// unobservable vertical curve is one), and the loss that depth reads as
+/// through `curve` at the rail's `load` (N). None if no zone is deep
+/// enough ([`MIN_PEAK`]) or the grid is too short.
+pub fn changed_zone(
+    x: &[f64],
+    healthy: &[f64],
+    damaged: &[f64],
+    load: f64,
+    curve: &ComplianceCurve,
+) -> Option<ChangedZone> {
+    let n = x.len().min(healthy.len()).min(damaged.len());
+    if n < 4 {
+        return None;
+    }
+    let dx = (x[n - 1] - x[0]) / (n - 1) as f64;
+    let window = ((CHANGE_WINDOW / dx).round() as usize).max(3);
+    if n <= window {
+        return None;
+    }
+    let diff: Vec<f64> = damaged[..n]
+        .iter()
+        .zip(healthy)
+        .map(|(d, h)| d - h)
+        .collect();
+    let residual = residual_from_median(&diff, window);
+    let (a, b) = (window / 2, n - window / 2);
+    let z = box_zone(&x[a..b], &residual[a..b], window * 3 / 4)?;
+    let (lo, hi) = (z.start - DEPTH_BASELINE, z.end + DEPTH_BASELINE);
+    let (i, j) = (
+        x[..n].partition_point(|v| *v < lo),
+        x[..n].partition_point(|v| *v <= hi),
+    );
+    let local = detrend_outside(&x[i..j], &diff[i..j], (z.start, z.end), 2);
+    let inside: Vec<f64> = x[i..j]
+        .iter()
+        .zip(&local)
+        .filter(|(v, _)| (z.start..=z.end).contains(*v))
+        .map(|(_, d)| *d)
+        .collect();
+    let depth = inside.iter().sum::<f64>() / inside.len().max(1) as f64;
+    let (loss, _) = curve.loss(1.0 - depth / (load * curve.nominal));
+    Some(ChangedZone {
+        start: z.start,
+        end: z.end,
+        depth,
+        loss,
+    })
 }
 
 #[cfg(test)]
