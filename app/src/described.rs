@@ -38,6 +38,11 @@ pub struct DescribedVehicle {
     /// Each wheel's distance behind the leading one, m (the leading
     /// wheel's position is the pass's `position`).
     pub wheels_behind_m: Vec<f64>,
+    /// Why the sensors cannot tell each wheel apart, where the set was
+    /// estimated all the same ([`Observability::Reported`]); absent when
+    /// they can.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unobservable: Option<String>,
 }
 
 /// A sensor an estimate used.
@@ -72,15 +77,46 @@ pub fn description_of(file: Option<&Path>) -> Result<(String, Description), Erro
     Ok((file.display().to_string(), d))
 }
 
+/// Whether a sensor set that cannot tell each wheel's surface apart is
+/// refused or estimated all the same (its line is then the prior's
+/// guess between the sensors' looks: a study of what a set reaches).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Observability {
+    /// Refused, in one line naming the sensors: what a user's pass gets.
+    Required,
+    /// Estimated, the reason in the JSON's `vehicle.unobservable`.
+    Reported,
+}
+
 /// Estimates the line of the pass in `input` ridden by `description`
 /// (`name` in the JSON), the leading wheel at `x_start` at the first
-/// sample for a pass with a speed column.
+/// sample for a pass with a speed column; a sensor set that cannot tell
+/// each wheel apart is refused.
 pub fn estimate_described(
     input: &Path,
     name: &str,
     description: &Description,
     x_start: f64,
     o: &EstimateOptions,
+) -> Result<Estimated, Error> {
+    estimate_described_with(
+        input,
+        name,
+        description,
+        x_start,
+        o,
+        Observability::Required,
+    )
+}
+
+/// [`estimate_described`], with the observability rule given.
+pub fn estimate_described_with(
+    input: &Path,
+    name: &str,
+    description: &Description,
+    x_start: f64,
+    o: &EstimateOptions,
+    observability: Observability,
 ) -> Result<Estimated, Error> {
     check_grid(o)?;
     if o.method != Method::Kalman {
@@ -123,8 +159,11 @@ pub fn estimate_described(
     let n = r.t.len();
     let travel = r.x_front[n - 1] - r.x_front[0];
     let mean_speed = travel / (r.t[n - 1] - r.t[0]);
-    used.check_observes_each_wheel(mean_speed.max(1.0))
-        .map_err(|e| fail(e.to_string()))?;
+    let unobservable = match used.check_observes_each_wheel(mean_speed.max(1.0)) {
+        Ok(()) => None,
+        Err(e) if observability == Observability::Reported => Some(e.to_string()),
+        Err(e) => return Err(fail(e.to_string())),
+    };
     let mut sensors = Vec::with_capacity(used.sensors.len());
     for (sensor, (_, column)) in used.sensors.iter().zip(&r.sensors) {
         let (noise, source) = match sensor {
@@ -218,6 +257,7 @@ pub fn estimate_described(
             sensors,
             absent,
             wheels_behind_m: found.behind,
+            unobservable,
         }),
         outputs: Vec::new(),
     };

@@ -29,6 +29,7 @@ pub mod run;
 pub mod sensitivity;
 pub mod stiffness;
 pub mod survey;
+pub mod train;
 
 use std::path::PathBuf;
 

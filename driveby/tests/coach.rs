@@ -255,3 +255,64 @@ fn batch_takes_coach_passes() {
         assert!(band < bound, "{stem}: {band}");
     }
 }
+
+#[test]
+fn driveby_train_finds_the_soft_zone_from_the_bogie_sensors() {
+    let dir = out("train");
+    let o = driveby_quiet(&["train"], &dir);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let j = json(&dir.join("train.json"));
+    let zone = |z: &serde_json::Value| {
+        (
+            z["start"].as_f64().unwrap(),
+            z["end"].as_f64().unwrap(),
+            z["loss"].as_f64().unwrap(),
+        )
+    };
+    let truth = zone(&j["true_zone"]);
+    eprintln!("train, the true line's zone {truth:.3?}");
+    for set in j["sets"].as_array().unwrap() {
+        let name = set["name"].as_str().unwrap();
+        let band = set["band_error_pct"].as_f64().unwrap();
+        let (start, end, loss) = zone(&set["zone"]);
+        let ends = (start - 60.0).abs().max((end - 65.0).abs());
+        eprintln!(
+            "train, {name}: zone {start:.2}-{end:.2} m, loss {loss:.3}, band error {band:.2} %"
+        );
+        record(&format!("train_{name}_ends"), format!("{ends:.2} m"));
+        record(
+            &format!("train_{name}_loss"),
+            format!("{:.0} %", 100.0 * loss),
+        );
+        record(&format!("train_{name}_band"), format!("{band:.2} %"));
+        if name != "body" {
+            // Measured: the ends within 0.19 m, the loss 0.46 (the true
+            // line's 0.46: the curve is a long zone's), band error 0.18 %.
+            assert!(
+                ends < 0.4 && (loss - 0.5).abs() < 0.09 && band < 0.4,
+                "{set}"
+            );
+        }
+    }
+    for f in [
+        "train_healthy.pass.csv",
+        "train_damaged.pass.csv",
+        "train.png",
+        "train.svg",
+    ] {
+        assert!(dir.join(f).is_file(), "{f}");
+    }
+    // The damaged pass is a recorded pass `estimate --vehicle coach` reads.
+    let o = driveby_quiet(
+        &[
+            "estimate",
+            dir.join("train_damaged.pass.csv").to_str().unwrap(),
+            "--vehicle",
+            "coach",
+        ],
+        &dir.join("est"),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let e = json(&dir.join("est").join("train_damaged.pass.json"));
+    assert_eq!(e["vehicle"]["sensors"].as_array().unwrap().len(), 10);
+}

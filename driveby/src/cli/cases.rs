@@ -147,7 +147,21 @@ impl AllCases {
             let healthy = track(&o, &self.track, &self.output)?;
             damage(&o, &self.track, &self.damage, Some(healthy), &self.output)?;
             field_case(&o, &self.cosim, &self.road, &self.field, &self.output)?;
-            bridge(&o, &self.cosim, &self.road, &self.bridge, &self.output)
+            bridge(&o, &self.cosim, &self.road, &self.bridge, &self.output)?;
+            // The coach's damage case last, at the run's speed and damage zone.
+            let t = driveby::train::TrainOptions {
+                speed: self.cosim.speed,
+                damage: (
+                    self.damage.damage_start,
+                    self.damage.damage_end,
+                    self.damage.damage_loss,
+                ),
+                seed: self.cosim.seed.max(1),
+                ..driveby::train::TrainOptions::default()
+            };
+            let r = driveby::train::train(&t, &self.output.out)?;
+            self.output.say(super::train::summary(&r, &self.output.out));
+            Ok(())
         })
     }
 }

@@ -11,6 +11,7 @@ mod condition;
 mod estimate;
 mod stiffness;
 mod survey;
+mod train;
 
 use clap::{Parser, Subcommand};
 use driveby::Error;
@@ -49,7 +50,16 @@ enum Command {
     /// OUT/bridge.csv, .json, .png, OUT/bridge_deck.csv and .png (midspan and reactions
     /// against the static loads), OUT/bridge_frequency.png and OUT/bridge_damage.png.
     Bridge(cases::BridgeCase),
-    /// All five: road, track, damage, field and bridge (the default).
+    /// The damage case with the Manchester Benchmark bogie coach, in-process.
+    ///
+    /// The coach on the FE rail (the core's monolithic solver, not yet the FMUs) over the
+    /// healthy track and with a support loss, FRA class 6 geometry, its ten sensors with field
+    /// noise; `estimate --vehicle coach` of each pass with the car body's sensors, with the
+    /// bogie frames', and with the axle boxes'; the soft zone in the change of each line.
+    /// Writes OUT/train_healthy.pass.csv, OUT/train_damaged.pass.csv, OUT/train.json and
+    /// OUT/train.png.
+    Train(train::TrainArgs),
+    /// All six: road, track, damage, field, bridge and train (the default).
     All(cases::AllCases),
     /// The profile of a recorded pass.
     ///
@@ -113,6 +123,7 @@ impl Cli {
             Some(Command::Damage(c)) => c.run(),
             Some(Command::Field(c)) => c.run(),
             Some(Command::Bridge(c)) => c.run(),
+            Some(Command::Train(c)) => c.run(),
             Some(Command::All(c)) => c.run(),
             None => match Cli::parse_from(["driveby", "all"]).command {
                 Some(Command::All(c)) => c.run(),
