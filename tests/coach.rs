@@ -10,7 +10,7 @@
 use driveby_core::estimate::kalman::described::{
     smooth_described_pass, DescribedPass, DescribedSmootherError,
 };
-use driveby_core::estimate::kalman::{KalmanParams, Start};
+use driveby_core::estimate::kalman::{BiasPrior, KalmanParams, Start};
 use driveby_core::numerics::random::white_noise;
 use driveby_core::profile::geometry::{fra_random_walk_gd, GeometrySpec};
 use driveby_core::profile::road::Profile;
@@ -18,6 +18,15 @@ use driveby_core::signal::band::{band_pass, remove_polynomial, rms, BAND};
 use driveby_core::vehicle::description::Description;
 use driveby_core::vehicle::ride::ride_over;
 use measured::record;
+
+/// The CLI's bias prior (`estimate`'s default): constants of 0.1 m/s² and
+/// 1e-3 rad/s.
+const BIAS_PRIOR: BiasPrior = BiasPrior {
+    acc_std: 0.1,
+    pitch_rate_std: 1e-3,
+    acc_walk: 0.0,
+    pitch_rate_walk: 0.0,
+};
 
 const DT: f64 = 1e-3;
 const SUBSTEPS: usize = 10;
@@ -250,10 +259,84 @@ fn the_coachs_line_on_a_pass_cut_out_of_a_ride_with_a_stop() {
         assert_eq!(p.start, Start::Stationary);
         found.push((line, first));
     }
-    // Measured: with the bogies' sensors 0.32 % (the first 50 m 0.70 %),
-    // with the axle boxes' too 1.03 % (0.61 %): at 40 m/s a 1 m wave is
+    // Measured: with the bogies' sensors 0.32 % (the first 50 m 0.76 %),
+    // with the axle boxes' too 1.03 % (0.60 %): at 40 m/s a 1 m wave is
     // 40 Hz, and the axle boxes read the wheelsets' hop on the contact,
     // which the 1 ms Newmark step resolves less well than the 0.1 ms truth.
     assert!(found[0].0 < 0.65 && found[0].1 < 1.4, "{found:?}");
     assert!(found[1].0 < 2.1 && found[1].1 < 1.2, "{found:?}");
+}
+
+/// The field's biases (0.05 m/s², 5e-4 rad/s, the signs alternating) on
+/// the ride with a stop, the bogies' set: without bias states the line is
+/// lost; with the CLI's bias prior the stop tells each sensor's bias from
+/// a vertical curve.
+#[test]
+fn biased_sensors_on_a_ride_with_a_stop() {
+    let rail = geometry(1500.0, 11);
+    let (x0, seconds, cut) = (40.0, 52.0, 5000);
+    let coach = coach_with(&sets()[1].1);
+    let (positions, mut readings) = ride(&coach, &rail, x0, seconds, with_a_stop);
+    for (i, (series, sensor)) in readings.iter_mut().zip(&coach.sensors).enumerate() {
+        let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
+        let b = if sensor.name().starts_with("pitch_rate") {
+            5e-4
+        } else {
+            0.05
+        };
+        for v in series.iter_mut() {
+            *v += sign * b;
+        }
+    }
+    let positions = &positions[cut..];
+    let series: Vec<&[f64]> = readings.iter().map(|r| &r[cut..]).collect();
+    let pass = DescribedPass {
+        dt: DT,
+        x_lead: positions,
+        readings: &series,
+        noise: None,
+    };
+    let (from, to) = (positions[0] + 30.0, positions[positions.len() - 1] - 30.0);
+    let truth: Vec<f64> = coach
+        .sensors
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
+            sign * if s.name().starts_with("pitch_rate") {
+                5e-4
+            } else {
+                0.05
+            }
+        })
+        .collect();
+    let mut found = Vec::new();
+    for modelled in [false, true] {
+        let k = KalmanParams {
+            bias: if modelled {
+                BIAS_PRIOR
+            } else {
+                BiasPrior::default()
+            },
+            ..kalman(Start::Detect)
+        };
+        let p = smooth_described_pass(&coach, 0.5, k, &pass, 0.0).unwrap();
+        let line = band_error_over(&rail, &p.x, &p.y, from, to);
+        eprintln!("coach, biased bogie sensors, ride with a stop, bias states {modelled}: line {line:.3} %, entry {:?}, biases {:?}", p.start, p.biases);
+        found.push((line, p.biases));
+    }
+    record("coach_biased_unmodelled", format!("{:.0} %", found[0].0));
+    record("coach_biased_band", format!("{:.2} %", found[1].0));
+    // Measured: 105 % without bias states; 0.31 % with them, each bias
+    // within 6.3e-5 m/s² and 3.4e-6 rad/s of the truth.
+    assert!(found[0].0 > 50.0, "{found:?}");
+    assert!(found[1].0 < 0.62, "{found:?}");
+    for ((b, t), s) in found[1].1.iter().zip(&truth).zip(&coach.sensors) {
+        let bound = if s.name().starts_with("pitch_rate") {
+            7e-6
+        } else {
+            1.3e-4
+        };
+        assert!((b - t).abs() < bound, "{}: {b} against {t}", s.name());
+    }
 }

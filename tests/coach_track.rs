@@ -311,8 +311,8 @@ fn the_soft_zone_from_a_healthy_and_a_damaged_pass_of_the_coach() {
         for (name, z) in found.iter().filter(|(name, _)| *name != "body") {
             let (start, end, l) = z.unwrap_or_else(|| panic!("{name}: no zone"));
             let ends = (start - 60.0).abs().max((end - 65.0).abs());
-            // Measured: the ends within 0.23 m (30 %) and 0.15 m (50 %), the
-            // loss 0.264 and 0.457 from the bogies' sensors (0.262, 0.457
+            // Measured: the ends within 0.25 m (30 %) and 0.21 m (50 %), the
+            // loss 0.266 and 0.457 from the bogies' sensors (0.267, 0.457
             // with the axle boxes'); from the true profiles 0.267 and 0.458:
             // the compliance curve is a long zone's, and a 5 m zone's
             // middle deflects less.

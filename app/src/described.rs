@@ -54,6 +54,11 @@ pub struct SensorUsed {
     pub noise: f64,
     /// Where the noise came from.
     pub source: Source,
+    /// Its bias at the first sample, as the smoother found it (m/s² or
+    /// rad/s; None without bias states, `--bias-*-std 0`). At constant
+    /// speed a constant bias is a vertical curve of the line, which only
+    /// the prior bounds; a stop or a change of speed separates them.
+    pub bias: Option<f64>,
 }
 
 /// The vehicle `--vehicle` names with `--vehicle-params` (a vehicle file,
@@ -181,14 +186,19 @@ pub fn estimate_described_with(
             name: sensor.name().to_string(),
             noise,
             source,
+            bias: None,
         });
     }
     let noise: Vec<f64> = sensors.iter().map(|s| s.noise).collect();
     let readings: Vec<&[f64]> = r.sensors.iter().map(|(_, c)| c.as_slice()).collect();
+    o.bias
+        .validate()
+        .map_err(|e| Error::Input(format!("bias prior: {e}")))?;
     let kalman = KalmanParams {
         prior_gd_n0: o.prior_gd_n0.unwrap_or_else(|| o.surface.prior(false)),
         speed: mean_speed.max(1.0),
         start: o.start,
+        bias: o.bias,
         ..KalmanParams::default()
     };
     let pass = DescribedPass {
@@ -199,6 +209,9 @@ pub fn estimate_described_with(
     };
     let found = smooth_described_pass(&used, 0.5, kalman, &pass, 0.0)
         .map_err(|e| fail(format!("described smoother: {e}")))?;
+    for (s, b) in sensors.iter_mut().zip(&found.biases) {
+        s.bias = Some(*b);
+    }
     let x = grid(found.x[0], found.x[found.x.len() - 1], o.grid);
     if x.len() < 8 {
         return Err(fail(format!(

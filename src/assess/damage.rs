@@ -5,6 +5,7 @@
 use serde::Serialize;
 
 use crate::assess::stiffness::ComplianceCurve;
+use crate::signal::band::remove_polynomial;
 use crate::signal::stats::{detrend_outside, residual_from_median};
 use crate::signal::zones::edges;
 
@@ -124,9 +125,10 @@ pub const DEPTH_BASELINE: f64 = 10.0;
 
 /// The soft zone in the change from `healthy` to `damaged`, two lines on
 /// the uniform grid `x` (the paper's damage case, for any vehicle's line):
-/// their difference less its running median over [`CHANGE_WINDOW`], the
-/// best box in it ([`box_zone`], half a window in from each end, where the
-/// median is one-sided and a pass's own drift passes through), its depth
+/// their difference, less its parabola over the grid and then its running
+/// median over [`CHANGE_WINDOW`], the best box in it ([`box_zone`], half a
+/// window in from each end, where the median is one-sided and a pass's own
+/// drift passes through), its depth
 /// against the difference's parabola over [`DEPTH_BASELINE`] either side
 /// (the box left out: a running median lags a curved drift, and a pass's
 /// unobservable vertical curve is one), and the loss that depth reads as
@@ -153,6 +155,10 @@ pub fn changed_zone(
         .zip(healthy)
         .map(|(d, h)| d - h)
         .collect();
+    // Each pass's sensor biases are an unobservable parabola of its line,
+    // different pass to pass: a running median lags a parabola's curve
+    // enough to move the box, so the change's own parabola goes first.
+    let diff = remove_polynomial(&diff, 2);
     let residual = residual_from_median(&diff, window);
     let (a, b) = (window / 2, n - window / 2);
     let z = box_zone(&x[a..b], &residual[a..b], window * 3 / 4)?;

@@ -73,6 +73,12 @@ pub struct DescribedProfile {
     pub every_wheel: (f64, f64),
     /// The entry prior used ([`Start::Detect`] says which it chose).
     pub start: Start,
+    /// Each sensor's smoothed bias at the first sample, in the
+    /// description's order (m/s² or rad/s; empty unless `kalman.bias`
+    /// models them). At constant speed a constant bias is a vertical
+    /// curve of the line and only the prior bounds it; a stop or a change
+    /// of speed tells them apart.
+    pub biases: Vec<f64>,
 }
 
 /// What stops the described smoother, each naming what is wrong.
@@ -155,6 +161,12 @@ struct Model {
     pitch: Vec<bool>,
     /// The assembled matrices.
     assembled: Assembled,
+    /// Bias states: one a sensor after the wheels' (0 when
+    /// `kalman.bias` is off), each its prior variance and its random
+    /// walk's variance a step.
+    biases: usize,
+    bias_prior: Vec<f64>,
+    bias_walk: Vec<f64>,
 }
 
 impl Model {
@@ -168,7 +180,9 @@ impl Model {
         let assembled = description.assemble()?;
         let consts = Newmark::new(gamma)?.constants(dt)?;
         let (n, w) = (assembled.dofs.len(), description.wheels.len());
-        let size = 2 * n + w;
+        let sensors = description.sensors.len();
+        let biases = if kalman.bias.any() { sensors } else { 0 };
+        let size = 2 * n + w + biases;
         let (m, c, k, kw) = (
             &assembled.mass,
             &assembled.damping,
@@ -181,17 +195,29 @@ impl Model {
         e.view_mut((0, 0), (n, n)).copy_from(&(-&m_inv * k));
         e.view_mut((0, n), (n, n)).copy_from(&(-&m_inv * c));
         e.view_mut((0, 2 * n), (n, w)).copy_from(&(&m_inv * kw));
-        let sensors = description.sensors.len();
         let mut h = DMatrix::zeros(sensors, size);
         let mut r = Vec::with_capacity(sensors);
+        let (mut bias_prior, mut bias_walk) = (Vec::new(), Vec::new());
+        let bias = &kalman.bias;
         for i in 0..sensors {
             let row = assembled.sensor_rows.row(i);
-            if assembled.reads_rate[i] {
+            let (noise, std, walk) = if assembled.reads_rate[i] {
                 h.view_mut((i, n), (1, n)).copy_from(&row);
-                r.push(kalman.noise_pitch_rate.powi(2));
+                (
+                    kalman.noise_pitch_rate,
+                    bias.pitch_rate_std,
+                    bias.pitch_rate_walk,
+                )
             } else {
                 h.row_mut(i).copy_from(&(row * &e));
-                r.push(kalman.noise_acc.powi(2));
+                (kalman.noise_acc, bias.acc_std, bias.acc_walk)
+            };
+            r.push(noise * noise);
+            if biases > 0 {
+                // Each sensor reads its own bias on top.
+                h[(i, 2 * n + w + i)] = 1.0;
+                bias_prior.push(std * std);
+                bias_walk.push(walk * walk * dt);
             }
         }
         let k_eff = k + m * consts.a0 + c * consts.a1;
@@ -213,6 +239,9 @@ impl Model {
                 next[n + i] = vi;
             }
             next.rows_mut(2 * n, w).copy_from(&y_new);
+            // The biases stay (their walk is process noise).
+            next.rows_mut(2 * n + w, biases)
+                .copy_from(&x.rows(2 * n + w, biases));
             next
         };
         let mut a = DMatrix::zeros(size, size);
@@ -247,11 +276,14 @@ impl Model {
             static_influence,
             pitch,
             assembled,
+            biases,
+            bias_prior,
+            bias_walk,
         })
     }
 
     fn size(&self) -> usize {
-        2 * self.n + self.w
+        2 * self.n + self.w + self.biases
     }
 
     /// The prior at the first sample: static equilibrium on a surface of
@@ -271,6 +303,10 @@ impl Model {
             .copy_from(&DMatrix::identity(w, w));
         let x = &s * DVector::from_element(w, y_start);
         let mut p = &s * s.transpose() * kalman.initial_std.powi(2);
+        for (i, v) in self.bias_prior.iter().enumerate() {
+            let j = 2 * n + w + i;
+            p[(j, j)] = *v;
+        }
         match start {
             Start::Rest | Start::Detect => {}
             Start::Moving => {
@@ -431,6 +467,10 @@ impl<'a> Filter<'a> {
                 p.gemm(1.0, &self.scratch, &self.at, 0.0);
                 let travel = self.pass.x_lead[k + 1] - self.pass.x_lead[k];
                 *p += &self.bbt * (self.q * travel);
+                let b0 = 2 * n + w;
+                for (i, v) in self.model.bias_walk.iter().enumerate() {
+                    p[(b0 + i, b0 + i)] += v;
+                }
                 let sym = (&*p + p.transpose()) * 0.5;
                 *p = sym;
             }
@@ -481,8 +521,14 @@ fn smooth_block(
 
 /// The wheels' smoothed surfaces at every sample: the filter forward,
 /// keeping its state at each block's start, then block by block backwards.
-fn smooth(mut filter: Filter, prior: Predicted) -> Result<Vec<Vec<f64>>, DescribedSmootherError> {
+/// Returns them, and the biases at the first sample (x_s(0) = x_p(0) +
+/// P_p(0) λ_0 on their rows; empty without bias states).
+fn smooth(
+    mut filter: Filter,
+    prior: Predicted,
+) -> Result<(Vec<Vec<f64>>, Vec<f64>), DescribedSmootherError> {
     let samples = filter.pass.x_lead.len();
+    let first = prior.clone();
     let mut starts = Vec::with_capacity(samples / BLOCK_SAMPLES + 1);
     let mut state = prior;
     for from in (0..samples).step_by(BLOCK_SAMPLES) {
@@ -512,7 +558,11 @@ fn smooth(mut filter: Filter, prior: Predicted) -> Result<Vec<Vec<f64>>, Describ
             &mut wheels,
         );
     }
-    Ok(wheels)
+    let b0 = 2 * filter.model.n + filter.model.w;
+    let biases = (0..filter.model.biases)
+        .map(|i| first.x[b0 + i] + first.p.row(b0 + i).transpose().dot(&lambda))
+        .collect();
+    Ok((wheels, biases))
 }
 
 fn check(description: &Description, pass: &DescribedPass) -> Result<(), DescribedSmootherError> {
@@ -610,7 +660,7 @@ pub fn smooth_described_pass(
         }
         other => other,
     };
-    let wheels = smooth(Filter::new(&model, pass, r, q), predicted(start)?)?;
+    let (wheels, biases) = smooth(Filter::new(&model, pass, r, q), predicted(start)?)?;
     let lead = description
         .wheels
         .iter()
@@ -626,6 +676,7 @@ pub fn smooth_described_pass(
         x,
         y,
         start,
+        biases,
     })
 }
 
@@ -698,8 +749,8 @@ fn one_line(x_lead: &[f64], wheels: &[Vec<f64>], behind: &[f64]) -> (Vec<f64>, V
 /// `wheel − reference` where both are on the grid, at each point: a
 /// wheel's drift from the reference is slow, and a line (not a mean)
 /// follows it to the ends of where the two meet without lagging, so the
-/// mean of the wheels does not step where one of them stops. Held at its
-/// nearest value where they do not meet (0 if they never do).
+/// mean of the wheels does not step where one of them stops. Where too
+/// few of them meet, the nearest fit's line extended (0 if they never do).
 fn drift(wheel: &[Option<f64>], reference: &[Option<f64>], half: usize) -> Vec<f64> {
     let n = wheel.len();
     // Prefix sums of 1, i, i², d and i·d where the difference d exists,
@@ -716,7 +767,9 @@ fn drift(wheel: &[Option<f64>], reference: &[Option<f64>], half: usize) -> Vec<f
         }
         sums[i + 1] = next;
     }
-    let mut shift: Vec<Option<f64>> = (0..n)
+    // Each point's local line as (value at u = 0, slope), None where too
+    // few differences fall in its window.
+    let lines: Vec<Option<(f64, f64)>> = (0..n)
         .map(|i| {
             let (a, b) = (i.saturating_sub(half), (i + half + 1).min(n));
             let w: Vec<f64> = (0..5).map(|j| sums[b][j] - sums[a][j]).collect();
@@ -731,21 +784,25 @@ fn drift(wheel: &[Option<f64>], reference: &[Option<f64>], half: usize) -> Vec<f
             } else {
                 0.0
             };
-            Some(md + slope * (i as f64 - mid - mu))
+            Some((md - slope * mu, slope))
         })
         .collect();
-    let Some(first) = shift.iter().position(Option::is_some) else {
+    let Some(first) = lines.iter().position(Option::is_some) else {
         return vec![0.0; n];
     };
-    let mut held = shift[first];
-    for s in shift.iter_mut() {
-        if s.is_some() {
-            held = *s;
-        } else {
-            *s = held;
-        }
-    }
-    shift.into_iter().map(|s| s.unwrap_or(0.0)).collect()
+    // Beyond the last fitted point the nearest fit's line goes on (not its
+    // value held): a bias of a bogie's gyro makes its wheels drift apart
+    // linearly, and a held value would step where the wheels' count does.
+    let mut nearest = lines[first];
+    (0..n)
+        .map(|i| {
+            if lines[i].is_some() {
+                nearest = lines[i];
+            }
+            let (at_zero, slope) = nearest.unwrap_or((0.0, 0.0));
+            at_zero + slope * (i as f64 - mid)
+        })
+        .collect()
 }
 
 /// A wheel's surface at position `p` (its positions the leading wheel's
