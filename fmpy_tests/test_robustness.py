@@ -46,8 +46,15 @@ def drive_bridge(u, k):
           r_1=1e-3 * math.sin(0.01 * k))
 
 
+def drive_coach(u, k):
+    u.set(y_1=1e-3 * math.sin(0.013 * k), y_2=5e-4 * math.cos(0.007 * k),
+          y_3=-4e-4 * math.sin(0.011 * k), y_4=2e-4 * math.cos(0.019 * k))
+
+
 CASES = {
     "HalfCar": (drive_halfcar, ["acc_s", "pitch_rate", "u_s", "u_u1", "F_1", "F_2"]),
+    "Coach": (drive_coach, ["acc_s", "pitch_rate", "acc_bogie_1", "pitch_rate_bogie_2",
+                            "acc_axle_4", "F_1", "F_4"]),
     "Track": (drive_track, ["w_1", "w_2"]),
     "ProfileEstimator": (drive_estimator, ["y_1", "y_2", "u_s", "theta_s"]),
     # lag 0.05 s: the smoother's window fills, drops and regroups within 100 steps.

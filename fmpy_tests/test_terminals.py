@@ -53,9 +53,11 @@ def test_terminals_are_valid_and_name_the_fmus_variables(name):
 def test_terminals_of_a_kind_join_outputs_to_inputs():
     found = {name: (contents(name)[0], members(contents(name)[1])) for name in NAMES}
     joined = {}
-    # The vehicle is the hub: surfaces and the estimator connect to it.
+    # A vehicle is the hub: surfaces and the estimator connect to it (two
+    # vehicles do not connect to each other).
+    vehicles = {"HalfCar", "Coach"}
     for (a, (ca, ta)), (b, (cb, tb)) in itertools.combinations(found.items(), 2):
-        if "HalfCar" not in (a, b):
+        if len(vehicles & {a, b}) != 1:
             continue
         for key in set(ta) & set(tb):
             common = set(ta[key]) & set(tb[key])
@@ -70,7 +72,11 @@ def test_terminals_of_a_kind_join_outputs_to_inputs():
     assert ("HalfCar", "Track", 9) in contact and ("HalfCar", "Road", 2) in contact, contact
     assert ("HalfCar", "Bridge", 9) in contact, contact
     assert ("HalfCar", "ProfileEstimator", 2) in joined["org.driveby.body-sensors"]
-    assert len(joined["org.driveby.travel"]) == len(NAMES) - 1
+    # The coach meets Track, Road and Bridge on position, force and surface
+    # where each has them (its one-exchange map is 4×4, theirs 2×2).
+    assert ("Track", "Coach", 3) in contact and ("Road", "Coach", 2) in contact, contact
+    others = len(NAMES) - len(vehicles)
+    assert len(joined["org.driveby.travel"]) == len(vehicles) * others
 
 
 def test_fmutool_lists_the_terminals(tmp_path):

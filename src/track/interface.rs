@@ -1,11 +1,12 @@
-//! Interface-Jacobian coupling of a vehicle and a track at their two wheel
+//! Interface-Jacobian coupling of a vehicle and a track at their wheel
 //! contacts (Sadjina et al. 2017): each unit is linear within a step, so
 //! each one's outputs are an affine function of its inputs, and the
-//! contact condition (profile = rail displacement) closes in one 2×2 solve
-//! instead of a fixed-point iteration. Both units solve the same problem
+//! contact condition (profile = rail displacement) closes in one linear
+//! solve (2×2 for the half-car, 4×4 for the coach) instead of a
+//! fixed-point iteration. Both units solve the same problem
 //! from what they exchange, so both find the same contact state.
 
-use nalgebra::{Matrix2, Vector2};
+use nalgebra::{DMatrix, DVector, Matrix2, Vector2};
 use thiserror::Error;
 
 /// Errors of the contact solve.
@@ -17,6 +18,9 @@ pub enum InterfaceError {
     /// A sensitivity or value is NaN or infinite.
     #[error("the coupling data are not finite")]
     NotFinite,
+    /// The two maps are not square maps of the same number of contacts.
+    #[error("the coupling maps are not of one size")]
+    Shape,
 }
 
 /// What a structure's prepared step gives at its load points (the rail's,
@@ -122,7 +126,43 @@ pub fn solve_contact(
     forces: &AffineMap,
     displacements: &AffineMap,
 ) -> Result<(Vector2<f64>, Vector2<f64>), InterfaceError> {
-    let finite = |m: &AffineMap| {
+    let wide = |m: &AffineMap| AffineMaps {
+        value: DVector::from_column_slice(m.value.as_slice()),
+        slope: DMatrix::from_column_slice(2, 2, m.slope.as_slice()),
+        at: DVector::from_column_slice(m.at.as_slice()),
+    };
+    let (y, f) = solve_contacts(&wide(forces), &wide(displacements))?;
+    Ok((
+        Vector2::from_column_slice(y.as_slice()),
+        Vector2::from_column_slice(f.as_slice()),
+    ))
+}
+
+/// [`AffineMap`] at any number of contacts (a coach's four wheelsets).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AffineMaps {
+    /// The outputs at `at`.
+    pub value: DVector<f64>,
+    /// ∂out/∂input.
+    pub slope: DMatrix<f64>,
+    /// The inputs at which the outputs are `value`.
+    pub at: DVector<f64>,
+}
+
+impl AffineMaps {
+    /// The outputs for `input`.
+    pub fn eval(&self, input: &DVector<f64>) -> DVector<f64> {
+        &self.value + &self.slope * (input - &self.at)
+    }
+}
+
+/// [`solve_contact`] at any number of contacts: the profile under each
+/// wheel and the wheels' forces.
+pub fn solve_contacts(
+    forces: &AffineMaps,
+    displacements: &AffineMaps,
+) -> Result<(DVector<f64>, DVector<f64>), InterfaceError> {
+    let finite = |m: &AffineMaps| {
         m.value
             .iter()
             .chain(m.slope.iter())
@@ -132,11 +172,17 @@ pub fn solve_contact(
     if !(finite(forces) && finite(displacements)) {
         return Err(InterfaceError::NotFinite);
     }
+    let n = forces.value.len();
+    let square =
+        |m: &AffineMaps| m.slope.shape() == (n, n) && m.value.len() == n && m.at.len() == n;
+    if !(square(forces) && square(displacements)) {
+        return Err(InterfaceError::Shape);
+    }
     // y = w_b + J_T (F_a + J_H (y − y_a) − F_b)
     //   ⇔ (I − J_T J_H) y = w_b + J_T (F_a − J_H y_a − F_b)
-    let (jh, jt) = (forces.slope, displacements.slope);
-    let a = Matrix2::identity() - jt * jh;
-    let b = displacements.value + jt * (forces.value - jh * forces.at - displacements.at);
+    let (jh, jt) = (&forces.slope, &displacements.slope);
+    let a = DMatrix::identity(n, n) - jt * jh;
+    let b = &displacements.value + jt * (&forces.value - jh * &forces.at - &displacements.at);
     let y = a.lu().solve(&b).ok_or(InterfaceError::Singular)?;
     let f = forces.eval(&y);
     if !(y.iter().chain(f.iter()).all(|x| x.is_finite())) {

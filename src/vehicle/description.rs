@@ -241,13 +241,19 @@ impl Description {
     /// (`acc_bogie_i`, `pitch_rate_bogie_i`, the leading bogie first) and
     /// each wheelset's axle box (`acc_axle_i`, the leading wheelset first).
     pub fn coach() -> Self {
-        const BOGIE_HALF: f64 = 9.5;
-        const AXLE_HALF: f64 = 1.28;
-        let contact = coach_contact();
+        Self::coach_of(&CoachParams::manchester())
+    }
+
+    /// The coach of [`Description::coach`] with the parameters `p` (the
+    /// same bodies, suspensions, wheels and sensors).
+    pub fn coach_of(p: &CoachParams) -> Self {
+        let bogie_half = 0.5 * p.bogie_spacing;
+        let axle_half = 0.5 * p.bogie_wheelbase;
+        let contact = p.contact_stiffness;
         let mut bodies = vec![Body {
             name: "body".into(),
-            mass: 32_000.0,
-            pitch_inertia: 1.97e6,
+            mass: p.body_mass,
+            pitch_inertia: p.body_pitch_inertia,
             x: 0.0,
         }];
         let mut suspensions = Vec::new();
@@ -264,19 +270,19 @@ impl Description {
             },
         ];
         let mut axle_sensors = Vec::new();
-        for (i, xb) in [BOGIE_HALF, -BOGIE_HALF].into_iter().enumerate() {
+        for (i, xb) in [bogie_half, -bogie_half].into_iter().enumerate() {
             let bogie = bodies.len();
             bodies.push(Body {
                 name: format!("bogie_{}", i + 1),
-                mass: 2615.0,
-                pitch_inertia: 1476.0,
+                mass: p.bogie_mass,
+                pitch_inertia: p.bogie_pitch_inertia,
                 x: xb,
             });
             suspensions.push(Suspension {
                 upper: (0, xb),
                 lower: (bogie, xb),
-                stiffness: 8.6e5,
-                damping: 4e4,
+                stiffness: p.secondary_stiffness,
+                damping: p.secondary_damping,
             });
             sensors.push(Sensor::Accelerometer {
                 name: format!("acc_bogie_{}", i + 1),
@@ -287,20 +293,20 @@ impl Description {
                 name: format!("pitch_rate_bogie_{}", i + 1),
                 body: bogie,
             });
-            for xa in [xb + AXLE_HALF, xb - AXLE_HALF] {
+            for xa in [xb + axle_half, xb - axle_half] {
                 let wheelset = bodies.len();
                 let n = wheels.len() + 1;
                 bodies.push(Body {
                     name: format!("wheelset_{n}"),
-                    mass: 1813.0,
+                    mass: p.wheelset_mass,
                     pitch_inertia: 0.0,
                     x: xa,
                 });
                 suspensions.push(Suspension {
                     upper: (bogie, xa),
                     lower: (wheelset, xa),
-                    stiffness: 2.4e6,
-                    damping: 8e3,
+                    stiffness: p.primary_stiffness,
+                    damping: p.primary_damping,
                 });
                 wheels.push(Wheel {
                     body: wheelset,
@@ -551,6 +557,57 @@ pub const COACH_WHEEL_LOAD: f64 = 9.81 * (32_000.0 / 4.0 + 2615.0 / 2.0 + 1813.0
 /// The benchmark's wheel rolling radius, m.
 pub const COACH_ROLLING_RADIUS: f64 = 0.46;
 
+/// The pitch-plane coach's parameters ([`Description::coach_of`]), both
+/// sides lumped: each value is a wheelset's, a bogie's or the car body's.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CoachParams {
+    /// Car body mass, kg.
+    pub body_mass: f64,
+    /// Car body pitch inertia, kg m².
+    pub body_pitch_inertia: f64,
+    /// Bogie frame mass, kg.
+    pub bogie_mass: f64,
+    /// Bogie frame pitch inertia, kg m².
+    pub bogie_pitch_inertia: f64,
+    /// Wheelset mass, kg.
+    pub wheelset_mass: f64,
+    /// Primary suspension stiffness a wheelset, N/m.
+    pub primary_stiffness: f64,
+    /// Primary suspension damping a wheelset, N s/m.
+    pub primary_damping: f64,
+    /// Secondary suspension stiffness a bogie, N/m.
+    pub secondary_stiffness: f64,
+    /// Secondary suspension damping a bogie, N s/m.
+    pub secondary_damping: f64,
+    /// Distance between a bogie's wheelsets, m.
+    pub bogie_wheelbase: f64,
+    /// Distance between the bogie centres, m.
+    pub bogie_spacing: f64,
+    /// Wheel–rail contact stiffness a wheelset, N/m.
+    pub contact_stiffness: f64,
+}
+
+impl CoachParams {
+    /// The Manchester Benchmark coach (Iwnicki 1998) with [`coach_contact`].
+    pub fn manchester() -> Self {
+        Self {
+            body_mass: 32_000.0,
+            body_pitch_inertia: 1.97e6,
+            bogie_mass: 2615.0,
+            bogie_pitch_inertia: 1476.0,
+            wheelset_mass: 1813.0,
+            primary_stiffness: 2.4e6,
+            primary_damping: 8e3,
+            secondary_stiffness: 8.6e5,
+            secondary_damping: 4e4,
+            bogie_wheelbase: 2.56,
+            bogie_spacing: 19.0,
+            contact_stiffness: coach_contact(),
+        }
+    }
+}
+
 /// The coach's wheel–rail contact stiffness, N/m a wheelset (its two
 /// wheels): [`hertz_contact`] at [`COACH_WHEEL_LOAD`] and
 /// [`COACH_ROLLING_RADIUS`], 2.2e9 N/m. A linearised Hertz contact is the
@@ -603,6 +660,14 @@ pub enum VehicleError {
     /// The Newmark scheme refused γ or the step.
     #[error(transparent)]
     Newmark(#[from] crate::numerics::newmark::NewmarkError),
+    /// A state of another size than the vehicle's degrees of freedom.
+    #[error("a state needs {dofs} degrees of freedom (got {got})")]
+    State {
+        /// How many the vehicle has.
+        dofs: usize,
+        /// How many were given.
+        got: usize,
+    },
     /// The surface under the wheels: one finite height a wheel.
     #[error("the surface needs {wheels} finite heights, one a wheel (got {got:?})")]
     Surface {
@@ -660,6 +725,13 @@ impl Vehicle {
     /// Puts the vehicle at rest in static equilibrium, K u = K_w y, on the
     /// surface `y` under its wheels.
     pub fn rest_on(&mut self, y: &[f64]) -> Result<(), VehicleError> {
+        self.state = self.static_state(y)?;
+        Ok(())
+    }
+
+    /// The state at rest in static equilibrium on the surface `y`, K u =
+    /// K_w y; nothing is committed.
+    pub fn static_state(&self, y: &[f64]) -> Result<State, VehicleError> {
         let f = &self.model.wheel_input * self.surface(y)?;
         let u = self
             .model
@@ -669,12 +741,73 @@ impl Vehicle {
             .expect("validated: K is positive definite")
             .solve(&f);
         let n = u.len();
-        self.state = State {
+        Ok(State {
             u,
             v: DVector::zeros(n),
             a: DVector::zeros(n),
-        };
+        })
+    }
+
+    /// Makes `state` the committed one (a trial's, or a saved one's; it
+    /// must have the vehicle's degrees of freedom).
+    pub fn set_state(&mut self, state: State) -> Result<(), VehicleError> {
+        let n = self.model.dofs.len();
+        if state.u.len() != n || state.v.len() != n || state.a.len() != n {
+            return Err(VehicleError::State {
+                dofs: n,
+                got: state.u.len(),
+            });
+        }
+        self.state = state;
         Ok(())
+    }
+
+    /// Each wheel's point as a column (degrees of freedom × wheels): how
+    /// the point it touches at moves, so K_w = P diag(k).
+    pub fn wheel_points(&self) -> DMatrix<f64> {
+        let mut p = self.model.wheel_input.clone();
+        for (j, wheel) in self.description.wheels.iter().enumerate() {
+            p.column_mut(j).unscale_mut(wheel.stiffness);
+        }
+        p
+    }
+
+    /// Each wheel's force on the surface, down positive, N, in `state` on
+    /// the surface `y`, with `loads` the static wheel loads (the state is
+    /// the deviation from the static equilibrium on a flat surface):
+    /// F = W + k (y − pᵀ u).
+    pub fn contact_forces(&self, state: &State, y: &[f64], loads: &[f64]) -> Vec<f64> {
+        let points = self.wheel_points();
+        self.description
+            .wheels
+            .iter()
+            .enumerate()
+            .map(|(j, wheel)| loads[j] + wheel.stiffness * (y[j] - points.column(j).dot(&state.u)))
+            .collect()
+    }
+
+    /// ∂F/∂y of [`Self::contact_forces`] after a step of `dt` from the
+    /// committed state (None: in static equilibrium): k (I − Pᵀ G), G the
+    /// step's (or the static) response of the displacements to y. The step
+    /// is time-invariant, so it changes with the step size alone.
+    pub fn force_sensitivity(&mut self, dt: Option<f64>) -> Result<DMatrix<f64>, VehicleError> {
+        let g = match dt {
+            Some(h) => self.step_response(h)?.1,
+            None => self
+                .model
+                .stiffness
+                .clone()
+                .cholesky()
+                .expect("validated: K is positive definite")
+                .solve(&self.model.wheel_input),
+        };
+        let points = self.wheel_points();
+        let w = points.ncols();
+        let mut s = DMatrix::identity(w, w) - points.transpose() * g;
+        for (j, wheel) in self.description.wheels.iter().enumerate() {
+            s.row_mut(j).scale_mut(wheel.stiffness);
+        }
+        Ok(s)
     }
 
     /// What one step of size `dt` makes of the displacements, linear in
@@ -710,6 +843,13 @@ impl Vehicle {
     /// One step of size `dt` onto the surface `y` (its heights at t + Δt),
     /// committed; returns the new state.
     pub fn step(&mut self, dt: f64, y: &[f64]) -> Result<&State, VehicleError> {
+        self.state = self.trial(dt, y)?;
+        Ok(&self.state)
+    }
+
+    /// The state one step of size `dt` onto the surface `y` makes from the
+    /// committed one; nothing is committed.
+    pub fn trial(&mut self, dt: f64, y: &[f64]) -> Result<State, VehicleError> {
         let y = self.surface(y)?;
         self.prepare(dt)?;
         let (c, k_eff_inv) = self.system.as_ref().expect("prepared");
@@ -727,8 +867,7 @@ impl Vehicle {
             c.advance(du[i], &mut u, &mut v, &mut a);
             (next.u[i], next.v[i], next.a[i]) = (u, v, a);
         }
-        self.state = next;
-        Ok(&self.state)
+        Ok(next)
     }
 
     /// What each sensor of the description reads in `state`, in their

@@ -1,0 +1,144 @@
+"""The Coach FMU through fmpy, FMI 3 and FMI 2, against a formulation of
+its own written here: the coach's matrices from its bodies and springs by
+hand, stepped by textbook total-displacement Newmark (average
+acceleration), which shares no code with the FMU's incremental step on the
+core's assembled matrices."""
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+from conftest import Unit, fmu_path, record, sci
+
+DT = 1e-3
+EPS = np.finfo(float).eps
+# The Manchester Benchmark coach (Iwnicki 1998), both sides lumped.
+M_BODY, I_BODY, M_BOGIE, I_BOGIE, M_WHEELSET = 32000.0, 1.97e6, 2615.0, 1476.0, 1813.0
+K1, C1, K2, C2 = 2.4e6, 8e3, 8.6e5, 4e4
+BOGIE_HALF, AXLE_HALF = 9.5, 1.28
+SENSORS = ["acc_s", "pitch_rate", "acc_bogie_1", "pitch_rate_bogie_1", "acc_bogie_2",
+           "pitch_rate_bogie_2", "acc_axle_1", "acc_axle_2", "acc_axle_3", "acc_axle_4"]
+
+
+def coach(k_contact):
+    """M, C, K, the wheels' input and the sensors' rows (on a and on v), in
+    the DOFs z_b, θ_b, z_g1, θ_g1, z_g2, θ_g2, z_w1 … z_w4."""
+    n = 10
+    m = np.diag([M_BODY, I_BODY, M_BOGIE, I_BOGIE, M_BOGIE, I_BOGIE] + [M_WHEELSET] * 4)
+    c, k = np.zeros((n, n)), np.zeros((n, n))
+
+    def spring(row, stiffness, damping):
+        k[:] += stiffness * np.outer(row, row)
+        c[:] += damping * np.outer(row, row)
+
+    for g, xb in enumerate([BOGIE_HALF, -BOGIE_HALF]):
+        zg, tg = 2 + 2 * g, 3 + 2 * g
+        # Secondary: the body's point over the bogie centre, against the bogie.
+        row = np.zeros(n)
+        row[0], row[1], row[zg] = 1.0, xb, -1.0
+        spring(row, K2, C2)
+        for a, offset in enumerate([AXLE_HALF, -AXLE_HALF]):
+            w = 6 + 2 * g + a
+            row = np.zeros(n)
+            row[zg], row[tg], row[w] = 1.0, offset, -1.0
+            spring(row, K1, C1)
+            k[w, w] += k_contact
+    kw = np.zeros((n, 4))
+    for i in range(4):
+        kw[6 + i, i] = k_contact
+    acc_rows = {"acc_s": 0, "acc_bogie_1": 2, "acc_bogie_2": 4,
+                "acc_axle_1": 6, "acc_axle_2": 7, "acc_axle_3": 8, "acc_axle_4": 9}
+    rate_rows = {"pitch_rate": 1, "pitch_rate_bogie_1": 3, "pitch_rate_bogie_2": 5}
+    return m, c, k, kw, acc_rows, rate_rows
+
+
+def surface(x):
+    """A rail of three waves (8, 21 and 47 m) and a dip, m."""
+    return (1e-3 * np.sin(2 * np.pi * x / 21.0) + 4e-4 * np.sin(2 * np.pi * x / 8.0 + 0.3)
+            + 2e-3 * np.sin(2 * np.pi * x / 47.0 + 1.1) - 1.5e-3 * np.exp(-((x - 300.0) / 3.0) ** 2))
+
+
+def newmark(k_contact, positions):
+    """The coach's readings at each row of `positions` (steps × 4 wheel
+    positions), from static equilibrium on the first row's surface; the
+    last state's displacements and the largest of any."""
+    m, c, k, kw, acc_rows, rate_rows = coach(k_contact)
+    gamma, beta = 0.5, 0.25
+    u = np.linalg.solve(k, kw @ surface(positions[0]))
+    v, a = np.zeros(10), np.zeros(10)
+    lhs = np.linalg.inv(m + gamma * DT * c + beta * DT * DT * k)
+    out = np.zeros((len(positions), len(SENSORS)))
+    u_max = 0.0
+    for step, x in enumerate(positions):
+        if step > 0:
+            up = u + DT * v + (0.5 - beta) * DT * DT * a
+            vp = v + (1 - gamma) * DT * a
+            a = lhs @ (kw @ surface(x) - c @ vp - k @ up)
+            u, v = up + beta * DT * DT * a, vp + gamma * DT * a
+        u_max = max(u_max, np.max(np.abs(u)))
+        for j, name in enumerate(SENSORS):
+            out[step, j] = a[acc_rows[name]] if name in acc_rows else v[rate_rows[name]]
+    return out, u, u_max
+
+
+def test_coach_alone_rests_on_its_static_wheel_loads():
+    r = simulate_fmu(fmu_path("Coach"), stop_time=0.5, output_interval=0.01,
+                     start_values={"x_start": 30.0, "speed": 25.0})
+    w = 9.81 * (M_BODY / 4 + M_BOGIE / 2 + M_WHEELSET)
+    for i, behind in enumerate([0.0, 2.56, 19.0, 21.56]):
+        assert np.max(np.abs(r[f"F_{i + 1}"] / w - 1)) < 1e-12
+        assert np.allclose(r[f"x_{i + 1}"], 30.0 + 25.0 * r["time"] - behind, atol=1e-12)
+    for name in SENSORS:
+        assert np.max(np.abs(r[name])) < 1e-12, name
+
+
+@pytest.mark.parametrize("version", [3, 2])
+def test_coach_through_fmpy_is_its_own_formulation_to_round_off(version):
+    """500 m at 25 m/s (20 000 steps): the FMU stepped by fmpy, the inputs set
+    after each step as fmpy's master sets them, against `newmark`."""
+    speed, x0, steps = 25.0, 30.0, 20000
+    behind = np.array([0.0, 2.56, 19.0, 21.56])
+    car = Unit("Coach", version=version)
+    k_contact = next(float(v.start) for v in car.md.modelVariables if v.name == "K_contact")
+    car.init(x_start=x0, speed=speed)
+    positions = np.array([x0 + speed * DT * k - behind for k in range(steps + 1)])
+    y = surface(positions)
+
+    def drive(k):
+        car.set(y_1=y[k, 0], y_2=y[k, 1], y_3=y[k, 2], y_4=y[k, 3])
+
+    drive(0)
+    car.fmu.exitInitializationMode()
+    got = np.zeros((steps + 1, len(SENSORS)))
+    x_err = 0.0
+    got[0] = car.get(*SENSORS)
+    for k in range(1, steps + 1):
+        car.fmu.doStep((k - 1) * DT, DT)
+        drive(k)
+        got[k] = car.get(*SENSORS)
+        if k % 1000 == 0:
+            x_err = max(x_err, np.max(np.abs(np.array(car.get("x_1", "x_2", "x_3", "x_4")) - positions[k])))
+    forces = np.array(car.get("F_1", "F_2", "F_3", "F_4"))
+    car.free()
+    ref, u, u_max = newmark(k_contact, positions)
+    # Round-off of two step forms: each step's acceleration carries a few ε
+    # of a0 |u| (a0 = 1/(β Δt²)), a rate of a1 |u| (a1 = γ/(β Δt)); the
+    # damped modes keep them from adding up over the steps.
+    a0, a1 = 4.0 / DT ** 2, 2.0 / DT
+    worst, relative = 0.0, 0.0
+    for j, name in enumerate(SENSORS):
+        scale = (a1 if name.startswith("pitch_rate") else a0) * EPS * u_max
+        err = np.max(np.abs(got[:, j] - ref[:, j]))
+        worst = max(worst, err / scale)
+        relative = max(relative, err / np.max(np.abs(ref[:, j])))
+    # The wheels' forces at the end: W + k_c (y − z_w) against the reference's u.
+    w = 9.81 * (M_BODY / 4 + M_BOGIE / 2 + M_WHEELSET)
+    f_ref = w + k_contact * (y[-1] - u[6:10])
+    f_err = np.max(np.abs(forces - f_ref)) / (k_contact * u_max)
+    print(f"Coach FMI {version} through fmpy against its own Newmark, 500 m at 25 m/s: "
+          f"sensors {relative:.2e} of their max ({worst:.1f} ε a0 max|u|), "
+          f"forces {f_err / EPS:.1f} ε k_c max|u|, positions {x_err:.1e} m")
+    record(f"coach_fmpy_fmi{version}", sci(relative))
+    # Measured (FMI 3 and 2): 5.3 ε a0 max|u| (5.7e-12 of the sensors' max).
+    assert worst <= 64, worst
+    assert f_err <= 64 * EPS, f_err
+    assert x_err <= 64 * EPS * positions[-1, 0]
