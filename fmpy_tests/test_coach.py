@@ -3,11 +3,14 @@ its own written here: the coach's matrices from its bodies and springs by
 hand, stepped by textbook total-displacement Newmark (average
 acceleration), which shares no code with the FMU's incremental step on the
 core's assembled matrices."""
+import os
+import subprocess
+
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import Unit, fmu_path, record, sci
+from conftest import FMU_DIR, TOP, Unit, fmu_path, record, sci
 
 DT = 1e-3
 EPS = np.finfo(float).eps
@@ -83,7 +86,8 @@ def newmark(k_contact, positions):
 def test_coach_alone_rests_on_its_static_wheel_loads():
     r = simulate_fmu(fmu_path("Coach"), stop_time=0.5, output_interval=0.01,
                      start_values={"x_start": 30.0, "speed": 25.0})
-    w = 9.81 * (M_BODY / 4 + M_BOGIE / 2 + M_WHEELSET)
+    # Each wheelset's static load, on each of its two rails (rails = 2).
+    w = 9.81 * (M_BODY / 4 + M_BOGIE / 2 + M_WHEELSET) / 2
     for i, behind in enumerate([0.0, 2.56, 19.0, 21.56]):
         assert np.max(np.abs(r[f"F_{i + 1}"] / w - 1)) < 1e-12
         assert np.allclose(r[f"x_{i + 1}"], 30.0 + 25.0 * r["time"] - behind, atol=1e-12)
@@ -98,6 +102,7 @@ def test_coach_through_fmpy_is_its_own_formulation_to_round_off(version):
     speed, x0, steps = 25.0, 30.0, 20000
     behind = np.array([0.0, 2.56, 19.0, 21.56])
     car = Unit("Coach", version=version)
+    car.set_int32(rails=1)  # the wheelset's whole force
     k_contact = next(float(v.start) for v in car.md.modelVariables if v.name == "K_contact")
     car.init(x_start=x0, speed=speed)
     positions = np.array([x0 + speed * DT * k - behind for k in range(steps + 1)])
@@ -142,3 +147,104 @@ def test_coach_through_fmpy_is_its_own_formulation_to_round_off(version):
     assert worst <= 64, worst
     assert f_err <= 64 * EPS, f_err
     assert x_err <= 64 * EPS * positions[-1, 0]
+
+
+WHEELS = range(1, 5)
+MAP = [f"{i}{j}" for i in WHEELS for j in WHEELS]
+
+
+def couple(car, track):
+    """One exchange at a communication point: the positions to the track,
+    then each unit's values and map to the other; both solve the same
+    4-contact problem from them."""
+    x = car.get(*[f"x_{i}" for i in WHEELS])
+    track.set(**{f"x_{i}": x[i - 1] for i in WHEELS})
+    tw = track.get(*[f"w_{i}" for i in WHEELS], *[f"dw_dF_{m}" for m in MAP],
+                   *[f"F_{i}_ref" for i in WHEELS])
+    cf = car.get(*[f"F_{i}" for i in WHEELS], *[f"dF_dy_{m}" for m in MAP],
+                 *[f"y_{i}_ref" for i in WHEELS])
+    car.set(**{f"y_{i}": tw[i - 1] for i in WHEELS}, **{f"dw_dF_{m}": tw[4 + k] for k, m in enumerate(MAP)},
+            **{f"F_{i}_ref": tw[20 + i - 1] for i in WHEELS})
+    track.set(**{f"F_{i}": cf[i - 1] for i in WHEELS}, **{f"dF_dy_{m}": cf[4 + k] for k, m in enumerate(MAP)},
+              **{f"y_{i}_ref": cf[20 + i - 1] for i in WHEELS})
+    return np.array(car.get(*SENSORS)), np.array(track.get(*[f"w_{i}" for i in WHEELS]))
+
+
+@pytest.fixture(scope="module")
+def train(tmp_path_factory):
+    """`driveby train`'s damaged pass without noise: the core's monolithic
+    vehicle-track solver (DescribedTrack), not the FMUs."""
+    out = tmp_path_factory.mktemp("train")
+    cli = os.path.join(TOP, "target", "release", "driveby")
+    subprocess.run([cli, "train", "--quiet", "--noise-acc", "0", "--noise-pitch-rate", "0",
+                    "--out", str(out)], check=True, capture_output=True)
+    return np.genfromtxt(out / "train_damaged.pass.csv", delimiter=",", names=True)
+
+
+@pytest.mark.parametrize("version", [3, 2])
+def test_coach_on_the_track_in_one_exchange_is_the_clis_train(version, train):
+    """Coach (rails = 2) and Track (loads = 4, FRA class 6, a 50 % support
+    loss at 60-65 m) through fmpy with one exchange of both maps a step:
+    the coach's ten sensors and the rail top under each wheelset against
+    `driveby train`'s damaged pass without noise."""
+    ref = train
+    car, track = Unit("Coach", version=version), Unit("Track", version=version)
+    car.init(x_start=ref["position"][0], speed=20.0)
+    track.set_int32(loads=4, geometry_class=6)
+    track.init(damage_loss=0.5)
+    sensors, w = couple(car, track)
+    car.fmu.exitInitializationMode()
+    track.fmu.exitInitializationMode()
+    got, rail = [sensors], [w]
+    for k in range(1, len(ref)):
+        for u in (car, track):
+            u.fmu.doStep((k - 1) * DT, DT)
+        sensors, w = couple(car, track)
+        got.append(sensors)
+        rail.append(w)
+    for u in (car, track):
+        u.free()
+    got, rail = np.array(got), np.array(rail)
+    sensor_err = max(np.max(np.abs(got[:, j] - ref[name])) / np.max(np.abs(ref[name]))
+                     for j, name in enumerate(SENSORS))
+    rail_err = max(np.max(np.abs(rail[:, i - 1] - ref[f"y_true_{i}"])) for i in WHEELS)
+    scale = max(np.max(np.abs(ref[f"y_true_{i}"])) for i in WHEELS)
+    print(f"Coach <-> Track (FMI {version}, one exchange) against driveby train: "
+          f"sensors {sensor_err:.2e} of their max, rail top {rail_err:.2e} m of {scale:.2e} m")
+    record(f"coach_track_fmi{version}", f"sensors {sci(sensor_err)}, rail top {sci(rail_err)} m")
+    # The same contact problem solved by two formulations (the units' 4×4
+    # exchange, the core's condensed solve), over 4250 steps: round-off.
+    assert sensor_err <= 1e4 * EPS * np.sqrt(len(ref)), sensor_err
+    assert rail_err <= 1e4 * EPS * scale * np.sqrt(len(ref)), rail_err
+
+
+def test_ecos_runs_coach_track_ssp_as_the_clis_train(train):
+    """CoachTrack.ssp (every map wired both ways) in Ecos: Ecos reads every
+    output before it sets any input, and each unit solves the same contact
+    from what the other published, so the exchange is exact. The sensors
+    after a step are the committed state's (t_outputs) until inputs arrive."""
+    from ecospy import EcosSimulation
+    sys_path = os.path.join(FMU_DIR, "CoachTrack.ssp")
+    sim = EcosSimulation(step_size=DT, ssp_path=sys_path)
+    sim.init(parameter_set="paper")
+    names = ["coach::t_outputs"] + [f"coach::{n}" for n in SENSORS] + [f"track::w_{i}" for i in WHEELS]
+    rows = []
+    for k in range(len(train)):
+        if k:
+            sim.step()
+        rows.append([sim.get_time()] + [sim.get_real(n) for n in names])
+    sim.terminate()
+    sim.free()
+    rec = np.array(rows)
+    k = np.rint(rec[:, 1] / DT).astype(int)
+    assert np.allclose(train["time"][k], rec[:, 1], atol=1e-9)
+    sensor_err = max(np.max(np.abs(rec[:, 2 + j] - train[name][k])) / np.max(np.abs(train[name]))
+                     for j, name in enumerate(SENSORS))
+    now = np.rint(rec[:, 0] / DT).astype(int)
+    rail_err = max(np.max(np.abs(rec[:, 12 + i - 1] - train[f"y_true_{i}"][now])) for i in WHEELS)
+    scale = max(np.max(np.abs(train[f"y_true_{i}"])) for i in WHEELS)
+    print(f"Ecos, CoachTrack.ssp against driveby train: sensors {sensor_err:.2e} of their max "
+          f"(at t_outputs), rail top {rail_err:.2e} m")
+    record("ecos_CoachTrack", f"sensors {sci(sensor_err)}, rail top {sci(rail_err)} m")
+    assert sensor_err <= 1e4 * EPS * np.sqrt(len(train)), sensor_err
+    assert rail_err <= 1e4 * EPS * scale * np.sqrt(len(train)), rail_err

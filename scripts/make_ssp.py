@@ -2,7 +2,7 @@
 """Writes the SSP 1.0 systems of the paper's cases around the built FMUs:
 
     make_ssp.py FMU_DIR      -> FMU_DIR/HalfCarRoad.ssp, HalfCarTrack.ssp, HalfCarBridge.ssp,
-                                HalfCarRoadBridge.ssp
+                                HalfCarRoadBridge.ssp, CoachTrack.ssp
 
 Each .ssp holds SystemStructure.ssd and the FMUs it uses (resources/).
 The connections include the interface-Jacobian ones (dF_dy, y_ref from the
@@ -89,6 +89,28 @@ ROAD_BRIDGE = {
     ),
     "stop": 3.45,
 }
+# `driveby train`'s damaged pass: the coach (each wheelset's force on each
+# of two rails) at 20 m/s over the track's four loads, FRA class 6 geometry
+# (seed 1) and a 50 % support loss at 60-65 m; every map wired both ways.
+COACH_PAIRS = [f"{i}{j}" for i in range(1, 5) for j in range(1, 5)]
+COACH_TRACK = {
+    "components": [
+        ("coach", "Coach", {"speed": 20.0, "x_start": 30.0}),
+        ("track", "Track", {"length": 140.0, "loads": 4, "geometry_class": 6, "damage_loss": 0.5,
+                            "x_1": 30.0, "x_2": 27.44, "x_3": 11.0, "x_4": 8.44, "speed": 20.0}),
+    ],
+    "connections": (
+        [("coach", f"x_{i}", "track", f"x_{i}") for i in range(1, 5)]
+        + [("coach", f"F_{i}", "track", f"F_{i}") for i in range(1, 5)]
+        + [("coach", "axle_speed", "track", "speed")]
+        + [("coach", f"dF_dy_{ij}", "track", f"dF_dy_{ij}") for ij in COACH_PAIRS]
+        + [("coach", f"y_{i}_ref", "track", f"y_{i}_ref") for i in range(1, 5)]
+        + [("track", f"w_{i}", "coach", f"y_{i}") for i in range(1, 5)]
+        + [("track", f"dw_dF_{ij}", "coach", f"dw_dF_{ij}") for ij in COACH_PAIRS]
+        + [("track", f"F_{i}_ref", "coach", f"F_{i}_ref") for i in range(1, 5)]
+    ),
+    "stop": 4.25,
+}
 # The first lines of every SystemStructure.ssd: why the parameter set must
 # be applied.
 NOTE = (f'<!-- This case\'s values are the parameter set "{PARAMETER_SET}", bound inline to '
@@ -97,7 +119,7 @@ NOTE = (f'<!-- This case\'s values are the parameter set "{PARAMETER_SET}", boun
         'case\'s 5.75 m and the track case\'s 20 m. Apply the set (Ecos: '
         f'init(parameter_set="{PARAMETER_SET}"); a plain init() runs the start values). -->')
 SYSTEMS = {"HalfCarRoad": ROAD, "HalfCarTrack": TRACK, "HalfCarBridge": BRIDGE,
-           "HalfCarRoadBridge": ROAD_BRIDGE}
+           "HalfCarRoadBridge": ROAD_BRIDGE, "CoachTrack": COACH_TRACK}
 
 
 def ssd(name, case):

@@ -78,6 +78,15 @@ fmu_export::variables! {
         ),
         gamma = VEHICLE[14],
         g = Variable::parameter("g", 9.81, Some("m/s2"), "Gravity (static wheel loads)"),
+        rails = Variable::parameter(
+            "rails",
+            0.0,
+            None,
+            "How many rails share each wheelset's force: F_1 .. F_4 and their map are a rail's \
+             (2: a Track of one rail; 1: the wheelset's whole force, for a road or a rail model \
+             that carries both)",
+        )
+        .with_start(fmu_export::Kind::Int32, fmu_export::Start::I32(2)),
         y_1 = Variable::input("y_1", 0.0, "m", "Surface elevation under wheelset 1 (up positive)"),
         y_2 = Variable::input("y_2", 0.0, "m", "Surface elevation under wheelset 2 (up positive)"),
         y_3 = Variable::input("y_3", 0.0, "m", "Surface elevation under wheelset 3 (up positive)"),
@@ -96,10 +105,10 @@ fmu_export::variables! {
         x_2 = Variable::output("x_2", "m", "Position of wheelset 2", SPEED),
         x_3 = Variable::output("x_3", "m", "Position of wheelset 3", SPEED),
         x_4 = Variable::output("x_4", "m", "Position of wheelset 4", SPEED),
-        F_1 = Variable::output("F_1", "N", "Force of wheelset 1 on the surface (both rails), down positive", INPUTS),
-        F_2 = Variable::output("F_2", "N", "Force of wheelset 2 on the surface (both rails), down positive", INPUTS),
-        F_3 = Variable::output("F_3", "N", "Force of wheelset 3 on the surface (both rails), down positive", INPUTS),
-        F_4 = Variable::output("F_4", "N", "Force of wheelset 4 on the surface (both rails), down positive", INPUTS),
+        F_1 = Variable::output("F_1", "N", "Force of wheelset 1 on each of its rails (the whole wheelset's with rails = 1), down positive", INPUTS),
+        F_2 = Variable::output("F_2", "N", "Force of wheelset 2 on each of its rails (the whole wheelset's with rails = 1), down positive", INPUTS),
+        F_3 = Variable::output("F_3", "N", "Force of wheelset 3 on each of its rails (the whole wheelset's with rails = 1), down positive", INPUTS),
+        F_4 = Variable::output("F_4", "N", "Force of wheelset 4 on each of its rails (the whole wheelset's with rails = 1), down positive", INPUTS),
         axle_speed = Variable::output(
             "axle_speed",
             "m/s",
@@ -184,8 +193,10 @@ pub struct CoachFmu {
     x_start: f64,
     // Each wheelset's distance behind the leading one, m.
     behind: [f64; WHEELS],
-    // Static wheel loads for the parameter g.
+    // Static wheel loads for the parameter g (a wheelset's).
     loads: Vec<f64>,
+    // How many rails share a wheelset's force.
+    rails: f64,
     trial: State,
     travel: Travel,
     travel_trial: Travel,
@@ -286,12 +297,17 @@ impl Model for CoachFmu {
         if !(g.is_finite() && g >= 0.0) {
             return Err(format!("g = {g} must be finite and >= 0"));
         }
+        let rails = values.i32(Var::rails.vr());
+        if !matches!(rails, 1 | 2) {
+            return Err(format!("rails = {rails} must be 1 or 2"));
+        }
         Ok(())
     }
 
     fn build(values: &Values, _resources: Option<&std::path::Path>) -> Result<Self, String> {
         Self::validate(values)?;
         let d = description(values)?;
+        let rails = f64::from(values.i32(Var::rails.vr()));
         let loads = static_wheel_loads(&d, values.f64(Var::g.vr())).map_err(|e| e.to_string())?;
         let lead = d.wheels[0].x;
         let behind = std::array::from_fn(|j| lead - d.wheels[j].x);
@@ -305,6 +321,7 @@ impl Model for CoachFmu {
             x_start: values.f64(Var::x_start.vr()),
             behind,
             loads,
+            rails,
             travel: start,
             travel_trial: start,
             sensitivity: None,
@@ -363,9 +380,7 @@ impl Model for CoachFmu {
                 .0
         };
         self.trial = self.state_for(dt, &y)?;
-        let f = self
-            .vehicle
-            .contact_forces(&self.trial, y.as_slice(), &self.loads);
+        let f = self.rail_forces(&self.trial, &y);
         self.travel_trial = self.travel.step(dt, v.f64(Var::speed.vr()), self.speed)?;
         let x_lead = self.x_start + self.speed * point.elapsed + self.travel_trial.excess;
         let x: [f64; WHEELS] = std::array::from_fn(|j| x_lead - self.behind[j]);
@@ -474,7 +489,8 @@ impl CoachFmu {
                 let jh = self
                     .vehicle
                     .force_sensitivity(dt)
-                    .map_err(|e| e.to_string())?;
+                    .map_err(|e| e.to_string())?
+                    / self.rails;
                 self.sensitivity = Some((dt, jh.clone()));
                 Ok(jh)
             }
@@ -490,10 +506,19 @@ impl CoachFmu {
         .map_err(|e| e.to_string())
     }
 
-    // The wheel forces of the step `dt` on the profile `y`.
+    // The rail forces of the step `dt` on the profile `y`.
     fn forces_for(&mut self, dt: Option<f64>, y: &DVector<f64>) -> Result<Vec<f64>, String> {
         let s = self.state_for(dt, y)?;
-        Ok(self.vehicle.contact_forces(&s, y.as_slice(), &self.loads))
+        Ok(self.rail_forces(&s, y))
+    }
+
+    // A rail's share of each wheelset's force in `state` on the profile `y`.
+    fn rail_forces(&self, state: &State, y: &DVector<f64>) -> Vec<f64> {
+        self.vehicle
+            .contact_forces(state, y.as_slice(), &self.loads)
+            .iter()
+            .map(|f| f / self.rails)
+            .collect()
     }
 }
 

@@ -128,221 +128,223 @@
     <ScalarVariable name="g" valueReference="16" description="Gravity (static wheel loads)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Acceleration" unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="y_1" valueReference="17" description="Surface elevation under wheelset 1 (up positive)" causality="input" variability="continuous">
+    <ScalarVariable name="rails" valueReference="17" description="How many rails share each wheelset's force: F_1 .. F_4 and their map are a rail's (2: a Track of one rail; 1: the wheelset's whole force, for a road or a rail model that carries both)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_1" valueReference="18" description="Surface elevation under wheelset 1 (up positive)" causality="input" variability="continuous">
       <Real declaredType="Length" unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="y_2" valueReference="18" description="Surface elevation under wheelset 2 (up positive)" causality="input" variability="continuous">
+    <ScalarVariable name="y_2" valueReference="19" description="Surface elevation under wheelset 2 (up positive)" causality="input" variability="continuous">
       <Real declaredType="Length" unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="y_3" valueReference="19" description="Surface elevation under wheelset 3 (up positive)" causality="input" variability="continuous">
+    <ScalarVariable name="y_3" valueReference="20" description="Surface elevation under wheelset 3 (up positive)" causality="input" variability="continuous">
       <Real declaredType="Length" unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="y_4" valueReference="20" description="Surface elevation under wheelset 4 (up positive)" causality="input" variability="continuous">
+    <ScalarVariable name="y_4" valueReference="21" description="Surface elevation under wheelset 4 (up positive)" causality="input" variability="continuous">
       <Real declaredType="Length" unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_s" valueReference="21" description="Car body bounce acceleration at its centre" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="acc_s" valueReference="22" description="Car body bounce acceleration at its centre" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_rate" valueReference="22" description="Car body pitch rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_rate" valueReference="23" description="Car body pitch rate" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_bogie_1" valueReference="23" description="Leading bogie frame's bounce acceleration at its centre" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="acc_bogie_1" valueReference="24" description="Leading bogie frame's bounce acceleration at its centre" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_rate_bogie_1" valueReference="24" description="Leading bogie frame's pitch rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_rate_bogie_1" valueReference="25" description="Leading bogie frame's pitch rate" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_bogie_2" valueReference="25" description="Trailing bogie frame's bounce acceleration at its centre" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="acc_bogie_2" valueReference="26" description="Trailing bogie frame's bounce acceleration at its centre" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="pitch_rate_bogie_2" valueReference="26" description="Trailing bogie frame's pitch rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch_rate_bogie_2" valueReference="27" description="Trailing bogie frame's pitch rate" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_axle_1" valueReference="27" description="Axle box acceleration of wheelset 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="acc_axle_1" valueReference="28" description="Axle box acceleration of wheelset 1" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_axle_2" valueReference="28" description="Axle box acceleration of wheelset 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="acc_axle_2" valueReference="29" description="Axle box acceleration of wheelset 2" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_axle_3" valueReference="29" description="Axle box acceleration of wheelset 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="acc_axle_3" valueReference="30" description="Axle box acceleration of wheelset 3" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="acc_axle_4" valueReference="30" description="Axle box acceleration of wheelset 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="acc_axle_4" valueReference="31" description="Axle box acceleration of wheelset 4" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="x_1" valueReference="31" description="Position of wheelset 1 (leading)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_1" valueReference="32" description="Position of wheelset 1 (leading)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="x_2" valueReference="32" description="Position of wheelset 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_2" valueReference="33" description="Position of wheelset 2" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="x_3" valueReference="33" description="Position of wheelset 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_3" valueReference="34" description="Position of wheelset 3" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="x_4" valueReference="34" description="Position of wheelset 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_4" valueReference="35" description="Position of wheelset 4" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="F_1" valueReference="35" description="Force of wheelset 1 on the surface (both rails), down positive" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_1" valueReference="36" description="Force of wheelset 1 on each of its rails (the whole wheelset's with rails = 1), down positive" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_2" valueReference="36" description="Force of wheelset 2 on the surface (both rails), down positive" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_2" valueReference="37" description="Force of wheelset 2 on each of its rails (the whole wheelset's with rails = 1), down positive" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_3" valueReference="37" description="Force of wheelset 3 on the surface (both rails), down positive" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_3" valueReference="38" description="Force of wheelset 3 on each of its rails (the whole wheelset's with rails = 1), down positive" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_4" valueReference="38" description="Force of wheelset 4 on the surface (both rails), down positive" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_4" valueReference="39" description="Force of wheelset 4 on each of its rails (the whole wheelset's with rails = 1), down positive" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="axle_speed" valueReference="39" description="Speed of the wheelsets along the line (for the speed input of Road and Track)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="axle_speed" valueReference="40" description="Speed of the wheelsets along the line (for the speed input of Road and Track)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Velocity" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="t_outputs" valueReference="40" description="Time of the sensors' outputs: the current time once inputs are set, the previous communication point while they are held after a step (F_1 .. F_4 are always the current step's, for the profile y_ref)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="t_outputs" valueReference="41" description="Time of the sensors' outputs: the current time once inputs are set, the previous communication point while they are held after a step (F_1 .. F_4 are always the current step's, for the profile y_ref)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Time" unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_11" valueReference="41" description="dF_1/dy_1 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_11" valueReference="42" description="dF_1/dy_1 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_12" valueReference="42" description="dF_1/dy_2 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_12" valueReference="43" description="dF_1/dy_2 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_13" valueReference="43" description="dF_1/dy_3 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_13" valueReference="44" description="dF_1/dy_3 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_14" valueReference="44" description="dF_1/dy_4 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_14" valueReference="45" description="dF_1/dy_4 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_21" valueReference="45" description="dF_2/dy_1 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_21" valueReference="46" description="dF_2/dy_1 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_22" valueReference="46" description="dF_2/dy_2 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_22" valueReference="47" description="dF_2/dy_2 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_23" valueReference="47" description="dF_2/dy_3 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_23" valueReference="48" description="dF_2/dy_3 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_24" valueReference="48" description="dF_2/dy_4 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_24" valueReference="49" description="dF_2/dy_4 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_31" valueReference="49" description="dF_3/dy_1 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_31" valueReference="50" description="dF_3/dy_1 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_32" valueReference="50" description="dF_3/dy_2 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_32" valueReference="51" description="dF_3/dy_2 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_33" valueReference="51" description="dF_3/dy_3 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_33" valueReference="52" description="dF_3/dy_3 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_34" valueReference="52" description="dF_3/dy_4 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_34" valueReference="53" description="dF_3/dy_4 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_41" valueReference="53" description="dF_4/dy_1 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_41" valueReference="54" description="dF_4/dy_1 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_42" valueReference="54" description="dF_4/dy_2 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_42" valueReference="55" description="dF_4/dy_2 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_43" valueReference="55" description="dF_4/dy_3 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_43" valueReference="56" description="dF_4/dy_3 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_dy_44" valueReference="56" description="dF_4/dy_4 of the pending step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_dy_44" valueReference="57" description="dF_4/dy_4 of the pending step" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="TranslationalSpringConstant" unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_1_ref" valueReference="57" description="Profile under wheelset 1 that F_1 .. F_4 are for (the held one after a step): F(y) = F + dF_dy (y - y_ref)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_1_ref" valueReference="58" description="Profile under wheelset 1 that F_1 .. F_4 are for (the held one after a step): F(y) = F + dF_dy (y - y_ref)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_2_ref" valueReference="58" description="Profile under wheelset 2 that F_1 .. F_4 are for (the held one after a step)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_2_ref" valueReference="59" description="Profile under wheelset 2 that F_1 .. F_4 are for (the held one after a step)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_3_ref" valueReference="59" description="Profile under wheelset 3 that F_1 .. F_4 are for (the held one after a step)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_3_ref" valueReference="60" description="Profile under wheelset 3 that F_1 .. F_4 are for (the held one after a step)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_4_ref" valueReference="60" description="Profile under wheelset 4 that F_1 .. F_4 are for (the held one after a step)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_4_ref" valueReference="61" description="Profile under wheelset 4 that F_1 .. F_4 are for (the held one after a step)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_11" valueReference="61" description="Track's dw_1/dF_1 (0 when unconnected: y taken as it is)" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_11" valueReference="62" description="Track's dw_1/dF_1 (0 when unconnected: y taken as it is)" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_12" valueReference="62" description="Track's dw_1/dF_2" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_12" valueReference="63" description="Track's dw_1/dF_2" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_13" valueReference="63" description="Track's dw_1/dF_3" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_13" valueReference="64" description="Track's dw_1/dF_3" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_14" valueReference="64" description="Track's dw_1/dF_4" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_14" valueReference="65" description="Track's dw_1/dF_4" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_21" valueReference="65" description="Track's dw_2/dF_1" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_21" valueReference="66" description="Track's dw_2/dF_1" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_22" valueReference="66" description="Track's dw_2/dF_2" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_22" valueReference="67" description="Track's dw_2/dF_2" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_23" valueReference="67" description="Track's dw_2/dF_3" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_23" valueReference="68" description="Track's dw_2/dF_3" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_24" valueReference="68" description="Track's dw_2/dF_4" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_24" valueReference="69" description="Track's dw_2/dF_4" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_31" valueReference="69" description="Track's dw_3/dF_1" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_31" valueReference="70" description="Track's dw_3/dF_1" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_32" valueReference="70" description="Track's dw_3/dF_2" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_32" valueReference="71" description="Track's dw_3/dF_2" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_33" valueReference="71" description="Track's dw_3/dF_3" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_33" valueReference="72" description="Track's dw_3/dF_3" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_34" valueReference="72" description="Track's dw_3/dF_4" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_34" valueReference="73" description="Track's dw_3/dF_4" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_41" valueReference="73" description="Track's dw_4/dF_1" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_41" valueReference="74" description="Track's dw_4/dF_1" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_42" valueReference="74" description="Track's dw_4/dF_2" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_42" valueReference="75" description="Track's dw_4/dF_2" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_43" valueReference="75" description="Track's dw_4/dF_3" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_43" valueReference="76" description="Track's dw_4/dF_3" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dw_dF_44" valueReference="76" description="Track's dw_4/dF_4" causality="input" variability="continuous">
+    <ScalarVariable name="dw_dF_44" valueReference="77" description="Track's dw_4/dF_4" causality="input" variability="continuous">
       <Real declaredType="TranslationalCompliance" unit="m/N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="F_1_ref" valueReference="77" description="Track's F_1_ref: its displacements are y + dw_dF (F - F_ref)" causality="input" variability="continuous">
+    <ScalarVariable name="F_1_ref" valueReference="78" description="Track's F_1_ref: its displacements are y + dw_dF (F - F_ref)" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="F_2_ref" valueReference="78" description="Track's F_2_ref" causality="input" variability="continuous">
+    <ScalarVariable name="F_2_ref" valueReference="79" description="Track's F_2_ref" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="F_3_ref" valueReference="79" description="Track's F_3_ref" causality="input" variability="continuous">
+    <ScalarVariable name="F_3_ref" valueReference="80" description="Track's F_3_ref" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="F_4_ref" valueReference="80" description="Track's F_4_ref" causality="input" variability="continuous">
+    <ScalarVariable name="F_4_ref" valueReference="81" description="Track's F_4_ref" causality="input" variability="continuous">
       <Real declaredType="Force" unit="N" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="22" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="23" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="24" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="25" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="26" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="27" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="28" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="29" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="30" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="31" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="32" dependencies="14" dependenciesKind="dependent"/>
+      <Unknown index="23" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="33" dependencies="14" dependenciesKind="dependent"/>
       <Unknown index="34" dependencies="14" dependenciesKind="dependent"/>
       <Unknown index="35" dependencies="14" dependenciesKind="dependent"/>
-      <Unknown index="36" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="37" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="38" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="39" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="40" dependencies="14" dependenciesKind="dependent"/>
-      <Unknown index="41" dependencies="" dependenciesKind=""/>
+      <Unknown index="36" dependencies="14" dependenciesKind="dependent"/>
+      <Unknown index="37" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="14" dependenciesKind="dependent"/>
       <Unknown index="42" dependencies="" dependenciesKind=""/>
       <Unknown index="43" dependencies="" dependenciesKind=""/>
       <Unknown index="44" dependencies="" dependenciesKind=""/>
@@ -359,52 +361,53 @@
       <Unknown index="55" dependencies="" dependenciesKind=""/>
       <Unknown index="56" dependencies="" dependenciesKind=""/>
       <Unknown index="57" dependencies="" dependenciesKind=""/>
-      <Unknown index="58" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="" dependenciesKind=""/>
+      <Unknown index="59" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="22" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="30" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="31" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="32" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="33" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="36" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="37" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="38" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="39" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="40" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="41" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="42" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="45" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="46" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="48" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="49" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="23" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="24" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="25" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="28" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 15 16 17 18 19 20 21 22 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
