@@ -172,12 +172,12 @@ def couple(car, track):
 
 @pytest.fixture(scope="module")
 def train(tmp_path_factory):
-    """`driveby train`'s damaged pass without noise: the core's monolithic
-    vehicle-track solver (DescribedTrack), not the FMUs."""
+    """`driveby train --in-process`'s damaged pass without noise: the core's
+    monolithic vehicle-track solver (DescribedTrack), not the FMUs."""
     out = tmp_path_factory.mktemp("train")
     cli = os.path.join(TOP, "target", "release", "driveby")
-    subprocess.run([cli, "train", "--quiet", "--noise-acc", "0", "--noise-pitch-rate", "0",
-                    "--out", str(out)], check=True, capture_output=True)
+    subprocess.run([cli, "train", "--in-process", "--quiet", "--noise-acc", "0",
+                    "--noise-pitch-rate", "0", "--out", str(out)], check=True, capture_output=True)
     return np.genfromtxt(out / "train_damaged.pass.csv", delimiter=",", names=True)
 
 

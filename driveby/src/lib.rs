@@ -17,6 +17,7 @@ pub mod bridge;
 pub mod calibrate;
 pub mod cases;
 pub mod change;
+pub mod coach_cosim;
 pub mod condition;
 pub mod cosim;
 pub mod estimation;

@@ -1,7 +1,9 @@
 //! `driveby train`: the paper's damage case with the Manchester Benchmark
-//! bogie coach. The coach rides the FE rail (the core's monolithic solver,
-//! [`driveby_core::track::described`]: in-process, not yet through FMUs)
-//! over the healthy track and over the track with a support loss; each
+//! bogie coach. The coach rides the FE rail through the FMUs (Coach.fmu ↔
+//! Track.fmu with four loads, [`crate::coach_cosim`]), or in-process on the
+//! core's monolithic solver ([`driveby_core::track::described`]; the two
+//! agree to round-off), over the healthy track and over the track with a
+//! support loss; each
 //! pass's sensors (car body, bogie frames, axle boxes) are recorded with
 //! field noise as a logger writes them; `estimate --vehicle coach` reads
 //! each pass with three sensor sets (the body's alone, with the bogies',
@@ -11,7 +13,7 @@
 //! each wheelset's true loaded profile), OUT/train.json and OUT/train.png.
 
 use std::fmt::Write as _;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use driveby_app::described::{estimate_described_with, Observability};
 use driveby_app::estimate::{EstimateOptions, Surface};
@@ -26,13 +28,17 @@ use driveby_core::track::rail::TrackParams;
 use driveby_core::vehicle::description::{Description, Sensor};
 use serde::Serialize;
 
+use crate::coach_cosim::{coach_track, CoachTrackOptions};
 use crate::output::{write_json, write_together};
 use crate::plot::{Figure, Panel, Series, CALCULATED, TRUTH};
 use crate::Error;
 
 /// What the train case runs.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct TrainOptions {
+    /// Where Coach.fmu and Track.fmu are: the passes run through them
+    /// (None: in-process on the core's monolithic solver).
+    pub fmu_dir: Option<PathBuf>,
     /// The coach's speed, m/s.
     pub speed: f64,
     /// Time step of the simulation and the sensors, s.
@@ -50,6 +56,7 @@ pub struct TrainOptions {
 impl Default for TrainOptions {
     fn default() -> Self {
         Self {
+            fmu_dir: None,
             speed: 20.0,
             dt: 1e-3,
             damage: (60.0, 65.0, 0.5),
@@ -137,6 +144,80 @@ fn ride(o: &TrainOptions, coach: &Description, loss: f64, seed: u64) -> Result<P
             .map_err(|e| fail(e.to_string()))
         })
         .transpose()?;
+    let steps = ((LEAD_END - LEAD_START) / (o.speed * o.dt)).round() as usize;
+    let mut p = match &o.fmu_dir {
+        Some(dir) => through_fmus(o, dir, coach, loss, steps)?,
+        None => in_process(o, coach, loss, geometry, steps)?,
+    };
+    for (i, (series, sensor)) in p.readings.iter_mut().zip(&coach.sensors).enumerate() {
+        let std = match sensor {
+            Sensor::RateGyro { .. } => o.noise.1,
+            Sensor::Accelerometer { .. } => o.noise.0,
+        };
+        if std > 0.0 {
+            for (r, e) in series
+                .iter_mut()
+                .zip(white_noise(seed + 31 * i as u64, std, p.t.len()))
+            {
+                *r += e;
+            }
+        }
+    }
+    Ok(p)
+}
+
+/// The passes' samples through Coach.fmu and Track.fmu.
+fn through_fmus(
+    o: &TrainOptions,
+    dir: &Path,
+    coach: &Description,
+    loss: f64,
+    steps: usize,
+) -> Result<Pass, Error> {
+    let run = coach_track(
+        dir,
+        &CoachTrackOptions {
+            speed: o.speed,
+            dt: o.dt,
+            x_start: LEAD_START,
+            steps,
+            damage: (o.damage.0, o.damage.1, loss),
+            geometry: o.geometry_class.map(|class| (class, o.seed)),
+        },
+    )?;
+    // The FMU's sensors by name, in the description's order.
+    let index: Vec<usize> = coach
+        .sensors
+        .iter()
+        .map(|s| {
+            crate::coach_cosim::SENSORS
+                .iter()
+                .position(|n| *n == s.name())
+                .ok_or_else(|| Error::Input(format!("train: Coach.fmu has no sensor {}", s.name())))
+        })
+        .collect::<Result<_, _>>()?;
+    Ok(Pass {
+        t: run.iter().map(|s| s.t).collect(),
+        x_lead: run.iter().map(|s| s.x[0]).collect(),
+        readings: index
+            .iter()
+            .map(|&i| run.iter().map(|s| s.readings[i]).collect())
+            .collect(),
+        profiles: (0..4)
+            .map(|j| run.iter().map(|s| s.w[j]).collect())
+            .collect(),
+    })
+}
+
+/// The passes' samples from the core's monolithic vehicle–track solver.
+fn in_process(
+    o: &TrainOptions,
+    coach: &Description,
+    loss: f64,
+    geometry: Option<driveby_core::profile::road::Profile>,
+    steps: usize,
+) -> Result<Pass, Error> {
+    let fail = |e: String| Error::Input(format!("train: {e}"));
     let mut sim = DescribedTrack::new(
         coach.clone(),
         track(o, loss),
@@ -148,7 +229,6 @@ fn ride(o: &TrainOptions, coach: &Description, loss: f64, seed: u64) -> Result<P
         None,
     )
     .map_err(|e| fail(e.to_string()))?;
-    let steps = ((LEAD_END - LEAD_START) / (o.speed * o.dt)).round() as usize;
     let mut p = Pass {
         t: Vec::with_capacity(steps + 1),
         x_lead: Vec::with_capacity(steps + 1),
@@ -169,20 +249,6 @@ fn ride(o: &TrainOptions, coach: &Description, loss: f64, seed: u64) -> Result<P
         }
         for (series, y) in p.profiles.iter_mut().zip(s.profile()) {
             series.push(y);
-        }
-    }
-    for (i, (series, sensor)) in p.readings.iter_mut().zip(&coach.sensors).enumerate() {
-        let std = match sensor {
-            Sensor::RateGyro { .. } => o.noise.1,
-            Sensor::Accelerometer { .. } => o.noise.0,
-        };
-        if std > 0.0 {
-            for (r, e) in series
-                .iter_mut()
-                .zip(white_noise(seed + 31 * i as u64, std, p.t.len()))
-            {
-                *r += e;
-            }
         }
     }
     Ok(p)

@@ -259,7 +259,9 @@ fn batch_takes_coach_passes() {
 #[test]
 fn driveby_train_finds_the_soft_zone_from_the_bogie_sensors() {
     let dir = out("train");
-    let o = driveby_quiet(&["train"], &dir);
+    let fmus = std::env::var("FMU_DIR")
+        .unwrap_or_else(|_| concat!(env!("CARGO_MANIFEST_DIR"), "/../target/fmu").into());
+    let o = driveby_quiet(&["train", "--fmu-dir", &fmus], &dir);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let j = json(&dir.join("train.json"));
     let zone = |z: &serde_json::Value| {

@@ -157,6 +157,7 @@ impl AllCases {
                     self.damage.damage_loss,
                 ),
                 seed: self.cosim.seed.max(1),
+                fmu_dir: Some(self.cosim.fmu_dir.clone()),
                 ..driveby::train::TrainOptions::default()
             };
             let r = driveby::train::train(&t, &self.output.out)?;

@@ -50,10 +50,11 @@ enum Command {
     /// OUT/bridge.csv, .json, .png, OUT/bridge_deck.csv and .png (midspan and reactions
     /// against the static loads), OUT/bridge_frequency.png and OUT/bridge_damage.png.
     Bridge(cases::BridgeCase),
-    /// The damage case with the Manchester Benchmark bogie coach, in-process.
+    /// The damage case with the Manchester Benchmark bogie coach, through Coach.fmu and Track.fmu.
     ///
-    /// The coach on the FE rail (the core's monolithic solver, not yet the FMUs) over the
-    /// healthy track and with a support loss, FRA class 6 geometry, its ten sensors with field
+    /// The coach on the FE rail (Coach.fmu and Track.fmu with four loads, one exchange of their
+    /// maps a step; --in-process: the core's monolithic solver) over the healthy track and with
+    /// a support loss, FRA class 6 geometry, its ten sensors with field
     /// noise; `estimate --vehicle coach` of each pass with the car body's sensors, with the
     /// bogie frames', and with the axle boxes'; the soft zone in the change of each line.
     /// Writes OUT/train_healthy.pass.csv, OUT/train_damaged.pass.csv, OUT/train.json and

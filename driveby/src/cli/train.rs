@@ -1,5 +1,7 @@
 //! `driveby train`: the paper's damage case with the bogie coach.
 
+use std::path::PathBuf;
+
 use clap::Args;
 use driveby::train::{train, TrainOptions, TrainReport};
 use driveby::Error;
@@ -26,6 +28,14 @@ pub struct TrainArgs {
     /// Seed of the sensors' noise and the geometry.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Folder with Coach.fmu and Track.fmu, as build_fmu.sh writes it.
+    #[arg(long, env = "DRIVEBY_FMU_DIR", default_value = "target/fmu")]
+    fmu_dir: PathBuf,
+    /// Ride in-process on the core's monolithic vehicle-track solver
+    /// instead of through Coach.fmu and Track.fmu (the two agree to
+    /// round-off; no FMUs needed).
+    #[arg(long)]
+    in_process: bool,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -52,6 +62,7 @@ impl TrainArgs {
             noise: (self.noise_acc, self.noise_pitch_rate),
             geometry_class: (!self.flat_rail).then_some(6),
             seed: self.seed,
+            fmu_dir: (!self.in_process).then(|| self.fmu_dir.clone()),
             ..TrainOptions::default()
         };
         let r = train(&o, &self.output.out)?;
