@@ -246,3 +246,28 @@ def test_the_package_ships_stubs_and_docstrings():
         assert name in stubs
     for f in (driveby.estimate, driveby.condition, driveby.simulate_pass):
         assert f.__doc__ and len(f.__doc__) > 100
+
+
+@pytest.fixture(scope="module")
+def coach_pass(tmp_path_factory):
+    """`driveby train --in-process`'s damaged pass: the coach's ten sensors."""
+    out = tmp_path_factory.mktemp("coach")
+    r = cli("train", "--in-process", "--quiet", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    return out / "train_damaged.pass.csv"
+
+
+def test_estimate_file_of_a_coach_pass_gives_the_clis_numbers(coach_pass, tmp_path):
+    r = cli("estimate", str(coach_pass), "--vehicle", "coach", "--out", str(tmp_path), "--quiet")
+    assert r.returncode == 0, r.stderr
+    ref = read_csv(tmp_path / "train_damaged.pass.profile.csv")
+    e = driveby.estimate_file(coach_pass, vehicle="coach")
+    assert np.array_equal(e["x"], ref["x"])
+    diff = max(np.max(np.abs(e["y"] - ref["y"])), np.max(np.abs(e["y_hp"] - ref["y_hp"])))
+    used = sorted(s["name"] for s in e["summary"]["vehicle"]["sensors"])
+    assert len(used) == 10 and "acc_bogie_1" in used and "acc_axle_4" in used, used
+    print(f"driveby.estimate_file vs the CLI, coach: {diff:.1e} m")
+    record("python_vs_cli_coach", sci(diff) if diff else "0")
+    assert diff <= 1e-12
+    with pytest.raises(driveby.DrivebyError, match="vehicle file's path"):
+        driveby.estimate_file(coach_pass, vehicle="coach", vehicle_params={"m_body": 1.0})

@@ -8,6 +8,7 @@
 
 use std::path::{Path, PathBuf};
 
+use driveby_app::described::description_of;
 use driveby_app::estimate::{
     estimate as estimate_pass, observable_part, EntryStart, EstimateOptions, EstimateSettings,
     Estimated, Method, Surface,
@@ -99,12 +100,8 @@ fn estimate_options(
         per_wheel,
         ..defaults
     };
-    if settings.vehicle == Surface::Coach && vehicle_params.is_some() {
-        return Err(error(driveby_app::Error::Setting {
-            name: "vehicle_params",
-            message: "with vehicle='coach': the wheel runs the coach's preset; a vehicle file is the CLI's (driveby estimate --vehicle coach --vehicle-params FILE)".into(),
-        }));
-    }
+    // A coach's vehicle_params is a vehicle file, read by `described`.
+    let vehicle_params = vehicle_params.filter(|_| settings.vehicle != Surface::Coach);
     let params = self::vehicle(settings.vehicle.preset(), vehicle_params)?;
     Ok(settings.options(params, false))
 }
@@ -217,7 +214,9 @@ fn estimate<'py>(
 
 /// `driveby estimate PATH` without the files: the pass CSV read by the
 /// CLI's reader (the same checks and messages, by file and line), then
-/// [`estimate`]'s dict.
+/// [`estimate`]'s dict. With vehicle="coach" the file's coach sensor
+/// columns are used (summary["vehicle"] says which), and vehicle_params
+/// is a vehicle file's path in place of the coach's preset.
 #[pyfunction]
 #[pyo3(signature = (
     path, vehicle="road", method="kalman", noise_acc=None, noise_pitch_rate=None,
@@ -254,9 +253,19 @@ fn estimate_file<'py>(
         with_std,
         per_wheel,
     )?;
+    // A coach's vehicle file, as `--vehicle coach --vehicle-params FILE`.
+    let described = match vehicle_params {
+        Some(file) if options.surface == Surface::Coach => {
+            let file: PathBuf = file.extract().map_err(|_| {
+                error("with vehicle='coach', vehicle_params is a vehicle file's path (TOML or JSON of the description)")
+            })?;
+            Some(description_of(Some(&file)).map_err(error)?)
+        }
+        _ => None,
+    };
     // A long file in sections, as the CLI reads it (the same numbers).
     let (e, y_hp) = py
-        .allow_threads(|| estimate_in_memory(&path, x_start, &options, None))
+        .allow_threads(|| estimate_in_memory(&path, x_start, &options, described.as_ref()))
         .map_err(error)?;
     estimate_dict(py, e, y_hp)
 }

@@ -66,7 +66,7 @@ def estimate(
 
 def estimate_file(
     path: str | PathLike[str],
-    vehicle: Literal["road", "track"] = "road",
+    vehicle: Literal["road", "track", "coach"] = "road",
     method: Literal["kalman", "direct", "damped"] = "kalman",
     noise_acc: float | None = None,
     noise_pitch_rate: float | None = None,
@@ -77,13 +77,14 @@ def estimate_file(
     moving_start: bool = False,
     start: Literal["rest", "moving", "stationary", "detect"] | None = None,
     sensor_offset: float = 0.0,
-    start: Literal["rest", "moving", "stationary", "detect"] | None = None,
-    sensor_offset: float = 0.0,
     with_std: bool = True,
     per_wheel: bool = False,
 ) -> Estimate:
     """`driveby estimate PATH` without the files: the pass CSV read by the CLI's
-    reader (same checks, messages by file and line), then estimate's dict."""
+    reader (same checks, messages by file and line), then estimate's dict.
+    With vehicle="coach" the file's coach sensor columns are used
+    (summary["vehicle"] says which), and vehicle_params is a vehicle file's
+    path in place of the coach's preset."""
 
 def condition(
     x: ArrayLike,
