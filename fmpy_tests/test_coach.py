@@ -205,17 +205,17 @@ def test_coach_on_the_track_in_one_exchange_is_the_clis_train(version, train):
     for u in (car, track):
         u.free()
     got, rail = np.array(got), np.array(rail)
-    sensor_err = max(np.max(np.abs(got[:, j] - ref[name])) / np.max(np.abs(ref[name]))
-                     for j, name in enumerate(SENSORS))
     rail_err = max(np.max(np.abs(rail[:, i - 1] - ref[f"y_true_{i}"])) for i in WHEELS)
     scale = max(np.max(np.abs(ref[f"y_true_{i}"])) for i in WHEELS)
+    expected = np.column_stack([ref[name] for name in SENSORS])
+    sensor_err = sensors_within_round_off(got, expected, len(ref), scale)
     print(f"Coach <-> Track (FMI {version}, one exchange) against driveby train: "
           f"sensors {sensor_err:.2e} of their max, rail top {rail_err:.2e} m of {scale:.2e} m")
     record(f"coach_track_fmi{version}", f"sensors {sci(sensor_err)}, rail top {sci(rail_err)} m")
     # The same contact problem solved by two formulations (the units' 4×4
-    # exchange, the core's condensed solve), over 4250 steps: round-off.
-    assert sensor_err <= 1e4 * EPS * np.sqrt(len(ref)), sensor_err
-    assert rail_err <= 1e4 * EPS * scale * np.sqrt(len(ref)), rail_err
+    # exchange, the core's condensed solve), over 4250 steps: round-off
+    # (measured 2.5e-11 and 1.4e-16 m).
+    assert rail_err <= round_off(len(ref), scale), rail_err
 
 
 def test_ecos_runs_coach_track_ssp_as_the_clis_train(train):
@@ -238,13 +238,151 @@ def test_ecos_runs_coach_track_ssp_as_the_clis_train(train):
     rec = np.array(rows)
     k = np.rint(rec[:, 1] / DT).astype(int)
     assert np.allclose(train["time"][k], rec[:, 1], atol=1e-9)
-    sensor_err = max(np.max(np.abs(rec[:, 2 + j] - train[name][k])) / np.max(np.abs(train[name]))
-                     for j, name in enumerate(SENSORS))
+    expected = np.column_stack([train[name][k] for name in SENSORS])
     now = np.rint(rec[:, 0] / DT).astype(int)
     rail_err = max(np.max(np.abs(rec[:, 12 + i - 1] - train[f"y_true_{i}"][now])) for i in WHEELS)
     scale = max(np.max(np.abs(train[f"y_true_{i}"])) for i in WHEELS)
+    sensor_err = sensors_within_round_off(rec[:, 2:12], expected, len(train), scale)
     print(f"Ecos, CoachTrack.ssp against driveby train: sensors {sensor_err:.2e} of their max "
           f"(at t_outputs), rail top {rail_err:.2e} m")
     record("ecos_CoachTrack", f"sensors {sci(sensor_err)}, rail top {sci(rail_err)} m")
-    assert sensor_err <= 1e4 * EPS * np.sqrt(len(train)), sensor_err
-    assert rail_err <= 1e4 * EPS * scale * np.sqrt(len(train)), rail_err
+    assert rail_err <= round_off(len(train), scale), rail_err
+
+
+def test_bridge_takes_four_loads_as_a_simply_supported_beam_does():
+    """Bridge with loads = 4 in static equilibrium (initialization) under
+    four given loads on a 40 m span: each load point's deflection is the
+    sum of the four loads' through the beam's influence function, and the
+    two reactions carry the loads."""
+    deck = Unit("Bridge")
+    deck.set_int32(loads=4)
+    span, ei, start = 40.0, 2.55e10, 20.0
+    x = [50.0, 47.44, 31.0, 28.44]
+    f = [54.5e3, 56.0e3, 53.0e3, 55.5e3]
+    deck.init(span_1=span, **{f"x_{i}": x[i - 1] for i in WHEELS}, **{f"F_{i}": f[i - 1] for i in WHEELS})
+    w = deck.get(*[f"w_{i}" for i in WHEELS])
+    r = deck.get("R_1", "R_2")
+    deck.free()
+
+    def influence(at, load):
+        """Deflection at `at` under a unit load at `load`, up positive."""
+        a, b = (load - start, span - (load - start))
+        u = at - start
+        if u > a:  # the mirror image
+            u, a, b = span - u, b, a
+        return -b * u * (span ** 2 - b ** 2 - u ** 2) / (6 * ei * span)
+
+    beam = [sum(f[j] * influence(x[i], x[j]) for j in range(4)) for i in range(4)]
+    err = max(abs(w[i] / beam[i] - 1) for i in range(4))
+    statics = abs(sum(r) / sum(f) - 1)
+    print(f"Bridge, four static loads on a 40 m span against the beam: deflections {err:.1e}, "
+          f"reactions {statics:.1e}")
+    record("bridge_four_loads", sci(err))
+    # The Hermite elements are exact at their nodes; a load point inside an
+    # element deflects as the element's cubic interpolates it (the beam's
+    # own has a kink there): measured 2.1e-6.
+    assert err < 5e-6, (w, beam)
+    # The reactions are modal sums: round-off of 16 ε (ω_max/ω_1)², as
+    # tests/bridge.rs bounds it, ω_max/ω_1 ≈ 1e4 for 40 elements a span;
+    # measured 1.8e-10.
+    assert statics < 16 * EPS * 1e8
+
+
+def sensors_within_round_off(got, ref, steps, u_scale):
+    """Each sensor's largest error against its round-off bar: a Newmark
+    acceleration is a0 (Δu − …), a rate a1 (Δu − …), so their last bits
+    are those of a0 |u| and a1 |u| (a0 = 1/(β Δt²), a1 = γ/(β Δt); |u| the
+    largest displacement, `u_scale`), k ulps a step over the run as
+    `round_off`. Returns the largest error relative to each sensor's own
+    max, for the record, after asserting every sensor within its bar."""
+    a0, a1 = 4.0 / DT ** 2, 2.0 / DT
+    relative = 0.0
+    for j, name in enumerate(SENSORS):
+        err = np.max(np.abs(got[:, j] - ref[:, j]))
+        bar = round_off(steps, (a1 if name.startswith("pitch_rate") else a0) * u_scale)
+        assert err <= bar, (name, err, bar)
+        relative = max(relative, err / np.max(np.abs(ref[:, j])))
+    return relative
+
+
+def round_off(steps, scale, k=32):
+    """The bar of an exact exchange, as test_masters': k ulps a step over
+    the run on values of size `scale` (the coupled and the reference
+    solutions differ in the order of their sums)."""
+    return k * steps * EPS * scale
+
+
+def ride_over_the_bridge(coupling, steps=4000):
+    """The coach (rails = 1: the deck carries both rails) over a 40 m span
+    from 20 m on, the leading wheelset from 15 m at 20 m/s; each point closed
+    by one exchange of the maps, or by Gauss-Seidel passes until the deck's
+    deflections stop changing. Returns the sensors and the deck's w."""
+    car, deck = Unit("Coach"), Unit("Bridge")
+    car.set_int32(rails=1)
+    car.init(x_start=15.0, speed=20.0)
+    deck.set_int32(loads=4)
+    deck.init(span_1=40.0, speed=20.0)
+
+    def point():
+        if coupling == "map":
+            return couple(car, deck)
+        x = car.get(*[f"x_{i}" for i in WHEELS])
+        f = car.get(*[f"F_{i}" for i in WHEELS])
+        w_old = None
+        for _ in range(100):
+            deck.set(**{f"x_{i}": x[i - 1] for i in WHEELS}, **{f"F_{i}": f[i - 1] for i in WHEELS})
+            w = deck.get(*[f"w_{i}" for i in WHEELS])
+            car.set(**{f"y_{i}": w[i - 1] for i in WHEELS})
+            f = car.get(*[f"F_{i}" for i in WHEELS])
+            if w_old is not None and max(abs(a - b) for a, b in zip(w, w_old)) <= 1e-17:
+                return np.array(car.get(*SENSORS)), np.array(w)
+            w_old = w
+        raise AssertionError("Gauss-Seidel did not converge")
+
+    got = [point()]
+    car.fmu.exitInitializationMode()
+    deck.fmu.exitInitializationMode()
+    for k in range(1, steps + 1):
+        for u in (car, deck):
+            u.fmu.doStep((k - 1) * DT, DT)
+        got.append(point())
+    for u in (car, deck):
+        u.free()
+    return np.array([g[0] for g in got]), np.array([g[1] for g in got])
+
+
+def test_coach_on_the_bridge_in_one_exchange_is_the_iterated_coupling():
+    (s_map, w_map), (s_it, w_it) = ride_over_the_bridge("map"), ride_over_the_bridge("iterate")
+    scale = np.max(np.abs(w_it))
+    sensor_err = sensors_within_round_off(s_map, s_it, 4000, scale)
+    w_err = np.max(np.abs(w_map - w_it))
+    print(f"Coach over the bridge (four loads), one exchange against Gauss-Seidel to 1e-17 m: "
+          f"sensors {sensor_err:.2e} of their max, deck {w_err:.2e} m of {scale:.2e} m")
+    record("coach_bridge_fmpy", f"sensors {sci(sensor_err)}, deck {sci(w_err)} m")
+    assert scale > 1e-3  # the deck deflects under the coach
+    assert w_err <= round_off(4000, scale), w_err
+
+
+def test_ecos_runs_coach_bridge_ssp_as_fmpy_does():
+    """CoachBridge.ssp in Ecos against the same ride through fmpy (one
+    exchange a step), the sensors at t_outputs."""
+    from ecospy import EcosSimulation
+    sensors, w = ride_over_the_bridge("map")
+    sim = EcosSimulation(step_size=DT, ssp_path=os.path.join(FMU_DIR, "CoachBridge.ssp"))
+    sim.init(parameter_set="paper")
+    names = ["coach::t_outputs"] + [f"coach::{n}" for n in SENSORS] + [f"deck::w_{i}" for i in WHEELS]
+    rows = []
+    for k in range(len(sensors)):
+        if k:
+            sim.step()
+        rows.append([sim.get_time()] + [sim.get_real(n) for n in names])
+    sim.terminate()
+    sim.free()
+    rec = np.array(rows)
+    k = np.rint(rec[:, 1] / DT).astype(int)
+    now = np.rint(rec[:, 0] / DT).astype(int)
+    sensor_err = sensors_within_round_off(rec[:, 2:12], sensors[k], len(sensors), np.max(np.abs(w)))
+    w_err = np.max(np.abs(rec[:, 12:16] - w[now]))
+    print(f"Ecos, CoachBridge.ssp against fmpy: sensors {sensor_err:.2e} of their max, deck {w_err:.2e} m")
+    record("ecos_CoachBridge", f"sensors {sci(sensor_err)}, deck {sci(w_err)} m")
+    assert w_err <= round_off(len(sensors), np.max(np.abs(w))), w_err

@@ -2,7 +2,7 @@
 """Writes the SSP 1.0 systems of the paper's cases around the built FMUs:
 
     make_ssp.py FMU_DIR      -> FMU_DIR/HalfCarRoad.ssp, HalfCarTrack.ssp, HalfCarBridge.ssp,
-                                HalfCarRoadBridge.ssp, CoachTrack.ssp
+                                HalfCarRoadBridge.ssp, CoachTrack.ssp, CoachBridge.ssp
 
 Each .ssp holds SystemStructure.ssd and the FMUs it uses (resources/).
 The connections include the interface-Jacobian ones (dF_dy, y_ref from the
@@ -111,6 +111,18 @@ COACH_TRACK = {
     ),
     "stop": 4.25,
 }
+# The coach over a 40 m deck from 20 m on (the deck carries both rails:
+# rails = 1), the leading wheelset from 15 m at 20 m/s: every map wired.
+COACH_BRIDGE = {
+    "components": [
+        ("coach", "Coach", {"speed": 20.0, "x_start": 15.0, "rails": 1}),
+        ("deck", "Bridge", {"span_1": 40.0, "loads": 4, "x_1": 15.0, "x_2": 12.44, "x_3": -4.0,
+                            "x_4": -6.56, "speed": 20.0}),
+    ],
+    "connections": [(a if a != "track" else "deck", o, b if b != "track" else "deck", i)
+                    for a, o, b, i in COACH_TRACK["connections"]],
+    "stop": 4.0,
+}
 # The first lines of every SystemStructure.ssd: why the parameter set must
 # be applied.
 NOTE = (f'<!-- This case\'s values are the parameter set "{PARAMETER_SET}", bound inline to '
@@ -119,7 +131,7 @@ NOTE = (f'<!-- This case\'s values are the parameter set "{PARAMETER_SET}", boun
         'case\'s 5.75 m and the track case\'s 20 m. Apply the set (Ecos: '
         f'init(parameter_set="{PARAMETER_SET}"); a plain init() runs the start values). -->')
 SYSTEMS = {"HalfCarRoad": ROAD, "HalfCarTrack": TRACK, "HalfCarBridge": BRIDGE,
-           "HalfCarRoadBridge": ROAD_BRIDGE, "CoachTrack": COACH_TRACK}
+           "HalfCarRoadBridge": ROAD_BRIDGE, "CoachTrack": COACH_TRACK, "CoachBridge": COACH_BRIDGE}
 
 
 def ssd(name, case):

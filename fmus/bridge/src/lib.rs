@@ -1,6 +1,7 @@
 //! Bridge FMU: an Euler–Bernoulli beam on point supports (one span, or
 //! continuous over up to four) with rigid ground before and after it,
-//! under two moving wheel loads. Its contact interface is the Track FMU's,
+//! under two moving wheel loads, or four (`loads = 4`: a coach's
+//! wheelsets, with the road's `r_3`, `r_4`). Its contact interface is the Track FMU's,
 //! so HalfCar couples to it the same way: `w_1`, `w_2` and their map
 //! `dw_dF`, `F_ref` out; the vehicle's `dF_dy`, `y_ref` in, so one exchange
 //! is exact. The road's height under each wheel (`r_1`, `r_2`, from a
@@ -10,7 +11,7 @@
 
 use driveby_core::track::bridge::{Bridge, BridgeParams, MAX_SPANS};
 use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, Values, Variable};
-use nalgebra::{Matrix2, Vector2};
+use nalgebra::{DVector, Matrix2, Vector2};
 
 // The contact inputs, for fmu_shared's surface logic.
 const SURFACE: fmu_shared::SurfaceInputs = fmu_shared::SurfaceInputs::new(
@@ -28,19 +29,13 @@ const SURFACE: fmu_shared::SurfaceInputs = fmu_shared::SurfaceInputs::new(
 
 // Every input, the contact's and the road's: the outputs that depend on
 // them depend on all.
-const INPUTS: &[u32] = &with_road(SURFACE.all(), [Var::r_1.vr(), Var::r_2.vr()]);
+const INPUTS: &[u32] = &fmu_shared::concat::<13, 20, 33>(
+    fmu_shared::concat::<11, 2, 13>(SURFACE.all(), [Var::r_1.vr(), Var::r_2.vr()]),
+    fmu_shared::concat::<18, 2, 20>(Var::FOUR_LOAD_INPUTS, [Var::r_3.vr(), Var::r_4.vr()]),
+);
 
-const fn with_road(contact: [u32; 11], road: [u32; 2]) -> [u32; 13] {
-    let mut out = [0; 13];
-    let mut i = 0;
-    while i < 11 {
-        out[i] = contact[i];
-        i += 1;
-    }
-    out[11] = road[0];
-    out[12] = road[1];
-    out
-}
+// The road's height under each of four loads.
+const ROAD: [u32; 4] = [Var::r_1.vr(), Var::r_2.vr(), Var::r_3.vr(), Var::r_4.vr()];
 
 fmu_shared::surface_variables! {
     /// The variables, in value-reference order.
@@ -132,6 +127,9 @@ fmu_shared::surface_variables! {
         R_3 = Variable::output("R_3", "N", "Reaction of the third support (0 with one span)", INPUTS),
         R_4 = Variable::output("R_4", "N", "Reaction of the fourth support (0 with fewer spans)", INPUTS),
         R_5 = Variable::output("R_5", "N", "Reaction of the fifth support (0 with fewer spans)", INPUTS),
+        ..FOUR_LOADS(INPUTS),
+        r_3 = Variable::input("r_3", 0.0, "m", "The road's height at x_3 (loads = 4)"),
+        r_4 = Variable::input("r_4", 0.0, "m", "The road's height at x_4 (loads = 4)"),
     }
 }
 
@@ -141,8 +139,10 @@ pub struct BridgeFmu {
     bridge: Bridge,
     // The (step, positions) the bridge is prepared for, and the forces of
     // the last calculation, which commit uses.
-    prepared: Option<(Option<f64>, [f64; 2])>,
-    forces: [f64; 2],
+    prepared: Option<(Option<f64>, Vec<f64>)>,
+    forces: Vec<f64>,
+    // Four loads (`loads = 4`) rather than two.
+    four: bool,
 }
 
 fn params(v: &Values) -> BridgeParams {
@@ -227,6 +227,7 @@ impl Model for BridgeFmu {
     fn validate(values: &Values) -> Result<(), String> {
         params(values).validate().map_err(|e| e.to_string())?;
         driveby_core::Newmark::new(values.f64(Var::gamma.vr())).map_err(|e| e.to_string())?;
+        Var::FOUR_LOADS.four(values)?;
         Ok(())
     }
 
@@ -236,29 +237,61 @@ impl Model for BridgeFmu {
         Ok(Self {
             bridge,
             prepared: None,
-            forces: [0.0; 2],
+            forces: vec![0.0; 2],
+            four: Var::FOUR_LOADS.four(values)?,
         })
     }
 
     fn calculate(&mut self, v: &mut Values, point: Point) -> Result<(), String> {
         let dt = point.dt;
-        let x = SURFACE.positions(v, &point);
-        if !matches!(self.prepared, Some((pdt, p)) if pdt == dt && fmu_shared::same_points(&p, &x))
-        {
+        let x = if self.four {
+            Var::FOUR_LOADS.positions(v, &point)
+        } else {
+            SURFACE.positions(v, &point).to_vec()
+        };
+        let same = matches!(&self.prepared, Some((pdt, p)) if *pdt == dt && fmu_shared::same_points(p, &x));
+        if !same {
             self.prepared = None;
             self.bridge.prepare(dt, &x).map_err(|e| e.to_string())?;
             self.prepared = Some((dt, x));
         }
         // The surface: the road's height plus the deck's deflection.
-        let r = Vector2::new(v.f64(Var::r_1.vr()), v.f64(Var::r_2.vr()));
-        let (free, jt) = self.map()?;
-        let f = SURFACE.forces(v, free + r, jt)?;
-        self.forces = [f[0], f[1]];
-        let deflection = self
-            .bridge
-            .deflections(&self.forces)
-            .map_err(|e| e.to_string())?;
-        let w = [r[0] + deflection[0], r[1] + deflection[1]];
+        if self.four {
+            let r: Vec<f64> = ROAD.iter().map(|&vr| v.f64(vr)).collect();
+            let (z0, h) = self
+                .bridge
+                .free_deflection_and_compliance()
+                .ok_or("the bridge is not prepared for the step")?;
+            let (free, jt) = fmu_shared::surface_map_four(z0, h);
+            let f = Var::FOUR_LOADS.forces(v, free + DVector::from_column_slice(&r), &jt)?;
+            self.forces = f.iter().copied().collect();
+            let deflection = self
+                .bridge
+                .deflections(&self.forces)
+                .map_err(|e| e.to_string())?;
+            let w: Vec<f64> = deflection.iter().zip(&r).map(|(d, r)| d + r).collect();
+            Var::FOUR_LOADS.write(v, &w, &jt, &f);
+        } else {
+            let r = Vector2::new(v.f64(Var::r_1.vr()), v.f64(Var::r_2.vr()));
+            let (free, jt) = self.map()?;
+            let f = SURFACE.forces(v, free + r, jt)?;
+            self.forces = vec![f[0], f[1]];
+            let deflection = self
+                .bridge
+                .deflections(&self.forces)
+                .map_err(|e| e.to_string())?;
+            let w = [r[0] + deflection[0], r[1] + deflection[1]];
+            fmu_export::set_outputs!(v,
+                Var::w_1 => w[0],
+                Var::w_2 => w[1],
+                Var::dw_dF_11 => jt[(0, 0)],
+                Var::dw_dF_12 => jt[(0, 1)],
+                Var::dw_dF_21 => jt[(1, 0)],
+                Var::dw_dF_22 => jt[(1, 1)],
+                Var::F_1_ref => f[0],
+                Var::F_2_ref => f[1],
+            );
+        }
         let mut reactions = [0.0; MAX_SPANS + 1];
         for (out, r) in reactions.iter_mut().zip(
             self.bridge
@@ -273,16 +306,6 @@ impl Model for BridgeFmu {
             .bridge
             .pending_at(middle, &self.forces)
             .map_err(|e| e.to_string())?;
-        fmu_export::set_outputs!(v,
-            Var::w_1 => w[0],
-            Var::w_2 => w[1],
-            Var::dw_dF_11 => jt[(0, 0)],
-            Var::dw_dF_12 => jt[(0, 1)],
-            Var::dw_dF_21 => jt[(1, 0)],
-            Var::dw_dF_22 => jt[(1, 1)],
-            Var::F_1_ref => f[0],
-            Var::F_2_ref => f[1],
-        );
         fmu_export::set_outputs!(v, Var::w_mid => w_mid, Var::a_mid => a_mid);
         fmu_export::set_outputs!(v,
             Var::R_1 => reactions[0],

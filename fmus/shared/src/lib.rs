@@ -133,10 +133,136 @@ impl SurfaceInputs {
     }
 }
 
+/// Where a surface FMU's four loads are (`loads = 4`: a coach's
+/// wheelsets), by value reference: [`surface_variables!`] writes it as
+/// `Var::FOUR_LOADS`, so the contact rules at four loads are written once.
+#[derive(Debug, Clone, Copy)]
+pub struct FourLoads {
+    /// The parameter `loads`.
+    pub loads: u32,
+    /// `speed`.
+    pub speed: u32,
+    /// `x_1` … `x_4`.
+    pub x: [u32; 4],
+    /// `F_1` … `F_4`.
+    pub force: [u32; 4],
+    /// `y_1_ref` … `y_4_ref`.
+    pub y_ref: [u32; 4],
+    /// `dF_dy_11` … `dF_dy_44`, row by row.
+    pub df_dy: [[u32; 4]; 4],
+    /// `w_1` … `w_4`.
+    pub w: [u32; 4],
+    /// `F_1_ref` … `F_4_ref`.
+    pub force_ref: [u32; 4],
+    /// `dw_dF_11` … `dw_dF_44`, row by row.
+    pub dw_df: [[u32; 4]; 4],
+}
+
+impl FourLoads {
+    /// Whether the FMU takes four loads, and an error for a `loads` other
+    /// than 2 or 4.
+    pub fn four(&self, v: &Values) -> Result<bool, String> {
+        match v.i32(self.loads) {
+            2 => Ok(false),
+            4 => Ok(true),
+            n => Err(format!(
+                "loads = {n} must be 2 (a half-car) or 4 (a coach's wheelsets)"
+            )),
+        }
+    }
+
+    /// The load positions at this point, as [`SurfaceInputs::positions`].
+    pub fn positions(&self, v: &Values, point: &fmu_export::Point) -> Vec<f64> {
+        let held = point.dt.is_some() && point.inputs_held();
+        let advance = if held {
+            v.f64(self.speed) * point.input_age
+        } else {
+            0.0
+        };
+        self.x.iter().map(|&vr| v.f64(vr) + advance).collect()
+    }
+
+    /// The loads on the surface whose surface under them is `free + jt F`,
+    /// as [`SurfaceInputs::forces`] at four loads.
+    pub fn forces(
+        &self,
+        v: &Values,
+        free: nalgebra::DVector<f64>,
+        jt: &nalgebra::DMatrix<f64>,
+    ) -> Result<nalgebra::DVector<f64>, String> {
+        use driveby_core::track::interface::{solve_contacts, AffineMaps};
+        use nalgebra::{DMatrix, DVector};
+        let given = DVector::from_iterator(4, self.force.iter().map(|&vr| v.f64(vr)));
+        let jh = DMatrix::from_fn(4, 4, |i, j| v.f64(self.df_dy[i][j]));
+        if jh.iter().all(|x| *x == 0.0) {
+            return Ok(given);
+        }
+        let vehicle = AffineMaps {
+            value: given,
+            slope: jh,
+            at: DVector::from_iterator(4, self.y_ref.iter().map(|&vr| v.f64(vr))),
+        };
+        let surface = AffineMaps {
+            value: free,
+            slope: jt.clone(),
+            at: DVector::zeros(4),
+        };
+        Ok(solve_contacts(&vehicle, &surface)
+            .map_err(|e| e.to_string())?
+            .1)
+    }
+
+    /// Writes the surface under each load, the map and the loads it is for.
+    pub fn write(
+        &self,
+        v: &mut Values,
+        w: &[f64],
+        jt: &nalgebra::DMatrix<f64>,
+        f: &nalgebra::DVector<f64>,
+    ) {
+        for i in 0..4 {
+            v.set_f64(self.w[i], w[i]);
+            v.set_f64(self.force_ref[i], f[i]);
+            for j in 0..4 {
+                v.set_f64(self.dw_df[i][j], jt[(i, j)]);
+            }
+        }
+    }
+}
+
+/// The four loads' map of a prepared step from its free deflections `z0`
+/// and compliance `h` (row-major 4×4): w(F) = z0 − H F.
+pub fn surface_map_four(z0: &[f64], h: &[f64]) -> (nalgebra::DVector<f64>, nalgebra::DMatrix<f64>) {
+    (
+        nalgebra::DVector::from_column_slice(z0),
+        -nalgebra::DMatrix::from_row_slice(4, 4, h),
+    )
+}
+
+/// `a` then `b`, as one array of `N` (= A + B, checked at compile time):
+/// a surface's input lists.
+pub const fn concat<const A: usize, const B: usize, const N: usize>(
+    a: [u32; A],
+    b: [u32; B],
+) -> [u32; N] {
+    assert!(A + B == N, "concat: N must be A + B");
+    let mut out = [0; N];
+    let mut i = 0;
+    while i < A {
+        out[i] = a[i];
+        i += 1;
+    }
+    while i < N {
+        out[i] = b[i - A];
+        i += 1;
+    }
+    out
+}
+
 /// Positions within a picometre are the same load points: a master's
 /// positions and a surface's prediction of them differ in rounding.
-pub fn same_points(a: &[f64; 2], b: &[f64; 2]) -> bool {
-    a.iter().zip(b).all(|(p, q)| (p - q).abs() <= 1e-12)
+pub fn same_points(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(p, q)| (p - q).abs() <= 1e-12)
 }
 
 /// The surface map of a prepared step from its free deflections `z0` and
@@ -201,7 +327,9 @@ macro_rules! surface_variables {
     ($(#[$meta:meta])* $vis:vis enum $name:ident {
         $($before:ident = $before_decl:expr,)+
         ..SURFACE($deps:expr, $w_1:expr, $w_2:expr $(,)?),
-        $($after:ident = $after_decl:expr),+ $(,)?
+        $($after:ident = $after_decl:expr,)+
+        ..FOUR_LOADS($deps4:expr),
+        $($last:ident = $last_decl:expr,)*
     }) => {
         $crate::fmu_export::variables! {
             $(#[$meta])* $vis enum $name {
@@ -270,8 +398,99 @@ macro_rules! surface_variables {
                 y_2_ref = $crate::fmu_export::Variable::input(
                     "y_2_ref", 0.0, "m", "Vehicle's y_2_ref",
                 ),
-                $($after = $after_decl),+
+                $($after = $after_decl,)+
+                loads = $crate::fmu_export::Variable::parameter(
+                    "loads",
+                    0.0,
+                    None,
+                    "How many loads: 2 (a half-car: x_1, x_2) or 4 (a coach's wheelsets: \
+                     x_1 .. x_4, the one-exchange map 4x4)",
+                )
+                .with_start($crate::fmu_export::Kind::Int32, $crate::fmu_export::Start::I32(2)),
+                x_3 = $crate::fmu_export::Variable::input("x_3", 0.0, "m", "Position of load 3 (loads = 4)"),
+                x_4 = $crate::fmu_export::Variable::input("x_4", 0.0, "m", "Position of load 4 (loads = 4)"),
+                F_3 = $crate::fmu_export::Variable::input("F_3", 0.0, "N", "Load 3, down positive (loads = 4)"),
+                F_4 = $crate::fmu_export::Variable::input("F_4", 0.0, "N", "Load 4, down positive (loads = 4)"),
+                w_3 = $crate::fmu_export::Variable::output("w_3", "m", "Surface under load 3, as w_1 (loads = 4; 0 otherwise)", $deps4),
+                w_4 = $crate::fmu_export::Variable::output("w_4", "m", "Surface under load 4, as w_1 (loads = 4; 0 otherwise)", $deps4),
+                dw_dF_13 = $crate::fmu_export::Variable::output("dw_dF_13", "m/N", "dw_1/dF_3 of the pending step (loads = 4)", $deps4),
+                dw_dF_14 = $crate::fmu_export::Variable::output("dw_dF_14", "m/N", "dw_1/dF_4 of the pending step (loads = 4)", $deps4),
+                dw_dF_23 = $crate::fmu_export::Variable::output("dw_dF_23", "m/N", "dw_2/dF_3 of the pending step (loads = 4)", $deps4),
+                dw_dF_24 = $crate::fmu_export::Variable::output("dw_dF_24", "m/N", "dw_2/dF_4 of the pending step (loads = 4)", $deps4),
+                dw_dF_31 = $crate::fmu_export::Variable::output("dw_dF_31", "m/N", "dw_3/dF_1 of the pending step (loads = 4)", $deps4),
+                dw_dF_32 = $crate::fmu_export::Variable::output("dw_dF_32", "m/N", "dw_3/dF_2 of the pending step (loads = 4)", $deps4),
+                dw_dF_33 = $crate::fmu_export::Variable::output("dw_dF_33", "m/N", "dw_3/dF_3 of the pending step (loads = 4)", $deps4),
+                dw_dF_34 = $crate::fmu_export::Variable::output("dw_dF_34", "m/N", "dw_3/dF_4 of the pending step (loads = 4)", $deps4),
+                dw_dF_41 = $crate::fmu_export::Variable::output("dw_dF_41", "m/N", "dw_4/dF_1 of the pending step (loads = 4)", $deps4),
+                dw_dF_42 = $crate::fmu_export::Variable::output("dw_dF_42", "m/N", "dw_4/dF_2 of the pending step (loads = 4)", $deps4),
+                dw_dF_43 = $crate::fmu_export::Variable::output("dw_dF_43", "m/N", "dw_4/dF_3 of the pending step (loads = 4)", $deps4),
+                dw_dF_44 = $crate::fmu_export::Variable::output("dw_dF_44", "m/N", "dw_4/dF_4 of the pending step (loads = 4)", $deps4),
+                F_3_ref = $crate::fmu_export::Variable::output("F_3_ref", "N", "Load 3 that w_1 .. w_4 are for (loads = 4)", $deps4),
+                F_4_ref = $crate::fmu_export::Variable::output("F_4_ref", "N", "Load 4 that w_1 .. w_4 are for (loads = 4)", $deps4),
+                dF_dy_13 = $crate::fmu_export::Variable::input("dF_dy_13", 0.0, "N/m", "Vehicle's dF_1/dy_3 (loads = 4)"),
+                dF_dy_14 = $crate::fmu_export::Variable::input("dF_dy_14", 0.0, "N/m", "Vehicle's dF_1/dy_4 (loads = 4)"),
+                dF_dy_23 = $crate::fmu_export::Variable::input("dF_dy_23", 0.0, "N/m", "Vehicle's dF_2/dy_3 (loads = 4)"),
+                dF_dy_24 = $crate::fmu_export::Variable::input("dF_dy_24", 0.0, "N/m", "Vehicle's dF_2/dy_4 (loads = 4)"),
+                dF_dy_31 = $crate::fmu_export::Variable::input("dF_dy_31", 0.0, "N/m", "Vehicle's dF_3/dy_1 (loads = 4)"),
+                dF_dy_32 = $crate::fmu_export::Variable::input("dF_dy_32", 0.0, "N/m", "Vehicle's dF_3/dy_2 (loads = 4)"),
+                dF_dy_33 = $crate::fmu_export::Variable::input("dF_dy_33", 0.0, "N/m", "Vehicle's dF_3/dy_3 (loads = 4)"),
+                dF_dy_34 = $crate::fmu_export::Variable::input("dF_dy_34", 0.0, "N/m", "Vehicle's dF_3/dy_4 (loads = 4)"),
+                dF_dy_41 = $crate::fmu_export::Variable::input("dF_dy_41", 0.0, "N/m", "Vehicle's dF_4/dy_1 (loads = 4)"),
+                dF_dy_42 = $crate::fmu_export::Variable::input("dF_dy_42", 0.0, "N/m", "Vehicle's dF_4/dy_2 (loads = 4)"),
+                dF_dy_43 = $crate::fmu_export::Variable::input("dF_dy_43", 0.0, "N/m", "Vehicle's dF_4/dy_3 (loads = 4)"),
+                dF_dy_44 = $crate::fmu_export::Variable::input("dF_dy_44", 0.0, "N/m", "Vehicle's dF_4/dy_4 (loads = 4)"),
+                y_3_ref = $crate::fmu_export::Variable::input("y_3_ref", 0.0, "m", "Vehicle's y_3_ref (loads = 4)"),
+                y_4_ref = $crate::fmu_export::Variable::input("y_4_ref", 0.0, "m", "Vehicle's y_4_ref (loads = 4)"),
+                $($last = $last_decl,)*
             }
+        }
+
+        impl $name {
+            /// The inputs of loads 3 and 4 and their map (the outputs'
+            /// dependencies list them with loads 1 and 2's).
+            pub const FOUR_LOAD_INPUTS: [u32; 18] = [
+                $name::x_3.vr(),
+                $name::x_4.vr(),
+                $name::F_3.vr(),
+                $name::F_4.vr(),
+                $name::dF_dy_13.vr(),
+                $name::dF_dy_14.vr(),
+                $name::dF_dy_23.vr(),
+                $name::dF_dy_24.vr(),
+                $name::dF_dy_31.vr(),
+                $name::dF_dy_32.vr(),
+                $name::dF_dy_33.vr(),
+                $name::dF_dy_34.vr(),
+                $name::dF_dy_41.vr(),
+                $name::dF_dy_42.vr(),
+                $name::dF_dy_43.vr(),
+                $name::dF_dy_44.vr(),
+                $name::y_3_ref.vr(),
+                $name::y_4_ref.vr(),
+            ];
+
+            /// Where the four loads' values are, for [`$crate::FourLoads`].
+            pub const FOUR_LOADS: $crate::FourLoads = $crate::FourLoads {
+                loads: $name::loads.vr(),
+                speed: $name::speed.vr(),
+                x: [$name::x_1.vr(), $name::x_2.vr(), $name::x_3.vr(), $name::x_4.vr()],
+                force: [$name::F_1.vr(), $name::F_2.vr(), $name::F_3.vr(), $name::F_4.vr()],
+                y_ref: [$name::y_1_ref.vr(), $name::y_2_ref.vr(), $name::y_3_ref.vr(), $name::y_4_ref.vr()],
+                df_dy: [
+                    [$name::dF_dy_11.vr(), $name::dF_dy_12.vr(), $name::dF_dy_13.vr(), $name::dF_dy_14.vr()],
+                    [$name::dF_dy_21.vr(), $name::dF_dy_22.vr(), $name::dF_dy_23.vr(), $name::dF_dy_24.vr()],
+                    [$name::dF_dy_31.vr(), $name::dF_dy_32.vr(), $name::dF_dy_33.vr(), $name::dF_dy_34.vr()],
+                    [$name::dF_dy_41.vr(), $name::dF_dy_42.vr(), $name::dF_dy_43.vr(), $name::dF_dy_44.vr()],
+                ],
+                w: [$name::w_1.vr(), $name::w_2.vr(), $name::w_3.vr(), $name::w_4.vr()],
+                force_ref: [$name::F_1_ref.vr(), $name::F_2_ref.vr(), $name::F_3_ref.vr(), $name::F_4_ref.vr()],
+                dw_df: [
+                    [$name::dw_dF_11.vr(), $name::dw_dF_12.vr(), $name::dw_dF_13.vr(), $name::dw_dF_14.vr()],
+                    [$name::dw_dF_21.vr(), $name::dw_dF_22.vr(), $name::dw_dF_23.vr(), $name::dw_dF_24.vr()],
+                    [$name::dw_dF_31.vr(), $name::dw_dF_32.vr(), $name::dw_dF_33.vr(), $name::dw_dF_34.vr()],
+                    [$name::dw_dF_41.vr(), $name::dw_dF_42.vr(), $name::dw_dF_43.vr(), $name::dw_dF_44.vr()],
+                ],
+            };
         }
     };
 }

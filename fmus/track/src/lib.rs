@@ -15,11 +15,10 @@
 
 use driveby_core::profile::geometry::GeometrySpec;
 use driveby_core::profile::road::Profile;
-use driveby_core::track::interface::{solve_contacts, AffineMaps};
 use driveby_core::track::rail::{RailState, TrackParams};
 use driveby_core::track::window::WindowedTrack;
 use fmu_export::{export_fmu, Kind, Model, ModelInfo, Point, Start, Terminal, Values, Variable};
-use nalgebra::{DMatrix, DVector, Matrix2, Vector2};
+use nalgebra::{DVector, Matrix2, Vector2};
 
 // The contact inputs, for fmu_shared's surface logic.
 const SURFACE: fmu_shared::SurfaceInputs = fmu_shared::SurfaceInputs::new(
@@ -36,114 +35,10 @@ const SURFACE: fmu_shared::SurfaceInputs = fmu_shared::SurfaceInputs::new(
 );
 
 // Every input: the outputs that depend on them depend on all.
-const INPUTS: &[u32] = &with_four(SURFACE.all());
+const INPUTS: &[u32] = &fmu_shared::concat::<11, 18, 29>(SURFACE.all(), Var::FOUR_LOAD_INPUTS);
 
-// The inputs of loads 3 and 4 (loads = 4), after the two loads' own.
-const FOUR: [u32; 18] = [
-    Var::x_3.vr(),
-    Var::x_4.vr(),
-    Var::F_3.vr(),
-    Var::F_4.vr(),
-    Var::dF_dy_13.vr(),
-    Var::dF_dy_14.vr(),
-    Var::dF_dy_23.vr(),
-    Var::dF_dy_24.vr(),
-    Var::dF_dy_31.vr(),
-    Var::dF_dy_32.vr(),
-    Var::dF_dy_33.vr(),
-    Var::dF_dy_34.vr(),
-    Var::dF_dy_41.vr(),
-    Var::dF_dy_42.vr(),
-    Var::dF_dy_43.vr(),
-    Var::dF_dy_44.vr(),
-    Var::y_3_ref.vr(),
-    Var::y_4_ref.vr(),
-];
-
-const fn with_four(two: [u32; 11]) -> [u32; 29] {
-    let mut all = [0; 29];
-    let mut i = 0;
-    while i < 11 {
-        all[i] = two[i];
-        i += 1;
-    }
-    while i < 29 {
-        all[i] = FOUR[i - 11];
-        i += 1;
-    }
-    all
-}
-
-// The four loads' value references, for loads = 4: each load's position,
-// force, rail top, geometry and load reference, and the maps row by row.
-const X: [u32; 4] = [Var::x_1.vr(), Var::x_2.vr(), Var::x_3.vr(), Var::x_4.vr()];
-const F: [u32; 4] = [Var::F_1.vr(), Var::F_2.vr(), Var::F_3.vr(), Var::F_4.vr()];
-const W: [u32; 4] = [Var::w_1.vr(), Var::w_2.vr(), Var::w_3.vr(), Var::w_4.vr()];
+// The geometry's outputs at the four loads.
 const R: [u32; 4] = [Var::r_1.vr(), Var::r_2.vr(), Var::r_3.vr(), Var::r_4.vr()];
-const F_REF: [u32; 4] = [
-    Var::F_1_ref.vr(),
-    Var::F_2_ref.vr(),
-    Var::F_3_ref.vr(),
-    Var::F_4_ref.vr(),
-];
-const Y_REF: [u32; 4] = [
-    Var::y_1_ref.vr(),
-    Var::y_2_ref.vr(),
-    Var::y_3_ref.vr(),
-    Var::y_4_ref.vr(),
-];
-const DW_DF: [[u32; 4]; 4] = [
-    [
-        Var::dw_dF_11.vr(),
-        Var::dw_dF_12.vr(),
-        Var::dw_dF_13.vr(),
-        Var::dw_dF_14.vr(),
-    ],
-    [
-        Var::dw_dF_21.vr(),
-        Var::dw_dF_22.vr(),
-        Var::dw_dF_23.vr(),
-        Var::dw_dF_24.vr(),
-    ],
-    [
-        Var::dw_dF_31.vr(),
-        Var::dw_dF_32.vr(),
-        Var::dw_dF_33.vr(),
-        Var::dw_dF_34.vr(),
-    ],
-    [
-        Var::dw_dF_41.vr(),
-        Var::dw_dF_42.vr(),
-        Var::dw_dF_43.vr(),
-        Var::dw_dF_44.vr(),
-    ],
-];
-const DF_DY: [[u32; 4]; 4] = [
-    [
-        Var::dF_dy_11.vr(),
-        Var::dF_dy_12.vr(),
-        Var::dF_dy_13.vr(),
-        Var::dF_dy_14.vr(),
-    ],
-    [
-        Var::dF_dy_21.vr(),
-        Var::dF_dy_22.vr(),
-        Var::dF_dy_23.vr(),
-        Var::dF_dy_24.vr(),
-    ],
-    [
-        Var::dF_dy_31.vr(),
-        Var::dF_dy_32.vr(),
-        Var::dF_dy_33.vr(),
-        Var::dF_dy_34.vr(),
-    ],
-    [
-        Var::dF_dy_41.vr(),
-        Var::dF_dy_42.vr(),
-        Var::dF_dy_43.vr(),
-        Var::dF_dy_44.vr(),
-    ],
-];
 
 // What the geometry under the loads depends on.
 const POSITIONS: &[u32] = &[Var::x_1.vr(), Var::x_2.vr(), Var::speed.vr()];
@@ -241,50 +136,9 @@ fmu_shared::surface_variables! {
             "CSV file (x, y) of a measured rail geometry, up positive; replaces geometry_class",
         )
         .with_start(Kind::String, Start::Str("")),
-        loads = Variable::parameter(
-            "loads",
-            0.0,
-            None,
-            "How many loads: 2 (a half-car: x_1, x_2) or 4 (a coach's wheelsets: x_1 .. x_4, \
-             the one-exchange map 4x4)",
-        )
-        .with_start(Kind::Int32, Start::I32(2)),
-        x_3 = Variable::input("x_3", 0.0, "m", "Position of load 3 (loads = 4)"),
-        x_4 = Variable::input("x_4", 0.0, "m", "Position of load 4 (loads = 4)"),
-        F_3 = Variable::input("F_3", 0.0, "N", "Load 3, down positive (loads = 4)"),
-        F_4 = Variable::input("F_4", 0.0, "N", "Load 4, down positive (loads = 4)"),
-        w_3 = Variable::output("w_3", "m", "Rail top at x_3: displacement plus r_3 (loads = 4; 0 otherwise)", INPUTS),
-        w_4 = Variable::output("w_4", "m", "Rail top at x_4: displacement plus r_4 (loads = 4; 0 otherwise)", INPUTS),
+        ..FOUR_LOADS(INPUTS),
         r_3 = Variable::output("r_3", "m", "The rail's geometry at x_3 (loads = 4)", POSITIONS),
         r_4 = Variable::output("r_4", "m", "The rail's geometry at x_4 (loads = 4)", POSITIONS),
-        dw_dF_13 = Variable::output("dw_dF_13", "m/N", "dw_1/dF_3 of the pending step (loads = 4)", INPUTS),
-        dw_dF_14 = Variable::output("dw_dF_14", "m/N", "dw_1/dF_4 of the pending step (loads = 4)", INPUTS),
-        dw_dF_23 = Variable::output("dw_dF_23", "m/N", "dw_2/dF_3 of the pending step (loads = 4)", INPUTS),
-        dw_dF_24 = Variable::output("dw_dF_24", "m/N", "dw_2/dF_4 of the pending step (loads = 4)", INPUTS),
-        dw_dF_31 = Variable::output("dw_dF_31", "m/N", "dw_3/dF_1 of the pending step (loads = 4)", INPUTS),
-        dw_dF_32 = Variable::output("dw_dF_32", "m/N", "dw_3/dF_2 of the pending step (loads = 4)", INPUTS),
-        dw_dF_33 = Variable::output("dw_dF_33", "m/N", "dw_3/dF_3 of the pending step (loads = 4)", INPUTS),
-        dw_dF_34 = Variable::output("dw_dF_34", "m/N", "dw_3/dF_4 of the pending step (loads = 4)", INPUTS),
-        dw_dF_41 = Variable::output("dw_dF_41", "m/N", "dw_4/dF_1 of the pending step (loads = 4)", INPUTS),
-        dw_dF_42 = Variable::output("dw_dF_42", "m/N", "dw_4/dF_2 of the pending step (loads = 4)", INPUTS),
-        dw_dF_43 = Variable::output("dw_dF_43", "m/N", "dw_4/dF_3 of the pending step (loads = 4)", INPUTS),
-        dw_dF_44 = Variable::output("dw_dF_44", "m/N", "dw_4/dF_4 of the pending step (loads = 4)", INPUTS),
-        F_3_ref = Variable::output("F_3_ref", "N", "Load 3 that w_1 .. w_4 are for (loads = 4)", INPUTS),
-        F_4_ref = Variable::output("F_4_ref", "N", "Load 4 that w_1 .. w_4 are for (loads = 4)", INPUTS),
-        dF_dy_13 = Variable::input("dF_dy_13", 0.0, "N/m", "Vehicle's dF_1/dy_3 (loads = 4)"),
-        dF_dy_14 = Variable::input("dF_dy_14", 0.0, "N/m", "Vehicle's dF_1/dy_4 (loads = 4)"),
-        dF_dy_23 = Variable::input("dF_dy_23", 0.0, "N/m", "Vehicle's dF_2/dy_3 (loads = 4)"),
-        dF_dy_24 = Variable::input("dF_dy_24", 0.0, "N/m", "Vehicle's dF_2/dy_4 (loads = 4)"),
-        dF_dy_31 = Variable::input("dF_dy_31", 0.0, "N/m", "Vehicle's dF_3/dy_1 (loads = 4)"),
-        dF_dy_32 = Variable::input("dF_dy_32", 0.0, "N/m", "Vehicle's dF_3/dy_2 (loads = 4)"),
-        dF_dy_33 = Variable::input("dF_dy_33", 0.0, "N/m", "Vehicle's dF_3/dy_3 (loads = 4)"),
-        dF_dy_34 = Variable::input("dF_dy_34", 0.0, "N/m", "Vehicle's dF_3/dy_4 (loads = 4)"),
-        dF_dy_41 = Variable::input("dF_dy_41", 0.0, "N/m", "Vehicle's dF_4/dy_1 (loads = 4)"),
-        dF_dy_42 = Variable::input("dF_dy_42", 0.0, "N/m", "Vehicle's dF_4/dy_2 (loads = 4)"),
-        dF_dy_43 = Variable::input("dF_dy_43", 0.0, "N/m", "Vehicle's dF_4/dy_3 (loads = 4)"),
-        dF_dy_44 = Variable::input("dF_dy_44", 0.0, "N/m", "Vehicle's dF_4/dy_4 (loads = 4)"),
-        y_3_ref = Variable::input("y_3_ref", 0.0, "m", "Vehicle's y_3_ref (loads = 4)"),
-        y_4_ref = Variable::input("y_4_ref", 0.0, "m", "Vehicle's y_4_ref (loads = 4)"),
     }
 }
 
@@ -377,12 +231,7 @@ impl Model for TrackFmu {
 
     fn validate(values: &Values) -> Result<(), String> {
         params(values).validate().map_err(|e| e.to_string())?;
-        let loads = values.i32(Var::loads.vr());
-        if !matches!(loads, 2 | 4) {
-            return Err(format!(
-                "loads = {loads} must be 2 (a half-car) or 4 (a coach's wheelsets)"
-            ));
-        }
+        Var::FOUR_LOADS.four(values)?;
         let w = values.f64(Var::window_half_length.vr());
         if !(w.is_finite() && w >= 0.0) {
             return Err(format!("window_half_length = {w} must be finite and >= 0"));
@@ -543,9 +392,8 @@ impl TrackFmu {
     // for them (positions within a picometre: a master's and a held
     // prediction's differ in rounding).
     fn prepare(&mut self, dt: Option<f64>, x: &[f64]) -> Result<(), String> {
-        let same = matches!(&self.prepared, Some((pdt, p)) if *pdt == dt
-            && p.len() == x.len()
-            && p.iter().zip(x).all(|(a, b)| (a - b).abs() <= 1e-12));
+        let same =
+            matches!(&self.prepared, Some((pdt, p)) if *pdt == dt && fmu_shared::same_points(p, x));
         if !same {
             self.prepared = None;
             self.track.prepare(dt, x).map_err(|e| e.to_string())?;
@@ -557,61 +405,31 @@ impl TrackFmu {
     // calculate with four loads (a coach's wheelsets): the two loads' rules
     // at four, the contact with the vehicle's 4×4 map where it gives one.
     fn calculate_four(&mut self, v: &mut Values, point: Point) -> Result<(), String> {
-        let dt = point.dt;
-        let held = dt.is_some() && point.inputs_held();
-        let advance = if held {
-            v.f64(Var::speed.vr()) * point.input_age
-        } else {
-            0.0
-        };
-        let x: Vec<f64> = X.iter().map(|&vr| v.f64(vr) + advance).collect();
-        self.prepare(dt, &x)?;
-        let r = DVector::from_iterator(
-            4,
-            x.iter()
-                .map(|&xi| match &self.geometry {
-                    None => Ok(0.0),
-                    Some(g) => g.elevation(xi).map_err(|e| e.to_string()),
-                })
-                .collect::<Result<Vec<f64>, String>>()?,
-        );
+        let four = Var::FOUR_LOADS;
+        let x = four.positions(v, &point);
+        self.prepare(point.dt, &x)?;
+        let r = x
+            .iter()
+            .map(|&xi| match &self.geometry {
+                None => Ok(0.0),
+                Some(g) => g.elevation(xi).map_err(|e| e.to_string()),
+            })
+            .collect::<Result<Vec<f64>, String>>()?;
         let (z0, h) = self
             .track
             .free_deflection_and_compliance()
             .ok_or("the track is not prepared for the step")?;
-        // w(F) = z0 − H F + r.
-        let free = DVector::from_column_slice(z0) + &r;
-        let jt = -DMatrix::from_row_slice(4, 4, h);
-        let given = DVector::from_iterator(4, F.iter().map(|&vr| v.f64(vr)));
-        let jh = DMatrix::from_fn(4, 4, |i, j| v.f64(DF_DY[i][j]));
-        let f = if jh.iter().all(|x| *x == 0.0) {
-            given
-        } else {
-            let vehicle = AffineMaps {
-                value: given,
-                slope: jh,
-                at: DVector::from_iterator(4, Y_REF.iter().map(|&vr| v.f64(vr))),
-            };
-            let surface = AffineMaps {
-                value: free,
-                slope: jt.clone(),
-                at: DVector::zeros(4),
-            };
-            solve_contacts(&vehicle, &surface)
-                .map_err(|e| e.to_string())?
-                .1
-        };
-        let w = self
+        // The rail top: the free deflection plus the geometry.
+        let (free, jt) = fmu_shared::surface_map_four(z0, h);
+        let f = four.forces(v, free + DVector::from_column_slice(&r), &jt)?;
+        let deflection = self
             .track
             .deflections(f.as_slice())
             .map_err(|e| e.to_string())?;
-        for i in 0..4 {
-            v.set_f64(W[i], w[i] + r[i]);
-            v.set_f64(R[i], r[i]);
-            v.set_f64(F_REF[i], f[i]);
-            for j in 0..4 {
-                v.set_f64(DW_DF[i][j], jt[(i, j)]);
-            }
+        let w: Vec<f64> = deflection.iter().zip(&r).map(|(d, r)| d + r).collect();
+        four.write(v, &w, &jt, &f);
+        for (&vr, ri) in R.iter().zip(&r) {
+            v.set_f64(vr, *ri);
         }
         self.forces = f.iter().copied().collect();
         Ok(())
