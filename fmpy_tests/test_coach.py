@@ -386,3 +386,41 @@ def test_ecos_runs_coach_bridge_ssp_as_fmpy_does():
     print(f"Ecos, CoachBridge.ssp against fmpy: sensors {sensor_err:.2e} of their max, deck {w_err:.2e} m")
     record("ecos_CoachBridge", f"sensors {sci(sensor_err)}, deck {sci(w_err)} m")
     assert w_err <= round_off(len(sensors), np.max(np.abs(w))), w_err
+
+
+def test_libcosim_runs_coach_track_ssp_as_the_clis_train(train):
+    """The FMI 2 variants in libcosim (DNV's Open Simulation Platform) from
+    fmi2/CoachTrack.ssp: its observer samples right after each step, where
+    the coach's sensors belong to t_outputs (the committed state)."""
+    from libcosimpy.CosimEnums import CosimExecutionState
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.ERROR)
+    ssp = os.path.join(FMU_DIR, "fmi2", "CoachTrack.ssp")
+    ex = CosimExecution.from_ssp_file(ssp, step_size=int(round(DT * 1e9)))  # ns
+    index, refs = {}, {}
+    for slave in ex.slave_infos():
+        name = slave.name.decode()
+        index[name] = slave.index
+        refs[name] = {v.name.decode(): v.reference for v in ex.slave_variables(slave.index)}
+    observer = CosimObserver.create_last_value()
+    ex.add_observer(observer)
+    want = [refs["coach"][n] for n in ["t_outputs", "x_1", *SENSORS]]
+    rows = []
+    for _ in range(len(train) - 1):
+        assert ex.step()
+        rows.append(observer.last_real_values(index["coach"], want))
+    assert ex.status().state != CosimExecutionState.ERROR.value
+    rec = np.array(rows)
+    k = np.rint(rec[:, 0] / DT).astype(int)
+    assert np.allclose(train["time"][k], rec[:, 0], atol=1e-9)
+    expected = np.column_stack([train[name][k] for name in SENSORS])
+    scale = max(np.max(np.abs(train[f"y_true_{i}"])) for i in WHEELS)
+    sensor_err = sensors_within_round_off(rec[:, 2:], expected, len(train), scale)
+    print(f"libcosim, CoachTrack.ssp (FMI 2) against driveby train: sensors {sensor_err:.2e} of "
+          f"their max (at t_outputs), x_1 {rec[-1, 1]:.3f} m")
+    record("libcosim_CoachTrack", f"sensors {sci(sensor_err)}")
+    # The parameter set was applied: from 30 m at 20 m/s.
+    assert abs(rec[-1, 1] - (30.0 + 20.0 * (len(train) - 1) * DT)) < 1e-9
