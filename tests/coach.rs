@@ -7,6 +7,7 @@
 //! a cubic removed first (a profile's level and vertical curve are not
 //! observable from accelerations).
 
+use driveby_core::assess::condition::rail_condition;
 use driveby_core::estimate::kalman::described::{
     smooth_described_pass, DescribedPass, DescribedSmootherError,
 };
@@ -107,6 +108,28 @@ fn kalman(start: Start) -> KalmanParams {
 
 /// The band error, %, of the line (x, y) against `rail` over [from, to],
 /// a cubic removed from the error first.
+/// The worst relative difference, %, of EN 13848's D1 standard deviation
+/// per 200 m section between the line `y` on `x` and the true line, each
+/// as `condition --kind rail` computes it over [from, to].
+fn d1_error(rail: &Profile, x: &[f64], y: &[f64], from: f64, to: f64) -> f64 {
+    let (a, b) = (
+        x.partition_point(|v| *v < from),
+        x.partition_point(|v| *v <= to),
+    );
+    let truth: Vec<f64> = x[a..b]
+        .iter()
+        .map(|&xi| rail.elevation(xi).unwrap())
+        .collect();
+    let (found, _, _) = rail_condition(&x[a..b], &y[a..b], 200.0).unwrap();
+    let (want, _, _) = rail_condition(&x[a..b], &truth, 200.0).unwrap();
+    assert_eq!(found.len(), want.len());
+    found
+        .iter()
+        .zip(&want)
+        .map(|(f, w)| 100.0 * (f.sd_d1 / w.sd_d1 - 1.0).abs())
+        .fold(0.0, f64::max)
+}
+
 fn band_error_over(rail: &Profile, x: &[f64], y: &[f64], from: f64, to: f64) -> f64 {
     let (mut err, mut truth) = (Vec::new(), Vec::new());
     for (&xi, &yi) in x.iter().zip(y) {
@@ -147,6 +170,7 @@ fn the_coachs_line_from_a_finer_truth_with_field_noise_at_30_m_s_over_1_km() {
     let rail = geometry(1100.0, 7);
     let (x0, seconds) = (40.0, 1000.0 / 30.0);
     let mut found = Vec::new();
+    let mut d1s = Vec::new();
     for (name, set) in sets() {
         let coach = coach_with(&set);
         let (positions, readings) = ride(&coach, &rail, x0, seconds, |_| 30.0);
@@ -162,10 +186,19 @@ fn the_coachs_line_from_a_finer_truth_with_field_noise_at_30_m_s_over_1_km() {
         let (from, to) = (x0 + 30.0, x0 + 970.0);
         let line = band_error_over(&rail, &p.x, &p.y, from, to);
         let wheels = wheel_errors(&rail, &positions, &p.behind, &p.wheels, from, to);
-        eprintln!("coach, {name} sensors: line {line:.3} %, wheels {wheels:.3?} %");
+        let d1 = d1_error(&rail, &p.x, &p.y, from, to);
+        eprintln!(
+            "coach, {name} sensors: line {line:.3} %, wheels {wheels:.3?} %, EN 13848 D1 SD per 200 m worst {d1:.2} %"
+        );
         record(&format!("coach_{name}_band"), format!("{line:.2} %"));
+        record(&format!("coach_{name}_d1"), format!("{d1:.1} %"));
         found.push(line);
+        d1s.push(d1);
     }
+    // EN 13848's D1 standard deviation per 200 m, as `condition --kind
+    // rail` reports it from the line, against the true line's: measured
+    // worst section 29 % (body), 0.08 % (bogies), 0.47 % (axle boxes).
+    assert!(d1s[1] < 0.2 && d1s[2] < 1.0, "{d1s:?}");
     // Measured: the body's two sensors 34 % (each wheel 50 %): four
     // wheels' surfaces from two readings are not determined, and the
     // smoother's wheels are independent (the delays between them that
