@@ -11,6 +11,7 @@ import pytest
 from fmpy import simulate_fmu
 
 from conftest import FMU_DIR, TOP, Unit, fmu_path, record, sci
+from test_masters import run_ecos
 
 DT = 1e-3
 EPS = np.finfo(float).eps
@@ -223,19 +224,8 @@ def test_ecos_runs_coach_track_ssp_as_the_clis_train(train):
     output before it sets any input, and each unit solves the same contact
     from what the other published, so the exchange is exact. The sensors
     after a step are the committed state's (t_outputs) until inputs arrive."""
-    from ecospy import EcosSimulation
-    sys_path = os.path.join(FMU_DIR, "CoachTrack.ssp")
-    sim = EcosSimulation(step_size=DT, ssp_path=sys_path)
-    sim.init(parameter_set="paper")
     names = ["coach::t_outputs"] + [f"coach::{n}" for n in SENSORS] + [f"track::w_{i}" for i in WHEELS]
-    rows = []
-    for k in range(len(train)):
-        if k:
-            sim.step()
-        rows.append([sim.get_time()] + [sim.get_real(n) for n in names])
-    sim.terminate()
-    sim.free()
-    rec = np.array(rows)
+    rec = run_ecos(os.path.join(FMU_DIR, "CoachTrack.ssp"), len(train) - 1, names)
     k = np.rint(rec[:, 1] / DT).astype(int)
     assert np.allclose(train["time"][k], rec[:, 1], atol=1e-9)
     expected = np.column_stack([train[name][k] for name in SENSORS])
@@ -366,19 +356,9 @@ def test_coach_on_the_bridge_in_one_exchange_is_the_iterated_coupling():
 def test_ecos_runs_coach_bridge_ssp_as_fmpy_does():
     """CoachBridge.ssp in Ecos against the same ride through fmpy (one
     exchange a step), the sensors at t_outputs."""
-    from ecospy import EcosSimulation
     sensors, w = ride_over_the_bridge("map")
-    sim = EcosSimulation(step_size=DT, ssp_path=os.path.join(FMU_DIR, "CoachBridge.ssp"))
-    sim.init(parameter_set="paper")
     names = ["coach::t_outputs"] + [f"coach::{n}" for n in SENSORS] + [f"deck::w_{i}" for i in WHEELS]
-    rows = []
-    for k in range(len(sensors)):
-        if k:
-            sim.step()
-        rows.append([sim.get_time()] + [sim.get_real(n) for n in names])
-    sim.terminate()
-    sim.free()
-    rec = np.array(rows)
+    rec = run_ecos(os.path.join(FMU_DIR, "CoachBridge.ssp"), len(sensors) - 1, names)
     k = np.rint(rec[:, 1] / DT).astype(int)
     now = np.rint(rec[:, 0] / DT).astype(int)
     sensor_err = sensors_within_round_off(rec[:, 2:12], sensors[k], len(sensors), np.max(np.abs(w)))

@@ -4,7 +4,7 @@
 //! ill-posed vehicle is one clear error naming what is missing.
 
 use driveby_core::vehicle::description::{
-    coach_contact, hertz_contact, Description, DescriptionError, COACH_WHEEL_LOAD,
+    coach_contact, hertz_contact, CoachParams, Description, DescriptionError, COACH_WHEEL_LOAD,
 };
 use driveby_core::HalfCarParams;
 use nalgebra::{DMatrix, Matrix4};
@@ -165,6 +165,8 @@ fn the_coachs_contact_is_a_linearised_hertz_contact() {
         "{}",
         coach_contact()
     );
+    // The preset's constant (a const cannot take the cube root) is it.
+    assert_eq!(CoachParams::MANCHESTER.contact_stiffness, coach_contact());
 }
 
 #[test]

@@ -241,7 +241,7 @@ impl Description {
     /// (`acc_bogie_i`, `pitch_rate_bogie_i`, the leading bogie first) and
     /// each wheelset's axle box (`acc_axle_i`, the leading wheelset first).
     pub fn coach() -> Self {
-        Self::coach_of(&CoachParams::manchester())
+        Self::coach_of(&CoachParams::MANCHESTER)
     }
 
     /// The coach of [`Description::coach`] with the parameters `p` (the
@@ -589,23 +589,23 @@ pub struct CoachParams {
 }
 
 impl CoachParams {
-    /// The Manchester Benchmark coach (Iwnicki 1998) with [`coach_contact`].
-    pub fn manchester() -> Self {
-        Self {
-            body_mass: 32_000.0,
-            body_pitch_inertia: 1.97e6,
-            bogie_mass: 2615.0,
-            bogie_pitch_inertia: 1476.0,
-            wheelset_mass: 1813.0,
-            primary_stiffness: 2.4e6,
-            primary_damping: 8e3,
-            secondary_stiffness: 8.6e5,
-            secondary_damping: 4e4,
-            bogie_wheelbase: 2.56,
-            bogie_spacing: 19.0,
-            contact_stiffness: coach_contact(),
-        }
-    }
+    /// The Manchester Benchmark coach (Iwnicki 1998) with [`coach_contact`]
+    /// (to its last digit: a const cannot take the cube root; a test holds
+    /// the two equal).
+    pub const MANCHESTER: Self = Self {
+        body_mass: 32_000.0,
+        body_pitch_inertia: 1.97e6,
+        bogie_mass: 2615.0,
+        bogie_pitch_inertia: 1476.0,
+        wheelset_mass: 1813.0,
+        primary_stiffness: 2.4e6,
+        primary_damping: 8e3,
+        secondary_stiffness: 8.6e5,
+        secondary_damping: 4e4,
+        bogie_wheelbase: 2.56,
+        bogie_spacing: 19.0,
+        contact_stiffness: 2_217_568_685.637_327_7,
+    };
 }
 
 /// The coach's wheel–rail contact stiffness, N/m a wheelset (its two

@@ -23,12 +23,8 @@ use nalgebra::{DMatrix, DVector};
 /// The wheelsets.
 const WHEELS: usize = 4;
 
-// Every input: the outputs that depend on them depend on all.
-const INPUTS: &[u32] = &[
-    Var::y_1.vr(),
-    Var::y_2.vr(),
-    Var::y_3.vr(),
-    Var::y_4.vr(),
+// The track's map as the coach takes it: one block (read row by row).
+const TRACK_MAP: [u32; 20] = [
     Var::dw_dF_11.vr(),
     Var::dw_dF_12.vr(),
     Var::dw_dF_13.vr(),
@@ -50,6 +46,13 @@ const INPUTS: &[u32] = &[
     Var::F_3_ref.vr(),
     Var::F_4_ref.vr(),
 ];
+const _: () = fmu_export::check_block(&TRACK_MAP);
+
+// Every input: the outputs that depend on them depend on all.
+const INPUTS: &[u32] = &fmu_shared::concat::<4, 20, 24>(
+    [Var::y_1.vr(), Var::y_2.vr(), Var::y_3.vr(), Var::y_4.vr()],
+    TRACK_MAP,
+);
 
 const SPEED: &[u32] = &[Var::speed.vr()];
 
@@ -167,22 +170,7 @@ fmu_export::variables! {
 }
 
 /// The coach's parameters as the table starts them (Iwnicki 1998).
-const MANCHESTER: CoachParams = CoachParams {
-    body_mass: 32_000.0,
-    body_pitch_inertia: 1.97e6,
-    bogie_mass: 2615.0,
-    bogie_pitch_inertia: 1476.0,
-    wheelset_mass: 1813.0,
-    primary_stiffness: 2.4e6,
-    primary_damping: 8e3,
-    secondary_stiffness: 8.6e5,
-    secondary_damping: 4e4,
-    bogie_wheelbase: 2.56,
-    bogie_spacing: 19.0,
-    // coach_contact() to the last digit (a const cannot take a cube root);
-    // the test below holds it to the core's.
-    contact_stiffness: 2_217_568_685.637_327_7,
-};
+const MANCHESTER: CoachParams = CoachParams::MANCHESTER;
 
 /// The Coach FMU's model.
 #[derive(Clone)]
@@ -335,28 +323,6 @@ impl Model for CoachFmu {
         let given = DVector::from_fn(WHEELS, |i, _| v.f64(Var::y_1.vr() + i as u32));
         const _: () =
             fmu_export::check_block(&[Var::y_1.vr(), Var::y_2.vr(), Var::y_3.vr(), Var::y_4.vr()]);
-        const _: () = fmu_export::check_block(&[
-            Var::dw_dF_11.vr(),
-            Var::dw_dF_12.vr(),
-            Var::dw_dF_13.vr(),
-            Var::dw_dF_14.vr(),
-            Var::dw_dF_21.vr(),
-            Var::dw_dF_22.vr(),
-            Var::dw_dF_23.vr(),
-            Var::dw_dF_24.vr(),
-            Var::dw_dF_31.vr(),
-            Var::dw_dF_32.vr(),
-            Var::dw_dF_33.vr(),
-            Var::dw_dF_34.vr(),
-            Var::dw_dF_41.vr(),
-            Var::dw_dF_42.vr(),
-            Var::dw_dF_43.vr(),
-            Var::dw_dF_44.vr(),
-            Var::F_1_ref.vr(),
-            Var::F_2_ref.vr(),
-            Var::F_3_ref.vr(),
-            Var::F_4_ref.vr(),
-        ]);
         let jt = DMatrix::from_fn(WHEELS, WHEELS, |i, j| {
             v.f64(Var::dw_dF_11.vr() + (WHEELS * i + j) as u32)
         });
@@ -523,16 +489,6 @@ impl CoachFmu {
 }
 
 export_fmu!(CoachFmu);
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_tables_coach_is_the_cores_preset() {
-        assert_eq!(MANCHESTER, CoachParams::manchester());
-    }
-}
 
 #[cfg(test)]
 fmu_checks::fmu_tests!(CoachFmu, ["Units and signs", "Coach", "Newmark"]);
