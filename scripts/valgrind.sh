@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# valgrind memcheck over a co-simulation of all five FMUs through their C
+# valgrind memcheck over a co-simulation of all six FMUs through their C
 # API (no fmpy, no figures): the road case, the track case healthy and
-# damaged (iterated and with the one-exchange Jacobian coupling) and the
-# bridge case on the road over a damaged deck (both couplings), METRES of
-# travel each (default 10); then over the error, rollback and serialization
+# damaged (iterated and with the one-exchange Jacobian coupling), the
+# bridge case on the road over a damaged deck (both couplings) and the
+# coach on the track's four loads, METRES of travel each (default 10);
+# then over the error, rollback and serialization
 # paths: the export layer's own tests (every refused argument, snapshots,
 # a failed calculation, a refused commit, a poisoned instance) and the
 # FMU-state tests through the importer on the built HalfCar.
@@ -20,7 +21,7 @@ log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 memcheck() {
   valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 "$@" 2>&1 \
-    | tee -a "$log" | grep -E "^(road|track|bridge)|^test result|ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|Invalid|Conditional|uninitialised| at 0x| by 0x"
+    | tee -a "$log" | grep -E "^(road|track|bridge|coach)|^test result|ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|Invalid|Conditional|uninitialised| at 0x| by 0x"
 }
 memcheck target/release/examples/cosim_all "$fmu_dir" "$metres"
 # The test binaries, by the paths cargo reports for them.

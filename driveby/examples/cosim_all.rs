@@ -1,13 +1,15 @@
-//! All five FMUs through their C API, with no figures or files: the road
-//! case, the track case healthy and damaged, and the bridge case on the
-//! road with a damaged deck (each shortened by default so it runs quickly
-//! under valgrind), the track through the Kalman estimator.
+//! All six FMUs through their C API, with no figures or files: the road
+//! case, the track case healthy and damaged, the bridge case on the road
+//! with a damaged deck, and the coach on the track's four loads (each
+//! shortened by default so it runs quickly under valgrind), the track
+//! through the Kalman estimator.
 //! `scripts/valgrind.sh` runs it.
 //!
 //! `cargo run --release -p driveby --example cosim_all -- [FMU_DIR] [METRES]`
 
 use std::path::PathBuf;
 
+use driveby::coach_cosim::{coach_track, CoachTrackOptions};
 use driveby::cosim::{self, BridgeOptions, Coupling, Options, RoadOptions, TrackOptions};
 use driveby::estimation::Estimation;
 use driveby_app::estimate::Method;
@@ -17,6 +19,7 @@ fn main() {
     driveby::fmu::install_logger();
     let mut args = std::env::args().skip(1);
     let fmu_dir = PathBuf::from(args.next().unwrap_or_else(|| "target/fmu".into()));
+    let coach_dir = fmu_dir.clone();
     let metres: f64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(10.0);
     let o = Options {
         fmu_dir,
@@ -116,6 +119,22 @@ fn main() {
                 r.run.max_error()
             );
         }
+        let coach = coach_track(
+            &coach_dir,
+            &CoachTrackOptions {
+                speed: 20.0,
+                dt: 1e-3,
+                x_start: 30.0,
+                steps: (metres / 20.0 / 1e-3).round() as usize,
+                damage: (60.0, 65.0, 0.5),
+                geometry: Some((6, 1)),
+            },
+        )?;
+        println!(
+            "coach (on the track's four loads, class 6): {} steps, last acc_bogie_1 {:e} m/s2",
+            coach.len() - 1,
+            coach[coach.len() - 1].readings[2]
+        );
         Ok(())
     })();
     if let Err(e) = result {
