@@ -180,6 +180,7 @@ fn the_coachs_line_from_a_finer_truth_with_field_noise_at_30_m_s_over_1_km() {
             x_lead: &positions,
             readings: &series,
             noise: None,
+            missing: None,
         };
         let y_start = rail.elevation(x0).unwrap();
         let p = smooth_described_pass(&coach, 0.5, kalman(Start::Rest), &pass, y_start).unwrap();
@@ -223,6 +224,7 @@ fn a_pass_with_a_reading_missing_or_not_finite_is_one_error_naming_it() {
         x_lead: &x,
         readings: &series[..5],
         noise: None,
+        missing: None,
     };
     let e = smooth_described_pass(&coach, 0.5, kalman(Start::Rest), &pass, 0.0).unwrap_err();
     assert!(
@@ -242,6 +244,7 @@ fn a_pass_with_a_reading_missing_or_not_finite_is_one_error_naming_it() {
         x_lead: &x,
         readings: &series,
         noise: None,
+        missing: None,
     };
     let e = smooth_described_pass(&coach, 0.5, kalman(Start::Rest), &pass, 0.0).unwrap_err();
     assert_eq!(
@@ -278,6 +281,7 @@ fn the_coachs_line_on_a_pass_cut_out_of_a_ride_with_a_stop() {
             x_lead: positions,
             readings: &series,
             noise: None,
+            missing: None,
         };
         let p = smooth_described_pass(&coach, 0.5, kalman(Start::Detect), &pass, 0.0).unwrap();
         let (from, to) = (positions[0] + 30.0, positions[positions.len() - 1] - 30.0);
@@ -328,6 +332,7 @@ fn biased_sensors_on_a_ride_with_a_stop() {
         x_lead: positions,
         readings: &series,
         noise: None,
+        missing: None,
     };
     let (from, to) = (positions[0] + 30.0, positions[positions.len() - 1] - 30.0);
     let truth: Vec<f64> = coach

@@ -176,6 +176,7 @@ fn estimated_line(description: &Description, p: &CoachPass) -> (LoadedProfile, (
         x_lead: &p.x_lead,
         readings: &series,
         noise: None,
+        missing: None,
     };
     let kalman = KalmanParams {
         prior_gd_n0: fra_random_walk_gd(6, 0.1),

@@ -21,7 +21,7 @@ use crate::estimate::{
     check_grid, grid, interpolate, noise_level, EstimateOptions, EstimateSummary, Estimated,
     Method, Source, Y_STD_NOTE,
 };
-use crate::recorded::{recorded_of, stops_of};
+use crate::recorded::{recorded_of, stops_of, Recorded};
 use crate::table::Table;
 use crate::Error;
 
@@ -114,6 +114,23 @@ pub fn estimate_described(
     )
 }
 
+/// The samples of `r`'s grid that its gaps' resampling filled (None if
+/// there were no gaps): the smoother leaves their readings out.
+fn missing_samples(r: &Recorded) -> Option<Vec<bool>> {
+    if r.timing.gaps.is_empty() {
+        return None;
+    }
+    let mut missing = vec![false; r.t.len()];
+    for g in &r.timing.gaps {
+        // The sample before the gap, on the grid, then the filled ones.
+        let before = ((g.t_s - r.t[0]) / r.dt).round().max(0.0) as usize;
+        for m in missing.iter_mut().skip(before + 1).take(g.missing) {
+            *m = true;
+        }
+    }
+    Some(missing)
+}
+
 /// [`estimate_described`], with the observability rule given.
 pub fn estimate_described_with(
     input: &Path,
@@ -201,11 +218,13 @@ pub fn estimate_described_with(
         bias: o.bias,
         ..KalmanParams::default()
     };
+    let missing = missing_samples(&r);
     let pass = DescribedPass {
         dt: r.dt,
         x_lead: &r.x_front,
         readings: &readings,
         noise: Some(&noise),
+        missing: missing.as_deref(),
     };
     let found = smooth_described_pass(&used, 0.5, kalman, &pass, 0.0)
         .map_err(|e| fail(format!("described smoother: {e}")))?;

@@ -318,3 +318,97 @@ fn driveby_train_finds_the_soft_zone_from_the_bogie_sensors() {
     let e = json(&dir.join("est").join("train_damaged.pass.json"));
     assert_eq!(e["vehicle"]["sensors"].as_array().unwrap().len(), 10);
 }
+
+/// The coach's pass as a real logger gives it, as the half-car's is tested
+/// (`recorded.rs`): time stamps jittered by up to 10 % of the period (the
+/// samples taken then), 40 samples lost (1 m at 25 m/s, under a bogie's
+/// wheelbase), and the position from a 10 Hz GPS (blank between fixes)
+/// in place of the speed column. The gap's filled samples are left out of
+/// the smoother (`DescribedPass::missing`).
+#[test]
+fn a_coach_loggers_pass_with_jitter_a_gap_and_gps_is_resampled_and_estimated() {
+    let dir = out("logger");
+    let (x0, seconds) = (30.0, 12.0);
+    let clean = coach_csv(&dir, "clean", &BOGIES, x0, seconds);
+    let text = std::fs::read_to_string(&clean).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let speed = header.iter().position(|c| *c == "speed").unwrap();
+    let sensors: Vec<usize> = (1..header.len())
+        .filter(|&c| header[c] != "speed" && header[c] != "temperature")
+        .collect();
+    // The leading wheelset's travel, the speed's exact integral (linear
+    // over each sample), from x0.
+    let mut position = vec![x0];
+    for k in 1..rows.len() {
+        let step = 0.5 * (rows[k - 1][speed] + rows[k][speed]) * (rows[k][0] - rows[k - 1][0]);
+        position.push(position[k - 1] + step);
+    }
+    let at = |column: &dyn Fn(usize) -> f64, t: f64| {
+        let k = ((t / 1e-3).floor() as usize).min(rows.len() - 2);
+        let s = t / 1e-3 - k as f64;
+        column(k) + s * (column(k + 1) - column(k))
+    };
+    let mut csv = String::from("time");
+    for &c in &sensors {
+        csv += ",";
+        csv += header[c];
+    }
+    csv += ",position\n";
+    for k in 0..rows.len() - 1 {
+        if (4000..4040).contains(&k) {
+            continue;
+        }
+        let t = 1e-3 * (k as f64 + 0.1 * (((k * 7919) % 11) as f64 / 5.0 - 1.0)).max(0.0);
+        csv += &format!("{t}");
+        for &c in &sensors {
+            csv += &format!(",{}", at(&|k| rows[k][c], t));
+        }
+        if k.is_multiple_of(100) {
+            csv += &format!(",{}\n", at(&|k| position[k], t));
+        } else {
+            csv += ",\n";
+        }
+    }
+    let logger = dir.join("logger.csv");
+    std::fs::write(&logger, csv).unwrap();
+    let est = |file: &Path, to: &str| {
+        let o = driveby_quiet(
+            &[
+                "estimate",
+                file.to_str().unwrap(),
+                "--vehicle",
+                "coach",
+                "--x-start",
+                "30",
+            ],
+            &dir.join(to),
+        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    est(&logger, "logger");
+    est(&clean, "clean");
+    let j = json(&dir.join("logger").join("logger.json"));
+    let fixes = j["timing"]["fixes"].as_u64().unwrap_or(0);
+    let end = j["x_front_m"][1].as_f64().unwrap();
+    let (from, to) = (x0 + 30.0, end - 30.0);
+    let logged = band_error(&dir.join("logger").join("logger.profile.csv"), from, to);
+    let plain = band_error(&dir.join("clean").join("clean.profile.csv"), from, to);
+    eprintln!(
+        "a coach logger's pass ({fixes} GPS fixes): band error {logged:.3} % (the clean pass {plain:.3} %)"
+    );
+    record("coach_logger_band", format!("{logged:.2} %"));
+    record("coach_logger_clean_band", format!("{plain:.2} %"));
+    assert_eq!(j["timing"]["resampled"], true);
+    assert_eq!(j["timing"]["gaps"][0]["missing"], 40);
+    // 120 fixes at 10 Hz, one lost in the gap.
+    assert_eq!(fixes, 119);
+    // Measured 0.51 % against 0.25 % clean: the jitter and the GPS cost
+    // nothing (0.256 and 0.255 % alone), the gap the rest, its metre left
+    // to the model (the resampling's filling trusted as readings gave
+    // 1.4 %).
+    assert!(logged < 1.1 && plain < 0.55, "{logged} {plain}");
+}

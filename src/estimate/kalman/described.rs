@@ -51,6 +51,11 @@ pub struct DescribedPass<'a> {
     /// the smoother's `noise_acc` for every accelerometer and
     /// `noise_pitch_rate` for every gyro).
     pub noise: Option<&'a [f64]>,
+    /// Samples that were not measured (a logger's gap, filled by
+    /// resampling): true where the readings are to be left out, so the
+    /// model carries the state across instead of trusting the filling
+    /// (None: every sample measured).
+    pub missing: Option<&'a [bool]>,
 }
 
 /// What [`smooth_described_pass`] found.
@@ -444,7 +449,16 @@ impl<'a> Filter<'a> {
                     rec.extend(p.row(2 * n + j).iter());
                 }
             }
+            let measured = !self.pass.missing.is_some_and(|m| m[k]);
             for i in 0..self.r.len() {
+                if !measured {
+                    // No update: a zero gain and innovation, which the
+                    // backward pass takes as none.
+                    if let Some(rec) = records.as_deref_mut() {
+                        rec.extend(std::iter::repeat_n(0.0, self.ph.len() + 1));
+                    }
+                    continue;
+                }
                 let h = self.ht.column(i);
                 p.mul_to(&h, &mut self.ph);
                 let s = h.dot(&self.ph) + self.r[i];
@@ -569,7 +583,9 @@ fn check(description: &Description, pass: &DescribedPass) -> Result<(), Describe
     let samples = pass.x_lead.len();
     let sensors = description.sensors.len();
     let noise_ok = pass.noise.is_none_or(|n| n.len() == sensors);
+    let missing_ok = pass.missing.is_none_or(|m| m.len() == samples);
     if !noise_ok
+        || !missing_ok
         || pass.readings.len() != sensors
         || pass.readings.iter().any(|r| r.len() != samples)
     {
