@@ -168,10 +168,7 @@ impl DescribedTrack {
             .fold(f64::NEG_INFINITY, f64::max);
         let behind: Vec<f64> = d.wheels.iter().map(|w| lead - w.x).collect();
         let contact = DVector::from_iterator(d.wheels.len(), d.wheels.iter().map(|w| w.stiffness));
-        let mut points = vehicle.model().wheel_input.clone();
-        for (j, k) in contact.iter().enumerate() {
-            points.column_mut(j).unscale_mut(*k);
-        }
+        let points = vehicle.model().wheel_points.clone();
         let mut track = WindowedTrack::new(track, rail_gamma, window_half_length)?;
         let mut s = Self {
             vehicle: vehicle.clone(),
@@ -195,13 +192,7 @@ impl DescribedTrack {
         let r = s.under(&x)?;
         track.prepare(None, &x)?;
         // At rest: u = K⁻¹ K_w y, so q = Pᵀ K⁻¹ K_w y and q0 = 0.
-        let model = vehicle.model();
-        let influence = model
-            .stiffness
-            .clone()
-            .cholesky()
-            .expect("assembled: K is positive definite")
-            .solve(&model.wheel_input);
+        let influence = vehicle.model().static_response();
         let n_wheels = s.behind.len();
         let (z, force) = s.contact_solve(&track, &DVector::zeros(n_wheels), &influence, &r)?;
         track.commit(&s.rail_share(&force))?;

@@ -167,6 +167,9 @@ pub struct Assembled {
     /// The surface's input: degrees of freedom × wheels, the contact
     /// springs where each wheel's point moves.
     pub wheel_input: DMatrix<f64>,
+    /// Each wheel's point as a column (degrees of freedom × wheels): how
+    /// the point it touches at moves, so `wheel_input` = P diag(k).
+    pub wheel_points: DMatrix<f64>,
     /// Each sensor's row (sensors × degrees of freedom): on ü for an
     /// accelerometer, on u̇ for a rate gyro ([`Self::reads_rate`]).
     pub sensor_rows: DMatrix<f64>,
@@ -505,10 +508,12 @@ impl Description {
             damping += &ee * s.damping;
         }
         let mut wheel_input = DMatrix::zeros(n, self.wheels.len());
+        let mut wheel_points = DMatrix::zeros(n, self.wheels.len());
         for (j, w) in self.wheels.iter().enumerate() {
             let p = self.point(&dofs, w.body, w.x);
             stiffness += &p * p.transpose() * w.stiffness;
             wheel_input.set_column(j, &(&p * w.stiffness));
+            wheel_points.set_column(j, &p);
         }
         // Each sensor's row: an accelerometer's point (on ü), a gyro's pitch
         // (on u̇; validated: its body pitches).
@@ -543,6 +548,7 @@ impl Description {
             damping,
             stiffness,
             wheel_input,
+            wheel_points,
             sensor_rows,
             reads_rate,
             dofs: names,
@@ -762,22 +768,12 @@ impl Vehicle {
         Ok(())
     }
 
-    /// Each wheel's point as a column (degrees of freedom × wheels): how
-    /// the point it touches at moves, so K_w = P diag(k).
-    pub fn wheel_points(&self) -> DMatrix<f64> {
-        let mut p = self.model.wheel_input.clone();
-        for (j, wheel) in self.description.wheels.iter().enumerate() {
-            p.column_mut(j).unscale_mut(wheel.stiffness);
-        }
-        p
-    }
-
     /// Each wheel's force on the surface, down positive, N, in `state` on
     /// the surface `y`, with `loads` the static wheel loads (the state is
     /// the deviation from the static equilibrium on a flat surface):
     /// F = W + k (y − pᵀ u).
     pub fn contact_forces(&self, state: &State, y: &[f64], loads: &[f64]) -> Vec<f64> {
-        let points = self.wheel_points();
+        let points = &self.model.wheel_points;
         self.description
             .wheels
             .iter()
@@ -793,15 +789,9 @@ impl Vehicle {
     pub fn force_sensitivity(&mut self, dt: Option<f64>) -> Result<DMatrix<f64>, VehicleError> {
         let g = match dt {
             Some(h) => self.step_response(h)?.1,
-            None => self
-                .model
-                .stiffness
-                .clone()
-                .cholesky()
-                .expect("validated: K is positive definite")
-                .solve(&self.model.wheel_input),
+            None => self.model.static_response(),
         };
-        let points = self.wheel_points();
+        let points = &self.model.wheel_points;
         let w = points.ncols();
         let mut s = DMatrix::identity(w, w) - points.transpose() * g;
         for (j, wheel) in self.description.wheels.iter().enumerate() {
@@ -903,6 +893,16 @@ pub struct Unobservable {
 }
 
 impl Assembled {
+    /// The displacements of the static equilibrium under a unit surface
+    /// height at each wheel, K⁻¹ K_w (degrees of freedom × wheels).
+    pub fn static_response(&self) -> DMatrix<f64> {
+        self.stiffness
+            .clone()
+            .cholesky()
+            .expect("assembled: K is positive definite")
+            .solve(&self.wheel_input)
+    }
+
     /// The sensors' steady response to a unit harmonic surface under each
     /// wheel at `frequency_hz`: H(ω) = S (K − ω² M + iω C)⁻¹ K_w, S each
     /// sensor's row (an accelerometer's point times −ω², a gyro's pitch

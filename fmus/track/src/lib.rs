@@ -151,8 +151,8 @@ pub struct TrackFmu {
     // the last calculation, which commit uses.
     prepared: Option<(Option<f64>, Vec<f64>)>,
     forces: Vec<f64>,
-    // 2 or 4 (the parameter `loads`).
-    loads: usize,
+    // Four loads (`loads = 4`) rather than two.
+    four: bool,
 }
 
 fn params(v: &Values) -> TrackParams {
@@ -286,16 +286,12 @@ impl Model for TrackFmu {
             geometry,
             prepared: None,
             forces: vec![0.0; 2],
-            loads: if values.i32(Var::loads.vr()) == 4 {
-                4
-            } else {
-                2
-            },
+            four: Var::FOUR_LOADS.four(values)?,
         })
     }
 
     fn calculate(&mut self, v: &mut Values, point: Point) -> Result<(), String> {
-        if self.loads == 4 {
+        if self.four {
             return self.calculate_four(v, point);
         }
         let dt = point.dt;

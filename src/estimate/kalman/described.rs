@@ -261,11 +261,7 @@ impl Model {
             unit[j] = 1.0;
             b.set_column(j, &step(&DVector::zeros(size), &unit));
         }
-        let static_influence = k
-            .clone()
-            .cholesky()
-            .expect("assembled: K is positive definite")
-            .solve(kw);
+        let static_influence = assembled.static_response();
         let pitch = assembled
             .dofs
             .iter()
